@@ -1,0 +1,58 @@
+cmake_minimum_required(VERSION 3.25)
+project(msk_toolkit VERSION 0.1.0 DESCRIPTION "Musculoskeletal and pHRI analysis toolkit" LANGUAGES CXX)
+
+# C++17, not 20: Simbody 3.7's headers do not compile as C++20 with GCC 12 (BUILD_NOTES pitfall 2).
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(BUILD_SHARED_LIBS "Build shared libraries" ON)
+option(MSK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(MSK_BUILD_TESTS "Build the Catch2 test suite" ON)
+option(MSK_BUILD_APPS "Build the command-line tools" ON)
+option(MSK_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+# Installed tools find the installed libraries.
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+
+find_package(Eigen3 3.3 CONFIG REQUIRED)
+find_package(Simbody 3.7 CONFIG REQUIRED)
+find_package(tinyxml2 CONFIG REQUIRED)
+find_package(urdfdom CONFIG REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+
+# Warnings for our own targets only (not propagated to consumers).
+add_library(msk_warnings INTERFACE)
+target_compile_options(msk_warnings INTERFACE -Wall -Wextra -Wpedantic)
+if(MSK_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Release builds define NDEBUG; Eigen's own asserts go with it. Simbody-including code gets
+# -UNDEBUG from msk::simbody (BUILD_NOTES pitfall 1), so keep Eigen's asserts off explicitly.
+add_compile_definitions($<$<NOT:$<CONFIG:Debug>>:EIGEN_NO_DEBUG>)
+
+add_subdirectory(libmsk)
+add_subdirectory(libphri)
+if(MSK_BUILD_APPS)
+  add_subdirectory(apps)
+endif()
+if(MSK_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(MSK_BUILD_BENCHMARKS)
+  find_package(benchmark CONFIG QUIET)
+  if(benchmark_FOUND AND EXISTS ${PROJECT_SOURCE_DIR}/benchmarks/CMakeLists.txt)
+    add_subdirectory(benchmarks)
+  endif()
+endif()

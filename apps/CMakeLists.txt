@@ -1,0 +1,20 @@
+find_package(CLI11 CONFIG REQUIRED)
+
+# The shared CLI layer: common flags, --version, error reporting and exit codes, progress.
+add_library(msk_cli STATIC cli/tool.cpp cli/progress.cpp)
+target_include_directories(msk_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(msk_cli PUBLIC CLI11::CLI11 msk::msk phri::phri PRIVATE msk_warnings)
+
+# One folder per tool, each with main.cpp (and flags in their own file where they grow).
+function(msk_add_tool name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE msk_cli msk_warnings)
+  install(TARGETS ${name} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  set_property(GLOBAL APPEND PROPERTY MSK_TOOLS ${name})
+endfunction()
+
+file(GLOB MSK_TOOL_DIRS LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*-*)
+foreach(tool ${MSK_TOOL_DIRS})
+  file(GLOB tool_sources ${CMAKE_CURRENT_SOURCE_DIR}/${tool}/*.cpp)
+  msk_add_tool(${tool} ${tool_sources})
+endforeach()

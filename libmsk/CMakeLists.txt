@@ -1,0 +1,35 @@
+# libmsk: musculoskeletal modelling. One folder per module (SPEC §1–7); dependencies only go
+# "up" core -> model -> path/muscle -> ik/id -> so, emg; io joins them (docs/STYLE.md §1).
+
+# Every translation unit that includes a Simbody header must be compiled without NDEBUG:
+# Debian's libSimTK was built without it and State's layout depends on it (BUILD_NOTES pitfall 1).
+add_library(msk_simbody INTERFACE)
+target_link_libraries(msk_simbody INTERFACE SimTKsimbody SimTKmath SimTKcommon)
+target_compile_options(msk_simbody INTERFACE -UNDEBUG)
+set_target_properties(msk_simbody PROPERTIES EXPORT_NAME simbody)
+
+file(GLOB_RECURSE MSK_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/*.cpp)
+list(FILTER MSK_SOURCES EXCLUDE REGEX "/include/")
+add_library(msk ${MSK_SOURCES})
+add_library(msk::msk ALIAS msk)
+target_include_directories(msk PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(msk PUBLIC Eigen3::Eigen msk_simbody PRIVATE tinyxml2::tinyxml2 PkgConfig::IPOPT
+  $<BUILD_INTERFACE:msk_warnings>)
+target_compile_definitions(msk PUBLIC MSK_VERSION_STRING="${PROJECT_VERSION}")
+set_target_properties(msk PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+
+install(TARGETS msk msk_simbody EXPORT mskTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/msk DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT mskTargets NAMESPACE msk:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/msk)
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/mskConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/mskConfig.cmake INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/msk)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/mskConfigVersion.cmake
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMajorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/mskConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/mskConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/msk)

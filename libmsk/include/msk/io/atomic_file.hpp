@@ -1,0 +1,38 @@
+#pragma once
+/// @file
+/// Output files appear whole or not at all: everything is written to a temporary name in the
+/// destination's folder and renamed into place only when complete, so that a failed run never
+/// leaves a partial file behind.
+
+#include <functional>
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace msk {
+
+/// Writes `path` through `write` atomically. Throws ParseError naming `path` if the file
+/// cannot be created or written; rethrows anything `write` throws. Either way no file at
+/// `path` is created or changed, and the temporary file is removed.
+void WriteFileAtomically(const std::string& path, const std::function<void(std::ostream&)>& write);
+
+/// A set of output files that appear together: each Stage() writes a temporary file; Commit()
+/// renames them all into place. Destroying an uncommitted set removes its temporary files.
+class StagedOutputs {
+ public:
+  StagedOutputs() = default;
+  StagedOutputs(const StagedOutputs&) = delete;
+  StagedOutputs& operator=(const StagedOutputs&) = delete;
+  ~StagedOutputs();
+
+  void Stage(const std::string& path, const std::function<void(std::ostream&)>& write);
+  void Commit();
+  const std::vector<std::string>& paths() const { return finals_; }
+
+ private:
+  std::vector<std::string> temps_;
+  std::vector<std::string> finals_;
+  bool committed_ = false;
+};
+
+}  // namespace msk

@@ -1,0 +1,76 @@
+#include "msk/io/atomic_file.hpp"
+
+#include <unistd.h>
+
+#include <atomic>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "msk/core/error.hpp"
+
+namespace msk {
+namespace {
+
+// A name beside the destination, unique within this process and across processes.
+std::string TemporaryNameFor(const std::string& path) {
+  static std::atomic<unsigned> counter{0};
+  const std::filesystem::path p(path);
+  const std::string name = "." + p.filename().string() + ".tmp." + std::to_string(::getpid()) + "." +
+                           std::to_string(counter.fetch_add(1));
+  return (p.parent_path() / name).string();
+}
+
+void WriteTemporary(const std::string& temp, const std::string& path,
+                    const std::function<void(std::ostream&)>& write) {
+  std::ofstream out(temp, std::ios::binary | std::ios::trunc);
+  if (!out) throw ParseError(path, "cannot create output file (does the folder exist and is it writable?)");
+  try {
+    write(out);
+    out.flush();
+    if (!out) throw ParseError(path, "write failed (disk full?)");
+  } catch (...) {
+    out.close();
+    std::remove(temp.c_str());
+    throw;
+  }
+  out.close();
+  if (!out) {
+    std::remove(temp.c_str());
+    throw ParseError(path, "write failed while closing the file");
+  }
+}
+
+void RenameInto(const std::string& temp, const std::string& path) {
+  if (std::rename(temp.c_str(), path.c_str()) != 0) {
+    std::remove(temp.c_str());
+    throw ParseError(path, "cannot move the finished file into place");
+  }
+}
+
+}  // namespace
+
+void WriteFileAtomically(const std::string& path, const std::function<void(std::ostream&)>& write) {
+  const std::string temp = TemporaryNameFor(path);
+  WriteTemporary(temp, path, write);
+  RenameInto(temp, path);
+}
+
+StagedOutputs::~StagedOutputs() {
+  if (committed_) return;
+  for (const auto& t : temps_) std::remove(t.c_str());
+}
+
+void StagedOutputs::Stage(const std::string& path, const std::function<void(std::ostream&)>& write) {
+  const std::string temp = TemporaryNameFor(path);
+  WriteTemporary(temp, path, write);
+  temps_.push_back(temp);
+  finals_.push_back(path);
+}
+
+void StagedOutputs::Commit() {
+  for (size_t i = 0; i < temps_.size(); ++i) RenameInto(temps_[i], finals_[i]);
+  committed_ = true;
+}
+
+}  // namespace msk

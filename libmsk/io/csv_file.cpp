@@ -1,0 +1,83 @@
+#include "msk/io/csv_file.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <ostream>
+#include <stdexcept>
+
+#include "io/internal/text_lines.hpp"
+#include "msk/io/atomic_file.hpp"
+
+namespace msk {
+namespace {
+
+CsvTable ParseLines(const internal::TextLines& lines) {
+  int i = 0;
+  while (i < lines.size() && internal::Trim(lines.line(i)).empty()) ++i;
+  if (i >= lines.size()) throw ParseError(lines.file(), "empty file; expected a CSV header row");
+  CsvTable t;
+  for (const auto& tok : internal::SplitCommas(lines.line(i))) {
+    if (tok.text.empty()) lines.Fail(i, tok.column, "empty column name in the CSV header");
+    t.labels.emplace_back(tok.text);
+  }
+  const int width = static_cast<int>(t.labels.size());
+  std::vector<double> cells;
+  int rows = 0;
+  for (++i; i < lines.size(); ++i) {
+    if (internal::Trim(lines.line(i)).empty()) continue;
+    const auto tokens = internal::SplitCommas(lines.line(i));
+    if (static_cast<int>(tokens.size()) != width)
+      lines.Fail(i, 0, "row has " + std::to_string(tokens.size()) + " columns; expected " + std::to_string(width) +
+                           " as in the header");
+    for (const auto& tok : tokens)
+      cells.push_back(tok.text.empty() ? std::numeric_limits<double>::quiet_NaN() : internal::ParseNumber(lines, i, tok));
+    ++rows;
+  }
+  t.values.resize(rows, width);
+  for (int r = 0; r < rows; ++r)
+    for (int c = 0; c < width; ++c) t.values(r, c) = cells[static_cast<size_t>(r) * width + c];
+  return t;
+}
+
+}  // namespace
+
+int CsvTable::FindColumn(const std::string& label) const {
+  for (size_t i = 0; i < labels.size(); ++i)
+    if (labels[i] == label) return static_cast<int>(i);
+  return -1;
+}
+
+int CsvTable::GetColumn(const std::string& label) const {
+  const int i = FindColumn(label);
+  if (i >= 0) return i;
+  std::string all;
+  for (const auto& l : labels) all += (all.empty() ? "" : ", ") + l;
+  throw std::invalid_argument("no column '" + label + "'; columns are: " + all);
+}
+
+CsvTable ReadCsv(const std::string& path) { return ParseLines(internal::TextLines(path)); }
+
+CsvTable ParseCsv(const std::string& name, std::string content) {
+  return ParseLines(internal::TextLines(name, std::move(content)));
+}
+
+void WriteCsv(const std::string& path, const CsvTable& t, int digits) {
+  if (t.values.cols() != static_cast<Eigen::Index>(t.labels.size()))
+    throw std::invalid_argument("WriteCsv: " + std::to_string(t.labels.size()) + " labels but " +
+                                std::to_string(t.values.cols()) + " columns");
+  WriteFileAtomically(path, [&](std::ostream& out) {
+    for (size_t c = 0; c < t.labels.size(); ++c) out << (c ? "," : "") << t.labels[c];
+    out << "\n";
+    char buf[64];
+    for (Eigen::Index r = 0; r < t.values.rows(); ++r) {
+      for (Eigen::Index c = 0; c < t.values.cols(); ++c) {
+        std::snprintf(buf, sizeof buf, "%.*g", digits, t.values(r, c));
+        out << (c ? "," : "") << buf;
+      }
+      out << "\n";
+    }
+  });
+}
+
+}  // namespace msk

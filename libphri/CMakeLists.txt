@@ -1,0 +1,26 @@
+# libphri: robot, handle, control, movement primitives and assessment (SPEC §8–10).
+# It never includes libmsk and libmsk never includes it (docs/STYLE.md §1).
+file(GLOB_RECURSE PHRI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/*.cpp)
+list(FILTER PHRI_SOURCES EXCLUDE REGEX "/include/")
+add_library(phri ${PHRI_SOURCES})
+add_library(phri::phri ALIAS phri)
+target_include_directories(phri PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(phri PUBLIC Eigen3::Eigen PRIVATE urdfdom::urdfdom_model $<BUILD_INTERFACE:msk_warnings>)
+target_compile_definitions(phri PUBLIC PHRI_VERSION_STRING="${PROJECT_VERSION}")
+set_target_properties(phri PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+
+install(TARGETS phri EXPORT phriTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/phri DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT phriTargets NAMESPACE phri:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/phri)
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/phriConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/phriConfig.cmake INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/phri)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/phriConfigVersion.cmake
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMajorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/phriConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/phriConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/phri)

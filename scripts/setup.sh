@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# Installs the Debian packages the toolkit needs (only those missing), then configures and
+# builds into build/. Idempotent; works as root, or with sudo when not root.
+set -euo pipefail
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$here"
+
+packages=(build-essential cmake ninja-build pkg-config git
+  libsimbody-dev libeigen3-dev coinor-libipopt-dev liburdfdom-dev libassimp-dev
+  libcli11-dev catch2 libtinyxml2-dev nlohmann-json3-dev libbenchmark-dev)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "setup: installing ${missing[*]}" >&2
+  if [ "$(id -u)" -eq 0 ]; then sudo=(); else sudo=(sudo); fi
+  export DEBIAN_FRONTEND=noninteractive
+  "${sudo[@]}" apt-get update -qq
+  "${sudo[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+fi
+
+build_type="${MSK_BUILD_TYPE:-Release}"
+if [ ! -f build/CMakeCache.txt ]; then
+  cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE="$build_type" ${MSK_CMAKE_ARGS:-}
+fi
+cmake --build build --parallel "$(nproc)"

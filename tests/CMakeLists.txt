@@ -1,0 +1,49 @@
+find_package(Catch2 2 CONFIG REQUIRED)
+include(Catch)
+
+# Reference data outside the project tree (../shared); tests that need it fail, saying so,
+# when it is absent (tests/support/paths.hpp).
+get_filename_component(MSK_SHARED_DIR ${PROJECT_SOURCE_DIR}/../shared ABSOLUTE)
+
+add_library(msk_test_main STATIC support/main.cpp support/paths.cpp support/run_tool.cpp)
+target_include_directories(msk_test_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(msk_test_main PUBLIC Catch2::Catch2 msk::msk phri::phri)
+target_compile_definitions(msk_test_main PUBLIC
+  MSK_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MSK_SHARED_DIR="${MSK_SHARED_DIR}"
+  MSK_BINARY_DIR="${PROJECT_BINARY_DIR}")
+
+# One test executable per library module folder: tests/<lib>/<module>/*_test.cpp.
+file(GLOB MSK_TEST_MODULES LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/msk/* ${CMAKE_CURRENT_SOURCE_DIR}/phri/*)
+foreach(dir ${MSK_TEST_MODULES})
+  if(NOT IS_DIRECTORY ${dir})
+    continue()
+  endif()
+  file(GLOB sources ${dir}/*_test.cpp)
+  if(NOT sources)
+    continue()
+  endif()
+  get_filename_component(module ${dir} NAME)
+  get_filename_component(libdir ${dir} DIRECTORY)
+  get_filename_component(lib ${libdir} NAME)
+  set(target test_${lib}_${module})
+  add_executable(${target} ${sources})
+  target_link_libraries(${target} PRIVATE msk_test_main msk_warnings)
+  catch_discover_tests(${target} TEST_PREFIX "${lib}/${module}: " PROPERTIES LABELS "${lib}")
+endforeach()
+
+if(MSK_BUILD_APPS)
+  file(GLOB app_tests ${CMAKE_CURRENT_SOURCE_DIR}/apps/*_test.cpp)
+  add_executable(test_apps ${app_tests})
+  target_link_libraries(test_apps PRIVATE msk_test_main msk_warnings)
+  get_property(tools GLOBAL PROPERTY MSK_TOOLS)
+  add_dependencies(test_apps ${tools})
+  catch_discover_tests(test_apps TEST_PREFIX "apps: " PROPERTIES LABELS "apps")
+endif()
+
+# Installs the libraries into a scratch prefix and builds a small consumer project against
+# them with find_package(msk) / find_package(phri).
+add_test(NAME "install: consumer project builds against the installed packages"
+  COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer_work -DGENERATOR=${CMAKE_GENERATOR}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
+set_tests_properties("install: consumer project builds against the installed packages" PROPERTIES LABELS "install" TIMEOUT 600)

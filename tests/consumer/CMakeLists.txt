@@ -1,0 +1,7 @@
+cmake_minimum_required(VERSION 3.25)
+project(msk_consumer LANGUAGES CXX)
+set(CMAKE_CXX_STANDARD 17)
+find_package(msk 0.1 CONFIG REQUIRED)
+find_package(phri 0.1 CONFIG REQUIRED)
+add_executable(consumer main.cpp)
+target_link_libraries(consumer PRIVATE msk::msk phri::phri)

@@ -1,0 +1,27 @@
+#include "support/run_tool.hpp"
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+
+#include "support/paths.hpp"
+
+namespace test {
+
+ToolResult RunTool(const std::string& tool, const std::string& args) {
+  // Tests run in parallel: every call captures into its own folder.
+  static int calls = 0;
+  const std::string dir = ScratchDir("run_tool_" + tool + "_" + std::to_string(::getpid()) + "_" + std::to_string(++calls));
+  const std::string out = dir + "/stdout", err = dir + "/stderr";
+  const std::string cmd = std::string(MSK_BINARY_DIR) + "/apps/" + tool + " " + args + " >" + out + " 2>" + err + " </dev/null";
+  const int status = std::system(cmd.c_str());
+  ToolResult r;
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = ReadText(out);
+  r.err = ReadText(err);
+  return r;
+}
+
+}  // namespace test
