@@ -1,0 +1,89 @@
+#pragma once
+/// @file
+/// What the model file says about muscles and the surfaces their paths wrap over. Path
+/// geometry is computed in path/, forces in muscle/; this is only the description.
+
+#include <Eigen/Core>
+#include <array>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "msk/core/frames.hpp"
+#include "msk/model/function.hpp"
+
+namespace msk {
+
+enum class WrapShape { kCylinder, kSphere, kEllipsoid, kTorus };
+const char* to_string(WrapShape shape);
+
+struct WrapObject {
+  std::string name;
+  WrapShape shape = WrapShape::kCylinder;
+  int body = 0;
+  Transform X_BW = Transform::Identity();  ///< surface frame W in body B (xyz_body_rotation, translation)
+  double radius = 0;                       ///< m (cylinder, sphere)
+  double length = 0;                       ///< m (cylinder)
+  Eigen::Vector3d dimensions{0, 0, 0};     ///< m, semi-axes (ellipsoid)
+  double inner_radius = 0, outer_radius = 0;  ///< m (torus)
+  std::string quadrant = "all";            ///< "all", "+x", "-x", "+y", "-y", "+z", "-z"
+  bool active = true;
+  int source_line = 0;
+};
+
+enum class PathPointType { kFixed, kConditional, kMoving };
+
+struct PathPoint {
+  std::string name;
+  PathPointType type = PathPointType::kFixed;
+  int body = 0;
+  Eigen::Vector3d location{0, 0, 0};  ///< p_BQ, m (fixed and conditional points)
+  // Conditional: active while range_min <= q[coordinate] <= range_max.
+  int coordinate = -1;
+  double range_min = 0, range_max = 0;
+  // Moving: location component k = location_functions[k](q[location_coordinates[k]]).
+  std::array<Function, 3> location_functions;
+  std::array<int, 3> location_coordinates{-1, -1, -1};
+};
+
+struct PathWrap {
+  int wrap_object = -1;  ///< index into Model::wrap_objects
+  std::string method = "hybrid";  ///< ellipsoid wrap method: hybrid, midpoint, axial
+  int range_begin = -1, range_end = -1;  ///< 1-based path point indices, -1 = whole path
+};
+
+/// A GeometryPath: its points in order and the wrap surfaces it may touch.
+struct PathDescription {
+  std::vector<PathPoint> points;
+  std::vector<PathWrap> wraps;
+};
+
+enum class MuscleModel { kMillard2012Equilibrium, kThelen2003 };
+const char* to_string(MuscleModel model);
+
+struct Muscle {
+  std::string name;
+  MuscleModel model = MuscleModel::kMillard2012Equilibrium;
+  double max_isometric_force = 0;      ///< N
+  double optimal_fiber_length = 0;     ///< m
+  double tendon_slack_length = 0;      ///< m
+  double pennation_angle_at_optimal = 0;  ///< rad
+  double max_contraction_velocity = 10;   ///< optimal fibre lengths per second
+  bool ignore_tendon_compliance = false;
+  bool applies_force = true;
+  /// Every other scalar property of the muscle element, by tag (e.g. fiber_damping,
+  /// default_activation, activation_time_constant, FmaxTendonStrain).
+  std::map<std::string, double> properties;
+  /// Curve elements (ActiveForceLengthCurve, …): their scalar properties by tag.
+  std::map<std::string, std::map<std::string, double>> curves;
+  PathDescription path;
+  int source_line = 0;
+
+  /// properties[key] or `fallback` when the file does not set it.
+  double property(const std::string& key, double fallback) const {
+    const auto it = properties.find(key);
+    return it == properties.end() ? fallback : it->second;
+  }
+};
+
+}  // namespace msk

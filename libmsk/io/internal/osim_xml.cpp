@@ -1,0 +1,152 @@
+#include "io/internal/osim_xml.hpp"
+
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
+#include <sstream>
+
+namespace msk::internal {
+
+std::string OsimXml::Describe(const tinyxml2::XMLElement* e) {
+  const char* name = e->Attribute("name");
+  return std::string("<") + e->Name() + (name ? std::string(" name='") + name + "'" : std::string()) + ">";
+}
+
+const tinyxml2::XMLElement* OsimXml::RequireChild(const tinyxml2::XMLElement* e, const char* tag) const {
+  const auto* c = e->FirstChildElement(tag);
+  if (!c) Fail(e, Describe(e) + " has no <" + tag + ">");
+  return c;
+}
+
+std::string OsimXml::Text(const tinyxml2::XMLElement* e) const {
+  const char* t = e->GetText();
+  std::string s = t ? t : "";
+  const size_t b = s.find_first_not_of(" \t\r\n");
+  if (b == std::string::npos) return "";
+  return s.substr(b, s.find_last_not_of(" \t\r\n") - b + 1);
+}
+
+std::vector<double> OsimXml::Numbers(const tinyxml2::XMLElement* e) const {
+  std::vector<double> out;
+  const std::string text = Text(e);
+  const char* p = text.c_str();
+  while (*p) {
+    while (*p == ' ' || *p == '\t' || *p == '\n' || *p == '\r') ++p;
+    if (!*p) break;
+    char* end = nullptr;
+    errno = 0;
+    const double v = std::strtod(p, &end);
+    if (end == p || (*end && !std::strchr(" \t\r\n", *end)))
+      Fail(e, "<" + std::string(e->Name()) + "> holds '" + text + "'; expected numbers");
+    out.push_back(v);
+    p = end;
+  }
+  return out;
+}
+
+double OsimXml::Number(const tinyxml2::XMLElement* e) const {
+  const auto v = Numbers(e);
+  if (v.size() != 1) Fail(e, "<" + std::string(e->Name()) + "> must hold one number, found " + std::to_string(v.size()));
+  return v[0];
+}
+
+bool OsimXml::Bool(const tinyxml2::XMLElement* e) const {
+  const std::string t = Text(e);
+  if (t == "true" || t == "1") return true;
+  if (t == "false" || t == "0") return false;
+  Fail(e, "<" + std::string(e->Name()) + "> must be true or false, not '" + t + "'");
+}
+
+Eigen::Vector3d OsimXml::Vec3(const tinyxml2::XMLElement* e) const {
+  const auto v = Numbers(e);
+  if (v.size() != 3) Fail(e, "<" + std::string(e->Name()) + "> must hold 3 numbers, found " + std::to_string(v.size()));
+  return {v[0], v[1], v[2]};
+}
+
+double OsimXml::NumberOf(const tinyxml2::XMLElement* parent, const char* tag, double fallback) const {
+  const auto* c = parent->FirstChildElement(tag);
+  return c ? Number(c) : fallback;
+}
+
+bool OsimXml::BoolOf(const tinyxml2::XMLElement* parent, const char* tag, bool fallback) const {
+  const auto* c = parent->FirstChildElement(tag);
+  return c ? Bool(c) : fallback;
+}
+
+Eigen::Vector3d OsimXml::Vec3Of(const tinyxml2::XMLElement* parent, const char* tag, const Eigen::Vector3d& fallback) const {
+  const auto* c = parent->FirstChildElement(tag);
+  return c ? Vec3(c) : fallback;
+}
+
+std::string OsimXml::TextOf(const tinyxml2::XMLElement* parent, const char* tag, const std::string& fallback) const {
+  const auto* c = parent->FirstChildElement(tag);
+  return c ? Text(c) : fallback;
+}
+
+bool OsimXml::IsVisualOnly(const char* tag) {
+  static const char* kVisual[] = {"FrameGeometry", "attached_geometry", "Appearance", "SurfaceProperties", "Mesh",
+                                  "Sphere", "Cylinder", "Brick", "Ellipsoid", "Arrow", "Cone", "Torus", "LineGeometry",
+                                  "display_preference", "color", "visible", "opacity", "VisibleObject", "groups"};
+  for (const char* v : kVisual)
+    if (std::strcmp(tag, v) == 0) return true;
+  return false;
+}
+
+bool OsimXml::IsFunction(const char* tag) {
+  static const char* kFunctions[] = {"Constant", "LinearFunction", "SimmSpline", "NaturalCubicSpline",
+                                     "PolynomialFunction", "MultiplierFunction", "PiecewiseLinearFunction"};
+  for (const char* f : kFunctions)
+    if (std::strcmp(tag, f) == 0) return true;
+  return false;
+}
+
+Function OsimXml::ParseFunction(const tinyxml2::XMLElement* e) const {
+  const std::string tag = e->Name();
+  try {
+    if (tag == "Constant") return Function::Constant(Number(RequireChild(e, "value")));
+    if (tag == "LinearFunction") {
+      const auto c = Numbers(RequireChild(e, "coefficients"));
+      if (c.size() != 2) Fail(e, "<LinearFunction> needs 2 coefficients (slope intercept), found " + std::to_string(c.size()));
+      return Function::Linear(c[0], c[1]);
+    }
+    if (tag == "SimmSpline" || tag == "NaturalCubicSpline" || tag == "PiecewiseLinearFunction") {
+      auto x = Numbers(RequireChild(e, "x"));
+      auto y = Numbers(RequireChild(e, "y"));
+      if (tag == "SimmSpline") return Function::SimmSpline(std::move(x), std::move(y));
+      if (tag == "NaturalCubicSpline") return Function::NaturalCubicSpline(std::move(x), std::move(y));
+      return Function::PiecewiseLinear(std::move(x), std::move(y));
+    }
+    if (tag == "PolynomialFunction") return Function::Polynomial(Numbers(RequireChild(e, "coefficients")));
+    if (tag == "MultiplierFunction") {
+      const auto* holder = RequireChild(e, "function");
+      return Function::Multiplier(FunctionIn(holder), NumberOf(e, "scale", 1.0));
+    }
+  } catch (const std::invalid_argument& err) {
+    Fail(e, std::string("bad <") + tag + ">: " + err.what());
+  }
+  Fail(e, "unknown function type <" + tag +
+              ">; supported: Constant, LinearFunction, SimmSpline, NaturalCubicSpline, PolynomialFunction, "
+              "MultiplierFunction, PiecewiseLinearFunction");
+}
+
+Function OsimXml::FunctionIn(const tinyxml2::XMLElement* holder) const {
+  const auto* f = holder->FirstChildElement();
+  if (!f) Fail(holder, "<" + std::string(holder->Name()) + "> holds no function");
+  return ParseFunction(f);
+}
+
+Transform FromXyzBodyRotation(const Eigen::Vector3d& a, const Eigen::Vector3d& translation) {
+  Transform X = Transform::Identity();
+  X.linear() = (Eigen::AngleAxisd(a.x(), Eigen::Vector3d::UnitX()) * Eigen::AngleAxisd(a.y(), Eigen::Vector3d::UnitY()) *
+                Eigen::AngleAxisd(a.z(), Eigen::Vector3d::UnitZ()))
+                   .toRotationMatrix();
+  X.translation() = translation;
+  return X;
+}
+
+std::string LastPathComponent(const std::string& path) {
+  const size_t slash = path.find_last_of('/');
+  return slash == std::string::npos ? path : path.substr(slash + 1);
+}
+
+}  // namespace msk::internal

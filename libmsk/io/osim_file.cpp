@@ -1,0 +1,590 @@
+#include "msk/io/osim_file.hpp"
+
+#include <cstring>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "io/internal/osim_xml.hpp"
+
+namespace msk {
+namespace {
+
+using tinyxml2::XMLElement;
+using internal::OsimXml;
+
+bool Is(const XMLElement* e, const char* tag) { return std::strcmp(e->Name(), tag) == 0; }
+
+// A frame a joint, marker or path point can attach to: a body plus a fixed offset.
+struct FrameRef {
+  int body = 0;
+  Transform X_BF = Transform::Identity();
+};
+
+class OsimReader {
+ public:
+  OsimReader(const std::string& file) : x_(file) {}
+
+  Model Read(const tinyxml2::XMLDocument& doc) {
+    const XMLElement* root = doc.RootElement();
+    if (!root || !Is(root, "OpenSimDocument")) x_.Fail(root, "not an OpenSim model: the root element must be <OpenSimDocument>");
+    const int version = root->IntAttribute("Version", 0);
+    if (version < 30000)
+      x_.Fail(root, "OpenSimDocument Version " + std::to_string(version) + " is too old; this reader takes OpenSim 4.x files (40000 and up)");
+    const XMLElement* m = x_.RequireChild(root, "Model");
+    model_.name = m->Attribute("name") ? m->Attribute("name") : "";
+    model_.source_file = x_.file();
+    Body ground;
+    ground.name = "ground";
+    model_.bodies.push_back(ground);
+    body_index_["ground"] = 0;
+
+    // First pass: bodies (and their wrap objects) so that every later reference resolves.
+    for (const XMLElement* c = m->FirstChildElement(); c; c = c->NextSiblingElement()) {
+      if (Is(c, "BodySet")) ReadBodies(c);
+    }
+    for (const XMLElement* c = m->FirstChildElement(); c; c = c->NextSiblingElement()) {
+      if (Is(c, "Ground")) ReadWrapObjects(c, 0);
+    }
+    for (const XMLElement* c = m->FirstChildElement(); c; c = c->NextSiblingElement())
+      if (Is(c, "JointSet")) ReadJoints(c);
+    OrderJoints(m);
+    for (const XMLElement* c = m->FirstChildElement(); c; c = c->NextSiblingElement()) {
+      const std::string tag = c->Name();
+      if (tag == "Ground" || tag == "BodySet" || tag == "JointSet") continue;
+      if (tag == "gravity") model_.gravity = x_.Vec3(c);
+      else if (tag == "ConstraintSet") ReadConstraints(c);
+      else if (tag == "ForceSet") ReadForces(c);
+      else if (tag == "MarkerSet") ReadMarkers(c);
+      else if (tag == "credits" || tag == "publications" || tag == "length_units" || tag == "force_units" ||
+               tag == "assembly_accuracy" || tag == "defaults" || OsimXml::IsVisualOnly(tag.c_str()))
+        continue;
+      else if (tag == "ControllerSet" || tag == "ProbeSet" || tag == "ContactGeometrySet" || tag == "ComponentSet") {
+        if (Objects(c) && Objects(c)->FirstChildElement())
+          model_.warnings.push_back(x_.file() + ":" + std::to_string(c->GetLineNum()) + ": <" + tag + "> ignored (not used by the analyses)");
+      } else {
+        x_.Fail(c, "unsupported model element <" + tag + ">");
+      }
+    }
+    ResolveMotionTypes();
+    model_.Finalize();
+    return std::move(model_);
+  }
+
+ private:
+  const XMLElement* Objects(const XMLElement* set) const { return set->FirstChildElement("objects"); }
+
+  void ReadBodies(const XMLElement* set) {
+    const XMLElement* objects = Objects(set);
+    if (!objects) return;
+    for (const XMLElement* b = objects->FirstChildElement(); b; b = b->NextSiblingElement()) {
+      if (!Is(b, "Body")) x_.Fail(b, "unsupported body type <" + std::string(b->Name()) + ">");
+      Body body;
+      body.name = b->Attribute("name") ? b->Attribute("name") : "";
+      body.source_line = b->GetLineNum();
+      body.mass = x_.NumberOf(b, "mass", 0.0);
+      body.mass_center = x_.Vec3Of(b, "mass_center", Eigen::Vector3d::Zero());
+      Eigen::Matrix3d I = Eigen::Matrix3d::Zero();
+      if (const XMLElement* in = b->FirstChildElement("inertia")) {
+        const auto v = x_.Numbers(in);
+        if (v.size() != 6) x_.Fail(in, "<inertia> must hold 6 numbers (Ixx Iyy Izz Ixy Ixz Iyz), found " + std::to_string(v.size()));
+        I << v[0], v[3], v[4], v[3], v[1], v[5], v[4], v[5], v[2];
+      } else {  // OpenSim 3 layout
+        const double xx = x_.NumberOf(b, "inertia_xx", 0), yy = x_.NumberOf(b, "inertia_yy", 0), zz = x_.NumberOf(b, "inertia_zz", 0);
+        const double xy = x_.NumberOf(b, "inertia_xy", 0), xz = x_.NumberOf(b, "inertia_xz", 0), yz = x_.NumberOf(b, "inertia_yz", 0);
+        I << xx, xy, xz, xy, yy, yz, xz, yz, zz;
+      }
+      body.inertia = I;
+      if (body_index_.count(body.name)) x_.Fail(b, "duplicate body name '" + body.name + "'");
+      body_index_[body.name] = static_cast<int>(model_.bodies.size());
+      model_.bodies.push_back(body);
+      for (const XMLElement* c = b->FirstChildElement(); c; c = c->NextSiblingElement()) {
+        const std::string tag = c->Name();
+        if (tag == "mass" || tag == "mass_center" || tag == "inertia" || tag.rfind("inertia_", 0) == 0 ||
+            OsimXml::IsVisualOnly(c->Name()))
+          continue;
+        if (tag == "WrapObjectSet") ReadWrapObjects(b, model_.num_bodies() - 1);
+        else if (tag == "components" && !c->FirstChildElement()) continue;
+        else x_.Fail(c, "unsupported element <" + tag + "> in body '" + body.name + "'");
+      }
+    }
+  }
+
+  void ReadWrapObjects(const XMLElement* owner, int body) {
+    const XMLElement* set = owner->FirstChildElement("WrapObjectSet");
+    if (!set || !Objects(set)) return;
+    for (const XMLElement* w = Objects(set)->FirstChildElement(); w; w = w->NextSiblingElement()) {
+      WrapObject o;
+      o.name = w->Attribute("name") ? w->Attribute("name") : "";
+      o.body = body;
+      o.source_line = w->GetLineNum();
+      if (Is(w, "WrapCylinder")) {
+        o.shape = WrapShape::kCylinder;
+        o.radius = x_.Number(x_.RequireChild(w, "radius"));
+        o.length = x_.NumberOf(w, "length", 1.0);
+      } else if (Is(w, "WrapSphere")) {
+        o.shape = WrapShape::kSphere;
+        o.radius = x_.Number(x_.RequireChild(w, "radius"));
+      } else if (Is(w, "WrapEllipsoid")) {
+        o.shape = WrapShape::kEllipsoid;
+        o.dimensions = x_.Vec3(x_.RequireChild(w, "dimensions"));
+      } else if (Is(w, "WrapTorus")) {
+        o.shape = WrapShape::kTorus;
+        o.inner_radius = x_.Number(x_.RequireChild(w, "inner_radius"));
+        o.outer_radius = x_.Number(x_.RequireChild(w, "outer_radius"));
+      } else {
+        x_.Fail(w, "unsupported wrap object <" + std::string(w->Name()) + ">; supported: WrapCylinder, WrapSphere, WrapEllipsoid, WrapTorus");
+      }
+      o.active = x_.BoolOf(w, "active", true);
+      o.quadrant = x_.TextOf(w, "quadrant", "all");
+      o.X_BW = internal::FromXyzBodyRotation(x_.Vec3Of(w, "xyz_body_rotation", Eigen::Vector3d::Zero()),
+                                             x_.Vec3Of(w, "translation", Eigen::Vector3d::Zero()));
+      if (wrap_index_.count(o.name)) x_.Fail(w, "duplicate wrap object name '" + o.name + "'");
+      wrap_index_[o.name] = static_cast<int>(model_.wrap_objects.size());
+      model_.wrap_objects.push_back(o);
+    }
+  }
+
+  // A body by socket path ("/bodyset/humerus", "/ground", "humerus").
+  int BodyByPath(const XMLElement* where, const std::string& path) const {
+    const std::string name = internal::LastPathComponent(path);
+    const auto it = body_index_.find(name);
+    if (it != body_index_.end()) return it->second;
+    std::string names;
+    for (const auto& b : model_.bodies) names += (names.empty() ? "" : ", ") + b.name;
+    x_.Fail(where, "no body '" + path + "'; bodies are: " + names);
+  }
+
+  FrameRef ResolveFrame(const XMLElement* where, const std::string& path, const std::map<std::string, FrameRef>& local) const {
+    const std::string name = internal::LastPathComponent(path);
+    const auto it = local.find(name);
+    if (it != local.end()) return it->second;
+    FrameRef f;
+    f.body = BodyByPath(where, path);
+    return f;
+  }
+
+  int CoordinateByPath(const XMLElement* where, const std::string& path) const {
+    const std::string name = internal::LastPathComponent(path);
+    const int i = model_.FindCoordinate(name);
+    if (i >= 0) return i;
+    std::string names;
+    for (const auto& c : model_.coordinates) names += (names.empty() ? "" : ", ") + c.name;
+    x_.Fail(where, "no coordinate '" + path + "'; coordinates are: " + names);
+  }
+
+  void ReadCoordinates(const XMLElement* joint_e, int joint_index, Joint& joint) {
+    const XMLElement* coords = joint_e->FirstChildElement("coordinates");
+    if (!coords) return;
+    for (const XMLElement* c = coords->FirstChildElement(); c; c = c->NextSiblingElement()) {
+      if (!Is(c, "Coordinate")) x_.Fail(c, "unexpected <" + std::string(c->Name()) + "> in <coordinates>");
+      Coordinate q;
+      q.name = c->Attribute("name") ? c->Attribute("name") : "";
+      if (model_.FindCoordinate(q.name) >= 0) x_.Fail(c, "duplicate coordinate name '" + q.name + "'");
+      q.joint = joint_index;
+      q.default_value = x_.NumberOf(c, "default_value", 0.0);
+      if (const XMLElement* r = c->FirstChildElement("range")) {
+        const auto v = x_.Numbers(r);
+        if (v.size() != 2) x_.Fail(r, "<range> must hold 2 numbers");
+        q.range_min = v[0];
+        q.range_max = v[1];
+      }
+      q.locked = x_.BoolOf(c, "locked", false);
+      q.clamped = x_.BoolOf(c, "clamped", false);
+      q.prescribed = x_.BoolOf(c, "prescribed", false);
+      if (q.prescribed) x_.Fail(c, "coordinate '" + q.name + "' is prescribed by a function of time; prescribed coordinates are not supported");
+      joint.coordinates.push_back(model_.num_coordinates());
+      model_.coordinates.push_back(q);
+    }
+  }
+
+  // Identity rotation/translation axes for the joint types that are special cases of a
+  // CustomJoint (OpenSim's definitions: Pin about z, Slider along x, Universal x then y,
+  // Gimbal body-fixed x-y-z).
+  void StandardAxes(const XMLElement* e, Joint& j) {
+    const Eigen::Vector3d ex = Eigen::Vector3d::UnitX(), ey = Eigen::Vector3d::UnitY(), ez = Eigen::Vector3d::UnitZ();
+    j.axes = {TransformAxis{ex}, TransformAxis{ey}, TransformAxis{ez}, TransformAxis{ex}, TransformAxis{ey}, TransformAxis{ez}};
+    auto use = [&](int axis, const Eigen::Vector3d& dir, size_t k) {
+      if (k >= j.coordinates.size()) x_.Fail(e, OsimXml::Describe(e) + " needs " + std::to_string(k + 1) + " coordinates");
+      j.axes[axis].axis = dir;
+      j.axes[axis].coordinate = j.coordinates[k];
+      j.axes[axis].function = Function::Linear(1.0, 0.0);
+    };
+    size_t expected = 0;
+    switch (j.type) {
+      case JointType::kWeld: break;
+      case JointType::kPin: use(0, ez, 0), j.axes[1].axis = ex, j.axes[2].axis = ey, expected = 1; break;
+      case JointType::kSlider: use(3, ex, 0), expected = 1; break;
+      case JointType::kUniversal: use(0, ex, 0), use(1, ey, 1), expected = 2; break;
+      case JointType::kGimbal: use(0, ex, 0), use(1, ey, 1), use(2, ez, 2), expected = 3; break;
+      case JointType::kCustom: break;
+    }
+    if (j.coordinates.size() != expected)
+      x_.Fail(e, OsimXml::Describe(e) + " has " + std::to_string(j.coordinates.size()) + " coordinates; expected " + std::to_string(expected));
+  }
+
+  void ReadSpatialTransform(const XMLElement* joint_e, Joint& j) {
+    const XMLElement* st = x_.RequireChild(joint_e, "SpatialTransform");
+    static const char* kNames[6] = {"rotation1", "rotation2", "rotation3", "translation1", "translation2", "translation3"};
+    int k = 0;
+    for (const XMLElement* a = st->FirstChildElement(); a; a = a->NextSiblingElement(), ++k) {
+      if (!Is(a, "TransformAxis") || k >= 6) x_.Fail(a, "a <SpatialTransform> holds exactly six <TransformAxis>");
+      const char* name = a->Attribute("name");
+      if (!name || std::strcmp(name, kNames[k]) != 0)
+        x_.Fail(a, std::string("TransformAxis ") + std::to_string(k + 1) + " must be named '" + kNames[k] + "'");
+      TransformAxis axis;
+      axis.axis = x_.Vec3(x_.RequireChild(a, "axis"));
+      if (axis.axis.norm() == 0) x_.Fail(a, "TransformAxis '" + std::string(name) + "' has a zero axis");
+      axis.axis.normalize();
+      const std::string coord_text = x_.TextOf(a, "coordinates");
+      std::istringstream words(coord_text);
+      std::vector<std::string> names;
+      for (std::string w; words >> w;) names.push_back(w);
+      if (names.size() > 1)
+        x_.Fail(a, "TransformAxis '" + std::string(name) + "' depends on " + std::to_string(names.size()) +
+                       " coordinates; functions of several coordinates are not supported");
+      if (!names.empty()) axis.coordinate = CoordinateByPath(a, names[0]);
+      const XMLElement* f = nullptr;
+      for (const XMLElement* c = a->FirstChildElement(); c; c = c->NextSiblingElement())
+        if (OsimXml::IsFunction(c->Name()) || (!Is(c, "coordinates") && !Is(c, "axis") && c->Attribute("name") &&
+                                               std::strcmp(c->Attribute("name"), "function") == 0))
+          f = c;
+      if (f) axis.function = x_.ParseFunction(f);
+      else if (axis.coordinate >= 0) axis.function = Function::Linear(1.0, 0.0);
+      j.axes[k] = axis;
+    }
+    if (k != 6) x_.Fail(st, "a <SpatialTransform> holds exactly six <TransformAxis>, found " + std::to_string(k));
+  }
+
+  void ReadJoints(const XMLElement* set) {
+    const XMLElement* objects = Objects(set);
+    if (!objects) return;
+    for (const XMLElement* e = objects->FirstChildElement(); e; e = e->NextSiblingElement()) {
+      Joint j;
+      j.name = e->Attribute("name") ? e->Attribute("name") : "";
+      j.source_line = e->GetLineNum();
+      const std::string tag = e->Name();
+      if (tag == "CustomJoint") j.type = JointType::kCustom;
+      else if (tag == "WeldJoint") j.type = JointType::kWeld;
+      else if (tag == "PinJoint") j.type = JointType::kPin;
+      else if (tag == "SliderJoint") j.type = JointType::kSlider;
+      else if (tag == "UniversalJoint") j.type = JointType::kUniversal;
+      else if (tag == "GimbalJoint") j.type = JointType::kGimbal;
+      else x_.Fail(e, "unsupported joint type <" + tag + ">; supported: CustomJoint, WeldJoint, PinJoint, SliderJoint, UniversalJoint, GimbalJoint");
+      const int index = static_cast<int>(model_.joints.size());
+      ReadCoordinates(e, index, j);
+      std::map<std::string, FrameRef> frames;
+      if (const XMLElement* fs = e->FirstChildElement("frames")) {
+        for (const XMLElement* f = fs->FirstChildElement(); f; f = f->NextSiblingElement()) {
+          if (!Is(f, "PhysicalOffsetFrame")) x_.Fail(f, "unsupported frame type <" + std::string(f->Name()) + ">");
+          FrameRef r;
+          r.body = BodyByPath(f, x_.TextOf(f, "socket_parent"));
+          r.X_BF = internal::FromXyzBodyRotation(x_.Vec3Of(f, "orientation", Eigen::Vector3d::Zero()),
+                                                 x_.Vec3Of(f, "translation", Eigen::Vector3d::Zero()));
+          frames[f->Attribute("name") ? f->Attribute("name") : ""] = r;
+        }
+      }
+      const XMLElement* parent = x_.RequireChild(e, "socket_parent_frame");
+      const XMLElement* child = x_.RequireChild(e, "socket_child_frame");
+      const FrameRef pf = ResolveFrame(parent, x_.Text(parent), frames);
+      const FrameRef cf = ResolveFrame(child, x_.Text(child), frames);
+      j.parent_body = pf.body;
+      j.X_PF = pf.X_BF;
+      j.child_body = cf.body;
+      j.X_BM = cf.X_BF;
+      if (j.child_body == 0) x_.Fail(child, "joint '" + j.name + "' has ground as its child");
+      if (j.type == JointType::kCustom) ReadSpatialTransform(e, j);
+      else StandardAxes(e, j);
+      for (const XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
+        const std::string t = c->Name();
+        if (t == "socket_parent_frame" || t == "socket_child_frame" || t == "coordinates" || t == "frames" ||
+            t == "SpatialTransform" || t == "reverse" || OsimXml::IsVisualOnly(c->Name()))
+          continue;
+        x_.Fail(c, "unsupported element <" + t + "> in joint '" + j.name + "'");
+      }
+      if (x_.BoolOf(e, "reverse", false)) x_.Fail(e, "joint '" + j.name + "' is reversed; reversed joints are not supported");
+      joint_lines_.push_back(e);
+      model_.joints.push_back(j);
+    }
+  }
+
+  // Joints in parent-before-child order; every body but ground must have exactly one joint.
+  void OrderJoints(const XMLElement* model_e) {
+    std::vector<int> joint_of_child(model_.bodies.size(), -1);
+    for (size_t i = 0; i < model_.joints.size(); ++i) {
+      const int child = model_.joints[i].child_body;
+      if (joint_of_child[child] >= 0)
+        x_.Fail(joint_lines_[i], "body '" + model_.bodies[child].name + "' is the child of two joints ('" +
+                                     model_.joints[joint_of_child[child]].name + "' and '" + model_.joints[i].name +
+                                     "'); closed loops are not supported");
+      joint_of_child[child] = static_cast<int>(i);
+    }
+    for (size_t b = 1; b < model_.bodies.size(); ++b)
+      if (joint_of_child[b] < 0)
+        throw ParseError(x_.file(), model_.bodies[b].source_line, 0,
+                         "body '" + model_.bodies[b].name + "' is not the child of any joint");
+    std::vector<int> order;
+    std::vector<char> placed(model_.bodies.size(), 0);
+    placed[0] = 1;
+    while (order.size() < model_.joints.size()) {
+      bool progress = false;
+      for (size_t i = 0; i < model_.joints.size(); ++i) {
+        const Joint& j = model_.joints[i];
+        if (!placed[j.child_body] && placed[j.parent_body]) {
+          placed[j.child_body] = 1;
+          order.push_back(static_cast<int>(i));
+          progress = true;
+        }
+      }
+      if (!progress) x_.Fail(model_e, "the joints do not form a tree rooted at ground");
+    }
+    // Re-index joints (and the coordinates' joint field); coordinates keep file order.
+    std::vector<Joint> sorted;
+    std::vector<int> new_index(model_.joints.size());
+    for (size_t k = 0; k < order.size(); ++k) {
+      new_index[order[k]] = static_cast<int>(k);
+      sorted.push_back(model_.joints[order[k]]);
+    }
+    for (auto& q : model_.coordinates) q.joint = new_index[q.joint];
+    model_.joints = std::move(sorted);
+  }
+
+  // OpenSim's rule: a coordinate that moves its joint through identity functions only, about
+  // rotation axes or along translation axes, is Rotational or Translational; anything else
+  // (a spline of the coordinate, or both kinds of axis) is Coupled. OpenSim neither converts
+  // Coupled coordinates from degrees when reading inDegrees=yes files nor when writing them.
+  void ResolveMotionTypes() {
+    for (size_t i = 0; i < model_.coordinates.size(); ++i) {
+      Coordinate& q = model_.coordinates[i];
+      const Joint& j = model_.joints[q.joint];
+      bool rot = false, trans = false, identity = true;
+      for (int k = 0; k < 6; ++k) {
+        if (j.axes[k].coordinate != static_cast<int>(i)) continue;
+        (k < 3 ? rot : trans) = true;
+        identity = identity && j.axes[k].function.IsIdentity();
+      }
+      if (rot && trans) q.motion_type = MotionType::kCoupled;
+      else if (!identity) q.motion_type = MotionType::kCoupled;
+      else q.motion_type = trans ? MotionType::kTranslational : MotionType::kRotational;
+    }
+  }
+
+  void ReadConstraints(const XMLElement* set) {
+    const XMLElement* objects = Objects(set);
+    if (!objects) return;
+    for (const XMLElement* e = objects->FirstChildElement(); e; e = e->NextSiblingElement()) {
+      if (!Is(e, "CoordinateCouplerConstraint"))
+        x_.Fail(e, "unsupported constraint <" + std::string(e->Name()) + ">; supported: CoordinateCouplerConstraint");
+      const bool enforced = x_.BoolOf(e, "isEnforced", x_.BoolOf(e, "isDisabled", false) ? false : true);
+      if (!enforced) continue;
+      CouplerConstraint c;
+      c.name = e->Attribute("name") ? e->Attribute("name") : "";
+      c.source_line = e->GetLineNum();
+      const std::string independents = x_.TextOf(e, "independent_coordinate_names");
+      std::istringstream words(independents);
+      std::vector<std::string> names;
+      for (std::string w; words >> w;) names.push_back(w);
+      if (names.size() != 1)
+        x_.Fail(e, "coupler '" + c.name + "' has " + std::to_string(names.size()) +
+                       " independent coordinates; couplers of one independent coordinate are supported");
+      c.independent = CoordinateByPath(e, names[0]);
+      c.dependent = CoordinateByPath(e, x_.TextOf(e, "dependent_coordinate_name"));
+      c.function = x_.FunctionIn(x_.RequireChild(e, "coupled_coordinates_function"));
+      c.scale_factor = x_.NumberOf(e, "scale_factor", 1.0);
+      if (model_.coordinates[c.dependent].coupler >= 0)
+        x_.Fail(e, "coordinate '" + model_.coordinates[c.dependent].name + "' is the dependent of two couplers");
+      model_.coordinates[c.dependent].coupler = static_cast<int>(model_.couplers.size());
+      model_.couplers.push_back(c);
+    }
+  }
+
+  void ReadMarkers(const XMLElement* set) {
+    const XMLElement* objects = Objects(set);
+    if (!objects) return;
+    for (const XMLElement* e = objects->FirstChildElement(); e; e = e->NextSiblingElement()) {
+      if (!Is(e, "Marker")) x_.Fail(e, "unsupported marker type <" + std::string(e->Name()) + ">");
+      Marker mk;
+      mk.name = e->Attribute("name") ? e->Attribute("name") : "";
+      const XMLElement* frame = e->FirstChildElement("socket_parent_frame");
+      if (!frame) frame = x_.RequireChild(e, "socket_parent_frame");
+      mk.body = BodyByPath(frame, x_.Text(frame));
+      mk.location = x_.Vec3Of(e, "location", Eigen::Vector3d::Zero());
+      mk.fixed = x_.BoolOf(e, "fixed", false);
+      if (model_.FindMarker(mk.name) >= 0) x_.Fail(e, "duplicate marker name '" + mk.name + "'");
+      model_.markers.push_back(mk);
+    }
+  }
+
+  PathDescription ReadPath(const XMLElement* gp) {
+    PathDescription path;
+    if (const XMLElement* pps = gp->FirstChildElement("PathPointSet")) {
+      const XMLElement* objects = Objects(pps);
+      for (const XMLElement* p = objects ? objects->FirstChildElement() : nullptr; p; p = p->NextSiblingElement()) {
+        PathPoint pt;
+        pt.name = p->Attribute("name") ? p->Attribute("name") : "";
+        const XMLElement* frame = x_.RequireChild(p, "socket_parent_frame");
+        pt.body = BodyByPath(frame, x_.Text(frame));
+        if (Is(p, "PathPoint")) {
+          pt.type = PathPointType::kFixed;
+          pt.location = x_.Vec3(x_.RequireChild(p, "location"));
+        } else if (Is(p, "ConditionalPathPoint")) {
+          pt.type = PathPointType::kConditional;
+          pt.location = x_.Vec3(x_.RequireChild(p, "location"));
+          pt.coordinate = CoordinateByPath(p, x_.Text(x_.RequireChild(p, "socket_coordinate")));
+          const auto r = x_.Numbers(x_.RequireChild(p, "range"));
+          if (r.size() != 2) x_.Fail(p, "<range> of a ConditionalPathPoint must hold 2 numbers");
+          pt.range_min = r[0];
+          pt.range_max = r[1];
+        } else if (Is(p, "MovingPathPoint")) {
+          pt.type = PathPointType::kMoving;
+          static const char* kLoc[3] = {"x_location", "y_location", "z_location"};
+          static const char* kCoord[3] = {"socket_x_coordinate", "socket_y_coordinate", "socket_z_coordinate"};
+          for (int k = 0; k < 3; ++k) {
+            pt.location_functions[k] = x_.FunctionIn(x_.RequireChild(p, kLoc[k]));
+            pt.location_coordinates[k] = CoordinateByPath(p, x_.Text(x_.RequireChild(p, kCoord[k])));
+          }
+        } else {
+          x_.Fail(p, "unsupported path point <" + std::string(p->Name()) + ">; supported: PathPoint, ConditionalPathPoint, MovingPathPoint");
+        }
+        path.points.push_back(pt);
+      }
+    }
+    if (const XMLElement* pws = gp->FirstChildElement("PathWrapSet")) {
+      const XMLElement* objects = Objects(pws);
+      for (const XMLElement* w = objects ? objects->FirstChildElement() : nullptr; w; w = w->NextSiblingElement()) {
+        if (!Is(w, "PathWrap")) x_.Fail(w, "unsupported element <" + std::string(w->Name()) + "> in <PathWrapSet>");
+        PathWrap pw;
+        const std::string name = x_.TextOf(w, "wrap_object");
+        const auto it = wrap_index_.find(name);
+        if (it == wrap_index_.end()) x_.Fail(w, "no wrap object '" + name + "' in the model");
+        pw.wrap_object = it->second;
+        pw.method = x_.TextOf(w, "method", "hybrid");
+        if (pw.method != "hybrid" && pw.method != "midpoint" && pw.method != "axial")
+          x_.Fail(w, "unknown wrap method '" + pw.method + "'; expected hybrid, midpoint or axial");
+        if (const XMLElement* r = w->FirstChildElement("range")) {
+          const auto v = x_.Numbers(r);
+          if (v.size() != 2) x_.Fail(r, "<range> of a PathWrap must hold 2 numbers");
+          pw.range_begin = static_cast<int>(v[0]);
+          pw.range_end = static_cast<int>(v[1]);
+        }
+        path.wraps.push_back(pw);
+      }
+    }
+    return path;
+  }
+
+  // Scalar children as numbers (or text when not numeric), function children, curve objects.
+  void ReadProperties(const XMLElement* e, std::map<std::string, double>& numbers, std::map<std::string, std::string>* text,
+                      std::map<std::string, Function>* functions,
+                      std::map<std::string, std::map<std::string, double>>* curves) {
+    for (const XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
+      const std::string tag = c->Name();
+      if (tag == "GeometryPath" || OsimXml::IsVisualOnly(c->Name())) continue;
+      if (OsimXml::IsFunction(c->Name())) {
+        if (!functions) x_.Fail(c, "unexpected function <" + tag + "> in " + OsimXml::Describe(e));
+        (*functions)[tag] = x_.ParseFunction(c);
+        continue;
+      }
+      if (c->FirstChildElement()) {
+        if (!curves) x_.Fail(c, "unsupported element <" + tag + "> in " + OsimXml::Describe(e));
+        auto& props = (*curves)[tag];
+        for (const XMLElement* p = c->FirstChildElement(); p; p = p->NextSiblingElement()) {
+          if (p->FirstChildElement()) x_.Fail(p, "unsupported nested element <" + std::string(p->Name()) + "> in <" + tag + ">");
+          const std::string t = x_.Text(p);
+          if (t == "true" || t == "false") props[p->Name()] = t == "true" ? 1.0 : 0.0;
+          else props[p->Name()] = x_.Number(p);
+        }
+        continue;
+      }
+      const std::string t = x_.Text(c);
+      if (t == "true" || t == "false") {
+        numbers[tag] = t == "true" ? 1.0 : 0.0;
+        continue;
+      }
+      char* end = nullptr;
+      const double v = std::strtod(t.c_str(), &end);
+      if (!t.empty() && end == t.c_str() + t.size()) numbers[tag] = v;
+      else if (text) (*text)[tag] = t;
+      else x_.Fail(c, "<" + tag + "> holds '" + t + "'; expected a number");
+    }
+  }
+
+  void ReadForces(const XMLElement* set) {
+    const XMLElement* objects = Objects(set);
+    if (!objects) return;
+    for (const XMLElement* e = objects->FirstChildElement(); e; e = e->NextSiblingElement()) {
+      const std::string tag = e->Name();
+      const std::string name = e->Attribute("name") ? e->Attribute("name") : "";
+      if (tag == "Millard2012EquilibriumMuscle" || tag == "Thelen2003Muscle") {
+        Muscle mu;
+        mu.name = name;
+        mu.model = tag == "Thelen2003Muscle" ? MuscleModel::kThelen2003 : MuscleModel::kMillard2012Equilibrium;
+        mu.source_line = e->GetLineNum();
+        mu.path = ReadPath(x_.RequireChild(e, "GeometryPath"));
+        ReadProperties(e, mu.properties, nullptr, nullptr, &mu.curves);
+        auto take = [&](const char* key, double& out) {
+          const auto it = mu.properties.find(key);
+          if (it != mu.properties.end()) {
+            out = it->second;
+            mu.properties.erase(it);
+          }
+        };
+        take("max_isometric_force", mu.max_isometric_force);
+        take("optimal_fiber_length", mu.optimal_fiber_length);
+        take("tendon_slack_length", mu.tendon_slack_length);
+        take("pennation_angle_at_optimal", mu.pennation_angle_at_optimal);
+        take("max_contraction_velocity", mu.max_contraction_velocity);
+        double flag = mu.ignore_tendon_compliance ? 1.0 : 0.0;
+        take("ignore_tendon_compliance", flag);
+        mu.ignore_tendon_compliance = flag != 0.0;
+        flag = 1.0;
+        take("appliesForce", flag);
+        mu.applies_force = flag != 0.0;
+        if (model_.FindMuscle(mu.name) >= 0) x_.Fail(e, "duplicate muscle name '" + mu.name + "'");
+        model_.muscles.push_back(std::move(mu));
+      } else if (tag == "Ligament" || tag == "CoordinateLimitForce") {
+        OtherForce f;
+        f.name = name;
+        f.type = tag;
+        f.source_line = e->GetLineNum();
+        if (const XMLElement* gp = e->FirstChildElement("GeometryPath")) f.path = ReadPath(gp);
+        ReadProperties(e, f.properties, &f.text, &f.functions, nullptr);
+        if (tag == "CoordinateLimitForce") CoordinateByPath(e, f.text["coordinate"]);  // must exist
+        model_.other_forces.push_back(std::move(f));
+      } else {
+        x_.Fail(e, "unsupported force <" + tag + ">; supported: Millard2012EquilibriumMuscle, Thelen2003Muscle, Ligament, CoordinateLimitForce");
+      }
+    }
+  }
+
+  OsimXml x_;
+  Model model_;
+  std::map<std::string, int> body_index_;
+  std::map<std::string, int> wrap_index_;
+  std::vector<const XMLElement*> joint_lines_;
+};
+
+Model ParseDocument(const std::string& name, const tinyxml2::XMLDocument& doc) {
+  if (doc.Error())
+    throw ParseError(name, doc.ErrorLineNum(), 0, std::string("malformed XML: ") + doc.ErrorStr());
+  return OsimReader(name).Read(doc);
+}
+
+}  // namespace
+
+Model ReadOsim(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ParseError(path, "cannot open model file for reading");
+  std::ostringstream s;
+  s << in.rdbuf();
+  return ParseOsim(path, s.str());
+}
+
+Model ParseOsim(const std::string& name, const std::string& content) {
+  if (content.empty()) throw ParseError(name, "empty model file");
+  tinyxml2::XMLDocument doc;
+  doc.Parse(content.c_str(), content.size());
+  return ParseDocument(name, doc);
+}
+
+}  // namespace msk
