@@ -1,0 +1,34 @@
+#pragma once
+/// @file
+/// The model edits the thesis applies before analysis (seed §5.1, §5.3.6, Appendix A). Each
+/// takes a model and returns the edited copy; names that are not in the model throw
+/// std::invalid_argument listing the valid names.
+
+#include <Eigen/Core>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "msk/model/model.hpp"
+
+namespace msk {
+
+/// Locks each named coordinate at the given value (rad or m): it leaves IK and SO and stays there.
+Model LockCoordinates(Model model, const std::map<std::string, double>& values);
+/// Removes the named muscles.
+Model RemoveMuscles(Model model, const std::vector<std::string>& names);
+/// Replaces a body's mass (kg), mass centre (m, in B) and inertia about the mass centre (kg·m², in B).
+Model SetBodyMassProperties(Model model, const std::string& body, double mass, const Eigen::Vector3d& mass_center,
+                            const Eigen::Matrix3d& inertia);
+/// Scales every length expressed in `body`'s frame by `factor`: its mass centre, the joint
+/// frames fixed on it, its markers, path points and wrap surfaces (translation and size).
+Model ScaleBody(Model model, const std::string& body, double factor);
+/// A segment's length: distance between the origin of the frame of the joint that moves it
+/// (its child frame M) and the origin of the frame of the joint it carries (parent frame F on
+/// the same body), here from the joint named `proximal_joint` to the one named `distal_joint`.
+double SegmentLength(const Model& model, const std::string& proximal_joint, const std::string& distal_joint);
+/// MoBL-ARMS arm scaling of the thesis (Appendix A): the humerus to `humerus_length` (shoulder2
+/// to elbow), the ulna to `ulna_length` (elbow to radioulnar), and the radius by the ulna's factor.
+Model ScaleArm(Model model, double humerus_length, double ulna_length);
+
+}  // namespace msk

@@ -1,0 +1,126 @@
+#include "msk/io/osim_file.hpp"
+
+#include <catch2/catch.hpp>
+#include <regex>
+
+#include "msk/core/error.hpp"
+#include "support/paths.hpp"
+
+namespace {
+
+msk::ParseError OsimErrorOf(const std::string& text) {
+  try {
+    msk::ParseOsim("bad.osim", text);
+  } catch (const msk::ParseError& e) {
+    return e;
+  }
+  FAIL("expected a ParseError");
+  return msk::ParseError("", "");
+}
+
+// A minimal model: one body on a pin joint; `joint_parent`, `function` and `extra` vary.
+std::string MiniModel(const std::string& joint_parent, const std::string& function, const std::string& extra = "") {
+  return std::string(
+             "<?xml version=\"1.0\"?>\n<OpenSimDocument Version=\"40000\">\n<Model name=\"mini\">\n"
+             "<BodySet><objects><Body name=\"link\"><mass>1</mass><mass_center>0 0 0</mass_center>"
+             "<inertia>1 1 1 0 0 0</inertia></Body></objects></BodySet>\n"
+             "<JointSet><objects>\n<CustomJoint name=\"j\">\n<socket_parent_frame>") +
+         joint_parent +
+         "</socket_parent_frame>\n<socket_child_frame>/bodyset/link</socket_child_frame>\n"
+         "<coordinates><Coordinate name=\"q\"><default_value>0</default_value></Coordinate></coordinates>\n"
+         "<SpatialTransform>\n"
+         "<TransformAxis name=\"rotation1\"><coordinates>q</coordinates><axis>0 0 1</axis>" +
+         function +
+         "</TransformAxis>\n"
+         "<TransformAxis name=\"rotation2\"><coordinates></coordinates><axis>1 0 0</axis><Constant name=\"function\"><value>0</value></Constant></TransformAxis>\n"
+         "<TransformAxis name=\"rotation3\"><coordinates></coordinates><axis>0 1 0</axis><Constant name=\"function\"><value>0</value></Constant></TransformAxis>\n"
+         "<TransformAxis name=\"translation1\"><coordinates></coordinates><axis>1 0 0</axis><Constant name=\"function\"><value>0</value></Constant></TransformAxis>\n"
+         "<TransformAxis name=\"translation2\"><coordinates></coordinates><axis>0 1 0</axis><Constant name=\"function\"><value>0</value></Constant></TransformAxis>\n"
+         "<TransformAxis name=\"translation3\"><coordinates></coordinates><axis>0 0 1</axis><Constant name=\"function\"><value>0</value></Constant></TransformAxis>\n"
+         "</SpatialTransform>\n</CustomJoint>\n</objects></JointSet>\n" +
+         extra + "</Model>\n</OpenSimDocument>\n";
+}
+
+const std::string kLinear = "<LinearFunction name=\"function\"><coefficients>1 0</coefficients></LinearFunction>";
+
+}  // namespace
+
+TEST_CASE("osim: MoBL-ARMS 4.1 reads with the inventory of models_info.md") {
+  const msk::Model m = msk::ReadOsim(test::ProjectPath("models/mobl_arms/MOBL_ARMS_41.osim"));
+  CHECK(m.name == "Right");
+  CHECK(m.num_bodies() == 13);  // 12 + ground
+  CHECK(m.joints.size() == 12);
+  CHECK(m.num_coordinates() == 26);
+  CHECK(m.couplers.size() == 13);
+  CHECK(m.markers.size() == 10);
+  CHECK(m.muscles.size() == 50);
+  CHECK(m.wrap_objects.size() == 87);
+  CHECK(m.other_forces.size() == 18);  // 4 ligaments, 14 coordinate limit forces
+  CHECK(m.IndependentCoordinates().size() == 13);
+  CHECK(m.gravity.y() == Approx(-9.80665));
+  const auto& hum = m.bodies[m.GetBody("humerus")];
+  CHECK(hum.mass == Approx(1.99757));
+  CHECK(hum.inertia(0, 1) == Approx(-0.00034741).epsilon(1e-12));
+  CHECK(m.coordinates[m.GetCoordinate("deviation")].motion_type == msk::MotionType::kCoupled);
+  CHECK(m.coordinates[m.GetCoordinate("elbow_flexion")].motion_type == msk::MotionType::kRotational);
+  CHECK(m.coordinates[m.GetCoordinate("t_y")].motion_type == msk::MotionType::kTranslational);
+  CHECK(m.coordinates[m.GetCoordinate("r_y")].default_value == Approx(-1.57079633));
+  const auto& delt1 = m.muscles[m.GetMuscle("DELT1")];
+  CHECK(delt1.max_isometric_force == Approx(1218.9));
+  CHECK(delt1.curves.at("ActiveForceLengthCurve").at("transition_norm_fiber_length") == Approx(0.728));
+  int moving = 0, conditional = 0;
+  for (const auto& mu : m.muscles)
+    for (const auto& p : mu.path.points) {
+      moving += p.type == msk::PathPointType::kMoving;
+      conditional += p.type == msk::PathPointType::kConditional;
+    }
+  CHECK(moving == 23);
+  CHECK(conditional == 11);
+}
+
+TEST_CASE("osim: arm26 reads (weld + two custom joints, six Thelen muscles)") {
+  const msk::Model m = msk::ReadOsim(test::ProjectPath("models/arm26/arm26.osim"));
+  CHECK(m.num_bodies() == 4);
+  CHECK(m.num_coordinates() == 2);
+  CHECK(m.muscles.size() == 6);
+  CHECK(m.muscles[0].model == msk::MuscleModel::kThelen2003);
+  CHECK(m.joints[0].type == msk::JointType::kWeld);
+  CHECK(m.joints[0].X_PF.translation().y() == Approx(0.8));
+}
+
+TEST_CASE("osim: a minimal model with each function type reads") {
+  for (const std::string& f :
+       {kLinear, std::string("<SimmSpline name=\"function\"><x>-1 0 1</x><y>-2 0 2</y></SimmSpline>"),
+        std::string("<PolynomialFunction name=\"function\"><coefficients>2 0</coefficients></PolynomialFunction>"),
+        std::string("<NaturalCubicSpline name=\"function\"><x>-1 0 1</x><y>-2 0 2</y></NaturalCubicSpline>"),
+        std::string("<PiecewiseLinearFunction name=\"function\"><x>-1 1</x><y>-2 2</y></PiecewiseLinearFunction>"),
+        std::string("<MultiplierFunction name=\"function\"><function><LinearFunction><coefficients>1 0</coefficients>"
+                    "</LinearFunction></function><scale>2</scale></MultiplierFunction>")}) {
+    INFO(f);
+    const msk::Model m = msk::ParseOsim("mini.osim", MiniModel("/ground", f));
+    CHECK(m.joints[0].axes[0].function.Value(0.5) == Approx(f == kLinear ? 0.5 : 1.0));
+  }
+}
+
+TEST_CASE("osim: malformed models name the element and line") {
+  const auto missing = OsimErrorOf(MiniModel("/bodyset/forearm", kLinear));
+  CHECK(missing.line() == 7);
+  CHECK_THAT(missing.what(), Catch::Contains("no body '/bodyset/forearm'") && Catch::Contains("bodies are: ground, link"));
+  const auto func = OsimErrorOf(MiniModel("/ground", "<StepFunction name=\"function\"><x>0</x></StepFunction>"));
+  CHECK(func.line() == 11);
+  CHECK_THAT(func.what(), Catch::Contains("unknown function type <StepFunction>"));
+  const auto joint = OsimErrorOf(std::regex_replace(MiniModel("/ground", kLinear), std::regex("CustomJoint"), "EllipsoidJoint"));
+  CHECK(joint.line() == 6);
+  CHECK_THAT(joint.what(), Catch::Contains("unsupported joint type <EllipsoidJoint>"));
+  const auto force = OsimErrorOf(MiniModel("/ground", kLinear, "<ForceSet><objects><ExpressionBasedBushingForce name=\"b\"/></objects></ForceSet>\n"));
+  CHECK(force.line() == 20);
+  CHECK_THAT(force.what(), Catch::Contains("unsupported force <ExpressionBasedBushingForce>"));
+  const auto xml = OsimErrorOf("<?xml version=\"1.0\"?>\n<OpenSimDocument Version=\"40000\">\n<Model>\n</OpenSimDocument>\n");
+  CHECK_THAT(xml.what(), Catch::Contains("malformed XML"));
+  CHECK(xml.line() > 0);
+  CHECK_THAT(OsimErrorOf("").what(), Catch::Contains("empty model file"));
+  CHECK_THAT(OsimErrorOf(std::string("\x89PNG\r\n\x1a\n", 8)).what(), Catch::Contains("malformed XML"));
+  const auto elem = OsimErrorOf(MiniModel("/ground", kLinear, "<SomethingNew/>\n"));
+  CHECK_THAT(elem.what(), Catch::Contains("unsupported model element <SomethingNew>"));
+  CHECK(elem.line() == 20);
+}
