@@ -6,6 +6,8 @@
 #include <ostream>
 #include <stdexcept>
 
+#include "io/internal/column_lookup.hpp"
+
 #include "io/internal/text_lines.hpp"
 #include "msk/io/atomic_file.hpp"
 
@@ -42,19 +44,9 @@ CsvTable ParseLines(const internal::TextLines& lines) {
 
 }  // namespace
 
-int CsvTable::FindColumn(const std::string& label) const {
-  for (size_t i = 0; i < labels.size(); ++i)
-    if (labels[i] == label) return static_cast<int>(i);
-  return -1;
-}
+int CsvTable::FindColumn(const std::string& label) const { return internal::FindLabel(labels, label); }
 
-int CsvTable::GetColumn(const std::string& label) const {
-  const int i = FindColumn(label);
-  if (i >= 0) return i;
-  std::string all;
-  for (const auto& l : labels) all += (all.empty() ? "" : ", ") + l;
-  throw std::invalid_argument("no column '" + label + "'; columns are: " + all);
-}
+int CsvTable::GetColumn(const std::string& label) const { return internal::GetLabel(labels, label); }
 
 CsvTable ReadCsv(const std::string& path) { return ParseLines(internal::TextLines(path)); }
 

@@ -2,21 +2,13 @@
 
 #include <stdexcept>
 
+#include "io/internal/column_lookup.hpp"
+
 namespace msk {
 
-int Table::FindColumn(const std::string& label) const {
-  for (size_t i = 0; i < labels.size(); ++i)
-    if (labels[i] == label) return static_cast<int>(i);
-  return -1;
-}
+int Table::FindColumn(const std::string& label) const { return internal::FindLabel(labels, label); }
 
-int Table::GetColumn(const std::string& label) const {
-  const int i = FindColumn(label);
-  if (i >= 0) return i;
-  std::string all;
-  for (const auto& l : labels) all += (all.empty() ? "" : ", ") + l;
-  throw std::invalid_argument("no column '" + label + "'; columns are: " + all);
-}
+int Table::GetColumn(const std::string& label) const { return internal::GetLabel(labels, label); }
 
 std::string Table::GetMetadata(const std::string& key, const std::string& fallback) const {
   for (const auto& [k, v] : metadata)
