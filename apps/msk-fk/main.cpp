@@ -12,16 +12,6 @@
 #include "msk/io/trc_file.hpp"
 #include "msk/model/kinematics.hpp"
 
-namespace {
-
-// Body-fixed x-y-z angles of R (OpenSim's body orientation convention), rad.
-Eigen::Vector3d XyzBodyAngles(const Eigen::Matrix3d& R) {
-  const Eigen::Vector3d a = R.eulerAngles(0, 1, 2);
-  return a;
-}
-
-}  // namespace
-
 int main(int argc, char** argv) {
   cli::Tool tool("msk-fk", "Marker trajectories and body poses along a motion (forward kinematics)");
   std::string model_path, coordinates, output, units = "mm", bodies;
@@ -39,7 +29,6 @@ int main(int argc, char** argv) {
     const Eigen::MatrixXd q = msk::CoordinatesFromTable(model, motion);
     msk::KinematicsWorkspace ws(model);
     msk::MarkerTable markers;
-    markers.marker_names.clear();
     for (const auto& m : model.markers) markers.marker_names.push_back(m.name);
     const int n = motion.num_frames();
     markers.time = motion.time;
@@ -63,9 +52,10 @@ int main(int argc, char** argv) {
       msk::CalcMarkerPositions(model, ws, p);
       markers.frame_numbers.push_back(f + 1);
       for (int k = 0; k < p.cols(); ++k) markers.positions.block<1, 3>(f, 3 * k) = p.col(k).transpose() * scale;
+      // Orientation as OpenSim reports bodies: body-fixed x-y-z angles.
       for (int b = 0; b < model.num_bodies(); ++b) {
         body_table.values.block<1, 3>(f, 6 * b) = ws.X_GB[b].translation().transpose();
-        body_table.values.block<1, 3>(f, 6 * b + 3) = XyzBodyAngles(ws.X_GB[b].linear()).transpose() * (180.0 / M_PI);
+        body_table.values.block<1, 3>(f, 6 * b + 3) = ws.X_GB[b].linear().eulerAngles(0, 1, 2).transpose() * (180.0 / M_PI);
       }
       progress.Update(f + 1);
     }

@@ -244,11 +244,14 @@ class OsimReader {
         x_.Fail(a, "TransformAxis '" + std::string(name) + "' depends on " + std::to_string(names.size()) +
                        " coordinates; functions of several coordinates are not supported");
       if (!names.empty()) axis.coordinate = CoordinateByPath(a, names[0]);
+      // Every child other than <coordinates> and <axis> is the axis' function; ParseFunction
+      // rejects anything that is not a known function type.
       const XMLElement* f = nullptr;
-      for (const XMLElement* c = a->FirstChildElement(); c; c = c->NextSiblingElement())
-        if (OsimXml::IsFunction(c->Name()) || (!Is(c, "coordinates") && !Is(c, "axis") && c->Attribute("name") &&
-                                               std::strcmp(c->Attribute("name"), "function") == 0))
-          f = c;
+      for (const XMLElement* c = a->FirstChildElement(); c; c = c->NextSiblingElement()) {
+        if (Is(c, "coordinates") || Is(c, "axis")) continue;
+        if (f) x_.Fail(c, "TransformAxis '" + std::string(name) + "' holds more than one function");
+        f = c;
+      }
       if (f) axis.function = x_.ParseFunction(f);
       else if (axis.coordinate >= 0) axis.function = Function::Linear(1.0, 0.0);
       j.axes[k] = axis;
@@ -405,8 +408,7 @@ class OsimReader {
       if (!Is(e, "Marker")) x_.Fail(e, "unsupported marker type <" + std::string(e->Name()) + ">");
       Marker mk;
       mk.name = e->Attribute("name") ? e->Attribute("name") : "";
-      const XMLElement* frame = e->FirstChildElement("socket_parent_frame");
-      if (!frame) frame = x_.RequireChild(e, "socket_parent_frame");
+      const XMLElement* frame = x_.RequireChild(e, "socket_parent_frame");
       mk.body = BodyByPath(frame, x_.Text(frame));
       mk.location = x_.Vec3Of(e, "location", Eigen::Vector3d::Zero());
       mk.fixed = x_.BoolOf(e, "fixed", false);

@@ -4,6 +4,8 @@
 
 #include <stdexcept>
 
+#include "msk/model/kinematics.hpp"
+
 namespace msk {
 namespace {
 
@@ -96,7 +98,9 @@ SimbodySystem::SimbodySystem(const Model& model) : impl_(std::make_unique<Impl>(
   std::vector<std::pair<SimTK::MobilizedBodyIndex, int>> q_of(model.coordinates.size());
   std::vector<SimTK::MobilizedBody> mobods(model.bodies.size());
   mobods[0] = matter.Ground();
-  for (const Joint& joint : model.joints) {
+  const Eigen::VectorXd q_default = model.DefaultCoordinates();
+  for (int j = 0; j < static_cast<int>(model.joints.size()); ++j) {
+    const Joint& joint = model.joints[j];
     const Body& b = model.bodies[joint.child_body];
     // OpenSim gives the inertia about the mass centre; Simbody wants it about the body origin.
     const SimTK::Vec3 com = ToVec3(b.mass_center);
@@ -109,15 +113,8 @@ SimbodySystem::SimbodySystem(const Model& model) : impl_(std::make_unique<Impl>(
     SimTK::MobilizedBody& parent = mobods[joint.parent_body];
     const SimTK::Transform X_PF = ToTransform(joint.X_PF), X_BM = ToTransform(joint.X_BM);
     if (joint.coordinates.empty()) {
-      // Constant transforms only: X_FM is fixed, fold it into the weld.
-      const Eigen::VectorXd zeros = Eigen::VectorXd::Zero(model.num_coordinates());
-      Transform X_FM = Transform::Identity();
-      Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
-      for (int k = 0; k < 3; ++k) R = R * Eigen::AngleAxisd(joint.axes[k].function.Value(0), joint.axes[k].axis).toRotationMatrix();
-      Eigen::Vector3d p = Eigen::Vector3d::Zero();
-      for (int k = 3; k < 6; ++k) p += joint.axes[k].function.Value(0) * joint.axes[k].axis;
-      X_FM.linear() = R;
-      X_FM.translation() = p;
+      // Constant transforms only: X_FM does not depend on q, fold it into the weld.
+      const Transform X_FM = CalcJointTransform(model, j, q_default);
       mobods[joint.child_body] = SimTK::MobilizedBody::Weld(parent, ToTransform(joint.X_PF * X_FM), body, X_BM);
     } else {
       std::vector<const SimTK::Function*> functions;
@@ -163,8 +160,7 @@ SimbodySystem::SimbodySystem(const Model& model) : impl_(std::make_unique<Impl>(
     const SimTK::MobilizedBody& mb = matter.getMobilizedBody(q_of[i].first);
     state_index_[i] = static_cast<int>(mb.getFirstQIndex(impl_->state)) + q_of[i].second;
   }
-  const Eigen::VectorXd q0 = model.DefaultCoordinates();
-  SetState(impl_->state, q0, Eigen::VectorXd());
+  SetState(impl_->state, q_default, Eigen::VectorXd());
 }
 
 SimbodySystem::~SimbodySystem() = default;

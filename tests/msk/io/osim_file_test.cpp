@@ -109,6 +109,9 @@ TEST_CASE("osim: malformed models name the element and line") {
   const auto func = OsimErrorOf(MiniModel("/ground", "<StepFunction name=\"function\"><x>0</x></StepFunction>"));
   CHECK(func.line() == 11);
   CHECK_THAT(func.what(), Catch::Contains("unknown function type <StepFunction>"));
+  const auto stray = OsimErrorOf(MiniModel("/ground", kLinear + "<Foo/>"));
+  CHECK(stray.line() == 11);
+  CHECK_THAT(stray.what(), Catch::Contains("more than one function"));
   const auto joint = OsimErrorOf(std::regex_replace(MiniModel("/ground", kLinear), std::regex("CustomJoint"), "EllipsoidJoint"));
   CHECK(joint.line() == 6);
   CHECK_THAT(joint.what(), Catch::Contains("unsupported joint type <EllipsoidJoint>"));
