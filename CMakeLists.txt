@@ -26,6 +26,7 @@ find_package(Eigen3 3.3 CONFIG REQUIRED)
 find_package(Simbody 3.7 CONFIG REQUIRED)
 find_package(tinyxml2 CONFIG REQUIRED)
 find_package(urdfdom CONFIG REQUIRED)
+find_package(nlohmann_json 3 CONFIG REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 

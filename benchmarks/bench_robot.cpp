@@ -2,7 +2,11 @@
 // overhead removed): FK with the endpoint frame ≈ 0.65 µs, Jacobian ≈ 0.45 µs, RNEA ≈ 1 µs.
 #include <benchmark/benchmark.h>
 
+#include "phri/control/admittance.hpp"
+#include "phri/handle/hand_wrench.hpp"
+#include "phri/io/handle_file.hpp"
 #include "phri/io/urdf_file.hpp"
+#include "phri/robot/endpoint_motion.hpp"
 #include "phri/robot/kinematics.hpp"
 
 namespace {
@@ -47,6 +51,33 @@ void BM_SawyerRnea(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_SawyerRnea);
+
+void BM_SawyerAdmittanceStep(benchmark::State& state) {
+  phri::AdmittanceController c(Sawyer(), phri::AdmittanceParameters{});
+  Eigen::VectorXd q = Q(), qdot(7), q_next(7);
+  const phri::Vector6d F = (phri::Vector6d() << 4, -2, 1, 0, 0, 0).finished();
+  for (auto _ : state) {
+    q[0] += 1e-9;
+    c.Step(q, F, qdot, q_next);
+    benchmark::DoNotOptimize(q_next.data());
+  }
+}
+BENCHMARK(BM_SawyerAdmittanceStep);
+
+// One hand-load sample: endpoint motion from (q, v, a), handle state, and the hand's wrench.
+void BM_HandWrenchFromSensor(benchmark::State& state) {
+  phri::RobotWorkspace ws(Sawyer());
+  const phri::HandleDescription h = phri::ReadHandle(std::string(MSK_SOURCE_DIR) + "/models/sawyer/handle.json");
+  Eigen::VectorXd q = Q(), v = Eigen::VectorXd::Constant(7, 0.3), a = Eigen::VectorXd::Constant(7, -0.2);
+  const phri::Vector6d reading = (phri::Vector6d() << 1, 2, -3, 0.1, 0.2, 0.0).finished();
+  for (auto _ : state) {
+    q[0] += 1e-9;
+    const phri::FrameMotion e = phri::CalcEndpointMotion(Sawyer(), ws, q, v, a);
+    const phri::HandleState s = phri::CalcHandleState(h, ws.X_WE, e);
+    benchmark::DoNotOptimize(phri::HandWrenchFromSensor(h, s, reading, Sawyer().gravity).force.data());
+  }
+}
+BENCHMARK(BM_HandWrenchFromSensor);
 }  // namespace
 
 BENCHMARK_MAIN();

@@ -149,11 +149,15 @@ Table ParseStorage(const std::string& name, std::string content) {
 }
 
 void WriteStorage(const std::string& path, const Table& table, int significant_digits) {
+  WriteFileAtomically(path, [&](std::ostream& out) { WriteStorage(out, table, significant_digits); });
+}
+
+void WriteStorage(std::ostream& out, const Table& table, int significant_digits) {
   if (table.values.rows() != table.time.size() || table.values.cols() != static_cast<Eigen::Index>(table.labels.size()))
     throw std::invalid_argument("WriteStorage: table has " + std::to_string(table.time.size()) + " times, " +
                                 std::to_string(table.labels.size()) + " labels but values are " +
                                 std::to_string(table.values.rows()) + "x" + std::to_string(table.values.cols()));
-  WriteFileAtomically(path, [&](std::ostream& out) {
+  {
     out << (table.name.empty() ? "Storage" : table.name) << "\n";
     out << "version=1\n";
     out << "nRows=" << table.num_frames() << "\n";
@@ -180,7 +184,7 @@ void WriteStorage(const std::string& path, const Table& table, int significant_d
       }
       out << "\n";
     }
-  });
+  }
 }
 
 }  // namespace msk

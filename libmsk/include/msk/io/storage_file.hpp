@@ -5,6 +5,7 @@
 /// header (version=1, nRows=, nColumns=, inDegrees=) and the OpenSim 3 one (nRows=/
 /// nColumns= or `datarows N` / `datacolumns N` / `range a b`).
 
+#include <ostream>
 #include <string>
 
 #include "msk/io/table.hpp"
@@ -22,5 +23,7 @@ Table ParseStorage(const std::string& name, std::string content);
 /// Writes an OpenSim 4 Storage file (atomically, see atomic_file.hpp). Values are printed
 /// with `significant_digits` digits; the default 17 survives a read back exactly.
 void WriteStorage(const std::string& path, const Table& table, int significant_digits = 17);
+/// The same text to a stream (to stage several outputs that must appear together).
+void WriteStorage(std::ostream& out, const Table& table, int significant_digits = 17);
 
 }  // namespace msk

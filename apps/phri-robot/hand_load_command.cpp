@@ -1,0 +1,91 @@
+// phri-robot hand-load: robot joint states + force-torque readings -> the load on the person's
+// hand as an OpenSim ExternalLoads setup and its data file, for msk-id.
+
+#include <filesystem>
+
+#include "commands.hpp"
+#include "joint_table.hpp"
+#include "msk/core/error.hpp"
+#include "msk/io/atomic_file.hpp"
+#include "msk/io/external_loads_file.hpp"
+#include "msk/io/storage_file.hpp"
+#include "phri/handle/hand_load_trajectory.hpp"
+#include "phri/io/handle_file.hpp"
+#include "phri/io/urdf_file.hpp"
+
+namespace phri_robot {
+namespace {
+
+// hand_load_ExternalLoads.xml -> hand_load.mot; loads.xml -> loads.mot.
+std::filesystem::path DataFileFor(const std::filesystem::path& setup) {
+  std::string stem = setup.stem().string();
+  const std::string suffix = "_ExternalLoads";
+  if (stem.size() > suffix.size() && stem.compare(stem.size() - suffix.size(), suffix.size(), suffix) == 0)
+    stem.resize(stem.size() - suffix.size());
+  return setup.parent_path() / (stem + ".mot");
+}
+
+phri::Transform BaseInGround(const std::vector<double>& v) {
+  phri::Transform X = phri::Transform::Identity();
+  if (v.empty()) return X;
+  if (v.size() != 6) throw std::invalid_argument("--base-in-ground takes 6 numbers: x y z roll pitch yaw (m, rad)");
+  X.translation() << v[0], v[1], v[2];
+  X.linear() = (Eigen::AngleAxisd(v[5], Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(v[4], Eigen::Vector3d::UnitY()) *
+                Eigen::AngleAxisd(v[3], Eigen::Vector3d::UnitX()))
+                   .toRotationMatrix();
+  return X;
+}
+
+}  // namespace
+
+std::string RunHandLoad(const Inputs& in) {
+  const phri::RobotModel robot = phri::ReadUrdf(in.robot, in.base, in.tip);
+  const phri::HandleDescription handle = phri::ReadHandle(in.handle);
+  const Samples q = ReadJointColumns(in.joints, robot, "");
+  if (!q.timed) throw msk::ParseError(in.joints, "robot joint states need a time column (.sto/.mot)");
+  RequireIncreasingTime(q);
+  const Samples w = ReadColumns(in.wrench, {"fx", "fy", "fz", "tx", "ty", "tz"});
+  if (!w.timed) throw msk::ParseError(in.wrench, "the wrench needs a time column (.sto/.mot)");
+  RequireIncreasingTime(w);
+
+  phri::HandLoadOptions options;
+  options.X_GW = BaseInGround(in.base_in_ground);
+  options.segment = in.segment;
+  options.start_speed = in.start_speed;
+  options.end_speed = in.end_speed;
+  const phri::HandLoadTrajectory load = phri::CalcHandLoadTrajectory(robot, handle, q.keys, q.values, w.keys, w.values, options);
+
+  const std::filesystem::path setup(in.output), data = DataFileFor(setup);
+  msk::Table t;
+  t.name = "hand_load";
+  t.labels = {"hand_force_vx", "hand_force_vy", "hand_force_vz", "hand_force_px", "hand_force_py",
+              "hand_force_pz", "hand_torque_x", "hand_torque_y", "hand_torque_z"};
+  t.time = load.time;
+  t.values.resize(load.time.size(), 9);
+  t.values << load.force, load.point, load.torque;
+  msk::ExternalLoads loads;
+  loads.name = "hand_load";
+  loads.datafile = data.filename().string();
+  msk::ExternalForceSpec f;
+  f.name = "hand_load";
+  f.applied_to_body = in.body;
+  f.force_expressed_in_body = "ground";
+  f.point_expressed_in_body = "ground";
+  f.force_identifier = "hand_force_v";
+  f.point_identifier = "hand_force_p";
+  f.torque_identifier = "hand_torque_";
+  f.data_source_name = loads.datafile;
+  loads.forces.push_back(f);
+  // Both files appear together or not at all.
+  msk::StagedOutputs out;
+  out.Stage(data.string(), [&](std::ostream& o) { msk::WriteStorage(o, t); });
+  out.Stage(setup.string(), [&](std::ostream& o) { msk::WriteExternalLoads(o, loads); });
+  out.Commit();
+  std::string summary = std::to_string(load.time.size()) + " samples (" + std::to_string(load.time[0]) + " to " +
+                        std::to_string(load.time[load.time.size() - 1]) + " s) written to " + setup.string() + " and " + data.string();
+  if (load.dropped_outside_wrench > 0)
+    summary += "; " + std::to_string(load.dropped_outside_wrench) + " robot samples outside the wrench's time span left out";
+  return summary;
+}
+
+}  // namespace phri_robot
