@@ -3,7 +3,7 @@ find_package(CLI11 CONFIG REQUIRED)
 # The shared CLI layer: common flags, --version, error reporting and exit codes, progress.
 add_library(msk_cli STATIC cli/tool.cpp cli/progress.cpp)
 target_include_directories(msk_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(msk_cli PUBLIC CLI11::CLI11 msk::msk phri::phri PRIVATE msk_warnings)
+target_link_libraries(msk_cli PUBLIC CLI11::CLI11 msk::msk phri::phri nlohmann_json::nlohmann_json PRIVATE msk_warnings)
 
 # One folder per tool, each with main.cpp (and flags in their own file where they grow).
 function(msk_add_tool name)

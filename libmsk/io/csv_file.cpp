@@ -55,10 +55,14 @@ CsvTable ParseCsv(const std::string& name, std::string content) {
 }
 
 void WriteCsv(const std::string& path, const CsvTable& t, int digits) {
+  WriteFileAtomically(path, [&](std::ostream& out) { WriteCsv(out, t, digits); });
+}
+
+void WriteCsv(std::ostream& out, const CsvTable& t, int digits) {
   if (t.values.cols() != static_cast<Eigen::Index>(t.labels.size()))
     throw std::invalid_argument("WriteCsv: " + std::to_string(t.labels.size()) + " labels but " +
                                 std::to_string(t.values.cols()) + " columns");
-  WriteFileAtomically(path, [&](std::ostream& out) {
+  {
     for (size_t c = 0; c < t.labels.size(); ++c) out << (c ? "," : "") << t.labels[c];
     out << "\n";
     char buf[64];
@@ -69,7 +73,7 @@ void WriteCsv(const std::string& path, const CsvTable& t, int digits) {
       }
       out << "\n";
     }
-  });
+  }
 }
 
 }  // namespace msk

@@ -4,6 +4,7 @@
 /// layout of the reference data and of what scripts/ reads).
 
 #include <Eigen/Core>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -24,5 +25,7 @@ CsvTable ReadCsv(const std::string& path);
 CsvTable ParseCsv(const std::string& name, std::string content);
 /// Writes a CSV file atomically with `significant_digits` digits (17: exact round trip).
 void WriteCsv(const std::string& path, const CsvTable& table, int significant_digits = 17);
+/// The same text to a stream (to stage several outputs that must appear together).
+void WriteCsv(std::ostream& out, const CsvTable& table, int significant_digits = 17);
 
 }  // namespace msk
