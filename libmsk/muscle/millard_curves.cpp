@@ -1,0 +1,133 @@
+#include "msk/muscle/millard_curves.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace msk {
+
+SmoothCurve ActiveForceLengthCurve(const ActiveForceLengthParameters& p) {
+  const double x0 = p.min_norm_active_fiber_length, x1 = p.transition_norm_fiber_length, x2 = 1.0, x3 = p.max_norm_active_fiber_length;
+  const double ylow = p.minimum_value, dydx = p.shallow_ascending_slope;
+  if (!(x0 >= 0 && x1 > x0 && x2 > x1 && x3 > x2))
+    throw std::invalid_argument("active force-length: need 0 <= min_norm_active_fiber_length < transition_norm_fiber_length < 1 < max_norm_active_fiber_length");
+  if (!(dydx >= 0 && dydx < (1 - ylow) / (x2 - x1)))
+    throw std::invalid_argument("active force-length: shallow_ascending_slope out of range");
+  const double c = ScaleCurviness(1.0);  // the active curve always uses full curviness
+  const double delta = 0.05 * x2;        // half-width of the plateau's shoulder
+  const double xs = x2 - delta;
+  // Ascending limb: from (x0, 0) to the start of the shallow plateau (x1, y1).
+  const double y0 = 0, y1 = 1 - dydx * (xs - x1);
+  const double dydx01 = 1.25 * (y1 - y0) / (x1 - x0);
+  const double x01 = x0 + 0.5 * (x1 - x0), y01 = y0 + 0.5 * (y1 - y0);
+  // Shallow plateau: halfway between x1 and the shoulder.
+  const double x1s = x1 + 0.5 * (xs - x1), y1s = y1 + 0.5 * (1 - y1);
+  // Descending limb: from the top (1, 1) down to (x3, 0) through its midpoint.
+  const double x23 = (x2 + delta) + 0.5 * (x3 - (x2 + delta)), y23 = 0.5;
+  const double dydx23 = (0 - 1) / ((x3 - delta) - (x2 + delta));
+  return SmoothCurve({CornerSegment(x0, ylow, 0, x01, y01, dydx01, c), CornerSegment(x01, y01, dydx01, x1s, y1s, dydx, c),
+                      CornerSegment(x1s, y1s, dydx, x2, 1, 0, c), CornerSegment(x2, 1, 0, x23, y23, dydx23, c),
+                      CornerSegment(x23, y23, dydx23, x3, ylow, 0, c)});
+}
+
+namespace {
+
+std::vector<BezierSegment> ForceVelocitySegments(const ForceVelocityParameters& p) {
+  const double fmax = p.max_eccentric_velocity_force_multiplier;
+  if (!(fmax > 1)) throw std::invalid_argument("force-velocity: max_eccentric_velocity_force_multiplier must exceed 1");
+  if (!(p.concentric_slope_at_vmax >= 0 && p.concentric_slope_at_vmax < 1 && p.concentric_slope_near_vmax > p.concentric_slope_at_vmax &&
+        p.concentric_slope_near_vmax <= 1 && p.isometric_slope > 1 && p.eccentric_slope_at_vmax >= 0 &&
+        p.eccentric_slope_at_vmax < fmax - 1 && p.eccentric_slope_near_vmax >= p.eccentric_slope_at_vmax &&
+        p.eccentric_slope_near_vmax < fmax - 1))
+    throw std::invalid_argument("force-velocity: slopes out of range");
+  const double cC = ScaleCurviness(p.concentric_curviness), cE = ScaleCurviness(p.eccentric_curviness);
+  const double xC = -1, yC = 0, xE = 1, yE = fmax;
+  // Points near ±vmax where the slope has moved halfway between the two given ones.
+  const double xNC = -0.9, yNC = yC + 0.5 * p.concentric_slope_near_vmax * (xNC - xC) + 0.5 * p.concentric_slope_at_vmax * (xNC - xC);
+  const double xNE = 0.9, yNE = yE + 0.5 * p.eccentric_slope_near_vmax * (xNE - xE) + 0.5 * p.eccentric_slope_at_vmax * (xNE - xE);
+  return {CornerSegment(xC, yC, p.concentric_slope_at_vmax, xNC, yNC, p.concentric_slope_near_vmax, cC),
+          CornerSegment(xNC, yNC, p.concentric_slope_near_vmax, 0, 1, p.isometric_slope, cC),
+          CornerSegment(0, 1, p.isometric_slope, xNE, yNE, p.eccentric_slope_near_vmax, cE),
+          CornerSegment(xNE, yNE, p.eccentric_slope_near_vmax, xE, yE, p.eccentric_slope_at_vmax, cE)};
+}
+
+void Set(const std::map<std::string, double>& values, const std::map<std::string, double*>& fields, const char* curve) {
+  for (const auto& [k, v] : values) {
+    const auto it = fields.find(k);
+    if (it == fields.end()) throw std::invalid_argument(std::string(curve) + ": unknown parameter '" + k + "'");
+    *it->second = v;
+  }
+}
+
+}  // namespace
+
+SmoothCurve ForceVelocityCurve(const ForceVelocityParameters& p) { return SmoothCurve(ForceVelocitySegments(p)); }
+
+SmoothCurve ForceVelocityInverseCurve(const ForceVelocityParameters& p) { return SmoothCurve(ForceVelocitySegments(p)).Inverse(); }
+
+SmoothCurve FiberForceLengthCurve(const FiberForceLengthParameters& p) {
+  const double e0 = p.strain_at_zero_force, eIso = p.strain_at_one_norm_force, kLow = p.stiffness_at_low_force, kIso = p.stiffness_at_one_norm_force;
+  if (!(eIso > e0)) throw std::invalid_argument("fiber force-length: strain_at_one_norm_force must exceed strain_at_zero_force");
+  if (!(kIso > 1 / (eIso - e0))) throw std::invalid_argument("fiber force-length: stiffness_at_one_norm_force too low");
+  if (!(kLow > 0 && kLow < 1 / (eIso - e0))) throw std::invalid_argument("fiber force-length: stiffness_at_low_force out of range");
+  const double c = ScaleCurviness(p.curviness);
+  const double xZero = 1 + e0, xIso = 1 + eIso;
+  // The toe: from zero force at xZero to the low-stiffness line a short way along.
+  const double dx = std::min(0.1 * (1.0 / kIso), 0.1 * (xIso - xZero));
+  const double xLow = xZero + dx, xFoot = xZero + 0.5 * (xLow - xZero), yLow = kLow * (xLow - xFoot);
+  return SmoothCurve({CornerSegment(xZero, 0, 0, xLow, yLow, kLow, c), CornerSegment(xLow, yLow, kLow, xIso, 1, kIso, c)});
+}
+
+SmoothCurve TendonForceLengthCurve(const TendonForceLengthParameters& p) {
+  const double eIso = p.strain_at_one_norm_force, kIso = p.stiffness_at_one_norm_force, fToe = p.norm_force_at_toe_end;
+  if (!(eIso > 0)) throw std::invalid_argument("tendon force-length: strain_at_one_norm_force must be positive");
+  if (!(fToe > 0 && fToe < 1)) throw std::invalid_argument("tendon force-length: norm_force_at_toe_end must lie in (0, 1)");
+  if (!(kIso > 1 / eIso)) throw std::invalid_argument("tendon force-length: stiffness_at_one_norm_force must exceed 1/strain_at_one_norm_force");
+  const double c = ScaleCurviness(p.curviness);
+  const double xIso = 1 + eIso;
+  const double xToe = (fToe - 1) / kIso + xIso;  // where the linear region begins
+  // The toe's asymptote meets the x axis a tenth of the way to the toe (limits the curvature).
+  const double xFoot = 1 + (xToe - 1) / 10;
+  const double yToeMid = 0.5 * fToe, xToeMid = (yToeMid - 1) / kIso + xIso;
+  const double dydxToeMid = yToeMid / (xToeMid - xFoot);
+  const double xToeCtrl = xFoot + 0.5 * (xToeMid - xFoot), yToeCtrl = dydxToeMid * (xToeCtrl - xFoot);
+  return SmoothCurve({CornerSegment(1, 0, 0, xToeCtrl, yToeCtrl, dydxToeMid, c), CornerSegment(xToeCtrl, yToeCtrl, dydxToeMid, xToe, fToe, kIso, c)});
+}
+
+ActiveForceLengthParameters ActiveForceLengthFrom(const std::map<std::string, double>& v) {
+  ActiveForceLengthParameters p;
+  Set(v, {{"min_norm_active_fiber_length", &p.min_norm_active_fiber_length}, {"transition_norm_fiber_length", &p.transition_norm_fiber_length},
+          {"max_norm_active_fiber_length", &p.max_norm_active_fiber_length}, {"shallow_ascending_slope", &p.shallow_ascending_slope},
+          {"minimum_value", &p.minimum_value}},
+      "ActiveForceLengthCurve");
+  return p;
+}
+
+ForceVelocityParameters ForceVelocityFrom(const std::map<std::string, double>& v) {
+  ForceVelocityParameters p;
+  Set(v, {{"concentric_slope_at_vmax", &p.concentric_slope_at_vmax}, {"concentric_slope_near_vmax", &p.concentric_slope_near_vmax},
+          {"isometric_slope", &p.isometric_slope}, {"eccentric_slope_at_vmax", &p.eccentric_slope_at_vmax},
+          {"eccentric_slope_near_vmax", &p.eccentric_slope_near_vmax},
+          {"max_eccentric_velocity_force_multiplier", &p.max_eccentric_velocity_force_multiplier},
+          {"concentric_curviness", &p.concentric_curviness}, {"eccentric_curviness", &p.eccentric_curviness}},
+      "ForceVelocityCurve");
+  return p;
+}
+
+FiberForceLengthParameters FiberForceLengthFrom(const std::map<std::string, double>& v) {
+  FiberForceLengthParameters p;
+  Set(v, {{"strain_at_zero_force", &p.strain_at_zero_force}, {"strain_at_one_norm_force", &p.strain_at_one_norm_force},
+          {"stiffness_at_low_force", &p.stiffness_at_low_force}, {"stiffness_at_one_norm_force", &p.stiffness_at_one_norm_force},
+          {"curviness", &p.curviness}},
+      "FiberForceLengthCurve");
+  return p;
+}
+
+TendonForceLengthParameters TendonForceLengthFrom(const std::map<std::string, double>& v) {
+  TendonForceLengthParameters p;
+  Set(v, {{"strain_at_one_norm_force", &p.strain_at_one_norm_force}, {"stiffness_at_one_norm_force", &p.stiffness_at_one_norm_force},
+          {"norm_force_at_toe_end", &p.norm_force_at_toe_end}, {"curviness", &p.curviness}},
+      "TendonForceLengthCurve");
+  return p;
+}
+
+}  // namespace msk
