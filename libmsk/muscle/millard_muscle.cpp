@@ -1,0 +1,102 @@
+#include "msk/muscle/millard_muscle.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace msk {
+
+double MillardMuscle::thickness() const { return optimal_fiber_length * std::sin(pennation_angle_at_optimal); }
+
+double MillardMuscle::min_fiber_length() const {
+  const double min_active = active_force_length.x_min() * optimal_fiber_length;
+  const double min_pennated = thickness() / std::sin(max_pennation_angle);
+  return std::max(min_active, min_pennated);
+}
+
+MillardMuscle MillardMuscleFrom(const Muscle& d) {
+  MillardMuscle m;
+  m.name = d.name;
+  m.max_isometric_force = d.max_isometric_force;
+  m.optimal_fiber_length = d.optimal_fiber_length;
+  m.tendon_slack_length = d.tendon_slack_length;
+  m.pennation_angle_at_optimal = d.pennation_angle_at_optimal;
+  m.max_contraction_velocity = d.max_contraction_velocity;
+  m.fiber_damping = d.property("fiber_damping", 0.1);
+  m.max_pennation_angle = d.property("maximum_pennation_angle", std::acos(0.1));
+  m.rigid_tendon = d.ignore_tendon_compliance;
+  auto curve = [&](const char* name) {
+    const auto it = d.curves.find(name);
+    return it == d.curves.end() ? std::map<std::string, double>{} : it->second;
+  };
+  m.active_force_length = ActiveForceLengthCurve(ActiveForceLengthFrom(curve("ActiveForceLengthCurve")));
+  m.force_velocity = ForceVelocityCurve(ForceVelocityFrom(curve("ForceVelocityCurve")));
+  m.fiber_force_length = FiberForceLengthCurve(FiberForceLengthFrom(curve("FiberForceLengthCurve")));
+  m.tendon_force_length = TendonForceLengthCurve(TendonForceLengthFrom(curve("TendonForceLengthCurve")));
+  return m;
+}
+
+MuscleState FiberStateAt(const MillardMuscle& m, double l, double v, double a, double l_mt) {
+  MuscleState s;
+  const double F0 = m.max_isometric_force, lo = m.optimal_fiber_length;
+  s.fiber_length = l;
+  s.norm_fiber_length = l / lo;
+  const double h = m.thickness();
+  s.pennation_angle = std::asin(std::clamp(h / l, 0.0, 1.0));  // constant thickness: l sin α = h
+  s.fiber_velocity = v;
+  const double vn = v / (lo * m.max_contraction_velocity);
+  s.active_force_length_multiplier = m.active_force_length.Value(s.norm_fiber_length);
+  s.force_velocity_multiplier = m.force_velocity.Value(vn);
+  s.active_fiber_force = F0 * a * s.active_force_length_multiplier * s.force_velocity_multiplier;
+  s.passive_fiber_force = F0 * (m.fiber_force_length.Value(s.norm_fiber_length) + m.fiber_damping * vn);
+  s.fiber_force_along_tendon = (s.active_fiber_force + s.passive_fiber_force) * std::cos(s.pennation_angle);
+  s.tendon_length = l_mt - l * std::cos(s.pennation_angle);
+  s.tendon_force = m.rigid_tendon ? s.fiber_force_along_tendon
+                                  : F0 * m.tendon_force_length.Value(s.tendon_length / m.tendon_slack_length);
+  s.residual = s.tendon_force - s.fiber_force_along_tendon;
+  return s;
+}
+
+MuscleState SolveStaticEquilibrium(const MillardMuscle& m, double l_mt, double a) {
+  if (!(l_mt > 0) || !(m.optimal_fiber_length > 0) || !(m.tendon_slack_length > 0))
+    throw std::invalid_argument("muscle " + m.name + ": lengths must be positive");
+  const double h = m.thickness(), l_min = m.min_fiber_length();
+  const double x_min = std::sqrt(std::max(l_min * l_min - h * h, 0.0));  // shortest fibre, along the tendon
+  auto at = [&](double x) { return FiberStateAt(m, std::sqrt(x * x + h * h), 0.0, a, l_mt); };
+  if (m.rigid_tendon) {
+    const double x = l_mt - m.tendon_slack_length;
+    MuscleState s = at(std::max(x, x_min));
+    s.at_min_fiber_length = x <= x_min;
+    s.tendon_length = m.tendon_slack_length;
+    s.residual = 0;
+    return s;
+  }
+  // r(x) = tendon force − fibre force along the tendon: decreasing in x wherever the fibre's
+  // force along the tendon does not fall faster than the tendon's (true on the curves' domain).
+  double lo = x_min, hi = std::max(l_mt - m.tendon_slack_length, x_min);
+  MuscleState s_lo = at(lo);
+  if (s_lo.residual <= 0) {  // the tendon is slack even with the shortest fibre
+    s_lo.at_min_fiber_length = true;
+    return s_lo;
+  }
+  MuscleState s_hi = at(hi);
+  if (s_hi.residual > 0) return s_hi;  // cannot happen: the tendon is slack at x = l_MT − l_Ts
+  double x = 0.5 * (lo + hi);
+  const double tol = 1e-12 * m.max_isometric_force;
+  MuscleState s = at(x);
+  for (int it = 0; it < 200 && std::abs(s.residual) > tol; ++it) {
+    if (s.residual > 0) lo = x;
+    else hi = x;
+    // Newton step on r(x) with a central-difference slope, kept inside the bracket.
+    const double e = 1e-9 * std::max(x, 1e-6);
+    const double slope = (at(x + e).residual - at(x - e).residual) / (2 * e);
+    double next = slope != 0 ? x - s.residual / slope : 0.5 * (lo + hi);
+    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+    if (hi - lo < 1e-16 * l_mt) break;
+    x = next;
+    s = at(x);
+  }
+  return s;
+}
+
+}  // namespace msk
