@@ -1,0 +1,117 @@
+// msk-id: inverse dynamics (SPEC §5) with OpenSim's file formats: generalized forces for every
+// coordinate from a motion and external loads.
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include "cli/progress.hpp"
+#include "cli/tool.hpp"
+#include "msk/core/error.hpp"
+#include "msk/id/coordinate_smoothing.hpp"
+#include "msk/id/inverse_dynamics.hpp"
+#include "msk/io/coordinate_table.hpp"
+#include "msk/io/external_loads_file.hpp"
+#include "msk/io/id_setup_file.hpp"
+#include "msk/io/osim_file.hpp"
+#include "msk/io/storage_file.hpp"
+
+int main(int argc, char** argv) {
+  cli::Tool tool("msk-id", "Inverse dynamics: generalized forces from coordinates and external loads");
+  std::string model_path, coords_path, output, loads_path, setup_path;
+  double lowpass = -1;
+  std::vector<double> time_range;
+  bool with_limits = true;
+  tool.AddModel(model_path, false);
+  tool.AddCoordinates(coords_path, false);
+  tool.AddOutput(output, "Generalized forces (.sto, <coord>_moment / <coord>_force)", false);
+  tool.AddExternalLoads(loads_path);
+  auto& app = tool.app();
+  app.add_option("--setup", setup_path, "OpenSim ID setup (.xml); flags override it");
+  app.add_option("--lowpass", lowpass, "Low-pass cutoff for the coordinates, Hz (negative: none; OpenSim's IIR + padding)");
+  app.add_option("--time-range", time_range, "First and last time, s")->expected(2);
+  app.add_flag("!--no-limit-forces", with_limits, "Leave out the model's CoordinateLimitForces");
+  return tool.Run(argc, argv, [&]() {
+    bool lowpass_given = app.count("--lowpass") > 0;
+    if (!setup_path.empty()) {
+      const msk::IdSetup s = msk::ReadIdSetup(setup_path);
+      if (model_path.empty()) model_path = s.model_file;
+      if (coords_path.empty()) coords_path = s.coordinates_file;
+      if (loads_path.empty()) loads_path = s.external_loads_file;
+      if (output.empty() && !s.output_gen_force_file.empty())
+        output = (std::filesystem::path(s.results_directory.empty() ? std::filesystem::path(setup_path).parent_path().string() : s.results_directory) /
+                  std::filesystem::path(s.output_gen_force_file).filename())
+                     .string();
+      if (!lowpass_given) lowpass = s.lowpass_cutoff;
+      if (time_range.empty() && s.has_time_range) time_range = {s.time_start, s.time_end};
+      for (const auto& f : s.forces_to_exclude)
+        if (f == "All" || f == "all") with_limits = false;
+    }
+    if (model_path.empty() || coords_path.empty() || output.empty())
+      throw std::invalid_argument("give --model, --coordinates and --output (or a setup file that names them)");
+    const msk::Model model = msk::ReadOsim(model_path);
+    int ligaments = 0;
+    for (const auto& f : model.other_forces) ligaments += f.type == "Ligament";
+    if (ligaments > 0)
+      tool.Warn(std::to_string(ligaments) + " Ligament force(s) in the model are not applied (their wrapped paths are not computed yet); "
+                "they matter only where a ligament is stretched beyond its resting length");
+    const msk::Table motion = msk::ReadStorage(coords_path);
+    if (motion.num_frames() < 3) throw msk::ParseError(coords_path, "needs at least 3 frames to differentiate");
+    for (int k = 1; k < motion.num_frames(); ++k)
+      if (!(motion.time[k] > motion.time[k - 1]))
+        throw msk::ParseError(coords_path, "time must increase: row " + std::to_string(k + 1) + " at t = " + std::to_string(motion.time[k]));
+    const Eigen::MatrixXd Q = msk::CoordinatesFromTable(model, motion);  // nq x frames
+    msk::SmoothedCoordinates sm;
+    try {
+      sm = msk::SmoothCoordinates(motion.time, Q.transpose(), lowpass);
+    } catch (const std::invalid_argument& e) {
+      throw msk::ParseError(coords_path, e.what());
+    }
+    msk::ExternalLoadSet loads;
+    if (!loads_path.empty()) {
+      const msk::ExternalLoads spec = msk::ReadExternalLoads(loads_path);
+      const std::string data = msk::ResolveExternalLoadsData(loads_path, spec);
+      loads = msk::ExternalLoadSet(model, spec, msk::ReadStorage(data), data);
+    }
+    int first = 0, last = motion.num_frames() - 1;
+    if (!time_range.empty()) {
+      const double eps = 1e-9;
+      if (time_range[0] > motion.time[last] + eps || time_range[1] < motion.time[0] - eps)
+        throw msk::ParseError(coords_path, "time range is outside the coordinates' [" + std::to_string(motion.time[0]) + ", " +
+                                               std::to_string(motion.time[last]) + "] s");
+      while (first <= last && motion.time[first] < time_range[0] - eps) ++first;
+      while (last >= first && motion.time[last] > time_range[1] + eps) --last;
+    }
+    const int frames = last - first + 1;
+    msk::InverseDynamicsOptions options;
+    options.coordinate_limit_forces = with_limits;
+    msk::InverseDynamics id(model, options);
+    msk::Table out;
+    out.name = "Inverse Dynamics";
+    for (int c = 0; c < model.num_coordinates(); ++c) out.labels.push_back(msk::GeneralizedForceLabel(model, c));
+    out.time = motion.time.segment(first, frames);
+    out.values.resize(frames, model.num_coordinates());
+    std::vector<msk::AppliedLoad> applied;
+    Eigen::VectorXd tau(model.num_coordinates());
+    cli::Progress progress(tool.show_progress(), "msk-id", frames);
+    const auto start = std::chrono::steady_clock::now();
+    for (int f = 0; f < frames; ++f) {
+      const int k = first + f;
+      const Eigen::VectorXd q = sm.q.row(k).transpose(), u = sm.u.row(k).transpose(), a = sm.udot.row(k).transpose();
+      id.UpdateKinematics(q);
+      if (!loads.empty()) loads.At(motion.time[k], id.kinematics(), applied);
+      id.Calc(q, u, a, applied, tau);
+      out.values.row(f) = tau.transpose();
+      progress.Update(f + 1);
+    }
+    progress.Finish();
+    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count() / frames;
+    msk::WriteStorage(output, out);
+    char line[256];
+    std::snprintf(line, sizeof line, "%d frames, %.4f ms per frame%s; wrote %s", frames, ms,
+                  lowpass > 0 ? (", coordinates low-passed at " + std::to_string(lowpass) + " Hz").c_str() : "", output.c_str());
+    tool.Info(line);
+    return cli::kExitOk;
+  });
+}

@@ -1,0 +1,143 @@
+#include "msk/ik/marker_ik.hpp"
+
+#include <Eigen/Cholesky>
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace msk {
+
+MarkerIk::MarkerIk(const Model& model, std::vector<IkMarkerTask> markers, std::vector<IkCoordinateTask> coordinates, IkOptions options)
+    : model_(model), markers_(std::move(markers)), coords_(std::move(coordinates)), options_(std::move(options)), ws_(model),
+      p_(3, model.markers.size()) {
+  for (const auto& t : markers_)
+    if (t.marker < 0 || t.marker >= static_cast<int>(model.markers.size())) throw std::invalid_argument("IK: marker task index out of range");
+  for (const auto& t : coords_)
+    if (t.coordinate < 0 || t.coordinate >= model.num_coordinates()) throw std::invalid_argument("IK: coordinate task index out of range");
+  for (int c : model.IndependentCoordinates())
+    if (std::find(options_.locked.begin(), options_.locked.end(), c) == options_.locked.end()) free_.push_back(c);
+  const Eigen::Index rows = 3 * static_cast<Eigen::Index>(markers_.size()) + static_cast<Eigen::Index>(coords_.size());
+  const Eigen::Index n = static_cast<Eigen::Index>(free_.size());
+  r_.resize(rows);
+  r_trial_.resize(rows);
+  r_plus_.resize(rows);
+  r_minus_.resize(rows);
+  J_.resize(rows, n);
+  A_.resize(n, n);
+  g_.resize(n);
+  delta_.resize(n);
+  q_trial_.resize(model.num_coordinates());
+  q_step_.resize(model.num_coordinates());
+  used_.reserve(markers_.size());
+}
+
+// Weighted residuals of the tasks in use (unused rows stay zero); returns the cost r·r.
+double MarkerIk::Residual(const Eigen::VectorXd& q, const Eigen::Ref<const Eigen::Matrix3Xd>& targets, Eigen::VectorXd& r) {
+  CalcBodyPoses(model_, ws_, q);
+  CalcMarkerPositions(model_, ws_, p_);
+  r.setZero();
+  for (int k : used_) {
+    const IkMarkerTask& t = markers_[static_cast<size_t>(k)];
+    r.segment<3>(3 * k) = std::sqrt(t.weight) * (p_.col(t.marker) - targets.col(t.marker));
+  }
+  const Eigen::Index base = 3 * static_cast<Eigen::Index>(markers_.size());
+  for (size_t c = 0; c < coords_.size(); ++c)
+    r[base + static_cast<Eigen::Index>(c)] = std::sqrt(coords_[c].weight) * (q[coords_[c].coordinate] - coords_[c].value);
+  return r.squaredNorm();
+}
+
+IkFrameResult MarkerIk::Solve(const Eigen::Ref<const Eigen::Matrix3Xd>& targets, Eigen::Ref<Eigen::VectorXd> q_io) {
+  if (targets.cols() != static_cast<Eigen::Index>(model_.markers.size())) throw std::invalid_argument("IK: targets need one column per model marker");
+  if (q_io.size() != model_.num_coordinates()) throw std::invalid_argument("IK: q has the wrong size");
+  IkFrameResult res;
+  used_.clear();
+  for (size_t k = 0; k < markers_.size(); ++k)
+    if (markers_[k].weight > 0 && targets.col(markers_[k].marker).allFinite()) used_.push_back(static_cast<int>(k));
+  res.markers_used = static_cast<int>(used_.size());
+  Eigen::VectorXd& q = q_step_;
+  q = q_io;
+  auto clamp = [&](Eigen::VectorXd& v) {
+    for (int c : free_) {
+      const Coordinate& co = model_.coordinates[static_cast<size_t>(c)];
+      if (co.clamped) v[c] = std::clamp(v[c], co.range_min, co.range_max);
+    }
+    ApplyCouplers(model_, v);
+  };
+  clamp(q);
+  const Eigen::Index n = static_cast<Eigen::Index>(free_.size());
+  double cost = Residual(q, targets, r_);
+  if (res.markers_used == 0 && coords_.empty()) {
+    res.status = Status::kInvalidInput;
+  } else if (n > 0) {
+    double mu = 1e-3;
+    res.status = Status::kIterationLimit;
+    for (int it = 0; it < options_.max_iterations; ++it) {
+      res.iterations = it + 1;
+      if (cost <= options_.cost_tolerance) {
+        res.status = Status::kOk;
+        break;
+      }
+      // Central-difference Jacobian of the residuals in the free coordinates.
+      for (Eigen::Index j = 0; j < n; ++j) {
+        const int c = free_[static_cast<size_t>(j)];
+        const double h = 1e-7 * std::max(1.0, std::abs(q[c]));
+        q_trial_ = q;
+        q_trial_[c] += h;
+        ApplyCouplers(model_, q_trial_);
+        Residual(q_trial_, targets, r_plus_);
+        q_trial_ = q;
+        q_trial_[c] -= h;
+        ApplyCouplers(model_, q_trial_);
+        Residual(q_trial_, targets, r_minus_);
+        J_.col(j) = (r_plus_ - r_minus_) / (2 * h);
+      }
+      g_.noalias() = J_.transpose() * r_;
+      bool accepted = false;
+      for (int tries = 0; tries < 30 && !accepted; ++tries) {
+        A_.noalias() = J_.transpose() * J_;
+        const double scale = A_.diagonal().maxCoeff();
+        A_.diagonal() += mu * A_.diagonal() + Eigen::VectorXd::Constant(n, 1e-12 * (scale > 0 ? scale : 1.0));
+        delta_ = -A_.ldlt().solve(g_);
+        q_trial_ = q;
+        for (Eigen::Index j = 0; j < n; ++j) q_trial_[free_[static_cast<size_t>(j)]] += delta_[j];
+        clamp(q_trial_);
+        const double trial = Residual(q_trial_, targets, r_trial_);
+        if (trial < cost || (trial == cost && delta_.cwiseAbs().maxCoeff() == 0)) {
+          double moved = 0;
+          for (int c : free_) moved = std::max(moved, std::abs(q_trial_[c] - q[c]));
+          q = q_trial_;
+          r_ = r_trial_;
+          cost = trial;
+          mu = std::max(mu / 3, 1e-12);
+          accepted = true;
+          if (moved < options_.step_tolerance) res.status = Status::kOk;
+        } else {
+          mu *= 4;
+        }
+      }
+      if (!accepted) {  // no descent at any damping: a (local) minimum to round-off
+        res.status = Status::kOk;
+        break;
+      }
+      if (res.status == Status::kOk) break;
+    }
+  } else {
+    res.status = Status::kOk;
+  }
+  // Marker errors of the solution (unweighted).
+  Residual(q, targets, r_);
+  for (int k : used_) {
+    const int m = markers_[static_cast<size_t>(k)].marker;
+    const double e = (p_.col(m) - targets.col(m)).norm();
+    res.total_squared_error += e * e;
+    if (e > res.max_error || res.worst_marker < 0) {
+      res.max_error = e;
+      res.worst_marker = m;
+    }
+  }
+  if (res.markers_used > 0) res.rms_error = std::sqrt(res.total_squared_error / res.markers_used);
+  q_io = q;
+  return res;
+}
+
+}  // namespace msk

@@ -1,0 +1,44 @@
+#pragma once
+/// @file
+/// Coordinates, speeds and accelerations from sampled coordinates (SPEC §5), the way OpenSim's
+/// InverseDynamicsTool prepares them so that results agree: optionally pad each coordinate by
+/// half its length with odd reflection and low-pass it forward and back with a 3rd-order
+/// Butterworth IIR filter (its first samples passed through), then interpolate by a natural
+/// quintic spline and differentiate the spline.
+///
+/// The natural quintic interpolating spline (Woltring 1986, GCVSPL with zero error variance)
+/// is the C⁴ piecewise quintic through the samples whose 3rd and 4th derivatives vanish at both
+/// ends. On each interval it is the quintic Hermite polynomial of the values y, first
+/// derivatives v and second derivatives a at its ends; continuity of the 3rd and 4th
+/// derivatives at interior knots and the end conditions give a banded linear system in (v, a).
+
+#include <Eigen/Core>
+
+namespace msk {
+
+/// First and second derivatives at the knots of the natural quintic spline through
+/// (t_k, y_k), for every column of y (samples x channels). Needs at least 3 samples and
+/// increasing times; throws std::invalid_argument otherwise.
+void QuinticSplineDerivatives(const Eigen::Ref<const Eigen::VectorXd>& t, const Eigen::Ref<const Eigen::MatrixXd>& y,
+                              Eigen::MatrixXd& dy, Eigen::MatrixXd& d2y);
+
+/// OpenSim's Signal::LowpassIIR: a 3rd-order Butterworth low-pass by the bilinear transform
+/// (pre-warped, ω_a = tan(π f_c T)), applied forward and then backward, the first four samples
+/// of each pass copied unfiltered. dt: sample interval (s). A cutoff at or above half the
+/// sampling rate is lowered to 0.49 fs, as OpenSim does.
+Eigen::VectorXd OpenSimLowpassIir(const Eigen::Ref<const Eigen::VectorXd>& x, double dt, double cutoff_hz);
+
+/// x extended by `pad` samples at both ends by odd reflection about the end values
+/// (2 x_0 − x_k, 2 x_{N−1} − x_{N−1−k}), OpenSim's Signal::Pad.
+Eigen::VectorXd OddPad(const Eigen::Ref<const Eigen::VectorXd>& x, int pad);
+
+struct SmoothedCoordinates {
+  Eigen::MatrixXd q, u, udot;  ///< samples x channels, at the input times
+};
+
+/// The whole preparation: cutoff_hz <= 0 means no filtering. Times must be uniformly
+/// sampled when filtering.
+SmoothedCoordinates SmoothCoordinates(const Eigen::Ref<const Eigen::VectorXd>& t, const Eigen::Ref<const Eigen::MatrixXd>& q,
+                                      double cutoff_hz);
+
+}  // namespace msk

@@ -1,0 +1,54 @@
+#pragma once
+/// @file
+/// Inverse dynamics (SPEC §5): the generalized forces that, with gravity, the external loads
+/// and the model's passive forces, produce the given accelerations,
+///   τ = M(q) q̈ + C(q, q̇) − G(q) − Jᵀ F_ext − f_passive(q, q̇),
+/// for every coordinate — dependent and locked ones included, constraints ignored, as
+/// OpenSim's InverseDynamicsTool reports them. Muscles are never applied.
+
+#include <Eigen/Core>
+#include <memory>
+#include <vector>
+
+#include "msk/id/coordinate_limit_force.hpp"
+#include "msk/id/external_loads.hpp"
+#include "msk/model/kinematics.hpp"
+#include "msk/model/model.hpp"
+#include "msk/model/simbody_system.hpp"
+
+namespace msk {
+
+struct InverseDynamicsOptions {
+  bool coordinate_limit_forces = true;  ///< include the model's CoordinateLimitForces
+};
+
+class InverseDynamics {
+ public:
+  InverseDynamics(const Model& model, InverseDynamicsOptions options = {});
+  ~InverseDynamics();
+
+  /// τ (size nq, model coordinate order) at coordinates q, speeds u and accelerations udot
+  /// (size nq each), with `loads` in ground (see ExternalLoadSet::At).
+  void Calc(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& u,
+            const Eigen::Ref<const Eigen::VectorXd>& udot, const std::vector<AppliedLoad>& loads, Eigen::Ref<Eigen::VectorXd> tau);
+
+  /// Body poses of the last Calc (for expressing loads in body frames).
+  const KinematicsWorkspace& kinematics() const { return ws_; }
+  /// Updates kinematics() to q without dynamics (to place loads before Calc).
+  void UpdateKinematics(const Eigen::Ref<const Eigen::VectorXd>& q);
+
+  const std::vector<CoordinateLimitForce>& coordinate_limit_forces() const { return limits_; }
+
+ private:
+  struct Impl;
+  const Model& model_;
+  std::unique_ptr<Impl> impl_;
+  KinematicsWorkspace ws_;
+  std::vector<CoordinateLimitForce> limits_;
+};
+
+/// "<coordinate>_moment" for rotational coordinates, "<coordinate>_force" otherwise (OpenSim's
+/// labels; coupled coordinates are not rotational to OpenSim).
+std::string GeneralizedForceLabel(const Model& model, int coordinate);
+
+}  // namespace msk

@@ -1,0 +1,80 @@
+#include "msk/io/ik_setup_file.hpp"
+
+#include <tinyxml2.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "io/internal/osim_xml.hpp"
+#include "msk/core/error.hpp"
+
+namespace msk {
+namespace {
+
+std::string Trim(const std::string& s) {
+  const auto a = s.find_first_not_of(" \t\r\n"), b = s.find_last_not_of(" \t\r\n");
+  return a == std::string::npos ? "" : s.substr(a, b - a + 1);
+}
+
+}  // namespace
+
+IkSetup ReadIkSetup(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ParseError(path, "cannot open IK setup file for reading");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  const std::string text = ss.str();
+  tinyxml2::XMLDocument doc;
+  doc.Parse(text.c_str(), text.size());
+  if (doc.Error()) throw ParseError(path, doc.ErrorLineNum(), 0, std::string("malformed XML: ") + doc.ErrorStr());
+  const internal::OsimXml x(path);
+  const tinyxml2::XMLElement* root = doc.RootElement();
+  const tinyxml2::XMLElement* tool = root && std::string(root->Name()) == "InverseKinematicsTool" ? root : nullptr;
+  if (!tool && root) tool = root->FirstChildElement("InverseKinematicsTool");
+  if (!tool) throw ParseError(path, root ? root->GetLineNum() : 0, 0, "no <InverseKinematicsTool> element");
+  IkSetup s;
+  s.name = tool->Attribute("name") ? tool->Attribute("name") : "";
+  const std::filesystem::path dir = std::filesystem::path(path).parent_path();
+  auto file = [&](const char* tag) {
+    const std::string v = Trim(x.TextOf(tool, tag));
+    if (v.empty() || v == "Unassigned") return std::string();
+    const std::filesystem::path p(v);
+    return (p.is_absolute() ? p : dir / p).lexically_normal().string();
+  };
+  s.model_file = file("model_file");
+  s.marker_file = file("marker_file");
+  s.coordinate_file = file("coordinate_file");
+  s.output_motion_file = file("output_motion_file");
+  s.results_directory = file("results_directory");
+  s.accuracy = x.NumberOf(tool, "accuracy", 1e-5);
+  if (const tinyxml2::XMLElement* tr = tool->FirstChildElement("time_range")) {
+    const std::vector<double> v = x.Numbers(tr);
+    if (v.size() != 2) x.Fail(tr, "<time_range> needs two numbers");
+    s.has_time_range = true;
+    s.time_start = v[0];
+    s.time_end = v[1];
+  }
+  const tinyxml2::XMLElement* set = tool->FirstChildElement("IKTaskSet");
+  const tinyxml2::XMLElement* objects = set ? set->FirstChildElement("objects") : nullptr;
+  for (const tinyxml2::XMLElement* t = objects ? objects->FirstChildElement() : nullptr; t; t = t->NextSiblingElement()) {
+    const std::string tag = t->Name();
+    if (tag != "IKMarkerTask" && tag != "IKCoordinateTask") x.Fail(t, "unsupported IK task " + internal::OsimXml::Describe(t));
+    IkSetupTask task;
+    task.name = t->Attribute("name") ? t->Attribute("name") : "";
+    if (task.name.empty()) x.Fail(t, "an IK task needs a name");
+    task.apply = x.BoolOf(t, "apply", true);
+    task.weight = x.NumberOf(t, "weight", 1.0);
+    task.is_coordinate = tag == "IKCoordinateTask";
+    if (task.is_coordinate) {
+      task.value_type = Trim(x.TextOf(t, "value_type", "default_value"));
+      task.value = x.NumberOf(t, "value", 0.0);
+      if (task.value_type != "default_value" && task.value_type != "manual_value" && task.value_type != "from_file")
+        x.Fail(t, "value_type must be default_value, manual_value or from_file, not '" + task.value_type + "'");
+    }
+    s.tasks.push_back(task);
+  }
+  return s;
+}
+
+}  // namespace msk
