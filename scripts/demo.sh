@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Sets up (packages + build), then runs the most complete pipeline on the bundled model and
-# data, writing into out/.
+# Sets up (packages + build), then runs the analysis pipelines on the bundled models and data,
+# writing into out/: arm26 markers -> IK -> ID (OpenSim's tutorial, 6 Hz filter); the Sawyer
+# arm pushed under admittance control -> its endpoint path.
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$here/scripts/setup.sh"
@@ -8,9 +9,24 @@ cd "$here"
 mkdir -p out
 bin=build/apps
 data=data/arm26_tutorial
-"$bin/msk-convert" --markers "$data/arm26_elbow_flex.trc" --units m -o out/arm26_elbow_flex_m.trc
-"$bin/msk-convert" --coordinates "$data/InverseKinematics/arm26_InverseKinematics.mot" -o out/arm26_ik.mot
-# Forward kinematics of OpenSim's IK solution: where the model's markers were at each frame.
-"$bin/msk-fk" --model models/arm26/arm26.osim --coordinates "$data/InverseKinematics/arm26_InverseKinematics.mot" \
-  -o out/arm26_fk_markers.trc --bodies out/arm26_fk_bodies.sto
+# Musculoskeletal: inverse kinematics from the tutorial's markers, then inverse dynamics.
+"$bin/msk-ik" --setup "$data/InverseKinematics/arm26_Setup_InverseKinematics.xml" --model models/arm26/arm26.osim \
+  --markers "$data/arm26_elbow_flex.trc" -o out/arm26_ik.mot
+"$bin/msk-id" --model models/arm26/arm26.osim --coordinates out/arm26_ik.mot --lowpass 6 -o out/arm26_id.sto
+"$bin/msk-fk" --model models/arm26/arm26.osim --coordinates out/arm26_ik.mot -o out/arm26_fk_markers.trc
+# Robot: a 1 s, 4 N push on the Sawyer endpoint under admittance control, and the endpoint path.
+cat > out/push.sto <<'STO'
+push
+version=1
+nRows=2
+nColumns=4
+inDegrees=no
+endheader
+time	fx	fy	fz
+0	4	-2	0
+1	4	-2	0
+STO
+"$bin/phri-robot" admittance --robot models/sawyer/sawyer.urdf --initial 0 -0.9 0 1.8 0 0.6 0 --forces out/push.sto \
+  -o out/sawyer_joints.sto
+"$bin/phri-robot" fk --robot models/sawyer/sawyer.urdf --joints out/sawyer_joints.sto -o out/sawyer_endpoint.sto
 echo "demo: outputs in out/: $(ls out | tr '\n' ' ')"

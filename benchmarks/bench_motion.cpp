@@ -1,0 +1,73 @@
+// Per-frame cost of marker IK and inverse dynamics on MoBL-ARMS 4.1. OpenSim 4.6 on this
+// machine (reference/opensim-4.6/TIMINGS.md): IK 22 ms per frame at accuracy 1e-5 (46 ms at
+// 1e-8), ID 0.86 ms per frame; scripts/bench_opensim.py times both tools side by side.
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+
+#include "msk/id/inverse_dynamics.hpp"
+#include "msk/ik/marker_ik.hpp"
+#include "msk/io/osim_file.hpp"
+
+namespace {
+const std::string kMobl = std::string(MSK_SOURCE_DIR) + "/models/mobl_arms/MOBL_ARMS_41.osim";
+
+// The synthetic reach of reference/opensim-4.6/mobl/README.md: centre + amplitude sin(2πft + φ).
+Eigen::VectorXd Pose(const msk::Model& m, double t) {
+  struct S {
+    const char* name;
+    double centre, amplitude, f, phase;
+    bool degrees;
+  };
+  const S s[] = {{"elv_angle", 40, 30, 0.5, 0, true},      {"shoulder_elv", 60, 25, 0.7, 0.3, true}, {"shoulder_rot", 10, 30, 0.9, 0.6, true},
+                 {"elbow_flexion", 60, 35, 1.1, 0.9, true}, {"pro_sup", 0, 40, 0.6, 1.2, true},       {"deviation", 5, 8, 1.3, 1.5, true},
+                 {"flexion", 0, 30, 0.8, 1.8, true}};
+  Eigen::VectorXd q = m.DefaultCoordinates();
+  for (const S& x : s) q[m.GetCoordinate(x.name)] = (x.centre + x.amplitude * std::sin(2 * M_PI * x.f * t + x.phase)) * M_PI / 180;
+  msk::ApplyCouplers(m, q);
+  return q;
+}
+
+void BM_MarkerIkFrame(benchmark::State& state) {
+  const msk::Model model = msk::ReadOsim(kMobl);
+  std::vector<msk::IkMarkerTask> tasks;
+  for (int k = 0; k < static_cast<int>(model.markers.size()); ++k) tasks.push_back({k, 1.0});
+  msk::MarkerIk ik(model, tasks);
+  msk::KinematicsWorkspace ws(model);
+  // 200 frames of markers at 100 Hz, solved in order with warm starts, as msk-ik does.
+  std::vector<Eigen::Matrix3Xd> frames;
+  for (int f = 0; f < 200; ++f) {
+    Eigen::Matrix3Xd p(3, model.markers.size());
+    msk::CalcBodyPoses(model, ws, Pose(model, 0.01 * f));
+    msk::CalcMarkerPositions(model, ws, p);
+    frames.push_back(p);
+  }
+  Eigen::VectorXd q = Pose(model, 0);
+  size_t f = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(ik.Solve(frames[f], q).rms_error);
+    f = (f + 1) % frames.size();
+    if (f == 0) q = Pose(model, 0);
+  }
+}
+BENCHMARK(BM_MarkerIkFrame)->Unit(benchmark::kMicrosecond);
+
+void BM_InverseDynamicsFrame(benchmark::State& state) {
+  const msk::Model model = msk::ReadOsim(kMobl);
+  msk::InverseDynamics id(model);
+  const Eigen::VectorXd q = Pose(model, 0.37), u = Eigen::VectorXd::Constant(model.num_coordinates(), 0.2),
+                        a = Eigen::VectorXd::Constant(model.num_coordinates(), -0.5);
+  msk::AppliedLoad hand;
+  hand.body = model.GetBody("hand");
+  hand.force = Eigen::Vector3d(0, -20, 0);
+  std::vector<msk::AppliedLoad> loads{hand};
+  Eigen::VectorXd tau(model.num_coordinates());
+  for (auto _ : state) {
+    id.Calc(q, u, a, loads, tau);
+    benchmark::DoNotOptimize(tau.data());
+  }
+}
+BENCHMARK(BM_InverseDynamicsFrame)->Unit(benchmark::kMicrosecond);
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -1,0 +1,48 @@
+#include <catch2/catch.hpp>
+
+#include "msk/io/storage_file.hpp"
+#include "support/paths.hpp"
+#include "support/run_tool.hpp"
+
+TEST_CASE("msk-id: the arm26 tutorial setup with its 6 Hz filter reproduces OpenSim's FilteredResults") {
+  const std::string dir = test::ScratchDir("msk_id_arm26");
+  const std::string d = test::SharedPath("data/arm26_tutorial");
+  const auto r = test::RunTool("msk-id", "--setup " + d + "/InverseDynamics/arm26_Setup_InverseDynamics.xml --model " +
+                                             test::ProjectPath("models/arm26/arm26.osim") + " --coordinates " + d +
+                                             "/InverseKinematics/arm26_InverseKinematics.mot -o " + dir + "/id.sto");
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK_THAT(r.err, Catch::Contains("low-passed at 6"));
+  const msk::Table ours = msk::ReadStorage(dir + "/id.sto"), ref = msk::ReadStorage(d + "/InverseDynamics/FilteredResults/arm26_InverseDynamics.sto");
+  REQUIRE(ours.num_frames() == ref.num_frames());
+  double worst = 0;
+  for (const std::string c : {"r_shoulder_elev_moment", "r_elbow_flex_moment"})
+    worst = std::max(worst, (ours.values.col(ours.GetColumn(c)) - ref.values.col(ref.GetColumn(c))).cwiseAbs().maxCoeff());
+  INFO("worst " << worst << " N m");
+  CHECK(worst < 0.05);
+}
+
+TEST_CASE("msk-id: the phri-robot hand load drives the MoBL-ARMS hand, and bad inputs are clear errors") {
+  const std::string dir = test::ScratchDir("msk_id_bad");
+  const std::string R = test::SharedPath("reference/opensim-4.6/mobl");
+  const std::string model = test::ProjectPath("models/mobl_arms/MOBL_ARMS_41.osim");
+  auto r = test::RunTool("msk-id", "--model " + model + " --coordinates " + R + "/synthetic_motion.mot --external-loads " + R +
+                                       "/inputs/hand_load_ExternalLoads.xml -o " + dir + "/id.sto");
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK_THAT(r.err, Catch::Contains("Ligament force(s) in the model are not applied"));
+  const msk::Table ref = msk::ReadStorage(R + "/ID_exclude_muscles/mobl_id.sto"), ours = msk::ReadStorage(dir + "/id.sto");
+  CHECK((ours.values.col(ours.GetColumn("elbow_flexion_moment")) - ref.values.col(ref.GetColumn("elbow_flexion_moment"))).cwiseAbs().maxCoeff() < 1e-5);
+  // A load on a body the model does not have.
+  std::string xml = test::ReadText(R + "/inputs/hand_load_ExternalLoads.xml");
+  xml.replace(xml.find("<applied_to_body>hand"), 21, "<applied_to_body>handle");
+  test::WriteText(dir + "/loads.xml", xml);
+  test::WriteText(dir + "/hand_load.mot", test::ReadText(R + "/inputs/hand_load.mot"));
+  r = test::RunTool("msk-id", "--model " + model + " --coordinates " + R + "/synthetic_motion.mot --external-loads " + dir + "/loads.xml -o " + dir + "/bad.sto");
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Catch::Contains("no body 'handle'"));
+  r = test::RunTool("msk-id", "--model " + model + " --coordinates " + R + "/synthetic_motion.mot --time-range 7 8 -o " + dir + "/bad.sto");
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Catch::Contains("synthetic_motion.mot") && Catch::Contains("outside"));
+  CHECK_FALSE(test::FileExists(dir + "/bad.sto"));
+}

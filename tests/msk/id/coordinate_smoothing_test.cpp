@@ -1,0 +1,45 @@
+#include "msk/id/coordinate_smoothing.hpp"
+
+#include <catch2/catch.hpp>
+#include <cmath>
+
+TEST_CASE("quintic spline: reproduces quadratics exactly and differentiates a sine to O(h^4) inside") {
+  const int n = 101;
+  const Eigen::VectorXd t = Eigen::VectorXd::LinSpaced(n, 0, 1);
+  Eigen::MatrixXd y(n, 2);
+  y.col(0) = (3 - 2 * t.array() + 5 * t.array().square()).matrix();  // 3rd and 4th derivatives zero: natural
+  y.col(1) = (2 * M_PI * 1.5 * t.array()).sin().matrix();
+  Eigen::MatrixXd dy, d2y;
+  msk::QuinticSplineDerivatives(t, y, dy, d2y);
+  CHECK((dy.col(0) - (-2 + 10 * t.array()).matrix()).cwiseAbs().maxCoeff() < 1e-9);
+  CHECK((d2y.col(0).array() - 10).abs().maxCoeff() < 1e-7);
+  const double w = 2 * M_PI * 1.5;
+  double e1 = 0, e2 = 0;
+  for (int k = 10; k < n - 10; ++k) {
+    e1 = std::max(e1, std::abs(dy(k, 1) - w * std::cos(w * t[k])));
+    e2 = std::max(e2, std::abs(d2y(k, 1) + w * w * std::sin(w * t[k])));
+  }
+  INFO("interior errors: first derivative " << e1 << ", second " << e2);
+  CHECK(e1 < 1e-6 * w);      // relative to the derivative's amplitude: 2e-7
+  CHECK(e2 < 1e-5 * w * w);  // 4e-6
+  CHECK_THROWS_WITH(msk::QuinticSplineDerivatives(t.head(2), y.topRows(2), dy, d2y), Catch::Contains("at least 3"));
+}
+
+TEST_CASE("OpenSim IIR low-pass: half-power at the cutoff per pass, unit DC gain, odd padding") {
+  const double dt = 0.01, fc = 6;
+  // Steady-state amplitude of a sine at the cutoff after forward and backward passes:
+  // |H|² = 1/(1 + (tan(πfT)/tan(πf_cT))^6) = 1/2.
+  const int n = 2000;
+  Eigen::VectorXd x(n);
+  for (int k = 0; k < n; ++k) x[k] = 1.5 + std::sin(2 * M_PI * fc * k * dt);
+  const Eigen::VectorXd y = msk::OpenSimLowpassIir(x, dt, fc);
+  double amp = 0;
+  for (int k = 800; k < 1200; ++k) amp = std::max(amp, std::abs(y[k] - 1.5));
+  CHECK(amp == Approx(0.5).epsilon(2e-3));
+  const Eigen::VectorXd p = msk::OddPad((Eigen::VectorXd(4) << 1, 2, 4, 8).finished(), 2);
+  CHECK(p.size() == 8);
+  CHECK(p[0] == 2 * 1 - 4);
+  CHECK(p[1] == 2 * 1 - 2);
+  CHECK(p[6] == 2 * 8 - 4);
+  CHECK(p[7] == 2 * 8 - 2);
+}
