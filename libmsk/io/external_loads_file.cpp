@@ -6,7 +6,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "io/internal/osim_xml.hpp"
+#include "io/internal/setup_xml.hpp"
 #include "msk/core/error.hpp"
 #include "msk/io/atomic_file.hpp"
 
@@ -14,14 +14,9 @@ namespace msk {
 
 ExternalLoads ParseExternalLoads(const std::string& name, const std::string& content) {
   tinyxml2::XMLDocument doc;
-  doc.Parse(content.c_str(), content.size());
-  if (doc.Error()) throw ParseError(name, doc.ErrorLineNum(), 0, std::string("malformed XML: ") + doc.ErrorStr());
+  internal::ParseXml(name, content, doc);
   const internal::OsimXml x(name);
-  const tinyxml2::XMLElement* root = doc.RootElement();
-  // Either <OpenSimDocument><ExternalLoads> or a bare <ExternalLoads> root.
-  const tinyxml2::XMLElement* el = root && std::string(root->Name()) == "ExternalLoads" ? root : nullptr;
-  if (!el && root) el = root->FirstChildElement("ExternalLoads");
-  if (!el) throw ParseError(name, root ? root->GetLineNum() : 0, 0, "no <ExternalLoads> element");
+  const tinyxml2::XMLElement* el = internal::FindToolElement(doc, "ExternalLoads", name);  // root or under <OpenSimDocument>
   ExternalLoads loads;
   loads.name = el->Attribute("name") ? el->Attribute("name") : "";
   loads.datafile = x.TextOf(el, "datafile");

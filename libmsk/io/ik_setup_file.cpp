@@ -2,11 +2,7 @@
 
 #include <tinyxml2.h>
 
-#include <filesystem>
-#include <fstream>
-#include <sstream>
-
-#include "io/internal/osim_xml.hpp"
+#include "io/internal/setup_xml.hpp"
 #include "msk/core/error.hpp"
 
 namespace msk {
@@ -20,28 +16,13 @@ std::string Trim(const std::string& s) {
 }  // namespace
 
 IkSetup ReadIkSetup(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ParseError(path, "cannot open IK setup file for reading");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  const std::string text = ss.str();
   tinyxml2::XMLDocument doc;
-  doc.Parse(text.c_str(), text.size());
-  if (doc.Error()) throw ParseError(path, doc.ErrorLineNum(), 0, std::string("malformed XML: ") + doc.ErrorStr());
+  internal::LoadXml(path, "IK setup file", doc);
   const internal::OsimXml x(path);
-  const tinyxml2::XMLElement* root = doc.RootElement();
-  const tinyxml2::XMLElement* tool = root && std::string(root->Name()) == "InverseKinematicsTool" ? root : nullptr;
-  if (!tool && root) tool = root->FirstChildElement("InverseKinematicsTool");
-  if (!tool) throw ParseError(path, root ? root->GetLineNum() : 0, 0, "no <InverseKinematicsTool> element");
+  const tinyxml2::XMLElement* tool = internal::FindToolElement(doc, "InverseKinematicsTool", path);
   IkSetup s;
   s.name = tool->Attribute("name") ? tool->Attribute("name") : "";
-  const std::filesystem::path dir = std::filesystem::path(path).parent_path();
-  auto file = [&](const char* tag) {
-    const std::string v = Trim(x.TextOf(tool, tag));
-    if (v.empty() || v == "Unassigned") return std::string();
-    const std::filesystem::path p(v);
-    return (p.is_absolute() ? p : dir / p).lexically_normal().string();
-  };
+  auto file = [&](const char* tag) { return internal::SetupFile(x, tool, tag, path); };
   s.model_file = file("model_file");
   s.marker_file = file("marker_file");
   s.coordinate_file = file("coordinate_file");
