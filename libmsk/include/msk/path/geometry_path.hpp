@@ -1,0 +1,36 @@
+#pragma once
+/// @file
+/// A muscle's (or ligament's) path through the body at a pose (SPEC §2): its active points
+/// (fixed, conditional on a coordinate range, or moving with coordinates), the wrap surfaces
+/// applied segment by segment in the order the model lists them, and the resulting length.
+/// Wrapping follows OpenSim's GeometryPath procedure so that lengths agree: for each wrap, in
+/// its point range, the first segment that cuts the surface is wrapped ("mandatory"), else the
+/// segment a quadrant forces around with the least added length; with two or more wraps the
+/// pass repeats (up to 8 times) until the length changes by less than 0.5 mm, and if the first
+/// wrap missed while a point lay inside the second, their order is swapped once.
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "msk/model/kinematics.hpp"
+#include "msk/model/model.hpp"
+
+namespace msk {
+
+struct PathNode {
+  Eigen::Vector3d p_G{0, 0, 0};
+  int point = -1;           ///< index into PathDescription::points, or −1 for a wrap tangent point
+  int wrap = -1;            ///< index into PathDescription::wraps for tangent points
+  double surface_length = 0;  ///< on the second tangent point: length over the surface from the first
+};
+
+/// Nodes of the path at pose q after CalcBodyPoses(q) into ws. `nodes` is reused (cleared).
+double CalcPathLength(const Model& model, const PathDescription& path, const KinematicsWorkspace& ws, const Eigen::Ref<const Eigen::VectorXd>& q,
+                      std::vector<PathNode>& nodes);
+
+/// Location of a path point in its body at q (moving points follow their functions).
+Eigen::Vector3d PathPointLocation(const PathPoint& point, const Eigen::Ref<const Eigen::VectorXd>& q);
+/// Whether a path point is part of the path at q (conditional points inside their range).
+bool PathPointActive(const PathPoint& point, const Eigen::Ref<const Eigen::VectorXd>& q);
+
+}  // namespace msk

@@ -1,0 +1,34 @@
+#pragma once
+/// @file
+/// Moment arms (SPEC §2, Sherman, Seth & Delp 2013 "What is a moment arm?"): the generalized
+/// force a unit tension along the path exerts on an independent coordinate once the coupler
+/// constraints have been projected out. By virtual work that is r_i = −dL/dq_i with every
+/// dependent coordinate following its coupler, which is what is computed here, by central
+/// differences (h = 1e-6 rad or m) of the path length — the definition static optimisation needs.
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "msk/model/kinematics.hpp"
+#include "msk/model/model.hpp"
+#include "msk/path/geometry_path.hpp"
+
+namespace msk {
+
+/// Per-thread scratch of the path computations.
+struct PathWorkspace {
+  explicit PathWorkspace(const Model& model) : kinematics(model) {}
+  KinematicsWorkspace kinematics;
+  std::vector<PathNode> nodes;
+  Eigen::VectorXd q;
+};
+
+/// Lengths of the given paths at q (couplers applied to q first). out: one per path.
+void CalcPathLengths(const Model& model, const std::vector<const PathDescription*>& paths, const Eigen::Ref<const Eigen::VectorXd>& q,
+                     PathWorkspace& ws, Eigen::Ref<Eigen::VectorXd> out);
+
+/// Moment arms (paths x coordinates) about `coordinates` (independent ones) at q.
+void CalcMomentArms(const Model& model, const std::vector<const PathDescription*>& paths, const Eigen::Ref<const Eigen::VectorXd>& q,
+                    const std::vector<int>& coordinates, PathWorkspace& ws, Eigen::Ref<Eigen::MatrixXd> out, double h = 1e-6);
+
+}  // namespace msk

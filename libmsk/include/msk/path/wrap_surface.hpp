@@ -1,0 +1,35 @@
+#pragma once
+/// @file
+/// Wrapping one straight path segment over one surface, in the surface's own frame (SPEC §2):
+/// the shortest path from p1 to p2 that does not pass through the surface, as tangent lines
+/// and a geodesic on the surface — great circles on a sphere, helices on a cylinder, and on an
+/// ellipsoid the shortest of the plane-section paths through p1 and p2 (Garner & Pandy 2000,
+/// the obstacle-set method). A quadrant ("+y", "-x", …) restricts the side a wrap may take; as
+/// in OpenSim a constrained cylinder wraps whenever the straight segment passes on the wrong
+/// side, an unconstrained surface (and any ellipsoid) only when the segment cuts it.
+
+#include <Eigen/Core>
+
+#include "msk/model/muscle_description.hpp"
+
+namespace msk {
+
+enum class WrapStatus { kNoWrap, kInside, kWrapped, kMandatory };
+
+struct WrapSolution {
+  WrapStatus status = WrapStatus::kNoWrap;
+  Eigen::Vector3d r1{0, 0, 0}, r2{0, 0, 0};  ///< tangent points, in the surface frame
+  double surface_length = 0;                 ///< along the surface from r1 to r2
+};
+
+/// Quadrant as (axis, sign): "all" → (−1, 0), "+y"/"y" → (1, +1), "-x" → (0, −1).
+void ParseQuadrant(const std::string& quadrant, int& axis, int& sign);
+
+WrapSolution WrapOverSphere(const Eigen::Vector3d& p1, const Eigen::Vector3d& p2, double radius, int axis, int sign);
+WrapSolution WrapOverCylinder(const Eigen::Vector3d& p1, const Eigen::Vector3d& p2, double radius, double length, int axis, int sign);
+WrapSolution WrapOverEllipsoid(const Eigen::Vector3d& p1, const Eigen::Vector3d& p2, const Eigen::Vector3d& semi_axes, int axis, int sign);
+
+/// Dispatch on the object's shape (points in the object's frame).
+WrapSolution WrapOver(const WrapObject& object, const Eigen::Vector3d& p1, const Eigen::Vector3d& p2);
+
+}  // namespace msk

@@ -1,0 +1,138 @@
+#include "msk/path/geometry_path.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "msk/path/wrap_surface.hpp"
+
+namespace msk {
+
+Eigen::Vector3d PathPointLocation(const PathPoint& p, const Eigen::Ref<const Eigen::VectorXd>& q) {
+  if (p.type != PathPointType::kMoving) return p.location;
+  Eigen::Vector3d r;
+  for (int k = 0; k < 3; ++k) {
+    const int c = p.location_coordinates[static_cast<size_t>(k)];
+    r[k] = p.location_functions[static_cast<size_t>(k)].Value(c >= 0 ? q[c] : 0.0);
+  }
+  return r;
+}
+
+bool PathPointActive(const PathPoint& p, const Eigen::Ref<const Eigen::VectorXd>& q) {
+  if (p.type != PathPointType::kConditional) return true;
+  const double v = q[p.coordinate];
+  return v >= p.range_min && v <= p.range_max;
+}
+
+namespace {
+
+double Length(const std::vector<PathNode>& nodes) {
+  double L = 0;
+  for (size_t k = 1; k < nodes.size(); ++k) {
+    const PathNode &a = nodes[k - 1], &b = nodes[k];
+    if (a.wrap >= 0 && a.wrap == b.wrap) L += b.surface_length;  // over the surface
+    else L += (b.p_G - a.p_G).norm();
+  }
+  return L;
+}
+
+void RemoveWrap(std::vector<PathNode>& nodes, int wrap) {
+  nodes.erase(std::remove_if(nodes.begin(), nodes.end(), [&](const PathNode& n) { return n.wrap == wrap; }), nodes.end());
+}
+
+}  // namespace
+
+double CalcPathLength(const Model& model, const PathDescription& path, const KinematicsWorkspace& ws, const Eigen::Ref<const Eigen::VectorXd>& q,
+                      std::vector<PathNode>& nodes) {
+  nodes.clear();
+  for (size_t i = 0; i < path.points.size(); ++i) {
+    const PathPoint& p = path.points[i];
+    if (!PathPointActive(p, q)) continue;
+    PathNode n;
+    n.point = static_cast<int>(i);
+    n.p_G = ws.X_GB[static_cast<size_t>(p.body)] * PathPointLocation(p, q);
+    nodes.push_back(n);
+  }
+  const int W = static_cast<int>(path.wraps.size());
+  if (W == 0 || nodes.size() < 2) return Length(nodes);
+  std::vector<int> order(static_cast<size_t>(W));
+  for (int i = 0; i < W; ++i) order[static_cast<size_t>(i)] = i;
+  std::vector<WrapStatus> result(static_cast<size_t>(W), WrapStatus::kNoWrap);
+  const int passes = W < 2 ? 1 : 8;
+  double last = std::numeric_limits<double>::infinity();
+  const int npoints = static_cast<int>(path.points.size());
+  for (int pass = 0; pass < passes; ++pass) {
+    for (int oi = 0; oi < W; ++oi) {
+      const int wi = order[static_cast<size_t>(oi)];
+      const PathWrap& pw = path.wraps[static_cast<size_t>(wi)];
+      result[static_cast<size_t>(oi)] = WrapStatus::kNoWrap;
+      RemoveWrap(nodes, wi);
+      const WrapObject& obj = model.wrap_objects[static_cast<size_t>(pw.wrap_object)];
+      if (!obj.active) continue;
+      // The first and last active points of the wrap's range, located in the current path.
+      const int w0 = pw.range_begin < 1 ? 0 : pw.range_begin - 1, w1 = pw.range_end < 1 ? npoints - 1 : pw.range_end - 1;
+      int first = -1, last_pt = -1;
+      for (int j = w0; j <= w1 && j < npoints; ++j)
+        if (PathPointActive(path.points[static_cast<size_t>(j)], q)) {
+          first = j;
+          break;
+        }
+      for (int j = std::min(w1, npoints - 1); j >= w0; --j)
+        if (PathPointActive(path.points[static_cast<size_t>(j)], q)) {
+          last_pt = j;
+          break;
+        }
+      if (first < 0 || last_pt < 0) return Length(nodes);
+      int start = -1, end = -1;
+      for (size_t j = 0; j < nodes.size(); ++j) {
+        if (nodes[j].point == first) start = static_cast<int>(j);
+        if (nodes[j].point == last_pt) end = static_cast<int>(j);
+      }
+      if (start < 0 || end < 0) return Length(nodes);
+      const Transform X_GW = ws.X_GB[static_cast<size_t>(obj.body)] * obj.X_BW;
+      const Transform X_WG = X_GW.inverse();
+      WrapSolution best;
+      int best_after = -1;
+      double best_change = std::numeric_limits<double>::infinity();
+      for (int k = start; k < end; ++k) {
+        const PathNode &a = nodes[static_cast<size_t>(k)], &b = nodes[static_cast<size_t>(k + 1)];
+        if (a.wrap >= 0 && b.wrap >= 0 && path.wraps[static_cast<size_t>(a.wrap)].wrap_object == path.wraps[static_cast<size_t>(b.wrap)].wrap_object)
+          continue;  // the two tangent points of one surface
+        const WrapSolution s = WrapOver(obj, X_WG * a.p_G, X_WG * b.p_G);
+        result[static_cast<size_t>(oi)] = s.status;
+        if (s.status == WrapStatus::kMandatory) {
+          best = s;
+          best_after = k;
+          break;
+        }
+        if (s.status == WrapStatus::kWrapped) {
+          const Eigen::Vector3d r1 = X_GW * s.r1, r2 = X_GW * s.r2;
+          const double change = (r1 - a.p_G).norm() + s.surface_length + (b.p_G - r2).norm() - (b.p_G - a.p_G).norm();
+          if (change < best_change) {
+            best_change = change;
+            best = s;
+            best_after = k;
+          }
+        }
+      }
+      if (best_after >= 0) {
+        PathNode t1, t2;
+        t1.wrap = t2.wrap = wi;
+        t1.p_G = X_GW * best.r1;
+        t2.p_G = X_GW * best.r2;
+        t2.surface_length = best.surface_length;
+        nodes.insert(nodes.begin() + best_after + 1, {t1, t2});
+      }
+    }
+    const double L = Length(nodes);
+    if (std::abs(L - last) < 0.0005) break;
+    last = L;
+    if (pass == 0 && W > 1 && result[0] == WrapStatus::kNoWrap && result[1] == WrapStatus::kInside) {
+      std::swap(order[0], order[1]);
+      RemoveWrap(nodes, 0);
+    }
+  }
+  return Length(nodes);
+}
+
+}  // namespace msk

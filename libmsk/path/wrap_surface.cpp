@@ -1,0 +1,305 @@
+#include "msk/path/wrap_surface.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace msk {
+namespace {
+
+constexpr double kTwoPi = 2 * M_PI;
+
+double Sign(double x) { return x >= 0 ? 1.0 : -1.0; }  // OpenSim's DSIGN: zero counts as positive
+
+double Wrap2Pi(double a) {
+  a = std::fmod(a, kTwoPi);
+  return a < 0 ? a + kTwoPi : a;
+}
+
+// Around a circle of radius R at the origin of a plane, from the external points a and b: the
+// tangent point of each and the arc between them going counter-clockwise (dir = +1) or
+// clockwise (dir = −1). Returns the arc angle (0 … 2π) and the tangent points.
+double CircleWrap(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double R, int dir, Eigen::Vector2d& ta, Eigen::Vector2d& tb) {
+  const double da = a.norm(), db = b.norm();
+  const double ga = std::acos(std::clamp(R / da, -1.0, 1.0)), gb = std::acos(std::clamp(R / db, -1.0, 1.0));
+  const double aa = std::atan2(a.y(), a.x()), ab = std::atan2(b.y(), b.x());
+  // Leaving a in direction dir, the tangent point is ahead of a by ga; arriving at b, behind by gb.
+  const double t1 = aa + dir * ga, t2 = ab - dir * gb;
+  ta = R * Eigen::Vector2d(std::cos(t1), std::sin(t1));
+  tb = R * Eigen::Vector2d(std::cos(t2), std::sin(t2));
+  return Wrap2Pi(dir * (t2 - t1));
+}
+
+}  // namespace
+
+void ParseQuadrant(const std::string& q, int& axis, int& sign) {
+  axis = -1;
+  sign = 0;
+  if (q.empty() || q == "all") return;
+  std::string s = q;
+  sign = 1;
+  if (s[0] == '-' || s[0] == '+') {
+    sign = s[0] == '-' ? -1 : 1;
+    s = s.substr(1);
+  }
+  if (s == "x") axis = 0;
+  else if (s == "y") axis = 1;
+  else if (s == "z") axis = 2;
+  else throw std::invalid_argument("unknown wrap quadrant '" + q + "'");
+}
+
+WrapSolution WrapOverSphere(const Eigen::Vector3d& p1, const Eigen::Vector3d& p2, double R, int axis, int sign) {
+  WrapSolution w;
+  if (p1.norm() < R || p2.norm() < R) {
+    w.status = WrapStatus::kInside;
+    return w;
+  }
+  // The segment p(l) = p2 + l (p1 − p2) cuts the sphere when both roots lie in (0, 1).
+  const Eigen::Vector3d d = p1 - p2;
+  const double A = d.squaredNorm(), B = 2 * p2.dot(d), C = p2.squaredNorm() - R * R, disc = B * B - 4 * A * C;
+  const bool cuts = disc > 0 && [&] {
+    const double l1 = (-B + std::sqrt(disc)) / (2 * A), l2 = (-B - std::sqrt(disc)) / (2 * A);
+    return l1 > 0 && l1 < 1 && l2 > 0 && l2 < 1;
+  }();
+  if (!cuts) return w;  // spheres wrap only what cuts them (the MoBL-ARMS spheres are unconstrained)
+  // The shortest path lies in the plane through the centre and both points.
+  Eigen::Vector3d n = p1.cross(p2);
+  if (n.norm() < 1e-12 * p1.norm() * p2.norm()) return w;  // through the centre: undefined side
+  n.normalize();
+  const Eigen::Vector3d e1 = p1.normalized(), e2 = n.cross(e1);
+  const Eigen::Vector2d a(p1.dot(e1), p1.dot(e2)), b(p2.dot(e1), p2.dot(e2));
+  Eigen::Vector2d ta, tb, ua, ub;
+  const double ccw = CircleWrap(a, b, R, +1, ta, tb), cw = CircleWrap(a, b, R, -1, ua, ub);
+  int dir = ccw <= cw ? 1 : -1;
+  if (sign != 0) {  // a constrained sphere takes the side whose arc midpoint is on the allowed half
+    const Eigen::Vector2d& m1 = dir > 0 ? ta : ua;
+    const double half = (dir > 0 ? ccw : cw) / 2, ang = std::atan2(m1.y(), m1.x()) + dir * half;
+    const Eigen::Vector3d mid = R * (std::cos(ang) * e1 + std::sin(ang) * e2);
+    if (Sign(mid[axis]) != sign) dir = -dir;
+  }
+  const Eigen::Vector2d& r1 = dir > 0 ? ta : ua;
+  const Eigen::Vector2d& r2 = dir > 0 ? tb : ub;
+  w.r1 = r1.x() * e1 + r1.y() * e2;
+  w.r2 = r2.x() * e1 + r2.y() * e2;
+  w.surface_length = R * (dir > 0 ? ccw : cw);
+  w.status = WrapStatus::kMandatory;
+  return w;
+}
+
+WrapSolution WrapOverCylinder(const Eigen::Vector3d& p1, const Eigen::Vector3d& p2, double R, double length, int axis, int sign) {
+  WrapSolution w;
+  const Eigen::Vector2d a = p1.head<2>(), b = p2.head<2>();
+  if (a.norm() < R || b.norm() < R) {
+    w.status = WrapStatus::kInside;
+    return w;
+  }
+  // Closest approach of the muscle line to the cylinder's (infinite) axis, at p1 + t (p2 − p1).
+  const Eigen::Vector2d d = b - a;
+  const double dd = d.squaredNorm();
+  const double t = dd > 0 ? -a.dot(d) / dd : 0.0;
+  const Eigen::Vector3d near = p1 + t * (p2 - p1);
+  const bool cuts = near.head<2>().norm() < R && t > 0 && t < 1;
+  const bool constrained = sign != 0 && axis < 2;
+  WrapStatus status = WrapStatus::kWrapped;
+  if (!constrained) {
+    if (!cuts) return w;
+    status = WrapStatus::kMandatory;
+  } else if (Sign(p1[axis]) == sign || Sign(p2[axis]) == sign) {
+    if (cuts) status = WrapStatus::kMandatory;
+    else if (Sign(p1[axis]) != Sign(p2[axis]) && Sign(near[axis]) != sign) status = WrapStatus::kWrapped;
+    else return w;
+  }  // both points on the forbidden side: the path must go round the allowed side
+  // Tangent points and arc for either direction round the circle; unconstrained the shorter,
+  // constrained the one whose arc runs through the allowed half. (OpenSim decides with its
+  // own table and then slides the tangent points along the axis; on paths that must go the
+  // long way round it can be far from the shortest path: see docs/moment_arms.md.)
+  const double d1 = a.norm(), d2 = b.norm();
+  Eigen::Vector2d ta, tb, ua, ub;
+  const double ccw = CircleWrap(a, b, R, +1, ta, tb), cw = CircleWrap(a, b, R, -1, ua, ub);
+  int dir = ccw <= cw ? 1 : -1;
+  if (constrained) {
+    auto mid_on_allowed = [&](int dr) {
+      const Eigen::Vector2d& st = dr > 0 ? ta : ua;
+      const double half_arc = (dr > 0 ? ccw : cw) / 2, ang = std::atan2(st.y(), st.x()) + dr * half_arc;
+      const Eigen::Vector2d m(std::cos(ang), std::sin(ang));
+      return Sign(m[axis]) == sign;
+    };
+    const bool ok_ccw = mid_on_allowed(+1), ok_cw = mid_on_allowed(-1);
+    if (ok_ccw != ok_cw) dir = ok_ccw ? 1 : -1;
+  }
+  const Eigen::Vector2d r1 = dir > 0 ? ta : ua, r2 = dir > 0 ? tb : ub;
+  const double theta = dir > 0 ? ccw : cw;
+  const double arc = R * theta;
+  // Unrolled, tangent lines and helix are one straight line: planar length s, rise Δz.
+  const double s1 = std::sqrt(std::max(d1 * d1 - R * R, 0.0)), s2 = std::sqrt(std::max(d2 * d2 - R * R, 0.0));
+  const double s = s1 + arc + s2, dz = p2.z() - p1.z();
+  const double z1 = p1.z() + (s > 0 ? dz * s1 / s : 0.0), z2 = p1.z() + (s > 0 ? dz * (s1 + arc) / s : dz);
+  w.r1 = Eigen::Vector3d(r1.x(), r1.y(), z1);
+  w.r2 = Eigen::Vector3d(r2.x(), r2.y(), z2);
+  const double half = length / 2;
+  if ((w.r1.z() < -half || w.r1.z() > half) && (w.r2.z() < -half || w.r2.z() > half)) return WrapSolution{};
+  w.surface_length = std::sqrt(arc * arc + (z2 - z1) * (z2 - z1));
+  w.status = status;
+  return w;
+}
+
+namespace {
+
+// 24-point Gauss–Legendre nodes and weights on [−1, 1] (positive half; symmetric).
+const double kGlX[12] = {0.0640568928626056, 0.1911188674736163, 0.3150426796961634, 0.4337935076260451, 0.5454214713888395, 0.6480936519369756,
+                         0.7401241915785544, 0.8200019859739029, 0.8864155270044011, 0.9382745520027328, 0.9747285559713095, 0.9951872199970214};
+const double kGlW[12] = {0.1279381953467522, 0.1258374563468283, 0.1216704729278034, 0.1155056680537256, 0.1074442701159656, 0.0976186521041139,
+                         0.0861901615319533, 0.0733464814110803, 0.0592985849154368, 0.0442774388174198, 0.0285313886289337, 0.0123412297999872};
+
+struct PlanePath {
+  double length = std::numeric_limits<double>::infinity(), arc = 0;
+  Eigen::Vector3d r1, r2, mid;
+  bool valid = false;
+};
+
+// The shortest path from p1 to p2 around the ellipse cut from the ellipsoid (D = diag(1/a²…))
+// by the plane through p1 and p2 that contains the side direction w, going round on w's side.
+PlanePath AroundSection(const Eigen::Vector3d& p1, const Eigen::Vector3d& p2, const Eigen::Vector3d& D, const Eigen::Vector3d& u,
+                        const Eigen::Vector3d& w) {
+  PlanePath out;
+  const double L12 = (p2 - p1).norm();
+  // Section conic in plane coordinates (s along u, t along w from p1): Xᵀ M X + 2 gᵀ X + h = 0.
+  Eigen::Matrix2d M;
+  M << u.dot(D.cwiseProduct(u)), u.dot(D.cwiseProduct(w)), w.dot(D.cwiseProduct(u)), w.dot(D.cwiseProduct(w));
+  const Eigen::Vector2d g(u.dot(D.cwiseProduct(p1)), w.dot(D.cwiseProduct(p1)));
+  const double h = p1.dot(D.cwiseProduct(p1)) - 1;
+  const Eigen::Vector2d c = -M.ldlt().solve(g);
+  const double k = c.dot(M * c) - h;
+  if (!(k > 0)) return out;
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(M);
+  const Eigen::Matrix2d V = es.eigenvectors();
+  const Eigen::Vector2d axes(std::sqrt(k / es.eigenvalues()[0]), std::sqrt(k / es.eigenvalues()[1]));
+  auto point = [&](double th) { return Eigen::Vector2d(c + V * Eigen::Vector2d(axes[0] * std::cos(th), axes[1] * std::sin(th))); };
+  // Tangents in the ellipse's unit-circle coordinates (the affine map keeps tangency).
+  auto circle = [&](const Eigen::Vector2d& P) { return Eigen::Vector2d((V.transpose() * (P - c)).cwiseQuotient(axes)); };
+  const Eigen::Vector2d A = circle(Eigen::Vector2d(0, 0)), B = circle(Eigen::Vector2d(L12, 0));
+  if (A.norm() <= 1 || B.norm() <= 1) return out;
+  const double pa = std::atan2(A.y(), A.x()), ga = std::acos(1 / A.norm()), pb = std::atan2(B.y(), B.x()), gb = std::acos(1 / B.norm());
+  for (int dir : {+1, -1}) {
+    const double t1 = pa + dir * ga, t2 = pb - dir * gb;
+    const double span = Wrap2Pi(dir * (t2 - t1));
+    const double mid_th = t1 + dir * span / 2;
+    const Eigen::Vector2d m = point(mid_th);
+    if (!(m.y() > 0)) continue;  // the side of w
+    // Arc length ∫ |X'(θ)| dθ over the span, by Gauss–Legendre.
+    double arc = 0;
+    for (int i = 0; i < 12; ++i)
+      for (int sgn : {-1, 1}) {
+        const double th = mid_th + dir * sgn * kGlX[i] * span / 2;
+        const Eigen::Vector2d d = V * Eigen::Vector2d(-axes[0] * std::sin(th), axes[1] * std::cos(th));
+        arc += kGlW[i] * d.norm();
+      }
+    arc *= span / 2;
+    const Eigen::Vector2d T1 = point(t1), T2 = point(t2);
+    const double len = T1.norm() + arc + (Eigen::Vector2d(L12, 0) - T2).norm();
+    if (len < out.length) {
+      out.length = len;
+      out.arc = arc;
+      out.r1 = p1 + T1.x() * u + T1.y() * w;
+      out.r2 = p1 + T2.x() * u + T2.y() * w;
+      out.mid = p1 + m.x() * u + m.y() * w;
+      out.valid = true;
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+WrapSolution WrapOverEllipsoid(const Eigen::Vector3d& p1, const Eigen::Vector3d& p2, const Eigen::Vector3d& semi, int axis, int sign) {
+  WrapSolution w;
+  const Eigen::Vector3d D = semi.cwiseProduct(semi).cwiseInverse();
+  if (p1.dot(D.cwiseProduct(p1)) - 1 < -1e-4 || p2.dot(D.cwiseProduct(p2)) - 1 < -1e-4) {
+    w.status = WrapStatus::kInside;
+    return w;
+  }
+  // Only a segment that cuts the ellipsoid wraps (constrained or not).
+  const Eigen::Vector3d d = p1 - p2;
+  const double A = d.dot(D.cwiseProduct(d)), B = 2 * p2.dot(D.cwiseProduct(d)), C = p2.dot(D.cwiseProduct(p2)) - 1, disc = B * B - 4 * A * C;
+  if (!(disc > 0)) return w;
+  const double l1 = (-B + std::sqrt(disc)) / (2 * A), l2 = (-B - std::sqrt(disc)) / (2 * A);
+  if (!(l1 > 0 && l1 < 1 && l2 > 0 && l2 < 1)) return w;
+  // The shortest of the plane-section paths, over the rotation φ of the plane about p1p2.
+  const Eigen::Vector3d u = (p2 - p1).normalized();
+  Eigen::Vector3d n0 = u.unitOrthogonal(), n1 = u.cross(n0);
+  auto side = [&](double phi) { return Eigen::Vector3d(std::cos(phi) * n0 + std::sin(phi) * n1); };
+  auto allowed = [&](const PlanePath& pp) { return pp.valid && (sign == 0 || Sign(pp.mid[axis]) == sign); };
+  const int grid = 48;
+  double best_phi = 0;
+  PlanePath best;
+  for (int i = 0; i < grid; ++i) {
+    const double phi = 2 * M_PI * i / grid;
+    const PlanePath pp = AroundSection(p1, p2, D, u, side(phi));
+    if (allowed(pp) && pp.length < best.length) {
+      best = pp;
+      best_phi = phi;
+    }
+  }
+  if (!best.valid) {  // no allowed side: take the shortest regardless (a constraint cannot be met)
+    for (int i = 0; i < grid; ++i) {
+      const double phi = 2 * M_PI * i / grid;
+      const PlanePath pp = AroundSection(p1, p2, D, u, side(phi));
+      if (pp.valid && pp.length < best.length) {
+        best = pp;
+        best_phi = phi;
+      }
+    }
+    if (!best.valid) return w;
+  }
+  // Golden-section refinement inside the neighbouring grid cells.
+  double lo = best_phi - 2 * M_PI / grid, hi = best_phi + 2 * M_PI / grid;
+  const double gr = (std::sqrt(5.0) - 1) / 2;
+  auto f = [&](double phi) {
+    const PlanePath pp = AroundSection(p1, p2, D, u, side(phi));
+    return allowed(pp) || sign == 0 ? pp : PlanePath{};
+  };
+  double x1 = hi - gr * (hi - lo), x2 = lo + gr * (hi - lo);
+  PlanePath f1 = f(x1), f2 = f(x2);
+  for (int it = 0; it < 40; ++it) {
+    if (f1.length < f2.length) {
+      hi = x2;
+      x2 = x1;
+      f2 = f1;
+      x1 = hi - gr * (hi - lo);
+      f1 = f(x1);
+    } else {
+      lo = x1;
+      x1 = x2;
+      f1 = f2;
+      x2 = lo + gr * (hi - lo);
+      f2 = f(x2);
+    }
+  }
+  const PlanePath& r = f1.length < f2.length ? f1 : f2;
+  const PlanePath& use = r.length < best.length ? r : best;
+  w.r1 = use.r1;
+  w.r2 = use.r2;
+  w.surface_length = use.arc;
+  w.status = WrapStatus::kMandatory;
+  return w;
+}
+
+WrapSolution WrapOver(const WrapObject& o, const Eigen::Vector3d& p1, const Eigen::Vector3d& p2) {
+  int axis, sign;
+  ParseQuadrant(o.quadrant, axis, sign);
+  switch (o.shape) {
+    case WrapShape::kSphere:
+      return WrapOverSphere(p1, p2, o.radius, axis, sign);
+    case WrapShape::kCylinder:
+      return WrapOverCylinder(p1, p2, o.radius, o.length, axis, sign);
+    case WrapShape::kEllipsoid:
+      return WrapOverEllipsoid(p1, p2, o.dimensions, axis, sign);
+    case WrapShape::kTorus:
+      return WrapSolution{};
+  }
+  return WrapSolution{};
+}
+
+}  // namespace msk
