@@ -286,6 +286,60 @@ WrapSolution WrapOverEllipsoid(const Eigen::Vector3d& p1, const Eigen::Vector3d&
   return w;
 }
 
+WrapSolution WrapOverTorus(const Eigen::Vector3d& p1, const Eigen::Vector3d& p2, double inner, double outer, int axis, int sign) {
+  // The point of the torus's centre circle (radius `outer`, z = 0) nearest the line p1p2,
+  // searched downhill from each end point along the line (the distance has several minima),
+  // the constrained side preferred; then the segment wraps, on the side facing the hole, over
+  // the tube (radius `inner`) taken as a cylinder tangent to the circle at that point.
+  const Eigen::Vector3d dir = p2 - p1;
+  const double L = dir.norm();
+  if (!(L > 0)) return WrapSolution{};
+  const Eigen::Vector3d n = dir / L;
+  auto dist2 = [&](double u, const Eigen::Vector3d& from, const Eigen::Vector3d& dn) {
+    const Eigen::Vector3d x = from + u * dn;
+    return x.squaredNorm() + outer * outer - 2 * outer * x.head<2>().norm();
+  };
+  auto downhill = [&](const Eigen::Vector3d& from, const Eigen::Vector3d& dn) {
+    double u = 0, step = 0.05 * L, f = dist2(0, from, dn);
+    for (int it = 0; it < 200 && step > 1e-9 * L; ++it) {
+      const double fp = dist2(u + step, from, dn), fm = dist2(u - step, from, dn);
+      if (fp < f && fp <= fm) {
+        u += step;
+        f = fp;
+      } else if (fm < f) {
+        u -= step;
+        f = fm;
+      } else {
+        step *= 0.5;
+      }
+    }
+    return std::make_pair(Eigen::Vector3d(from + u * dn), f);
+  };
+  const auto [a1, f1] = downhill(p1, n);
+  const auto [a2, f2] = downhill(p2, -n);
+  const Eigen::Vector3d* best = f1 < f2 ? &a1 : &a2;
+  if (sign != 0) {
+    const bool ok1 = Sign(a1[axis]) == sign, ok2 = Sign(a2[axis]) == sign;
+    if (ok1 && ok2) best = f1 < f2 ? &a1 : &a2;
+    else if (ok1) best = &a1;
+    else if (ok2) best = &a2;
+    else return WrapSolution{};
+  }
+  const double rho = best->head<2>().norm();
+  if (!(rho > 0)) return WrapSolution{};
+  const Eigen::Vector3d c(best->x() * outer / rho, best->y() * outer / rho, 0);
+  // Cylinder frame at c: x towards the hole (−c), z along the circle's tangent, y = z × x.
+  const Eigen::Vector3d ex = -c.normalized(), ez = ex.cross(Eigen::Vector3d(0, 0, -1)).normalized(), ey = ez.cross(ex);
+  Eigen::Matrix3d R;
+  R << ex.transpose(), ey.transpose(), ez.transpose();  // torus → cylinder
+  WrapSolution s = WrapOverCylinder(R * (p1 - c), R * (p2 - c), inner, 10.0, 0, +1);
+  if (s.status != WrapStatus::kMandatory && s.status != WrapStatus::kWrapped) return WrapSolution{};
+  s.r1 = R.transpose() * s.r1 + c;
+  s.r2 = R.transpose() * s.r2 + c;
+  s.status = WrapStatus::kWrapped;  // a torus competes on the length it adds, like a constrained wrap
+  return s;
+}
+
 WrapSolution WrapOver(const WrapObject& o, const Eigen::Vector3d& p1, const Eigen::Vector3d& p2) {
   int axis, sign;
   ParseQuadrant(o.quadrant, axis, sign);
@@ -297,7 +351,7 @@ WrapSolution WrapOver(const WrapObject& o, const Eigen::Vector3d& p1, const Eige
     case WrapShape::kEllipsoid:
       return WrapOverEllipsoid(p1, p2, o.dimensions, axis, sign);
     case WrapShape::kTorus:
-      return WrapSolution{};
+      return WrapOverTorus(p1, p2, o.inner_radius, o.outer_radius, axis, sign);
   }
   return WrapSolution{};
 }

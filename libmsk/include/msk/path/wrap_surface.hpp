@@ -28,6 +28,7 @@ void ParseQuadrant(const std::string& quadrant, int& axis, int& sign);
 WrapSolution WrapOverSphere(const Eigen::Vector3d& p1, const Eigen::Vector3d& p2, double radius, int axis, int sign);
 WrapSolution WrapOverCylinder(const Eigen::Vector3d& p1, const Eigen::Vector3d& p2, double radius, double length, int axis, int sign);
 WrapSolution WrapOverEllipsoid(const Eigen::Vector3d& p1, const Eigen::Vector3d& p2, const Eigen::Vector3d& semi_axes, int axis, int sign);
+WrapSolution WrapOverTorus(const Eigen::Vector3d& p1, const Eigen::Vector3d& p2, double inner_radius, double outer_radius, int axis, int sign);
 
 /// Dispatch on the object's shape (points in the object's frame).
 WrapSolution WrapOver(const WrapObject& object, const Eigen::Vector3d& p1, const Eigen::Vector3d& p2);
