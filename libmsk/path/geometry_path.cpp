@@ -42,8 +42,9 @@ void RemoveWrap(std::vector<PathNode>& nodes, int wrap) {
 
 }  // namespace
 
-double CalcPathLength(const Model& model, const PathDescription& path, const KinematicsWorkspace& ws, const Eigen::Ref<const Eigen::VectorXd>& q,
-                      std::vector<PathNode>& nodes) {
+double CalcPathLength(const Model& model, const PathDescription& path, const KinematicsWorkspace& ws, const Eigen::Ref<const Eigen::VectorXd>& q_bodies,
+                      std::vector<PathNode>& nodes, const Eigen::VectorXd* q_points, std::vector<WrapHint>* hints, bool local) {
+  const Eigen::Ref<const Eigen::VectorXd> q = q_points ? Eigen::Ref<const Eigen::VectorXd>(*q_points) : q_bodies;
   nodes.clear();
   for (size_t i = 0; i < path.points.size(); ++i) {
     const PathPoint& p = path.points[i];
@@ -55,6 +56,8 @@ double CalcPathLength(const Model& model, const PathDescription& path, const Kin
   }
   const int W = static_cast<int>(path.wraps.size());
   if (W == 0 || nodes.size() < 2) return Length(nodes);
+  const size_t slots = static_cast<size_t>(W) * (path.points.size() + 2 * static_cast<size_t>(W));
+  if (hints && hints->size() < slots) hints->resize(slots);
   std::vector<int> order(static_cast<size_t>(W));
   for (int i = 0; i < W; ++i) order[static_cast<size_t>(i)] = i;
   std::vector<WrapStatus> result(static_cast<size_t>(W), WrapStatus::kNoWrap);
@@ -98,7 +101,8 @@ double CalcPathLength(const Model& model, const PathDescription& path, const Kin
         const PathNode &a = nodes[static_cast<size_t>(k)], &b = nodes[static_cast<size_t>(k + 1)];
         if (a.wrap >= 0 && b.wrap >= 0 && path.wraps[static_cast<size_t>(a.wrap)].wrap_object == path.wraps[static_cast<size_t>(b.wrap)].wrap_object)
           continue;  // the two tangent points of one surface
-        const WrapSolution s = WrapOver(obj, X_WG * a.p_G, X_WG * b.p_G);
+        WrapHint* hint = hints ? &(*hints)[static_cast<size_t>(wi) * (path.points.size() + 2 * static_cast<size_t>(W)) + static_cast<size_t>(k)] : nullptr;
+        const WrapSolution s = WrapOver(obj, X_WG * a.p_G, X_WG * b.p_G, hint, local);
         result[static_cast<size_t>(oi)] = s.status;
         if (s.status == WrapStatus::kMandatory) {
           best = s;

@@ -147,11 +147,10 @@ WrapSolution WrapOverCylinder(const Eigen::Vector3d& p1, const Eigen::Vector3d& 
 
 namespace {
 
-// 24-point Gauss–Legendre nodes and weights on [−1, 1] (positive half; symmetric).
-const double kGlX[12] = {0.0640568928626056, 0.1911188674736163, 0.3150426796961634, 0.4337935076260451, 0.5454214713888395, 0.6480936519369756,
-                         0.7401241915785544, 0.8200019859739029, 0.8864155270044011, 0.9382745520027328, 0.9747285559713095, 0.9951872199970214};
-const double kGlW[12] = {0.1279381953467522, 0.1258374563468283, 0.1216704729278034, 0.1155056680537256, 0.1074442701159656, 0.0976186521041139,
-                         0.0861901615319533, 0.0733464814110803, 0.0592985849154368, 0.0442774388174198, 0.0285313886289337, 0.0123412297999872};
+// 12-point Gauss–Legendre nodes and weights on [−1, 1] (positive half; symmetric): the
+// section arcs are smooth, and 12 points give their length to ~1e-10 relative.
+const double kGlX[6] = {0.1252334085114689, 0.3678314989981802, 0.5873179542866175, 0.7699026741943047, 0.9041172563704749, 0.9815606342467192};
+const double kGlW[6] = {0.2491470458134028, 0.2334925365383548, 0.2031674267230659, 0.1600783285433462, 0.1069393259953184, 0.0471753363865118};
 
 struct PlanePath {
   double length = std::numeric_limits<double>::infinity(), arc = 0;
@@ -190,7 +189,7 @@ PlanePath AroundSection(const Eigen::Vector3d& p1, const Eigen::Vector3d& p2, co
     if (!(m.y() > 0)) continue;  // the side of w
     // Arc length ∫ |X'(θ)| dθ over the span, by Gauss–Legendre.
     double arc = 0;
-    for (int i = 0; i < 12; ++i)
+    for (int i = 0; i < 6; ++i)
       for (int sgn : {-1, 1}) {
         const double th = mid_th + dir * sgn * kGlX[i] * span / 2;
         const Eigen::Vector2d d = V * Eigen::Vector2d(-axes[0] * std::sin(th), axes[1] * std::cos(th));
@@ -213,7 +212,8 @@ PlanePath AroundSection(const Eigen::Vector3d& p1, const Eigen::Vector3d& p2, co
 
 }  // namespace
 
-WrapSolution WrapOverEllipsoid(const Eigen::Vector3d& p1, const Eigen::Vector3d& p2, const Eigen::Vector3d& semi, int axis, int sign) {
+WrapSolution WrapOverEllipsoid(const Eigen::Vector3d& p1, const Eigen::Vector3d& p2, const Eigen::Vector3d& semi, int axis, int sign, WrapHint* hint,
+                               bool local) {
   WrapSolution w;
   const Eigen::Vector3d D = semi.cwiseProduct(semi).cwiseInverse();
   if (p1.dot(D.cwiseProduct(p1)) - 1 < -1e-4 || p2.dot(D.cwiseProduct(p2)) - 1 < -1e-4) {
@@ -234,12 +234,18 @@ WrapSolution WrapOverEllipsoid(const Eigen::Vector3d& p1, const Eigen::Vector3d&
   const int grid = 48;
   double best_phi = 0;
   PlanePath best;
-  for (int i = 0; i < grid; ++i) {
-    const double phi = 2 * M_PI * i / grid;
-    const PlanePath pp = AroundSection(p1, p2, D, u, side(phi));
-    if (allowed(pp) && pp.length < best.length) {
-      best = pp;
-      best_phi = phi;
+  const bool use_hint = local && hint && hint->valid;
+  if (use_hint) {
+    best_phi = hint->phi;
+    best = AroundSection(p1, p2, D, u, side(best_phi));
+  } else {
+    for (int i = 0; i < grid; ++i) {
+      const double phi = 2 * M_PI * i / grid;
+      const PlanePath pp = AroundSection(p1, p2, D, u, side(phi));
+      if (allowed(pp) && pp.length < best.length) {
+        best = pp;
+        best_phi = phi;
+      }
     }
   }
   if (!best.valid) {  // no allowed side: take the shortest regardless (a constraint cannot be met)
@@ -254,7 +260,8 @@ WrapSolution WrapOverEllipsoid(const Eigen::Vector3d& p1, const Eigen::Vector3d&
     if (!best.valid) return w;
   }
   // Golden-section refinement inside the neighbouring grid cells.
-  double lo = best_phi - 2 * M_PI / grid, hi = best_phi + 2 * M_PI / grid;
+  const double cell = use_hint ? 0.02 : 2 * M_PI / grid;
+  double lo = best_phi - cell, hi = best_phi + cell;
   const double gr = (std::sqrt(5.0) - 1) / 2;
   auto f = [&](double phi) {
     const PlanePath pp = AroundSection(p1, p2, D, u, side(phi));
@@ -262,7 +269,7 @@ WrapSolution WrapOverEllipsoid(const Eigen::Vector3d& p1, const Eigen::Vector3d&
   };
   double x1 = hi - gr * (hi - lo), x2 = lo + gr * (hi - lo);
   PlanePath f1 = f(x1), f2 = f(x2);
-  for (int it = 0; it < 40; ++it) {
+  for (int it = 0; it < (use_hint ? 16 : 36); ++it) {
     if (f1.length < f2.length) {
       hi = x2;
       x2 = x1;
@@ -279,6 +286,10 @@ WrapSolution WrapOverEllipsoid(const Eigen::Vector3d& p1, const Eigen::Vector3d&
   }
   const PlanePath& r = f1.length < f2.length ? f1 : f2;
   const PlanePath& use = r.length < best.length ? r : best;
+  if (hint) {
+    hint->phi = r.length < best.length ? (f1.length < f2.length ? x1 : x2) : best_phi;
+    hint->valid = true;
+  }
   w.r1 = use.r1;
   w.r2 = use.r2;
   w.surface_length = use.arc;
@@ -340,7 +351,7 @@ WrapSolution WrapOverTorus(const Eigen::Vector3d& p1, const Eigen::Vector3d& p2,
   return s;
 }
 
-WrapSolution WrapOver(const WrapObject& o, const Eigen::Vector3d& p1, const Eigen::Vector3d& p2) {
+WrapSolution WrapOver(const WrapObject& o, const Eigen::Vector3d& p1, const Eigen::Vector3d& p2, WrapHint* hint, bool local) {
   int axis, sign;
   ParseQuadrant(o.quadrant, axis, sign);
   switch (o.shape) {
@@ -349,7 +360,7 @@ WrapSolution WrapOver(const WrapObject& o, const Eigen::Vector3d& p1, const Eige
     case WrapShape::kCylinder:
       return WrapOverCylinder(p1, p2, o.radius, o.length, axis, sign);
     case WrapShape::kEllipsoid:
-      return WrapOverEllipsoid(p1, p2, o.dimensions, axis, sign);
+      return WrapOverEllipsoid(p1, p2, o.dimensions, axis, sign, hint, local);
     case WrapShape::kTorus:
       return WrapOverTorus(p1, p2, o.inner_radius, o.outer_radius, axis, sign);
   }

@@ -14,6 +14,7 @@
 
 #include "msk/model/kinematics.hpp"
 #include "msk/model/model.hpp"
+#include "msk/path/wrap_surface.hpp"
 
 namespace msk {
 
@@ -25,8 +26,14 @@ struct PathNode {
 };
 
 /// Nodes of the path at pose q after CalcBodyPoses(q) into ws. `nodes` is reused (cleared).
+/// `q_points`, if given, places moving path points (and decides conditional ones) at other
+/// coordinates than the bodies — how a moment arm that treats every point as fixed to its body
+/// (OpenSim's computeMomentArm) can be reproduced for comparison.
+/// `hints` (one per wrap and segment start, resized as needed) carry search state between
+/// calls; with `local` only near the stored solutions (see WrapHint).
 double CalcPathLength(const Model& model, const PathDescription& path, const KinematicsWorkspace& ws, const Eigen::Ref<const Eigen::VectorXd>& q,
-                      std::vector<PathNode>& nodes);
+                      std::vector<PathNode>& nodes, const Eigen::VectorXd* q_points = nullptr, std::vector<WrapHint>* hints = nullptr,
+                      bool local = false);
 
 /// Location of a path point in its body at q (moving points follow their functions).
 Eigen::Vector3d PathPointLocation(const PathPoint& point, const Eigen::Ref<const Eigen::VectorXd>& q);

@@ -7,6 +7,7 @@
 /// differences (h = 1e-6 rad or m) of the path length — the definition static optimisation needs.
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <vector>
 
 #include "msk/model/kinematics.hpp"
@@ -21,13 +22,17 @@ struct PathWorkspace {
   KinematicsWorkspace kinematics;
   std::vector<PathNode> nodes;
   Eigen::VectorXd q;
+  std::vector<std::vector<WrapHint>> hints;  ///< per path (by position in the list)
+  std::vector<std::uint64_t> topology;        ///< per path: which points and wraps the last evaluation used
 };
 
 /// Lengths of the given paths at q (couplers applied to q first). out: one per path.
 void CalcPathLengths(const Model& model, const std::vector<const PathDescription*>& paths, const Eigen::Ref<const Eigen::VectorXd>& q,
-                     PathWorkspace& ws, Eigen::Ref<Eigen::VectorXd> out);
+                     PathWorkspace& ws, Eigen::Ref<Eigen::VectorXd> out, bool local = false);
 
-/// Moment arms (paths x coordinates) about `coordinates` (independent ones) at q.
+/// Moment arms (paths x coordinates) about `coordinates` (independent ones) at q. Where a
+/// conditional point or a wrap switches within ±h the path changes topology and its length
+/// jumps; the difference is then taken one-sided, on the side that keeps the pose's topology.
 void CalcMomentArms(const Model& model, const std::vector<const PathDescription*>& paths, const Eigen::Ref<const Eigen::VectorXd>& q,
                     const std::vector<int>& coordinates, PathWorkspace& ws, Eigen::Ref<Eigen::MatrixXd> out, double h = 1e-6);
 

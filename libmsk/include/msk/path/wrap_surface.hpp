@@ -27,10 +27,19 @@ void ParseQuadrant(const std::string& quadrant, int& axis, int& sign);
 
 WrapSolution WrapOverSphere(const Eigen::Vector3d& p1, const Eigen::Vector3d& p2, double radius, int axis, int sign);
 WrapSolution WrapOverCylinder(const Eigen::Vector3d& p1, const Eigen::Vector3d& p2, double radius, double length, int axis, int sign);
-WrapSolution WrapOverEllipsoid(const Eigen::Vector3d& p1, const Eigen::Vector3d& p2, const Eigen::Vector3d& semi_axes, int axis, int sign);
+/// A search hint carried from one evaluation to the next (the ellipsoid's plane angle): with
+/// `local` set only the neighbourhood of the last solution is searched (for the small steps of
+/// moment-arm differences), else the whole circle, and the result is stored back.
+struct WrapHint {
+  double phi = 0;
+  bool valid = false;
+};
+
+WrapSolution WrapOverEllipsoid(const Eigen::Vector3d& p1, const Eigen::Vector3d& p2, const Eigen::Vector3d& semi_axes, int axis, int sign,
+                               WrapHint* hint = nullptr, bool local = false);
 WrapSolution WrapOverTorus(const Eigen::Vector3d& p1, const Eigen::Vector3d& p2, double inner_radius, double outer_radius, int axis, int sign);
 
 /// Dispatch on the object's shape (points in the object's frame).
-WrapSolution WrapOver(const WrapObject& object, const Eigen::Vector3d& p1, const Eigen::Vector3d& p2);
+WrapSolution WrapOver(const WrapObject& object, const Eigen::Vector3d& p1, const Eigen::Vector3d& p2, WrapHint* hint = nullptr, bool local = false);
 
 }  // namespace msk
