@@ -8,6 +8,7 @@
 #include "msk/id/inverse_dynamics.hpp"
 #include "msk/ik/marker_ik.hpp"
 #include "msk/io/osim_file.hpp"
+#include "msk/path/moment_arm.hpp"
 
 namespace {
 const std::string kMobl = std::string(MSK_SOURCE_DIR) + "/models/mobl_arms/MOBL_ARMS_41.osim";
@@ -68,6 +69,27 @@ void BM_InverseDynamicsFrame(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_InverseDynamicsFrame)->Unit(benchmark::kMicrosecond);
+
+// All 50 MTU lengths and the 50 x 7 moment-arm matrix at one pose (OpenSim 4.6: ~105 ms per pose
+// with computeMomentArm, 3.8 ms for the lengths alone; TIMINGS.md).
+void BM_LengthsAndMomentArmsPerPose(benchmark::State& state) {
+  const msk::Model model = msk::ReadOsim(kMobl);
+  std::vector<const msk::PathDescription*> paths;
+  for (const auto& m : model.muscles) paths.push_back(&m.path);
+  std::vector<int> coords;
+  for (const char* n : {"elv_angle", "shoulder_elv", "shoulder_rot", "elbow_flexion", "pro_sup", "deviation", "flexion"}) coords.push_back(model.GetCoordinate(n));
+  msk::PathWorkspace ws(model);
+  Eigen::VectorXd L(50);
+  Eigen::MatrixXd R(50, 7);
+  int f = 0;
+  for (auto _ : state) {
+    const Eigen::VectorXd q = Pose(model, 0.01 * (f++ % 200));
+    msk::CalcPathLengths(model, paths, q, ws, L);
+    msk::CalcMomentArms(model, paths, q, coords, ws, R);
+    benchmark::DoNotOptimize(R.data());
+  }
+}
+BENCHMARK(BM_LengthsAndMomentArmsPerPose)->Unit(benchmark::kMillisecond);
 }  // namespace
 
 BENCHMARK_MAIN();
