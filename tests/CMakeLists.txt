@@ -12,6 +12,16 @@ target_compile_definitions(msk_test_main PUBLIC
   MSK_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MSK_SHARED_DIR="${MSK_SHARED_DIR}"
   MSK_BINARY_DIR="${PROJECT_BINARY_DIR}")
 
+# catch_discover_tests splits test names at ';' (CMake lists): such a test would be registered
+# as two names that match nothing and "pass" without running. Refuse them.
+file(GLOB_RECURSE all_test_sources ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+foreach(src ${all_test_sources})
+  file(STRINGS ${src} bad REGEX "TEST_CASE\\(\"[^\"]*;")
+  if(bad)
+    message(FATAL_ERROR "${src}: a TEST_CASE name contains ';', which CTest would split: ${bad}")
+  endif()
+endforeach()
+
 # One test executable per library module folder: tests/<lib>/<module>/*_test.cpp.
 file(GLOB MSK_TEST_MODULES LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/msk/* ${CMAKE_CURRENT_SOURCE_DIR}/phri/*)
 foreach(dir ${MSK_TEST_MODULES})

@@ -28,7 +28,7 @@ Data Synthetic(int n, unsigned seed) {
 
 }  // namespace
 
-TEST_CASE("regression: OLS equals the normal equations; the slope's t-test equals Pearson's") {
+TEST_CASE("regression: OLS equals the normal equations, the slope's t-test equals Pearson's") {
   const Data d = Synthetic(60, 1);
   const std::vector<msk::Term> terms{{}, {0}, {2}, {0, 2}};
   const msk::LinearModel m = msk::FitLinearModel(d.X, d.y, terms);

@@ -61,7 +61,7 @@ TEST_CASE("id: MoBL-ARMS with the hand load equals OpenSim's ID_exclude_muscles 
   CHECK(worst_fraction < 1e-4);  // OpenSim's file has 8 decimals: we agree to its print precision
 }
 
-TEST_CASE("id: without the model's forces it equals OpenSim's ID_exclude_all_model_forces; the limit forces matter") {
+TEST_CASE("id: without the model's forces it equals OpenSim's ID_exclude_all_model_forces, the limit forces matter") {
   const msk::Model model = msk::ReadOsim(test::ProjectPath("models/mobl_arms/MOBL_ARMS_41.osim"));
   const std::string R = test::SharedPath("reference/opensim-4.6/mobl");
   const msk::ExternalLoads spec = msk::ReadExternalLoads(R + "/inputs/hand_load_ExternalLoads.xml");

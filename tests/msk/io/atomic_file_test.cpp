@@ -22,7 +22,7 @@ TEST_CASE("atomic write: a failing writer leaves neither the file nor a temporar
   CHECK(n == 1);
 }
 
-TEST_CASE("atomic write: success replaces the file; a missing folder is an error naming the file") {
+TEST_CASE("atomic write: success replaces the file, a missing folder is an error naming the file") {
   const std::string dir = test::ScratchDir("atomic_ok");
   msk::WriteFileAtomically(dir + "/a.txt", [](std::ostream& out) { out << "new"; });
   CHECK(test::ReadText(dir + "/a.txt") == "new");

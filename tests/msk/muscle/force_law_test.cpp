@@ -5,7 +5,7 @@
 #include "msk/io/osim_file.hpp"
 #include "support/paths.hpp"
 
-TEST_CASE("force laws: ideal is a·F0; the force-length-velocity bound follows a rigid tendon") {
+TEST_CASE("force laws: ideal is a·F0, the force-length-velocity bound follows a rigid tendon") {
   const msk::Model model = msk::ReadOsim(test::ProjectPath("models/mobl_arms/MOBL_ARMS_41.osim"));
   for (const auto& d : model.muscles) {
     if (d.name != "DELT2" && d.name != "ECRL" && d.name != "BIClong") continue;

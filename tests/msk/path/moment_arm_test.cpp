@@ -129,7 +129,7 @@ TEST_CASE("paths: lengths and moment arms against OpenSim 4.6 on 200 poses x 50 
   CHECK(maok >= 0.97 * man);
 }
 
-TEST_CASE("paths: moment arms are -dL/dq — step-size independent where the path is smooth; DELT3 always finite") {
+TEST_CASE("paths: moment arms are -dL/dq — step-size independent where the path is smooth, DELT3 always finite") {
   const msk::Model& m = Mobl();
   const auto& ref = Reference();
   msk::PathWorkspace ws(m);

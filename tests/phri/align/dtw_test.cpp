@@ -3,7 +3,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-TEST_CASE("dtw: identical sequences align on the diagonal at distance 0; a slowed copy warps onto it") {
+TEST_CASE("dtw: identical sequences align on the diagonal at distance 0, a slowed copy warps onto it") {
   const int n = 50;
   Eigen::MatrixXd a(n, 2), slow(2 * n, 2);
   for (int i = 0; i < n; ++i) a.row(i) << std::sin(0.1 * i), std::cos(0.07 * i);

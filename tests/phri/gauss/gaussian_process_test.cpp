@@ -79,7 +79,7 @@ TEST_CASE("gp classification: one-vs-rest Laplace probabilities equal scikit-lea
   CHECK(correct >= 54);  // of 60, on overlapping clusters
 }
 
-TEST_CASE("committee machine: one member is the plain GP; several stay within their members' uncertainty") {
+TEST_CASE("committee machine: one member is the plain GP, several stay within their members' uncertainty") {
   const msk::CsvTable train = Fixture("gpr_train.csv");
   const Eigen::MatrixXd X = train.values.col(0);
   const Eigen::VectorXd y = train.values.col(1);
