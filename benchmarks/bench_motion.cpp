@@ -84,8 +84,7 @@ void BM_LengthsAndMomentArmsPerPose(benchmark::State& state) {
   int f = 0;
   for (auto _ : state) {
     const Eigen::VectorXd q = Pose(model, 0.01 * (f++ % 200));
-    msk::CalcPathLengths(model, paths, q, ws, L);
-    msk::CalcMomentArms(model, paths, q, coords, ws, R);
+    msk::CalcLengthsAndMomentArms(model, paths, q, coords, ws, L, R);
     benchmark::DoNotOptimize(R.data());
   }
 }

@@ -53,8 +53,7 @@ int main(int argc, char** argv) {
     cli::Progress progress(tool.show_progress(), "msk-ma", frames);
     const auto start = std::chrono::steady_clock::now();
     for (int f = 0; f < frames; ++f) {
-      msk::CalcPathLengths(model, paths, Q.col(f), ws, L);
-      msk::CalcMomentArms(model, paths, Q.col(f), coords, ws, R);
+      msk::CalcLengthsAndMomentArms(model, paths, Q.col(f), coords, ws, L, R);
       lengths.row(f) = L.transpose();
       for (int c = 0; c < nc; ++c) arms[static_cast<size_t>(c)].row(f) = R.col(c).transpose();
       progress.Update(f + 1);

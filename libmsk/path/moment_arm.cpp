@@ -15,7 +15,64 @@ std::uint64_t Topology(const std::vector<PathNode>& nodes) {
   return h;
 }
 
+// Lengths (and topologies) of the paths flagged in `which` at q, which already has its couplers applied.
+void LengthsAt(const Model& model, const std::vector<const PathDescription*>& paths, const std::vector<char>& which,
+               const Eigen::VectorXd& q, PathWorkspace& ws, Eigen::VectorXd& out, std::vector<std::uint64_t>& topology) {
+  CalcBodyPoses(model, ws.kinematics, q);
+  for (size_t m = 0; m < paths.size(); ++m) {
+    if (!which[m]) continue;
+    out[static_cast<Eigen::Index>(m)] = CalcPathLength(model, *paths[m], ws.kinematics, q, ws.nodes, nullptr, &ws.hints[m], true);
+    topology[m] = Topology(ws.nodes);
+  }
+}
+
 }  // namespace
+
+std::vector<int> CoordinateMovesBodies(const Model& model, int coordinate) {
+  // The coordinate and every coordinate a coupler derives from it, transitively.
+  std::vector<char> driven(static_cast<size_t>(model.num_coordinates()), 0);
+  driven[static_cast<size_t>(coordinate)] = 1;
+  for (int pass = 0; pass < model.num_coordinates(); ++pass) {
+    bool grew = false;
+    for (const CouplerConstraint& c : model.couplers)
+      if (driven[static_cast<size_t>(c.independent)] && !driven[static_cast<size_t>(c.dependent)]) driven[static_cast<size_t>(c.dependent)] = grew = true;
+    if (!grew) break;
+  }
+  // Bodies that move rigidly together share a tag: the deepest joint on their way to ground that
+  // the coordinate drives (+1, 0 for none). Joints are ordered parent before child.
+  std::vector<int> moves(static_cast<size_t>(model.num_bodies()), 0);
+  for (size_t k = 0; k < model.joints.size(); ++k) {
+    const Joint& j = model.joints[k];
+    bool d = false;
+    for (const TransformAxis& a : j.axes) d = d || (a.coordinate >= 0 && driven[static_cast<size_t>(a.coordinate)]);
+    for (int c : j.coordinates) d = d || driven[static_cast<size_t>(c)];
+    moves[static_cast<size_t>(j.child_body)] = d ? static_cast<int>(k) + 1 : moves[static_cast<size_t>(j.parent_body)];
+  }
+  // Bodies keep their tag; coordinates are marked after them so that callers can test both.
+  moves.insert(moves.end(), driven.begin(), driven.end());
+  return moves;
+}
+
+bool PathDependsOn(const Model& model, const PathDescription& path, const std::vector<int>& moves) {
+  const size_t nb = static_cast<size_t>(model.num_bodies());
+  auto driven = [&](int c) { return c >= 0 && moves[nb + static_cast<size_t>(c)]; };
+  int seen = -1;  // the tag of the first element; any other tag means relative motion
+  auto body = [&](int b) {
+    const int f = moves[static_cast<size_t>(b)];
+    if (seen < 0) seen = f;
+    return f != seen;
+  };
+  for (const PathPoint& p : path.points) {
+    if (p.type == PathPointType::kConditional && driven(p.coordinate)) return true;
+    if (p.type == PathPointType::kMoving)
+      for (int c : p.location_coordinates)
+        if (driven(c)) return true;
+    if (body(p.body)) return true;
+  }
+  for (const PathWrap& w : path.wraps)
+    if (body(model.wrap_objects[static_cast<size_t>(w.wrap_object)].body)) return true;
+  return false;
+}
 
 void CalcPathLengths(const Model& model, const std::vector<const PathDescription*>& paths, const Eigen::Ref<const Eigen::VectorXd>& q,
                      PathWorkspace& ws, Eigen::Ref<Eigen::VectorXd> out, bool local) {
@@ -32,22 +89,41 @@ void CalcPathLengths(const Model& model, const std::vector<const PathDescription
 
 void CalcMomentArms(const Model& model, const std::vector<const PathDescription*>& paths, const Eigen::Ref<const Eigen::VectorXd>& q,
                     const std::vector<int>& coordinates, PathWorkspace& ws, Eigen::Ref<Eigen::MatrixXd> out, double h) {
+  Eigen::VectorXd lengths(static_cast<Eigen::Index>(paths.size()));
+  CalcLengthsAndMomentArms(model, paths, q, coordinates, ws, lengths, out, h);
+}
+
+void CalcLengthsAndMomentArms(const Model& model, const std::vector<const PathDescription*>& paths, const Eigen::Ref<const Eigen::VectorXd>& q,
+                              const std::vector<int>& coordinates, PathWorkspace& ws, Eigen::Ref<Eigen::VectorXd> base,
+                              Eigen::Ref<Eigen::MatrixXd> out, double h) {
   const Eigen::Index m = static_cast<Eigen::Index>(paths.size());
-  Eigen::VectorXd base(m), plus(m), minus(m);
-  Eigen::VectorXd qq = q;
+  Eigen::VectorXd plus(m), minus(m);
   CalcPathLengths(model, paths, q, ws, base);  // a full search at the pose; the steps then search near it
   const std::vector<std::uint64_t> topo = ws.topology;
+  std::vector<std::uint64_t> tp(topo), tm(topo);
+  std::vector<char> which(paths.size());
+  Eigen::VectorXd qq;
   for (size_t c = 0; c < coordinates.size(); ++c) {
     const int i = coordinates[c];
+    // A path whose every point and surface moves rigidly with the coordinate (or none does)
+    // keeps its length: its moment arm is exactly zero and its lengths need no evaluation.
+    const std::vector<int> moves = CoordinateMovesBodies(model, i);
+    for (size_t k = 0; k < paths.size(); ++k) which[k] = PathDependsOn(model, *paths[k], moves);
     qq = q;
     qq[i] += h;
-    CalcPathLengths(model, paths, qq, ws, plus, true);
-    const std::vector<std::uint64_t> tp = ws.topology;
-    qq[i] = q[i] - h;
-    CalcPathLengths(model, paths, qq, ws, minus, true);
+    ApplyCouplers(model, qq);
+    LengthsAt(model, paths, which, qq, ws, plus, tp);
+    qq = q;
+    qq[i] -= h;
+    ApplyCouplers(model, qq);
+    LengthsAt(model, paths, which, qq, ws, minus, tm);
     for (Eigen::Index k = 0; k < m; ++k) {
       const size_t u = static_cast<size_t>(k);
-      const bool same_plus = tp[u] == topo[u], same_minus = ws.topology[u] == topo[u];
+      if (!which[u]) {
+        out(k, static_cast<Eigen::Index>(c)) = 0.0;
+        continue;
+      }
+      const bool same_plus = tp[u] == topo[u], same_minus = tm[u] == topo[u];
       const double dp = (plus[k] - base[k]) / h, dm = (base[k] - minus[k]) / h;
       double d;  // dL/dq
       if (same_plus != same_minus) d = same_plus ? dp : dm;

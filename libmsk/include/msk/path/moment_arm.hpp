@@ -26,6 +26,17 @@ struct PathWorkspace {
   std::vector<std::uint64_t> topology;        ///< per path: which points and wraps the last evaluation used
 };
 
+/// How a coordinate moves the bodies, directly or through the couplers that derive other
+/// coordinates from it: entries [0, num_bodies) tag each body with the deepest joint on its way
+/// to ground that the coordinate drives (joint index + 1, 0 for none), so bodies with equal tags
+/// move rigidly together; the num_coordinates entries after them flag the coordinate and its
+/// (transitively) dependent coordinates.
+std::vector<int> CoordinateMovesBodies(const Model& model, int coordinate);
+/// Whether the path's length can change with that coordinate: its points and surfaces are not
+/// all on bodies with one tag, or a moving/conditional point follows the coordinate. Otherwise
+/// the whole path moves rigidly (or not at all) and its moment arm is exactly zero.
+bool PathDependsOn(const Model& model, const PathDescription& path, const std::vector<int>& moves);
+
 /// Lengths of the given paths at q (couplers applied to q first). out: one per path.
 void CalcPathLengths(const Model& model, const std::vector<const PathDescription*>& paths, const Eigen::Ref<const Eigen::VectorXd>& q,
                      PathWorkspace& ws, Eigen::Ref<Eigen::VectorXd> out, bool local = false);
@@ -35,5 +46,11 @@ void CalcPathLengths(const Model& model, const std::vector<const PathDescription
 /// jumps; the difference is then taken one-sided, on the side that keeps the pose's topology.
 void CalcMomentArms(const Model& model, const std::vector<const PathDescription*>& paths, const Eigen::Ref<const Eigen::VectorXd>& q,
                     const std::vector<int>& coordinates, PathWorkspace& ws, Eigen::Ref<Eigen::MatrixXd> out, double h = 1e-6);
+
+/// Both at once (the lengths at q come with the moment arms): what a frame of static
+/// optimisation or a muscle analysis needs.
+void CalcLengthsAndMomentArms(const Model& model, const std::vector<const PathDescription*>& paths, const Eigen::Ref<const Eigen::VectorXd>& q,
+                              const std::vector<int>& coordinates, PathWorkspace& ws, Eigen::Ref<Eigen::VectorXd> lengths,
+                              Eigen::Ref<Eigen::MatrixXd> out, double h = 1e-6);
 
 }  // namespace msk
