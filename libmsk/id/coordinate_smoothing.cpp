@@ -126,12 +126,15 @@ Eigen::VectorXd OddPad(const Eigen::Ref<const Eigen::VectorXd>& x, int pad) {
   return s;
 }
 
-SmoothedCoordinates SmoothCoordinates(const Eigen::Ref<const Eigen::VectorXd>& t, const Eigen::Ref<const Eigen::MatrixXd>& q, double cutoff) {
+SmoothedCoordinates SmoothCoordinates(const Eigen::Ref<const Eigen::VectorXd>& t, const Eigen::Ref<const Eigen::MatrixXd>& q, double cutoff,
+                                      AccelerationSource source) {
   const Eigen::Index n = t.size();
   SmoothedCoordinates out;
+  Eigen::MatrixXd unused;
   if (cutoff <= 0) {
     out.q = q;
     QuinticSplineDerivatives(t, q, out.u, out.udot);
+    if (source == AccelerationSource::kSpeedSpline) QuinticSplineDerivatives(t, out.u, out.udot, unused);
     return out;
   }
   const double dt = (t[n - 1] - t[0]) / static_cast<double>(n - 1);
@@ -144,6 +147,10 @@ SmoothedCoordinates SmoothCoordinates(const Eigen::Ref<const Eigen::VectorXd>& t
   for (Eigen::Index c = 0; c < q.cols(); ++c) filtered.col(c) = OpenSimLowpassIir(OddPad(q.col(c), pad), dt, cutoff);
   Eigen::MatrixXd du, ddu;
   QuinticSplineDerivatives(tp, filtered, du, ddu);
+  if (source == AccelerationSource::kSpeedSpline) {
+    const Eigen::MatrixXd speeds = du;
+    QuinticSplineDerivatives(tp, speeds, ddu, unused);
+  }
   out.q = filtered.middleRows(pad, n);
   out.u = du.middleRows(pad, n);
   out.udot = ddu.middleRows(pad, n);

@@ -18,4 +18,32 @@ MuscleForceCoefficients ForceLengthVelocityForce(const MillardMuscle& m, double 
   return {s.active_fiber_force * cos_a, F0 * m.fiber_force_length.Value(l / m.optimal_fiber_length) * cos_a};
 }
 
+MuscleForceCoefficients ForceLengthVelocityForce(const ThelenParameters& p, double l_mt, double v_mt) {
+  const double lo = p.optimal_fiber_length, h = lo * std::sin(p.pennation_angle_at_optimal);
+  const double x = std::max(l_mt - p.tendon_slack_length, 1e-3 * lo);  // fibre along the tendon, kept positive
+  const double l = std::sqrt(x * x + h * h), cos_a = x / l;
+  const double vn = v_mt * cos_a / (lo * p.max_contraction_velocity);  // l̇ = ẋ cos α with ẋ = v_MT
+  const double F0 = p.max_isometric_force;
+  return {F0 * ThelenActiveForceLength(p, l / lo) * ThelenForceVelocity(p, vn) * cos_a, F0 * ThelenPassiveForceLength(p, l / lo) * cos_a};
+}
+
+MuscleForceLaw::MuscleForceLaw(const Muscle& d)
+    : name_(d.name), model_(d.model), max_isometric_force_(d.max_isometric_force) {
+  if (model_ == MuscleModel::kThelen2003) thelen_ = ThelenParametersFrom(d);
+  else millard_ = MillardMuscleFrom(d);
+}
+
+MuscleForceCoefficients MuscleForceLaw::ForceLengthVelocity(double l_mt, double v_mt) const {
+  return model_ == MuscleModel::kThelen2003 ? ForceLengthVelocityForce(thelen_, l_mt, v_mt) : ForceLengthVelocityForce(millard_, l_mt, v_mt);
+}
+
+MuscleForceCoefficients MuscleForceLaw::ForceLengthVelocityElastic(double l_mt, double v_mt) const {
+  if (model_ == MuscleModel::kThelen2003 || millard_.rigid_tendon) return ForceLengthVelocity(l_mt, v_mt);
+  const MuscleState relaxed = SolveStaticEquilibrium(millard_, l_mt, 0.0);
+  const double cos_a = std::cos(relaxed.pennation_angle);
+  const double v = v_mt * cos_a;  // the fibre takes the path's speed along the tendon (tendon speed neglected)
+  const MuscleState s = FiberStateAt(millard_, relaxed.fiber_length, v, 1.0, l_mt);
+  return {s.active_fiber_force * cos_a, relaxed.tendon_force};
+}
+
 }  // namespace msk

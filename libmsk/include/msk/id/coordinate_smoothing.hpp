@@ -36,9 +36,14 @@ struct SmoothedCoordinates {
   Eigen::MatrixXd q, u, udot;  ///< samples x channels, at the input times
 };
 
+/// Where accelerations come from. OpenSim's InverseDynamicsTool takes the second derivative of
+/// the coordinates' spline; its AnalyzeTool (and so StaticOptimization) fits a second spline to
+/// the speeds the first one gives and differentiates that — the two differ most near the ends.
+enum class AccelerationSource { kCoordinateSpline, kSpeedSpline };
+
 /// The whole preparation: cutoff_hz <= 0 means no filtering. Times must be uniformly
 /// sampled when filtering.
 SmoothedCoordinates SmoothCoordinates(const Eigen::Ref<const Eigen::VectorXd>& t, const Eigen::Ref<const Eigen::MatrixXd>& q,
-                                      double cutoff_hz);
+                                      double cutoff_hz, AccelerationSource source = AccelerationSource::kCoordinateSpline);
 
 }  // namespace msk

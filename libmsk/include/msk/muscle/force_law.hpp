@@ -8,6 +8,7 @@
 ///   F_active = F0 f_L(l̃) f_V(ṽ) cos α, F_passive = F0 f_PE(l̃) cos α.
 
 #include "msk/muscle/millard_muscle.hpp"
+#include "msk/muscle/thelen_curves.hpp"
 
 namespace msk {
 
@@ -22,5 +23,32 @@ MuscleForceCoefficients IdealForce(const MillardMuscle& m);
 /// At MTU length l_MT (m) and lengthening speed v_MT (m/s); the fibre is held at its minimum
 /// length if the path is shorter than that.
 MuscleForceCoefficients ForceLengthVelocityForce(const MillardMuscle& m, double mtu_length, double mtu_speed);
+
+/// The same bound for a Thelen 2003 muscle (its curves, the same rigid-tendon kinematics).
+MuscleForceCoefficients ForceLengthVelocityForce(const ThelenParameters& p, double mtu_length, double mtu_speed);
+
+/// One muscle of a model, whichever its type, reduced to what static optimisation asks of it.
+class MuscleForceLaw {
+ public:
+  explicit MuscleForceLaw(const Muscle& description);
+  const std::string& name() const { return name_; }
+  double max_isometric_force() const { return max_isometric_force_; }
+  MuscleForceCoefficients Ideal() const { return {max_isometric_force_, 0.0}; }
+  MuscleForceCoefficients ForceLengthVelocity(double mtu_length, double mtu_speed) const;
+  /// The same with the tendon's compliance kept for the passive part (Millard, elastic tendon):
+  /// the fibre sits where the relaxed muscle's tendon and passive fibre balance (static
+  /// equilibrium at a = 0), the passive force is that tendon force, and the active part is
+  /// F0 f_L f_V cos α at that fibre length. A rigid tendon would put all of the stretch beyond
+  /// the slack length into the fibre and overstate the passive force many times at long
+  /// lengths. Thelen muscles and rigid tendons: as ForceLengthVelocity.
+  MuscleForceCoefficients ForceLengthVelocityElastic(double mtu_length, double mtu_speed) const;
+
+ private:
+  std::string name_;
+  MuscleModel model_;
+  double max_isometric_force_ = 0;
+  MillardMuscle millard_;
+  ThelenParameters thelen_;
+};
 
 }  // namespace msk

@@ -1,0 +1,228 @@
+// msk-so: static optimisation (SPEC §6, thesis eq 5.5) with OpenSim's file formats: muscle
+// activations and forces per frame from a motion and external loads, optionally with some
+// activations held (the grip-strength override).
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+
+#include "cli/progress.hpp"
+#include "cli/tool.hpp"
+#include "msk/core/error.hpp"
+#include "msk/id/coordinate_smoothing.hpp"
+#include "msk/id/inverse_dynamics.hpp"
+#include "msk/io/atomic_file.hpp"
+#include "msk/io/coordinate_table.hpp"
+#include "msk/io/external_loads_file.hpp"
+#include "msk/io/osim_file.hpp"
+#include "msk/io/storage_file.hpp"
+#include "msk/so/static_optimization.hpp"
+
+namespace {
+
+// "coord=force,coord=force" → reserves on independent coordinates.
+std::vector<msk::ReserveActuator> ParseReserves(const msk::Model& model, const std::vector<std::string>& items) {
+  std::vector<msk::ReserveActuator> out;
+  for (const std::string& item : items) {
+    const size_t eq = item.find('=');
+    if (eq == std::string::npos) throw std::invalid_argument("--reserves: '" + item + "' is not coordinate=optimal_force");
+    msk::ReserveActuator r;
+    r.coordinate = model.FindCoordinate(item.substr(0, eq));
+    if (r.coordinate < 0) throw std::invalid_argument("--reserves: the model has no coordinate '" + item.substr(0, eq) + "'");
+    try {
+      r.optimal_force = std::stod(item.substr(eq + 1));
+    } catch (const std::exception&) {
+      throw std::invalid_argument("--reserves: '" + item.substr(eq + 1) + "' is not a number");
+    }
+    out.push_back(r);
+  }
+  return out;
+}
+
+// Activations to hold, by actuator, at time t (linear interpolation; the table must cover t).
+class FixedActivations {
+ public:
+  FixedActivations() = default;
+  FixedActivations(const std::string& path, const std::vector<std::string>& actuators) : path_(path), table_(msk::ReadStorage(path)) {
+    if (table_.num_frames() < 1) throw msk::ParseError(path, "has no rows");
+    for (int c = 0; c < table_.num_columns(); ++c) {
+      int a = -1;
+      for (size_t k = 0; k < actuators.size(); ++k)
+        if (actuators[k] == table_.labels[static_cast<size_t>(c)]) a = static_cast<int>(k);
+      if (a < 0) throw msk::ParseError(path, "column " + std::to_string(c + 2) + " '" + table_.labels[static_cast<size_t>(c)] + "' is not a muscle or reserve of the model");
+      columns_.push_back(a);
+      for (int k = 0; k < table_.num_frames(); ++k) {
+        const double v = table_.values(k, c);
+        if (!(v >= 0 && v <= 1))
+          throw msk::ParseError(path, "row " + std::to_string(k + 1) + ", column '" + table_.labels[static_cast<size_t>(c)] + "': activation " + std::to_string(v) + " is outside [0, 1]");
+      }
+    }
+    size_ = actuators.size();
+  }
+  bool empty() const { return columns_.empty(); }
+  const std::vector<int>& columns() const { return columns_; }
+  Eigen::VectorXd At(double t) const {
+    Eigen::VectorXd out = Eigen::VectorXd::Constant(static_cast<Eigen::Index>(size_), std::nan(""));
+    if (empty()) return out;
+    const Eigen::VectorXd& T = table_.time;
+    const double eps = 1e-9;
+    if (t < T[0] - eps || t > T[T.size() - 1] + eps)
+      throw msk::ParseError(path_, "does not cover t = " + std::to_string(t) + " s (it spans " + std::to_string(T[0]) + " to " + std::to_string(T[T.size() - 1]) + " s)");
+    Eigen::Index k = 0;
+    while (k + 1 < T.size() && T[k + 1] <= t) ++k;
+    const double w = k + 1 < T.size() && T[k + 1] > T[k] ? std::clamp((t - T[k]) / (T[k + 1] - T[k]), 0.0, 1.0) : 0.0;
+    for (size_t c = 0; c < columns_.size(); ++c) {
+      const double v0 = table_.values(k, static_cast<Eigen::Index>(c));
+      const double v1 = k + 1 < T.size() ? table_.values(k + 1, static_cast<Eigen::Index>(c)) : v0;
+      out[columns_[c]] = (1 - w) * v0 + w * v1;
+    }
+    return out;
+  }
+
+ private:
+  std::string path_;
+  msk::Table table_;
+  std::vector<int> columns_;
+  size_t size_ = 0;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  cli::Tool tool("msk-so", "Static optimisation: muscle activations that balance inverse dynamics at least sum of a^p");
+  std::string model_path, coords_path, output, loads_path, fixed_path, objective = "torque", force_model = "flv";
+  double lowpass = -1, exponent = 2, skip_below = 0.1;
+  int every = 1;
+  std::vector<std::string> reserves;
+  std::vector<double> time_range;
+  bool strict = false, with_limits = true;
+  tool.AddModel(model_path);
+  tool.AddCoordinates(coords_path);
+  tool.AddOutput(output, "Output folder (<model>_StaticOptimization_{activation,force,status}.sto)");
+  tool.AddExternalLoads(loads_path);
+  auto& app = tool.app();
+  app.add_option("--objective", objective,
+                 "torque: the thesis' formulation (R F(a) = tau, small torques skipped); opensim: OpenSim's StaticOptimization "
+                 "(rigid-tendon optimal force, no passive force, every independent coordinate, activations >= 0.01)")
+      ->check(CLI::IsMember({"torque", "opensim"}))
+      ->capture_default_str();
+  app.add_option("--force-model", force_model, "ideal: F = a F0; flv: force-length-velocity with a rigid tendon (OpenSim's use_muscle_physiology)")
+      ->check(CLI::IsMember({"ideal", "flv"}))
+      ->capture_default_str();
+  app.add_option("--exponent", exponent, "Activation exponent p of the cost sum a^p")->check(CLI::Range(1.0, 10.0))->capture_default_str();
+  app.add_option("--reserves", reserves, "Reserve actuators: coordinate=optimal_force,...")->delimiter(',');
+  app.add_option("--every", every, "Solve every K-th frame")->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_option("--skip-below", skip_below, "Torque objective: leave coordinates with |tau| below this unconstrained, N m")->capture_default_str();
+  app.add_option("--fix-activations", fixed_path, "Activations to hold (.sto: time + muscle columns, e.g. from msk-emg apply-grip)");
+  app.add_option("--lowpass", lowpass, "Low-pass cutoff for the coordinates, Hz (negative: none; OpenSim's IIR + padding)");
+  app.add_option("--time-range", time_range, "First and last time, s")->expected(2);
+  app.add_flag("--strict", strict, "Exit non-zero if any frame cannot be solved");
+  app.add_flag("!--no-limit-forces", with_limits, "Leave out the model's CoordinateLimitForces");
+  return tool.Run(argc, argv, [&]() {
+    const msk::Model model = msk::ReadOsim(model_path);
+    int ligaments = 0;
+    for (const auto& f : model.other_forces) ligaments += f.type == "Ligament";
+    if (ligaments > 0) tool.Warn(std::to_string(ligaments) + " Ligament force(s) in the model are not applied (see msk-id)");
+    const msk::Table motion = msk::ReadStorage(coords_path);
+    if (motion.num_frames() < 3) throw msk::ParseError(coords_path, "needs at least 3 frames to differentiate");
+    for (int k = 1; k < motion.num_frames(); ++k)
+      if (!(motion.time[k] > motion.time[k - 1]))
+        throw msk::ParseError(coords_path, "time must increase: row " + std::to_string(k + 1) + " at t = " + std::to_string(motion.time[k]));
+    const Eigen::MatrixXd Q = msk::CoordinatesFromTable(model, motion);
+    msk::SmoothedCoordinates sm;
+    try {
+      // OpenSim's StaticOptimization (inside its AnalyzeTool) differentiates a spline of the speeds.
+      sm = msk::SmoothCoordinates(motion.time, Q.transpose(), lowpass,
+                                  objective == "opensim" ? msk::AccelerationSource::kSpeedSpline : msk::AccelerationSource::kCoordinateSpline);
+    } catch (const std::invalid_argument& e) {
+      throw msk::ParseError(coords_path, e.what());
+    }
+    msk::ExternalLoadSet loads;
+    if (!loads_path.empty()) {
+      const msk::ExternalLoads spec = msk::ReadExternalLoads(loads_path);
+      const std::string data = msk::ResolveExternalLoadsData(loads_path, spec);
+      loads = msk::ExternalLoadSet(model, spec, msk::ReadStorage(data), data);
+    }
+    msk::StaticOptimizationOptions options;
+    options.objective = objective == "opensim" ? msk::SoObjective::kOpenSim : msk::SoObjective::kTorque;
+    options.force_model = force_model == "ideal" ? msk::SoForceModel::kIdeal : msk::SoForceModel::kForceLengthVelocity;
+    options.exponent = exponent;
+    options.skip_below = skip_below;
+    options.reserves = ParseReserves(model, reserves);
+    msk::StaticOptimizer so(model, options);
+    const FixedActivations fixed = fixed_path.empty() ? FixedActivations() : FixedActivations(fixed_path, so.actuator_names());
+
+    int first = 0, last = motion.num_frames() - 1;
+    if (!time_range.empty()) {
+      const double eps = 1e-9;
+      while (first <= last && motion.time[first] < time_range[0] - eps) ++first;
+      while (last >= first && motion.time[last] > time_range[1] + eps) --last;
+      if (first > last) throw msk::ParseError(coords_path, "no frame inside --time-range");
+    }
+    std::vector<int> frames;
+    for (int k = first; k <= last; k += every) frames.push_back(k);
+    const int nf = static_cast<int>(frames.size()), na = so.num_actuators();
+    msk::Table act, force, status;
+    act.name = "Static Optimization";
+    force.name = "Static Optimization Forces";
+    status.name = "Static Optimization Status";
+    act.labels = force.labels = so.actuator_names();
+    status.labels = {"converged", "iterations", "constraint_residual", "reserve_max", "constrained_coordinates", "ipopt"};
+    act.time.resize(nf);
+    act.values.resize(nf, na);
+    force.values.resize(nf, na);
+    status.values.resize(nf, 6);
+    act.comments = {"Activations from msk-so (objective " + objective + ", force model " + force_model + ", exponent " + std::to_string(exponent) + ")."};
+    force.comments = {"Muscle forces along the path (N) and reserve generalized forces, from msk-so."};
+    status.comments = {"Per frame: converged (1/0), solver iterations, max |R F - tau| (N m), largest reserve generalized force, coordinates matched, 1 if Ipopt solved it."};
+    msk::InverseDynamicsOptions id_options;
+    id_options.coordinate_limit_forces = with_limits;
+    msk::InverseDynamics id(model, id_options);
+    std::vector<msk::AppliedLoad> applied;
+    Eigen::VectorXd tau(model.num_coordinates());
+    msk::SoFrameResult r;
+    int failed = 0;
+    double solve_ms = 0;
+    cli::Progress progress(tool.show_progress(), "msk-so", nf);
+    for (int f = 0; f < nf; ++f) {
+      const int k = frames[static_cast<size_t>(f)];
+      const double t = motion.time[k];
+      const Eigen::VectorXd q = sm.q.row(k).transpose(), u = sm.u.row(k).transpose(), a = sm.udot.row(k).transpose();
+      const auto t0 = std::chrono::steady_clock::now();
+      id.UpdateKinematics(q);
+      if (!loads.empty()) loads.At(t, id.kinematics(), applied);
+      id.Calc(q, u, a, applied, tau);
+      so.Solve(q, u, tau, fixed.At(t), r);
+      solve_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+      act.time[f] = t;
+      act.values.row(f) = r.activation.transpose();
+      force.values.row(f) = r.force.transpose();
+      status.values.row(f) << (r.converged ? 1.0 : 0.0), r.iterations, r.residual, r.reserve_torque, r.constrained,
+          std::string(r.solver) == "ipopt" ? 1.0 : 0.0;
+      if (!r.converged) {
+        ++failed;
+        char line[512];
+        std::snprintf(line, sizeof line, "frame %d (t = %.6g s) not solved: %s; constraint residual %.3g N m", k + 1, t,
+                      r.message.empty() ? "no solution within the bounds" : r.message.c_str(), r.residual);
+        tool.Warn(line);
+      }
+      progress.Update(f + 1);
+    }
+    progress.Finish();
+    force.time = status.time = act.time;
+    std::filesystem::create_directories(output);
+    const std::string base = (std::filesystem::path(output) / (model.name + "_StaticOptimization_")).string();
+    msk::StagedOutputs out;
+    out.Stage(base + "activation.sto", [&](std::ostream& o) { msk::WriteStorage(o, act); });
+    out.Stage(base + "force.sto", [&](std::ostream& o) { msk::WriteStorage(o, force); });
+    out.Stage(base + "status.sto", [&](std::ostream& o) { msk::WriteStorage(o, status); });
+    out.Commit();
+    char line[256];
+    std::snprintf(line, sizeof line, "%d frames, %d solved, %.4f ms per frame (ID + moment arms + solve); wrote %s*.sto", nf, nf - failed,
+                  solve_ms / std::max(nf, 1), base.c_str());
+    tool.Info(line);
+    return failed > 0 && strict ? cli::kExitFailure : cli::kExitOk;
+  });
+}

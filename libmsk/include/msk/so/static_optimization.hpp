@@ -1,0 +1,118 @@
+#pragma once
+/// @file
+/// Static optimisation (SPEC §6, thesis eq 5.5): per frame, the activations a of the muscles
+/// (and of optional reserve actuators) that minimise Σ a_i^p while the actuators' generalized
+/// forces balance inverse dynamics on the independent coordinates,
+///   Σ_i r_ij (a_i F_i^active + F_i^passive) = τ_j,   τ = Jᵀ τ_ID   (couplers projected out),
+/// with r = −dL/dq the moment arms (path/moment_arm.hpp) and a_i inside its bounds.
+///
+/// Two objectives:
+/// - kTorque, the thesis' formulation: the force model is a choice (ideal F0, or the
+///   force-length-velocity bound with the relaxed muscle's passive force added, the tendon's
+///   compliance kept: MuscleForceLaw::ForceLengthVelocityElastic), bounds are the muscles'
+///   control range (default [0, 1]), and coordinates whose |τ_j| is below `skip_below` are left
+///   unconstrained.
+/// - kOpenSim, what OpenSim's StaticOptimization computes: the optimal force is the rigid-tendon
+///   active fibre force at full activation (use_muscle_physiology) or F0, without passive force,
+///   every independent coordinate is matched (OpenSim matches accelerations there; with the
+///   couplers enforced that is the same linear system premultiplied by the reduced mass matrix,
+///   so it has the same solutions), and the lower bound is 0.01 as OpenSim 4.6 uses for its
+///   muscles.
+/// Activations given as fixed (the grip-strength override) are held; their forces move to the
+/// right-hand side before the rest are optimised.
+
+#include <Eigen/Core>
+#include <limits>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "msk/model/model.hpp"
+#include "msk/muscle/force_law.hpp"
+#include "msk/path/moment_arm.hpp"
+#include "msk/so/bounded_least_norm.hpp"
+#include "msk/so/interior_point.hpp"
+
+namespace msk {
+
+enum class SoObjective { kTorque, kOpenSim };
+enum class SoForceModel { kIdeal, kForceLengthVelocity };
+
+/// A coordinate actuator added to the muscles (OpenSim's reserve actuators): generalized force
+/// a·optimal_force on one independent coordinate, a in [lower, upper].
+struct ReserveActuator {
+  int coordinate = -1;
+  double optimal_force = 1;
+  double lower = -std::numeric_limits<double>::infinity(), upper = std::numeric_limits<double>::infinity();
+};
+
+struct StaticOptimizationOptions {
+  SoObjective objective = SoObjective::kTorque;
+  SoForceModel force_model = SoForceModel::kIdeal;
+  double exponent = 2;
+  double skip_below = 0.1;  ///< N·m (or N), torque objective only
+  std::vector<ReserveActuator> reserves;
+  double constraint_tolerance = 1e-8;  ///< N·m, largest accepted |Σ r F − τ|
+  bool dense_fast_path = true;         ///< exponent 2: the dual Newton solver, Ipopt only if it fails
+  InteriorPointOptions ipopt;
+};
+
+struct SoFrameResult {
+  Eigen::VectorXd activation;  ///< per actuator (muscles, then reserves)
+  Eigen::VectorXd force;       ///< N for muscles (along the path), N·m or N for reserves
+  bool converged = false;
+  int iterations = 0;
+  double residual = 0;        ///< max |Σ r F − τ| over the matched coordinates
+  double reserve_torque = 0;  ///< largest |reserve generalized force|
+  int constrained = 0;        ///< coordinates matched this frame
+  const char* solver = "";    ///< "dense", "ipopt", or "none" (no free actuator)
+  std::string message;        ///< why a frame failed
+};
+
+class StaticOptimizer {
+ public:
+  /// Uses every muscle that applies force. Throws std::invalid_argument for reserves on
+  /// coordinates that are not independent.
+  StaticOptimizer(const Model& model, StaticOptimizationOptions options);
+  ~StaticOptimizer();
+
+  const std::vector<std::string>& actuator_names() const { return names_; }
+  int num_muscles() const { return static_cast<int>(muscles_.size()); }
+  int num_actuators() const { return static_cast<int>(names_.size()); }
+  /// Model indices of the muscles, in actuator order.
+  const std::vector<int>& muscles() const { return muscles_; }
+  const std::vector<int>& coordinates() const { return independent_; }
+
+  /// One frame: q, u (size nq, dependent coordinates consistent) and inverse dynamics τ_ID
+  /// (size nq). `fixed` (size num_actuators, or empty): a value holds that actuator's
+  /// activation, NaN leaves it free. The previous frame's solution is the warm start.
+  void Solve(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& u,
+             const Eigen::Ref<const Eigen::VectorXd>& tau_id, const Eigen::VectorXd& fixed, SoFrameResult& out);
+
+  /// The linear system of the last Solve, in every independent coordinate: generalized force per
+  /// unit activation (coordinates x actuators), generalized force at zero activation (passive),
+  /// and the projected inverse dynamics τ (for checks and reports).
+  const Eigen::MatrixXd& generalized_force_per_activation() const { return G_; }
+  const Eigen::VectorXd& passive_generalized_force() const { return g0_; }
+  const Eigen::VectorXd& projected_torque() const { return tau_; }
+  /// Moment arms (muscles x independent coordinates) and MTU lengths of the last Solve.
+  const Eigen::MatrixXd& moment_arms() const { return R_; }
+  const Eigen::VectorXd& lengths() const { return L_; }
+
+ private:
+  const Model& model_;
+  StaticOptimizationOptions options_;
+  std::vector<int> muscles_, independent_;
+  std::vector<std::string> names_;
+  std::vector<MuscleForceLaw> laws_;
+  std::vector<const PathDescription*> paths_;
+  Eigen::VectorXd lower_, upper_;
+  PathWorkspace paths_ws_;
+  Eigen::MatrixXd J_, R_, G_;
+  Eigen::VectorXd L_, g0_, tau_, active_, passive_, last_, lambda_;
+  std::vector<int> last_rows_;
+  LeastNormWorkspace dense_ws_;
+  std::unique_ptr<InteriorPointSolver> ipopt_;
+};
+
+}  // namespace msk

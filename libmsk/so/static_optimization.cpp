@@ -1,0 +1,154 @@
+#include "msk/so/static_optimization.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "msk/model/coupler_jacobian.hpp"
+
+namespace msk {
+
+StaticOptimizer::StaticOptimizer(const Model& model, StaticOptimizationOptions options)
+    : model_(model), options_(std::move(options)), independent_(model.IndependentCoordinates()), paths_ws_(model) {
+  for (int m = 0; m < static_cast<int>(model.muscles.size()); ++m) {
+    const Muscle& d = model.muscles[static_cast<size_t>(m)];
+    if (!d.applies_force) continue;
+    muscles_.push_back(m);
+    names_.push_back(d.name);
+    laws_.emplace_back(d);
+    paths_.push_back(&d.path);
+  }
+  const int nm = num_muscles(), nr = static_cast<int>(options_.reserves.size());
+  lower_.resize(nm + nr);
+  upper_.resize(nm + nr);
+  // OpenSim 4.6 bounds its muscles' activations below by 0.01 in static optimisation (its log
+  // prints "Bounds for 'X': 0.01 to 1"); the thesis' formulation allows 0. A control range in
+  // the model file wins in both.
+  const double default_lower = options_.objective == SoObjective::kOpenSim ? 0.01 : 0.0;
+  for (int i = 0; i < nm; ++i) {
+    const Muscle& d = model.muscles[static_cast<size_t>(muscles_[static_cast<size_t>(i)])];
+    lower_[i] = d.property("min_control", default_lower);
+    upper_[i] = d.property("max_control", 1.0);
+  }
+  for (int r = 0; r < nr; ++r) {
+    const ReserveActuator& a = options_.reserves[static_cast<size_t>(r)];
+    bool independent = false;
+    for (int c : independent_) independent = independent || c == a.coordinate;
+    if (!independent)
+      throw std::invalid_argument("reserve actuator on '" +
+                                  (a.coordinate >= 0 && a.coordinate < model.num_coordinates() ? model.coordinates[static_cast<size_t>(a.coordinate)].name
+                                                                                                : std::to_string(a.coordinate)) +
+                                  "': only independent (unlocked, not coupler-driven) coordinates can carry one");
+    if (!(a.optimal_force > 0)) throw std::invalid_argument("reserve actuator optimal force must be positive");
+    names_.push_back(model.coordinates[static_cast<size_t>(a.coordinate)].name + "_reserve");
+    lower_[nm + r] = a.lower;
+    upper_[nm + r] = a.upper;
+  }
+  const Eigen::Index ni = static_cast<Eigen::Index>(independent_.size());
+  J_.resize(model.num_coordinates(), ni);
+  R_.resize(nm, ni);
+  L_.resize(nm);
+  G_.resize(ni, nm + nr);
+  g0_.resize(ni);
+  tau_.resize(ni);
+  active_.resize(nm + nr);
+  passive_.resize(nm + nr);
+  last_ = Eigen::VectorXd::Zero(nm + nr);
+}
+
+StaticOptimizer::~StaticOptimizer() = default;
+
+void StaticOptimizer::Solve(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& u,
+                            const Eigen::Ref<const Eigen::VectorXd>& tau_id, const Eigen::VectorXd& fixed, SoFrameResult& out) {
+  const int nm = num_muscles(), na = num_actuators(), nr = na - nm;
+  const Eigen::Index ni = static_cast<Eigen::Index>(independent_.size());
+  CalcLengthsAndMomentArms(model_, paths_, q, independent_, paths_ws_, L_, R_);
+  const bool opensim = options_.objective == SoObjective::kOpenSim;
+  const bool flv = options_.force_model == SoForceModel::kForceLengthVelocity;
+  for (int i = 0; i < nm; ++i) {
+    double v = 0;  // MTU lengthening speed, dL/dt = −Σ_j r_j u_j
+    for (Eigen::Index j = 0; j < ni; ++j) v -= R_(i, j) * u[independent_[static_cast<size_t>(j)]];
+    const MuscleForceLaw& law = laws_[static_cast<size_t>(i)];
+    // OpenSim's optimal force is the rigid-tendon one; the torque objective keeps the tendon's
+    // compliance for the passive force it adds (force_law.hpp).
+    const MuscleForceCoefficients c = !flv ? law.Ideal() : opensim ? law.ForceLengthVelocity(L_[i], v) : law.ForceLengthVelocityElastic(L_[i], v);
+    active_[i] = c.active;
+    passive_[i] = opensim ? 0.0 : c.passive;  // OpenSim overrides the muscle force with a·F_opt
+  }
+  G_.setZero();
+  g0_.setZero();
+  for (int i = 0; i < nm; ++i) {
+    G_.col(i) = R_.row(i).transpose() * active_[i];
+    g0_ += R_.row(i).transpose() * passive_[i];
+  }
+  for (int r = 0; r < nr; ++r) {
+    const ReserveActuator& a = options_.reserves[static_cast<size_t>(r)];
+    for (Eigen::Index j = 0; j < ni; ++j)
+      if (independent_[static_cast<size_t>(j)] == a.coordinate) G_(j, nm + r) = a.optimal_force;
+    active_[nm + r] = a.optimal_force;
+    passive_[nm + r] = 0;
+  }
+  CalcCouplerJacobian(model_, q, independent_, J_);
+  tau_.noalias() = J_.transpose() * tau_id;
+
+  // Rows to match, free columns, and the right-hand side without passive and fixed forces.
+  std::vector<int> rows, cols;
+  for (Eigen::Index j = 0; j < ni; ++j)
+    if (opensim || std::fabs(tau_[j]) >= options_.skip_below) rows.push_back(static_cast<int>(j));
+  const bool any_fixed = fixed.size() == na;
+  for (int i = 0; i < na; ++i)
+    if (!any_fixed || std::isnan(fixed[i])) cols.push_back(i);
+  const Eigen::Index m = static_cast<Eigen::Index>(rows.size()), n = static_cast<Eigen::Index>(cols.size());
+  Eigen::MatrixXd A(m, n);
+  Eigen::VectorXd b(m), lo(n), hi(n), x(n);
+  Eigen::VectorXd a_all = Eigen::VectorXd::Zero(na);
+  if (any_fixed)
+    for (int i = 0; i < na; ++i)
+      if (!std::isnan(fixed[i])) a_all[i] = fixed[i];
+  const Eigen::VectorXd rhs = tau_ - g0_ - G_ * a_all;  // a_all holds only the fixed activations here
+  for (Eigen::Index r = 0; r < m; ++r) {
+    b[r] = rhs[rows[static_cast<size_t>(r)]];
+    for (Eigen::Index k = 0; k < n; ++k) A(r, k) = G_(rows[static_cast<size_t>(r)], cols[static_cast<size_t>(k)]);
+  }
+  for (Eigen::Index k = 0; k < n; ++k) {
+    lo[k] = lower_[cols[static_cast<size_t>(k)]];
+    hi[k] = upper_[cols[static_cast<size_t>(k)]];
+    x[k] = last_[cols[static_cast<size_t>(k)]];
+  }
+
+  out = SoFrameResult{};
+  bool solved = false;
+  if (n == 0) {  // every actuator held: nothing to optimise, only to check
+    out.solver = "none";
+    solved = m == 0 || b.cwiseAbs().maxCoeff() <= options_.constraint_tolerance;
+    if (!solved) out.message = "every actuator is held and the held forces do not balance the torques";
+  } else if (options_.exponent == 2 && options_.dense_fast_path) {
+    if (rows != last_rows_) lambda_.resize(0);  // a different system: start from its min-norm multiplier
+    const LeastNormReport rep = SolveBoundedLeastNorm(A, b, lo, hi, lambda_, x, dense_ws_, options_.constraint_tolerance);
+    out.iterations = rep.iterations;
+    out.solver = "dense";
+    solved = rep.converged;
+    if (!solved) lambda_.resize(0);
+  }
+  if (!solved && n > 0) {
+    if (!ipopt_) ipopt_ = std::make_unique<InteriorPointSolver>(options_.ipopt);
+    for (Eigen::Index k = 0; k < n; ++k) x[k] = last_[cols[static_cast<size_t>(k)]];
+    const InteriorPointReport rep = ipopt_->Solve(A, b, lo, hi, options_.exponent, x);
+    out.iterations = rep.iterations;
+    out.solver = "ipopt";
+    solved = rep.converged && rep.residual <= std::max(options_.constraint_tolerance, 10 * options_.ipopt.constraint_tolerance);
+    out.message = rep.message;
+    if (rep.converged && !solved) out.message = "constraint residual " + std::to_string(rep.residual) + " above tolerance";
+  }
+  last_rows_ = rows;
+  for (Eigen::Index k = 0; k < n; ++k) a_all[cols[static_cast<size_t>(k)]] = x[k];
+  out.converged = solved;
+  out.constrained = static_cast<int>(m);
+  out.activation = a_all;
+  out.force = a_all.cwiseProduct(active_) + passive_;
+  const Eigen::VectorXd err = G_ * a_all + g0_ - tau_;
+  for (int r : rows) out.residual = std::max(out.residual, std::fabs(err[r]));
+  for (int r = 0; r < nr; ++r) out.reserve_torque = std::max(out.reserve_torque, std::fabs(out.force[nm + r]));
+  if (solved) last_ = a_all;
+}
+
+}  // namespace msk
