@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Times msk-ik and msk-id against OpenSim 4.6 on the same MoBL-ARMS inputs, in the same run,
+"""Times msk-ik, msk-id, msk-ma and msk-so against OpenSim 4.6 on the same MoBL-ARMS inputs, in the same run,
 and prints per-frame costs and their ratios.
 
     python3 scripts/bench_opensim.py [--build build] [--shared ../shared] [--reps 3]
@@ -45,7 +45,12 @@ def main():
           for _ in range(a.reps)]
     idt = [run_ours([os.path.join(a.build, "apps", "msk-id"), "--model", model, "--coordinates", mot, "--external-loads", loads,
                      "-o", os.path.join(tmp, "id.sto")]) for _ in range(a.reps)]
-    ours = {"IK": statistics.median(ik), "ID": statistics.median(idt)}
+    welded = os.path.join(ref, "inputs", "mobl41_thoraxwelded.osim")
+    so = [run_ours([os.path.join(a.build, "apps", "msk-so"), "--model", welded, "--coordinates", mot, "--external-loads", loads,
+                    "--objective", "opensim", "-o", os.path.join(tmp, "so")]) for _ in range(a.reps)]
+    ma = [run_ours([os.path.join(a.build, "apps", "msk-ma"), "--model", model, "--coordinates", mot, "-o", os.path.join(tmp, "ma")])
+          for _ in range(a.reps)]
+    ours = {"IK": statistics.median(ik), "ID": statistics.median(idt), "SO": statistics.median(so), "MA": statistics.median(ma)}
     theirs = {}
     try:
         import opensim as osim  # noqa: F401
@@ -87,8 +92,47 @@ def main():
             tool.run()
             times.append((time.perf_counter() - t0) * 1e3 / 201)
         theirs["ID"] = statistics.median(times)
+        # Static optimisation: OpenSim's own run on the welded model (its setup from the reference).
+        text = open(os.path.join(ref, "SO_phys", "mobl_Setup_SO_used.xml")).read()
+        for tag, value in (("model_file", welded), ("coordinates_file", mot), ("external_loads_file", loads),
+                           ("results_directory", os.path.join(tmp, "osim_so"))):
+            text = re.sub(f"<{tag}>[^<]*</{tag}>", f"<{tag}>{value}</{tag}>", text)
+        setup = os.path.join(tmp, "so_setup.xml")
+        with open(setup, "w") as f:
+            f.write(text)
+        times = []
+        for _ in range(max(1, min(a.reps, 2))):
+            tool = osim.AnalyzeTool(setup)
+            t0 = time.perf_counter()
+            tool.run()
+            times.append((time.perf_counter() - t0) * 1e3 / 201)
+        theirs["SO"] = statistics.median(times)
+        # Lengths and the moment-arm matrix (7 independent coordinates) per pose.
+        state = m.initSystem()
+        mus = m.getMuscles()
+        coords = [m.getCoordinateSet().get(n) for n in ("elv_angle", "shoulder_elv", "shoulder_rot", "elbow_flexion", "pro_sup", "deviation", "flexion")]
+        motion = osim.TimeSeriesTable(mot)
+        labels = list(motion.getColumnLabels())
+        times = []
+        for r in range(0, motion.getNumRows(), 10):
+            row = motion.getRowAtIndex(r)
+            for j, lab in enumerate(labels):
+                c = m.getCoordinateSet().get(lab)
+                v = row[j]
+                if c.getMotionType() == 1:  # rotational: the file is in degrees
+                    v = v * 3.141592653589793 / 180
+                c.setValue(state, v, False)
+            m.assemble(state)
+            t0 = time.perf_counter()
+            for i in range(mus.getSize()):
+                mu = mus.get(i)
+                mu.getLength(state)
+                for c in coords:
+                    mu.computeMomentArm(state, c)
+            times.append((time.perf_counter() - t0) * 1e3)
+        theirs["MA"] = statistics.median(times)
     print(f"{'stage':6s} {'msk ms/frame':>14s} {'OpenSim ms/frame':>18s} {'ratio':>8s}   (median of {a.reps}, whole tool runs incl. file I/O)")
-    for k in ("IK", "ID"):
+    for k in ("IK", "ID", "MA", "SO"):
         t = theirs.get(k)
         print(f"{k:6s} {ours[k]:14.4f} {t if t else float('nan'):18.4f} {t / ours[k] if t else float('nan'):8.1f}")
 

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "cli/motion_inputs.hpp"
 #include "cli/progress.hpp"
 #include "cli/tool.hpp"
 #include "msk/core/error.hpp"
@@ -56,24 +57,10 @@ int main(int argc, char** argv) {
     if (ligaments > 0)
       tool.Warn(std::to_string(ligaments) + " Ligament force(s) in the model are not applied (their wrapped paths are not computed yet); "
                 "they matter only where a ligament is stretched beyond its resting length");
-    const msk::Table motion = msk::ReadStorage(coords_path);
-    if (motion.num_frames() < 3) throw msk::ParseError(coords_path, "needs at least 3 frames to differentiate");
-    for (int k = 1; k < motion.num_frames(); ++k)
-      if (!(motion.time[k] > motion.time[k - 1]))
-        throw msk::ParseError(coords_path, "time must increase: row " + std::to_string(k + 1) + " at t = " + std::to_string(motion.time[k]));
-    const Eigen::MatrixXd Q = msk::CoordinatesFromTable(model, motion);  // nq x frames
-    msk::SmoothedCoordinates sm;
-    try {
-      sm = msk::SmoothCoordinates(motion.time, Q.transpose(), lowpass);
-    } catch (const std::invalid_argument& e) {
-      throw msk::ParseError(coords_path, e.what());
-    }
-    msk::ExternalLoadSet loads;
-    if (!loads_path.empty()) {
-      const msk::ExternalLoads spec = msk::ReadExternalLoads(loads_path);
-      const std::string data = msk::ResolveExternalLoadsData(loads_path, spec);
-      loads = msk::ExternalLoadSet(model, spec, msk::ReadStorage(data), data);
-    }
+    const cli::MotionInputs in = cli::ReadMotionInputs(model, coords_path, lowpass, loads_path);
+    const msk::Table& motion = in.motion;
+    const msk::SmoothedCoordinates& sm = in.smoothed;
+    const msk::ExternalLoadSet& loads = in.loads;
     int first = 0, last = motion.num_frames() - 1;
     if (!time_range.empty()) {
       const double eps = 1e-9;

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "cli/motion_inputs.hpp"
 #include "cli/progress.hpp"
 #include "cli/tool.hpp"
 #include "msk/core/error.hpp"
@@ -76,7 +77,7 @@ class FixedActivations {
     for (size_t c = 0; c < columns_.size(); ++c) {
       const double v0 = table_.values(k, static_cast<Eigen::Index>(c));
       const double v1 = k + 1 < T.size() ? table_.values(k + 1, static_cast<Eigen::Index>(c)) : v0;
-      out[columns_[c]] = (1 - w) * v0 + w * v1;
+      out[columns_[c]] = v0 + w * (v1 - v0);  // exact where the held value is constant
     }
     return out;
   }
@@ -125,26 +126,12 @@ int main(int argc, char** argv) {
     int ligaments = 0;
     for (const auto& f : model.other_forces) ligaments += f.type == "Ligament";
     if (ligaments > 0) tool.Warn(std::to_string(ligaments) + " Ligament force(s) in the model are not applied (see msk-id)");
-    const msk::Table motion = msk::ReadStorage(coords_path);
-    if (motion.num_frames() < 3) throw msk::ParseError(coords_path, "needs at least 3 frames to differentiate");
-    for (int k = 1; k < motion.num_frames(); ++k)
-      if (!(motion.time[k] > motion.time[k - 1]))
-        throw msk::ParseError(coords_path, "time must increase: row " + std::to_string(k + 1) + " at t = " + std::to_string(motion.time[k]));
-    const Eigen::MatrixXd Q = msk::CoordinatesFromTable(model, motion);
-    msk::SmoothedCoordinates sm;
-    try {
-      // OpenSim's StaticOptimization (inside its AnalyzeTool) differentiates a spline of the speeds.
-      sm = msk::SmoothCoordinates(motion.time, Q.transpose(), lowpass,
-                                  objective == "opensim" ? msk::AccelerationSource::kSpeedSpline : msk::AccelerationSource::kCoordinateSpline);
-    } catch (const std::invalid_argument& e) {
-      throw msk::ParseError(coords_path, e.what());
-    }
-    msk::ExternalLoadSet loads;
-    if (!loads_path.empty()) {
-      const msk::ExternalLoads spec = msk::ReadExternalLoads(loads_path);
-      const std::string data = msk::ResolveExternalLoadsData(loads_path, spec);
-      loads = msk::ExternalLoadSet(model, spec, msk::ReadStorage(data), data);
-    }
+    // OpenSim's StaticOptimization (inside its AnalyzeTool) differentiates a spline of the speeds.
+    const cli::MotionInputs in = cli::ReadMotionInputs(
+        model, coords_path, lowpass, loads_path, objective == "opensim" ? msk::AccelerationSource::kSpeedSpline : msk::AccelerationSource::kCoordinateSpline);
+    const msk::Table& motion = in.motion;
+    const msk::SmoothedCoordinates& sm = in.smoothed;
+    const msk::ExternalLoadSet& loads = in.loads;
     msk::StaticOptimizationOptions options;
     options.objective = objective == "opensim" ? msk::SoObjective::kOpenSim : msk::SoObjective::kTorque;
     options.force_model = force_model == "ideal" ? msk::SoForceModel::kIdeal : msk::SoForceModel::kForceLengthVelocity;

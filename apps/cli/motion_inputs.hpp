@@ -1,0 +1,26 @@
+#pragma once
+// The inputs every dynamics tool reads the same way: a motion (.mot/.sto) checked for
+// increasing time, its coordinates smoothed and differentiated as OpenSim does, and optional
+// external loads (OpenSim ExternalLoads XML + data file).
+
+#include <string>
+
+#include "msk/id/coordinate_smoothing.hpp"
+#include "msk/id/external_loads.hpp"
+#include "msk/io/table.hpp"
+#include "msk/model/model.hpp"
+
+namespace cli {
+
+struct MotionInputs {
+  msk::Table motion;
+  msk::SmoothedCoordinates smoothed;  ///< frames x coordinates
+  msk::ExternalLoadSet loads;         ///< empty without a loads file
+};
+
+/// Throws msk::ParseError naming the file for too few frames, non-increasing time or data the
+/// smoothing cannot take.
+MotionInputs ReadMotionInputs(const msk::Model& model, const std::string& coordinates, double lowpass_hz, const std::string& external_loads,
+                              msk::AccelerationSource source = msk::AccelerationSource::kCoordinateSpline);
+
+}  // namespace cli

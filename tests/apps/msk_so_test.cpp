@@ -1,0 +1,62 @@
+#include <catch2/catch.hpp>
+
+#include "msk/io/storage_file.hpp"
+#include "support/paths.hpp"
+#include "support/run_tool.hpp"
+
+namespace {
+const char* kIk = "data/arm26_tutorial/InverseKinematics/arm26_InverseKinematics.mot";
+}
+
+TEST_CASE("msk-so: OpenSim's objective on the arm26 tutorial writes OpenSim's files, within 0.01 of its activations") {
+  const std::string dir = test::ScratchDir("msk_so_arm26");
+  const auto r = test::RunTool("msk-so", "--model " + test::ProjectPath("models/arm26/arm26.osim") + " --coordinates " + test::SharedPath(kIk) +
+                                             " --lowpass 6 --objective opensim --output " + dir);
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK_THAT(r.err, Catch::Contains("121 frames, 121 solved"));
+  const msk::Table ours = msk::ReadStorage(dir + "/arm26_StaticOptimization_activation.sto");
+  const msk::Table ref = msk::ReadStorage(test::SharedPath("reference/opensim-4.6/arm26/SO_physiological/arm26_StaticOptimization_activation.sto"));
+  REQUIRE(ours.num_frames() == ref.num_frames());
+  double worst = 0;
+  for (const std::string m : {"TRIlong", "TRIlat", "TRImed", "BIClong", "BICshort", "BRA"})
+    worst = std::max(worst, (ours.values.col(ours.GetColumn(m)) - ref.values.col(ref.GetColumn(m))).cwiseAbs().maxCoeff());
+  CHECK(worst < 0.01);
+  const msk::Table status = msk::ReadStorage(dir + "/arm26_StaticOptimization_status.sto");
+  CHECK(status.values.col(status.GetColumn("converged")).minCoeff() == 1.0);
+  CHECK(status.values.col(status.GetColumn("constraint_residual")).maxCoeff() < 1e-6);
+  CHECK(test::FileExists(dir + "/arm26_StaticOptimization_force.sto"));
+}
+
+TEST_CASE("msk-so: held activations, unsolvable frames with --strict, and bad inputs") {
+  const std::string dir = test::ScratchDir("msk_so_bad");
+  const std::string model = test::ProjectPath("models/arm26/arm26.osim"), ik = test::SharedPath(kIk);
+  // Every muscle held at zero: nothing balances the elbow torque. Reported per frame; --strict fails.
+  test::WriteText(dir + "/zero.sto",
+                  "act\nversion=1\nnRows=2\nnColumns=7\ninDegrees=no\nendheader\ntime\tTRIlong\tTRIlat\tTRImed\tBIClong\tBICshort\tBRA\n"
+                  "0\t0\t0\t0\t0\t0\t0\n2\t0\t0\t0\t0\t0\t0\n");
+  auto r = test::RunTool("msk-so", "--model " + model + " --coordinates " + ik + " --fix-activations " + dir + "/zero.sto --strict -o " + dir + "/out1");
+  CHECK(r.exit_code == 1);
+  CHECK_THAT(r.err, Catch::Contains("not solved"));
+  // Held at 0.2 for BRA only: it stays there and the others balance.
+  test::WriteText(dir + "/bra.sto", "act\nversion=1\nnRows=2\nnColumns=2\ninDegrees=no\nendheader\ntime\tBRA\n0\t0.2\n2\t0.2\n");
+  r = test::RunTool("msk-so", "--model " + model + " --coordinates " + ik + " --lowpass 6 --fix-activations " + dir + "/bra.sto --strict -o " + dir + "/out2");
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  const msk::Table act = msk::ReadStorage(dir + "/out2/arm26_StaticOptimization_activation.sto");
+  CHECK(act.values.col(act.GetColumn("BRA")).minCoeff() == 0.2);
+  CHECK(act.values.col(act.GetColumn("BRA")).maxCoeff() == 0.2);
+  // A column that names no muscle: exit 2, file and column named, nothing written.
+  test::WriteText(dir + "/bad.sto", "act\nversion=1\nnRows=1\nnColumns=2\ninDegrees=no\nendheader\ntime\tBRAX\n0\t0.2\n");
+  r = test::RunTool("msk-so", "--model " + model + " --coordinates " + ik + " --fix-activations " + dir + "/bad.sto -o " + dir + "/out3");
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Catch::Contains("bad.sto") && Catch::Contains("BRAX"));
+  CHECK_FALSE(test::FileExists(dir + "/out3/arm26_StaticOptimization_activation.sto"));
+  // Reserves on a coordinate that does not exist.
+  r = test::RunTool("msk-so", "--model " + model + " --coordinates " + ik + " --reserves nope=10 -o " + dir + "/out4");
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Catch::Contains("nope"));
+  r = test::RunTool("msk-so", "--help");
+  CHECK(r.exit_code == 0);
+  CHECK_THAT(r.out, Catch::Contains("--fix-activations") && Catch::Contains("--objective"));
+}
