@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "msk/model/coupler_jacobian.hpp"
+#include "msk/path/opensim_moment_arm.hpp"
 
 namespace msk {
 
@@ -47,6 +48,7 @@ StaticOptimizer::StaticOptimizer(const Model& model, StaticOptimizationOptions o
   J_.resize(model.num_coordinates(), ni);
   R_.resize(nm, ni);
   L_.resize(nm);
+  speed_.resize(nm);
   G_.resize(ni, nm + nr);
   g0_.resize(ni);
   tau_.resize(ni);
@@ -64,9 +66,12 @@ void StaticOptimizer::Solve(const Eigen::Ref<const Eigen::VectorXd>& q, const Ei
   CalcLengthsAndMomentArms(model_, paths_, q, independent_, paths_ws_, L_, R_);
   const bool opensim = options_.objective == SoObjective::kOpenSim;
   const bool flv = options_.force_model == SoForceModel::kForceLengthVelocity;
+  speed_.noalias() = -R_ * u(independent_);  // MTU lengthening speeds, dL/dt = −Σ_j r_j u_j
+  // OpenSim applies path tension without some moving-point terms (path/opensim_moment_arm.hpp);
+  // its objective balances the torques the way it does.
+  if (opensim && options_.opensim_moment_arms) AddOpenSimMovingPointOmission(model_, paths_, q, independent_, paths_ws_, R_);
   for (int i = 0; i < nm; ++i) {
-    double v = 0;  // MTU lengthening speed, dL/dt = −Σ_j r_j u_j
-    for (Eigen::Index j = 0; j < ni; ++j) v -= R_(i, j) * u[independent_[static_cast<size_t>(j)]];
+    const double v = speed_[i];
     const MuscleForceLaw& law = laws_[static_cast<size_t>(i)];
     // OpenSim's optimal force is the rigid-tendon one; the torque objective keeps the tendon's
     // compliance for the passive force it adds (force_law.hpp).

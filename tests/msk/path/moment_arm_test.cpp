@@ -2,6 +2,7 @@
 // muscles, lengths and −dL/dq about 7 coordinates), and the properties our moment arms must have.
 
 #include "msk/path/moment_arm.hpp"
+#include "msk/path/opensim_moment_arm.hpp"
 
 #include <catch2/catch.hpp>
 #include <fstream>
@@ -32,6 +33,7 @@ struct Sample {
   Eigen::VectorXd q;  // the 7 independent coordinates
   double length;
   Eigen::VectorXd fdma;
+  Eigen::VectorXd ma;  // OpenSim's computeMomentArm
 };
 
 const std::vector<Sample>& Reference() {
@@ -53,6 +55,8 @@ const std::vector<Sample>& Reference() {
       r.length = c[9] == "nan" ? NAN : std::stod(c[9]);
       r.fdma.resize(7);
       for (int k = 0; k < 7; ++k) r.fdma[k] = std::stod(c[17 + k]);
+      r.ma.resize(7);
+      for (int k = 0; k < 7; ++k) r.ma[k] = std::stod(c[10 + k]);
       out.push_back(r);
     }
     return out;
@@ -178,4 +182,41 @@ TEST_CASE("paths: a 0.1-degree sweep of elbow flexion gives continuous moment ar
     INFO(name << ": largest step-to-step change " << 1e3 * worst << " mm");
     CHECK(worst < 2e-3);
   }
+}
+
+TEST_CASE("paths: OpenSim's computeMomentArm is reproduced by adding the moving-point terms it drops on same-body segments") {
+  const msk::Model& m = Mobl();
+  const auto& ref = Reference();
+  REQUIRE(ref.size() == 10000);
+  msk::PathWorkspace ws(m);
+  std::vector<const msk::PathDescription*> one(1);
+  Eigen::MatrixXd R(1, 7);
+  // Samples where our geometry agrees with OpenSim's (our −dL/dq within 0.1 mm of its −dL/dq)
+  // but its computeMomentArm differs from that by more than 1 mm: the moving-point pairs.
+  int n = 0, fixed = 0, n_all = 0, agree_all = 0;
+  double worst = 0;
+  for (const Sample& r : ref) {
+    const msk::PathDescription& path = m.muscles[static_cast<size_t>(m.GetMuscle(r.muscle))].path;
+    one[0] = &path;
+    const Eigen::VectorXd q = Pose(r);
+    msk::CalcMomentArms(m, one, q, Coords(), ws, R);
+    const Eigen::MatrixXd plain = R;
+    msk::AddOpenSimMovingPointOmission(m, one, q, Coords(), ws, R);
+    for (int k = 0; k < 7; ++k) {
+      if (!(std::abs(r.fdma[k]) <= 0.2) || !(std::abs(plain(0, k) - r.fdma[k]) <= 1e-4)) continue;
+      ++n_all;
+      agree_all += std::abs(R(0, k) - r.ma[k]) <= 1e-4;
+      if (std::abs(r.ma[k] - r.fdma[k]) <= 1e-3) continue;
+      ++n;
+      const double e = std::abs(R(0, k) - r.ma[k]);
+      fixed += e <= 1e-4;
+      worst = std::max(worst, e);
+    }
+  }
+  WARN("computeMomentArm vs −dL/dq differ by > 1 mm on " << n << " samples where our geometry matches OpenSim's; with the dropped terms added "
+                                                         << fixed << " of them agree within 0.1 mm (worst " << 1e3 * worst
+                                                         << " mm); all geometry-matching samples: " << agree_all << "/" << n_all << " within 0.1 mm");
+  CHECK(n > 1000);
+  CHECK(fixed >= 0.94 * n);  // today 94.7 %: the rest are wraps where OpenSim's tangent points are not the shortest path's
+  CHECK(agree_all >= 0.97 * n_all);
 }

@@ -143,15 +143,33 @@ TEST_CASE("so: MoBL-ARMS with OpenSim's objective against OpenSim 4.6 (thorax we
     total += frames;
     s << r.names[i] << ": " << ok << "/" << frames << " frames within 0.02, worst " << worst.at(r.names[i]) << "\n";
   }
-  WARN("MoBL-ARMS activations vs OpenSim, per muscle:\n" << s.str() << "all: " << within << "/" << total);
+  // The same with −dL/dq instead of the moment arms OpenSim applies: how far our consistent
+  // moment arms move each muscle from OpenSim's answer.
+  o.opensim_moment_arms = false;
+  const Run consistent = Solve(t, o);
+  int within_consistent = 0;
+  std::ostringstream shift;
+  for (size_t i = 0; i < r.names.size(); ++i) {
+    const int c = act.FindColumn(r.names[i]);
+    double moved = 0;
+    for (int k = 0; k < frames; ++k) {
+      within_consistent += std::abs(consistent.activation(k, static_cast<Eigen::Index>(i)) - act.values(k, c)) <= 0.02;
+      moved = std::max(moved, std::abs(consistent.activation(k, static_cast<Eigen::Index>(i)) - r.activation(k, static_cast<Eigen::Index>(i))));
+    }
+    if (moved > 0.01) shift << r.names[i] << " " << moved << "; ";
+  }
+  WARN("MoBL-ARMS activations vs OpenSim, per muscle:\n" << s.str() << "all: " << within << "/" << total << "\nwith -dL/dq instead: " << within_consistent
+                                                          << "/" << total << "; muscles moved by more than 0.01 (max over frames): " << shift.str());
   for (const auto& f : r.frames) {
     CHECK(f.converged);
     CHECK(f.residual < 1e-6);
   }
   // Issue 7 asks for 0.02 at every frame; the moment arms differ from OpenSim's force-based
-  // ones (moving path points, wraps; docs/moment_arms.md), which moves the shoulder muscles most.
-  // Today's agreement, guarded: 93 % of (frame, muscle) samples.
-  CHECK(within >= 0.93 * total);
+  // ones where OpenSim's wraps are not shortest paths and where our geometry differs (SUP's long
+  // way round its cylinder, the ECRL/EDCM torus jumps; docs/moment_arms.md). Today: 95.6 % of
+  // (frame, muscle) samples with OpenSim's moment arms, 93.3 % with −dL/dq.
+  CHECK(within >= 0.955 * total);
+  CHECK(within > within_consistent);
 }
 
 TEST_CASE("so: torque objective on MoBL-ARMS balances the torques and equals the closed form where no bound is active") {

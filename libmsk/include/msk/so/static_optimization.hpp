@@ -14,7 +14,8 @@
 ///   unconstrained.
 /// - kOpenSim, what OpenSim's StaticOptimization computes: the optimal force is the rigid-tendon
 ///   active fibre force at full activation (use_muscle_physiology) or F0, without passive force,
-///   every independent coordinate is matched (OpenSim matches accelerations there; with the
+///   the moment arms are the ones OpenSim applies (path/opensim_moment_arm.hpp: −dL/dq less
+///   the moving-point terms it drops), every independent coordinate is matched (OpenSim matches accelerations there; with the
 ///   couplers enforced that is the same linear system premultiplied by the reduced mass matrix,
 ///   so it has the same solutions), and the lower bound is 0.01 as OpenSim 4.6 uses for its
 ///   muscles.
@@ -54,6 +55,8 @@ struct StaticOptimizationOptions {
   std::vector<ReserveActuator> reserves;
   double constraint_tolerance = 1e-8;  ///< N·m, largest accepted |Σ r F − τ|
   bool dense_fast_path = true;         ///< exponent 2: the dual Newton solver, Ipopt only if it fails
+  /// OpenSim objective: balance with the moment arms OpenSim applies (true) or with −dL/dq (false).
+  bool opensim_moment_arms = true;
   InteriorPointOptions ipopt;
 };
 
@@ -109,7 +112,7 @@ class StaticOptimizer {
   Eigen::VectorXd lower_, upper_;
   PathWorkspace paths_ws_;
   Eigen::MatrixXd J_, R_, G_;
-  Eigen::VectorXd L_, g0_, tau_, active_, passive_, last_, lambda_;
+  Eigen::VectorXd L_, speed_, g0_, tau_, active_, passive_, last_, lambda_;
   std::vector<int> last_rows_;
   LeastNormWorkspace dense_ws_;
   std::unique_ptr<InteriorPointSolver> ipopt_;
