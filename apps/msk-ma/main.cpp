@@ -13,16 +13,23 @@
 #include "msk/io/coordinate_table.hpp"
 #include "msk/io/osim_file.hpp"
 #include "msk/io/storage_file.hpp"
+#include "msk/muscle/force_law.hpp"
 #include "msk/path/moment_arm.hpp"
 
 int main(int argc, char** argv) {
   cli::Tool tool("msk-ma", "Muscle-tendon lengths and moment arms (-dL/dq, couplers followed) along a motion");
   std::string model_path, coords_path, output;
   std::vector<std::string> muscles;
+  double activation = -1;
   tool.AddModel(model_path);
   tool.AddCoordinates(coords_path);
   tool.AddOutput(output, "Output folder");
   tool.app().add_option("--muscles", muscles, "Muscles to analyse (default: all)")->delimiter(',');
+  tool.app()
+      .add_option("--activation", activation,
+                  "Also write the fibre and tendon state at this activation (static equilibrium, fibre at rest): FiberLength, "
+                  "NormalizedFiberLength, PennationAngle, TendonForce, ActiveFiberForce, PassiveFiberForce")
+      ->check(CLI::Range(0.0, 1.0));
   return tool.Run(argc, argv, [&]() {
     const msk::Model model = msk::ReadOsim(model_path);
     const msk::Table motion = msk::ReadStorage(coords_path);
@@ -37,6 +44,11 @@ int main(int argc, char** argv) {
         sel.push_back(m);
       }
     }
+    std::vector<msk::MuscleForceLaw> laws;
+    if (activation >= 0)
+      for (int m : sel) laws.emplace_back(model.muscles[static_cast<size_t>(m)]);
+    const char* kStates[] = {"FiberLength", "NormalizedFiberLength", "PennationAngle", "TendonForce", "ActiveFiberForce", "PassiveFiberForce"};
+    std::vector<Eigen::MatrixXd> states;
     std::vector<const msk::PathDescription*> paths;
     std::vector<std::string> labels;
     for (int m : sel) {
@@ -47,6 +59,7 @@ int main(int argc, char** argv) {
     const int frames = motion.num_frames(), nm = static_cast<int>(sel.size()), nc = static_cast<int>(coords.size());
     Eigen::MatrixXd lengths(frames, nm);
     std::vector<Eigen::MatrixXd> arms(static_cast<size_t>(nc), Eigen::MatrixXd(frames, nm));
+    if (activation >= 0) states.assign(6, Eigen::MatrixXd(frames, nm));
     msk::PathWorkspace ws(model);
     Eigen::VectorXd L(nm);
     Eigen::MatrixXd R(nm, nc);
@@ -55,6 +68,11 @@ int main(int argc, char** argv) {
     for (int f = 0; f < frames; ++f) {
       msk::CalcLengthsAndMomentArms(model, paths, Q.col(f), coords, ws, L, R);
       lengths.row(f) = L.transpose();
+      for (size_t i = 0; i < laws.size(); ++i) {
+        const msk::MuscleState st = laws[i].StaticEquilibrium(L[static_cast<Eigen::Index>(i)], activation);
+        const double v[6] = {st.fiber_length, st.norm_fiber_length, st.pennation_angle, st.tendon_force, st.active_fiber_force, st.passive_fiber_force};
+        for (int k = 0; k < 6; ++k) states[static_cast<size_t>(k)](f, static_cast<Eigen::Index>(i)) = v[k];
+      }
       for (int c = 0; c < nc; ++c) arms[static_cast<size_t>(c)].row(f) = R.col(c).transpose();
       progress.Update(f + 1);
     }
@@ -79,10 +97,16 @@ int main(int argc, char** argv) {
       const msk::Table mt = table("MomentArm_" + name, arms[static_cast<size_t>(c)]);
       out.Stage(base + "MomentArm_" + name + ".sto", [&](std::ostream& o) { msk::WriteStorage(o, mt); });
     }
+    for (size_t k = 0; k < states.size(); ++k) {
+      msk::Table st = table(kStates[k], states[k]);
+      st.comments = {"Units are S.I. units (second, meters, Newtons, ...); angles in radians.",
+                     "Static equilibrium of fibre and tendon at activation " + std::to_string(activation) + " with the fibre at rest."};
+      out.Stage(base + kStates[k] + ".sto", [st](std::ostream& o) { msk::WriteStorage(o, st); });
+    }
     out.Commit();
     char line[256];
     std::snprintf(line, sizeof line, "%d frames x %d muscles x %d coordinates, %.3f ms per frame; wrote %d files in %s", frames, nm, nc, ms,
-                  nc + 1, output.c_str());
+                  nc + 1 + static_cast<int>(states.size()), output.c_str());
     tool.Info(line);
     return cli::kExitOk;
   });

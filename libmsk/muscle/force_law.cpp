@@ -46,4 +46,8 @@ MuscleForceCoefficients MuscleForceLaw::ForceLengthVelocityElastic(double l_mt, 
   return {s.active_fiber_force * cos_a, relaxed.tendon_force};
 }
 
+MuscleState MuscleForceLaw::StaticEquilibrium(double l_mt, double a) const {
+  return model_ == MuscleModel::kThelen2003 ? SolveStaticEquilibrium(thelen_, l_mt, a) : SolveStaticEquilibrium(millard_, l_mt, a);
+}
+
 }  // namespace msk

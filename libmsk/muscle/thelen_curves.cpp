@@ -25,7 +25,9 @@ double ThelenActiveForceLength(const ThelenParameters& p, double l) {
 }
 
 double ThelenPassiveForceLength(const ThelenParameters& p, double l) {
-  return (std::exp(p.shape_passive * (l - 1) / p.muscle_strain) - 1) / (std::exp(p.shape_passive) - 1);  // eq 2
+  // eq 2; below the optimal length it would turn negative — a slack fibre pushes nothing.
+  if (l <= 1) return 0;
+  return (std::exp(p.shape_passive * (l - 1) / p.muscle_strain) - 1) / (std::exp(p.shape_passive) - 1);
 }
 
 double ThelenTendonForce(const ThelenParameters& p, double e) {

@@ -21,6 +21,7 @@ TEST_CASE("thelen curves: arm26's parameters are read, and the curves pass throu
   // Passive: 0 at optimal length, 1 at strain ε0M.
   CHECK(msk::ThelenPassiveForceLength(p, 1.0) == Approx(0).margin(1e-15));
   CHECK(msk::ThelenPassiveForceLength(p, 1 + p.muscle_strain) == Approx(1).epsilon(1e-14));
+  CHECK(msk::ThelenPassiveForceLength(p, 0.8) == 0.0);  // a slack fibre does not push
   // Tendon: the toe and the linear region meet with the same value and (to the paper's 4 digits) slope; ~1 at ε0T.
   const double e_toe = 0.609 * p.tendon_strain, h = 1e-9;
   CHECK(msk::ThelenTendonForce(p, e_toe) == Approx(0.33));

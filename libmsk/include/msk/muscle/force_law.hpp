@@ -8,7 +8,7 @@
 ///   F_active = F0 f_L(l̃) f_V(ṽ) cos α, F_passive = F0 f_PE(l̃) cos α.
 
 #include "msk/muscle/millard_muscle.hpp"
-#include "msk/muscle/thelen_curves.hpp"
+#include "msk/muscle/thelen_muscle.hpp"
 
 namespace msk {
 
@@ -42,6 +42,9 @@ class MuscleForceLaw {
   /// the slack length into the fibre and overstate the passive force many times at long
   /// lengths. Thelen muscles and rigid tendons: as ForceLengthVelocity.
   MuscleForceCoefficients ForceLengthVelocityElastic(double mtu_length, double mtu_speed) const;
+  /// Static equilibrium of the fibre and tendon at MTU length l_MT and activation a (the fibre
+  /// at rest), whichever the muscle model.
+  MuscleState StaticEquilibrium(double mtu_length, double activation) const;
 
  private:
   std::string name_;

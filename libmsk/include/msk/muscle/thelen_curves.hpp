@@ -3,7 +3,7 @@
 /// The Thelen 2003 muscle-tendon curves (Thelen 2003, J Biomech Eng 125(1) 70–77, eq 1–6), used
 /// by OpenSim's arm26 (Thelen2003Muscle), in normalised units:
 ///   active force-length   f_L = exp(−(l̃ − 1)²/γ)                          (γ = KshapeActive)
-///   passive force-length  f_PE = (exp(k_PE (l̃ − 1)/ε0M) − 1)/(exp(k_PE) − 1)  (k_PE = KshapePassive, ε0M = FmaxMuscleStrain)
+///   passive force-length  f_PE = (exp(k_PE (l̃ − 1)/ε0M) − 1)/(exp(k_PE) − 1) for l̃ > 1, else 0  (k_PE = KshapePassive, ε0M = FmaxMuscleStrain)
 ///   tendon                f_T = F_toe/(e^{k_toe} − 1)(e^{k_toe ε/ε_toe} − 1) for ε ≤ ε_toe,
 ///                         k_lin (ε − ε_toe) + F_toe beyond, ε_toe = 0.609 ε0T, k_lin = 1.712/ε0T,
 ///                         F_toe = 0.33, k_toe = 3                          (ε0T = FmaxTendonStrain)

@@ -1,0 +1,48 @@
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "msk/io/storage_file.hpp"
+#include "support/paths.hpp"
+#include "support/run_tool.hpp"
+
+TEST_CASE("msk-ma: lengths, moment arms and, with --activation, fibre states in equilibrium (Thelen arm26, Millard MoBL)") {
+  const std::string dir = test::ScratchDir("msk_ma");
+  struct Case {
+    std::string model, motion, muscles, prefix;
+  };
+  const std::vector<Case> cases = {
+      {test::ProjectPath("models/arm26/arm26.osim"), test::SharedPath("data/arm26_tutorial/InverseKinematics/arm26_InverseKinematics.mot"), "", "arm26"},
+      {test::ProjectPath("models/mobl_arms/MOBL_ARMS_41.osim"), test::SharedPath("reference/opensim-4.6/mobl/synthetic_motion.mot"),
+       " --muscles BIClong,ECRB,FDPL,DELT1", "Right"}};
+  for (const Case& c : cases) {
+    const std::string out = dir + "/" + c.prefix;
+    const auto r = test::RunTool("msk-ma", "--model " + c.model + " --coordinates " + c.motion + c.muscles + " --activation 0.4 -o " + out);
+    INFO(r.err);
+    REQUIRE(r.exit_code == 0);
+    const std::string base = out + "/" + c.prefix + "_MuscleAnalysis_";
+    const msk::Table L = msk::ReadStorage(base + "Length.sto"), lf = msk::ReadStorage(base + "FiberLength.sto"),
+                     pa = msk::ReadStorage(base + "PennationAngle.sto"), tf = msk::ReadStorage(base + "TendonForce.sto"),
+                     af = msk::ReadStorage(base + "ActiveFiberForce.sto"), pf = msk::ReadStorage(base + "PassiveFiberForce.sto"),
+                     nl = msk::ReadStorage(base + "NormalizedFiberLength.sto");
+    REQUIRE(lf.num_frames() == L.num_frames());
+    double worst = 0, longest = -1;
+    for (int k = 0; k < L.num_frames(); ++k)
+      for (int m = 0; m < L.num_columns(); ++m) {
+        // The tendon carries what the fibre pulls along it, and the fibre fits inside the path.
+        const double along = (af.values(k, m) + pf.values(k, m)) * std::cos(pa.values(k, m));
+        worst = std::max(worst, std::abs(tf.values(k, m) - along) / std::max(1.0, tf.values(k, m)));
+        longest = std::max(longest, lf.values(k, m) * std::cos(pa.values(k, m)) - L.values(k, m));
+        CHECK(nl.values(k, m) > 0);
+        CHECK(af.values(k, m) >= 0);
+      }
+    INFO(c.prefix << ": worst relative equilibrium residual " << worst);
+    CHECK(worst < 1e-9);
+    CHECK(longest < 0);
+  }
+  auto r = test::RunTool("msk-ma", "--model " + cases[0].model + " --coordinates " + cases[0].motion + " --activation 2 -o " + dir + "/bad");
+  CHECK(r.exit_code == 2);
+  r = test::RunTool("msk-ma", "--model " + cases[0].model + " --coordinates " + cases[0].motion + " --muscles NOPE -o " + dir + "/bad");
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Catch::Contains("NOPE"));
+  CHECK_FALSE(test::FileExists(dir + "/bad/arm26_MuscleAnalysis_Length.sto"));
+}
