@@ -172,9 +172,16 @@ PlanePath AroundSection(const Eigen::Vector3d& p1, const Eigen::Vector3d& p2, co
   const Eigen::Vector2d c = -M.ldlt().solve(g);
   const double k = c.dot(M * c) - h;
   if (!(k > 0)) return out;
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(M);
-  const Eigen::Matrix2d V = es.eigenvectors();
-  const Eigen::Vector2d axes(std::sqrt(k / es.eigenvalues()[0]), std::sqrt(k / es.eigenvalues()[1]));
+  // Principal axes of the symmetric 2x2 M in closed form: eigenvalues m ± r, the first
+  // eigenvector at angle ψ with tan 2ψ = 2 M01 / (M00 − M11).
+  const double mean = 0.5 * (M(0, 0) + M(1, 1)), half_diff = 0.5 * (M(0, 0) - M(1, 1));
+  const double r = std::hypot(half_diff, M(0, 1));
+  const double psi = 0.5 * std::atan2(M(0, 1), half_diff);
+  Eigen::Matrix2d V;
+  V << std::cos(psi), -std::sin(psi), std::sin(psi), std::cos(psi);
+  const double lam0 = mean + r, lam1 = mean - r;
+  if (!(lam1 > 0)) return out;
+  const Eigen::Vector2d axes(std::sqrt(k / lam0), std::sqrt(k / lam1));
   auto point = [&](double th) { return Eigen::Vector2d(c + V * Eigen::Vector2d(axes[0] * std::cos(th), axes[1] * std::sin(th))); };
   // Tangents in the ellipse's unit-circle coordinates (the affine map keeps tangency).
   auto circle = [&](const Eigen::Vector2d& P) { return Eigen::Vector2d((V.transpose() * (P - c)).cwiseQuotient(axes)); };
@@ -187,14 +194,17 @@ PlanePath AroundSection(const Eigen::Vector3d& p1, const Eigen::Vector3d& p2, co
     const double mid_th = t1 + dir * span / 2;
     const Eigen::Vector2d m = point(mid_th);
     if (!(m.y() > 0)) continue;  // the side of w
-    // Arc length ∫ |X'(θ)| dθ over the span, by Gauss–Legendre.
+    // Arc length ∫ |X'(θ)| dθ over the span, by Gauss–Legendre; V is a rotation, so
+    // |X'(θ)|² = a² sin²θ + b² cos²θ, and θ = θ_mid ± δ_i by the angle-addition formulas.
     double arc = 0;
-    for (int i = 0; i < 6; ++i)
-      for (int sgn : {-1, 1}) {
-        const double th = mid_th + dir * sgn * kGlX[i] * span / 2;
-        const Eigen::Vector2d d = V * Eigen::Vector2d(-axes[0] * std::sin(th), axes[1] * std::cos(th));
-        arc += kGlW[i] * d.norm();
+    const double sm = std::sin(mid_th), cm = std::cos(mid_th), a2 = axes[0] * axes[0], b2 = axes[1] * axes[1];
+    for (int i = 0; i < 6; ++i) {
+      const double dl = kGlX[i] * span / 2, sd = std::sin(dl), cd = std::cos(dl);
+      for (const double sgn : {-1.0, 1.0}) {
+        const double st = sm * cd + sgn * cm * sd, ct = cm * cd - sgn * sm * sd;
+        arc += kGlW[i] * std::sqrt(a2 * st * st + b2 * ct * ct);
       }
+    }
     arc *= span / 2;
     const Eigen::Vector2d T1 = point(t1), T2 = point(t2);
     const double len = T1.norm() + arc + (Eigen::Vector2d(L12, 0) - T2).norm();
@@ -231,7 +241,7 @@ WrapSolution WrapOverEllipsoid(const Eigen::Vector3d& p1, const Eigen::Vector3d&
   Eigen::Vector3d n0 = u.unitOrthogonal(), n1 = u.cross(n0);
   auto side = [&](double phi) { return Eigen::Vector3d(std::cos(phi) * n0 + std::sin(phi) * n1); };
   auto allowed = [&](const PlanePath& pp) { return pp.valid && (sign == 0 || Sign(pp.mid[axis]) == sign); };
-  const int grid = 48;
+  const int grid = 24;
   double best_phi = 0;
   PlanePath best;
   const bool use_hint = local && hint && hint->valid;
@@ -269,7 +279,7 @@ WrapSolution WrapOverEllipsoid(const Eigen::Vector3d& p1, const Eigen::Vector3d&
   };
   double x1 = hi - gr * (hi - lo), x2 = lo + gr * (hi - lo);
   PlanePath f1 = f(x1), f2 = f(x2);
-  for (int it = 0; it < (use_hint ? 16 : 36); ++it) {
+  for (int it = 0; it < (use_hint ? 16 : 24); ++it) {  // brackets of 1e-5 / 3e-6 rad: length errors below 1e-12 m
     if (f1.length < f2.length) {
       hi = x2;
       x2 = x1;
