@@ -322,16 +322,26 @@ WrapSolution WrapOverTorus(const Eigen::Vector3d& p1, const Eigen::Vector3d& p2,
   };
   auto downhill = [&](const Eigen::Vector3d& from, const Eigen::Vector3d& dn) {
     double u = 0, step = 0.05 * L, f = dist2(0, from, dn);
+    // After a move the neighbour behind is the point just left, whose value is known: only the
+    // one ahead is evaluated (the same decisions as evaluating both, half the work).
+    int moved = 0;  // +1 / −1 after a move by +step / −step at the current step size, else 0
+    double f_behind = f;
     for (int it = 0; it < 200 && step > 1e-9 * L; ++it) {
-      const double fp = dist2(u + step, from, dn), fm = dist2(u - step, from, dn);
+      const double fp = moved < 0 ? f_behind : dist2(u + step, from, dn);
+      const double fm = moved > 0 ? f_behind : dist2(u - step, from, dn);
       if (fp < f && fp <= fm) {
+        f_behind = f;
         u += step;
         f = fp;
+        moved = +1;
       } else if (fm < f) {
+        f_behind = f;
         u -= step;
         f = fm;
+        moved = -1;
       } else {
         step *= 0.5;
+        moved = 0;
       }
     }
     return std::make_pair(Eigen::Vector3d(from + u * dn), f);
