@@ -71,10 +71,27 @@ Xs = np.array([[i, j] for i in np.linspace(-1.5, 4, 6) for j in np.linspace(-1.5
 P = gpc.predict_proba(Xs)
 np.savetxt(out / "gpc_train.csv", np.c_[X, lab], delimiter=",", header="x1,x2,label", comments="", fmt="%.17g")
 np.savetxt(out / "gpc_sklearn_proba.csv", np.c_[Xs, P], delimiter=",", header="x1,x2,p0,p1,p2", comments="", fmt="%.17g")
+# Wilcoxon signed-rank (scipy.stats.wilcoxon defaults): exact small samples, normal approximation, ties.
+wrng = np.random.default_rng(7)
+cases = []
+a = wrng.normal(0, 1, 20); cases.append(("exact20", a, a + wrng.normal(0.3, 0.5, 20)))
+a = wrng.normal(0, 1, 96); cases.append(("approx96", a, a + wrng.normal(0.1, 0.5, 96)))
+a = np.round(wrng.normal(0, 1, 60), 1); cases.append(("ties60", a, np.round(a + wrng.normal(0.05, 0.3, 60), 1)))
+a = wrng.normal(0, 1, 12); cases.append(("exact12", a, a + wrng.normal(-0.4, 0.3, 12)))
+with open(out / "wilcoxon_scipy.csv", "w") as f:
+    f.write("case,i,x,y\n")
+    for name, a, b in cases:
+        for i, (u, v) in enumerate(zip(a, b)):
+            f.write(f"{name},{i},{u:.17g},{v:.17g}\n")
+with open(out / "wilcoxon_scipy_result.csv", "w") as f:
+    f.write("case,statistic,pvalue\n")
+    for name, a, b in cases:
+        r = scipy.stats.wilcoxon(a, b)
+        f.write(f"{name},{r.statistic:.17g},{r.pvalue:.17g}\n")
 (out / "README.md").write_text(
     "# Assessment fixtures\n\nWritten by `scripts/make_assess_fixtures.py` with NumPy " + np.__version__ + ", SciPy " + scipy.__version__ +
     ", scikit-learn " + sklearn.__version__ + " (fixed seeds). Fitts: thesis Table 4.1 coefficients plus 0.05 s noise, "
     "`scipy.stats.linregress` and `ttest_1samp` (against the fitted line at each index of difficulty). GP regression: "
     "`GaussianProcessRegressor(C*RBF + White, alpha=0, n_restarts_optimizer=5)`, its optimised hyper-parameters, LML and predictions; "
-    "LML at a fixed point. GP classification: `GaussianProcessClassifier(C(2)*RBF(1), optimizer=None, one_vs_rest)` probabilities.\n")
+    "LML at a fixed point. GP classification: `GaussianProcessClassifier(C(2)*RBF(1), optimizer=None, one_vs_rest)` probabilities. Wilcoxon: `scipy.stats.wilcoxon(x, y)` with its defaults on four paired samples (exact n = 12 and 20, normal approximation n = 96, rounded data with ties n = 60).\n")
 print("wrote", out)
