@@ -5,11 +5,12 @@
 #include <filesystem>
 
 #include "cli/tool.hpp"
+#include "evaluate_command.hpp"
 #include "phri/io/matrix_csv.hpp"
 #include "phri/mp/dmp.hpp"
 
 int main(int argc, char** argv) {
-  cli::Tool tool("phri-mp", "Movement primitives: DMP learning and rollout");
+  cli::Tool tool("phri-mp", "Movement primitives: DMP learning and rollout; the IP vs pHRIP intent-inference comparison");
   auto& app = tool.app();
   app.require_subcommand(1);
   std::string learn, observation, reference, output, learner = "lai";
@@ -35,7 +36,11 @@ int main(int argc, char** argv) {
   dmp->add_option("--generation-D", gen_D, "D of the rollout (default: K/4)");
   dmp->add_option("--length", length, "Samples to generate (default: the reference's length)");
   dmp->add_option("-o,--output", output, "Output folder: gen_pos, gen_vel, gen_accel, run_forcing, weights (.csv)")->required();
-  return tool.Run(argc, argv, [&]() {
+  EvaluateArgs eval_args;
+  CLI::App* evaluate = app.add_subcommand("evaluate", "Compare IP, pHRIP (force) and pHRIP (force + trajectory) on generated handle trials");
+  AddEvaluateOptions(*evaluate, eval_args);
+  return tool.Run(argc, argv, [&]() -> int {
+    if (evaluate->parsed()) return RunEvaluate(tool, eval_args);
     if (D >= 0) p.D = D;
     if (tau > 0) p.tau = tau;
     const Eigen::MatrixXd demo = phri::ReadMatrixCsv(learn), obs = phri::ReadMatrixCsv(observation), ref = phri::ReadMatrixCsv(reference);

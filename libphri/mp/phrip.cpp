@@ -96,7 +96,8 @@ Eigen::MatrixXd Phrip::Trajectory(const Eigen::Ref<const Eigen::VectorXd>& theta
 }
 
 PhripInference Phrip::Infer(const Eigen::Ref<const Eigen::MatrixXd>& pos, const Eigen::Ref<const Eigen::MatrixXd>& forces,
-                            const Eigen::Ref<const Eigen::MatrixXd>& reference, PhripObservation what, double noise_variance) const {
+                            const Eigen::Ref<const Eigen::MatrixXd>& reference, PhripObservation what, double noise_variance,
+                            double trajectory_variance) const {
   if (pos.cols() != n_ || reference.cols() != n_) throw std::invalid_argument("pHRIP: positions and reference need " + std::to_string(n_) + " columns");
   const bool use_force = what != PhripObservation::kTrajectoryOnly, use_traj = what != PhripObservation::kForceOnly;
   if (use_force && (forces.cols() != d_ || forces.rows() != pos.rows()))
@@ -171,12 +172,15 @@ PhripInference Phrip::Infer(const Eigen::Ref<const Eigen::MatrixXd>& pos, const 
           chi[row] = forces(x, f);
         }
     const Eigen::RowVectorXd y0 = pos.row(0);
+    // With both observed, position rows are scaled by σ_F/σ_T so that one variance σ_F² weighs
+    // each observation by its own noise.
+    const double w = use_force && trajectory_variance > 0 ? std::sqrt(noise_variance / trajectory_variance) : 1.0;
     for (int kk = 0; kk < n_; ++kk)
       for (Eigen::Index x = 0; x < v; ++x, ++row) {
         const int s = std::clamp(static_cast<int>(std::lround(N_ * rho(x))) - 1, 0, N_ - 1);
-        H.block(row, d_ * z + kk * M_, 1, M_) = B_[static_cast<size_t>(kk)].row(s).head(M_);
-        H(row, d_ * z + n_ * M_ + kk) = B_[static_cast<size_t>(kk)](s, M_);
-        chi[row] = pos(x, kk) - S_(s, kk) * y0[kk];
+        H.block(row, d_ * z + kk * M_, 1, M_) = w * B_[static_cast<size_t>(kk)].row(s).head(M_);
+        H(row, d_ * z + n_ * M_ + kk) = w * B_[static_cast<size_t>(kk)](s, M_);
+        chi[row] = w * (pos(x, kk) - S_(s, kk) * y0[kk]);
       }
     out.theta = ConditionLinear(prior_, H, chi, noise_variance);
   }

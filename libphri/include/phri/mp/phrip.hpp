@@ -56,8 +56,12 @@ class Phrip {
 
   /// Infers from the first v samples of a new interaction: positions (v x n) and forces on the
   /// same clock (v x d; unused for kTrajectoryOnly), with `reference` (r x n) for the phase.
+  /// noise_variance is the observation noise of forces (N²), or of positions (m²) when only the
+  /// trajectory is observed; with both, `trajectory_variance` (m²) is the positions' (negative:
+  /// the same value).
   PhripInference Infer(const Eigen::Ref<const Eigen::MatrixXd>& positions, const Eigen::Ref<const Eigen::MatrixXd>& forces,
-                       const Eigen::Ref<const Eigen::MatrixXd>& reference, PhripObservation what, double noise_variance) const;
+                       const Eigen::Ref<const Eigen::MatrixXd>& reference, PhripObservation what, double noise_variance,
+                       double trajectory_variance = -1) const;
 
   /// The trajectory of parameters θ from `start` (n): a DMP rollout of rollout_samples.
   Eigen::MatrixXd Trajectory(const Eigen::Ref<const Eigen::VectorXd>& theta, const Eigen::Ref<const Eigen::VectorXd>& start) const;

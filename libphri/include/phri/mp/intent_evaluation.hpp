@@ -1,0 +1,69 @@
+#pragma once
+/// @file
+/// The intent-inference comparison of issue 10 (thesis §4.7–4.8, made fair): on generated
+/// trials (intent_trials.hpp), Interaction Primitives (trajectory only), pHRIP (force only),
+/// pHRIP (force + trajectory) and the prior mean are given the first 10–50 % of a test trial
+/// and scored on the continuation they generate.
+///
+/// Rules: every method uses the same phase reference (the mean of the training trials, time
+/// normalised) and infers the goal; each method's observation noise σ² is chosen by
+/// cross-validation on the training trials (the error-vs-σ² curve is kept); force + trajectory
+/// uses the force σ² of pHRIP and the position σ² of IP so chosen; only the generated
+/// continuation is scored — RMSE after resampling generated and true continuations to 50
+/// points, and their DTW distance — and, for the obstacle task, whether it passes on the true
+/// side and clear of the obstacle.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "phri/mp/intent_trials.hpp"
+#include "phri/mp/phrip.hpp"
+
+namespace phri {
+
+enum class IntentMethod { kPriorMean, kIp, kPhripForce, kPhripForceTrajectory };
+const char* to_string(IntentMethod method);
+
+struct IntentEvaluationOptions {
+  HandlePhysics physics;
+  std::vector<double> observed_fractions{0.1, 0.2, 0.3, 0.5};
+  int train_per_label = 45;
+  int test_per_label = 14;
+  std::uint64_t seed = 1;
+  int cv_folds = 3;
+  std::vector<double> force_variances{0.01, 0.03, 0.1, 0.3, 1, 3, 10};        ///< N², candidates for σ²
+  std::vector<double> position_variances{1e-9, 1e-8, 1e-7, 1e-6, 1e-5, 1e-4};  ///< m²
+  PhripOptions phrip;
+};
+
+struct IntentScore {
+  double rmse = 0;          ///< m
+  double dtw = 0;           ///< m (sum of point distances along the warping path)
+  bool correct_clear = false;  ///< obstacle task: true side and clear of the obstacle
+  int label = 0;
+};
+
+struct IntentCell {
+  IntentMethod method = IntentMethod::kPriorMean;
+  double fraction = 0;
+  double force_variance = 0, position_variance = 0;      ///< chosen by cross-validation
+  std::vector<std::pair<double, double>> cv_curve;       ///< (σ², mean CV RMSE) of the method's own σ²
+  std::vector<IntentScore> trials;                       ///< in test-trial order (paired across methods)
+};
+
+struct IntentEvaluation {
+  IntentTask task = IntentTask::kTwoTargets;
+  std::vector<IntentCell> cells;  ///< every method x fraction
+  const IntentCell& Cell(IntentMethod m, double fraction) const;
+};
+
+/// Runs the whole protocol for one task and generator setting. Deterministic for a seed.
+IntentEvaluation EvaluateIntent(IntentTask task, const IntentEvaluationOptions& options);
+
+/// Scores one inferred trajectory against a trial (exposed for tests): `generated` is the full
+/// rollout, `from` the first generated sample of the continuation, `observed` the number of
+/// observed samples of the trial.
+IntentScore ScoreContinuation(IntentTask task, const IntentTrial& trial, const Eigen::Ref<const Eigen::MatrixXd>& generated, int from, int observed);
+
+}  // namespace phri

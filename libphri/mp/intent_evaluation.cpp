@@ -1,0 +1,180 @@
+#include "phri/mp/intent_evaluation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <stdexcept>
+
+#include "phri/align/cubic_spline.hpp"
+#include "phri/align/dtw.hpp"
+
+namespace phri {
+
+const char* to_string(IntentMethod m) {
+  switch (m) {
+    case IntentMethod::kPriorMean: return "prior_mean";
+    case IntentMethod::kIp: return "IP";
+    case IntentMethod::kPhripForce: return "pHRIP_F";
+    case IntentMethod::kPhripForceTrajectory: return "pHRIP_FT";
+  }
+  return "?";
+}
+
+const IntentCell& IntentEvaluation::Cell(IntentMethod m, double fraction) const {
+  for (const IntentCell& c : cells)
+    if (c.method == m && std::abs(c.fraction - fraction) < 1e-12) return c;
+  throw std::invalid_argument("no such method/fraction in the evaluation");
+}
+
+namespace {
+
+Eigen::MatrixXd Resample(const Eigen::Ref<const Eigen::MatrixXd>& x, int n) {
+  if (x.rows() < 2) return Eigen::MatrixXd::Constant(n, x.cols(), x.rows() ? x(0, 0) : 0.0).rowwise() + Eigen::RowVectorXd::Zero(x.cols());
+  Eigen::MatrixXd out(n, x.cols());
+  for (int k = 0; k < n; ++k) {
+    const double s = static_cast<double>(k) * static_cast<double>(x.rows() - 1) / (n - 1);
+    const Eigen::Index i = std::min<Eigen::Index>(static_cast<Eigen::Index>(s), x.rows() - 2);
+    const double w = s - static_cast<double>(i);
+    out.row(k) = (1 - w) * x.row(i) + w * x.row(i + 1);
+  }
+  return out;
+}
+
+std::vector<PhripDemonstration> Demos(const std::vector<IntentTrial>& trials) {
+  std::vector<PhripDemonstration> d;
+  for (const IntentTrial& t : trials) d.push_back({t.positions, t.forces});
+  return d;
+}
+
+// The phase reference: the training trials' measured paths, time-normalised to their median
+// length and averaged.
+Eigen::MatrixXd Reference(const std::vector<IntentTrial>& trials) {
+  std::vector<Eigen::Index> len;
+  for (const IntentTrial& t : trials) len.push_back(t.positions.rows());
+  std::nth_element(len.begin(), len.begin() + static_cast<long>(len.size() / 2), len.end());
+  const int n = static_cast<int>(len[len.size() / 2]);
+  Eigen::MatrixXd ref = Eigen::MatrixXd::Zero(n, 2);
+  for (const IntentTrial& t : trials) ref += Resample(t.positions, n);
+  return ref / static_cast<double>(trials.size());
+}
+
+int Observed(const IntentTrial& t, double fraction) {
+  return std::max(3, static_cast<int>(std::lround(fraction * static_cast<double>(t.positions.rows()))));
+}
+
+IntentScore Infer(const Phrip& model, const Eigen::MatrixXd& reference, IntentTask task, const IntentTrial& t, double fraction, IntentMethod m,
+                  double fvar, double pvar) {
+  const int v = Observed(t, fraction);
+  const Eigen::MatrixXd pos = t.positions.topRows(v), frc = t.forces.topRows(v);
+  PhripInference inf;
+  switch (m) {
+    case IntentMethod::kPriorMean: inf = model.Infer(pos, frc, reference, PhripObservation::kForceOnly, 1e12); break;
+    case IntentMethod::kIp: inf = model.Infer(pos, frc, reference, PhripObservation::kTrajectoryOnly, pvar); break;
+    case IntentMethod::kPhripForce: inf = model.Infer(pos, frc, reference, PhripObservation::kForceOnly, fvar); break;
+    case IntentMethod::kPhripForceTrajectory: inf = model.Infer(pos, frc, reference, PhripObservation::kForceAndTrajectory, fvar, pvar); break;
+  }
+  const int N = static_cast<int>(inf.trajectory.rows());
+  const int from = std::clamp(static_cast<int>(std::lround(inf.phase * N)), 2, N - 1);
+  return ScoreContinuation(task, t, inf.trajectory, from, v);
+}
+
+}  // namespace
+
+IntentScore ScoreContinuation(IntentTask task, const IntentTrial& t, const Eigen::Ref<const Eigen::MatrixXd>& generated, int from, int observed) {
+  IntentScore s;
+  s.label = t.label;
+  const Eigen::MatrixXd gen = generated.bottomRows(generated.rows() - from);
+  const Eigen::MatrixXd truth = t.truth.bottomRows(std::max<Eigen::Index>(t.truth.rows() - observed, 2));
+  const Eigen::MatrixXd a = Resample(gen, 50), b = Resample(truth, 50);
+  s.rmse = std::sqrt((a - b).rowwise().squaredNorm().mean());
+  s.dtw = Dtw(gen, truth).distance;
+  if (task == IntentTask::kObstacle) {
+    const Obstacle o;
+    double clearance = std::numeric_limits<double>::infinity(), y_at = 0, best_dx = std::numeric_limits<double>::infinity();
+    for (Eigen::Index k = 0; k < generated.rows(); ++k) {
+      const Eigen::Vector2d p = generated.row(k).transpose();
+      if (k >= from) clearance = std::min(clearance, (p - o.centre).norm());
+      if (std::abs(p.x() - o.centre.x()) < best_dx) {
+        best_dx = std::abs(p.x() - o.centre.x());
+        y_at = p.y() - o.centre.y();
+      }
+    }
+    const bool side = t.label == 0 ? y_at > 0 : y_at < 0;
+    s.correct_clear = side && clearance > o.radius;
+  }
+  return s;
+}
+
+IntentEvaluation EvaluateIntent(IntentTask task, const IntentEvaluationOptions& o) {
+  std::mt19937_64 rng(o.seed);
+  std::vector<IntentTrial> train, test;
+  for (int label = 0; label < 2; ++label) {
+    auto tr = GenerateIntentTrials(task, label, o.train_per_label, o.physics, rng);
+    train.insert(train.end(), tr.begin(), tr.end());
+  }
+  for (int label = 0; label < 2; ++label) {
+    auto te = GenerateIntentTrials(task, label, o.test_per_label, o.physics, rng);
+    test.insert(test.end(), te.begin(), te.end());
+  }
+  PhripOptions po = o.phrip;
+  po.dmp.rate = o.physics.rate;
+  const Phrip model(Demos(train), po);
+  const Eigen::MatrixXd reference = Reference(train);
+  // Cross-validation models: fold f holds out every cv_folds-th training trial.
+  struct Fold {
+    std::unique_ptr<Phrip> model;
+    Eigen::MatrixXd reference;
+    std::vector<const IntentTrial*> held;
+  };
+  std::vector<Fold> folds;
+  for (int f = 0; f < o.cv_folds; ++f) {
+    std::vector<IntentTrial> in;
+    Fold fold;
+    for (size_t k = 0; k < train.size(); ++k) {
+      if (static_cast<int>(k % static_cast<size_t>(o.cv_folds)) == f) fold.held.push_back(&train[k]);
+      else in.push_back(train[k]);
+    }
+    fold.model = std::make_unique<Phrip>(Demos(in), po);
+    fold.reference = Reference(in);
+    folds.push_back(std::move(fold));
+  }
+  auto cv = [&](IntentMethod m, double fraction, double fvar, double pvar) {
+    double sum = 0;
+    int n = 0;
+    for (const Fold& fold : folds)
+      for (const IntentTrial* t : fold.held) {
+        sum += Infer(*fold.model, fold.reference, task, *t, fraction, m, fvar, pvar).rmse;
+        ++n;
+      }
+    return sum / n;
+  };
+  IntentEvaluation out;
+  out.task = task;
+  for (const double fraction : o.observed_fractions) {
+    // σ² of IP (positions) and of pHRIP (forces) by cross-validation.
+    auto choose = [&](IntentMethod m, const std::vector<double>& grid, bool force, IntentCell& cell) {
+      double best = std::numeric_limits<double>::infinity(), arg = grid.front();
+      for (const double g : grid) {
+        const double e = cv(m, fraction, force ? g : 1, force ? 1 : g);
+        cell.cv_curve.emplace_back(g, e);
+        if (e < best) best = e, arg = g;
+      }
+      return arg;
+    };
+    IntentCell prior{IntentMethod::kPriorMean, fraction, 0, 0, {}, {}};
+    IntentCell ip{IntentMethod::kIp, fraction, 0, 0, {}, {}};
+    IntentCell pf{IntentMethod::kPhripForce, fraction, 0, 0, {}, {}};
+    IntentCell pft{IntentMethod::kPhripForceTrajectory, fraction, 0, 0, {}, {}};
+    ip.position_variance = choose(IntentMethod::kIp, o.position_variances, false, ip);
+    pf.force_variance = choose(IntentMethod::kPhripForce, o.force_variances, true, pf);
+    pft.force_variance = pf.force_variance;
+    pft.position_variance = ip.position_variance;
+    for (IntentCell* c : {&prior, &ip, &pf, &pft})
+      for (const IntentTrial& t : test) c->trials.push_back(Infer(model, reference, task, t, fraction, c->method, c->force_variance, c->position_variance));
+    for (IntentCell* c : {&prior, &ip, &pf, &pft}) out.cells.push_back(std::move(*c));
+  }
+  return out;
+}
+
+}  // namespace phri

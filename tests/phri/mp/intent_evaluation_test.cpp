@@ -1,0 +1,83 @@
+// The intent-inference protocol's pieces: the generated forces are the handle's physics, the
+// scoring is zero for a perfect continuation, and a small evaluation is deterministic and has
+// every method beat the prior mean once a third of the movement is seen.
+
+#include "phri/mp/intent_evaluation.hpp"
+
+#include <Eigen/QR>
+#include <catch2/catch.hpp>
+
+TEST_CASE("intent trials: measured forces are m a + b v + bias, recovered by least squares from the true path") {
+  phri::HandlePhysics ph;
+  ph.force_noise = 0;
+  ph.position_noise = 0;
+  std::mt19937_64 rng(3);
+  for (const phri::IntentTask task : {phri::IntentTask::kTwoTargets, phri::IntentTask::kObstacle}) {
+    const auto trials = phri::GenerateIntentTrials(task, 1, 3, ph, rng);
+    for (const phri::IntentTrial& t : trials) {
+      const Eigen::Index n = t.truth.rows();
+      // Interior central differences of the true path, as the generator's physics uses them.
+      const double dt = 1.0 / ph.rate;
+      for (int axis = 0; axis < 2; ++axis) {
+        Eigen::MatrixXd X(n - 4, 3);
+        Eigen::VectorXd y(n - 4);
+        for (Eigen::Index k = 2; k < n - 2; ++k) {
+          const double v = (t.truth(k + 1, axis) - t.truth(k - 1, axis)) / (2 * dt);
+          const double vp = (t.truth(k + 2, axis) - t.truth(k, axis)) / (2 * dt), vm = (t.truth(k, axis) - t.truth(k - 2, axis)) / (2 * dt);
+          X.row(k - 2) << (vp - vm) / (2 * dt), v, 1.0;
+          y[k - 2] = t.forces(k, axis);
+        }
+        const Eigen::Vector3d c = X.colPivHouseholderQr().solve(y);
+        CHECK(c[0] == Approx(ph.mass).epsilon(1e-9));
+        CHECK(c[1] == Approx(ph.damping).epsilon(1e-9));
+      }
+      CHECK((t.positions - t.truth).cwiseAbs().maxCoeff() == 0.0);
+      CHECK(t.truth.rows() >= 121);
+    }
+  }
+  // Obstacle paths pass clear of the obstacle on their own side.
+  const phri::Obstacle o;
+  for (int label : {0, 1})
+    for (const phri::IntentTrial& t : phri::GenerateIntentTrials(phri::IntentTask::kObstacle, label, 5, ph, rng)) {
+      double clearance = 1;
+      for (Eigen::Index k = 0; k < t.truth.rows(); ++k) clearance = std::min(clearance, (t.truth.row(k).transpose() - o.centre).norm());
+      CHECK(clearance > o.radius + 0.02);
+      const phri::IntentScore s = phri::ScoreContinuation(phri::IntentTask::kObstacle, t, t.truth, 40, 40);
+      CHECK(s.rmse == 0.0);
+      CHECK(s.dtw == 0.0);
+      CHECK(s.correct_clear);
+    }
+}
+
+TEST_CASE("intent evaluation: deterministic for a seed, cross-validated, every method better than the prior mean at 30 %") {
+  phri::IntentEvaluationOptions o;
+  o.train_per_label = 12;
+  o.test_per_label = 4;
+  o.observed_fractions = {0.3};
+  o.force_variances = {0.1, 1};
+  o.position_variances = {1e-7, 1e-5};
+  o.seed = 5;
+  const phri::IntentEvaluation a = phri::EvaluateIntent(phri::IntentTask::kTwoTargets, o), b = phri::EvaluateIntent(phri::IntentTask::kTwoTargets, o);
+  REQUIRE(a.cells.size() == 4);
+  const double prior = [&] {
+    double s = 0;
+    for (const auto& t : a.Cell(phri::IntentMethod::kPriorMean, 0.3).trials) s += t.rmse;
+    return s;
+  }();
+  for (const phri::IntentMethod m : {phri::IntentMethod::kIp, phri::IntentMethod::kPhripForce, phri::IntentMethod::kPhripForceTrajectory}) {
+    const phri::IntentCell& c = a.Cell(m, 0.3);
+    INFO(phri::to_string(m));
+    REQUIRE(c.trials.size() == 8);
+    double s = 0;
+    for (size_t k = 0; k < c.trials.size(); ++k) {
+      s += c.trials[k].rmse;
+      CHECK(c.trials[k].rmse == b.Cell(m, 0.3).trials[k].rmse);  // same seed, same numbers
+    }
+    CHECK(s < prior);
+  }
+  CHECK(a.Cell(phri::IntentMethod::kIp, 0.3).cv_curve.size() == 2);
+  CHECK(a.Cell(phri::IntentMethod::kPhripForce, 0.3).cv_curve.size() == 2);
+  // Force + trajectory takes the variances the other two chose.
+  CHECK(a.Cell(phri::IntentMethod::kPhripForceTrajectory, 0.3).force_variance == a.Cell(phri::IntentMethod::kPhripForce, 0.3).force_variance);
+  CHECK(a.Cell(phri::IntentMethod::kPhripForceTrajectory, 0.3).position_variance == a.Cell(phri::IntentMethod::kIp, 0.3).position_variance);
+}
