@@ -74,13 +74,14 @@ int RunEvaluate(const cli::Tool& tool, const EvaluateArgs& a) {
   const phri::IntentMethod methods[] = {phri::IntentMethod::kPriorMean, phri::IntentMethod::kIp, phri::IntentMethod::kPhripForce,
                                         phri::IntentMethod::kPhripForceTrajectory};
   std::ostringstream trials, cvs, md;
-  trials << "task,setting,seed,method,fraction,trial,label,rmse_m,dtw_m,correct_clear\n";
+  trials << "task,setting,seed,method,fraction,trial,label,rmse_m,dtw_m,correct_clear,end_error_x_m,end_error_y_m\n";
   cvs << "task,setting,seed,method,fraction,variance,cv_rmse_m\n";
   for (const Run& r : runs)
     for (const phri::IntentCell& c : r.eval.cells) {
       for (size_t k = 0; k < c.trials.size(); ++k)
         trials << r.task << ',' << r.setting << ',' << r.seed << ',' << phri::to_string(c.method) << ',' << c.fraction << ',' << k << ','
-               << c.trials[k].label << ',' << c.trials[k].rmse << ',' << c.trials[k].dtw << ',' << (c.trials[k].correct_clear ? 1 : 0) << '\n';
+               << c.trials[k].label << ',' << c.trials[k].rmse << ',' << c.trials[k].dtw << ',' << (c.trials[k].correct_clear ? 1 : 0) << ','
+               << c.trials[k].endpoint_error.x() << ',' << c.trials[k].endpoint_error.y() << '\n';
       for (const auto& [v, e] : c.cv_curve)
         cvs << r.task << ',' << r.setting << ',' << r.seed << ',' << phri::to_string(c.method) << ',' << c.fraction << ',' << v << ',' << e << '\n';
     }
@@ -132,6 +133,18 @@ int RunEvaluate(const cli::Tool& tool, const EvaluateArgs& a) {
           std::snprintf(cell, sizeof cell, "%.1f ± %.1f | %.0f ± %.0f | ", Mean(r), Std(r), Mean(d), Std(d));
           md << cell;
           if (task == "obstacle") md << static_cast<int>(std::lround(100.0 * ok / std::max<size_t>(s.size(), 1))) << " % | ";
+        }
+        md << "\n";
+      }
+      md << "\nEndpoint error ellipses (95 %, mm: mean error; semi-axes) at each fraction:\n\n";
+      for (const phri::IntentMethod m : methods) {
+        md << "- " << phri::to_string(m) << ": ";
+        for (double f : fractions) {
+          const phri::ErrorEllipse e = phri::EndpointErrorEllipse(pooled(task, setting, m, f));
+          char b[160];
+          std::snprintf(b, sizeof b, "%d %% (%.1f, %.1f; %.1f x %.1f)  ", static_cast<int>(std::lround(100 * f)), 1e3 * e.mean.x(), 1e3 * e.mean.y(),
+                        1e3 * e.major, 1e3 * e.minor);
+          md << b;
         }
         md << "\n";
       }

@@ -89,6 +89,7 @@ IntentScore ScoreContinuation(IntentTask task, const IntentTrial& t, const Eigen
   const Eigen::MatrixXd a = Resample(gen, 50), b = Resample(truth, 50);
   s.rmse = std::sqrt((a - b).rowwise().squaredNorm().mean());
   s.dtw = Dtw(gen, truth).distance;
+  s.endpoint_error = (generated.row(generated.rows() - 1) - t.truth.row(t.truth.rows() - 1)).transpose();
   if (task == IntentTask::kObstacle) {
     const Obstacle o;
     double clearance = std::numeric_limits<double>::infinity(), y_at = 0, best_dx = std::numeric_limits<double>::infinity();
@@ -104,6 +105,24 @@ IntentScore ScoreContinuation(IntentTask task, const IntentTrial& t, const Eigen
     s.correct_clear = side && clearance > o.radius;
   }
   return s;
+}
+
+ErrorEllipse EndpointErrorEllipse(const std::vector<IntentScore>& trials) {
+  ErrorEllipse e;
+  if (trials.empty()) return e;
+  for (const IntentScore& t : trials) e.mean += t.endpoint_error;
+  e.mean /= static_cast<double>(trials.size());
+  if (trials.size() < 2) return e;
+  Eigen::Matrix2d C = Eigen::Matrix2d::Zero();
+  for (const IntentScore& t : trials) C += (t.endpoint_error - e.mean) * (t.endpoint_error - e.mean).transpose();
+  C /= static_cast<double>(trials.size() - 1);
+  // Closed-form eigen-decomposition of the symmetric 2x2 covariance.
+  const double m = 0.5 * (C(0, 0) + C(1, 1)), h = 0.5 * (C(0, 0) - C(1, 1)), r = std::hypot(h, C(0, 1));
+  const double chi2 = 5.991464547107979;  // χ²₂ at 0.95
+  e.major = std::sqrt(chi2 * std::max(m + r, 0.0));
+  e.minor = std::sqrt(chi2 * std::max(m - r, 0.0));
+  e.angle = 0.5 * std::atan2(2 * C(0, 1), C(0, 0) - C(1, 1));
+  return e;
 }
 
 IntentEvaluation EvaluateIntent(IntentTask task, const IntentEvaluationOptions& o) {

@@ -81,3 +81,22 @@ TEST_CASE("intent evaluation: deterministic for a seed, cross-validated, every m
   CHECK(a.Cell(phri::IntentMethod::kPhripForceTrajectory, 0.3).force_variance == a.Cell(phri::IntentMethod::kPhripForce, 0.3).force_variance);
   CHECK(a.Cell(phri::IntentMethod::kPhripForceTrajectory, 0.3).position_variance == a.Cell(phri::IntentMethod::kIp, 0.3).position_variance);
 }
+
+TEST_CASE("intent evaluation: the endpoint error ellipse of errors drawn from a known Gaussian") {
+  // Errors with covariance R diag(4, 1) mm² Rᵀ at 30°, mean (1, −2) mm: the 95 % semi-axes are
+  // √(5.99 · 4) and √(5.99 · 1) mm.
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> N01(0, 1);
+  const double c = std::cos(M_PI / 6), s = std::sin(M_PI / 6);
+  std::vector<phri::IntentScore> trials(200000);
+  for (auto& t : trials) {
+    const double a = 2e-3 * N01(rng), b = 1e-3 * N01(rng);
+    t.endpoint_error = Eigen::Vector2d(1e-3 + c * a - s * b, -2e-3 + s * a + c * b);
+  }
+  const phri::ErrorEllipse e = phri::EndpointErrorEllipse(trials);
+  CHECK(e.mean.x() == Approx(1e-3).margin(2e-5));
+  CHECK(e.mean.y() == Approx(-2e-3).margin(2e-5));
+  CHECK(e.major == Approx(std::sqrt(5.991464547107979) * 2e-3).epsilon(0.01));
+  CHECK(e.minor == Approx(std::sqrt(5.991464547107979) * 1e-3).epsilon(0.01));
+  CHECK(e.angle == Approx(M_PI / 6).margin(0.01));
+}

@@ -13,6 +13,7 @@
 /// points, and their DTW distance — and, for the obstacle task, whether it passes on the true
 /// side and clear of the obstacle.
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -42,7 +43,17 @@ struct IntentScore {
   double dtw = 0;           ///< m (sum of point distances along the warping path)
   bool correct_clear = false;  ///< obstacle task: true side and clear of the obstacle
   int label = 0;
+  Eigen::Vector2d endpoint_error{0, 0};  ///< generated end − true end, m
 };
+
+/// The endpoint error ellipse of a set of trials: mean error and the semi-axes (m) and
+/// orientation (rad, of the major axis) of the region holding 95 % of a Gaussian fitted to the
+/// errors, √(χ²₂(0.95) λ_i) along the covariance's eigenvectors.
+struct ErrorEllipse {
+  Eigen::Vector2d mean{0, 0};
+  double major = 0, minor = 0, angle = 0;
+};
+ErrorEllipse EndpointErrorEllipse(const std::vector<IntentScore>& trials);
 
 struct IntentCell {
   IntentMethod method = IntentMethod::kPriorMean;
