@@ -9,6 +9,7 @@
 #include "msk/ik/marker_ik.hpp"
 #include "msk/io/osim_file.hpp"
 #include "msk/path/moment_arm.hpp"
+#include "msk/so/static_optimization.hpp"
 
 namespace {
 const std::string kMobl = std::string(MSK_SOURCE_DIR) + "/models/mobl_arms/MOBL_ARMS_41.osim";
@@ -89,6 +90,31 @@ void BM_LengthsAndMomentArmsPerPose(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_LengthsAndMomentArmsPerPose)->Unit(benchmark::kMillisecond);
+// One frame of static optimisation on the free-thorax model with thorax reserves: moment arms,
+// forces, coupler projection and the solve (ID excluded). Arg 0: dense fast path; 1: Ipopt only.
+void BM_StaticOptimizationFrame(benchmark::State& state) {
+  const msk::Model model = msk::ReadOsim(kMobl);
+  msk::StaticOptimizationOptions o;
+  o.force_model = msk::SoForceModel::kIdeal;
+  o.dense_fast_path = state.range(0) == 0;
+  for (const char* c : {"r_x", "r_y", "r_z", "t_x", "t_y", "t_z"}) o.reserves.push_back({model.GetCoordinate(c), 100.0});
+  msk::StaticOptimizer so(model, o);
+  msk::InverseDynamics id(model);
+  const Eigen::VectorXd u = Eigen::VectorXd::Constant(model.num_coordinates(), 0.2), a = Eigen::VectorXd::Constant(model.num_coordinates(), 0.5);
+  Eigen::VectorXd tau(model.num_coordinates());
+  msk::SoFrameResult r;
+  int f = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    const Eigen::VectorXd q = Pose(model, 0.01 * (f++ % 200));
+    id.UpdateKinematics(q);
+    id.Calc(q, u, a, {}, tau);
+    state.ResumeTiming();
+    so.Solve(q, u, tau, {}, r);
+    benchmark::DoNotOptimize(r.activation.data());
+  }
+}
+BENCHMARK(BM_StaticOptimizationFrame)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 }  // namespace
 
 BENCHMARK_MAIN();

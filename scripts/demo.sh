@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Sets up (packages + build), then runs the analysis pipelines on the bundled models and data,
-# writing into out/: arm26 markers -> IK -> ID (OpenSim's tutorial, 6 Hz filter); the Sawyer
-# arm pushed under admittance control -> its endpoint path.
+# writing into out/: arm26 markers -> IK -> ID -> muscle lengths/moment arms -> static
+# optimisation (OpenSim's tutorial, 6 Hz filter); the Sawyer arm pushed under admittance
+# control -> its endpoint path; the IP vs pHRIP intent-inference comparison (one seed).
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$here/scripts/setup.sh"
@@ -14,6 +15,9 @@ data=data/arm26_tutorial
   --markers "$data/arm26_elbow_flex.trc" -o out/arm26_ik.mot
 "$bin/msk-id" --model models/arm26/arm26.osim --coordinates out/arm26_ik.mot --lowpass 6 -o out/arm26_id.sto
 "$bin/msk-fk" --model models/arm26/arm26.osim --coordinates out/arm26_ik.mot -o out/arm26_fk_markers.trc
+# Muscles: lengths, moment arms and fibre states at 20 % activation, then activations and forces.
+"$bin/msk-ma" --model models/arm26/arm26.osim --coordinates out/arm26_ik.mot --activation 0.2 -o out/arm26_ma
+"$bin/msk-so" --model models/arm26/arm26.osim --coordinates out/arm26_ik.mot --lowpass 6 --objective opensim -o out/arm26_so
 # Robot: a 1 s, 4 N push on the Sawyer endpoint under admittance control, and the endpoint path.
 cat > out/push.sto <<'STO'
 push
@@ -29,4 +33,6 @@ STO
 "$bin/phri-robot" admittance --robot models/sawyer/sawyer.urdf --initial 0 -0.9 0 1.8 0 0.6 0 --forces out/push.sto \
   -o out/sawyer_joints.sto
 "$bin/phri-robot" fk --robot models/sawyer/sawyer.urdf --joints out/sawyer_joints.sto -o out/sawyer_endpoint.sto
+# Intent: IP vs pHRIP on generated handle trials (both tasks, three settings, one seed).
+"$bin/phri-mp" evaluate --seeds 1 -o out/intent
 echo "demo: outputs in out/: $(ls out | tr '\n' ' ')"
