@@ -34,5 +34,5 @@ STO
   -o out/sawyer_joints.sto
 "$bin/phri-robot" fk --robot models/sawyer/sawyer.urdf --joints out/sawyer_joints.sto -o out/sawyer_endpoint.sto
 # Intent: IP vs pHRIP on generated handle trials (both tasks, three settings, one seed).
-"$bin/phri-mp" evaluate --seeds 1 -o out/intent
+"$bin/phri-mp" evaluate --seeds 1 --robot models/sawyer/sawyer.urdf -o out/intent
 echo "demo: outputs in out/: $(ls out | tr '\n' ' ')"

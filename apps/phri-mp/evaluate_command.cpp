@@ -8,6 +8,7 @@
 
 #include "msk/io/atomic_file.hpp"
 #include "phri/assess/wilcoxon.hpp"
+#include "phri/io/urdf_file.hpp"
 #include "phri/mp/intent_evaluation.hpp"
 
 namespace {
@@ -53,11 +54,19 @@ void AddEvaluateOptions(CLI::App& sub, EvaluateArgs& a) {
   sub.add_option("--noisy-position", a.noisy_position, "Position noise of the noisy setting, m")->capture_default_str();
   sub.add_option("--train", a.train, "Training trials per label (default: the protocol's)");
   sub.add_option("--test", a.test, "Test trials per label (default: the protocol's)");
+  sub.add_option("--robot", a.robot, "Robot URDF (base .. right_hand): adds pHRIP-q, inferred in joint space and scored through FK");
+  sub.add_option("--home", a.home, "Robot home joint angles for pHRIP-q, rad")->expected(1, 20)->delimiter(',');
   sub.add_option("-o,--output", a.output, "Output folder: intent_trials.csv, intent_cv.csv, intent_summary.md")->required();
 }
 
 int RunEvaluate(const cli::Tool& tool, const EvaluateArgs& a) {
   std::vector<Run> runs;
+  phri::RobotModel robot;
+  if (!a.robot.empty()) {
+    robot = phri::ReadUrdf(a.robot, "base", "right_hand");
+    if (static_cast<int>(a.home.size()) != robot.num_joints())
+      throw std::invalid_argument("--home needs " + std::to_string(robot.num_joints()) + " joint angles");
+  }
   for (const std::string& task : a.tasks)
     for (const std::string& setting : a.settings)
       for (int seed = 1; seed <= a.seeds; ++seed) {
@@ -68,11 +77,16 @@ int RunEvaluate(const cli::Tool& tool, const EvaluateArgs& a) {
         o.train_per_label = a.train > 0 ? a.train : (two ? 45 : 15);
         o.test_per_label = a.test > 0 ? a.test : (two ? 14 : 10);
         const phri::IntentTask t = two ? phri::IntentTask::kTwoTargets : phri::IntentTask::kObstacle;
+        if (!a.robot.empty()) {
+          o.robot = &robot;
+          o.robot_home = Eigen::Map<const Eigen::VectorXd>(a.home.data(), static_cast<Eigen::Index>(a.home.size()));
+        }
         runs.push_back({task, setting, o.seed, phri::EvaluateIntent(t, o)});
         tool.Info("evaluated " + task + " / " + setting + " / seed " + std::to_string(seed));
       }
-  const phri::IntentMethod methods[] = {phri::IntentMethod::kPriorMean, phri::IntentMethod::kIp, phri::IntentMethod::kPhripForce,
-                                        phri::IntentMethod::kPhripForceTrajectory};
+  std::vector<phri::IntentMethod> methods = {phri::IntentMethod::kPriorMean, phri::IntentMethod::kIp, phri::IntentMethod::kPhripForce,
+                                             phri::IntentMethod::kPhripForceTrajectory};
+  if (!a.robot.empty()) methods.push_back(phri::IntentMethod::kPhripJointForce);
   std::ostringstream trials, cvs, md;
   trials << "task,setting,seed,method,fraction,trial,label,rmse_m,dtw_m,correct_clear,end_error_x_m,end_error_y_m\n";
   cvs << "task,setting,seed,method,fraction,variance,cv_rmse_m\n";

@@ -15,6 +15,8 @@ struct EvaluateArgs {
   double noisy_position = 5e-4;  ///< m
   std::string output;
   int train = -1, test = -1;  ///< per label; -1: the protocol's (45/14 two targets, 15/10 obstacle)
+  std::string robot;          ///< URDF for pHRIP-q (joint space); empty: left out
+  std::vector<double> home{0, -0.9, 0, 1.8, 0, 0.6, 0};
 };
 
 void AddEvaluateOptions(CLI::App& sub, EvaluateArgs& a);

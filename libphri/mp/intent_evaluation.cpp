@@ -8,6 +8,7 @@
 
 #include "phri/align/cubic_spline.hpp"
 #include "phri/align/dtw.hpp"
+#include "phri/robot/kinematics.hpp"
 
 namespace phri {
 
@@ -17,6 +18,7 @@ const char* to_string(IntentMethod m) {
     case IntentMethod::kIp: return "IP";
     case IntentMethod::kPhripForce: return "pHRIP_F";
     case IntentMethod::kPhripForceTrajectory: return "pHRIP_FT";
+    case IntentMethod::kPhripJointForce: return "pHRIP_q";
   }
   return "?";
 }
@@ -73,6 +75,7 @@ IntentScore Infer(const Phrip& model, const Eigen::MatrixXd& reference, IntentTa
     case IntentMethod::kIp: inf = model.Infer(pos, frc, reference, PhripObservation::kTrajectoryOnly, pvar); break;
     case IntentMethod::kPhripForce: inf = model.Infer(pos, frc, reference, PhripObservation::kForceOnly, fvar); break;
     case IntentMethod::kPhripForceTrajectory: inf = model.Infer(pos, frc, reference, PhripObservation::kForceAndTrajectory, fvar, pvar); break;
+    case IntentMethod::kPhripJointForce: throw std::invalid_argument("pHRIP-q is inferred with the joint-space model");
   }
   const int N = static_cast<int>(inf.trajectory.rows());
   const int from = std::clamp(static_cast<int>(std::lround(inf.phase * N)), 2, N - 1);
@@ -80,6 +83,44 @@ IntentScore Infer(const Phrip& model, const Eigen::MatrixXd& reference, IntentTa
 }
 
 }  // namespace
+
+Eigen::MatrixXd RobotJointPath(const RobotModel& robot, const Eigen::VectorXd& home, const Eigen::MatrixXd& path) {
+  RobotWorkspace ws(robot);
+  CalcRobotKinematics(robot, ws, home);
+  const Eigen::Vector3d origin = ws.X_WE.translation();
+  const Eigen::Matrix3d R0 = ws.X_WE.linear();
+  Eigen::VectorXd q = home, dq(robot.num_joints());
+  Eigen::Matrix<double, 6, Eigen::Dynamic> J(6, robot.num_joints());
+  Eigen::MatrixXd out(path.rows(), robot.num_joints());
+  for (Eigen::Index k = 0; k < path.rows(); ++k) {
+    const Eigen::Vector3d target = origin + Eigen::Vector3d(path(k, 0), path(k, 1), 0);
+    for (int it = 0; it < 50; ++it) {  // to 1e-9 m and 1e-9 rad
+      CalcRobotKinematics(robot, ws, q);
+      Vector6d twist;
+      twist.head<3>() = target - ws.X_WE.translation();
+      const Eigen::AngleAxisd err(R0 * ws.X_WE.linear().transpose());
+      twist.tail<3>() = err.angle() * err.axis();
+      if (twist.norm() < 1e-9) break;
+      CalcEndpointJacobian(robot, ws, J);
+      CalcDampedLeastSquares(J, twist, 0.01, dq);
+      q += dq;
+    }
+    out.row(k) = q.transpose();
+  }
+  return out;
+}
+
+Eigen::MatrixXd RobotEndpointPath(const RobotModel& robot, const Eigen::VectorXd& home, const Eigen::MatrixXd& joints) {
+  RobotWorkspace ws(robot);
+  CalcRobotKinematics(robot, ws, home);
+  const Eigen::Vector3d origin = ws.X_WE.translation();
+  Eigen::MatrixXd out(joints.rows(), 2);
+  for (Eigen::Index k = 0; k < joints.rows(); ++k) {
+    CalcRobotKinematics(robot, ws, joints.row(k).transpose());
+    out.row(k) = (ws.X_WE.translation() - origin).head<2>().transpose();
+  }
+  return out;
+}
 
 IntentScore ScoreContinuation(IntentTask task, const IntentTrial& t, const Eigen::Ref<const Eigen::MatrixXd>& generated, int from, int observed) {
   IntentScore s;
@@ -168,6 +209,41 @@ IntentEvaluation EvaluateIntent(IntentTask task, const IntentEvaluationOptions& 
       }
     return sum / n;
   };
+  // pHRIP-q: the same trials as the robot's joint trajectories, measured with joint noise.
+  std::unique_ptr<Phrip> joint_model;
+  std::vector<IntentTrial> joint_train, joint_test;
+  Eigen::MatrixXd joint_reference;
+  const bool with_joints = o.robot != nullptr;
+  if (with_joints) {
+    std::mt19937_64 jrng(o.seed + 1000);
+    std::normal_distribution<double> N01(0, 1);
+    auto to_joints = [&](const std::vector<IntentTrial>& in, std::vector<IntentTrial>& out_trials) {
+      for (const IntentTrial& t : in) {
+        IntentTrial j = t;  // keeps forces, label and the planar truth
+        j.positions = RobotJointPath(*o.robot, o.robot_home, t.truth);
+        for (Eigen::Index k = 0; k < j.positions.rows(); ++k)
+          for (Eigen::Index c = 0; c < j.positions.cols(); ++c) j.positions(k, c) += o.physics.position_noise / o.reach * N01(jrng);
+        out_trials.push_back(std::move(j));
+      }
+    };
+    to_joints(train, joint_train);
+    to_joints(test, joint_test);
+    std::vector<PhripDemonstration> demos;
+    for (const IntentTrial& t : joint_train) demos.push_back({t.positions, t.forces});
+    joint_model = std::make_unique<Phrip>(demos, po);
+    const int n = static_cast<int>(Reference(train).rows());
+    joint_reference = Eigen::MatrixXd::Zero(n, o.robot->num_joints());
+    for (const IntentTrial& t : joint_train) joint_reference += Resample(t.positions, n);
+    joint_reference /= static_cast<double>(joint_train.size());
+  }
+  auto infer_joint = [&](const IntentTrial& t, double fraction, double fvar) {
+    const int v = Observed(t, fraction);
+    const PhripInference inf =
+        joint_model->Infer(t.positions.topRows(v), t.forces.topRows(v), joint_reference, PhripObservation::kForceOnly, fvar);
+    const int N = static_cast<int>(inf.trajectory.rows());
+    const int from = std::clamp(static_cast<int>(std::lround(inf.phase * N)), 2, N - 1);
+    return ScoreContinuation(task, t, RobotEndpointPath(*o.robot, o.robot_home, inf.trajectory), from, v);
+  };
   IntentEvaluation out;
   out.task = task;
   for (const double fraction : o.observed_fractions) {
@@ -192,6 +268,12 @@ IntentEvaluation EvaluateIntent(IntentTask task, const IntentEvaluationOptions& 
     for (IntentCell* c : {&prior, &ip, &pf, &pft})
       for (const IntentTrial& t : test) c->trials.push_back(Infer(model, reference, task, t, fraction, c->method, c->force_variance, c->position_variance));
     for (IntentCell* c : {&prior, &ip, &pf, &pft}) out.cells.push_back(std::move(*c));
+    if (with_joints) {
+      // σ² of the joint model's forces: the force-only choice (the same force observations).
+      IntentCell pq{IntentMethod::kPhripJointForce, fraction, out.Cell(IntentMethod::kPhripForce, fraction).force_variance, 0, {}, {}};
+      for (const IntentTrial& t : joint_test) pq.trials.push_back(infer_joint(t, fraction, pq.force_variance));
+      out.cells.push_back(std::move(pq));
+    }
   }
   return out;
 }

@@ -4,6 +4,9 @@
 
 #include "phri/mp/intent_evaluation.hpp"
 
+#include "phri/io/urdf_file.hpp"
+#include "support/paths.hpp"
+
 #include <Eigen/QR>
 #include <catch2/catch.hpp>
 
@@ -99,4 +102,33 @@ TEST_CASE("intent evaluation: the endpoint error ellipse of errors drawn from a 
   CHECK(e.major == Approx(std::sqrt(5.991464547107979) * 2e-3).epsilon(0.01));
   CHECK(e.minor == Approx(std::sqrt(5.991464547107979) * 1e-3).epsilon(0.01));
   CHECK(e.angle == Approx(M_PI / 6).margin(0.01));
+}
+
+TEST_CASE("intent evaluation: pHRIP-q tracks the paths with the Sawyer and is scored through its forward kinematics") {
+  const phri::RobotModel robot = phri::ReadUrdf(test::ProjectPath("models/sawyer/sawyer.urdf"), "base", "right_hand");
+  Eigen::VectorXd home(7);
+  home << 0, -0.9, 0, 1.8, 0, 0.6, 0;
+  phri::HandlePhysics ph;
+  std::mt19937_64 rng(2);
+  double worst = 0;
+  for (const phri::IntentTask task : {phri::IntentTask::kTwoTargets, phri::IntentTask::kObstacle})
+    for (const phri::IntentTrial& t : phri::GenerateIntentTrials(task, 0, 2, ph, rng)) {
+      const Eigen::MatrixXd q = phri::RobotJointPath(robot, home, t.truth);
+      worst = std::max(worst, (phri::RobotEndpointPath(robot, home, q) - t.truth).cwiseAbs().maxCoeff());
+    }
+  CHECK(worst < 1e-6);  // the robot's endpoint follows every path within a micrometre
+  phri::IntentEvaluationOptions o;
+  o.train_per_label = 12;
+  o.test_per_label = 3;
+  o.observed_fractions = {0.3};
+  o.force_variances = {0.3};
+  o.position_variances = {1e-6};
+  o.robot = &robot;
+  o.robot_home = home;
+  const phri::IntentEvaluation e = phri::EvaluateIntent(phri::IntentTask::kTwoTargets, o);
+  double q = 0, prior = 0;
+  for (const auto& t : e.Cell(phri::IntentMethod::kPhripJointForce, 0.3).trials) q += t.rmse;
+  for (const auto& t : e.Cell(phri::IntentMethod::kPriorMean, 0.3).trials) prior += t.rmse;
+  CHECK(e.Cell(phri::IntentMethod::kPhripJointForce, 0.3).trials.size() == 6);
+  CHECK(q < prior);
 }

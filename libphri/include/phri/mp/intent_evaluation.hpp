@@ -20,10 +20,11 @@
 
 #include "phri/mp/intent_trials.hpp"
 #include "phri/mp/phrip.hpp"
+#include "phri/robot/robot_model.hpp"
 
 namespace phri {
 
-enum class IntentMethod { kPriorMean, kIp, kPhripForce, kPhripForceTrajectory };
+enum class IntentMethod { kPriorMean, kIp, kPhripForce, kPhripForceTrajectory, kPhripJointForce };
 const char* to_string(IntentMethod method);
 
 struct IntentEvaluationOptions {
@@ -36,6 +37,14 @@ struct IntentEvaluationOptions {
   std::vector<double> force_variances{0.01, 0.03, 0.1, 0.3, 1, 3, 10};        ///< N², candidates for σ²
   std::vector<double> position_variances{1e-9, 1e-8, 1e-7, 1e-6, 1e-5, 1e-4};  ///< m²
   PhripOptions phrip;
+  /// pHRIP-q (joint space, force only) runs when a robot is given: every trial's path is
+  /// tracked by the robot's endpoint (damped least squares on position, orientation held) from
+  /// `robot_home`, in the horizontal plane through the home endpoint; joint angles are measured
+  /// with noise position_noise / `reach` rad; the generated joint trajectory is scored through
+  /// the robot's forward kinematics.
+  const RobotModel* robot = nullptr;
+  Eigen::VectorXd robot_home;
+  double reach = 0.7;  ///< m, converts endpoint position noise to joint noise
 };
 
 struct IntentScore {
@@ -71,6 +80,12 @@ struct IntentEvaluation {
 
 /// Runs the whole protocol for one task and generator setting. Deterministic for a seed.
 IntentEvaluation EvaluateIntent(IntentTask task, const IntentEvaluationOptions& options);
+
+/// The robot's joint trajectory whose endpoint follows a planar path (metres, added to the
+/// endpoint position at `home` in the world x-y plane, orientation held), by damped least
+/// squares from sample to sample; and the planar endpoint path of a joint trajectory.
+Eigen::MatrixXd RobotJointPath(const RobotModel& robot, const Eigen::VectorXd& home, const Eigen::MatrixXd& path);
+Eigen::MatrixXd RobotEndpointPath(const RobotModel& robot, const Eigen::VectorXd& home, const Eigen::MatrixXd& joints);
 
 /// Scores one inferred trajectory against a trial (exposed for tests): `generated` is the full
 /// rollout, `from` the first generated sample of the continuation, `observed` the number of
