@@ -18,6 +18,7 @@
 #include "msk/io/coordinate_table.hpp"
 #include "msk/io/external_loads_file.hpp"
 #include "msk/io/osim_file.hpp"
+#include "msk/io/so_setup_file.hpp"
 #include "msk/io/storage_file.hpp"
 #include "msk/so/static_optimization.hpp"
 
@@ -93,15 +94,15 @@ class FixedActivations {
 
 int main(int argc, char** argv) {
   cli::Tool tool("msk-so", "Static optimisation: muscle activations that balance inverse dynamics at least sum of a^p");
-  std::string model_path, coords_path, output, loads_path, fixed_path, objective = "torque", force_model = "flv";
+  std::string model_path, coords_path, output, loads_path, fixed_path, objective = "torque", force_model = "flv", setup_path;
   double lowpass = -1, exponent = 2, skip_below = 0.1;
   int every = 1;
   std::vector<std::string> reserves;
   std::vector<double> time_range;
   bool strict = false, with_limits = true;
-  tool.AddModel(model_path);
-  tool.AddCoordinates(coords_path);
-  tool.AddOutput(output, "Output folder (<model>_StaticOptimization_{activation,force,status}.sto)");
+  tool.AddModel(model_path, false);
+  tool.AddCoordinates(coords_path, false);
+  tool.AddOutput(output, "Output folder (<model>_StaticOptimization_{activation,force,status}.sto)", false);
   tool.AddExternalLoads(loads_path);
   auto& app = tool.app();
   app.add_option("--objective", objective,
@@ -120,8 +121,28 @@ int main(int argc, char** argv) {
   app.add_option("--lowpass", lowpass, "Low-pass cutoff for the coordinates, Hz (negative: none; OpenSim's IIR + padding)");
   app.add_option("--time-range", time_range, "First and last time, s")->expected(2);
   app.add_flag("--strict", strict, "Exit non-zero if any frame cannot be solved");
+  app.add_option("--setup", setup_path,
+                 "OpenSim AnalyzeTool setup with a StaticOptimization (.xml): model, coordinates, external loads, filter, time range, "
+                 "exponent, use_muscle_physiology, step_interval; it implies --objective opensim; flags override it");
   app.add_flag("!--no-limit-forces", with_limits, "Leave out the model's CoordinateLimitForces");
   return tool.Run(argc, argv, [&]() {
+    std::string prefix;  // OpenSim names the outputs after its AnalyzeTool; without a setup, the model
+    if (!setup_path.empty()) {
+      const msk::SoSetup st = msk::ReadSoSetup(setup_path);
+      prefix = st.name;
+      if (model_path.empty()) model_path = st.model_file;
+      if (coords_path.empty()) coords_path = st.coordinates_file;
+      if (loads_path.empty()) loads_path = st.external_loads_file;
+      if (output.empty()) output = st.results_directory.empty() ? std::filesystem::path(setup_path).parent_path().string() : st.results_directory;
+      if (app.count("--objective") == 0) objective = "opensim";
+      if (app.count("--force-model") == 0) force_model = st.use_muscle_physiology ? "flv" : "ideal";
+      if (app.count("--exponent") == 0) exponent = st.activation_exponent;
+      if (app.count("--lowpass") == 0) lowpass = st.lowpass_cutoff;
+      if (app.count("--every") == 0) every = st.step_interval;
+      if (time_range.empty() && st.has_time_range) time_range = {st.initial_time, st.final_time};
+    }
+    if (model_path.empty() || coords_path.empty() || output.empty())
+      throw std::invalid_argument("give --model, --coordinates and --output (or a setup file that names them)");
     const msk::Model model = msk::ReadOsim(model_path);
     int ligaments = 0;
     for (const auto& f : model.other_forces) ligaments += f.type == "Ligament";
@@ -200,7 +221,7 @@ int main(int argc, char** argv) {
     progress.Finish();
     force.time = status.time = act.time;
     std::filesystem::create_directories(output);
-    const std::string base = (std::filesystem::path(output) / (model.name + "_StaticOptimization_")).string();
+    const std::string base = (std::filesystem::path(output) / ((prefix.empty() ? model.name : prefix) + "_StaticOptimization_")).string();
     msk::StagedOutputs out;
     out.Stage(base + "activation.sto", [&](std::ostream& o) { msk::WriteStorage(o, act); });
     out.Stage(base + "force.sto", [&](std::ostream& o) { msk::WriteStorage(o, force); });

@@ -1,4 +1,5 @@
 #include <catch2/catch.hpp>
+#include <filesystem>
 
 #include "msk/io/storage_file.hpp"
 #include "support/paths.hpp"
@@ -59,4 +60,32 @@ TEST_CASE("msk-so: held activations, unsolvable frames with --strict, and bad in
   r = test::RunTool("msk-so", "--help");
   CHECK(r.exit_code == 0);
   CHECK_THAT(r.out, Catch::Contains("--fix-activations") && Catch::Contains("--objective"));
+}
+
+TEST_CASE("msk-so: OpenSim's own StaticOptimization setup file runs as is, and a setup without the analysis is refused") {
+  const std::string dir = test::ScratchDir("msk_so_setup");
+  const std::string ref = test::SharedPath("reference/opensim-4.6/arm26/SO_nonphysiological");
+  // The layout the setup names: ../inputs/arm26.osim, ../IK/arm26_InverseKinematics.mot, results in ./
+  std::filesystem::create_directories(dir + "/inputs");
+  std::filesystem::create_directories(dir + "/IK");
+  std::filesystem::create_directories(dir + "/run");
+  std::filesystem::copy_file(test::ProjectPath("models/arm26/arm26.osim"), dir + "/inputs/arm26.osim");
+  std::filesystem::copy_file(test::SharedPath(kIk), dir + "/IK/arm26_InverseKinematics.mot");
+  std::filesystem::copy_file(ref + "/arm26_Setup_StaticOptimization_used.xml", dir + "/run/setup.xml");
+  auto r = test::RunTool("msk-so", "--setup " + dir + "/run/setup.xml");
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  const msk::Table ours = msk::ReadStorage(dir + "/run/arm26_StaticOptimization_activation.sto");
+  const msk::Table theirs = msk::ReadStorage(ref + "/arm26_StaticOptimization_activation.sto");
+  double worst = 0;
+  for (const std::string m : {"TRIlong", "TRIlat", "TRImed", "BIClong", "BICshort", "BRA"})
+    worst = std::max(worst, (ours.values.col(ours.GetColumn(m)) - theirs.values.col(theirs.GetColumn(m))).cwiseAbs().maxCoeff());
+  CHECK(worst < 0.01);  // use_muscle_physiology false, 6 Hz, exponent 2 all taken from the file
+  std::string xml = test::ReadText(dir + "/run/setup.xml");
+  xml.replace(xml.find("<StaticOptimization"), 19, "<InducedAccelerat");
+  xml.replace(xml.find("</StaticOptimization>"), 21, "</InducedAccelerat>");
+  test::WriteText(dir + "/run/bad.xml", xml);
+  r = test::RunTool("msk-so", "--setup " + dir + "/run/bad.xml -o " + dir + "/bad");
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Catch::Contains("bad.xml") && Catch::Contains("StaticOptimization"));
 }
