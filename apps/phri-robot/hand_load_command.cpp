@@ -3,6 +3,7 @@
 
 #include <filesystem>
 
+#include "cli/hand_load_files.hpp"
 #include "commands.hpp"
 #include "joint_table.hpp"
 #include "msk/core/error.hpp"
@@ -15,15 +16,6 @@
 
 namespace phri_robot {
 namespace {
-
-// hand_load_ExternalLoads.xml -> hand_load.mot; loads.xml -> loads.mot.
-std::filesystem::path DataFileFor(const std::filesystem::path& setup) {
-  std::string stem = setup.stem().string();
-  const std::string suffix = "_ExternalLoads";
-  if (stem.size() > suffix.size() && stem.compare(stem.size() - suffix.size(), suffix.size(), suffix) == 0)
-    stem.resize(stem.size() - suffix.size());
-  return setup.parent_path() / (stem + ".mot");
-}
 
 phri::Transform BaseInGround(const std::vector<double>& v) {
   phri::Transform X = phri::Transform::Identity();
@@ -55,34 +47,13 @@ std::string RunHandLoad(const Inputs& in) {
   options.end_speed = in.end_speed;
   const phri::HandLoadTrajectory load = phri::CalcHandLoadTrajectory(robot, handle, q.keys, q.values, w.keys, w.values, options);
 
-  const std::filesystem::path setup(in.output), data = DataFileFor(setup);
-  msk::Table t;
-  t.name = "hand_load";
-  t.labels = {"hand_force_vx", "hand_force_vy", "hand_force_vz", "hand_force_px", "hand_force_py",
-              "hand_force_pz", "hand_torque_x", "hand_torque_y", "hand_torque_z"};
-  t.time = load.time;
-  t.values.resize(load.time.size(), 9);
-  t.values << load.force, load.point, load.torque;
-  msk::ExternalLoads loads;
-  loads.name = "hand_load";
-  loads.datafile = data.filename().string();
-  msk::ExternalForceSpec f;
-  f.name = "hand_load";
-  f.applied_to_body = in.body;
-  f.force_expressed_in_body = "ground";
-  f.point_expressed_in_body = "ground";
-  f.force_identifier = "hand_force_v";
-  f.point_identifier = "hand_force_p";
-  f.torque_identifier = "hand_torque_";
-  f.data_source_name = loads.datafile;
-  loads.forces.push_back(f);
+  const std::string setup = in.output, data = cli::HandLoadDataFileFor(setup);
   // Both files appear together or not at all.
   msk::StagedOutputs out;
-  out.Stage(data.string(), [&](std::ostream& o) { msk::WriteStorage(o, t); });
-  out.Stage(setup.string(), [&](std::ostream& o) { msk::WriteExternalLoads(o, loads); });
+  cli::StageHandLoad(out, setup, in.body, cli::HandLoadTable(load.time, load.force, load.point, load.torque));
   out.Commit();
   std::string summary = std::to_string(load.time.size()) + " samples (" + std::to_string(load.time[0]) + " to " +
-                        std::to_string(load.time[load.time.size() - 1]) + " s) written to " + setup.string() + " and " + data.string();
+                        std::to_string(load.time[load.time.size() - 1]) + " s) written to " + setup + " and " + data;
   if (load.dropped_outside_wrench > 0)
     summary += "; " + std::to_string(load.dropped_outside_wrench) + " robot samples outside the wrench's time span left out";
   return summary;

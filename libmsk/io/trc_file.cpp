@@ -157,36 +157,40 @@ MarkerTable ReadTrc(const std::string& path) { return ParseLines(TextLines(path)
 
 MarkerTable ParseTrc(const std::string& name, std::string content) { return ParseLines(TextLines(name, std::move(content))); }
 
-void WriteTrc(const std::string& path, const MarkerTable& m, int digits) {
+void WriteTrc(std::ostream& out, const MarkerTable& m, int digits) {
   if (m.positions.rows() != m.time.size() || m.positions.cols() != 3 * m.num_markers() ||
       static_cast<int>(m.frame_numbers.size()) != m.num_frames())
     throw std::invalid_argument("WriteTrc: sizes disagree: " + std::to_string(m.num_frames()) + " times, " +
                                 std::to_string(m.frame_numbers.size()) + " frame numbers, positions " +
                                 std::to_string(m.positions.rows()) + "x" + std::to_string(m.positions.cols()) +
                                 " for " + std::to_string(m.num_markers()) + " markers");
-  WriteFileAtomically(path, [&](std::ostream& out) {
-    out.precision(15);
-    const std::string name = m.source_name.empty() ? std::filesystem::path(path).filename().string() : m.source_name;
-    out << "PathFileType\t4\t(X/Y/Z)\t" << name << "\n";
-    out << "DataRate\tCameraRate\tNumFrames\tNumMarkers\tUnits\tOrigDataRate\tOrigDataStartFrame\tOrigNumFrames\n";
-    out << m.data_rate << "\t" << m.camera_rate << "\t" << m.num_frames() << "\t" << m.num_markers() << "\t"
-        << to_string(m.units) << "\t" << m.orig_data_rate << "\t" << m.orig_data_start_frame << "\t"
-        << m.orig_num_frames << "\n";
-    out << "Frame#\tTime";
-    for (const auto& n : m.marker_names) out << "\t" << n << "\t\t";
-    out << "\n\t";
-    for (int k = 1; k <= m.num_markers(); ++k) out << "\tX" << k << "\tY" << k << "\tZ" << k;
-    out << "\n\n";
-    for (int r = 0; r < m.num_frames(); ++r) {
-      out << m.frame_numbers[r] << "\t";
-      PrintNumber(out, m.time[r], digits);
-      for (int c = 0; c < m.positions.cols(); ++c) {
-        out << "\t";
-        PrintNumber(out, m.positions(r, c), digits);
-      }
-      out << "\n";
+  out.precision(15);
+  const std::string name = m.source_name.empty() ? std::string("markers.trc") : m.source_name;
+  out << "PathFileType\t4\t(X/Y/Z)\t" << name << "\n";
+  out << "DataRate\tCameraRate\tNumFrames\tNumMarkers\tUnits\tOrigDataRate\tOrigDataStartFrame\tOrigNumFrames\n";
+  out << m.data_rate << "\t" << m.camera_rate << "\t" << m.num_frames() << "\t" << m.num_markers() << "\t"
+      << to_string(m.units) << "\t" << m.orig_data_rate << "\t" << m.orig_data_start_frame << "\t"
+      << m.orig_num_frames << "\n";
+  out << "Frame#\tTime";
+  for (const auto& n : m.marker_names) out << "\t" << n << "\t\t";
+  out << "\n\t";
+  for (int k = 1; k <= m.num_markers(); ++k) out << "\tX" << k << "\tY" << k << "\tZ" << k;
+  out << "\n\n";
+  for (int r = 0; r < m.num_frames(); ++r) {
+    out << m.frame_numbers[r] << "\t";
+    PrintNumber(out, m.time[r], digits);
+    for (int c = 0; c < m.positions.cols(); ++c) {
+      out << "\t";
+      PrintNumber(out, m.positions(r, c), digits);
     }
-  });
+    out << "\n";
+  }
+}
+
+void WriteTrc(const std::string& path, const MarkerTable& m, int digits) {
+  MarkerTable named = m;
+  if (named.source_name.empty()) named.source_name = std::filesystem::path(path).filename().string();
+  WriteFileAtomically(path, [&](std::ostream& out) { WriteTrc(out, named, digits); });
 }
 
 }  // namespace msk

@@ -6,6 +6,7 @@
 /// one tab-separated row per frame. A missing marker is an empty cell or NaN and stays NaN.
 
 #include <Eigen/Core>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -52,5 +53,7 @@ MarkerTable ReadTrc(const std::string& path);
 MarkerTable ParseTrc(const std::string& name, std::string content);
 /// Writes a TRC file atomically (missing markers as empty cells).
 void WriteTrc(const std::string& path, const MarkerTable& markers, int significant_digits = 17);
+/// The same to a stream (for staged outputs); an empty source_name is written as markers.trc.
+void WriteTrc(std::ostream& out, const MarkerTable& markers, int significant_digits = 17);
 
 }  // namespace msk

@@ -1,0 +1,94 @@
+#include "cli/trial_manifest.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "msk/core/error.hpp"
+
+namespace cli {
+
+std::string TrialManifest::Path(const std::string& relative) const {
+  const std::filesystem::path p(relative);
+  return p.is_absolute() || directory.empty() ? relative : (std::filesystem::path(directory) / p).string();
+}
+
+TrialManifest ReadTrialManifest(const std::string& path) {
+  std::ifstream f(path);
+  if (!f) throw msk::ParseError(path, "cannot open the trial manifest");
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(f);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw msk::ParseError(path, std::string("not valid JSON: ") + e.what());
+  }
+  TrialManifest m;
+  m.directory = std::filesystem::path(path).parent_path().string();
+  auto need = [&](const nlohmann::json& obj, const char* section, const char* key) -> const nlohmann::json& {
+    if (!obj.contains(key)) throw msk::ParseError(path, std::string("missing \"") + section + "." + key + "\"");
+    return obj.at(key);
+  };
+  try {
+    const auto& models = need(j, "", "models");
+    m.arm_model = need(models, "models", "arm").get<std::string>();
+    m.robot_model = need(models, "models", "robot").get<std::string>();
+    m.handle = need(models, "models", "handle").get<std::string>();
+    m.base_link = models.value("base_link", m.base_link);
+    m.tip_link = models.value("tip_link", m.tip_link);
+    const auto& files = need(j, "", "files");
+    m.markers = need(files, "files", "markers").get<std::string>();
+    m.robot_joints = need(files, "files", "robot_joints").get<std::string>();
+    m.wrench = need(files, "files", "wrench").get<std::string>();
+    m.emg = files.value("emg", "");
+    m.grip = files.value("grip", "");
+    if (j.contains("rates")) {
+      const auto& r = j.at("rates");
+      m.marker_rate = r.value("markers", m.marker_rate);
+      m.robot_rate = r.value("robot", m.robot_rate);
+      m.wrench_rate = r.value("wrench", m.wrench_rate);
+      m.emg_rate = r.value("emg", m.emg_rate);
+    }
+    const auto& place = need(j, "", "robot_in_ground");
+    if (!place.is_array() || place.size() != 6) throw msk::ParseError(path, "\"robot_in_ground\" needs 6 numbers: x y z roll pitch yaw");
+    for (size_t k = 0; k < 6; ++k) m.robot_in_ground[k] = place.at(k).get<double>();
+    m.hand_body = j.value("hand_body", m.hand_body);
+    if (j.contains("grip_model")) {
+      const auto& g = j.at("grip_model");
+      m.grip_mvc = g.value("mvc_N", m.grip_mvc);
+      m.grip_knee_force = g.value("knee_force", m.grip_knee_force);
+      m.grip_knee_activation = g.value("knee_activation", m.grip_knee_activation);
+      m.grip_slope_low = g.value("slope_low", m.grip_slope_low);
+      m.grip_slope_high = g.value("slope_high", m.grip_slope_high);
+    }
+    if (j.contains("truth")) {
+      for (const auto& [k, v] : j.at("truth").items()) {
+        if (v.is_string()) m.truth[k] = v.get<std::string>();
+        else if (v.is_number()) m.truth_values[k] = v.get<double>();
+      }
+    }
+  } catch (const nlohmann::json::exception& e) {
+    throw msk::ParseError(path, std::string("malformed manifest: ") + e.what());
+  }
+  return m;
+}
+
+void WriteTrialManifest(std::ostream& out, const TrialManifest& m) {
+  nlohmann::json j;
+  j["models"] = {{"arm", m.arm_model}, {"robot", m.robot_model}, {"handle", m.handle}, {"base_link", m.base_link}, {"tip_link", m.tip_link}};
+  j["files"] = {{"markers", m.markers}, {"robot_joints", m.robot_joints}, {"wrench", m.wrench}, {"emg", m.emg}, {"grip", m.grip}};
+  j["rates"] = {{"markers", m.marker_rate}, {"robot", m.robot_rate}, {"wrench", m.wrench_rate}, {"emg", m.emg_rate}};
+  j["robot_in_ground"] = m.robot_in_ground;
+  j["hand_body"] = m.hand_body;
+  j["grip_model"] = {{"mvc_N", m.grip_mvc},
+                     {"knee_force", m.grip_knee_force},
+                     {"knee_activation", m.grip_knee_activation},
+                     {"slope_low", m.grip_slope_low},
+                     {"slope_high", m.grip_slope_high}};
+  nlohmann::json truth;
+  for (const auto& [k, v] : m.truth) truth[k] = v;
+  for (const auto& [k, v] : m.truth_values) truth[k] = v;
+  j["truth"] = truth;
+  out << j.dump(2) << "\n";
+}
+
+}  // namespace cli

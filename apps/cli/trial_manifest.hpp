@@ -1,0 +1,33 @@
+#pragma once
+// The manifest of a coupled human-arm/robot trial (JSON): which files hold what, at which
+// rates, how the robot is placed relative to the person, the grip model, and the truth a
+// simulated trial knows. phri-sim writes it; msk-trial reads it. Paths are relative to the
+// manifest's folder.
+
+#include <array>
+#include <map>
+#include <string>
+
+namespace cli {
+
+struct TrialManifest {
+  std::string arm_model, robot_model, handle;      ///< .osim, .urdf, handle .json
+  std::string base_link = "base", tip_link = "right_hand";
+  std::string markers, robot_joints, wrench, emg, grip;  ///< data files
+  double marker_rate = 125, robot_rate = 100, wrench_rate = 125, emg_rate = 1000;
+  std::array<double, 6> robot_in_ground{0, 0, 0, 0, 0, 0};  ///< x y z (m), roll pitch yaw (rad): robot world in the arm's ground
+  std::string hand_body = "hand";
+  double grip_mvc = 400;  ///< N, the grip force at full activation
+  double grip_knee_force = 0.3, grip_knee_activation = 0.5, grip_slope_low = 1, grip_slope_high = 1;  ///< msk::GripModel
+  std::map<std::string, std::string> truth;  ///< "coordinates", "inverse_dynamics", "activation", "hand_load" → file
+  std::map<std::string, double> truth_values;  ///< e.g. "grip_activation", "marker_noise_m"
+  std::string directory;  ///< folder of the manifest (set on reading)
+
+  std::string Path(const std::string& relative) const;
+};
+
+/// Throws msk::ParseError naming the file and the missing or malformed key.
+TrialManifest ReadTrialManifest(const std::string& path);
+void WriteTrialManifest(std::ostream& out, const TrialManifest& m);
+
+}  // namespace cli

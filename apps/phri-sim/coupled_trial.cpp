@@ -1,0 +1,291 @@
+#include "coupled_trial.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <random>
+#include <sstream>
+
+#include "cli/hand_load_files.hpp"
+#include "cli/trial_manifest.hpp"
+#include "msk/emg/butterworth.hpp"
+#include "msk/emg/grip_model.hpp"
+#include "msk/emg/linear_filter.hpp"
+#include "msk/id/coordinate_smoothing.hpp"
+#include "msk/id/inverse_dynamics.hpp"
+#include "msk/ik/marker_ik.hpp"
+#include "msk/io/atomic_file.hpp"
+#include "msk/io/coordinate_table.hpp"
+#include "msk/io/external_loads_file.hpp"
+#include "msk/io/osim_file.hpp"
+#include "msk/io/storage_file.hpp"
+#include "msk/io/trc_file.hpp"
+#include "msk/model/model_edits.hpp"
+#include "msk/so/static_optimization.hpp"
+#include "phri/handle/hand_wrench.hpp"
+#include "phri/io/handle_file.hpp"
+#include "phri/io/urdf_file.hpp"
+#include "phri/mp/intent_evaluation.hpp"
+#include "phri/robot/endpoint_motion.hpp"
+#include "phri/robot/kinematics.hpp"
+
+namespace {
+
+constexpr double kRest = 0.25;  // s of stillness before and after the reach
+constexpr const char* kThorax[] = {"r_x", "r_y", "r_z", "t_x", "t_y", "t_z"};
+constexpr const char* kGripMuscles[] = {"FDPL", "FDPR", "FDPM", "FDPI", "EDCL", "EDCR", "EDCM", "EDCI"};
+
+// Thesis Table 4.1 puts a person's Fitts movement times near MT = a + b ID with a ≈ 0.2 s and
+// b ≈ 0.2 s/bit at these indices of difficulty; the simulation uses those nominal values.
+double FittsDuration(double D, double W) { return 0.2 + 0.2 * std::log2(2 * D / W); }
+
+msk::Model ArmWithThoraxFixed(const std::string& path) {
+  const msk::Model m = msk::ReadOsim(path);
+  std::map<std::string, double> lock;
+  for (const char* c : kThorax)
+    if (m.FindCoordinate(c) >= 0) lock[c] = m.coordinates[static_cast<size_t>(m.GetCoordinate(c))].default_value;
+  return msk::LockCoordinates(m, lock);
+}
+
+}  // namespace
+
+std::string SimulateTrial(const TrialSpec& s) {
+  const phri::RobotModel robot = phri::ReadUrdf(s.robot_model, "base", "right_hand");
+  const phri::HandleDescription handle = phri::ReadHandle(s.handle);
+  const msk::Model arm = ArmWithThoraxFixed(s.arm_model);
+  if (static_cast<int>(s.home.size()) != robot.num_joints()) throw std::invalid_argument("--home needs one angle per robot joint");
+  std::mt19937_64 rng(s.seed);
+  std::normal_distribution<double> N01(0, 1);
+
+  // 1. The intended path of the hand (the grip point), minimum jerk in the horizontal plane.
+  const double T = FittsDuration(s.distance, s.width), total = kRest + T + kRest, dt = 1e-3;
+  const int n = static_cast<int>(std::lround(total / dt)) + 1;
+  const double phi = s.direction * M_PI / 180;
+  Eigen::MatrixXd planar(n, 2);
+  for (int k = 0; k < n; ++k) {
+    const double tau = std::clamp((k * dt - kRest) / T, 0.0, 1.0), sm = tau * tau * tau * (10 - 15 * tau + 6 * tau * tau);
+    planar.row(k) << s.distance * sm * std::cos(phi), s.distance * sm * std::sin(phi);
+  }
+  // 2. The robot follows it (orientation held), at 1 kHz; speeds and accelerations by differences.
+  const Eigen::VectorXd home = Eigen::Map<const Eigen::VectorXd>(s.home.data(), static_cast<Eigen::Index>(s.home.size()));
+  const Eigen::MatrixXd q = phri::RobotJointPath(robot, home, planar);
+  Eigen::MatrixXd qd = Eigen::MatrixXd::Zero(n, q.cols()), qdd = Eigen::MatrixXd::Zero(n, q.cols());
+  for (int k = 1; k + 1 < n; ++k) {
+    qd.row(k) = (q.row(k + 1) - q.row(k - 1)) / (2 * dt);
+    qdd.row(k) = (q.row(k + 1) - 2 * q.row(k) + q.row(k - 1)) / (dt * dt);
+  }
+  // 3. The hand pushes the handle so that the admittance law moves it at the path's speed,
+  //    f = ẋ / K_a at the grip point; the sensor reads that through the handle's dynamics.
+  phri::RobotWorkspace ws(robot);
+  const Eigen::Vector3d g_W = robot.gravity;
+  Eigen::MatrixXd grip_W(n, 3), hand_force_W(n, 3), reading(n, 6);
+  for (int k = 0; k < n; ++k) {
+    const phri::FrameMotion em = phri::CalcEndpointMotion(robot, ws, q.row(k).transpose(), qd.row(k).transpose(), qdd.row(k).transpose());
+    const phri::HandleState hs = phri::CalcHandleState(handle, ws.X_WE, em);
+    const Eigen::Vector3d G = hs.X_WS * handle.grip_point;
+    const phri::FrameMotion gm = phri::ShiftFrameMotion(hs.motion, G - hs.X_WS.translation());
+    phri::Wrench hand;
+    hand.force = gm.v / s.admittance_gain;
+    hand.point = G;
+    grip_W.row(k) = G.transpose();
+    hand_force_W.row(k) = hand.force.transpose();
+    reading.row(k) = phri::SensorReadingFromHandWrench(handle, hs, hand, g_W).transpose();
+  }
+  // 4. Where the person sits: the hand's Handle marker at a comfortable posture is the grip
+  //    point at the start; the robot's z (up) is the arm model's y, its x is x.
+  Eigen::VectorXd q_nom = arm.DefaultCoordinates();
+  const std::map<std::string, double> nominal = {{"elv_angle", 1.2}, {"shoulder_elv", 0.7}, {"shoulder_rot", 0.2}, {"elbow_flexion", 1.5},
+                                                 {"pro_sup", 0.3}, {"deviation", 0}, {"flexion", 0}};
+  for (const auto& [c, v] : nominal) q_nom[arm.GetCoordinate(c)] = v;
+  msk::ApplyCouplers(arm, q_nom);
+  msk::KinematicsWorkspace kw(arm);
+  msk::CalcBodyPoses(arm, kw, q_nom);
+  Eigen::Matrix3Xd markers(3, static_cast<Eigen::Index>(arm.markers.size()));
+  msk::CalcMarkerPositions(arm, kw, markers);
+  const int handle_marker = arm.GetMarker("Handle");
+  phri::Transform X_GW = phri::Transform::Identity();
+  X_GW.linear() << 1, 0, 0, 0, 0, 1, 0, -1, 0;  // columns: robot x → x, y → −z, z → y
+  X_GW.translation() = markers.col(handle_marker) - X_GW.linear() * grip_W.row(0).transpose();
+  // 5. The arm follows the handle (the Handle marker on the grip point), thorax fixed, the
+  //    redundancy resolved toward the comfortable posture; at the marker rate.
+  const double marker_rate = 125, robot_rate = 100;
+  const int every_marker = static_cast<int>(std::lround(1 / (marker_rate * dt))), every_robot = static_cast<int>(std::lround(1 / (robot_rate * dt)));
+  std::vector<msk::IkCoordinateTask> posture;
+  // Forearm and wrist held near neutral (a firm grip on a vertical handle); shoulder and elbow
+  // take the reach.
+  for (const auto& [c, v] : nominal) {
+    const bool distal = c == "pro_sup" || c == "deviation" || c == "flexion";
+    posture.push_back({arm.GetCoordinate(c), distal ? 1e-1 : 1e-5, v});
+  }
+  msk::MarkerIk ik(arm, {{handle_marker, 1.0}}, posture);
+  std::vector<int> frames;
+  for (int k = 0; k < n; k += every_marker) frames.push_back(k);
+  const int nf = static_cast<int>(frames.size());
+  Eigen::VectorXd tm(nf);
+  Eigen::MatrixXd Q(arm.num_coordinates(), nf);
+  Eigen::VectorXd qa = q_nom;
+  Eigen::Matrix3Xd target = Eigen::Matrix3Xd::Constant(3, static_cast<Eigen::Index>(arm.markers.size()), std::nan(""));
+  double worst_hand = 0;
+  for (int f = 0; f < nf; ++f) {
+    const int k = frames[static_cast<size_t>(f)];
+    tm[f] = k * dt;
+    target.col(handle_marker) = X_GW * Eigen::Vector3d(grip_W.row(k).transpose());
+    const msk::IkFrameResult r = ik.Solve(target, qa);
+    worst_hand = std::max(worst_hand, r.max_error);
+    Q.col(f) = qa;
+  }
+  // 6. Markers with noise.
+  msk::MarkerTable trc;
+  trc.source_name = "markers.trc";
+  trc.data_rate = trc.camera_rate = trc.orig_data_rate = marker_rate;
+  trc.orig_num_frames = nf;
+  trc.units = msk::LengthUnit::kMillimetre;
+  for (const auto& mk : arm.markers) trc.marker_names.push_back(mk.name);
+  trc.time = tm;
+  trc.positions.resize(nf, 3 * static_cast<Eigen::Index>(arm.markers.size()));
+  for (int f = 0; f < nf; ++f) {
+    trc.frame_numbers.push_back(f + 1);
+    msk::CalcBodyPoses(arm, kw, Q.col(f));
+    msk::CalcMarkerPositions(arm, kw, markers);
+    for (Eigen::Index m = 0; m < markers.cols(); ++m)
+      for (int a = 0; a < 3; ++a) trc.positions(f, 3 * m + a) = 1e3 * (markers(a, m) + s.marker_noise * N01(rng));
+  }
+  // 7. The true load on the hand, in the arm's ground, at the marker rate.
+  Eigen::MatrixXd lf(nf, 3), lp(nf, 3), lt = Eigen::MatrixXd::Zero(nf, 3);
+  for (int f = 0; f < nf; ++f) {
+    const int k = frames[static_cast<size_t>(f)];
+    lf.row(f) = (X_GW.linear() * -hand_force_W.row(k).transpose()).transpose();  // the handle pushes back
+    lp.row(f) = (X_GW * Eigen::Vector3d(grip_W.row(k).transpose())).transpose();
+  }
+  const msk::Table load_table = cli::HandLoadTable(tm, lf, lp, lt);
+  // 8. Truth: inverse dynamics and static optimisation (thesis formulation, ideal muscles,
+  //    the forearm flexors and extensors held at the grip activation) on the true motion.
+  const msk::GripModel grip;  // the default two-element relation
+  const double a_grip = std::clamp(s.grip_level, 0.0, 1.0);
+  msk::ExternalLoads spec;
+  spec.name = "hand_load";
+  spec.forces.push_back({"hand_load", "hand", "ground", "ground", "hand_force_v", "hand_force_p", "hand_torque_", "", false});
+  const msk::ExternalLoadSet loads(arm, spec, load_table, "truth hand load");
+  const msk::SmoothedCoordinates sm = msk::SmoothCoordinates(tm, Q.transpose(), -1);
+  msk::InverseDynamics id(arm);
+  msk::StaticOptimizationOptions so_options;
+  so_options.force_model = msk::SoForceModel::kIdeal;
+  // Weak reserves (1 N·m per unit) on every free coordinate: with the forearm muscles held, a
+  // small wrist torque can be out of the others' reach; the reserves take it at a high cost.
+  for (const int c : arm.IndependentCoordinates()) so_options.reserves.push_back({c, 1.0});
+  msk::StaticOptimizer so(arm, so_options);
+  Eigen::VectorXd held = Eigen::VectorXd::Constant(so.num_actuators(), std::nan(""));
+  for (const char* m : kGripMuscles)
+    for (int i = 0; i < so.num_actuators(); ++i)
+      if (so.actuator_names()[static_cast<size_t>(i)] == m) held[i] = a_grip;
+  msk::Table tid, tact;
+  tid.name = "Inverse Dynamics";
+  tact.name = "Static Optimization";
+  for (int c = 0; c < arm.num_coordinates(); ++c) tid.labels.push_back(msk::GeneralizedForceLabel(arm, c));
+  tact.labels = so.actuator_names();
+  tid.time = tact.time = tm;
+  tid.values.resize(nf, arm.num_coordinates());
+  tact.values.resize(nf, so.num_actuators());
+  std::vector<msk::AppliedLoad> applied;
+  Eigen::VectorXd tau(arm.num_coordinates());
+  msk::SoFrameResult res;
+  int unsolved = 0;
+  for (int f = 0; f < nf; ++f) {
+    const Eigen::VectorXd qf = sm.q.row(f).transpose(), uf = sm.u.row(f).transpose(), af = sm.udot.row(f).transpose();
+    id.UpdateKinematics(qf);
+    loads.At(tm[f], id.kinematics(), applied);
+    id.Calc(qf, uf, af, applied, tau);
+    tid.values.row(f) = tau.transpose();
+    so.Solve(qf, uf, tau, held, res);
+    unsolved += !res.converged;
+    tact.values.row(f) = res.activation.transpose();
+  }
+  // 9. sEMG at 1 kHz: band-limited (20–450 Hz) noise scaled by activation, plus a baseline;
+  //    FDP and EDC co-contract at the grip level. And the grip force.
+  const msk::TransferFunction band = msk::DesignButterworth(4, msk::FilterBand::kBandPass, 1000, 20, 450);
+  const std::vector<std::pair<std::string, std::string>> channels = {{"FDP", "FDPM"}, {"EDC", "EDCM"}, {"BIC", "BIClong"}, {"TRI", "TRIlong"},
+                                                                     {"DELT1", "DELT1"}, {"DELT2", "DELT2"}, {"DELT3", "DELT3"}};
+  msk::Table emg, grip_table;
+  emg.name = "emg";
+  emg.time = Eigen::VectorXd::LinSpaced(n, 0, (n - 1) * dt);
+  emg.values.resize(n, static_cast<Eigen::Index>(channels.size()));
+  for (size_t c = 0; c < channels.size(); ++c) {
+    emg.labels.push_back(channels[c].first);
+    const int col = tact.FindColumn(channels[c].second);
+    Eigen::VectorXd white(n);
+    for (int k = 0; k < n; ++k) white[k] = N01(rng);
+    Eigen::VectorXd carrier = msk::Lfilter(band, white);
+    carrier /= std::sqrt(carrier.squaredNorm() / n);
+    for (int k = 0; k < n; ++k) {
+      const double t = k * dt;
+      const Eigen::Index f = std::min<Eigen::Index>(static_cast<Eigen::Index>(t * marker_rate), nf - 1);
+      emg.values(k, static_cast<Eigen::Index>(c)) = 1e-3 * tact.values(f, col) * carrier[k] + 5e-6 * N01(rng);  // V
+    }
+  }
+  grip_table.name = "grip";
+  grip_table.labels = {"grip_force"};
+  grip_table.time = tm;
+  grip_table.values.resize(nf, 1);
+  const double mvc = 400;
+  for (int f = 0; f < nf; ++f) grip_table.values(f, 0) = mvc * grip.Force(a_grip) * (1 + 0.005 * N01(rng));
+  // 10. Robot clock and the sensor clock.
+  msk::Table joints, wrench;
+  joints.name = "robot_joints";
+  wrench.name = "wrench";
+  for (int j = 0; j < robot.num_joints(); ++j) joints.labels.push_back(robot.joints[static_cast<size_t>(j)].name);
+  wrench.labels = {"fx", "fy", "fz", "tx", "ty", "tz"};
+  std::vector<int> rk;
+  for (int k = 0; k < n; k += every_robot) rk.push_back(k);
+  joints.time.resize(static_cast<Eigen::Index>(rk.size()));
+  joints.values.resize(static_cast<Eigen::Index>(rk.size()), robot.num_joints());
+  for (size_t i = 0; i < rk.size(); ++i) {
+    joints.time[static_cast<Eigen::Index>(i)] = rk[i] * dt;
+    joints.values.row(static_cast<Eigen::Index>(i)) = q.row(rk[i]);
+  }
+  wrench.time = tm;
+  wrench.values.resize(nf, 6);
+  for (int f = 0; f < nf; ++f) wrench.values.row(f) = reading.row(frames[static_cast<size_t>(f)]);
+  // 11. Files and the manifest, all or nothing.
+  std::filesystem::create_directories(s.output);
+  auto out_path = [&](const std::string& name) { return (std::filesystem::path(s.output) / name).string(); };
+  cli::TrialManifest man;
+  man.arm_model = std::filesystem::absolute(s.arm_model).string();
+  man.robot_model = std::filesystem::absolute(s.robot_model).string();
+  man.handle = std::filesystem::absolute(s.handle).string();
+  man.markers = "markers.trc";
+  man.robot_joints = "robot_joints.sto";
+  man.wrench = "wrench.sto";
+  man.emg = "emg.sto";
+  man.grip = "grip.sto";
+  man.marker_rate = marker_rate;
+  man.robot_rate = robot_rate;
+  man.wrench_rate = marker_rate;
+  man.emg_rate = 1000;
+  const Eigen::Vector3d rpy = X_GW.linear().eulerAngles(2, 1, 0).reverse();  // roll pitch yaw (Z-Y-X)
+  man.robot_in_ground = {X_GW.translation().x(), X_GW.translation().y(), X_GW.translation().z(), rpy[0], rpy[1], rpy[2]};
+  man.grip_mvc = mvc;
+  man.grip_knee_force = grip.knee_force;
+  man.grip_knee_activation = grip.knee_activation;
+  man.grip_slope_low = grip.slope_low;
+  man.grip_slope_high = grip.slope_high;
+  man.truth = {{"coordinates", "truth_coordinates.mot"}, {"inverse_dynamics", "truth_id.sto"}, {"activation", "truth_activation.sto"},
+               {"hand_load", "truth_hand_load_ExternalLoads.xml"}};
+  man.truth_values = {{"grip_activation", a_grip}, {"marker_noise_m", s.marker_noise}, {"distance_m", s.distance}, {"width_m", s.width},
+                      {"duration_s", T}, {"admittance_gain", s.admittance_gain}};
+  const msk::Table truth_q = msk::TableFromCoordinates(arm, tm, Q, true);
+  msk::StagedOutputs out;
+  out.Stage(out_path("markers.trc"), [&](std::ostream& o) { msk::WriteTrc(o, trc); });
+  out.Stage(out_path("robot_joints.sto"), [&](std::ostream& o) { msk::WriteStorage(o, joints); });
+  out.Stage(out_path("wrench.sto"), [&](std::ostream& o) { msk::WriteStorage(o, wrench); });
+  out.Stage(out_path("emg.sto"), [&](std::ostream& o) { msk::WriteStorage(o, emg, 9); });
+  out.Stage(out_path("grip.sto"), [&](std::ostream& o) { msk::WriteStorage(o, grip_table); });
+  out.Stage(out_path("truth_coordinates.mot"), [&](std::ostream& o) { msk::WriteStorage(o, truth_q); });
+  out.Stage(out_path("truth_id.sto"), [&](std::ostream& o) { msk::WriteStorage(o, tid); });
+  out.Stage(out_path("truth_activation.sto"), [&](std::ostream& o) { msk::WriteStorage(o, tact); });
+  cli::StageHandLoad(out, out_path("truth_hand_load_ExternalLoads.xml"), "hand", load_table);
+  out.Stage(out_path("trial.json"), [&](std::ostream& o) { cli::WriteTrialManifest(o, man); });
+  out.Commit();
+  std::ostringstream msg;
+  msg << "reach " << 1e3 * s.distance << " mm in " << T << " s; " << nf << " marker frames, " << rk.size() << " robot samples; hand on the handle within "
+      << 1e3 * worst_hand << " mm; truth SO unsolved on " << unsolved << " frames; wrote " << out_path("trial.json");
+  return msg.str();
+}

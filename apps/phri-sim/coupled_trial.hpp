@@ -1,0 +1,23 @@
+#pragma once
+// A simulated coupled trial (issue 11): the MoBL-ARMS right arm holds the Sawyer handle and
+// reaches to a Fitts target under admittance control. Everything a lab would record is
+// generated from one intended endpoint path, together with the truth.
+
+#include <string>
+#include <vector>
+
+struct TrialSpec {
+  std::string arm_model, robot_model, handle;  ///< .osim, .urdf, handle .json
+  double distance = 0.18;       ///< m, Fitts distance (thesis §4.1.1: 0.12, 0.18, 0.24)
+  double width = 0.0375;        ///< m, Fitts width (0.01875, 0.0375, 0.05625)
+  double direction = 90;        ///< deg, reach direction in the horizontal plane from the robot's +x
+  double marker_noise = 1e-3;   ///< m, standard deviation per marker coordinate
+  double grip_level = 0.33;     ///< fraction of MVC held during the trial (33/66/100 %)
+  double admittance_gain = 0.04;  ///< (m/s)/N: the hand pushes ẋ / K_a
+  unsigned seed = 1;
+  std::vector<double> home{0, -0.9, 0, 1.8, 0, 0.6, 0};  ///< robot joint angles at the start, rad
+  std::string output;           ///< folder; trial.json and the data files
+};
+
+/// Runs the simulation and writes the trial; returns a one-line summary. Throws on bad inputs.
+std::string SimulateTrial(const TrialSpec& spec);

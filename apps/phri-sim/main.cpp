@@ -1,0 +1,28 @@
+// phri-sim: a simulated coupled human-arm/robot trial with known truth (issue 11): markers,
+// robot joint states, the handle's force-torque readings, sEMG and grip force, and the true
+// joint angles, torques, activations and hand load, listed in a manifest for msk-trial.
+
+#include "cli/tool.hpp"
+#include "coupled_trial.hpp"
+
+int main(int argc, char** argv) {
+  cli::Tool tool("phri-sim", "Simulate a coupled arm/robot reaching trial with known truth");
+  TrialSpec s;
+  tool.AddModel(s.arm_model);
+  auto& app = tool.app();
+  app.add_option("--robot", s.robot_model, "Robot URDF (base .. right_hand)")->required()->check(CLI::ExistingFile);
+  app.add_option("--handle", s.handle, "Handle description (.json)")->required()->check(CLI::ExistingFile);
+  app.add_option("--distance", s.distance, "Fitts distance, m (thesis: 0.12, 0.18, 0.24)")->check(CLI::Range(0.01, 0.5))->capture_default_str();
+  app.add_option("--width", s.width, "Fitts target width, m (0.01875, 0.0375, 0.05625)")->check(CLI::Range(0.001, 0.2))->capture_default_str();
+  app.add_option("--direction", s.direction, "Reach direction in the horizontal plane, deg from the robot's +x")->capture_default_str();
+  app.add_option("--marker-noise", s.marker_noise, "Marker noise, m (standard deviation per coordinate)")->check(CLI::Range(0.0, 0.05))->capture_default_str();
+  app.add_option("--grip", s.grip_level, "Grip level held, fraction of MVC (0.33, 0.66, 1)")->check(CLI::Range(0.0, 1.0))->capture_default_str();
+  app.add_option("--admittance-gain", s.admittance_gain, "Admittance gain K_a, (m/s)/N")->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_option("--home", s.home, "Robot joint angles at the start, rad")->delimiter(',');
+  app.add_option("--seed", s.seed, "Random seed (marker and EMG noise)")->capture_default_str();
+  tool.AddOutput(s.output, "Output folder (trial.json and the data files)");
+  return tool.Run(argc, argv, [&]() {
+    tool.Info(SimulateTrial(s));
+    return cli::kExitOk;
+  });
+}
