@@ -2,7 +2,8 @@
 # Sets up (packages + build), then runs the analysis pipelines on the bundled models and data,
 # writing into out/: arm26 markers -> IK -> ID -> muscle lengths/moment arms -> static
 # optimisation (OpenSim's tutorial, 6 Hz filter); the Sawyer arm pushed under admittance
-# control -> its endpoint path; the IP vs pHRIP intent-inference comparison (one seed).
+# control -> its endpoint path; a simulated coupled arm/robot trial analysed end to end
+# (msk-trial); the IP vs pHRIP intent-inference comparison (one seed).
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$here/scripts/setup.sh"
@@ -33,6 +34,12 @@ STO
 "$bin/phri-robot" admittance --robot models/sawyer/sawyer.urdf --initial 0 -0.9 0 1.8 0 0.6 0 --forces out/push.sto \
   -o out/sawyer_joints.sto
 "$bin/phri-robot" fk --robot models/sawyer/sawyer.urdf --joints out/sawyer_joints.sto -o out/sawyer_endpoint.sto
+# The coupled trial: simulate the MoBL-ARMS arm holding the Sawyer handle in a 180 mm Fitts
+# reach (1 mm marker noise), then analyse it end to end and print the report's checks.
+"$bin/phri-sim" --model models/mobl_arms/MOBL_ARMS_41.osim --robot models/sawyer/sawyer.urdf --handle models/sawyer/handle.json \
+  --distance 0.18 --width 0.0375 --marker-noise 0.001 -o out/trial
+"$bin/msk-trial" --manifest out/trial/trial.json -o out/trial_analysis
+sed -n '/^## Checks/,$p' out/trial_analysis/report.md
 # Intent: IP vs pHRIP on generated handle trials (both tasks, three settings, one seed).
 "$bin/phri-mp" evaluate --seeds 1 --robot models/sawyer/sawyer.urdf -o out/intent
 echo "demo: outputs in out/: $(ls out | tr '\n' ' ')"

@@ -1,0 +1,298 @@
+// msk-trial: the coupled human-arm/robot trial end to end (issue 11): robot FK → handle pose →
+// the load on the hand from the force-torque readings → IK from the markers → ID with that
+// load → EMG envelopes → grip estimate → static optimisation with the forearm muscles held at
+// the grip estimate → a report (Markdown), with every stage checked against the truth when
+// the manifest carries one (a simulated trial from phri-sim).
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+
+#include "cli/hand_load_files.hpp"
+#include "cli/tool.hpp"
+#include "cli/trial_manifest.hpp"
+#include "msk/core/error.hpp"
+#include "msk/emg/envelope.hpp"
+#include "msk/emg/grip_model.hpp"
+#include "msk/id/coordinate_smoothing.hpp"
+#include "msk/id/inverse_dynamics.hpp"
+#include "msk/ik/marker_ik.hpp"
+#include "msk/io/atomic_file.hpp"
+#include "msk/io/coordinate_table.hpp"
+#include "msk/io/external_loads_file.hpp"
+#include "msk/io/osim_file.hpp"
+#include "msk/io/storage_file.hpp"
+#include "msk/io/trc_file.hpp"
+#include "msk/model/model_edits.hpp"
+#include "msk/so/static_optimization.hpp"
+#include "phri/handle/hand_load_trajectory.hpp"
+#include "phri/io/handle_file.hpp"
+#include "phri/io/urdf_file.hpp"
+
+namespace {
+
+constexpr const char* kThorax[] = {"r_x", "r_y", "r_z", "t_x", "t_y", "t_z"};
+constexpr const char* kGripMuscles[] = {"FDPL", "FDPR", "FDPM", "FDPI", "EDCL", "EDCR", "EDCM", "EDCI"};
+
+phri::Transform Placement(const std::array<double, 6>& v) {
+  phri::Transform X = phri::Transform::Identity();
+  X.translation() << v[0], v[1], v[2];
+  X.linear() = (Eigen::AngleAxisd(v[5], Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(v[4], Eigen::Vector3d::UnitY()) *
+                Eigen::AngleAxisd(v[3], Eigen::Vector3d::UnitX()))
+                   .toRotationMatrix();
+  return X;
+}
+
+// Column of `table` at time t by linear interpolation (the table covers t).
+double At(const msk::Table& table, int column, double t) {
+  const Eigen::VectorXd& T = table.time;
+  Eigen::Index k = 0;
+  while (k + 2 < T.size() && T[k + 1] <= t) ++k;
+  const double w = std::clamp((t - T[k]) / (T[k + 1] - T[k]), 0.0, 1.0);
+  return table.values(k, column) + w * (table.values(k + 1, column) - table.values(k, column));
+}
+
+double Correlation(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+  const Eigen::VectorXd x = a.array() - a.mean(), y = b.array() - b.mean();
+  const double d = std::sqrt(x.squaredNorm() * y.squaredNorm());
+  return d > 0 ? x.dot(y) / d : 0.0;
+}
+
+std::string Fmt(const char* f, double v) {
+  char b[64];
+  std::snprintf(b, sizeof b, f, v);
+  return b;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  cli::Tool tool("msk-trial", "Analyse a coupled arm/robot trial end to end (hand load, IK, ID, EMG, grip, SO) into a report");
+  std::string manifest_path, output;
+  double lowpass = 6;
+  bool free_thorax = false;
+  auto& app = tool.app();
+  app.add_option("--manifest", manifest_path, "Trial manifest (.json, e.g. from phri-sim)")->required();
+  tool.AddOutput(output, "Output folder: report.md, hand load, ik.mot, id.sto, activations");
+  app.add_option("--lowpass", lowpass, "Low-pass cutoff for the coordinates before ID and SO, Hz (negative: none)")->capture_default_str();
+  app.add_flag("--free-thorax", free_thorax, "Do not hold the thorax (groundthorax) at its default pose");
+  return tool.Run(argc, argv, [&]() {
+    const auto start = std::chrono::steady_clock::now();
+    const cli::TrialManifest man = cli::ReadTrialManifest(manifest_path);
+    msk::Model arm = msk::ReadOsim(man.Path(man.arm_model));
+    if (!free_thorax) {
+      std::map<std::string, double> lock;
+      for (const char* c : kThorax)
+        if (arm.FindCoordinate(c) >= 0) lock[c] = arm.coordinates[static_cast<size_t>(arm.GetCoordinate(c))].default_value;
+      arm = msk::LockCoordinates(arm, lock);
+    }
+    const phri::RobotModel robot = phri::ReadUrdf(man.Path(man.robot_model), man.base_link, man.tip_link);
+    const phri::HandleDescription handle = phri::ReadHandle(man.Path(man.handle));
+    std::ostringstream report;
+    report << "# Trial report\n\nManifest: `" << manifest_path << "`.\n\n";
+    std::vector<std::pair<bool, std::string>> checks;
+
+    // 1. The load on the hand from the robot's joints and the sensor's readings.
+    const msk::Table joints = msk::ReadStorage(man.Path(man.robot_joints)), wrench = msk::ReadStorage(man.Path(man.wrench));
+    Eigen::MatrixXd q_robot(joints.num_frames(), robot.num_joints());
+    for (int j = 0; j < robot.num_joints(); ++j) {
+      const int c = joints.FindColumn(robot.joints[static_cast<size_t>(j)].name);
+      if (c < 0) throw msk::ParseError(man.Path(man.robot_joints), "no column for robot joint '" + robot.joints[static_cast<size_t>(j)].name + "'");
+      q_robot.col(j) = joints.values.col(c);
+    }
+    Eigen::MatrixXd readings(wrench.num_frames(), 6);
+    const char* wl[] = {"fx", "fy", "fz", "tx", "ty", "tz"};
+    for (int k = 0; k < 6; ++k) readings.col(k) = wrench.values.col(wrench.GetColumn(wl[k]));
+    phri::HandLoadOptions hl;
+    hl.X_GW = Placement(man.robot_in_ground);
+    const phri::HandLoadTrajectory load = phri::CalcHandLoadTrajectory(robot, handle, joints.time, q_robot, wrench.time, readings, hl);
+    const msk::Table load_table = cli::HandLoadTable(load.time, load.force, load.point, load.torque);
+    msk::ExternalLoads spec;
+    spec.name = "hand_load";
+    spec.forces.push_back({"hand_load", man.hand_body, "ground", "ground", "hand_force_v", "hand_force_p", "hand_torque_", "", false});
+    const msk::ExternalLoadSet loads(arm, spec, load_table, "hand load");
+    report << "## Hand load\n\n" << load.time.size() << " robot samples (" << man.robot_rate << " Hz), wrench resampled from " << man.wrench_rate
+           << " Hz; peak |F| " << Fmt("%.2f", load.force.rowwise().norm().maxCoeff()) << " N.\n";
+    if (man.truth.count("hand_load")) {
+      const msk::ExternalLoads ts = msk::ReadExternalLoads(man.Path(man.truth.at("hand_load")));
+      const msk::Table truth = msk::ReadStorage(msk::ResolveExternalLoadsData(man.Path(man.truth.at("hand_load")), ts));
+      double worst = 0;
+      for (Eigen::Index k = 0; k < load.time.size(); ++k) {
+        const double t = load.time[k];
+        if (t < truth.time[0] || t > truth.time[truth.num_frames() - 1]) continue;
+        for (int a = 0; a < 3; ++a) worst = std::max(worst, std::abs(load.force(k, a) - At(truth, a, t)));
+      }
+      report << "Against the simulated load (interpolated to the robot clock): worst force difference " << Fmt("%.3g", worst) << " N.\n";
+      checks.push_back({worst <= 1e-6, "hand load within 1e-6 N of the simulated one: " + Fmt("%.3g", worst) + " N"});
+    }
+
+    // 2. Inverse kinematics from the markers.
+    msk::MarkerTable trc = msk::ReadTrc(man.Path(man.markers));
+    trc.ConvertUnits(msk::LengthUnit::kMetre);
+    std::vector<msk::IkMarkerTask> tasks;
+    for (int m = 0; m < static_cast<int>(arm.markers.size()); ++m)
+      if (trc.FindMarker(arm.markers[static_cast<size_t>(m)].name) >= 0) tasks.push_back({m, 1.0});
+    msk::MarkerIk ik(arm, tasks);
+    const int nf = trc.num_frames();
+    Eigen::MatrixXd Q(arm.num_coordinates(), nf);
+    Eigen::VectorXd q = arm.DefaultCoordinates();
+    Eigen::Matrix3Xd targets = Eigen::Matrix3Xd::Constant(3, static_cast<Eigen::Index>(arm.markers.size()), std::nan(""));
+    int ik_failed = 0;
+    for (int f = 0; f < nf; ++f) {
+      for (const auto& t : tasks) targets.col(t.marker) = trc.position(f, trc.FindMarker(arm.markers[static_cast<size_t>(t.marker)].name));
+      ik_failed += ik.Solve(targets, q).status != msk::Status::kOk;
+      Q.col(f) = q;
+    }
+    const std::vector<int> ind = arm.IndependentCoordinates();
+    report << "\n## Inverse kinematics\n\n" << nf << " frames, " << tasks.size() << " markers; " << ik_failed << " frames not converged.\n";
+    if (man.truth.count("coordinates")) {
+      const msk::Table truth = msk::ReadStorage(man.Path(man.truth.at("coordinates")));
+      const Eigen::MatrixXd QT = msk::CoordinatesFromTable(arm, truth);
+      report << "\n| coordinate | RMS error (deg) |\n|---|---|\n";
+      double worst = 0;
+      for (const int c : ind) {
+        const double rms = std::sqrt((Q.row(c) - QT.row(c)).squaredNorm() / nf) * 180 / M_PI;
+        worst = std::max(worst, rms);
+        report << "| " << arm.coordinates[static_cast<size_t>(c)].name << " | " << Fmt("%.3f", rms) << " |\n";
+      }
+      checks.push_back({worst <= 0.5, "IK RMS error <= 0.5 deg per independent coordinate: worst " + Fmt("%.3f", worst) + " deg"});
+    }
+
+    // 3. Inverse dynamics with the hand load.
+    const msk::SmoothedCoordinates sm = msk::SmoothCoordinates(trc.time, Q.transpose(), lowpass);
+    msk::InverseDynamics id(arm);
+    Eigen::MatrixXd TAU(nf, arm.num_coordinates());
+    std::vector<msk::AppliedLoad> applied;
+    Eigen::VectorXd tau(arm.num_coordinates());
+    for (int f = 0; f < nf; ++f) {
+      const Eigen::VectorXd qf = sm.q.row(f).transpose(), uf = sm.u.row(f).transpose(), af = sm.udot.row(f).transpose();
+      id.UpdateKinematics(qf);
+      const double t = std::clamp(trc.time[f], loads.start(), loads.end());
+      loads.At(t, id.kinematics(), applied);
+      id.Calc(qf, uf, af, applied, tau);
+      TAU.row(f) = tau.transpose();
+    }
+    report << "\n## Inverse dynamics\n\nCoordinates low-passed at " << lowpass << " Hz; the hand load applied to `" << man.hand_body << "`.\n";
+    if (man.truth.count("inverse_dynamics")) {
+      const msk::Table truth = msk::ReadStorage(man.Path(man.truth.at("inverse_dynamics")));
+      report << "\n| coordinate | RMS error (N m) | % of the true range |\n|---|---|---|\n";
+      double worst = 0;
+      for (const int c : ind) {
+        const int col = truth.GetColumn(msk::GeneralizedForceLabel(arm, c));
+        const Eigen::VectorXd tr = truth.values.col(col);
+        const double range = tr.maxCoeff() - tr.minCoeff(), rms = std::sqrt((TAU.col(c) - tr).squaredNorm() / nf);
+        const double pct = range > 0 ? 100 * rms / range : 0;
+        worst = std::max(worst, pct);
+        report << "| " << arm.coordinates[static_cast<size_t>(c)].name << " | " << Fmt("%.3f", rms) << " | " << Fmt("%.1f", pct) << " |\n";
+      }
+      checks.push_back({worst <= 2, "ID RMS error <= 2 % of each coordinate's range: worst " + Fmt("%.1f", worst) + " %"});
+    }
+
+    // 4. EMG envelopes and the grip estimate.
+    const msk::GripModel grip{man.grip_knee_force, man.grip_knee_activation, man.grip_slope_low, man.grip_slope_high};
+    double grip_activation = std::nan("");
+    msk::Table emg_env;
+    if (!man.emg.empty()) {
+      const msk::Table emg = msk::ReadStorage(man.Path(man.emg));
+      emg_env.name = "emg_envelopes";
+      emg_env.labels = emg.labels;
+      emg_env.time = emg.time;
+      emg_env.values.resize(emg.num_frames(), emg.num_columns());
+      for (int c = 0; c < emg.num_columns(); ++c) {
+        const Eigen::VectorXd env = msk::LinearEnvelope(emg.values.col(c), man.emg_rate);
+        emg_env.values.col(c) = env / std::max(env.maxCoeff(), 1e-12);
+      }
+    }
+    if (!man.grip.empty()) {
+      const msk::Table g = msk::ReadStorage(man.Path(man.grip));
+      grip_activation = grip.Activation(g.values.col(0).mean() / man.grip_mvc);
+      report << "\n## Grip\n\nMean grip force " << Fmt("%.1f", g.values.col(0).mean()) << " N of " << man.grip_mvc << " N MVC: FDP/EDC activation "
+             << Fmt("%.3f", grip_activation) << " (the grip model's inverse).\n";
+    }
+
+    // 5. Static optimisation with the forearm muscles held at the grip estimate.
+    msk::StaticOptimizationOptions so_options;
+    so_options.force_model = msk::SoForceModel::kIdeal;
+    for (const int c : ind) so_options.reserves.push_back({c, 1.0});
+    msk::StaticOptimizer so(arm, so_options);
+    Eigen::VectorXd held = Eigen::VectorXd::Constant(so.num_actuators(), std::nan(""));
+    if (!std::isnan(grip_activation))
+      for (const char* m : kGripMuscles)
+        for (int i = 0; i < so.num_actuators(); ++i)
+          if (so.actuator_names()[static_cast<size_t>(i)] == m) held[i] = grip_activation;
+    msk::Table act;
+    act.name = "Static Optimization";
+    act.labels = so.actuator_names();
+    act.time = trc.time;
+    act.values.resize(nf, so.num_actuators());
+    msk::SoFrameResult r;
+    int so_failed = 0;
+    for (int f = 0; f < nf; ++f) {
+      so.Solve(sm.q.row(f).transpose(), sm.u.row(f).transpose(), TAU.row(f).transpose(), held, r);
+      so_failed += !r.converged;
+      act.values.row(f) = r.activation.transpose();
+    }
+    report << "\n## Static optimisation\n\nThesis formulation, ideal muscles, FDP/EDC held; " << so_failed << " frames not solved.\n";
+    if (!std::isnan(grip_activation)) {
+      bool equal = true;
+      for (const char* m : kGripMuscles) equal = equal && (act.values.col(act.GetColumn(m)).array() == grip_activation).all();
+      checks.push_back({equal, "FDP/EDC activations equal the grip estimate"});
+    }
+    if (man.truth.count("activation")) {
+      const msk::Table truth = msk::ReadStorage(man.Path(man.truth.at("activation")));
+      report << "\n| muscle | correlation with the truth | mean activation (ours / truth) |\n|---|---|---|\n";
+      double worst = 1;
+      for (const char* m : {"DELT1", "DELT2", "DELT3", "SUPSP", "INFSP", "SUBSC", "PECM1", "TRIlong", "TRIlat", "BIClong", "BICshort", "BRA"}) {
+        const int a = act.FindColumn(m), b = truth.FindColumn(m);
+        if (a < 0 || b < 0) continue;
+        const Eigen::VectorXd x = act.values.col(a), y = truth.values.col(b);
+        const bool active = y.maxCoeff() - y.minCoeff() > 0.01;  // a muscle that does something in this reach
+        const double rho = Correlation(x, y);
+        if (active) worst = std::min(worst, rho);
+        report << "| " << m << " | " << (active ? Fmt("%.3f", rho) : std::string("(inactive)")) << " | " << Fmt("%.3f", x.mean()) << " / "
+               << Fmt("%.3f", y.mean()) << " |\n";
+      }
+      checks.push_back({worst >= 0.95, "SO activations correlate >= 0.95 with the truth (active shoulder and elbow muscles): worst " + Fmt("%.3f", worst)});
+    }
+    if (emg_env.num_frames() > 0) {
+      report << "\n| EMG channel | correlation of its envelope with our activation |\n|---|---|\n";
+      const std::map<std::string, std::string> muscle = {{"BIC", "BIClong"}, {"TRI", "TRIlong"}, {"DELT1", "DELT1"}, {"DELT2", "DELT2"}, {"DELT3", "DELT3"}};
+      for (int c = 0; c < emg_env.num_columns(); ++c) {
+        const auto it = muscle.find(emg_env.labels[static_cast<size_t>(c)]);
+        if (it == muscle.end()) continue;
+        Eigen::VectorXd env(nf);
+        for (int f = 0; f < nf; ++f) env[f] = At(emg_env, c, trc.time[f]);
+        report << "| " << it->first << " | " << Fmt("%.3f", Correlation(env, act.values.col(act.GetColumn(it->second)))) << " |\n";
+      }
+    }
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    report << "\n## Checks\n\n";
+    for (const auto& [ok, what] : checks) report << "- " << (ok ? "PASS" : "FAIL") << " — " << what << "\n";
+    report << "\nAnalysed in " << Fmt("%.2f", seconds) << " s.\n";
+
+    // Outputs, all or nothing.
+    std::filesystem::create_directories(output);
+    auto p = [&](const char* n) { return (std::filesystem::path(output) / n).string(); };
+    msk::Table ik_table = msk::TableFromCoordinates(arm, trc.time, Q, true);
+    ik_table.name = "Coordinates";
+    msk::Table id_table;
+    id_table.name = "Inverse Dynamics";
+    for (int c = 0; c < arm.num_coordinates(); ++c) id_table.labels.push_back(msk::GeneralizedForceLabel(arm, c));
+    id_table.time = trc.time;
+    id_table.values = TAU;
+    const std::string rep = report.str();
+    msk::StagedOutputs out;
+    cli::StageHandLoad(out, p("hand_load_ExternalLoads.xml"), man.hand_body, load_table);
+    out.Stage(p("ik.mot"), [&](std::ostream& o) { msk::WriteStorage(o, ik_table); });
+    out.Stage(p("id.sto"), [&](std::ostream& o) { msk::WriteStorage(o, id_table); });
+    out.Stage(p("StaticOptimization_activation.sto"), [&](std::ostream& o) { msk::WriteStorage(o, act); });
+    if (emg_env.num_frames() > 0) out.Stage(p("emg_envelopes.sto"), [&](std::ostream& o) { msk::WriteStorage(o, emg_env, 9); });
+    out.Stage(p("report.md"), [&](std::ostream& o) { o << rep; });
+    out.Commit();
+    int passed = 0;
+    for (const auto& c : checks) passed += c.first;
+    tool.Info(std::to_string(passed) + "/" + std::to_string(checks.size()) + " checks pass; analysed in " + Fmt("%.2f", seconds) + " s; wrote " + p("report.md"));
+    return cli::kExitOk;
+  });
+}
