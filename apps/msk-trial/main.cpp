@@ -4,6 +4,7 @@
 // the grip estimate → a report (Markdown), with every stage checked against the truth when
 // the manifest carries one (a simulated trial from phri-sim).
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -26,7 +27,9 @@
 #include "msk/io/trc_file.hpp"
 #include "msk/model/model_edits.hpp"
 #include "msk/so/static_optimization.hpp"
+#include "phri/align/cubic_spline.hpp"
 #include "phri/handle/hand_load_trajectory.hpp"
+#include "phri/robot/kinematics.hpp"
 #include "phri/io/handle_file.hpp"
 #include "phri/io/urdf_file.hpp"
 
@@ -71,12 +74,16 @@ int main(int argc, char** argv) {
   cli::Tool tool("msk-trial", "Analyse a coupled arm/robot trial end to end (hand load, IK, ID, EMG, grip, SO) into a report");
   std::string manifest_path, output;
   double lowpass = 6;
-  bool free_thorax = false;
+  bool free_thorax = false, handle_constraint = true;
+  double handle_weight = 100;
   auto& app = tool.app();
   app.add_option("--manifest", manifest_path, "Trial manifest (.json, e.g. from phri-sim)")->required();
   tool.AddOutput(output, "Output folder: report.md, hand load, ik.mot, id.sto, activations");
   app.add_option("--lowpass", lowpass, "Low-pass cutoff for the coordinates before ID and SO, Hz (negative: none)")->capture_default_str();
   app.add_flag("--free-thorax", free_thorax, "Do not hold the thorax (groundthorax) at its default pose");
+  app.add_flag("!--no-handle-constraint", handle_constraint,
+               "Do not pull the hand's Handle marker onto the grip point the robot reports (on by default when the model has that marker)");
+  app.add_option("--handle-weight", handle_weight, "Weight of the handle constraint relative to a marker")->capture_default_str();
   return tool.Run(argc, argv, [&]() {
     const auto start = std::chrono::steady_clock::now();
     const cli::TrialManifest man = cli::ReadTrialManifest(manifest_path);
@@ -117,13 +124,18 @@ int main(int argc, char** argv) {
     if (man.truth.count("hand_load")) {
       const msk::ExternalLoads ts = msk::ReadExternalLoads(man.Path(man.truth.at("hand_load")));
       const msk::Table truth = msk::ReadStorage(msk::ResolveExternalLoadsData(man.Path(man.truth.at("hand_load")), ts));
+      // Compared where both clocks have a sample (every 40 ms for 100 and 125 Hz): in between,
+      // the readings were interpolated onto the robot clock.
       double worst = 0;
-      for (Eigen::Index k = 0; k < load.time.size(); ++k) {
-        const double t = load.time[k];
-        if (t < truth.time[0] || t > truth.time[truth.num_frames() - 1]) continue;
-        for (int a = 0; a < 3; ++a) worst = std::max(worst, std::abs(load.force(k, a) - At(truth, a, t)));
-      }
-      report << "Against the simulated load (interpolated to the robot clock): worst force difference " << Fmt("%.3g", worst) << " N.\n";
+      int common = 0;
+      for (Eigen::Index k = 0; k < load.time.size(); ++k)
+        for (int j = 0; j < truth.num_frames(); ++j)
+          if (std::abs(truth.time[j] - load.time[k]) < 1e-9) {
+            ++common;
+            for (int a = 0; a < 3; ++a) worst = std::max(worst, std::abs(load.force(k, a) - truth.values(j, a)));
+          }
+      if (common == 0) throw msk::ParseError(man.Path(man.truth.at("hand_load")), "no sample time in common with the robot clock");
+      report << "Against the simulated load at the " << common << " common samples: worst force difference " << Fmt("%.3g", worst) << " N.\n";
       checks.push_back({worst <= 1e-6, "hand load within 1e-6 N of the simulated one: " + Fmt("%.3g", worst) + " N"});
     }
 
@@ -133,19 +145,44 @@ int main(int argc, char** argv) {
     std::vector<msk::IkMarkerTask> tasks;
     for (int m = 0; m < static_cast<int>(arm.markers.size()); ++m)
       if (trc.FindMarker(arm.markers[static_cast<size_t>(m)].name) >= 0) tasks.push_back({m, 1.0});
+    // The robot knows where the grip point is: the hand's Handle marker goes there (a heavy
+    // weight, not the camera's noisy estimate).
+    const int handle_marker = arm.FindMarker("Handle");
+    const bool constrain = handle_constraint && handle_marker >= 0;
+    if (constrain)
+      for (auto& t : tasks)
+        if (t.marker == handle_marker) t.weight = handle_weight;
+    if (constrain && std::none_of(tasks.begin(), tasks.end(), [&](const msk::IkMarkerTask& t) { return t.marker == handle_marker; }))
+      tasks.push_back({handle_marker, handle_weight});
     msk::MarkerIk ik(arm, tasks);
     const int nf = trc.num_frames();
+    Eigen::Matrix3Xd grip_G(3, nf);
+    if (constrain) {
+      const phri::NaturalCubicSpline qs(joints.time, q_robot);
+      phri::RobotWorkspace rws(robot);
+      Eigen::RowVectorXd qr(robot.num_joints());
+      for (int f = 0; f < nf; ++f) {
+        qs.Evaluate(std::clamp(trc.time[f], joints.time[0], joints.time[joints.num_frames() - 1]), 0, qr);
+        phri::CalcRobotKinematics(robot, rws, qr.transpose());
+        grip_G.col(f) = hl.X_GW * ((rws.X_WE * handle.X_ES) * handle.grip_point);
+      }
+    }
     Eigen::MatrixXd Q(arm.num_coordinates(), nf);
     Eigen::VectorXd q = arm.DefaultCoordinates();
     Eigen::Matrix3Xd targets = Eigen::Matrix3Xd::Constant(3, static_cast<Eigen::Index>(arm.markers.size()), std::nan(""));
     int ik_failed = 0;
     for (int f = 0; f < nf; ++f) {
-      for (const auto& t : tasks) targets.col(t.marker) = trc.position(f, trc.FindMarker(arm.markers[static_cast<size_t>(t.marker)].name));
+      for (const auto& t : tasks) {
+        const int col = trc.FindMarker(arm.markers[static_cast<size_t>(t.marker)].name);
+        targets.col(t.marker) = constrain && t.marker == handle_marker ? Eigen::Vector3d(grip_G.col(f)) : trc.position(f, col);
+      }
       ik_failed += ik.Solve(targets, q).status != msk::Status::kOk;
       Q.col(f) = q;
     }
     const std::vector<int> ind = arm.IndependentCoordinates();
-    report << "\n## Inverse kinematics\n\n" << nf << " frames, " << tasks.size() << " markers; " << ik_failed << " frames not converged.\n";
+    report << "\n## Inverse kinematics\n\n" << nf << " frames, " << tasks.size() << " markers"
+           << (constrain ? " (the Handle marker on the robot's grip point, weight " + Fmt("%g", handle_weight) + ")" : std::string()) << "; " << ik_failed
+           << " frames not converged.\n";
     if (man.truth.count("coordinates")) {
       const msk::Table truth = msk::ReadStorage(man.Path(man.truth.at("coordinates")));
       const Eigen::MatrixXd QT = msk::CoordinatesFromTable(arm, truth);

@@ -21,6 +21,7 @@
 #include "msk/io/trc_file.hpp"
 #include "msk/model/model_edits.hpp"
 #include "msk/so/static_optimization.hpp"
+#include "phri/align/cubic_spline.hpp"
 #include "phri/handle/hand_wrench.hpp"
 #include "phri/io/handle_file.hpp"
 #include "phri/io/urdf_file.hpp"
@@ -68,27 +69,45 @@ std::string SimulateTrial(const TrialSpec& s) {
   // 2. The robot follows it (orientation held), at 1 kHz; speeds and accelerations by differences.
   const Eigen::VectorXd home = Eigen::Map<const Eigen::VectorXd>(s.home.data(), static_cast<Eigen::Index>(s.home.size()));
   const Eigen::MatrixXd q = phri::RobotJointPath(robot, home, planar);
-  Eigen::MatrixXd qd = Eigen::MatrixXd::Zero(n, q.cols()), qdd = Eigen::MatrixXd::Zero(n, q.cols());
-  for (int k = 1; k + 1 < n; ++k) {
-    qd.row(k) = (q.row(k + 1) - q.row(k - 1)) / (2 * dt);
-    qdd.row(k) = (q.row(k + 1) - 2 * q.row(k) + q.row(k - 1)) / (dt * dt);
+  // The robot reports its joints at 100 Hz; between samples (and for speeds and accelerations)
+  // its motion is the natural cubic spline through them — the same reconstruction msk-trial
+  // and phri-robot hand-load make, so that the simulated readings and the recovered hand load
+  // describe one motion.
+  const double marker_rate = 125, robot_rate = 100;
+  const int every_marker = static_cast<int>(std::lround(1 / (marker_rate * dt))), every_robot = static_cast<int>(std::lround(1 / (robot_rate * dt)));
+  std::vector<int> rk;
+  for (int k = 0; k < n; k += every_robot) rk.push_back(k);
+  Eigen::VectorXd robot_time(static_cast<Eigen::Index>(rk.size()));
+  Eigen::MatrixXd robot_q(static_cast<Eigen::Index>(rk.size()), q.cols());
+  for (size_t i = 0; i < rk.size(); ++i) {
+    robot_time[static_cast<Eigen::Index>(i)] = rk[i] * dt;
+    robot_q.row(static_cast<Eigen::Index>(i)) = q.row(rk[i]);
   }
+  const phri::NaturalCubicSpline q_spline(robot_time, robot_q);
+  std::vector<int> frames;  // 1 kHz indices of the 125 Hz samples (markers, wrench) inside the robot's span
+  for (int k = 0; k < n && k * dt <= robot_time[robot_time.size() - 1] + 1e-12; k += every_marker) frames.push_back(k);
+  const int nf = static_cast<int>(frames.size());
   // 3. The hand pushes the handle so that the admittance law moves it at the path's speed,
   //    f = ẋ / K_a at the grip point; the sensor reads that through the handle's dynamics.
   phri::RobotWorkspace ws(robot);
   const Eigen::Vector3d g_W = robot.gravity;
-  Eigen::MatrixXd grip_W(n, 3), hand_force_W(n, 3), reading(n, 6);
-  for (int k = 0; k < n; ++k) {
-    const phri::FrameMotion em = phri::CalcEndpointMotion(robot, ws, q.row(k).transpose(), qd.row(k).transpose(), qdd.row(k).transpose());
+  Eigen::MatrixXd grip_W(nf, 3), hand_force_W(nf, 3), reading(nf, 6);
+  Eigen::RowVectorXd qs(q.cols()), vs(q.cols()), as(q.cols());
+  for (int f = 0; f < nf; ++f) {
+    const double t = frames[static_cast<size_t>(f)] * dt;
+    q_spline.Evaluate(t, 0, qs);
+    q_spline.Evaluate(t, 1, vs);
+    q_spline.Evaluate(t, 2, as);
+    const phri::FrameMotion em = phri::CalcEndpointMotion(robot, ws, qs.transpose(), vs.transpose(), as.transpose());
     const phri::HandleState hs = phri::CalcHandleState(handle, ws.X_WE, em);
     const Eigen::Vector3d G = hs.X_WS * handle.grip_point;
     const phri::FrameMotion gm = phri::ShiftFrameMotion(hs.motion, G - hs.X_WS.translation());
     phri::Wrench hand;
     hand.force = gm.v / s.admittance_gain;
     hand.point = G;
-    grip_W.row(k) = G.transpose();
-    hand_force_W.row(k) = hand.force.transpose();
-    reading.row(k) = phri::SensorReadingFromHandWrench(handle, hs, hand, g_W).transpose();
+    grip_W.row(f) = G.transpose();
+    hand_force_W.row(f) = hand.force.transpose();
+    reading.row(f) = phri::SensorReadingFromHandWrench(handle, hs, hand, g_W).transpose();
   }
   // 4. Where the person sits: the hand's Handle marker at a comfortable posture is the grip
   //    point at the start; the robot's z (up) is the arm model's y, its x is x.
@@ -107,8 +126,6 @@ std::string SimulateTrial(const TrialSpec& s) {
   X_GW.translation() = markers.col(handle_marker) - X_GW.linear() * grip_W.row(0).transpose();
   // 5. The arm follows the handle (the Handle marker on the grip point), thorax fixed, the
   //    redundancy resolved toward the comfortable posture; at the marker rate.
-  const double marker_rate = 125, robot_rate = 100;
-  const int every_marker = static_cast<int>(std::lround(1 / (marker_rate * dt))), every_robot = static_cast<int>(std::lround(1 / (robot_rate * dt)));
   std::vector<msk::IkCoordinateTask> posture;
   // Forearm and wrist held near neutral (a firm grip on a vertical handle); shoulder and elbow
   // take the reach.
@@ -117,9 +134,6 @@ std::string SimulateTrial(const TrialSpec& s) {
     posture.push_back({arm.GetCoordinate(c), distal ? 1e-1 : 1e-5, v});
   }
   msk::MarkerIk ik(arm, {{handle_marker, 1.0}}, posture);
-  std::vector<int> frames;
-  for (int k = 0; k < n; k += every_marker) frames.push_back(k);
-  const int nf = static_cast<int>(frames.size());
   Eigen::VectorXd tm(nf);
   Eigen::MatrixXd Q(arm.num_coordinates(), nf);
   Eigen::VectorXd qa = q_nom;
@@ -128,7 +142,7 @@ std::string SimulateTrial(const TrialSpec& s) {
   for (int f = 0; f < nf; ++f) {
     const int k = frames[static_cast<size_t>(f)];
     tm[f] = k * dt;
-    target.col(handle_marker) = X_GW * Eigen::Vector3d(grip_W.row(k).transpose());
+    target.col(handle_marker) = X_GW * Eigen::Vector3d(grip_W.row(f).transpose());
     const msk::IkFrameResult r = ik.Solve(target, qa);
     worst_hand = std::max(worst_hand, r.max_error);
     Q.col(f) = qa;
@@ -152,9 +166,8 @@ std::string SimulateTrial(const TrialSpec& s) {
   // 7. The true load on the hand, in the arm's ground, at the marker rate.
   Eigen::MatrixXd lf(nf, 3), lp(nf, 3), lt = Eigen::MatrixXd::Zero(nf, 3);
   for (int f = 0; f < nf; ++f) {
-    const int k = frames[static_cast<size_t>(f)];
-    lf.row(f) = (X_GW.linear() * -hand_force_W.row(k).transpose()).transpose();  // the handle pushes back
-    lp.row(f) = (X_GW * Eigen::Vector3d(grip_W.row(k).transpose())).transpose();
+    lf.row(f) = (X_GW.linear() * -hand_force_W.row(f).transpose()).transpose();  // the handle pushes back
+    lp.row(f) = (X_GW * Eigen::Vector3d(grip_W.row(f).transpose())).transpose();
   }
   const msk::Table load_table = cli::HandLoadTable(tm, lf, lp, lt);
   // 8. Truth: inverse dynamics and static optimisation (thesis formulation, ideal muscles,
@@ -233,8 +246,6 @@ std::string SimulateTrial(const TrialSpec& s) {
   wrench.name = "wrench";
   for (int j = 0; j < robot.num_joints(); ++j) joints.labels.push_back(robot.joints[static_cast<size_t>(j)].name);
   wrench.labels = {"fx", "fy", "fz", "tx", "ty", "tz"};
-  std::vector<int> rk;
-  for (int k = 0; k < n; k += every_robot) rk.push_back(k);
   joints.time.resize(static_cast<Eigen::Index>(rk.size()));
   joints.values.resize(static_cast<Eigen::Index>(rk.size()), robot.num_joints());
   for (size_t i = 0; i < rk.size(); ++i) {
@@ -243,7 +254,7 @@ std::string SimulateTrial(const TrialSpec& s) {
   }
   wrench.time = tm;
   wrench.values.resize(nf, 6);
-  for (int f = 0; f < nf; ++f) wrench.values.row(f) = reading.row(frames[static_cast<size_t>(f)]);
+  wrench.values = reading;
   // 11. Files and the manifest, all or nothing.
   std::filesystem::create_directories(s.output);
   auto out_path = [&](const std::string& name) { return (std::filesystem::path(s.output) / name).string(); };

@@ -41,9 +41,8 @@ TEST_CASE("msk-trial: a noise-free simulated trial comes back exactly (IK, ID, S
   CHECK(Number(rep, "ID RMS error <= 2 % of each coordinate's range: worst ") < 0.1);
   CHECK(Number(rep, "(active shoulder and elbow muscles): worst ") > 0.999);
   CHECK_THAT(rep, Catch::Contains("PASS — FDP/EDC activations equal the grip estimate"));
-  // The hand load from the readings: the robot's 100 Hz differences against the simulation's
-  // 1 kHz handle motion (issue 11 asks for 1e-6 N; the note says why it is not there yet).
-  CHECK(Number(rep, "hand load within 1e-6 N of the simulated one: ") < 0.01);
+  // The hand load from the readings, at the samples both clocks share.
+  CHECK(Number(rep, "hand load within 1e-6 N of the simulated one: ") < 1e-6);
   CHECK(Number(rep, "Analysed in ") < 5.0);
   for (const char* f : {"hand_load_ExternalLoads.xml", "hand_load.mot", "ik.mot", "id.sto", "StaticOptimization_activation.sto", "emg_envelopes.sto"})
     CHECK(test::FileExists(dir + "/out/" + f));
