@@ -32,7 +32,9 @@ TEST_CASE("msk-trial: a noise-free simulated trial comes back exactly (IK, ID, S
   for (const char* f : {"trial.json", "markers.trc", "robot_joints.sto", "wrench.sto", "emg.sto", "grip.sto", "truth_coordinates.mot", "truth_id.sto",
                         "truth_activation.sto", "truth_hand_load_ExternalLoads.xml", "truth_hand_load.mot"})
     CHECK(test::FileExists(dir + "/trial/" + f));
-  r = test::RunTool("msk-trial", "--manifest " + dir + "/trial/trial.json --lowpass -1 -o " + dir + "/out");
+  // The simulated hand sits within 0.05 mm of the grip point, so the exact round trip uses the
+  // markers alone.
+  r = test::RunTool("msk-trial", "--manifest " + dir + "/trial/trial.json --lowpass -1 --no-handle-constraint -o " + dir + "/out");
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
   const std::string rep = test::ReadText(dir + "/out/report.md");
