@@ -52,6 +52,12 @@ TrialManifest ReadTrialManifest(const std::string& path) {
     if (!place.is_array() || place.size() != 6) throw msk::ParseError(path, "\"robot_in_ground\" needs 6 numbers: x y z roll pitch yaw");
     for (size_t k = 0; k < 6; ++k) m.robot_in_ground[k] = place.at(k).get<double>();
     m.hand_body = j.value("hand_body", m.hand_body);
+    if (j.contains("hand_in_sensor")) {
+      const auto& h = j.at("hand_in_sensor");
+      if (!h.is_array() || h.size() != 6) throw msk::ParseError(path, "\"hand_in_sensor\" needs 6 numbers: x y z roll pitch yaw");
+      for (size_t k = 0; k < 6; ++k) m.hand_in_sensor[k] = h.at(k).get<double>();
+      m.has_hand_in_sensor = true;
+    }
     if (j.contains("grip_model")) {
       const auto& g = j.at("grip_model");
       m.grip_mvc = g.value("mvc_N", m.grip_mvc);
@@ -79,6 +85,7 @@ void WriteTrialManifest(std::ostream& out, const TrialManifest& m) {
   j["rates"] = {{"markers", m.marker_rate}, {"robot", m.robot_rate}, {"wrench", m.wrench_rate}, {"emg", m.emg_rate}};
   j["robot_in_ground"] = m.robot_in_ground;
   j["hand_body"] = m.hand_body;
+  if (m.has_hand_in_sensor) j["hand_in_sensor"] = m.hand_in_sensor;
   j["grip_model"] = {{"mvc_N", m.grip_mvc},
                      {"knee_force", m.grip_knee_force},
                      {"knee_activation", m.grip_knee_activation},

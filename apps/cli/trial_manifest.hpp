@@ -17,6 +17,9 @@ struct TrialManifest {
   double marker_rate = 125, robot_rate = 100, wrench_rate = 125, emg_rate = 1000;
   std::array<double, 6> robot_in_ground{0, 0, 0, 0, 0, 0};  ///< x y z (m), roll pitch yaw (rad): robot world in the arm's ground
   std::string hand_body = "hand";
+  /// The hand's pose in the handle's sensor frame (a firm grip), x y z roll pitch yaw; optional.
+  std::array<double, 6> hand_in_sensor{0, 0, 0, 0, 0, 0};
+  bool has_hand_in_sensor = false;
   double grip_mvc = 400;  ///< N, the grip force at full activation
   double grip_knee_force = 0.3, grip_knee_activation = 0.5, grip_slope_low = 1, grip_slope_high = 1;  ///< msk::GripModel
   std::map<std::string, std::string> truth;  ///< "coordinates", "inverse_dynamics", "activation", "hand_load" → file

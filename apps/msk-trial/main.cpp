@@ -145,43 +145,66 @@ int main(int argc, char** argv) {
     std::vector<msk::IkMarkerTask> tasks;
     for (int m = 0; m < static_cast<int>(arm.markers.size()); ++m)
       if (trc.FindMarker(arm.markers[static_cast<size_t>(m)].name) >= 0) tasks.push_back({m, 1.0});
-    // The robot knows where the grip point is: the hand's Handle marker goes there (a heavy
-    // weight, not the camera's noisy estimate).
+    // The robot knows where the handle is: with the hand's pose in the sensor frame (a firm
+    // grip, from the manifest) three points of the hand go where the robot puts them; without
+    // it, the hand's Handle marker goes onto the grip point. A heavy weight, not the cameras'
+    // noisy estimate.
     const int handle_marker = arm.FindMarker("Handle");
-    const bool constrain = handle_constraint && handle_marker >= 0;
-    if (constrain)
-      for (auto& t : tasks)
-        if (t.marker == handle_marker) t.weight = handle_weight;
-    if (constrain && std::none_of(tasks.begin(), tasks.end(), [&](const msk::IkMarkerTask& t) { return t.marker == handle_marker; }))
-      tasks.push_back({handle_marker, handle_weight});
-    msk::MarkerIk ik(arm, tasks);
+    msk::Model arm_ik = arm;
+    std::vector<Eigen::Vector3d> hand_points;  // in the hand body
+    std::vector<int> hand_tasks;               // their marker indices in arm_ik
+    const int hand = arm.FindBody(man.hand_body);
+    if (handle_constraint && handle_marker >= 0 && hand >= 0) {
+      const Eigen::Vector3d p = arm.markers[static_cast<size_t>(handle_marker)].location;
+      hand_points = {p};
+      if (man.has_hand_in_sensor) hand_points = {p, p + Eigen::Vector3d(0.05, 0, 0), p + Eigen::Vector3d(0, 0.05, 0)};
+      for (size_t i = 0; i < hand_points.size(); ++i) {
+        msk::Marker m;
+        m.name = "robot_grip_" + std::to_string(i);
+        m.body = hand;
+        m.location = hand_points[i];
+        arm_ik.markers.push_back(m);
+        hand_tasks.push_back(static_cast<int>(arm_ik.markers.size()) - 1);
+        tasks.push_back({hand_tasks.back(), handle_weight});
+      }
+    }
+    const bool constrain = !hand_tasks.empty();
+    msk::MarkerIk ik(arm_ik, tasks);
     const int nf = trc.num_frames();
-    Eigen::Matrix3Xd grip_G(3, nf);
+    std::vector<Eigen::Matrix3Xd> hand_targets(static_cast<size_t>(nf), Eigen::Matrix3Xd(3, static_cast<Eigen::Index>(hand_points.size())));
     if (constrain) {
       const phri::NaturalCubicSpline qs(joints.time, q_robot);
       phri::RobotWorkspace rws(robot);
       Eigen::RowVectorXd qr(robot.num_joints());
+      const phri::Transform X_S_hand = Placement(man.hand_in_sensor);
       for (int f = 0; f < nf; ++f) {
         qs.Evaluate(std::clamp(trc.time[f], joints.time[0], joints.time[joints.num_frames() - 1]), 0, qr);
         phri::CalcRobotKinematics(robot, rws, qr.transpose());
-        grip_G.col(f) = hl.X_GW * ((rws.X_WE * handle.X_ES) * handle.grip_point);
+        const phri::Transform X_GS = hl.X_GW * rws.X_WE * handle.X_ES;
+        for (size_t i = 0; i < hand_points.size(); ++i)
+          hand_targets[static_cast<size_t>(f)].col(static_cast<Eigen::Index>(i)) =
+              man.has_hand_in_sensor ? Eigen::Vector3d(X_GS * X_S_hand * hand_points[i]) : Eigen::Vector3d(X_GS * handle.grip_point);
       }
     }
     Eigen::MatrixXd Q(arm.num_coordinates(), nf);
     Eigen::VectorXd q = arm.DefaultCoordinates();
-    Eigen::Matrix3Xd targets = Eigen::Matrix3Xd::Constant(3, static_cast<Eigen::Index>(arm.markers.size()), std::nan(""));
+    Eigen::Matrix3Xd targets = Eigen::Matrix3Xd::Constant(3, static_cast<Eigen::Index>(arm_ik.markers.size()), std::nan(""));
     int ik_failed = 0;
     for (int f = 0; f < nf; ++f) {
       for (const auto& t : tasks) {
-        const int col = trc.FindMarker(arm.markers[static_cast<size_t>(t.marker)].name);
-        targets.col(t.marker) = constrain && t.marker == handle_marker ? Eigen::Vector3d(grip_G.col(f)) : trc.position(f, col);
+        if (t.marker >= static_cast<int>(arm.markers.size())) continue;
+        targets.col(t.marker) = trc.position(f, trc.FindMarker(arm.markers[static_cast<size_t>(t.marker)].name));
       }
+      for (size_t i = 0; i < hand_tasks.size(); ++i) targets.col(hand_tasks[i]) = hand_targets[static_cast<size_t>(f)].col(static_cast<Eigen::Index>(i));
       ik_failed += ik.Solve(targets, q).status != msk::Status::kOk;
       Q.col(f) = q;
     }
     const std::vector<int> ind = arm.IndependentCoordinates();
     report << "\n## Inverse kinematics\n\n" << nf << " frames, " << tasks.size() << " markers"
-           << (constrain ? " (the Handle marker on the robot's grip point, weight " + Fmt("%g", handle_weight) + ")" : std::string()) << "; " << ik_failed
+           << (constrain ? std::string(man.has_hand_in_sensor ? " and the hand's pose from the robot" : " and the Handle marker on the robot's grip point") +
+                               " (weight " + Fmt("%g", handle_weight) + ")"
+                         : std::string())
+           << "; " << ik_failed
            << " frames not converged.\n";
     if (man.truth.count("coordinates")) {
       const msk::Table truth = msk::ReadStorage(man.Path(man.truth.at("coordinates")));

@@ -92,6 +92,7 @@ std::string SimulateTrial(const TrialSpec& s) {
   phri::RobotWorkspace ws(robot);
   const Eigen::Vector3d g_W = robot.gravity;
   Eigen::MatrixXd grip_W(nf, 3), hand_force_W(nf, 3), reading(nf, 6);
+  std::vector<phri::Transform> X_WS(static_cast<size_t>(nf));
   Eigen::RowVectorXd qs(q.cols()), vs(q.cols()), as(q.cols());
   for (int f = 0; f < nf; ++f) {
     const double t = frames[static_cast<size_t>(f)] * dt;
@@ -106,6 +107,7 @@ std::string SimulateTrial(const TrialSpec& s) {
     hand.force = gm.v / s.admittance_gain;
     hand.point = G;
     grip_W.row(f) = G.transpose();
+    X_WS[static_cast<size_t>(f)] = hs.X_WS;
     hand_force_W.row(f) = hand.force.transpose();
     reading.row(f) = phri::SensorReadingFromHandWrench(handle, hs, hand, g_W).transpose();
   }
@@ -126,23 +128,43 @@ std::string SimulateTrial(const TrialSpec& s) {
   X_GW.translation() = markers.col(handle_marker) - X_GW.linear() * grip_W.row(0).transpose();
   // 5. The arm follows the handle (the Handle marker on the grip point), thorax fixed, the
   //    redundancy resolved toward the comfortable posture; at the marker rate.
-  std::vector<msk::IkCoordinateTask> posture;
-  // Forearm and wrist held near neutral (a firm grip on a vertical handle); shoulder and elbow
-  // take the reach.
-  for (const auto& [c, v] : nominal) {
-    const bool distal = c == "pro_sup" || c == "deviation" || c == "flexion";
-    posture.push_back({arm.GetCoordinate(c), distal ? 1e-1 : 1e-5, v});
+  // A firm grip: the hand keeps the pose it has in the sensor frame at the start (at the
+  // comfortable posture), so the handle's pose sets the hand's — three points of the hand (the
+  // Handle marker and two more 5 cm along the hand's x and y) follow the handle. Shoulder and
+  // elbow take the reach; the elbow's swivel is resolved toward the comfortable posture.
+  const int hand = arm.GetBody("hand");
+  const phri::Transform X_S_hand = (X_GW * X_WS[0]).inverse() * kw.X_GB[static_cast<size_t>(hand)];
+  msk::Model arm_ik = arm;
+  const Eigen::Vector3d p_handle = arm.markers[static_cast<size_t>(handle_marker)].location;
+  std::vector<Eigen::Vector3d> grip_points = {p_handle};
+  if (s.firm_grip) grip_points = {p_handle, p_handle + Eigen::Vector3d(0.05, 0, 0), p_handle + Eigen::Vector3d(0, 0.05, 0)};
+  std::vector<msk::IkMarkerTask> grip_tasks;
+  for (size_t i = 0; i < grip_points.size(); ++i) {
+    msk::Marker m;
+    m.name = "grip_" + std::to_string(i);
+    m.body = hand;
+    m.location = grip_points[i];
+    arm_ik.markers.push_back(m);
+    grip_tasks.push_back({static_cast<int>(arm_ik.markers.size()) - 1, 1.0});
   }
-  msk::MarkerIk ik(arm, {{handle_marker, 1.0}}, posture);
+  std::vector<msk::IkCoordinateTask> posture;
+  for (const auto& [c, v] : nominal) {
+    // Without a firm grip the forearm and wrist are held near neutral (the handle is vertical).
+    const bool distal = c == "pro_sup" || c == "deviation" || c == "flexion";
+    posture.push_back({arm.GetCoordinate(c), distal && !s.firm_grip ? 1e-1 : 1e-5, v});
+  }
+  msk::MarkerIk ik(arm_ik, grip_tasks, posture);
   Eigen::VectorXd tm(nf);
   Eigen::MatrixXd Q(arm.num_coordinates(), nf);
   Eigen::VectorXd qa = q_nom;
-  Eigen::Matrix3Xd target = Eigen::Matrix3Xd::Constant(3, static_cast<Eigen::Index>(arm.markers.size()), std::nan(""));
+  Eigen::Matrix3Xd target = Eigen::Matrix3Xd::Constant(3, static_cast<Eigen::Index>(arm_ik.markers.size()), std::nan(""));
   double worst_hand = 0;
   for (int f = 0; f < nf; ++f) {
     const int k = frames[static_cast<size_t>(f)];
     tm[f] = k * dt;
-    target.col(handle_marker) = X_GW * Eigen::Vector3d(grip_W.row(f).transpose());
+    const phri::Transform X_G_hand = X_GW * X_WS[static_cast<size_t>(f)] * X_S_hand;
+    for (size_t i = 0; i < grip_points.size(); ++i)
+      target.col(grip_tasks[i].marker) = s.firm_grip ? Eigen::Vector3d(X_G_hand * grip_points[i]) : Eigen::Vector3d(X_GW * Eigen::Vector3d(grip_W.row(f).transpose()));
     const msk::IkFrameResult r = ik.Solve(target, qa);
     worst_hand = std::max(worst_hand, r.max_error);
     Q.col(f) = qa;
@@ -273,6 +295,9 @@ std::string SimulateTrial(const TrialSpec& s) {
   man.emg_rate = 1000;
   const Eigen::Vector3d rpy = X_GW.linear().eulerAngles(2, 1, 0).reverse();  // roll pitch yaw (Z-Y-X)
   man.robot_in_ground = {X_GW.translation().x(), X_GW.translation().y(), X_GW.translation().z(), rpy[0], rpy[1], rpy[2]};
+  const Eigen::Vector3d hrpy = X_S_hand.linear().eulerAngles(2, 1, 0).reverse();
+  man.hand_in_sensor = {X_S_hand.translation().x(), X_S_hand.translation().y(), X_S_hand.translation().z(), hrpy[0], hrpy[1], hrpy[2]};
+  man.has_hand_in_sensor = s.firm_grip;
   man.grip_mvc = mvc;
   man.grip_knee_force = grip.knee_force;
   man.grip_knee_activation = grip.knee_activation;

@@ -15,6 +15,10 @@ struct TrialSpec {
   double grip_level = 0.33;     ///< fraction of MVC held during the trial (33/66/100 %)
   double admittance_gain = 0.04;  ///< (m/s)/N: the hand pushes ẋ / K_a
   unsigned seed = 1;
+  /// A firm grip: the hand keeps its pose in the handle's frame (and the manifest says which,
+  /// for msk-trial's handle-pose constraint); otherwise only the hand's Handle marker follows
+  /// the grip point and the forearm and wrist stay near neutral.
+  bool firm_grip = false;
   std::vector<double> home{0, -0.9, 0, 1.8, 0, 0.6, 0};  ///< robot joint angles at the start, rad
   std::string output;           ///< folder; trial.json and the data files
 };

@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   app.add_option("--admittance-gain", s.admittance_gain, "Admittance gain K_a, (m/s)/N")->check(CLI::PositiveNumber)->capture_default_str();
   app.add_option("--home", s.home, "Robot joint angles at the start, rad")->delimiter(',');
   app.add_option("--seed", s.seed, "Random seed (marker and EMG noise)")->capture_default_str();
+  app.add_flag("--firm-grip", s.firm_grip, "The hand keeps its pose in the handle's frame (the manifest records it for msk-trial)");
   tool.AddOutput(s.output, "Output folder (trial.json and the data files)");
   return tool.Run(argc, argv, [&]() {
     tool.Info(SimulateTrial(s));
