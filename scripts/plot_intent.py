@@ -16,7 +16,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-METHODS = ["prior_mean", "IP", "pHRIP_F", "pHRIP_FT"]
+METHODS = ["prior_mean", "IP", "pHRIP_F", "pHRIP_FT", "pHRIP_q", "IP_thesis_protocol", "pHRIP_F_thesis_protocol"]
 
 
 def main(folder):

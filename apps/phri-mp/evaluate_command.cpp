@@ -87,6 +87,8 @@ int RunEvaluate(const cli::Tool& tool, const EvaluateArgs& a) {
   std::vector<phri::IntentMethod> methods = {phri::IntentMethod::kPriorMean, phri::IntentMethod::kIp, phri::IntentMethod::kPhripForce,
                                              phri::IntentMethod::kPhripForceTrajectory};
   if (!a.robot.empty()) methods.push_back(phri::IntentMethod::kPhripJointForce);
+  methods.push_back(phri::IntentMethod::kIpThesisProtocol);  // labelled: a same-target trial gives phase reference and goal
+  methods.push_back(phri::IntentMethod::kPhripForceThesisProtocol);
   std::ostringstream trials, cvs, md;
   trials << "task,setting,seed,method,fraction,trial,label,rmse_m,dtw_m,correct_clear,end_error_x_m,end_error_y_m\n";
   cvs << "task,setting,seed,method,fraction,variance,cv_rmse_m\n";

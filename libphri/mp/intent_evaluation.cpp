@@ -19,6 +19,8 @@ const char* to_string(IntentMethod m) {
     case IntentMethod::kPhripForce: return "pHRIP_F";
     case IntentMethod::kPhripForceTrajectory: return "pHRIP_FT";
     case IntentMethod::kPhripJointForce: return "pHRIP_q";
+    case IntentMethod::kIpThesisProtocol: return "IP_thesis_protocol";
+    case IntentMethod::kPhripForceThesisProtocol: return "pHRIP_F_thesis_protocol";
   }
   return "?";
 }
@@ -75,7 +77,9 @@ IntentScore Infer(const Phrip& model, const Eigen::MatrixXd& reference, IntentTa
     case IntentMethod::kIp: inf = model.Infer(pos, frc, reference, PhripObservation::kTrajectoryOnly, pvar); break;
     case IntentMethod::kPhripForce: inf = model.Infer(pos, frc, reference, PhripObservation::kForceOnly, fvar); break;
     case IntentMethod::kPhripForceTrajectory: inf = model.Infer(pos, frc, reference, PhripObservation::kForceAndTrajectory, fvar, pvar); break;
-    case IntentMethod::kPhripJointForce: throw std::invalid_argument("pHRIP-q is inferred with the joint-space model");
+    case IntentMethod::kPhripJointForce:
+    case IntentMethod::kIpThesisProtocol:
+    case IntentMethod::kPhripForceThesisProtocol: throw std::invalid_argument("this method is inferred by its own path");
   }
   const int N = static_cast<int>(inf.trajectory.rows());
   const int from = std::clamp(static_cast<int>(std::lround(inf.phase * N)), 2, N - 1);
@@ -268,6 +272,30 @@ IntentEvaluation EvaluateIntent(IntentTask task, const IntentEvaluationOptions& 
     for (IntentCell* c : {&prior, &ip, &pf, &pft})
       for (const IntentTrial& t : test) c->trials.push_back(Infer(model, reference, task, t, fraction, c->method, c->force_variance, c->position_variance));
     for (IntentCell* c : {&prior, &ip, &pf, &pft}) out.cells.push_back(std::move(*c));
+    if (o.thesis_protocol) {
+      // A same-target training trial (the first of the label) as the phase reference and its
+      // end point as the goal, with the σ² the main protocol chose.
+      for (const auto& [m, what] : {std::pair<IntentMethod, PhripObservation>{IntentMethod::kIpThesisProtocol, PhripObservation::kTrajectoryOnly},
+                                   {IntentMethod::kPhripForceThesisProtocol, PhripObservation::kForceOnly}}) {
+        const double fvar = out.Cell(IntentMethod::kPhripForce, fraction).force_variance, pvar = out.Cell(IntentMethod::kIp, fraction).position_variance;
+        IntentCell c{m, fraction, fvar, pvar, {}, {}};
+        for (const IntentTrial& t : test) {
+          const IntentTrial* ref = nullptr;
+          for (const IntentTrial& r : train)
+            if (r.label == t.label) {
+              ref = &r;
+              break;
+            }
+          const Eigen::VectorXd goal = ref->positions.row(ref->positions.rows() - 1).transpose();
+          const int v = Observed(t, fraction);
+          const double var = what == PhripObservation::kTrajectoryOnly ? pvar : fvar;
+          const PhripInference inf = model.Infer(t.positions.topRows(v), t.forces.topRows(v), ref->positions, what, var, -1, &goal);
+          const int N = static_cast<int>(inf.trajectory.rows());
+          c.trials.push_back(ScoreContinuation(task, t, inf.trajectory, std::clamp(static_cast<int>(std::lround(inf.phase * N)), 2, N - 1), v));
+        }
+        out.cells.push_back(std::move(c));
+      }
+    }
     if (with_joints) {
       // σ² of the joint model's forces: the force-only choice (the same force observations).
       IntentCell pq{IntentMethod::kPhripJointForce, fraction, out.Cell(IntentMethod::kPhripForce, fraction).force_variance, 0, {}, {}};

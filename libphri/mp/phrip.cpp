@@ -97,7 +97,7 @@ Eigen::MatrixXd Phrip::Trajectory(const Eigen::Ref<const Eigen::VectorXd>& theta
 
 PhripInference Phrip::Infer(const Eigen::Ref<const Eigen::MatrixXd>& pos, const Eigen::Ref<const Eigen::MatrixXd>& forces,
                             const Eigen::Ref<const Eigen::MatrixXd>& reference, PhripObservation what, double noise_variance,
-                            double trajectory_variance) const {
+                            double trajectory_variance, const Eigen::VectorXd* goal) const {
   if (pos.cols() != n_ || reference.cols() != n_) throw std::invalid_argument("pHRIP: positions and reference need " + std::to_string(n_) + " columns");
   const bool use_force = what != PhripObservation::kTrajectoryOnly, use_traj = what != PhripObservation::kForceOnly;
   if (use_force && (forces.cols() != d_ || forces.rows() != pos.rows()))
@@ -183,6 +183,10 @@ PhripInference Phrip::Infer(const Eigen::Ref<const Eigen::MatrixXd>& pos, const 
         chi[row] = w * (pos(x, kk) - S_(s, kk) * y0[kk]);
       }
     out.theta = ConditionLinear(prior_, H, chi, noise_variance);
+  }
+  if (goal) {
+    if (goal->size() != n_) throw std::invalid_argument("pHRIP: the goal needs " + std::to_string(n_) + " entries");
+    out.theta.tail(n_) = *goal;
   }
   // The robot continues from its last position at the estimated phase: a rollout from the
   // observed start, with its first samples replaced by the observation warped onto the phase.

@@ -61,7 +61,7 @@ TEST_CASE("intent evaluation: deterministic for a seed, cross-validated, every m
   o.position_variances = {1e-7, 1e-5};
   o.seed = 5;
   const phri::IntentEvaluation a = phri::EvaluateIntent(phri::IntentTask::kTwoTargets, o), b = phri::EvaluateIntent(phri::IntentTask::kTwoTargets, o);
-  REQUIRE(a.cells.size() == 4);
+  REQUIRE(a.cells.size() == 6);  // four methods and two under the thesis' protocol
   const double prior = [&] {
     double s = 0;
     for (const auto& t : a.Cell(phri::IntentMethod::kPriorMean, 0.3).trials) s += t.rmse;
@@ -76,6 +76,13 @@ TEST_CASE("intent evaluation: deterministic for a seed, cross-validated, every m
       s += c.trials[k].rmse;
       CHECK(c.trials[k].rmse == b.Cell(m, 0.3).trials[k].rmse);  // same seed, same numbers
     }
+    CHECK(s < prior);
+  }
+  // The thesis' protocol (a same-target reference and its goal) is reported and, given the
+  // target, beats the prior mean too.
+  for (const phri::IntentMethod m : {phri::IntentMethod::kIpThesisProtocol, phri::IntentMethod::kPhripForceThesisProtocol}) {
+    double s = 0;
+    for (const auto& t : a.Cell(m, 0.3).trials) s += t.rmse;
     CHECK(s < prior);
   }
   CHECK(a.Cell(phri::IntentMethod::kIp, 0.3).cv_curve.size() == 2);

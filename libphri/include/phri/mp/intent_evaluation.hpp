@@ -24,7 +24,17 @@
 
 namespace phri {
 
-enum class IntentMethod { kPriorMean, kIp, kPhripForce, kPhripForceTrajectory, kPhripJointForce };
+enum class IntentMethod {
+  kPriorMean,
+  kIp,
+  kPhripForce,
+  kPhripForceTrajectory,
+  kPhripJointForce,
+  // The thesis' protocol, reported for comparison and labelled as such: a training trial to the
+  // test trial's own target is the phase reference and supplies the goal.
+  kIpThesisProtocol,
+  kPhripForceThesisProtocol,
+};
 const char* to_string(IntentMethod method);
 
 struct IntentEvaluationOptions {
@@ -45,6 +55,7 @@ struct IntentEvaluationOptions {
   const RobotModel* robot = nullptr;
   Eigen::VectorXd robot_home;
   double reach = 0.7;  ///< m, converts endpoint position noise to joint noise
+  bool thesis_protocol = true;  ///< also report IP and pHRIP-F under the thesis' protocol
 };
 
 struct IntentScore {

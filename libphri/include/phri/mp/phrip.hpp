@@ -58,10 +58,11 @@ class Phrip {
   /// same clock (v x d; unused for kTrajectoryOnly), with `reference` (r x n) for the phase.
   /// noise_variance is the observation noise of forces (N²), or of positions (m²) when only the
   /// trajectory is observed; with both, `trajectory_variance` (m²) is the positions' (negative:
-  /// the same value).
+  /// the same value). `goal` (size n), if given, replaces the inferred goal before the rollout
+  /// (the thesis' protocol, in which a reference trial to the same target supplies it).
   PhripInference Infer(const Eigen::Ref<const Eigen::MatrixXd>& positions, const Eigen::Ref<const Eigen::MatrixXd>& forces,
                        const Eigen::Ref<const Eigen::MatrixXd>& reference, PhripObservation what, double noise_variance,
-                       double trajectory_variance = -1) const;
+                       double trajectory_variance = -1, const Eigen::VectorXd* goal = nullptr) const;
 
   /// The trajectory of parameters θ from `start` (n): a DMP rollout of rollout_samples.
   Eigen::MatrixXd Trajectory(const Eigen::Ref<const Eigen::VectorXd>& theta, const Eigen::Ref<const Eigen::VectorXd>& start) const;
