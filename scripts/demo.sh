@@ -40,6 +40,8 @@ STO
   --distance 0.18 --width 0.0375 --marker-noise 0.001 -o out/trial
 "$bin/msk-trial" --manifest out/trial/trial.json -o out/trial_analysis
 sed -n '/^## Checks/,$p' out/trial_analysis/report.md
+# Plots into the report when matplotlib is there (Python is never needed by the tools).
+if python3 -c "import matplotlib" 2>/dev/null; then python3 scripts/plot_trial.py out/trial out/trial_analysis; fi
 # Intent: IP vs pHRIP on generated handle trials (both tasks, three settings, one seed).
 "$bin/phri-mp" evaluate --seeds 1 --robot models/sawyer/sawyer.urdf -o out/intent
 echo "demo: outputs in out/: $(ls out | tr '\n' ' ')"
