@@ -73,7 +73,7 @@ std::string Fmt(const char* f, double v) {
 int main(int argc, char** argv) {
   cli::Tool tool("msk-trial", "Analyse a coupled arm/robot trial end to end (hand load, IK, ID, EMG, grip, SO) into a report");
   std::string manifest_path, output;
-  double lowpass = 6;
+  double lowpass = 4;  // Hz: a 1 s reach lives below ~3 Hz; 6 Hz (OpenSim's tutorial value) leaves more acceleration noise
   bool free_thorax = false, handle_constraint = true;
   double handle_weight = 100;
   auto& app = tool.app();
@@ -206,21 +206,24 @@ int main(int argc, char** argv) {
                          : std::string())
            << "; " << ik_failed
            << " frames not converged.\n";
+    // The coordinates the later stages use: low-passed as for ID (OpenSim's practice).
+    const msk::SmoothedCoordinates sm = msk::SmoothCoordinates(trc.time, Q.transpose(), lowpass);
     if (man.truth.count("coordinates")) {
       const msk::Table truth = msk::ReadStorage(man.Path(man.truth.at("coordinates")));
       const Eigen::MatrixXd QT = msk::CoordinatesFromTable(arm, truth);
-      report << "\n| coordinate | RMS error (deg) |\n|---|---|\n";
+      report << "\n| coordinate | RMS error, IK frames (deg) | RMS error, low-passed (deg) |\n|---|---|---|\n";
       double worst = 0;
       for (const int c : ind) {
-        const double rms = std::sqrt((Q.row(c) - QT.row(c)).squaredNorm() / nf) * 180 / M_PI;
-        worst = std::max(worst, rms);
-        report << "| " << arm.coordinates[static_cast<size_t>(c)].name << " | " << Fmt("%.3f", rms) << " |\n";
+        const double raw = std::sqrt((Q.row(c) - QT.row(c)).squaredNorm() / nf) * 180 / M_PI;
+        const double used = std::sqrt((sm.q.col(c).transpose() - QT.row(c)).squaredNorm() / nf) * 180 / M_PI;
+        worst = std::max(worst, used);
+        report << "| " << arm.coordinates[static_cast<size_t>(c)].name << " | " << Fmt("%.3f", raw) << " | " << Fmt("%.3f", used) << " |\n";
       }
-      checks.push_back({worst <= 0.5, "IK RMS error <= 0.5 deg per independent coordinate: worst " + Fmt("%.3f", worst) + " deg"});
+      checks.push_back({worst <= 0.5, "IK RMS error <= 0.5 deg per independent coordinate (the low-passed coordinates ID and SO use): worst " +
+                                          Fmt("%.3f", worst) + " deg"});
     }
 
     // 3. Inverse dynamics with the hand load.
-    const msk::SmoothedCoordinates sm = msk::SmoothCoordinates(trc.time, Q.transpose(), lowpass);
     msk::InverseDynamics id(arm);
     Eigen::MatrixXd TAU(nf, arm.num_coordinates());
     std::vector<msk::AppliedLoad> applied;

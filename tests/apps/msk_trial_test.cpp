@@ -39,7 +39,7 @@ TEST_CASE("msk-trial: a noise-free simulated trial comes back exactly (IK, ID, S
   REQUIRE(r.exit_code == 0);
   const std::string rep = test::ReadText(dir + "/out/report.md");
   INFO(rep);
-  CHECK(Number(rep, "IK RMS error <= 0.5 deg per independent coordinate: worst ") < 1e-3);
+  CHECK(Number(rep, "(the low-passed coordinates ID and SO use): worst ") < 1e-3);
   CHECK(Number(rep, "ID RMS error <= 2 % of each coordinate's range: worst ") < 0.1);
   CHECK(Number(rep, "(active shoulder and elbow muscles): worst ") > 0.999);
   CHECK_THAT(rep, Catch::Contains("PASS — FDP/EDC activations equal the grip estimate"));
