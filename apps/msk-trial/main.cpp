@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "cli/hand_grip.hpp"
 #include "cli/hand_load_files.hpp"
 #include "cli/tool.hpp"
 #include "cli/trial_manifest.hpp"
@@ -155,18 +156,9 @@ int main(int argc, char** argv) {
     std::vector<int> hand_tasks;               // their marker indices in arm_ik
     const int hand = arm.FindBody(man.hand_body);
     if (handle_constraint && handle_marker >= 0 && hand >= 0) {
-      const Eigen::Vector3d p = arm.markers[static_cast<size_t>(handle_marker)].location;
-      hand_points = {p};
-      if (man.has_hand_in_sensor) hand_points = {p, p + Eigen::Vector3d(0.05, 0, 0), p + Eigen::Vector3d(0, 0.05, 0)};
-      for (size_t i = 0; i < hand_points.size(); ++i) {
-        msk::Marker m;
-        m.name = "robot_grip_" + std::to_string(i);
-        m.body = hand;
-        m.location = hand_points[i];
-        arm_ik.markers.push_back(m);
-        hand_tasks.push_back(static_cast<int>(arm_ik.markers.size()) - 1);
-        tasks.push_back({hand_tasks.back(), handle_weight});
-      }
+      hand_points = cli::GripPoints(arm, handle_marker, man.has_hand_in_sensor);
+      hand_tasks = cli::AddGripMarkers(arm_ik, hand, hand_points, "robot_grip_");
+      for (const int m : hand_tasks) tasks.push_back({m, handle_weight});
     }
     const bool constrain = !hand_tasks.empty();
     msk::MarkerIk ik(arm_ik, tasks);

@@ -5,6 +5,7 @@
 #include <random>
 #include <sstream>
 
+#include "cli/hand_grip.hpp"
 #include "cli/hand_load_files.hpp"
 #include "cli/trial_manifest.hpp"
 #include "msk/emg/butterworth.hpp"
@@ -135,18 +136,9 @@ std::string SimulateTrial(const TrialSpec& s) {
   const int hand = arm.GetBody("hand");
   const phri::Transform X_S_hand = (X_GW * X_WS[0]).inverse() * kw.X_GB[static_cast<size_t>(hand)];
   msk::Model arm_ik = arm;
-  const Eigen::Vector3d p_handle = arm.markers[static_cast<size_t>(handle_marker)].location;
-  std::vector<Eigen::Vector3d> grip_points = {p_handle};
-  if (s.firm_grip) grip_points = {p_handle, p_handle + Eigen::Vector3d(0.05, 0, 0), p_handle + Eigen::Vector3d(0, 0.05, 0)};
+  const std::vector<Eigen::Vector3d> grip_points = cli::GripPoints(arm, handle_marker, s.firm_grip);
   std::vector<msk::IkMarkerTask> grip_tasks;
-  for (size_t i = 0; i < grip_points.size(); ++i) {
-    msk::Marker m;
-    m.name = "grip_" + std::to_string(i);
-    m.body = hand;
-    m.location = grip_points[i];
-    arm_ik.markers.push_back(m);
-    grip_tasks.push_back({static_cast<int>(arm_ik.markers.size()) - 1, 1.0});
-  }
+  for (const int m : cli::AddGripMarkers(arm_ik, hand, grip_points, "grip_")) grip_tasks.push_back({m, 1.0});
   std::vector<msk::IkCoordinateTask> posture;
   for (const auto& [c, v] : nominal) {
     // Without a firm grip the forearm and wrist are held near neutral (the handle is vertical).
