@@ -56,9 +56,14 @@ if(MSK_BUILD_APPS)
 endif()
 
 # Installs the libraries into a scratch prefix and builds a small consumer project against
-# them with find_package(msk) / find_package(phri).
+# them with find_package(msk) / find_package(phri). Not under MSK_SANITIZE: the installed
+# libraries then need the sanitizer runtime loaded first, which a plain consumer does not do.
+if(MSK_SANITIZE)
+  message(STATUS "MSK_SANITIZE: the install/consumer test is not registered")
+else()
 add_test(NAME "install: consumer project builds against the installed packages"
   COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer_work -DGENERATOR=${CMAKE_GENERATOR}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
 set_tests_properties("install: consumer project builds against the installed packages" PROPERTIES LABELS "install" TIMEOUT 600)
+endif()
