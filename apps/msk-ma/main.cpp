@@ -15,12 +15,14 @@
 #include "msk/io/storage_file.hpp"
 #include "msk/muscle/force_law.hpp"
 #include "msk/path/moment_arm.hpp"
+#include "msk/path/opensim_moment_arm.hpp"
 
 int main(int argc, char** argv) {
   cli::Tool tool("msk-ma", "Muscle-tendon lengths and moment arms (-dL/dq, couplers followed) along a motion");
   std::string model_path, coords_path, output;
   std::vector<std::string> muscles;
   double activation = -1;
+  bool opensim_arms = false;
   tool.AddModel(model_path);
   tool.AddCoordinates(coords_path);
   tool.AddOutput(output, "Output folder");
@@ -30,6 +32,9 @@ int main(int argc, char** argv) {
                   "Also write the fibre and tendon state at this activation (static equilibrium, fibre at rest): FiberLength, "
                   "NormalizedFiberLength, PennationAngle, TendonForce, ActiveFiberForce, PassiveFiberForce")
       ->check(CLI::Range(0.0, 1.0));
+  tool.app().add_flag("--opensim-moment-arms", opensim_arms,
+                      "Write the moment arms OpenSim applies (its computeMomentArm: -dL/dq less the moving-point terms it drops on "
+                      "segments within one body) instead of -dL/dq");
   return tool.Run(argc, argv, [&]() {
     const msk::Model model = msk::ReadOsim(model_path);
     const msk::Table motion = msk::ReadStorage(coords_path);
@@ -67,6 +72,7 @@ int main(int argc, char** argv) {
     const auto start = std::chrono::steady_clock::now();
     for (int f = 0; f < frames; ++f) {
       msk::CalcLengthsAndMomentArms(model, paths, Q.col(f), coords, ws, L, R);
+      if (opensim_arms) msk::AddOpenSimMovingPointOmission(model, paths, Q.col(f), coords, ws, R);
       lengths.row(f) = L.transpose();
       for (size_t i = 0; i < laws.size(); ++i) {
         const msk::MuscleState st = laws[i].StaticEquilibrium(L[static_cast<Eigen::Index>(i)], activation);
@@ -87,7 +93,9 @@ int main(int argc, char** argv) {
       t.labels = labels;
       t.time = motion.time;
       t.values = values;
-      t.comments = {"Units are S.I. units (second, meters, Newtons, ...)", "Moment arms are -dL/dq with dependent coordinates following their couplers."};
+      t.comments = {"Units are S.I. units (second, meters, Newtons, ...)",
+                    opensim_arms ? "Moment arms as OpenSim applies them: -dL/dq less the moving-point terms of segments within one body."
+                                 : "Moment arms are -dL/dq with dependent coordinates following their couplers."};
       return t;
     };
     const msk::Table lt = table("Length", lengths);

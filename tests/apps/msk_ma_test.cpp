@@ -46,3 +46,16 @@ TEST_CASE("msk-ma: lengths, moment arms and, with --activation, fibre states in 
   CHECK_THAT(r.err, Catch::Contains("NOPE"));
   CHECK_FALSE(test::FileExists(dir + "/bad/arm26_MuscleAnalysis_Length.sto"));
 }
+
+TEST_CASE("msk-ma --opensim-moment-arms: OpenSim's applied moment arms differ from -dL/dq exactly where moving points sit in one body") {
+  const std::string dir = test::ScratchDir("msk_ma_opensim");
+  const std::string model = test::ProjectPath("models/mobl_arms/MOBL_ARMS_41.osim"), motion = test::SharedPath("reference/opensim-4.6/mobl/synthetic_motion.mot");
+  REQUIRE(test::RunTool("msk-ma", "--model " + model + " --coordinates " + motion + " --muscles APL,BRA -o " + dir + "/plain").exit_code == 0);
+  REQUIRE(test::RunTool("msk-ma", "--model " + model + " --coordinates " + motion + " --muscles APL,BRA --opensim-moment-arms -o " + dir + "/os").exit_code == 0);
+  const msk::Table a = msk::ReadStorage(dir + "/plain/Right_MuscleAnalysis_MomentArm_flexion.sto"),
+                   b = msk::ReadStorage(dir + "/os/Right_MuscleAnalysis_MomentArm_flexion.sto");
+  // APL's moving point on the hand shares its body with the next point: OpenSim drops that
+  // term (about 2 mm here); BRA has no moving point and no moment arm about the wrist.
+  CHECK((a.values.col(a.GetColumn("APL")) - b.values.col(b.GetColumn("APL"))).cwiseAbs().maxCoeff() > 1e-3);
+  CHECK((a.values.col(a.GetColumn("BRA")) - b.values.col(b.GetColumn("BRA"))).cwiseAbs().maxCoeff() == 0.0);
+}
