@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> muscles;
   double activation = -1;
   bool opensim_arms = false;
+  std::string convention = "opensim";
   tool.AddModel(model_path);
   tool.AddCoordinates(coords_path);
   tool.AddOutput(output, "Output folder");
@@ -35,8 +36,19 @@ int main(int argc, char** argv) {
   tool.app().add_flag("--opensim-moment-arms", opensim_arms,
                       "Write the moment arms OpenSim applies (its computeMomentArm: -dL/dq less the moving-point terms it drops on "
                       "segments within one body) instead of -dL/dq");
+  tool.app()
+      .add_option("--paths", convention,
+                  "How wrapped paths are computed: opensim (the lengths OpenSim 4.6 reports, default), opensim-path (the same path's "
+                  "true length, what its forces act along), shortest (geodesics over every cylinder); docs/moment_arms.md")
+      ->check(CLI::IsMember({"opensim", "opensim-path", "shortest"}));
   return tool.Run(argc, argv, [&]() {
-    const msk::Model model = msk::ReadOsim(model_path);
+    msk::Model model = msk::ReadOsim(model_path);
+    model.path_convention = convention == "shortest" ? msk::PathConvention::kShortest
+                            : convention == "opensim-path" ? msk::PathConvention::kOpenSimPath
+                                                           : msk::PathConvention::kOpenSim;
+    // OpenSim's computeMomentArm acts along its final path, not along the length it reports.
+    msk::Model force_paths = model;
+    if (force_paths.path_convention == msk::PathConvention::kOpenSim) force_paths.path_convention = msk::PathConvention::kOpenSimPath;
     const msk::Table motion = msk::ReadStorage(coords_path);
     const Eigen::MatrixXd Q = msk::CoordinatesFromTable(model, motion);
     std::vector<int> sel;
@@ -65,14 +77,19 @@ int main(int argc, char** argv) {
     Eigen::MatrixXd lengths(frames, nm);
     std::vector<Eigen::MatrixXd> arms(static_cast<size_t>(nc), Eigen::MatrixXd(frames, nm));
     if (activation >= 0) states.assign(6, Eigen::MatrixXd(frames, nm));
-    msk::PathWorkspace ws(model);
-    Eigen::VectorXd L(nm);
+    msk::PathWorkspace ws(model), force_ws(force_paths);
+    Eigen::VectorXd L(nm), L_force(nm);
     Eigen::MatrixXd R(nm, nc);
     cli::Progress progress(tool.show_progress(), "msk-ma", frames);
     const auto start = std::chrono::steady_clock::now();
     for (int f = 0; f < frames; ++f) {
-      msk::CalcLengthsAndMomentArms(model, paths, Q.col(f), coords, ws, L, R);
-      if (opensim_arms) msk::AddOpenSimMovingPointOmission(model, paths, Q.col(f), coords, ws, R);
+      if (opensim_arms) {
+        msk::CalcLengthsAndMomentArms(force_paths, paths, Q.col(f), coords, force_ws, L_force, R);
+        msk::AddOpenSimMovingPointOmission(force_paths, paths, Q.col(f), coords, force_ws, R);
+        msk::CalcPathLengths(model, paths, Q.col(f), ws, L);
+      } else {
+        msk::CalcLengthsAndMomentArms(model, paths, Q.col(f), coords, ws, L, R);
+      }
       lengths.row(f) = L.transpose();
       for (size_t i = 0; i < laws.size(); ++i) {
         const msk::MuscleState st = laws[i].StaticEquilibrium(L[static_cast<Eigen::Index>(i)], activation);

@@ -26,11 +26,30 @@ bool PathPointActive(const PathPoint& p, const Eigen::Ref<const Eigen::VectorXd>
 
 namespace {
 
-double Length(const std::vector<PathNode>& nodes) {
+// OpenSim reads a tangent point's ground location through Point::getLocationInGround, a cache
+// filled at its first read in a realization and not refreshed when a later pass of the
+// multi-wrap iteration moves the point. With `emulate` the location first read stays.
+struct GroundReads {
+  std::vector<Eigen::Vector3d> at;
+  std::vector<char> valid;
+  bool emulate = false;
+  const Eigen::Vector3d& Read(const PathNode& n) {
+    if (!emulate || n.wrap < 0) return n.p_G;
+    const size_t k = 2 * static_cast<size_t>(n.wrap) + (n.second ? 1 : 0);
+    if (!valid[k]) {
+      at[k] = n.p_G;
+      valid[k] = 1;
+    }
+    return at[k];
+  }
+};
+
+double Length(const std::vector<PathNode>& nodes, GroundReads* reads = nullptr) {
   double L = 0;
   for (size_t k = 1; k < nodes.size(); ++k) {
     const PathNode &a = nodes[k - 1], &b = nodes[k];
     if (a.wrap >= 0 && a.wrap == b.wrap) L += b.surface_length;  // over the surface
+    else if (reads) L += (reads->Read(b) - reads->Read(a)).norm();
     else L += (b.p_G - a.p_G).norm();
   }
   return L;
@@ -61,6 +80,10 @@ double CalcPathLength(const Model& model, const PathDescription& path, const Kin
   std::vector<int> order(static_cast<size_t>(W));
   for (int i = 0; i < W; ++i) order[static_cast<size_t>(i)] = i;
   std::vector<WrapStatus> result(static_cast<size_t>(W), WrapStatus::kNoWrap);
+  GroundReads reads;
+  reads.emulate = model.path_convention == PathConvention::kOpenSim;
+  reads.at.resize(2 * static_cast<size_t>(W));
+  reads.valid.assign(2 * static_cast<size_t>(W), 0);
   const int passes = W < 2 ? 1 : 8;
   double last = std::numeric_limits<double>::infinity();
   const int npoints = static_cast<int>(path.points.size());
@@ -102,7 +125,7 @@ double CalcPathLength(const Model& model, const PathDescription& path, const Kin
         if (a.wrap >= 0 && b.wrap >= 0 && path.wraps[static_cast<size_t>(a.wrap)].wrap_object == path.wraps[static_cast<size_t>(b.wrap)].wrap_object)
           continue;  // the two tangent points of one surface
         WrapHint* hint = hints ? &(*hints)[static_cast<size_t>(wi) * (path.points.size() + 2 * static_cast<size_t>(W)) + static_cast<size_t>(k)] : nullptr;
-        const WrapSolution s = WrapOver(obj, X_WG * a.p_G, X_WG * b.p_G, hint, local);
+        const WrapSolution s = WrapOver(obj, X_WG * a.p_G, X_WG * b.p_G, hint, local, W == 1, model.path_convention);
         result[static_cast<size_t>(oi)] = s.status;
         if (s.status == WrapStatus::kMandatory) {
           best = s;
@@ -111,7 +134,8 @@ double CalcPathLength(const Model& model, const PathDescription& path, const Kin
         }
         if (s.status == WrapStatus::kWrapped) {
           const Eigen::Vector3d r1 = X_GW * s.r1, r2 = X_GW * s.r2;
-          const double change = (r1 - a.p_G).norm() + s.surface_length + (b.p_G - r2).norm() - (b.p_G - a.p_G).norm();
+          const Eigen::Vector3d &ga = reads.Read(a), &gb = reads.Read(b);
+          const double change = (r1 - ga).norm() + s.surface_length + (gb - r2).norm() - (gb - ga).norm();
           if (change < best_change) {
             best_change = change;
             best = s;
@@ -125,10 +149,11 @@ double CalcPathLength(const Model& model, const PathDescription& path, const Kin
         t1.p_G = X_GW * best.r1;
         t2.p_G = X_GW * best.r2;
         t2.surface_length = best.surface_length;
+        t2.second = true;
         nodes.insert(nodes.begin() + best_after + 1, {t1, t2});
       }
     }
-    const double L = Length(nodes);
+    const double L = Length(nodes, &reads);
     if (std::abs(L - last) < 0.0005) break;
     last = L;
     if (pass == 0 && W > 1 && result[0] == WrapStatus::kNoWrap && result[1] == WrapStatus::kInside) {
@@ -136,7 +161,7 @@ double CalcPathLength(const Model& model, const PathDescription& path, const Kin
       RemoveWrap(nodes, 0);
     }
   }
-  return Length(nodes);
+  return Length(nodes, &reads);
 }
 
 }  // namespace msk

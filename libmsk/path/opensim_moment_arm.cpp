@@ -37,7 +37,7 @@ void AddOpenSimMovingPointOmission(const Model& model, const std::vector<const P
     for (size_t i = 0; i + 1 < nodes.size(); ++i) {
       const int b = NodeBody(model, path, nodes[i]);
       if (b != NodeBody(model, path, nodes[i + 1])) continue;  // OpenSim applies these segments in full
-      for (const auto [j, k] : {std::pair<size_t, size_t>{i, i + 1}, std::pair<size_t, size_t>{i + 1, i}}) {
+      for (const auto& [j, k] : {std::pair<size_t, size_t>{i, i + 1}, std::pair<size_t, size_t>{i + 1, i}}) {
         if (nodes[j].point < 0) continue;
         const PathPoint& pt = path.points[static_cast<size_t>(nodes[j].point)];
         if (pt.type != PathPointType::kMoving) continue;

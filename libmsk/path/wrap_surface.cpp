@@ -307,7 +307,8 @@ WrapSolution WrapOverEllipsoid(const Eigen::Vector3d& p1, const Eigen::Vector3d&
   return w;
 }
 
-WrapSolution WrapOverTorus(const Eigen::Vector3d& p1, const Eigen::Vector3d& p2, double inner, double outer, int axis, int sign) {
+WrapSolution WrapOverTorus(const Eigen::Vector3d& p1, const Eigen::Vector3d& p2, double inner, double outer, int axis, int sign, bool single_wrap,
+                           PathConvention convention) {
   // The point of the torus's centre circle (radius `outer`, z = 0) nearest the line p1p2,
   // searched downhill from each end point along the line (the distance has several minima),
   // the constrained side preferred; then the segment wraps, on the side facing the hole, over
@@ -363,7 +364,10 @@ WrapSolution WrapOverTorus(const Eigen::Vector3d& p1, const Eigen::Vector3d& p2,
   const Eigen::Vector3d ex = -c.normalized(), ez = ex.cross(Eigen::Vector3d(0, 0, -1)).normalized(), ey = ez.cross(ex);
   Eigen::Matrix3d R;
   R << ex.transpose(), ey.transpose(), ez.transpose();  // torus → cylinder
-  WrapSolution s = WrapOverCylinder(R * (p1 - c), R * (p2 - c), inner, 10.0, 0, +1);
+  // The tube wraps like a cylinder constrained to its hole side; OpenSim's own cylinder rule
+  // (tangency solved when the path has other wraps) unless PathConvention::kShortest.
+  WrapSolution s = convention != PathConvention::kShortest ? WrapOverCylinderAsOpenSim(R * (p1 - c), R * (p2 - c), inner, 10.0, 0, +1, !single_wrap)
+                                                          : WrapOverCylinder(R * (p1 - c), R * (p2 - c), inner, 10.0, 0, +1);
   if (s.status != WrapStatus::kMandatory && s.status != WrapStatus::kWrapped) return WrapSolution{};
   s.r1 = R.transpose() * s.r1 + c;
   s.r2 = R.transpose() * s.r2 + c;
@@ -371,18 +375,20 @@ WrapSolution WrapOverTorus(const Eigen::Vector3d& p1, const Eigen::Vector3d& p2,
   return s;
 }
 
-WrapSolution WrapOver(const WrapObject& o, const Eigen::Vector3d& p1, const Eigen::Vector3d& p2, WrapHint* hint, bool local) {
+WrapSolution WrapOver(const WrapObject& o, const Eigen::Vector3d& p1, const Eigen::Vector3d& p2, WrapHint* hint, bool local, bool single_wrap,
+                      PathConvention convention) {
   int axis, sign;
   ParseQuadrant(o.quadrant, axis, sign);
   switch (o.shape) {
     case WrapShape::kSphere:
       return WrapOverSphere(p1, p2, o.radius, axis, sign);
     case WrapShape::kCylinder:
+      if (convention != PathConvention::kShortest) return WrapOverCylinderAsOpenSim(p1, p2, o.radius, o.length, axis, sign, !single_wrap);
       return WrapOverCylinder(p1, p2, o.radius, o.length, axis, sign);
     case WrapShape::kEllipsoid:
       return WrapOverEllipsoid(p1, p2, o.dimensions, axis, sign, hint, local);
     case WrapShape::kTorus:
-      return WrapOverTorus(p1, p2, o.inner_radius, o.outer_radius, axis, sign);
+      return WrapOverTorus(p1, p2, o.inner_radius, o.outer_radius, axis, sign, single_wrap, convention);
   }
   return WrapSolution{};
 }

@@ -9,7 +9,13 @@
 namespace msk {
 
 StaticOptimizer::StaticOptimizer(const Model& model, StaticOptimizationOptions options)
-    : model_(model), options_(std::move(options)), independent_(model.IndependentCoordinates()), paths_ws_(model) {
+    : model_(model),
+      force_paths_(model),
+      options_(std::move(options)),
+      independent_(model.IndependentCoordinates()),
+      paths_ws_(force_paths_),
+      lengths_ws_(model) {
+  if (force_paths_.path_convention == PathConvention::kOpenSim) force_paths_.path_convention = PathConvention::kOpenSimPath;
   for (int m = 0; m < static_cast<int>(model.muscles.size()); ++m) {
     const Muscle& d = model.muscles[static_cast<size_t>(m)];
     if (!d.applies_force) continue;
@@ -63,13 +69,14 @@ void StaticOptimizer::Solve(const Eigen::Ref<const Eigen::VectorXd>& q, const Ei
                             const Eigen::Ref<const Eigen::VectorXd>& tau_id, const Eigen::VectorXd& fixed, SoFrameResult& out) {
   const int nm = num_muscles(), na = num_actuators(), nr = na - nm;
   const Eigen::Index ni = static_cast<Eigen::Index>(independent_.size());
-  CalcLengthsAndMomentArms(model_, paths_, q, independent_, paths_ws_, L_, R_);
+  CalcLengthsAndMomentArms(force_paths_, paths_, q, independent_, paths_ws_, L_, R_);
+  if (model_.path_convention != force_paths_.path_convention) CalcPathLengths(model_, paths_, q, lengths_ws_, L_);
   const bool opensim = options_.objective == SoObjective::kOpenSim;
   const bool flv = options_.force_model == SoForceModel::kForceLengthVelocity;
   speed_.noalias() = -R_ * u(independent_);  // MTU lengthening speeds, dL/dt = −Σ_j r_j u_j
   // OpenSim applies path tension without some moving-point terms (path/opensim_moment_arm.hpp);
   // its objective balances the torques the way it does.
-  if (opensim && options_.opensim_moment_arms) AddOpenSimMovingPointOmission(model_, paths_, q, independent_, paths_ws_, R_);
+  if (opensim && options_.opensim_moment_arms) AddOpenSimMovingPointOmission(force_paths_, paths_, q, independent_, paths_ws_, R_);
   for (int i = 0; i < nm; ++i) {
     const double v = speed_[i];
     const MuscleForceLaw& law = laws_[static_cast<size_t>(i)];

@@ -164,11 +164,11 @@ TEST_CASE("so: MoBL-ARMS with OpenSim's objective against OpenSim 4.6 (thorax we
     CHECK(f.converged);
     CHECK(f.residual < 1e-6);
   }
-  // Issue 7 asks for 0.02 at every frame; the moment arms differ from OpenSim's force-based
-  // ones where OpenSim's wraps are not shortest paths and where our geometry differs (SUP's long
-  // way round its cylinder, the ECRL/EDCM torus jumps; docs/moment_arms.md). Today: 95.6 % of
-  // (frame, muscle) samples with OpenSim's moment arms, 93.3 % with −dL/dq.
-  CHECK(within >= 0.955 * total);
+  // Issue 7 asks for 0.02 at every frame; the moment arms still differ from OpenSim's
+  // force-based ones where its multi-wrap tangent points stop short of tangency and at the
+  // ECRL/EDCM torus jumps (docs/moment_arms.md). Today: 96.9 % of (frame, muscle) samples with
+  // OpenSim's moment arms (95.6 % before OpenSim's cylinder rule was reproduced), 94.7 % with −dL/dq.
+  CHECK(within >= 0.965 * total);
   CHECK(within > within_consistent);
 }
 

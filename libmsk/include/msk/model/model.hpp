@@ -109,6 +109,7 @@ struct Model {
   std::vector<Muscle> muscles;
   std::vector<OtherForce> other_forces;
   std::vector<std::string> warnings;  ///< ignored elements noted while reading
+  PathConvention path_convention = PathConvention::kOpenSim;  ///< how wrapped path lengths are computed
 
   int num_coordinates() const { return static_cast<int>(coordinates.size()); }
   int num_bodies() const { return static_cast<int>(bodies.size()); }

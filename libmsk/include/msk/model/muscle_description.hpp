@@ -17,6 +17,20 @@ namespace msk {
 enum class WrapShape { kCylinder, kSphere, kEllipsoid, kTorus };
 const char* to_string(WrapShape shape);
 
+/// How paths over wrap surfaces are placed and their lengths summed (docs/moment_arms.md).
+/// - kOpenSim (default): the lengths OpenSim 4.6 reports (GeometryPath::getLength, MuscleAnalysis).
+///   Cylinders and torus tubes are placed by its apex-plane rule with its long-way turn (the
+///   tangency of multi-wrap paths solved exactly rather than by its 0.1° slide), and the path
+///   length is summed from the tangent-point locations as first read in the realization:
+///   OpenSim caches a point's ground location at its first read and does not refresh it when a
+///   later pass of the multi-wrap iteration moves the point, so its reported length is not
+///   always the length of its own final path.
+/// - kOpenSimPath: the same path, its true length — what OpenSim's path forces act along (its
+///   StaticOptimization and computeMomentArm use this geometry).
+/// - kShortest: every segment over a cylinder the helical geodesic of the allowed side; the
+///   consistent geometric length, centimetres from OpenSim's where its cylinder goes the long way.
+enum class PathConvention { kOpenSim, kOpenSimPath, kShortest };
+
 struct WrapObject {
   std::string name;
   WrapShape shape = WrapShape::kCylinder;

@@ -23,6 +23,7 @@ struct PathNode {
   int point = -1;           ///< index into PathDescription::points, or −1 for a wrap tangent point
   int wrap = -1;            ///< index into PathDescription::wraps for tangent points
   double surface_length = 0;  ///< on the second tangent point: length over the surface from the first
+  bool second = false;        ///< the second tangent point of its wrap
 };
 
 /// Nodes of the path at pose q after CalcBodyPoses(q) into ws. `nodes` is reused (cleared).

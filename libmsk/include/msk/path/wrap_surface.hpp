@@ -37,9 +37,18 @@ struct WrapHint {
 
 WrapSolution WrapOverEllipsoid(const Eigen::Vector3d& p1, const Eigen::Vector3d& p2, const Eigen::Vector3d& semi_axes, int axis, int sign,
                                WrapHint* hint = nullptr, bool local = false);
-WrapSolution WrapOverTorus(const Eigen::Vector3d& p1, const Eigen::Vector3d& p2, double inner_radius, double outer_radius, int axis, int sign);
+WrapSolution WrapOverTorus(const Eigen::Vector3d& p1, const Eigen::Vector3d& p2, double inner_radius, double outer_radius, int axis, int sign,
+                           bool single_wrap = false, PathConvention convention = PathConvention::kOpenSim);
 
-/// Dispatch on the object's shape (points in the object's frame).
-WrapSolution WrapOver(const WrapObject& object, const Eigen::Vector3d& p1, const Eigen::Vector3d& p2, WrapHint* hint = nullptr, bool local = false);
+/// A cylinder wrap as OpenSim 4.6 places it (tangent points slid onto the apex plane, the long
+/// way round by its own rule, and with `adjust_tangency` — OpenSim does it only when the path has
+/// more than one wrap — the tangent points moved to exact tangency): the length users compare with.
+WrapSolution WrapOverCylinderAsOpenSim(const Eigen::Vector3d& p1, const Eigen::Vector3d& p2, double radius, double length, int axis, int sign,
+                                       bool adjust_tangency);
+
+/// Dispatch on the object's shape (points in the object's frame). `single_wrap`: the path has
+/// no other wrap (OpenSim then skips the cylinder's tangency iterations).
+WrapSolution WrapOver(const WrapObject& object, const Eigen::Vector3d& p1, const Eigen::Vector3d& p2, WrapHint* hint = nullptr, bool local = false,
+                      bool single_wrap = false, PathConvention convention = PathConvention::kOpenSim);
 
 }  // namespace msk

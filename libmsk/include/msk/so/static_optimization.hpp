@@ -104,13 +104,16 @@ class StaticOptimizer {
 
  private:
   const Model& model_;
+  // The model with the path convention OpenSim's forces act along: moment arms come from the
+  // path OpenSim applies tension on, MTU lengths from model_ (what it reports).
+  Model force_paths_;
   StaticOptimizationOptions options_;
   std::vector<int> muscles_, independent_;
   std::vector<std::string> names_;
   std::vector<MuscleForceLaw> laws_;
   std::vector<const PathDescription*> paths_;
   Eigen::VectorXd lower_, upper_;
-  PathWorkspace paths_ws_;
+  PathWorkspace paths_ws_, lengths_ws_;
   Eigen::MatrixXd J_, R_, G_;
   Eigen::VectorXd L_, speed_, g0_, tau_, active_, passive_, last_, lambda_;
   std::vector<int> last_rows_;

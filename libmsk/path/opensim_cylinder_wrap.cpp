@@ -1,0 +1,170 @@
+// A cylinder wrap placed the way OpenSim 4.6 places it (its WrapCylinder procedure, re-derived
+// here from the behaviour measured against it; docs/moment_arms.md): preliminary tangent points
+// in the cross-section of each end point, the side picked from the quadrant by OpenSim's table,
+// the tangent points slid along the axis onto the plane through both end points and an apex on
+// the cylinder, and the surface path a helix of length √((Rθ)² + Δz²), its turn taken the long
+// way by OpenSim's rule. With more than one wrap on the path OpenSim then slides the tangent
+// points towards tangency (to 0.1°); we solve that tangency exactly, which leaves the length
+// (stationary there) as OpenSim's and keeps it smooth. Not always the shortest path, but the
+// length OpenSim reports, which is what users compare with.
+
+#include <algorithm>
+#include <cmath>
+
+#include "msk/path/wrap_surface.hpp"
+
+namespace msk {
+namespace {
+
+double SignOf(double x) { return x >= 0 ? 1.0 : -1.0; }  // zero counts as positive, as in OpenSim
+
+const Eigen::Vector3d kAxis(0, 0, 1);
+
+Eigen::Vector3d OnAxis(const Eigen::Vector3d& p) { return Eigen::Vector3d(0, 0, p.z()); }
+
+double AngleBetween(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  return std::acos(std::clamp(a.dot(b) / (a.norm() * b.norm()), -1.0, 1.0));
+}
+
+// The two points where the lines from p touch the circle of radius R in p's cross-section.
+void TangentCandidates(const Eigen::Vector3d& p, double R, Eigen::Vector3d& a, Eigen::Vector3d& b, double& dist) {
+  const Eigen::Vector3d c = OnAxis(p);
+  Eigen::Vector3d v = p - c;
+  dist = v.norm();
+  v /= dist;
+  const Eigen::Vector3d foot = c + (R * R / dist) * v;  // where the chord of contact crosses the radius
+  const double half = std::sqrt(std::max(R * R - std::pow(R * R / dist, 2), 0.0));
+  const Eigen::Vector3d u = kAxis.cross(v);
+  a = foot + half * u;
+  b = foot - half * u;
+}
+
+// OpenSim's helix from r1 to r2: the signed angle θ from r1's radius to r2's about the axis
+// (in (−π, π]); going the long way it turns by −(2π − θ), which is the long way round when θ > 0
+// but one and a half turns when θ < 0 — what OpenSim 4.6 reports (SUP, docs/moment_arms.md).
+// Length √((Rθ)² + Δz²).
+struct Helix {
+  Eigen::Vector3d base, rise, u;
+  double turn = 0, length = 0, R = 0;
+  Helix(const Eigen::Vector3d& r1, const Eigen::Vector3d& r2, double radius, bool long_way) : R(radius) {
+    base = OnAxis(r1);
+    rise = OnAxis(r2) - base;
+    u = (r1 - base) / R;
+    const Eigen::Vector3d v = (r2 - OnAxis(r2)) / R;
+    const double theta = std::atan2(u.cross(v).z(), u.dot(v));
+    turn = long_way ? -(2 * M_PI - theta) : theta;
+    length = std::hypot(R * turn, rise.norm());
+  }
+};
+
+}  // namespace
+
+WrapSolution WrapOverCylinderAsOpenSim(const Eigen::Vector3d& p1, const Eigen::Vector3d& p2, double R, double length, int axis, int sign,
+                                       bool adjust_tangency) {
+  WrapSolution w;
+  if (p1.head<2>().norm() < R || p2.head<2>().norm() < R) {
+    w.status = WrapStatus::kInside;
+    return w;
+  }
+  // Common perpendicular of the muscle line and the axis: does the straight segment cut the cylinder?
+  const Eigen::Vector3d d = p2 - p1;
+  const Eigen::Vector2d dxy = d.head<2>();
+  const double s12 = dxy.squaredNorm() > 0 ? -p1.head<2>().dot(dxy) / dxy.squaredNorm() : 0.0;
+  const Eigen::Vector3d near = p1 + s12 * d;
+  const bool cuts = near.head<2>().norm() < R && s12 > 0 && s12 < 1;
+  const bool constrained = sign != 0;
+  w.status = WrapStatus::kWrapped;
+  if (!constrained) {
+    if (!cuts) return WrapSolution{};
+    w.status = WrapStatus::kMandatory;
+  }
+  Eigen::Vector3d r1a, r1b, r2a, r2b;
+  double d1, d2;
+  TangentCandidates(p1, R, r1a, r1b, d1);
+  TangentCandidates(p2, R, r2a, r2b, d2);
+  const Eigen::Vector3d c1 = OnAxis(p1), c2 = OnAxis(p2);
+  Eigen::Vector3d r1, r2;
+  bool far_side = false, long_way = false;
+  if (constrained) {
+    auto on = [&](const Eigen::Vector3d& v) { return SignOf(v[axis]) == sign; };
+    if (on(p1) || on(p2)) {
+      if (cuts) w.status = WrapStatus::kMandatory;
+      else if (SignOf(p1[axis]) != SignOf(p2[axis]) && !on(near)) w.status = WrapStatus::kWrapped;
+      else return WrapSolution{};
+    }
+    const double alpha = AngleBetween(r1a - c1, r2b - c2), beta = AngleBetween(r1b - c1, r2a - c2);
+    // Which pair lies on the allowed side; far_side when its arc is the larger of the two.
+    auto pick_ab = [&](bool far_if_alpha_larger) {  // r1a with r2b
+      r1 = r1a;
+      r2 = r2b;
+      far_side = far_if_alpha_larger ? alpha > beta : alpha <= beta;
+    };
+    auto pick_ba = [&](bool far_if_alpha_larger) {  // r1b with r2a
+      r1 = r1b;
+      r2 = r2a;
+      far_side = far_if_alpha_larger ? alpha > beta : alpha <= beta;
+    };
+    if (on(r1a) && on(r1b)) {
+      if (on(r2a)) pick_ba(false);
+      else pick_ab(true);
+    } else if (on(r1a)) {
+      pick_ab(true);
+    } else if (on(r1b)) {
+      pick_ba(false);
+    } else if (on(r2a)) {
+      pick_ba(false);
+    } else if (on(r2b)) {
+      pick_ab(true);
+    } else {  // no candidate on the allowed side
+      if (alpha > beta) pick_ab(true);
+      else pick_ba(false);
+      far_side = true;
+    }
+    // The wrap goes the long way when the tangent lines, summed, point against the radii.
+    if (((r1 - c1) + (r2 - c2)).dot((r1 - p1) + (r2 - p2)) < 0) long_way = true;
+  } else {  // the pair whose radii are closest in direction
+    const Eigen::Vector3d ua = (r1a - c1).normalized(), ub = (r1b - c1).normalized(), va = (r2a - c2).normalized(), vb = (r2b - c2).normalized();
+    const double k1 = ua.dot(va), k2 = ua.dot(vb), k3 = ub.dot(va), k4 = ub.dot(vb);
+    if (k1 > k2 && k1 > k3 && k1 > k4) r1 = r1a, r2 = r2a;
+    else if (k2 > k3 && k2 > k4) r1 = r1a, r2 = r2b;
+    else if (k3 > k4) r1 = r1b, r2 = r2a;
+    else r1 = r1b, r2 = r2b;
+  }
+  // Apex: on the cylinder, in the plane of the axis point nearest the muscle line's point at
+  // the ratio of the end points' distances; the near or (far_side) the far one.
+  const Eigen::Vector3d mpt = p1 + d1 / (d1 + d2) * d;
+  const Eigen::Vector3d axispt = OnAxis(mpt);
+  const Eigen::Vector3d n0 = (p1 - axispt).normalized().cross((p2 - axispt).normalized()).normalized();
+  const Eigen::Vector3d vert = kAxis.cross(n0).normalized();
+  const Eigen::Vector3d apex_a = axispt + R * vert, apex_b = axispt - R * vert;
+  const bool a_nearer = (mpt - apex_a).squaredNorm() < (mpt - apex_b).squaredNorm();
+  const Eigen::Vector3d apex = (a_nearer != far_side) ? apex_a : apex_b;
+  // Slide each tangent point along its surface line onto the plane through p1, p2 and the apex,
+  // unless that would take it past the other end point's cross-section.
+  const Eigen::Vector3d n = (p1 - apex).normalized().cross((p2 - apex).normalized()).normalized();
+  if (std::abs(20 * n.z()) >= 1e-5) {
+    const double z1 = r1.z() - (n.dot(r1) - n.dot(p1)) / n.z(), z2 = r2.z() - (n.dot(r2) - n.dot(p1)) / n.z();
+    if (std::abs(z1 - r1.z()) <= 10 + 1e-4 && std::abs(z1 - p2.z()) < std::abs(p1.z() - p2.z())) r1.z() = z1;
+    if (std::abs(z2 - r2.z()) <= 10 + 1e-4 && std::abs(z2 - p1.z()) < std::abs(p2.z() - p1.z())) r2.z() = z2;
+  }
+  const double half = length / 2;
+  if ((r1.z() < -half || r1.z() > half) && (r2.z() < -half || r2.z() > half)) return WrapSolution{};
+  Helix h(r1, r2, R, long_way);
+  if (adjust_tangency) {
+    // Unrolled, tangent lines and helix are one straight line: the tangent points' heights
+    // divide the rise in proportion to the planar lengths.
+    const double s1 = std::sqrt(std::max(d1 * d1 - R * R, 0.0)), s2 = std::sqrt(std::max(d2 * d2 - R * R, 0.0));
+    const double arc = R * std::abs(h.turn), total = s1 + arc + s2, dz = p2.z() - p1.z();
+    if (total > 0) {
+      r1.z() = p1.z() + dz * s1 / total;
+      r2.z() = p1.z() + dz * (s1 + arc) / total;
+      h = Helix(r1, r2, R, long_way);
+    }
+  }
+  w.r1 = r1;
+  w.r2 = r2;
+  w.surface_length = h.length;
+  return w;
+}
+
+}  // namespace msk
