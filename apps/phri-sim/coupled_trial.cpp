@@ -36,9 +36,8 @@ constexpr double kRest = 0.25;  // s of stillness before and after the reach
 constexpr const char* kThorax[] = {"r_x", "r_y", "r_z", "t_x", "t_y", "t_z"};
 constexpr const char* kGripMuscles[] = {"FDPL", "FDPR", "FDPM", "FDPI", "EDCL", "EDCR", "EDCM", "EDCI"};
 
-// Thesis Table 4.1 puts a person's Fitts movement times near MT = a + b ID with a ≈ 0.2 s and
-// b ≈ 0.2 s/bit at these indices of difficulty; the simulation uses those nominal values.
-double FittsDuration(double D, double W) { return 0.2 + 0.2 * std::log2(2 * D / W); }
+// Movement time by Fitts' law, MT = a + b·ID with ID = log2(2D/W) (seed eq 2.1).
+double FittsDuration(const TrialSpec& s) { return s.fitts_a + s.fitts_b * std::log2(2 * s.distance / s.width); }
 
 msk::Model ArmWithThoraxFixed(const std::string& path) {
   const msk::Model m = msk::ReadOsim(path);
@@ -59,7 +58,7 @@ std::string SimulateTrial(const TrialSpec& s) {
   std::normal_distribution<double> N01(0, 1);
 
   // 1. The intended path of the hand (the grip point), minimum jerk in the horizontal plane.
-  const double T = FittsDuration(s.distance, s.width), total = kRest + T + kRest, dt = 1e-3;
+  const double T = FittsDuration(s), total = kRest + T + kRest, dt = 1e-3;
   const int n = static_cast<int>(std::lround(total / dt)) + 1;
   const double phi = s.direction * M_PI / 180;
   Eigen::MatrixXd planar(n, 2);

@@ -14,6 +14,9 @@ struct TrialSpec {
   double marker_noise = 1e-3;   ///< m, standard deviation per marker coordinate
   double grip_level = 0.33;     ///< fraction of MVC held during the trial (33/66/100 %)
   double admittance_gain = 0.04;  ///< (m/s)/N: the hand pushes ẋ / K_a
+  /// Fitts' law MT = a + b·log2(2D/W) (seed eq 2.1): the mean of the ten participants' fits in
+  /// thesis Table 4.1 (a 0.26–1.41 s, b 0.02–0.55 s/bit).
+  double fitts_a = 0.894, fitts_b = 0.155;
   unsigned seed = 1;
   /// A firm grip: the hand keeps its pose in the handle's frame (and the manifest says which,
   /// for msk-trial's handle-pose constraint); otherwise only the hand's Handle marker follows

@@ -18,6 +18,8 @@ int main(int argc, char** argv) {
   app.add_option("--marker-noise", s.marker_noise, "Marker noise, m (standard deviation per coordinate)")->check(CLI::Range(0.0, 0.05))->capture_default_str();
   app.add_option("--grip", s.grip_level, "Grip level held, fraction of MVC (0.33, 0.66, 1)")->check(CLI::Range(0.0, 1.0))->capture_default_str();
   app.add_option("--admittance-gain", s.admittance_gain, "Admittance gain K_a, (m/s)/N")->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_option("--fitts-a", s.fitts_a, "Fitts intercept a, s (default: mean of thesis Table 4.1)")->check(CLI::Range(0.0, 5.0))->capture_default_str();
+  app.add_option("--fitts-b", s.fitts_b, "Fitts slope b, s/bit (default: mean of thesis Table 4.1)")->check(CLI::Range(0.0, 2.0))->capture_default_str();
   app.add_option("--home", s.home, "Robot joint angles at the start, rad")->delimiter(',');
   app.add_option("--seed", s.seed, "Random seed (marker and EMG noise)")->capture_default_str();
   app.add_flag("--firm-grip", s.firm_grip, "The hand keeps its pose in the handle's frame (the manifest records it for msk-trial)");

@@ -3,7 +3,10 @@
 
 #include <catch2/catch.hpp>
 #include <filesystem>
+#include <cmath>
 #include <regex>
+
+#include "msk/io/storage_file.hpp"
 
 #include "support/paths.hpp"
 #include "support/run_tool.hpp"
@@ -67,4 +70,23 @@ TEST_CASE("msk-trial: a corrupt or missing input fails with the file named and w
   CHECK_THAT(r.err, Catch::Contains("markers.trc"));
   CHECK_FALSE(test::FileExists(dir + "/out2/report.md"));
   CHECK_FALSE(test::FileExists(dir + "/out2/ik.mot"));
+}
+
+TEST_CASE("phri-sim: the reach lasts Fitts' a + b log2(2D/W) (thesis Table 4.1 means by default, --fitts-a/--fitts-b per participant)") {
+  const std::string dir = test::ScratchDir("phri_sim_fitts");
+  struct Case {
+    std::string flags;
+    double a, b;
+  };
+  // Participant 4 of Table 4.1 (a 0.26 s, b 0.55 s/bit) and the table's mean (0.894, 0.155).
+  for (const Case& c : {Case{"", 0.894, 0.155}, Case{" --fitts-a 0.26 --fitts-b 0.55", 0.26, 0.55}}) {
+    const std::string out = dir + "/t" + std::to_string(c.a);
+    auto r = test::RunTool("phri-sim", SimArgs(out, 0) + c.flags);
+    INFO(r.err);
+    REQUIRE(r.exit_code == 0);
+    const msk::Table q = msk::ReadStorage(out + "/truth_coordinates.mot");
+    const double span = q.time[q.time.size() - 1] - q.time[0], expected = 2 * 0.25 + c.a + c.b * std::log2(2 * 0.18 / 0.0375);
+    INFO("trial " << span << " s, expected " << expected << " s (0.25 s of rest either side)");
+    CHECK(std::abs(span - expected) < 0.011);
+  }
 }
