@@ -12,6 +12,7 @@
 
 #include "cli/hand_grip.hpp"
 #include "cli/hand_load_files.hpp"
+#include "cli/placement.hpp"
 #include "cli/tool.hpp"
 #include "cli/trial_manifest.hpp"
 #include "msk/core/error.hpp"
@@ -39,14 +40,7 @@ namespace {
 constexpr const char* kThorax[] = {"r_x", "r_y", "r_z", "t_x", "t_y", "t_z"};
 constexpr const char* kGripMuscles[] = {"FDPL", "FDPR", "FDPM", "FDPI", "EDCL", "EDCR", "EDCM", "EDCI"};
 
-phri::Transform Placement(const std::array<double, 6>& v) {
-  phri::Transform X = phri::Transform::Identity();
-  X.translation() << v[0], v[1], v[2];
-  X.linear() = (Eigen::AngleAxisd(v[5], Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(v[4], Eigen::Vector3d::UnitY()) *
-                Eigen::AngleAxisd(v[3], Eigen::Vector3d::UnitX()))
-                   .toRotationMatrix();
-  return X;
-}
+phri::Transform Placement(const std::array<double, 6>& v) { return cli::PlacementFromXyzRpy(v[0], v[1], v[2], v[3], v[4], v[5]); }
 
 // Column of `table` at time t by linear interpolation (the table covers t).
 double At(const msk::Table& table, int column, double t) {

@@ -12,20 +12,16 @@
 #include "msk/io/storage_file.hpp"
 #include "phri/handle/hand_load_trajectory.hpp"
 #include "phri/io/handle_file.hpp"
+#include "cli/placement.hpp"
 #include "phri/io/urdf_file.hpp"
 
 namespace phri_robot {
 namespace {
 
 phri::Transform BaseInGround(const std::vector<double>& v) {
-  phri::Transform X = phri::Transform::Identity();
-  if (v.empty()) return X;
+  if (v.empty()) return phri::Transform::Identity();
   if (v.size() != 6) throw std::invalid_argument("--base-in-ground takes 6 numbers: x y z roll pitch yaw (m, rad)");
-  X.translation() << v[0], v[1], v[2];
-  X.linear() = (Eigen::AngleAxisd(v[5], Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(v[4], Eigen::Vector3d::UnitY()) *
-                Eigen::AngleAxisd(v[3], Eigen::Vector3d::UnitX()))
-                   .toRotationMatrix();
-  return X;
+  return cli::PlacementFromXyzRpy(v[0], v[1], v[2], v[3], v[4], v[5]);
 }
 
 }  // namespace
