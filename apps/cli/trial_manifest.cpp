@@ -48,14 +48,15 @@ TrialManifest ReadTrialManifest(const std::string& path) {
       m.wrench_rate = r.value("wrench", m.wrench_rate);
       m.emg_rate = r.value("emg", m.emg_rate);
     }
-    const auto& place = need(j, "", "robot_in_ground");
-    if (!place.is_array() || place.size() != 6) throw msk::ParseError(path, "\"robot_in_ground\" needs 6 numbers: x y z roll pitch yaw");
-    for (size_t k = 0; k < 6; ++k) m.robot_in_ground[k] = place.at(k).get<double>();
+    // A placement: x y z (m) roll pitch yaw (rad), as cli/placement takes it.
+    auto placement = [&](const nlohmann::json& v, const char* key, std::array<double, 6>& out) {
+      if (!v.is_array() || v.size() != 6) throw msk::ParseError(path, std::string("\"") + key + "\" needs 6 numbers: x y z roll pitch yaw");
+      for (size_t k = 0; k < 6; ++k) out[k] = v.at(k).get<double>();
+    };
+    placement(need(j, "", "robot_in_ground"), "robot_in_ground", m.robot_in_ground);
     m.hand_body = j.value("hand_body", m.hand_body);
     if (j.contains("hand_in_sensor")) {
-      const auto& h = j.at("hand_in_sensor");
-      if (!h.is_array() || h.size() != 6) throw msk::ParseError(path, "\"hand_in_sensor\" needs 6 numbers: x y z roll pitch yaw");
-      for (size_t k = 0; k < 6; ++k) m.hand_in_sensor[k] = h.at(k).get<double>();
+      placement(j.at("hand_in_sensor"), "hand_in_sensor", m.hand_in_sensor);
       m.has_hand_in_sensor = true;
     }
     if (j.contains("grip_model")) {

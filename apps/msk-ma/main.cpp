@@ -48,7 +48,7 @@ int main(int argc, char** argv) {
                                                            : msk::PathConvention::kOpenSim;
     // OpenSim's computeMomentArm acts along its final path, not along the length it reports.
     msk::Model force_paths = model;
-    if (force_paths.path_convention == msk::PathConvention::kOpenSim) force_paths.path_convention = msk::PathConvention::kOpenSimPath;
+    force_paths.path_convention = msk::ForcePathConvention(model.path_convention);
     const msk::Table motion = msk::ReadStorage(coords_path);
     const Eigen::MatrixXd Q = msk::CoordinatesFromTable(model, motion);
     std::vector<int> sel;
@@ -78,13 +78,13 @@ int main(int argc, char** argv) {
     std::vector<Eigen::MatrixXd> arms(static_cast<size_t>(nc), Eigen::MatrixXd(frames, nm));
     if (activation >= 0) states.assign(6, Eigen::MatrixXd(frames, nm));
     msk::PathWorkspace ws(model), force_ws(force_paths);
-    Eigen::VectorXd L(nm), L_force(nm);
+    Eigen::VectorXd L(nm);
     Eigen::MatrixXd R(nm, nc);
     cli::Progress progress(tool.show_progress(), "msk-ma", frames);
     const auto start = std::chrono::steady_clock::now();
     for (int f = 0; f < frames; ++f) {
       if (opensim_arms) {
-        msk::CalcLengthsAndMomentArms(force_paths, paths, Q.col(f), coords, force_ws, L_force, R);
+        msk::CalcMomentArms(force_paths, paths, Q.col(f), coords, force_ws, R);
         msk::AddOpenSimMovingPointOmission(force_paths, paths, Q.col(f), coords, force_ws, R);
         msk::CalcPathLengths(model, paths, Q.col(f), ws, L);
       } else {

@@ -72,14 +72,7 @@ class FixedActivations {
     const double eps = 1e-9;
     if (t < T[0] - eps || t > T[T.size() - 1] + eps)
       throw msk::ParseError(path_, "does not cover t = " + std::to_string(t) + " s (it spans " + std::to_string(T[0]) + " to " + std::to_string(T[T.size() - 1]) + " s)");
-    Eigen::Index k = 0;
-    while (k + 1 < T.size() && T[k + 1] <= t) ++k;
-    const double w = k + 1 < T.size() && T[k + 1] > T[k] ? std::clamp((t - T[k]) / (T[k + 1] - T[k]), 0.0, 1.0) : 0.0;
-    for (size_t c = 0; c < columns_.size(); ++c) {
-      const double v0 = table_.values(k, static_cast<Eigen::Index>(c));
-      const double v1 = k + 1 < T.size() ? table_.values(k + 1, static_cast<Eigen::Index>(c)) : v0;
-      out[columns_[c]] = v0 + w * (v1 - v0);  // exact where the held value is constant
-    }
+    for (size_t c = 0; c < columns_.size(); ++c) out[columns_[c]] = table_.ValueAt(static_cast<int>(c), t);
     return out;
   }
 

@@ -42,15 +42,6 @@ constexpr const char* kGripMuscles[] = {"FDPL", "FDPR", "FDPM", "FDPI", "EDCL", 
 
 phri::Transform Placement(const std::array<double, 6>& v) { return cli::PlacementFromXyzRpy(v[0], v[1], v[2], v[3], v[4], v[5]); }
 
-// Column of `table` at time t by linear interpolation (the table covers t).
-double At(const msk::Table& table, int column, double t) {
-  const Eigen::VectorXd& T = table.time;
-  Eigen::Index k = 0;
-  while (k + 2 < T.size() && T[k + 1] <= t) ++k;
-  const double w = std::clamp((t - T[k]) / (T[k + 1] - T[k]), 0.0, 1.0);
-  return table.values(k, column) + w * (table.values(k + 1, column) - table.values(k, column));
-}
-
 double Correlation(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
   const Eigen::VectorXd x = a.array() - a.mean(), y = b.array() - b.mean();
   const double d = std::sqrt(x.squaredNorm() * y.squaredNorm());
@@ -311,7 +302,7 @@ int main(int argc, char** argv) {
         const auto it = muscle.find(emg_env.labels[static_cast<size_t>(c)]);
         if (it == muscle.end()) continue;
         Eigen::VectorXd env(nf);
-        for (int f = 0; f < nf; ++f) env[f] = At(emg_env, c, trc.time[f]);
+        for (int f = 0; f < nf; ++f) env[f] = emg_env.ValueAt(c, trc.time[f]);
         report << "| " << it->first << " | " << Fmt("%.3f", Correlation(env, act.values.col(act.GetColumn(it->second)))) << " |\n";
       }
     }

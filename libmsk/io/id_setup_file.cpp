@@ -22,13 +22,7 @@ IdSetup ReadIdSetup(const std::string& path) {
   s.output_gen_force_file = file("output_gen_force_file");
   s.results_directory = file("results_directory");
   s.lowpass_cutoff = x.NumberOf(tool, "lowpass_cutoff_frequency_for_coordinates", -1.0);
-  if (const tinyxml2::XMLElement* tr = tool->FirstChildElement("time_range")) {
-    const std::vector<double> v = x.Numbers(tr);
-    if (v.size() != 2) x.Fail(tr, "<time_range> needs two numbers");
-    s.has_time_range = true;
-    s.time_start = v[0];
-    s.time_end = v[1];
-  }
+  s.has_time_range = internal::ReadTimeRange(x, tool, s.time_start, s.time_end);
   std::istringstream ex(x.TextOf(tool, "forces_to_exclude"));
   for (std::string w; ex >> w;) s.forces_to_exclude.push_back(w);
   return s;

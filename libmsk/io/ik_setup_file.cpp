@@ -6,14 +6,6 @@
 #include "msk/core/error.hpp"
 
 namespace msk {
-namespace {
-
-std::string Trim(const std::string& s) {
-  const auto a = s.find_first_not_of(" \t\r\n"), b = s.find_last_not_of(" \t\r\n");
-  return a == std::string::npos ? "" : s.substr(a, b - a + 1);
-}
-
-}  // namespace
 
 IkSetup ReadIkSetup(const std::string& path) {
   tinyxml2::XMLDocument doc;
@@ -29,13 +21,7 @@ IkSetup ReadIkSetup(const std::string& path) {
   s.output_motion_file = file("output_motion_file");
   s.results_directory = file("results_directory");
   s.accuracy = x.NumberOf(tool, "accuracy", 1e-5);
-  if (const tinyxml2::XMLElement* tr = tool->FirstChildElement("time_range")) {
-    const std::vector<double> v = x.Numbers(tr);
-    if (v.size() != 2) x.Fail(tr, "<time_range> needs two numbers");
-    s.has_time_range = true;
-    s.time_start = v[0];
-    s.time_end = v[1];
-  }
+  s.has_time_range = internal::ReadTimeRange(x, tool, s.time_start, s.time_end);
   const tinyxml2::XMLElement* set = tool->FirstChildElement("IKTaskSet");
   const tinyxml2::XMLElement* objects = set ? set->FirstChildElement("objects") : nullptr;
   for (const tinyxml2::XMLElement* t = objects ? objects->FirstChildElement() : nullptr; t; t = t->NextSiblingElement()) {
@@ -48,7 +34,7 @@ IkSetup ReadIkSetup(const std::string& path) {
     task.weight = x.NumberOf(t, "weight", 1.0);
     task.is_coordinate = tag == "IKCoordinateTask";
     if (task.is_coordinate) {
-      task.value_type = Trim(x.TextOf(t, "value_type", "default_value"));
+      task.value_type = internal::Trim(x.TextOf(t, "value_type", "default_value"));
       task.value = x.NumberOf(t, "value", 0.0);
       if (task.value_type != "default_value" && task.value_type != "manual_value" && task.value_type != "from_file")
         x.Fail(t, "value_type must be default_value, manual_value or from_file, not '" + task.value_type + "'");

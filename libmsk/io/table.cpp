@@ -1,5 +1,6 @@
 #include "msk/io/table.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "io/internal/column_lookup.hpp"
@@ -23,6 +24,15 @@ void Table::SetMetadata(const std::string& key, const std::string& value) {
       return;
     }
   metadata.emplace_back(key, value);
+}
+
+double Table::ValueAt(int column, double t) const {
+  const Eigen::Index n = time.size();
+  Eigen::Index k = 0;  // the last frame at or before t (or the first)
+  while (k + 1 < n && time[k + 1] <= t) ++k;
+  if (k + 1 >= n || !(time[k + 1] > time[k])) return values(k, column);
+  const double w = std::clamp((t - time[k]) / (time[k + 1] - time[k]), 0.0, 1.0);
+  return values(k, column) + w * (values(k + 1, column) - values(k, column));
 }
 
 }  // namespace msk

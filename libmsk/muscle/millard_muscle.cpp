@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "muscle/internal/tendon_equilibrium.hpp"
+
 namespace msk {
 
 double MillardMuscle::thickness() const { return optimal_fiber_length * std::sin(pennation_angle_at_optimal); }
@@ -71,32 +73,7 @@ MuscleState SolveStaticEquilibrium(const MillardMuscle& m, double l_mt, double a
     s.residual = 0;
     return s;
   }
-  // r(x) = tendon force − fibre force along the tendon: decreasing in x wherever the fibre's
-  // force along the tendon does not fall faster than the tendon's (true on the curves' domain).
-  double lo = x_min, hi = std::max(l_mt - m.tendon_slack_length, x_min);
-  MuscleState s_lo = at(lo);
-  if (s_lo.residual <= 0) {  // the tendon is slack even with the shortest fibre
-    s_lo.at_min_fiber_length = true;
-    return s_lo;
-  }
-  MuscleState s_hi = at(hi);
-  if (s_hi.residual > 0) return s_hi;  // cannot happen: the tendon is slack at x = l_MT − l_Ts
-  double x = 0.5 * (lo + hi);
-  const double tol = 1e-12 * m.max_isometric_force;
-  MuscleState s = at(x);
-  for (int it = 0; it < 200 && std::abs(s.residual) > tol; ++it) {
-    if (s.residual > 0) lo = x;
-    else hi = x;
-    // Newton step on r(x) with a central-difference slope, kept inside the bracket.
-    const double e = 1e-9 * std::max(x, 1e-6);
-    const double slope = (at(x + e).residual - at(x - e).residual) / (2 * e);
-    double next = slope != 0 ? x - s.residual / slope : 0.5 * (lo + hi);
-    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
-    if (hi - lo < 1e-16 * l_mt) break;
-    x = next;
-    s = at(x);
-  }
-  return s;
+  return internal::SolveTendonEquilibrium(at, x_min, std::max(l_mt - m.tendon_slack_length, x_min), 1e-12 * m.max_isometric_force, l_mt);
 }
 
 }  // namespace msk

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "muscle/internal/tendon_equilibrium.hpp"
+
 namespace msk {
 namespace {
 
@@ -29,30 +31,9 @@ MuscleState ThelenStateAt(const ThelenParameters& p, double x, double a, double 
 MuscleState SolveStaticEquilibrium(const ThelenParameters& p, double l_mt, double a) {
   if (!(l_mt > 0) || !(p.optimal_fiber_length > 0) || !(p.tendon_slack_length > 0))
     throw std::invalid_argument("Thelen muscle: lengths must be positive");
-  // r(x) = tendon force − fibre force along the tendon falls as the fibre (x, along the tendon) lengthens.
-  double lo = 0.01 * p.optimal_fiber_length, hi = std::max(l_mt - p.tendon_slack_length, lo);
-  MuscleState s_lo = ThelenStateAt(p, lo, a, l_mt);
-  if (s_lo.residual <= 0) {
-    s_lo.at_min_fiber_length = true;
-    return s_lo;
-  }
-  MuscleState s = ThelenStateAt(p, hi, a, l_mt);
-  if (s.residual > 0) return s;
-  const double tol = 1e-12 * p.max_isometric_force;
-  double x = 0.5 * (lo + hi);
-  s = ThelenStateAt(p, x, a, l_mt);
-  for (int it = 0; it < 200 && std::abs(s.residual) > tol; ++it) {
-    if (s.residual > 0) lo = x;
-    else hi = x;
-    const double e = 1e-9 * std::max(x, 1e-6);
-    const double slope = (ThelenStateAt(p, x + e, a, l_mt).residual - ThelenStateAt(p, x - e, a, l_mt).residual) / (2 * e);
-    double next = slope != 0 ? x - s.residual / slope : 0.5 * (lo + hi);
-    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
-    if (hi - lo < 1e-16 * l_mt) break;
-    x = next;
-    s = ThelenStateAt(p, x, a, l_mt);
-  }
-  return s;
+  const double lo = 0.01 * p.optimal_fiber_length;
+  return internal::SolveTendonEquilibrium([&](double x) { return ThelenStateAt(p, x, a, l_mt); }, lo, std::max(l_mt - p.tendon_slack_length, lo),
+                                          1e-12 * p.max_isometric_force, l_mt);
 }
 
 }  // namespace msk

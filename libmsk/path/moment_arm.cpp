@@ -16,7 +16,7 @@ std::uint64_t Topology(const std::vector<PathNode>& nodes) {
 }
 
 // Lengths (and topologies) of the paths flagged in `which` at q, which already has its couplers applied.
-void LengthsAt(const Model& model, const std::vector<const PathDescription*>& paths, const std::vector<char>& which,
+void LengthsAt(const Model& model, const std::vector<const PathDescription*>& paths, const char* which,
                const Eigen::VectorXd& q, PathWorkspace& ws, Eigen::VectorXd& out, std::vector<std::uint64_t>& topology) {
   CalcBodyPoses(model, ws.kinematics, q);
   for (size_t m = 0; m < paths.size(); ++m) {
@@ -89,45 +89,55 @@ void CalcPathLengths(const Model& model, const std::vector<const PathDescription
 
 void CalcMomentArms(const Model& model, const std::vector<const PathDescription*>& paths, const Eigen::Ref<const Eigen::VectorXd>& q,
                     const std::vector<int>& coordinates, PathWorkspace& ws, Eigen::Ref<Eigen::MatrixXd> out, double h) {
-  Eigen::VectorXd lengths(static_cast<Eigen::Index>(paths.size()));
-  CalcLengthsAndMomentArms(model, paths, q, coordinates, ws, lengths, out, h);
+  ws.lengths.resize(static_cast<Eigen::Index>(paths.size()));
+  CalcLengthsAndMomentArms(model, paths, q, coordinates, ws, ws.lengths, out, h);
 }
 
 void CalcLengthsAndMomentArms(const Model& model, const std::vector<const PathDescription*>& paths, const Eigen::Ref<const Eigen::VectorXd>& q,
                               const std::vector<int>& coordinates, PathWorkspace& ws, Eigen::Ref<Eigen::VectorXd> base,
                               Eigen::Ref<Eigen::MatrixXd> out, double h) {
   const Eigen::Index m = static_cast<Eigen::Index>(paths.size());
-  Eigen::VectorXd plus(m), minus(m);
+  const size_t np = paths.size();
+  // A path whose every point and surface moves rigidly with a coordinate (or none does) keeps
+  // its length: its moment arm is exactly zero and its lengths need no evaluation.
+  if (ws.depends_paths != paths || ws.depends_coordinates != coordinates) {
+    ws.depends.assign(coordinates.size() * np, 0);
+    for (size_t c = 0; c < coordinates.size(); ++c) {
+      const std::vector<int> moves = CoordinateMovesBodies(model, coordinates[c]);
+      for (size_t k = 0; k < np; ++k) ws.depends[c * np + k] = PathDependsOn(model, *paths[k], moves);
+    }
+    ws.depends_paths = paths;
+    ws.depends_coordinates = coordinates;
+  }
+  ws.plus.resize(m);
+  ws.minus.resize(m);
   CalcPathLengths(model, paths, q, ws, base);  // a full search at the pose; the steps then search near it
-  const std::vector<std::uint64_t> topo = ws.topology;
-  std::vector<std::uint64_t> tp(topo), tm(topo);
-  std::vector<char> which(paths.size());
-  Eigen::VectorXd qq;
+  ws.topology_at_q = ws.topology;
+  ws.topology_plus = ws.topology;
+  ws.topology_minus = ws.topology;
+  const std::vector<std::uint64_t>& topo = ws.topology_at_q;
   for (size_t c = 0; c < coordinates.size(); ++c) {
     const int i = coordinates[c];
-    // A path whose every point and surface moves rigidly with the coordinate (or none does)
-    // keeps its length: its moment arm is exactly zero and its lengths need no evaluation.
-    const std::vector<int> moves = CoordinateMovesBodies(model, i);
-    for (size_t k = 0; k < paths.size(); ++k) which[k] = PathDependsOn(model, *paths[k], moves);
-    qq = q;
-    qq[i] += h;
-    ApplyCouplers(model, qq);
-    LengthsAt(model, paths, which, qq, ws, plus, tp);
-    qq = q;
-    qq[i] -= h;
-    ApplyCouplers(model, qq);
-    LengthsAt(model, paths, which, qq, ws, minus, tm);
+    const char* which = ws.depends.data() + c * np;
+    ws.q_step = q;
+    ws.q_step[i] += h;
+    ApplyCouplers(model, ws.q_step);
+    LengthsAt(model, paths, which, ws.q_step, ws, ws.plus, ws.topology_plus);
+    ws.q_step = q;
+    ws.q_step[i] -= h;
+    ApplyCouplers(model, ws.q_step);
+    LengthsAt(model, paths, which, ws.q_step, ws, ws.minus, ws.topology_minus);
     for (Eigen::Index k = 0; k < m; ++k) {
       const size_t u = static_cast<size_t>(k);
       if (!which[u]) {
         out(k, static_cast<Eigen::Index>(c)) = 0.0;
         continue;
       }
-      const bool same_plus = tp[u] == topo[u], same_minus = tm[u] == topo[u];
-      const double dp = (plus[k] - base[k]) / h, dm = (base[k] - minus[k]) / h;
+      const bool same_plus = ws.topology_plus[u] == topo[u], same_minus = ws.topology_minus[u] == topo[u];
+      const double dp = (ws.plus[k] - base[k]) / h, dm = (base[k] - ws.minus[k]) / h;
       double d;  // dL/dq
       if (same_plus != same_minus) d = same_plus ? dp : dm;
-      else d = (plus[k] - minus[k]) / (2 * h);
+      else d = (ws.plus[k] - ws.minus[k]) / (2 * h);
       out(k, static_cast<Eigen::Index>(c)) = -d;  // r = −dL/dq
     }
   }

@@ -12,11 +12,12 @@
 #include <cmath>
 
 #include "msk/path/wrap_surface.hpp"
+#include "path/internal/cylinder_contact.hpp"
 
 namespace msk {
 namespace {
 
-double SignOf(double x) { return x >= 0 ? 1.0 : -1.0; }  // zero counts as positive, as in OpenSim
+using internal::SignOf;
 
 const Eigen::Vector3d kAxis(0, 0, 1);
 
@@ -39,45 +40,24 @@ void TangentCandidates(const Eigen::Vector3d& p, double R, Eigen::Vector3d& a, E
   b = foot - half * u;
 }
 
-// OpenSim's helix from r1 to r2: the signed angle θ from r1's radius to r2's about the axis
-// (in (−π, π]); going the long way it turns by −(2π − θ), which is the long way round when θ > 0
-// but one and a half turns when θ < 0 — what OpenSim 4.6 reports (SUP, docs/moment_arms.md).
-// Length √((Rθ)² + Δz²).
-struct Helix {
-  Eigen::Vector3d base, rise, u;
-  double turn = 0, length = 0, R = 0;
-  Helix(const Eigen::Vector3d& r1, const Eigen::Vector3d& r2, double radius, bool long_way) : R(radius) {
-    base = OnAxis(r1);
-    rise = OnAxis(r2) - base;
-    u = (r1 - base) / R;
-    const Eigen::Vector3d v = (r2 - OnAxis(r2)) / R;
-    const double theta = std::atan2(u.cross(v).z(), u.dot(v));
-    turn = long_way ? -(2 * M_PI - theta) : theta;
-    length = std::hypot(R * turn, rise.norm());
-  }
-};
+// OpenSim's turn from r1 to r2 about the axis: θ, the signed angle from r1's radius to r2's (in
+// (−π, π]), or going the long way −(2π − θ) — the long way round when θ > 0 but one and a half
+// turns when θ < 0, which is what OpenSim 4.6 reports (SUP, docs/moment_arms.md).
+double Turn(const Eigen::Vector3d& r1, const Eigen::Vector3d& r2, bool long_way) {
+  const double theta = std::atan2(r1.x() * r2.y() - r1.y() * r2.x(), r1.x() * r2.x() + r1.y() * r2.y());
+  return long_way ? -(2 * M_PI - theta) : theta;
+}
 
 }  // namespace
 
 WrapSolution WrapOverCylinderAsOpenSim(const Eigen::Vector3d& p1, const Eigen::Vector3d& p2, double R, double length, int axis, int sign,
                                        bool adjust_tangency) {
   WrapSolution w;
-  if (p1.head<2>().norm() < R || p2.head<2>().norm() < R) {
-    w.status = WrapStatus::kInside;
-    return w;
-  }
-  // Common perpendicular of the muscle line and the axis: does the straight segment cut the cylinder?
-  const Eigen::Vector3d d = p2 - p1;
-  const Eigen::Vector2d dxy = d.head<2>();
-  const double s12 = dxy.squaredNorm() > 0 ? -p1.head<2>().dot(dxy) / dxy.squaredNorm() : 0.0;
-  const Eigen::Vector3d near = p1 + s12 * d;
-  const bool cuts = near.head<2>().norm() < R && s12 > 0 && s12 < 1;
   const bool constrained = sign != 0;
-  w.status = WrapStatus::kWrapped;
-  if (!constrained) {
-    if (!cuts) return WrapSolution{};
-    w.status = WrapStatus::kMandatory;
-  }
+  w.status = internal::CylinderContact(p1, p2, R, constrained, axis, sign);
+  if (w.status == WrapStatus::kInside) return w;
+  if (w.status == WrapStatus::kNoWrap) return WrapSolution{};
+  const Eigen::Vector3d d = p2 - p1;
   Eigen::Vector3d r1a, r1b, r2a, r2b;
   double d1, d2;
   TangentCandidates(p1, R, r1a, r1b, d1);
@@ -87,11 +67,6 @@ WrapSolution WrapOverCylinderAsOpenSim(const Eigen::Vector3d& p1, const Eigen::V
   bool far_side = false, long_way = false;
   if (constrained) {
     auto on = [&](const Eigen::Vector3d& v) { return SignOf(v[axis]) == sign; };
-    if (on(p1) || on(p2)) {
-      if (cuts) w.status = WrapStatus::kMandatory;
-      else if (SignOf(p1[axis]) != SignOf(p2[axis]) && !on(near)) w.status = WrapStatus::kWrapped;
-      else return WrapSolution{};
-    }
     const double alpha = AngleBetween(r1a - c1, r2b - c2), beta = AngleBetween(r1b - c1, r2a - c2);
     // Which pair lies on the allowed side; far_side when its arc is the larger of the two.
     auto pick_ab = [&](bool far_if_alpha_larger) {  // r1a with r2b
@@ -149,21 +124,20 @@ WrapSolution WrapOverCylinderAsOpenSim(const Eigen::Vector3d& p1, const Eigen::V
   }
   const double half = length / 2;
   if ((r1.z() < -half || r1.z() > half) && (r2.z() < -half || r2.z() > half)) return WrapSolution{};
-  Helix h(r1, r2, R, long_way);
+  const double turn = Turn(r1, r2, long_way);
   if (adjust_tangency) {
     // Unrolled, tangent lines and helix are one straight line: the tangent points' heights
     // divide the rise in proportion to the planar lengths.
     const double s1 = std::sqrt(std::max(d1 * d1 - R * R, 0.0)), s2 = std::sqrt(std::max(d2 * d2 - R * R, 0.0));
-    const double arc = R * std::abs(h.turn), total = s1 + arc + s2, dz = p2.z() - p1.z();
+    const double arc = R * std::abs(turn), total = s1 + arc + s2, dz = p2.z() - p1.z();
     if (total > 0) {
       r1.z() = p1.z() + dz * s1 / total;
       r2.z() = p1.z() + dz * (s1 + arc) / total;
-      h = Helix(r1, r2, R, long_way);
     }
   }
   w.r1 = r1;
   w.r2 = r2;
-  w.surface_length = h.length;
+  w.surface_length = std::hypot(R * turn, r2.z() - r1.z());
   return w;
 }
 

@@ -1,5 +1,7 @@
 #include "msk/path/wrap_surface.hpp"
 
+#include "path/internal/cylinder_contact.hpp"
+
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
@@ -11,7 +13,6 @@ namespace {
 
 constexpr double kTwoPi = 2 * M_PI;
 
-double Sign(double x) { return x >= 0 ? 1.0 : -1.0; }  // OpenSim's DSIGN: zero counts as positive
 
 double Wrap2Pi(double a) {
   a = std::fmod(a, kTwoPi);
@@ -77,7 +78,7 @@ WrapSolution WrapOverSphere(const Eigen::Vector3d& p1, const Eigen::Vector3d& p2
     const Eigen::Vector2d& m1 = dir > 0 ? ta : ua;
     const double half = (dir > 0 ? ccw : cw) / 2, ang = std::atan2(m1.y(), m1.x()) + dir * half;
     const Eigen::Vector3d mid = R * (std::cos(ang) * e1 + std::sin(ang) * e2);
-    if (Sign(mid[axis]) != sign) dir = -dir;
+    if (internal::SignOf(mid[axis]) != sign) dir = -dir;
   }
   const Eigen::Vector2d& r1 = dir > 0 ? ta : ua;
   const Eigen::Vector2d& r2 = dir > 0 ? tb : ub;
@@ -90,27 +91,11 @@ WrapSolution WrapOverSphere(const Eigen::Vector3d& p1, const Eigen::Vector3d& p2
 
 WrapSolution WrapOverCylinder(const Eigen::Vector3d& p1, const Eigen::Vector3d& p2, double R, double length, int axis, int sign) {
   WrapSolution w;
+  const bool constrained = sign != 0 && axis < 2;  // a quadrant along the axis constrains nothing
+  const WrapStatus status = internal::CylinderContact(p1, p2, R, constrained, axis, sign);
+  if (status == WrapStatus::kInside) w.status = status;
+  if (status == WrapStatus::kInside || status == WrapStatus::kNoWrap) return w;
   const Eigen::Vector2d a = p1.head<2>(), b = p2.head<2>();
-  if (a.norm() < R || b.norm() < R) {
-    w.status = WrapStatus::kInside;
-    return w;
-  }
-  // Closest approach of the muscle line to the cylinder's (infinite) axis, at p1 + t (p2 − p1).
-  const Eigen::Vector2d d = b - a;
-  const double dd = d.squaredNorm();
-  const double t = dd > 0 ? -a.dot(d) / dd : 0.0;
-  const Eigen::Vector3d near = p1 + t * (p2 - p1);
-  const bool cuts = near.head<2>().norm() < R && t > 0 && t < 1;
-  const bool constrained = sign != 0 && axis < 2;
-  WrapStatus status = WrapStatus::kWrapped;
-  if (!constrained) {
-    if (!cuts) return w;
-    status = WrapStatus::kMandatory;
-  } else if (Sign(p1[axis]) == sign || Sign(p2[axis]) == sign) {
-    if (cuts) status = WrapStatus::kMandatory;
-    else if (Sign(p1[axis]) != Sign(p2[axis]) && Sign(near[axis]) != sign) status = WrapStatus::kWrapped;
-    else return w;
-  }  // both points on the forbidden side: the path must go round the allowed side
   // Tangent points and arc for either direction round the circle; unconstrained the shorter,
   // constrained the one whose arc runs through the allowed half. (OpenSim decides with its
   // own table and then slides the tangent points along the axis; on paths that must go the
@@ -124,7 +109,7 @@ WrapSolution WrapOverCylinder(const Eigen::Vector3d& p1, const Eigen::Vector3d& 
       const Eigen::Vector2d& st = dr > 0 ? ta : ua;
       const double half_arc = (dr > 0 ? ccw : cw) / 2, ang = std::atan2(st.y(), st.x()) + dr * half_arc;
       const Eigen::Vector2d m(std::cos(ang), std::sin(ang));
-      return Sign(m[axis]) == sign;
+      return internal::SignOf(m[axis]) == sign;
     };
     const bool ok_ccw = mid_on_allowed(+1), ok_cw = mid_on_allowed(-1);
     if (ok_ccw != ok_cw) dir = ok_ccw ? 1 : -1;
@@ -240,7 +225,7 @@ WrapSolution WrapOverEllipsoid(const Eigen::Vector3d& p1, const Eigen::Vector3d&
   const Eigen::Vector3d u = (p2 - p1).normalized();
   Eigen::Vector3d n0 = u.unitOrthogonal(), n1 = u.cross(n0);
   auto side = [&](double phi) { return Eigen::Vector3d(std::cos(phi) * n0 + std::sin(phi) * n1); };
-  auto allowed = [&](const PlanePath& pp) { return pp.valid && (sign == 0 || Sign(pp.mid[axis]) == sign); };
+  auto allowed = [&](const PlanePath& pp) { return pp.valid && (sign == 0 || internal::SignOf(pp.mid[axis]) == sign); };
   const int grid = 24;
   double best_phi = 0;
   PlanePath best;
@@ -351,7 +336,7 @@ WrapSolution WrapOverTorus(const Eigen::Vector3d& p1, const Eigen::Vector3d& p2,
   const auto [a2, f2] = downhill(p2, -n);
   const Eigen::Vector3d* best = f1 < f2 ? &a1 : &a2;
   if (sign != 0) {
-    const bool ok1 = Sign(a1[axis]) == sign, ok2 = Sign(a2[axis]) == sign;
+    const bool ok1 = internal::SignOf(a1[axis]) == sign, ok2 = internal::SignOf(a2[axis]) == sign;
     if (ok1 && ok2) best = f1 < f2 ? &a1 : &a2;
     else if (ok1) best = &a1;
     else if (ok2) best = &a2;

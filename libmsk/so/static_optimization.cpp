@@ -15,7 +15,7 @@ StaticOptimizer::StaticOptimizer(const Model& model, StaticOptimizationOptions o
       independent_(model.IndependentCoordinates()),
       paths_ws_(force_paths_),
       lengths_ws_(model) {
-  if (force_paths_.path_convention == PathConvention::kOpenSim) force_paths_.path_convention = PathConvention::kOpenSimPath;
+  force_paths_.path_convention = ForcePathConvention(model.path_convention);
   for (int m = 0; m < static_cast<int>(model.muscles.size()); ++m) {
     const Muscle& d = model.muscles[static_cast<size_t>(m)];
     if (!d.applies_force) continue;

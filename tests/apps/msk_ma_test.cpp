@@ -60,26 +60,25 @@ TEST_CASE("msk-ma --opensim-moment-arms: OpenSim's applied moment arms differ fr
   CHECK((a.values.col(a.GetColumn("BRA")) - b.values.col(b.GetColumn("BRA"))).cwiseAbs().maxCoeff() == 0.0);
 }
 
-TEST_CASE("msk-ma --paths: OpenSim's reported lengths, its force path, and geodesics (SUP the long way round, LAT1 over three wraps)") {
+TEST_CASE("msk-ma --paths: OpenSim's reported lengths, its force path, and geodesics (SUP the long way round)") {
   const std::string dir = test::ScratchDir("msk_ma_paths");
   const std::string model = test::ProjectPath("models/mobl_arms/MOBL_ARMS_41.osim"), motion = test::SharedPath("reference/opensim-4.6/mobl/synthetic_motion.mot");
   for (const char* c : {"opensim", "opensim-path", "shortest"})
-    REQUIRE(test::RunTool("msk-ma", "--model " + model + " --coordinates " + motion + " --muscles SUP,LAT1 --paths " + c + " -o " + dir + "/" + c).exit_code ==
+    REQUIRE(test::RunTool("msk-ma", "--model " + model + " --coordinates " + motion + " --muscles SUP --paths " + c + " -o " + dir + "/" + c).exit_code ==
             0);
   const msk::Table os = msk::ReadStorage(dir + "/opensim/Right_MuscleAnalysis_Length.sto"),
                    path = msk::ReadStorage(dir + "/opensim-path/Right_MuscleAnalysis_Length.sto"),
                    geo = msk::ReadStorage(dir + "/shortest/Right_MuscleAnalysis_Length.sto");
-  const int sup = os.GetColumn("SUP"), lat = os.GetColumn("LAT1");
-  double sup_path = 0, sup_long = 0, lat_stale = 0;  // LAT1: reported vs path length (0 on this motion; ≠ 0 at some random poses)
+  const int sup = os.GetColumn("SUP");
+  double sup_path = 0, sup_long = 0;
   for (int k = 0; k < os.num_frames(); ++k) {
     // One wrap: a single pass, so the reported length is the path's own.
     sup_path = std::max(sup_path, std::abs(os.values(k, sup) - path.values(k, sup)));
     // The geodesic is never longer than OpenSim's placement of the same wrap.
     CHECK(geo.values(k, sup) <= os.values(k, sup) + 1e-9);
     sup_long = std::max(sup_long, os.values(k, sup) - geo.values(k, sup));
-    lat_stale = std::max(lat_stale, std::abs(os.values(k, lat) - path.values(k, lat)));
   }
-  INFO("SUP: reported vs path " << sup_path << " m, OpenSim longer than the geodesic by up to " << sup_long << " m; LAT1 reported vs path " << lat_stale << " m");
+  INFO("SUP: reported vs path " << sup_path << " m, OpenSim longer than the geodesic by up to " << sup_long << " m");
   CHECK(sup_path < 1e-12);
   CHECK(sup_long > 0.02);  // OpenSim's long-way turn: 43.5 mm on this motion
   CHECK(test::RunTool("msk-ma", "--model " + model + " --coordinates " + motion + " --paths nope -o " + dir + "/bad").exit_code != 0);

@@ -31,12 +31,25 @@ const tinyxml2::XMLElement* FindToolElement(const tinyxml2::XMLDocument& doc, co
 }
 
 std::string SetupFile(const OsimXml& x, const tinyxml2::XMLElement* tool, const char* tag, const std::string& setup_path) {
-  std::string v = x.TextOf(tool, tag);
-  const auto a = v.find_first_not_of(" \t\r\n"), b = v.find_last_not_of(" \t\r\n");
-  v = a == std::string::npos ? "" : v.substr(a, b - a + 1);
+  const std::string v = Trim(x.TextOf(tool, tag));
   if (v.empty() || v == "Unassigned") return "";
   const std::filesystem::path p(v);
   return (p.is_absolute() ? p : std::filesystem::path(setup_path).parent_path() / p).lexically_normal().string();
+}
+
+std::string Trim(const std::string& s) {
+  const auto a = s.find_first_not_of(" \t\r\n"), b = s.find_last_not_of(" \t\r\n");
+  return a == std::string::npos ? "" : s.substr(a, b - a + 1);
+}
+
+bool ReadTimeRange(const OsimXml& x, const tinyxml2::XMLElement* tool, double& start, double& end) {
+  const tinyxml2::XMLElement* tr = tool->FirstChildElement("time_range");
+  if (!tr) return false;
+  const std::vector<double> v = x.Numbers(tr);
+  if (v.size() != 2) x.Fail(tr, "<time_range> needs two numbers");
+  start = v[0];
+  end = v[1];
+  return true;
 }
 
 }  // namespace msk::internal

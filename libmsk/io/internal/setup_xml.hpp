@@ -20,5 +20,10 @@ const tinyxml2::XMLElement* FindToolElement(const tinyxml2::XMLDocument& doc, co
 /// A file-valued property, trimmed, "" when empty or "Unassigned", else resolved against the
 /// folder of `setup_path` unless absolute.
 std::string SetupFile(const OsimXml& x, const tinyxml2::XMLElement* tool, const char* tag, const std::string& setup_path);
+/// `s` without leading and trailing white space.
+std::string Trim(const std::string& s);
+/// The tool's <time_range>start end</time_range>: false when absent; throws ParseError (with
+/// the line) unless it holds two numbers.
+bool ReadTimeRange(const OsimXml& x, const tinyxml2::XMLElement* tool, double& start, double& end);
 
 }  // namespace msk::internal

@@ -103,3 +103,22 @@ TEST_CASE("storage: the column of a bad cell is reported") {
 TEST_CASE("storage: a missing file is an error naming it") {
   CHECK_THROWS_WITH(msk::ReadStorage("/nonexistent/x.sto"), Catch::Contains("/nonexistent/x.sto: cannot open"));
 }
+
+TEST_CASE("table: ValueAt interpolates linearly between frames and holds the end values") {
+  msk::Table t;
+  t.labels = {"a", "b"};
+  t.time = Eigen::Vector3d(0.0, 0.1, 0.3);
+  t.values.resize(3, 2);
+  t.values << 1, 5, 2, 5, 6, 5;  // a: slope 10 then 20; b: constant
+  CHECK(t.ValueAt(0, 0.05) == Approx(1.5).margin(1e-14));
+  CHECK(t.ValueAt(0, 0.1) == Approx(2.0).margin(1e-14));
+  CHECK(t.ValueAt(0, 0.25) == Approx(5.0).margin(1e-14));
+  CHECK(t.ValueAt(0, -1.0) == 1.0);
+  CHECK(t.ValueAt(0, 9.0) == 6.0);
+  CHECK(t.ValueAt(1, 0.1234) == 5.0);  // exact where constant
+  msk::Table one;
+  one.labels = {"a"};
+  one.time = Eigen::VectorXd::Constant(1, 0.5);
+  one.values = Eigen::MatrixXd::Constant(1, 1, 0.7);
+  CHECK(one.ValueAt(0, 0.2) == 0.7);
+}

@@ -25,7 +25,7 @@ const msk::Model& Mobl() {
 const msk::Model& MoblForcePaths() {
   static const msk::Model m = [] {
     msk::Model c = Mobl();
-    c.path_convention = msk::PathConvention::kOpenSimPath;
+    c.path_convention = msk::ForcePathConvention(c.path_convention);
     return c;
   }();
   return m;
@@ -222,46 +222,64 @@ TEST_CASE("paths: a 0.1-degree sweep of elbow flexion gives continuous moment ar
   }
 }
 
-TEST_CASE("paths: OpenSim's computeMomentArm is reproduced by adding the moving-point terms it drops on same-body segments") {
-  const msk::Model& m = Mobl();
-  const auto& ref = Reference();
-  REQUIRE(ref.size() == 10000);
-  msk::PathWorkspace ws(m), force_ws(MoblForcePaths());
-  std::vector<const msk::PathDescription*> one(1);
-  Eigen::MatrixXd R(1, 7);
-  // Samples where our geometry agrees with OpenSim's (our −dL/dq within 0.1 mm of its −dL/dq)
-  // but its computeMomentArm differs from that by more than 1 mm: the moving-point pairs.
+namespace {
+
+// Over the samples where our geometry agrees with OpenSim's (our −dL/dq of `reported` within 0.1 mm
+// of its −dL/dq): how many of those where its computeMomentArm differs from that by more than
+// 1 mm (the moving-point pairs) match, and how many of all, once the moving-point terms it drops
+// are added to the −dL/dq of `force` (the path OpenSim applies tension along).
+struct OmissionTally {
   int n = 0, fixed = 0, n_all = 0, agree_all = 0;
   double worst = 0;
-  for (const Sample& r : ref) {
-    const msk::PathDescription& path = m.muscles[static_cast<size_t>(m.GetMuscle(r.muscle))].path;
-    one[0] = &path;
+};
+
+OmissionTally TallyOmission(const msk::Model& reported, const msk::Model& force) {
+  msk::PathWorkspace ws(reported), force_ws(force);
+  std::vector<const msk::PathDescription*> one(1);
+  Eigen::MatrixXd plain(1, 7), R(1, 7);
+  OmissionTally t;
+  for (const Sample& r : Reference()) {
+    one[0] = &reported.muscles[static_cast<size_t>(reported.GetMuscle(r.muscle))].path;
     const Eigen::VectorXd q = Pose(r);
-    msk::CalcMomentArms(m, one, q, Coords(), ws, R);
-    const Eigen::MatrixXd plain = R;  // −dL/dq of the length OpenSim reports
-    // computeMomentArm applies tension along OpenSim's final path: its true length's −dL/dq
-    // plus the moving-point terms it drops.
-    msk::CalcMomentArms(MoblForcePaths(), one, q, Coords(), force_ws, R);
-    msk::AddOpenSimMovingPointOmission(MoblForcePaths(), one, q, Coords(), force_ws, R);
+    msk::CalcMomentArms(reported, one, q, Coords(), ws, plain);
+    msk::CalcMomentArms(force, one, q, Coords(), force_ws, R);
+    msk::AddOpenSimMovingPointOmission(force, one, q, Coords(), force_ws, R);
     for (int k = 0; k < 7; ++k) {
       if (!(std::abs(r.fdma[k]) <= 0.2) || !(std::abs(plain(0, k) - r.fdma[k]) <= 1e-4)) continue;
-      ++n_all;
-      agree_all += std::abs(R(0, k) - r.ma[k]) <= 1e-4;
+      ++t.n_all;
+      t.agree_all += std::abs(R(0, k) - r.ma[k]) <= 1e-4;
       if (std::abs(r.ma[k] - r.fdma[k]) <= 1e-3) continue;
-      ++n;
+      ++t.n;
       const double e = std::abs(R(0, k) - r.ma[k]);
-      fixed += e <= 1e-4;
-      worst = std::max(worst, e);
+      t.fixed += e <= 1e-4;
+      t.worst = std::max(t.worst, e);
     }
   }
-  WARN("computeMomentArm vs −dL/dq differ by > 1 mm on " << n << " samples where our geometry matches OpenSim's; with the dropped terms added "
-                                                         << fixed << " of them agree within 0.1 mm (worst " << 1e3 * worst
-                                                         << " mm); all geometry-matching samples: " << agree_all << "/" << n_all << " within 0.1 mm");
-  CHECK(n > 1000);
-  // Today 83.6 % and 96.7 %: computeMomentArm follows OpenSim's tangent points, which its 0.1°
-  // slide on a 2 mm chord leaves short of exact tangency on multi-wrap cylinders; our force path
-  // solves the tangency exactly (its length is stationary there, so lengths agree, but the
-  // force direction at the tangent point is first order in the slide), and BIClong's wraps.
-  CHECK(fixed >= 0.83 * n);
-  CHECK(agree_all >= 0.965 * n_all);
+  return t;
+}
+
+}  // namespace
+
+TEST_CASE("paths: OpenSim's computeMomentArm is reproduced by adding the moving-point terms it drops on same-body segments") {
+  REQUIRE(Reference().size() == 10000);
+  // On geodesic cylinders (whose tangency is exact in OpenSim too wherever they agree) the
+  // dropped terms explain the disagreement: today 94.7 % of the discrepant samples, 97.4 % of all.
+  msk::Model shortest = Mobl();
+  shortest.path_convention = msk::PathConvention::kShortest;
+  const OmissionTally g = TallyOmission(shortest, shortest);
+  // With OpenSim's cylinder rule the set grows by the multi-wrap shoulder paths, where
+  // computeMomentArm follows tangent points its 0.1° slide on a 2 mm chord leaves short of
+  // tangency; ours are exact (lengths are stationary there, force directions are not): today
+  // 83.6 % and 96.7 %.
+  const OmissionTally o = TallyOmission(Mobl(), MoblForcePaths());
+  for (const auto& [what, t] : {std::pair<const char*, OmissionTally>{"geodesic cylinders", g}, {"OpenSim's cylinders", o}})
+    WARN(what << ": computeMomentArm vs −dL/dq differ by > 1 mm on " << t.n << " samples where our geometry matches OpenSim's; with the dropped terms added "
+              << t.fixed << " of them agree within 0.1 mm (worst " << 1e3 * t.worst << " mm); all geometry-matching samples: " << t.agree_all << "/"
+              << t.n_all << " within 0.1 mm");
+  CHECK(g.n > 1000);
+  CHECK(g.fixed >= 0.94 * g.n);
+  CHECK(g.agree_all >= 0.97 * g.n_all);
+  CHECK(o.n > 1000);
+  CHECK(o.fixed >= 0.83 * o.n);
+  CHECK(o.agree_all >= 0.965 * o.n_all);
 }

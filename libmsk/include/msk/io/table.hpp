@@ -33,6 +33,9 @@ struct Table {
   /// Value of a metadata key, or `fallback` when absent.
   std::string GetMetadata(const std::string& key, const std::string& fallback = "") const;
   void SetMetadata(const std::string& key, const std::string& value);
+  /// Column `column` at time t by linear interpolation between the frames around t (held at
+  /// the first or last frame outside them; exact where the column is constant). Needs a frame.
+  double ValueAt(int column, double t) const;
 };
 
 }  // namespace msk

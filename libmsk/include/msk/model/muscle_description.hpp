@@ -30,6 +30,8 @@ const char* to_string(WrapShape shape);
 /// - kShortest: every segment over a cylinder the helical geodesic of the allowed side; the
 ///   consistent geometric length, centimetres from OpenSim's where its cylinder goes the long way.
 enum class PathConvention { kOpenSim, kOpenSimPath, kShortest };
+/// The convention of the path the muscle forces act along: a reported OpenSim length's own path.
+inline PathConvention ForcePathConvention(PathConvention c) { return c == PathConvention::kOpenSim ? PathConvention::kOpenSimPath : c; }
 
 struct WrapObject {
   std::string name;

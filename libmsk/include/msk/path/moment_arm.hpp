@@ -24,6 +24,13 @@ struct PathWorkspace {
   Eigen::VectorXd q;
   std::vector<std::vector<WrapHint>> hints;  ///< per path (by position in the list)
   std::vector<std::uint64_t> topology;        ///< per path: which points and wraps the last evaluation used
+  // Moment-arm scratch, sized once: lengths at q ± h, their topologies, and which paths can
+  // change length with each coordinate (model constants, kept for the last paths/coordinates).
+  Eigen::VectorXd lengths, plus, minus, q_step;
+  std::vector<std::uint64_t> topology_at_q, topology_plus, topology_minus;
+  std::vector<const PathDescription*> depends_paths;
+  std::vector<int> depends_coordinates;
+  std::vector<char> depends;  ///< coordinate-major: depends[c * paths + k]
 };
 
 /// How a coordinate moves the bodies, directly or through the couplers that derive other
