@@ -34,21 +34,18 @@ int main(int argc, char** argv) {
                   "NormalizedFiberLength, PennationAngle, TendonForce, ActiveFiberForce, PassiveFiberForce")
       ->check(CLI::Range(0.0, 1.0));
   tool.app().add_flag("--opensim-moment-arms", opensim_arms,
-                      "Write the moment arms OpenSim applies (its computeMomentArm: -dL/dq less the moving-point terms it drops on "
-                      "segments within one body) instead of -dL/dq");
+                      "Write the moment arms OpenSim applies (its computeMomentArm: the work of the tension along the path's "
+                      "contacts held in their bodies) instead of -dL/dq; docs/moment_arms.md");
   tool.app()
       .add_option("--paths", convention,
                   "How wrapped paths are computed: opensim (the lengths OpenSim 4.6 reports, default), opensim-path (the same path's "
-                  "true length, what its forces act along), shortest (geodesics over every cylinder); docs/moment_arms.md")
+                  "true length), shortest (geodesics over every surface); docs/moment_arms.md")
       ->check(CLI::IsMember({"opensim", "opensim-path", "shortest"}));
   return tool.Run(argc, argv, [&]() {
     msk::Model model = msk::ReadOsim(model_path);
     model.path_convention = convention == "shortest" ? msk::PathConvention::kShortest
                             : convention == "opensim-path" ? msk::PathConvention::kOpenSimPath
                                                            : msk::PathConvention::kOpenSim;
-    // OpenSim's computeMomentArm acts along its final path, not along the length it reports.
-    msk::Model force_paths = model;
-    force_paths.path_convention = msk::ForcePathConvention(model.path_convention);
     const msk::Table motion = msk::ReadStorage(coords_path);
     const Eigen::MatrixXd Q = msk::CoordinatesFromTable(model, motion);
     std::vector<int> sel;
@@ -77,15 +74,14 @@ int main(int argc, char** argv) {
     Eigen::MatrixXd lengths(frames, nm);
     std::vector<Eigen::MatrixXd> arms(static_cast<size_t>(nc), Eigen::MatrixXd(frames, nm));
     if (activation >= 0) states.assign(6, Eigen::MatrixXd(frames, nm));
-    msk::PathWorkspace ws(model), force_ws(force_paths);
+    msk::PathWorkspace ws(model);
     Eigen::VectorXd L(nm);
     Eigen::MatrixXd R(nm, nc);
     cli::Progress progress(tool.show_progress(), "msk-ma", frames);
     const auto start = std::chrono::steady_clock::now();
     for (int f = 0; f < frames; ++f) {
       if (opensim_arms) {
-        msk::CalcMomentArms(force_paths, paths, Q.col(f), coords, force_ws, R);
-        msk::AddOpenSimMovingPointOmission(force_paths, paths, Q.col(f), coords, force_ws, R);
+        msk::CalcOpenSimAppliedMomentArms(model, paths, Q.col(f), coords, ws, R);
         msk::CalcPathLengths(model, paths, Q.col(f), ws, L);
       } else {
         msk::CalcLengthsAndMomentArms(model, paths, Q.col(f), coords, ws, L, R);
@@ -111,7 +107,7 @@ int main(int argc, char** argv) {
       t.time = motion.time;
       t.values = values;
       t.comments = {"Units are S.I. units (second, meters, Newtons, ...)",
-                    opensim_arms ? "Moment arms as OpenSim applies them: -dL/dq less the moving-point terms of segments within one body."
+                    opensim_arms ? "Moment arms as OpenSim applies them: tension along the contacts held in their bodies (computeMomentArm)."
                                  : "Moment arms are -dL/dq with dependent coordinates following their couplers."};
       return t;
     };

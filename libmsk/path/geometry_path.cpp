@@ -59,11 +59,11 @@ void RemoveWrap(std::vector<PathNode>& nodes, int wrap) {
   nodes.erase(std::remove_if(nodes.begin(), nodes.end(), [&](const PathNode& n) { return n.wrap == wrap; }), nodes.end());
 }
 
-}  // namespace
-
-double CalcPathLength(const Model& model, const PathDescription& path, const KinematicsWorkspace& ws, const Eigen::Ref<const Eigen::VectorXd>& q_bodies,
-                      std::vector<PathNode>& nodes, const Eigen::VectorXd* q_points, std::vector<WrapHint>* hints, bool local) {
-  const Eigen::Ref<const Eigen::VectorXd> q = q_points ? Eigen::Ref<const Eigen::VectorXd>(*q_points) : q_bodies;
+// The path's points, then OpenSim's wrapping iteration: every wrap in turn, on the segment of
+// its range it wraps mandatorily or lengthens least, repeated (with two or more wraps) until a
+// pass changes the length by under 0.5 mm, at most 8 passes.
+double WrapPath(const Model& model, const PathDescription& path, const KinematicsWorkspace& ws, const Eigen::Ref<const Eigen::VectorXd>& q,
+                std::vector<PathNode>& nodes, std::vector<WrapHint>* hints, bool local, bool undefined_as_shortest) {
   nodes.clear();
   for (size_t i = 0; i < path.points.size(); ++i) {
     const PathPoint& p = path.points[i];
@@ -74,6 +74,7 @@ double CalcPathLength(const Model& model, const PathDescription& path, const Kin
     nodes.push_back(n);
   }
   const int W = static_cast<int>(path.wraps.size());
+  for (PathNode& n : nodes) n.p_G_read = n.p_G;
   if (W == 0 || nodes.size() < 2) return Length(nodes);
   const size_t slots = static_cast<size_t>(W) * (path.points.size() + 2 * static_cast<size_t>(W));
   if (hints && hints->size() < slots) hints->resize(slots);
@@ -125,7 +126,7 @@ double CalcPathLength(const Model& model, const PathDescription& path, const Kin
         if (a.wrap >= 0 && b.wrap >= 0 && path.wraps[static_cast<size_t>(a.wrap)].wrap_object == path.wraps[static_cast<size_t>(b.wrap)].wrap_object)
           continue;  // the two tangent points of one surface
         WrapHint* hint = hints ? &(*hints)[static_cast<size_t>(wi) * (path.points.size() + 2 * static_cast<size_t>(W)) + static_cast<size_t>(k)] : nullptr;
-        const WrapSolution s = WrapOver(obj, X_WG * a.p_G, X_WG * b.p_G, hint, local, W == 1, model.path_convention);
+        const WrapSolution s = WrapOver(obj, X_WG * a.p_G, X_WG * b.p_G, hint, local, W == 1, model.path_convention, undefined_as_shortest);
         result[static_cast<size_t>(oi)] = s.status;
         if (s.status == WrapStatus::kMandatory) {
           best = s;
@@ -161,7 +162,22 @@ double CalcPathLength(const Model& model, const PathDescription& path, const Kin
       RemoveWrap(nodes, 0);
     }
   }
-  return Length(nodes, &reads);
+  const double L = Length(nodes, &reads);
+  for (PathNode& n : nodes) n.p_G_read = reads.Read(n);
+  return L;
+}
+
+}  // namespace
+
+double CalcPathLength(const Model& model, const PathDescription& path, const KinematicsWorkspace& ws, const Eigen::Ref<const Eigen::VectorXd>& q_bodies,
+                      std::vector<PathNode>& nodes, const Eigen::VectorXd* q_points, std::vector<WrapHint>* hints, bool local) {
+  const Eigen::Ref<const Eigen::VectorXd> q = q_points ? Eigen::Ref<const Eigen::VectorXd>(*q_points) : q_bodies;
+  const double L = WrapPath(model, path, ws, q, nodes, hints, local, false);
+  if (std::isfinite(L) || model.path_convention == PathConvention::kShortest) return L;
+  // OpenSim's ellipsoid rule is undefined somewhere on this path (OpenSim reports NaN): the
+  // shortest wrap stands in for it there, and only there, so that the length stays finite and
+  // continuous while everywhere OpenSim has a length it is OpenSim's.
+  return WrapPath(model, path, ws, q, nodes, hints, local, true);
 }
 
 }  // namespace msk

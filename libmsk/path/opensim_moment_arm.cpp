@@ -1,7 +1,5 @@
 #include "msk/path/opensim_moment_arm.hpp"
 
-#include "msk/model/coupler_jacobian.hpp"
-
 namespace msk {
 namespace {
 
@@ -10,52 +8,64 @@ int NodeBody(const Model& model, const PathDescription& path, const PathNode& n)
   return model.wrap_objects[static_cast<size_t>(path.wraps[static_cast<size_t>(n.wrap)].wrap_object)].body;
 }
 
-bool HasMovingPoint(const PathDescription& path) {
-  for (const PathPoint& p : path.points)
-    if (p.type == PathPointType::kMoving) return true;
-  return false;
+// A point of the path as OpenSim's forces hold it: fixed in its body where it was at q (a
+// tangent point included), or a moving point following its functions of the coordinates.
+struct Contact {
+  int body;
+  Eigen::Vector3d p_B;
+  const PathPoint* moving;  ///< null unless a MovingPathPoint
+  Eigen::Vector3d u;        ///< unit direction to the next contact, as OpenSim reads the two in ground
+};
+
+// Σ u·(x_b − x_a) over the straight segments whose ends lie on different bodies, the directions
+// u held at their values at q, at the body poses in `kin` and the coordinates q: its rate is the
+// power of a unit tension applied OpenSim's way.
+double AppliedWork(const std::vector<Contact>& contacts, const KinematicsWorkspace& kin, const Eigen::VectorXd& q) {
+  double W = 0;
+  for (size_t i = 0; i + 1 < contacts.size(); ++i) {
+    const Contact &a = contacts[i], &b = contacts[i + 1];
+    if (a.body == b.body) continue;
+    auto at = [&](const Contact& c) {
+      return Eigen::Vector3d(kin.X_GB[static_cast<size_t>(c.body)] * (c.moving ? PathPointLocation(*c.moving, q) : c.p_B));
+    };
+    W += a.u.dot(at(b) - at(a));
+  }
+  return W;
 }
 
 }  // namespace
 
-void AddOpenSimMovingPointOmission(const Model& model, const std::vector<const PathDescription*>& paths, const Eigen::Ref<const Eigen::VectorXd>& q,
-                                   const std::vector<int>& coordinates, PathWorkspace& ws, Eigen::Ref<Eigen::MatrixXd> arms) {
-  bool any = false;
-  for (const PathDescription* p : paths) any = any || HasMovingPoint(*p);
-  if (!any) return;
+void CalcOpenSimAppliedMomentArms(const Model& model, const std::vector<const PathDescription*>& paths, const Eigen::Ref<const Eigen::VectorXd>& q,
+                                  const std::vector<int>& coordinates, PathWorkspace& ws, Eigen::Ref<Eigen::MatrixXd> arms, double h) {
   ws.q = q;
   ApplyCouplers(model, ws.q);
   CalcBodyPoses(model, ws.kinematics, ws.q);
-  Eigen::MatrixXd J(model.num_coordinates(), static_cast<Eigen::Index>(coordinates.size()));
-  CalcCouplerJacobian(model, ws.q, coordinates, J);
   if (ws.hints.size() < paths.size()) ws.hints.resize(paths.size());
+  std::vector<std::vector<Contact>> contacts(paths.size());
   for (size_t m = 0; m < paths.size(); ++m) {
     const PathDescription& path = *paths[m];
-    if (!HasMovingPoint(path)) continue;
     CalcPathLength(model, path, ws.kinematics, ws.q, ws.nodes, nullptr, &ws.hints[m], true);
-    const std::vector<PathNode>& nodes = ws.nodes;
-    for (size_t i = 0; i + 1 < nodes.size(); ++i) {
-      const int b = NodeBody(model, path, nodes[i]);
-      if (b != NodeBody(model, path, nodes[i + 1])) continue;  // OpenSim applies these segments in full
-      for (const auto& [j, k] : {std::pair<size_t, size_t>{i, i + 1}, std::pair<size_t, size_t>{i + 1, i}}) {
-        if (nodes[j].point < 0) continue;
-        const PathPoint& pt = path.points[static_cast<size_t>(nodes[j].point)];
-        if (pt.type != PathPointType::kMoving) continue;
-        const Eigen::Vector3d d = nodes[k].p_G - nodes[j].p_G;
-        if (!(d.norm() > 0)) continue;
-        const Eigen::Vector3d u = d.normalized();
-        for (size_t c = 0; c < coordinates.size(); ++c) {
-          Eigen::Vector3d dp_B(0, 0, 0);  // ∂p/∂q_c in the body, each component through its own coordinate
-          for (int a = 0; a < 3; ++a) {
-            const int qc = pt.location_coordinates[static_cast<size_t>(a)];
-            if (qc >= 0) dp_B[a] = pt.location_functions[static_cast<size_t>(a)].Derivative(ws.q[qc]) * J(qc, static_cast<Eigen::Index>(c));
-          }
-          const Eigen::Vector3d dp_G = ws.kinematics.X_GB[static_cast<size_t>(b)].linear() * dp_B;
-          // r_OpenSim = −dL/dq + d|segment|/dq, the segment's change from the moving end alone.
-          arms(static_cast<Eigen::Index>(m), static_cast<Eigen::Index>(c)) += -u.dot(dp_G);
-        }
-      }
+    for (size_t i = 0; i < ws.nodes.size(); ++i) {
+      const PathNode& n = ws.nodes[i];
+      const int b = NodeBody(model, path, n);
+      const PathPoint* pt = n.point >= 0 ? &path.points[static_cast<size_t>(n.point)] : nullptr;
+      const Eigen::Vector3d u = i + 1 < ws.nodes.size() ? Eigen::Vector3d((ws.nodes[i + 1].p_G_read - n.p_G_read).normalized()) : Eigen::Vector3d::Zero();
+      contacts[m].push_back({b, ws.kinematics.X_GB[static_cast<size_t>(b)].inverse() * n.p_G, pt && pt->type == PathPointType::kMoving ? pt : nullptr, u});
     }
+  }
+  // Central differences of the applied work: each coordinate (and what its couplers derive
+  // from it) moves the bodies, the contacts ride along.
+  Eigen::VectorXd step;
+  for (size_t c = 0; c < coordinates.size(); ++c) {
+    Eigen::VectorXd plus(static_cast<Eigen::Index>(paths.size())), minus(static_cast<Eigen::Index>(paths.size()));
+    for (const double s : {+h, -h}) {
+      step = q;
+      step[coordinates[c]] += s;
+      ApplyCouplers(model, step);
+      CalcBodyPoses(model, ws.kinematics, step);
+      for (size_t m = 0; m < paths.size(); ++m) (s > 0 ? plus : minus)[static_cast<Eigen::Index>(m)] = AppliedWork(contacts[m], ws.kinematics, step);
+    }
+    arms.col(static_cast<Eigen::Index>(c)) = -(plus - minus) / (2 * h);
   }
 }
 

@@ -1,6 +1,8 @@
 #include "msk/path/wrap_surface.hpp"
 
 #include "path/internal/cylinder_contact.hpp"
+#include "path/internal/ellipse_section.hpp"
+#include "path/internal/opensim_torus_point.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
@@ -11,13 +13,9 @@
 namespace msk {
 namespace {
 
-constexpr double kTwoPi = 2 * M_PI;
-
-
-double Wrap2Pi(double a) {
-  a = std::fmod(a, kTwoPi);
-  return a < 0 ? a + kTwoPi : a;
-}
+using internal::AroundSection;
+using internal::PlanePath;
+using internal::Wrap2Pi;
 
 // Around a circle of radius R at the origin of a plane, from the external points a and b: the
 // tangent point of each and the arc between them going counter-clockwise (dir = +1) or
@@ -130,83 +128,6 @@ WrapSolution WrapOverCylinder(const Eigen::Vector3d& p1, const Eigen::Vector3d& 
   return w;
 }
 
-namespace {
-
-// 12-point Gauss–Legendre nodes and weights on [−1, 1] (positive half; symmetric): the
-// section arcs are smooth, and 12 points give their length to ~1e-10 relative.
-const double kGlX[6] = {0.1252334085114689, 0.3678314989981802, 0.5873179542866175, 0.7699026741943047, 0.9041172563704749, 0.9815606342467192};
-const double kGlW[6] = {0.2491470458134028, 0.2334925365383548, 0.2031674267230659, 0.1600783285433462, 0.1069393259953184, 0.0471753363865118};
-
-struct PlanePath {
-  double length = std::numeric_limits<double>::infinity(), arc = 0;
-  Eigen::Vector3d r1, r2, mid;
-  bool valid = false;
-};
-
-// The shortest path from p1 to p2 around the ellipse cut from the ellipsoid (D = diag(1/a²…))
-// by the plane through p1 and p2 that contains the side direction w, going round on w's side.
-PlanePath AroundSection(const Eigen::Vector3d& p1, const Eigen::Vector3d& p2, const Eigen::Vector3d& D, const Eigen::Vector3d& u,
-                        const Eigen::Vector3d& w) {
-  PlanePath out;
-  const double L12 = (p2 - p1).norm();
-  // Section conic in plane coordinates (s along u, t along w from p1): Xᵀ M X + 2 gᵀ X + h = 0.
-  Eigen::Matrix2d M;
-  M << u.dot(D.cwiseProduct(u)), u.dot(D.cwiseProduct(w)), w.dot(D.cwiseProduct(u)), w.dot(D.cwiseProduct(w));
-  const Eigen::Vector2d g(u.dot(D.cwiseProduct(p1)), w.dot(D.cwiseProduct(p1)));
-  const double h = p1.dot(D.cwiseProduct(p1)) - 1;
-  const Eigen::Vector2d c = -M.ldlt().solve(g);
-  const double k = c.dot(M * c) - h;
-  if (!(k > 0)) return out;
-  // Principal axes of the symmetric 2x2 M in closed form: eigenvalues m ± r, the first
-  // eigenvector at angle ψ with tan 2ψ = 2 M01 / (M00 − M11).
-  const double mean = 0.5 * (M(0, 0) + M(1, 1)), half_diff = 0.5 * (M(0, 0) - M(1, 1));
-  const double r = std::hypot(half_diff, M(0, 1));
-  const double psi = 0.5 * std::atan2(M(0, 1), half_diff);
-  Eigen::Matrix2d V;
-  V << std::cos(psi), -std::sin(psi), std::sin(psi), std::cos(psi);
-  const double lam0 = mean + r, lam1 = mean - r;
-  if (!(lam1 > 0)) return out;
-  const Eigen::Vector2d axes(std::sqrt(k / lam0), std::sqrt(k / lam1));
-  auto point = [&](double th) { return Eigen::Vector2d(c + V * Eigen::Vector2d(axes[0] * std::cos(th), axes[1] * std::sin(th))); };
-  // Tangents in the ellipse's unit-circle coordinates (the affine map keeps tangency).
-  auto circle = [&](const Eigen::Vector2d& P) { return Eigen::Vector2d((V.transpose() * (P - c)).cwiseQuotient(axes)); };
-  const Eigen::Vector2d A = circle(Eigen::Vector2d(0, 0)), B = circle(Eigen::Vector2d(L12, 0));
-  if (A.norm() <= 1 || B.norm() <= 1) return out;
-  const double pa = std::atan2(A.y(), A.x()), ga = std::acos(1 / A.norm()), pb = std::atan2(B.y(), B.x()), gb = std::acos(1 / B.norm());
-  for (int dir : {+1, -1}) {
-    const double t1 = pa + dir * ga, t2 = pb - dir * gb;
-    const double span = Wrap2Pi(dir * (t2 - t1));
-    const double mid_th = t1 + dir * span / 2;
-    const Eigen::Vector2d m = point(mid_th);
-    if (!(m.y() > 0)) continue;  // the side of w
-    // Arc length ∫ |X'(θ)| dθ over the span, by Gauss–Legendre; V is a rotation, so
-    // |X'(θ)|² = a² sin²θ + b² cos²θ, and θ = θ_mid ± δ_i by the angle-addition formulas.
-    double arc = 0;
-    const double sm = std::sin(mid_th), cm = std::cos(mid_th), a2 = axes[0] * axes[0], b2 = axes[1] * axes[1];
-    for (int i = 0; i < 6; ++i) {
-      const double dl = kGlX[i] * span / 2, sd = std::sin(dl), cd = std::cos(dl);
-      for (const double sgn : {-1.0, 1.0}) {
-        const double st = sm * cd + sgn * cm * sd, ct = cm * cd - sgn * sm * sd;
-        arc += kGlW[i] * std::sqrt(a2 * st * st + b2 * ct * ct);
-      }
-    }
-    arc *= span / 2;
-    const Eigen::Vector2d T1 = point(t1), T2 = point(t2);
-    const double len = T1.norm() + arc + (Eigen::Vector2d(L12, 0) - T2).norm();
-    if (len < out.length) {
-      out.length = len;
-      out.arc = arc;
-      out.r1 = p1 + T1.x() * u + T1.y() * w;
-      out.r2 = p1 + T2.x() * u + T2.y() * w;
-      out.mid = p1 + m.x() * u + m.y() * w;
-      out.valid = true;
-    }
-  }
-  return out;
-}
-
-}  // namespace
-
 WrapSolution WrapOverEllipsoid(const Eigen::Vector3d& p1, const Eigen::Vector3d& p2, const Eigen::Vector3d& semi, int axis, int sign, WrapHint* hint,
                                bool local) {
   WrapSolution w;
@@ -294,27 +215,26 @@ WrapSolution WrapOverEllipsoid(const Eigen::Vector3d& p1, const Eigen::Vector3d&
 
 WrapSolution WrapOverTorus(const Eigen::Vector3d& p1, const Eigen::Vector3d& p2, double inner, double outer, int axis, int sign, bool single_wrap,
                            PathConvention convention) {
-  // The point of the torus's centre circle (radius `outer`, z = 0) nearest the line p1p2,
-  // searched downhill from each end point along the line (the distance has several minima),
-  // the constrained side preferred; then the segment wraps, on the side facing the hole, over
-  // the tube (radius `inner`) taken as a cylinder tangent to the circle at that point.
+  // The point of the line p1p2 nearest the torus's centre circle (radius `outer`, z = 0),
+  // searched from each end point (the distance has several minima), the constrained side
+  // preferred; then the segment wraps, on the side facing the hole, over the tube (radius
+  // `inner`) taken as a cylinder tangent to the circle at the point of the circle beside it.
+  // OpenSim's conventions take the point where OpenSim's own search stops instead
+  // (internal/opensim_torus_point.hpp): a different point, and the lengths users compare with.
   const Eigen::Vector3d dir = p2 - p1;
   const double L = dir.norm();
   if (!(L > 0)) return WrapSolution{};
   const Eigen::Vector3d n = dir / L;
-  auto dist2 = [&](double u, const Eigen::Vector3d& from, const Eigen::Vector3d& dn) {
-    const Eigen::Vector3d x = from + u * dn;
-    return x.squaredNorm() + outer * outer - 2 * outer * x.head<2>().norm();
-  };
+  auto dist2 = [&](const Eigen::Vector3d& x) { return x.squaredNorm() + outer * outer - 2 * outer * x.head<2>().norm(); };
   auto downhill = [&](const Eigen::Vector3d& from, const Eigen::Vector3d& dn) {
-    double u = 0, step = 0.05 * L, f = dist2(0, from, dn);
+    double u = 0, step = 0.05 * L, f = dist2(from);
     // After a move the neighbour behind is the point just left, whose value is known: only the
     // one ahead is evaluated (the same decisions as evaluating both, half the work).
     int moved = 0;  // +1 / −1 after a move by +step / −step at the current step size, else 0
     double f_behind = f;
     for (int it = 0; it < 200 && step > 1e-9 * L; ++it) {
-      const double fp = moved < 0 ? f_behind : dist2(u + step, from, dn);
-      const double fm = moved > 0 ? f_behind : dist2(u - step, from, dn);
+      const double fp = moved < 0 ? f_behind : dist2(from + (u + step) * dn);
+      const double fm = moved > 0 ? f_behind : dist2(from + (u - step) * dn);
       if (fp < f && fp <= fm) {
         f_behind = f;
         u += step;
@@ -330,10 +250,12 @@ WrapSolution WrapOverTorus(const Eigen::Vector3d& p1, const Eigen::Vector3d& p2,
         moved = 0;
       }
     }
-    return std::make_pair(Eigen::Vector3d(from + u * dn), f);
+    return Eigen::Vector3d(from + u * dn);
   };
-  const auto [a1, f1] = downhill(p1, n);
-  const auto [a2, f2] = downhill(p2, -n);
+  const bool as_opensim = convention != PathConvention::kShortest;
+  const Eigen::Vector3d a1 = as_opensim ? internal::OpenSimTorusSearchPoint(p1, p2, outer) : downhill(p1, n);
+  const Eigen::Vector3d a2 = as_opensim ? internal::OpenSimTorusSearchPoint(p2, p1, outer) : downhill(p2, -n);
+  const double f1 = dist2(a1), f2 = dist2(a2);
   const Eigen::Vector3d* best = f1 < f2 ? &a1 : &a2;
   if (sign != 0) {
     const bool ok1 = internal::SignOf(a1[axis]) == sign, ok2 = internal::SignOf(a2[axis]) == sign;
@@ -351,7 +273,7 @@ WrapSolution WrapOverTorus(const Eigen::Vector3d& p1, const Eigen::Vector3d& p2,
   R << ex.transpose(), ey.transpose(), ez.transpose();  // torus → cylinder
   // The tube wraps like a cylinder constrained to its hole side; OpenSim's own cylinder rule
   // (tangency solved when the path has other wraps) unless PathConvention::kShortest.
-  WrapSolution s = convention != PathConvention::kShortest ? WrapOverCylinderAsOpenSim(R * (p1 - c), R * (p2 - c), inner, 10.0, 0, +1, !single_wrap)
+  WrapSolution s = as_opensim ? WrapOverCylinderAsOpenSim(R * (p1 - c), R * (p2 - c), inner, 10000.0, 0, +1, !single_wrap)
                                                           : WrapOverCylinder(R * (p1 - c), R * (p2 - c), inner, 10.0, 0, +1);
   if (s.status != WrapStatus::kMandatory && s.status != WrapStatus::kWrapped) return WrapSolution{};
   s.r1 = R.transpose() * s.r1 + c;
@@ -361,7 +283,7 @@ WrapSolution WrapOverTorus(const Eigen::Vector3d& p1, const Eigen::Vector3d& p2,
 }
 
 WrapSolution WrapOver(const WrapObject& o, const Eigen::Vector3d& p1, const Eigen::Vector3d& p2, WrapHint* hint, bool local, bool single_wrap,
-                      PathConvention convention) {
+                      PathConvention convention, bool undefined_as_shortest) {
   int axis, sign;
   ParseQuadrant(o.quadrant, axis, sign);
   switch (o.shape) {
@@ -371,6 +293,7 @@ WrapSolution WrapOver(const WrapObject& o, const Eigen::Vector3d& p1, const Eige
       if (convention != PathConvention::kShortest) return WrapOverCylinderAsOpenSim(p1, p2, o.radius, o.length, axis, sign, !single_wrap);
       return WrapOverCylinder(p1, p2, o.radius, o.length, axis, sign);
     case WrapShape::kEllipsoid:
+      if (convention != PathConvention::kShortest) return WrapOverEllipsoidAsOpenSim(p1, p2, o.dimensions, axis, sign, undefined_as_shortest);
       return WrapOverEllipsoid(p1, p2, o.dimensions, axis, sign, hint, local);
     case WrapShape::kTorus:
       return WrapOverTorus(p1, p2, o.inner_radius, o.outer_radius, axis, sign, single_wrap, convention);

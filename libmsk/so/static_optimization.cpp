@@ -74,9 +74,9 @@ void StaticOptimizer::Solve(const Eigen::Ref<const Eigen::VectorXd>& q, const Ei
   const bool opensim = options_.objective == SoObjective::kOpenSim;
   const bool flv = options_.force_model == SoForceModel::kForceLengthVelocity;
   speed_.noalias() = -R_ * u(independent_);  // MTU lengthening speeds, dL/dt = −Σ_j r_j u_j
-  // OpenSim applies path tension without some moving-point terms (path/opensim_moment_arm.hpp);
-  // its objective balances the torques the way it does.
-  if (opensim && options_.opensim_moment_arms) AddOpenSimMovingPointOmission(force_paths_, paths_, q, independent_, paths_ws_, R_);
+  // OpenSim applies path tension with its contact points held in their bodies, which is not
+  // −dL/dq (path/opensim_moment_arm.hpp); its objective balances the torques the way it does.
+  if (opensim && options_.opensim_moment_arms) CalcOpenSimAppliedMomentArms(model_, paths_, q, independent_, lengths_ws_, R_);
   for (int i = 0; i < nm; ++i) {
     const double v = speed_[i];
     const MuscleForceLaw& law = laws_[static_cast<size_t>(i)];

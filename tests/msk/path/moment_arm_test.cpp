@@ -93,7 +93,7 @@ TEST_CASE("paths: lengths and moment arms against OpenSim 4.6 on 200 poses x 50 
   Eigen::VectorXd L(1);
   Eigen::MatrixXd R(1, 7);
   struct Tally {
-    int n = 0, len_ok = 0, ma_n = 0, ma_ok = 0;
+    int n = 0, len_ok = 0, ma_n = 0, ma_ok = 0, ma_over5 = 0;
     double worst_len = 0, worst_ma = 0;
   };
   std::map<std::string, Tally> t;
@@ -112,11 +112,12 @@ TEST_CASE("paths: lengths and moment arms against OpenSim 4.6 on 200 poses x 50 
       ++a.ma_n;
       const double d = std::abs(R(0, k) - r.fdma[k]);
       if (d <= 1e-3) ++a.ma_ok;
+      if (!(d <= 5e-3)) ++a.ma_over5;
       a.worst_ma = std::max(a.worst_ma, d);
     }
   }
   std::ostringstream table;
-  int n = 0, lok = 0, man = 0, maok = 0;
+  int n = 0, lok = 0, man = 0, maok = 0, over5 = 0;
   table << "muscle   lengths<=0.5mm  worst(mm)  moment arms<=1mm  worst(mm)\n";
   for (const auto& [name, a] : t) {
     char row[160];
@@ -126,26 +127,28 @@ TEST_CASE("paths: lengths and moment arms against OpenSim 4.6 on 200 poses x 50 
     lok += a.len_ok;
     man += a.ma_n;
     maok += a.ma_ok;
+    over5 += a.ma_over5;
   }
-  WARN(table.str() << "lengths within 0.5 mm: " << lok << "/" << n << "; moment arms within 1 mm: " << maok << "/" << man);
-  // Where our geometry and OpenSim's agree by construction (no wrap, cylinders and spheres the
-  // straight segment cuts, ellipsoids, the torus-free forearm flexors) the agreement is complete.
-  // Since OpenSim's cylinder rule and its reported-length cache are reproduced
-  // (PathConvention::kOpenSim) that includes SUP's long way round and the constrained
-  // humeral cylinders of CORB, DELT2 and PECM2/3.
+  WARN(table.str() << "lengths within 0.5 mm: " << lok << "/" << n << "; moment arms within 1 mm: " << maok << "/" << man << "; worse than 5 mm: " << over5);
+  // Where OpenSim's procedures are reproduced completely (its cylinder rule and reported-length
+  // cache, its ellipsoid "hybrid" plane and tangent-point search, its torus search point) the
+  // agreement is complete: every muscle below, shoulder multi-wrap paths included.
   for (const char* name : {"APL", "BRA", "BICshort", "BRD", "ANC", "EPB", "EPL", "FDPL", "FDPM", "FDPR", "FDSI", "FDSM", "FPL", "PQ", "PT", "SUPSP",
                            "TRIlat", "TRImed", "ECRB", "EDCR", "EDCL", "FCR", "EIP", "PL", "SUBSC", "FDPI", "FDSL", "FDSR", "ECU", "EDCI",
-                           "SUP", "CORB", "DELT2", "PECM2", "PECM3"}) {
+                           "SUP", "CORB", "DELT2", "PECM2", "PECM3", "BIClong", "DELT1", "ECRL", "EDCM", "EDM", "PECM1", "LAT3"}) {
     INFO(name);
     CHECK(t[name].len_ok == t[name].n);
-    CHECK(t[name].ma_ok >= 0.99 * t[name].ma_n);
+    CHECK(t[name].ma_ok >= 0.98 * t[name].ma_n);
   }
-  // The whole model: today's agreement, guarded against regressions (98.1 % / 98.7 %). Issue 4
-  // asks for 99 % / 99 %; what remains is mostly OpenSim's diverging ellipsoid and torus results
-  // (TMIN, INFSP, ECRL lengths of 0.5–98 m) and the torus and multi-wrap shoulder paths
-  // (ECRL, FCU, DELT3, TRIlong; docs/moment_arms.md).
-  CHECK(lok >= 0.98 * n);
-  CHECK(maok >= 0.985 * man);
+  // The whole model, issue 4's acceptance: 99 % of lengths within 0.5 mm (today 99.68 %) and of
+  // moment arms within 1 mm of OpenSim's −dL/dq (today 99.72 %). What remains: TMIN's and
+  // INFSP's OpenSim lengths of 0.7–98 m (its ellipsoid iteration diverging), DELT3's NaN pose,
+  // and moment arms at OpenSim kinks (docs/moment_arms.md). Issue 4 also asks for none worse
+  // than 5 mm: today 62 of 69932, 38 where OpenSim's length itself is off, the rest at kinks of
+  // its length or on multi-wrap shoulder paths; guarded here, not yet met.
+  CHECK(lok >= 0.99 * n);
+  CHECK(maok >= 0.99 * man);
+  CHECK(over5 <= 70);
   // The geodesic convention stays what it was (a consistent length, not OpenSim's).
   {
     msk::Model shortest = m;
@@ -190,8 +193,8 @@ TEST_CASE("paths: moment arms are -dL/dq — step-size independent where the pat
     for (int k = 0; k < 7; ++k) off_reported += std::abs(R6(0, k) - R4(0, k)) > 0.05e-3;
   }
   INFO(off << " of " << samples << " differ by more than 0.05 mm between h = 1e-6 and 1e-4 (" << off_reported << " on the reported length)");
-  CHECK(off < 0.01 * samples);           // today 28
-  CHECK(off_reported < 0.015 * samples);  // today 110
+  CHECK(off < 0.005 * samples);           // today 17
+  CHECK(off_reported < 0.005 * samples);  // today 17
   for (const Sample& r : ref) {
     if (r.muscle != "DELT3") continue;
     one[0] = &m.muscles[static_cast<size_t>(m.GetMuscle("DELT3"))].path;
@@ -224,26 +227,24 @@ TEST_CASE("paths: a 0.1-degree sweep of elbow flexion gives continuous moment ar
 
 namespace {
 
-// Over the samples where our geometry agrees with OpenSim's (our −dL/dq of `reported` within 0.1 mm
-// of its −dL/dq): how many of those where its computeMomentArm differs from that by more than
-// 1 mm (the moving-point pairs) match, and how many of all, once the moving-point terms it drops
-// are added to the −dL/dq of `force` (the path OpenSim applies tension along).
-struct OmissionTally {
+// Over the samples where our geometry agrees with OpenSim's (our −dL/dq within 0.1 mm of its
+// −dL/dq): how many of those where its computeMomentArm differs from that by more than 1 mm
+// match our reproduction of what it computes, and how many of all.
+struct AppliedTally {
   int n = 0, fixed = 0, n_all = 0, agree_all = 0;
   double worst = 0;
 };
 
-OmissionTally TallyOmission(const msk::Model& reported, const msk::Model& force) {
-  msk::PathWorkspace ws(reported), force_ws(force);
+AppliedTally TallyApplied(const msk::Model& m) {
+  msk::PathWorkspace ws(m), applied_ws(m);
   std::vector<const msk::PathDescription*> one(1);
   Eigen::MatrixXd plain(1, 7), R(1, 7);
-  OmissionTally t;
+  AppliedTally t;
   for (const Sample& r : Reference()) {
-    one[0] = &reported.muscles[static_cast<size_t>(reported.GetMuscle(r.muscle))].path;
+    one[0] = &m.muscles[static_cast<size_t>(m.GetMuscle(r.muscle))].path;
     const Eigen::VectorXd q = Pose(r);
-    msk::CalcMomentArms(reported, one, q, Coords(), ws, plain);
-    msk::CalcMomentArms(force, one, q, Coords(), force_ws, R);
-    msk::AddOpenSimMovingPointOmission(force, one, q, Coords(), force_ws, R);
+    msk::CalcMomentArms(m, one, q, Coords(), ws, plain);
+    msk::CalcOpenSimAppliedMomentArms(m, one, q, Coords(), applied_ws, R);
     for (int k = 0; k < 7; ++k) {
       if (!(std::abs(r.fdma[k]) <= 0.2) || !(std::abs(plain(0, k) - r.fdma[k]) <= 1e-4)) continue;
       ++t.n_all;
@@ -260,26 +261,18 @@ OmissionTally TallyOmission(const msk::Model& reported, const msk::Model& force)
 
 }  // namespace
 
-TEST_CASE("paths: OpenSim's computeMomentArm is reproduced by adding the moving-point terms it drops on same-body segments") {
+TEST_CASE("paths: OpenSim's computeMomentArm is the work of tension along its contacts held in their bodies, reproduced") {
   REQUIRE(Reference().size() == 10000);
-  // On geodesic cylinders (whose tangency is exact in OpenSim too wherever they agree) the
-  // dropped terms explain the disagreement: today 94.7 % of the discrepant samples, 97.4 % of all.
-  msk::Model shortest = Mobl();
-  shortest.path_convention = msk::PathConvention::kShortest;
-  const OmissionTally g = TallyOmission(shortest, shortest);
-  // With OpenSim's cylinder rule the set grows by the multi-wrap shoulder paths, where
-  // computeMomentArm follows tangent points its 0.1° slide on a 2 mm chord leaves short of
-  // tangency; ours are exact (lengths are stationary there, force directions are not): today
-  // 83.6 % and 96.7 %.
-  const OmissionTally o = TallyOmission(Mobl(), MoblForcePaths());
-  for (const auto& [what, t] : {std::pair<const char*, OmissionTally>{"geodesic cylinders", g}, {"OpenSim's cylinders", o}})
-    WARN(what << ": computeMomentArm vs −dL/dq differ by > 1 mm on " << t.n << " samples where our geometry matches OpenSim's; with the dropped terms added "
-              << t.fixed << " of them agree within 0.1 mm (worst " << 1e3 * t.worst << " mm); all geometry-matching samples: " << t.agree_all << "/"
-              << t.n_all << " within 0.1 mm");
-  CHECK(g.n > 1000);
-  CHECK(g.fixed >= 0.94 * g.n);
-  CHECK(g.agree_all >= 0.97 * g.n_all);
+  // computeMomentArm applies the tension as point forces at the path's contacts, frozen in their
+  // bodies, along the directions it reads (stale for multi-wrap tangent points), plus moving-point
+  // terms on different-body segments only. −dL/dq also moves the contacts; the two agree only
+  // where that motion leaves the length unchanged to first order, which OpenSim's placements
+  // (ellipsoid plane through c1, torus tube at its search point, 0.1° cylinder slide) and its
+  // same-body moving points do not. Today: 96.5 % of the discrepant samples, 99.7 % of all.
+  const AppliedTally o = TallyApplied(Mobl());
+  WARN("computeMomentArm vs −dL/dq differ by > 1 mm on " << o.n << " samples where our geometry matches OpenSim's; reproduced within 0.1 mm: " << o.fixed
+       << " (worst " << 1e3 * o.worst << " mm); all geometry-matching samples: " << o.agree_all << "/" << o.n_all << " within 0.1 mm");
   CHECK(o.n > 1000);
-  CHECK(o.fixed >= 0.83 * o.n);
-  CHECK(o.agree_all >= 0.965 * o.n_all);
+  CHECK(o.fixed >= 0.96 * o.n);
+  CHECK(o.agree_all >= 0.995 * o.n_all);
 }

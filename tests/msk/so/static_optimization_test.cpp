@@ -164,10 +164,9 @@ TEST_CASE("so: MoBL-ARMS with OpenSim's objective against OpenSim 4.6 (thorax we
     CHECK(f.converged);
     CHECK(f.residual < 1e-6);
   }
-  // Issue 7 asks for 0.02 at every frame; the moment arms still differ from OpenSim's
-  // force-based ones where its multi-wrap tangent points stop short of tangency and at the
-  // ECRL/EDCM torus jumps (docs/moment_arms.md). Today: 96.9 % of (frame, muscle) samples with
-  // OpenSim's moment arms (95.6 % before OpenSim's cylinder rule was reproduced), 94.7 % with −dL/dq.
+  // Issue 7 asks for 0.02 at every frame. With OpenSim's applied moment arms (contacts frozen,
+  // docs/moment_arms.md) today 97.0 % of (frame, muscle) samples, 94.9 % with −dL/dq; the rest
+  // are shoulder muscles (INFSP, DELT1–2, SUPSP).
   CHECK(within >= 0.965 * total);
   CHECK(within > within_consistent);
 }

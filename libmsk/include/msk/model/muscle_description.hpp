@@ -19,16 +19,18 @@ const char* to_string(WrapShape shape);
 
 /// How paths over wrap surfaces are placed and their lengths summed (docs/moment_arms.md).
 /// - kOpenSim (default): the lengths OpenSim 4.6 reports (GeometryPath::getLength, MuscleAnalysis).
-///   Cylinders and torus tubes are placed by its apex-plane rule with its long-way turn (the
-///   tangency of multi-wrap paths solved exactly rather than by its 0.1° slide), and the path
-///   length is summed from the tangent-point locations as first read in the realization:
-///   OpenSim caches a point's ground location at its first read and does not refresh it when a
-///   later pass of the multi-wrap iteration moves the point, so its reported length is not
-///   always the length of its own final path.
-/// - kOpenSimPath: the same path, its true length — what OpenSim's path forces act along (its
-///   StaticOptimization and computeMomentArm use this geometry).
-/// - kShortest: every segment over a cylinder the helical geodesic of the allowed side; the
-///   consistent geometric length, centimetres from OpenSim's where its cylinder goes the long way.
+///   Each surface is wrapped by OpenSim's own rule, none of which is the shortest path:
+///   cylinders by its apex-plane rule with its long-way turn (the tangency of multi-wrap paths
+///   solved exactly rather than by its 0.1° slide), torus tubes at the point its search stops,
+///   ellipsoids in the plane through its "hybrid" surface point with its tangent-point search
+///   and surface polyline. The length is summed from the tangent-point locations as first read
+///   in the realization: OpenSim caches a point's ground location at its first read and does not
+///   refresh it when a later pass of the multi-wrap iteration moves the point, so its reported
+///   length is not always the length of its own final path.
+/// - kOpenSimPath: the same path, its true length.
+/// - kShortest: every segment over a surface the geodesic of the allowed side (helices on
+///   cylinders, the shortest plane section on ellipsoids, the true closest tube point on a
+///   torus); the consistent geometric length, centimetres from OpenSim's where its rules differ.
 enum class PathConvention { kOpenSim, kOpenSimPath, kShortest };
 /// The convention of the path the muscle forces act along: a reported OpenSim length's own path.
 inline PathConvention ForcePathConvention(PathConvention c) { return c == PathConvention::kOpenSim ? PathConvention::kOpenSimPath : c; }

@@ -24,6 +24,9 @@ struct PathNode {
   int wrap = -1;            ///< index into PathDescription::wraps for tangent points
   double surface_length = 0;  ///< on the second tangent point: length over the surface from the first
   bool second = false;        ///< the second tangent point of its wrap
+  /// Where OpenSim reads the point in ground (PathConvention::kOpenSim: a tangent point keeps the
+  /// location of its first read in the wrapping iteration; otherwise p_G).
+  Eigen::Vector3d p_G_read{0, 0, 0};
 };
 
 /// Nodes of the path at pose q after CalcBodyPoses(q) into ws. `nodes` is reused (cleared).

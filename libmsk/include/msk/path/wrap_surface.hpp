@@ -46,9 +46,18 @@ WrapSolution WrapOverTorus(const Eigen::Vector3d& p1, const Eigen::Vector3d& p2,
 WrapSolution WrapOverCylinderAsOpenSim(const Eigen::Vector3d& p1, const Eigen::Vector3d& p2, double radius, double length, int axis, int sign,
                                        bool adjust_tangency);
 
+/// An ellipsoid wrap as OpenSim 4.6 places it: round the section by the plane through p1, p2
+/// and the surface point its "hybrid" rule picks from the chord p1p2 cuts through the ellipsoid
+/// (not the shortest plane), measured along the arc OpenSim measures. Where OpenSim's measure is
+/// undefined (it returns NaN) the surface length is NaN, or with `undefined_as_shortest` the
+/// shortest wrap (WrapOverEllipsoid) is returned instead.
+WrapSolution WrapOverEllipsoidAsOpenSim(const Eigen::Vector3d& p1, const Eigen::Vector3d& p2, const Eigen::Vector3d& semi_axes, int axis, int sign,
+                                        bool undefined_as_shortest = false);
+
 /// Dispatch on the object's shape (points in the object's frame). `single_wrap`: the path has
-/// no other wrap (OpenSim then skips the cylinder's tangency iterations).
+/// no other wrap (OpenSim then skips the cylinder's tangency iterations). `undefined_as_shortest`:
+/// see WrapOverEllipsoidAsOpenSim.
 WrapSolution WrapOver(const WrapObject& object, const Eigen::Vector3d& p1, const Eigen::Vector3d& p2, WrapHint* hint = nullptr, bool local = false,
-                      bool single_wrap = false, PathConvention convention = PathConvention::kOpenSim);
+                      bool single_wrap = false, PathConvention convention = PathConvention::kOpenSim, bool undefined_as_shortest = false);
 
 }  // namespace msk

@@ -1,0 +1,334 @@
+// An ellipsoid wrap placed the way OpenSim 4.6 places it (its WrapEllipsoid "hybrid" method,
+// re-derived from its documented procedure and checked against its lengths; docs/moment_arms.md).
+// OpenSim does not search for the shortest path: it takes the plane through both end points and
+// one surface point c1, found from the chord the straight segment cuts through the ellipsoid —
+// the surface point nearest the chord's crossing of the coordinate plane most nearly
+// perpendicular to the segment ("Frans" technique), or the averaged direction from the chord's
+// points to their nearest surface points ("fan"), blended between the two by how closely the
+// segment follows an axis. The path then goes round that plane's section ellipse on c1's side,
+// unless the arc OpenSim measures (the one under 180° seen from where the plane meets the axis
+// most nearly normal to it) is the other one. Not the shortest path, but the length OpenSim
+// reports, which is what users compare with.
+
+#include <Eigen/LU>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "msk/path/wrap_surface.hpp"
+#include "path/internal/cylinder_contact.hpp"
+
+namespace msk {
+namespace {
+
+constexpr double kBlendMin = 0.7073;       // |cos| of the segment with its nearest axis: below, fan only
+constexpr double kBlendMax = 0.9;          // above, Frans only
+constexpr double kBoundaryBlend = 0.3;     // Frans faded out where its chord point nears a chord end
+constexpr int kFanSamples = 300;           // the chord split in 300; its interior points 1 … 298 are used
+constexpr double kSegment = 0.001;         // OpenSim's surface polyline step (m)
+
+// The point of the ellipse or ellipsoid Σ (x_i/a_i)² = 1 (dimension n = 2 or 3) nearest y:
+// x_i = a_i² y_i / (t + a_i²) with t the root of F(t) = Σ (a_i y_i / (t + a_i²))² − 1 above
+// −min a_i² (Eberly, "Distance from a point to an ellipse, an ellipsoid…"), by Newton's method
+// kept inside a bracket. A zero component along the smallest axis whose root would lie past that
+// axis's pole puts the point on the positive side of that axis, as OpenSim's Graphics Gems code does.
+template <int n>
+Eigen::Matrix<double, n, 1> NearestOnEllipsoid(const Eigen::Matrix<double, n, 1>& a, const Eigen::Matrix<double, n, 1>& y) {
+  const Eigen::Matrix<double, n, 1> a2 = a.cwiseProduct(a);
+  auto F = [&](double t, double& dF) {
+    double f = -1;
+    dF = 0;
+    for (int i = 0; i < n; ++i) {
+      const double r = a[i] * y[i] / (t + a2[i]);
+      f += r * r;
+      dF -= 2 * r * r / (t + a2[i]);
+    }
+    return f;
+  };
+  int kmin = 0;
+  for (int i = 1; i < n; ++i)
+    if (a2[i] < a2[kmin]) kmin = i;
+  double lo = -a2[kmin];
+  double dF;
+  if (y[kmin] == 0) {
+    // F has no pole at −a_kmin²: if it is already ≤ 0 there, the nearest point leaves the plane y_kmin = 0.
+    if (F(lo, dF) <= 0) {
+      Eigen::Matrix<double, n, 1> x;
+      double s = 0;
+      for (int i = 0; i < n; ++i) {
+        x[i] = i == kmin ? 0 : a2[i] * y[i] / (lo + a2[i]);
+        if (i != kmin) s += (x[i] / a[i]) * (x[i] / a[i]);
+      }
+      x[kmin] = a[kmin] * std::sqrt(std::max(0.0, 1 - s));
+      return x;
+    }
+  }
+  double hi = F(0, dF) < 0 ? 0 : a.maxCoeff() * y.norm();
+  double t = hi;
+  for (int it = 0; it < 100; ++it) {
+    const double f = F(t, dF);
+    if (f > 0) lo = t; else hi = t;
+    if (std::abs(f) < 1e-14 || hi - lo <= 1e-15 * std::max(1.0, std::abs(t))) break;
+    double next = t - f / dF;
+    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+    t = next;
+  }
+  Eigen::Matrix<double, n, 1> x;
+  for (int i = 0; i < n; ++i) x[i] = a2[i] * y[i] / (t + a2[i]);
+  return x;
+}
+
+Eigen::Vector3d NearestOnEllipsoid3(const Eigen::Vector3d& a, const Eigen::Vector3d& y) { return NearestOnEllipsoid<3>(a, y); }
+
+// Nearest point within the coordinate plane x_k = 0 (OpenSim's special case for Frans' chord points).
+Eigen::Vector3d NearestInPlane(const Eigen::Vector3d& a, const Eigen::Vector3d& y, int k) {
+  const int i = (k + 1) % 3, j = (k + 2) % 3;
+  const Eigen::Vector2d x = NearestOnEllipsoid<2>(Eigen::Vector2d(a[i], a[j]), Eigen::Vector2d(y[i], y[j]));
+  Eigen::Vector3d out;
+  out[k] = y[k];
+  out[i] = x[0];
+  out[j] = x[1];
+  return out;
+}
+
+
+// OpenSim's fan sum Σ v(i/300), i = 1 … 298, of the unit vectors v(τ) from the chord point
+// r1 + τ·chord to its nearest surface point. v is smooth except where the chord crosses the plane
+// of the smallest axis (the ellipsoid's medial disk, where the nearest point jumps to the other
+// side), so the sum is 300 × the integral of v over the samples' cells, [0.5, 298.5]/300, split at
+// that crossing τ*, plus the part of a cell the jump moves from one side to the other:
+// (n_left + ½ − 300 τ*)·(v(τ*⁻) − v(τ*⁺)). Adaptive Gauss–Legendre on each piece: the same
+// direction as the 298 evaluations to ~1e-9 for a tenth of the work.
+const double kGl5X[5] = {-0.9061798459386640, -0.5384693101056831, 0.0, 0.5384693101056831, 0.9061798459386640};
+const double kGl5W[5] = {0.2369268850561891, 0.4786286704993665, 0.5688888888888889, 0.4786286704993665, 0.2369268850561891};
+
+struct Fan {
+  const Eigen::Vector3d& semi;
+  const Eigen::Vector3d& r1;
+  const Eigen::Vector3d& chord;
+  Eigen::Vector3d V(double tau) const {
+    const Eigen::Vector3d s = r1 + tau * chord;
+    return (NearestOnEllipsoid3(semi, s) - s).normalized();
+  }
+  Eigen::Vector3d Rule(double a, double b) const {
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    for (int i = 0; i < 5; ++i) sum += kGl5W[i] * V(0.5 * (a + b) + 0.5 * (b - a) * kGl5X[i]);
+    return 0.5 * (b - a) * sum;
+  }
+  Eigen::Vector3d Adaptive(double a, double b, const Eigen::Vector3d& whole, int depth) const {
+    const double m = 0.5 * (a + b);
+    const Eigen::Vector3d left = Rule(a, m), right = Rule(m, b);
+    if (depth == 0 || (left + right - whole).norm() <= 1e-10) return left + right;
+    return Adaptive(a, m, left, depth - 1) + Adaptive(m, b, right, depth - 1);
+  }
+  Eigen::Vector3d Integral(double a, double b) const { return b > a ? Adaptive(a, b, Rule(a, b), 8) : Eigen::Vector3d::Zero(); }
+};
+
+Eigen::Vector3d FanSum(const Eigen::Vector3d& semi, const Eigen::Vector3d& r1, const Eigen::Vector3d& chord) {
+  const Fan fan{semi, r1, chord};
+  const double n = kFanSamples, lo = 0.5 / n, hi = (n - 1.5) / n;
+  int k = 0;
+  for (int i = 1; i < 3; ++i)
+    if (semi[i] < semi[k]) k = i;
+  const double cross = chord[k] != 0 ? -r1[k] / chord[k] : -1;
+  if (!(cross > lo && cross < hi)) return n * fan.Integral(lo, hi);
+  const double n_left = std::ceil(n * cross) - 1;  // samples i with i/300 < τ*
+  const double eps = 1e-12;
+  return n * (fan.Integral(lo, cross) + fan.Integral(cross, hi)) + (n_left + 0.5 - n * cross) * (fan.V(cross - eps) - fan.V(cross + eps));
+}
+
+
+// The tangent point from p on the section of the ellipsoid (semi-axes a, centre 0) by the plane
+// n·x + n4 = 0, sought from `r` as OpenSim seeks it: four residuals (in the plane, on the
+// surface, and the tangent plane at r through p, with the tangent plane's offset d as a fourth
+// unknown), reduced by a Levenberg–Marquardt step, damped by α ×4 until the sum of squares falls
+// and then stretched ×2 while it keeps falling, until it is below 1e-8 or after 50 steps. It
+// converges to whichever of the two tangent points the start leads to. Normalized coordinates.
+void TangentPointAsOpenSim(double pe, Eigen::Vector3d& r, const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& n, double n4) {
+  if (std::abs(pe) < 1e-4) {  // p on the surface
+    r = p;
+    return;
+  }
+  const Eigen::Vector3d a2 = a.cwiseProduct(a);
+  double d = -2 * r.cwiseQuotient(a2).dot(r);
+  auto residuals = [&]() {
+    const Eigen::Vector3d nr = 2 * r.cwiseQuotient(a2);
+    return Eigen::Vector4d(n.dot(r) + n4, r.cwiseQuotient(a).squaredNorm() - 1, nr.dot(r) + d, nr.dot(p) + d);
+  };
+  Eigen::Vector4d e = residuals();
+  double ssq = e.squaredNorm(), ssqo = ssq, alpha = 0.01;
+  for (int it = 0; ssq > 1e-8 && it < 50; ++it) {
+    Eigen::Matrix4d Jt;  // row k: the residuals' derivatives by unknown k (x, y, z, d)
+    for (int k = 0; k < 3; ++k) Jt.row(k) << n[k], 2 * r[k] / a2[k], 4 * r[k] / a2[k], 2 * p[k] / a2[k];
+    Jt.row(3) << 0, 0, 1, 1;
+    const double pcos = (p - r).normalized().dot(p.normalized());
+    const double damp = pcos > 0.1 ? 1 - std::pow(pcos, 100) : 1;
+    const Eigen::Vector4d v = -Jt * e;
+    Eigen::Matrix4d H = Jt * Jt.transpose();
+    const Eigen::Vector4d diag = H.diagonal();
+    Eigen::Vector4d step = Eigen::Vector4d::Zero();
+    // Damped steps, each added to the last, until the sum of squares falls.
+    for (int k = 0; ssq >= ssqo && k < 1000; ++k) {
+      for (int i = 0; i < 4; ++i) H(i, i) = diag[i] * (1 + alpha);
+      step = damp * H.inverse() * v / 16.0;
+      r += step.head<3>();
+      d += step[3];
+      e = residuals();
+      ssqo = ssq;
+      ssq = e.squaredNorm();
+      alpha *= 4;
+    }
+    alpha /= 8;
+    // Then the same step, doubled, while the sum keeps falling; the last (rising) one taken back.
+    double fakt = 0.5;
+    for (int k = 0; ssq <= ssqo && k < 1000; ++k) {
+      fakt *= 2;
+      r += fakt * step.head<3>();
+      d += fakt * step[3];
+      e = residuals();
+      ssqo = ssq;
+      ssq = e.squaredNorm();
+    }
+    r -= fakt * step.head<3>();
+    d -= fakt * step[3];
+    e = residuals();
+    ssq = ssqo = e.squaredNorm();
+  }
+}
+
+// OpenSim's surface path from r1 to r2 in the plane n·x + n4 = 0: the angle between them seen
+// from a0, where the plane meets the coordinate axis most nearly along n, split into steps of
+// about 1 mm of chord (at most 499), each ray from a0 met with the surface, and the polyline
+// summed — under 180° (the short way seen from a0), or with `far` the rest of the turn. Returns
+// the length and, in w1 / w2, the polyline's second and second-to-last points (r1 / r2 when the
+// chord is under 2 mm and there are none). Normalized coordinates; `unit` is 1 mm in them.
+double SurfacePathAsOpenSim(const Eigen::Vector3d& r1, const Eigen::Vector3d& r2, const Eigen::Vector3d& a, const Eigen::Vector3d& n, double n4,
+                            double unit, bool far, Eigen::Vector3d& w1, Eigen::Vector3d& w2, int& points) {
+  const double chord = (r2 - r1).norm();
+  w1 = r2;
+  w2 = r1;
+  points = 2;
+  if (chord < unit) return chord;
+  const int segments = std::min(static_cast<int>(chord / unit), 499);
+  int k = 0;
+  for (int i = 1; i < 3; ++i)
+    if (std::abs(n[i]) > std::abs(n[k])) k = i;
+  Eigen::Vector3d a0 = Eigen::Vector3d::Zero();
+  a0[k] = -n4 / n[k];
+  const Eigen::Vector3d e1 = (r1 - a0).normalized(), e2 = (r2 - a0).normalized();
+  const double phi0 = std::acos(std::clamp(e1.dot(e2), -1.0, 1.0));
+  const double dphi = far ? -(2 * M_PI - phi0) / segments : phi0 / segments;
+  const Eigen::Vector3d ez = e1.cross(e2).normalized(), ey = ez.cross(e1);
+  const Eigen::Vector3d f2 = a0.cwiseQuotient(a);
+  const double cc = f2.squaredNorm() - 1;
+  double length = 0;
+  Eigen::Vector3d prev = r1;
+  for (int i = 1; i < segments; ++i) {
+    const Eigen::Vector3d ray = std::cos(i * dphi) * e1 + std::sin(i * dphi) * ey;
+    const Eigen::Vector3d f1 = ray.cwiseQuotient(a);
+    const double aa = f1.squaredNorm(), bb = 2 * f1.dot(f2);
+    const double disc = bb * bb - 4 * aa * cc;
+    if (disc < 0) return std::numeric_limits<double>::quiet_NaN();  // a ray misses: OpenSim's NaN
+    const Eigen::Vector3d s = a0 + (-bb + std::sqrt(disc)) / (2 * aa) * ray;
+    if (i == 1) w1 = s;
+    if (i == segments - 1) w2 = s;
+    length += (s - prev).norm();
+    prev = s;
+  }
+  points = segments + 1;
+  return length + (r2 - prev).norm();
+}
+
+}  // namespace
+
+WrapSolution WrapOverEllipsoidAsOpenSim(const Eigen::Vector3d& p1_m, const Eigen::Vector3d& p2_m, const Eigen::Vector3d& semi_m, int axis, int sign,
+                                        bool undefined_as_shortest) {
+  WrapSolution w;
+  // OpenSim works in coordinates scaled so that the mean semi-axis is 1; its tolerances are in them.
+  const double factor = 3.0 / semi_m.sum();
+  const Eigen::Vector3d p1 = factor * p1_m, p2 = factor * p2_m, semi = factor * semi_m;
+  const Eigen::Vector3d D = semi.cwiseProduct(semi).cwiseInverse();
+  const double p1e = p1.dot(D.cwiseProduct(p1)) - 1, p2e = p2.dot(D.cwiseProduct(p2)) - 1;
+  if (p1e < -1e-4 || p2e < -1e-4) {
+    w.status = WrapStatus::kInside;
+    return w;
+  }
+  if (std::abs(p1.normalized().dot(p2.normalized()) - 1) < 1e-4) return w;  // both ends in one direction from the centre
+  // Only a segment that cuts the ellipsoid wraps; r1, r2 are where it enters and leaves.
+  const Eigen::Vector3d d = p1 - p2;
+  const double A = d.dot(D.cwiseProduct(d)), B = 2 * p2.dot(D.cwiseProduct(d)), C = p2.dot(D.cwiseProduct(p2)) - 1, disc = B * B - 4 * A * C;
+  if (disc < 0) return w;
+  const double l1 = (-B + std::sqrt(disc)) / (2 * A), l2 = (-B - std::sqrt(disc)) / (2 * A);
+  if (!(l1 > 0 && l1 < 1 && l2 > 0 && l2 < 1)) return w;
+  const Eigen::Vector3d x1 = p2 + l1 * d, x2 = p2 + l2 * d, chord = x2 - x1;
+
+  // Frans: along each axis k, the chord point with x_k = 0 and its nearest point in that plane.
+  Eigen::Vector3d mu = d.normalized().cwiseAbs(), t;
+  Eigen::Vector3d c1k[3];
+  for (int k = 0; k < 3; ++k) {
+    t[k] = -x1[k] / chord[k];
+    c1k[k] = chord[k] != 0 ? NearestInPlane(semi, x1 + t[k] * chord, k) : Eigen::Vector3d(x1);
+  }
+  int best = 0;
+  for (int k = 1; k < 3; ++k)
+    if (mu[k] > mu[best]) best = k;
+  double m = mu[best];
+  if (m > kBlendMin) {
+    double s = 1;
+    if (t[best] < 0 || t[best] > 1) s = 0;
+    else if (t[best] < kBoundaryBlend) s = t[best] / kBoundaryBlend;
+    else if (t[best] > 1 - kBoundaryBlend) s = (1 - t[best]) / kBoundaryBlend;
+    if (s < 1) m = kBlendMin + s * (m - kBlendMin);
+  }
+  Eigen::Vector3d c1 = c1k[best];
+  double fan_weight = -1;  // unset
+  if (m < kBlendMax) {
+    // Fan: the mean direction from chord points to their nearest surface points, one unit from the chord's midpoint.
+    const Eigen::Vector3d fan = NearestOnEllipsoid3(semi, x1 + 0.5 * chord + FanSum(semi, x1, chord).normalized());
+    if (m <= kBlendMin) {
+      c1 = fan;
+      fan_weight = 1;
+    } else {
+      const double tt = (m - kBlendMin) / (kBlendMax - kBlendMin);
+      c1 = NearestOnEllipsoid3(semi, tt * c1 + (1 - tt) * fan);
+      fan_weight = 1 - tt;
+    }
+  }
+  // A constrained wrap mirrors c1 onto the allowed side (where the tangent-point search starts),
+  // then pulls it towards the plane x_axis = 0 by the fan's weight (the plane's third point).
+  Eigen::Vector3d start = c1;
+  if (sign != 0 && internal::SignOf(c1[axis]) != sign) {
+    c1[axis] = -c1[axis];
+    start = c1;
+    if (fan_weight < 0) fan_weight = 1 - (m - kBlendMin) / (kBlendMax - kBlendMin);
+    fan_weight = std::min(fan_weight, 1.0);
+    if (fan_weight > 0) {
+      c1[axis] *= 1 - fan_weight;
+      c1 = NearestOnEllipsoid3(semi, c1);
+    }
+  }
+  // The plane through p1, p2 and c1; the tangent points in it sought from the start point.
+  const Eigen::Vector3d n = d.cross(p1 - c1).normalized();
+  const double n4 = -n.dot(c1);
+  Eigen::Vector3d r1 = start, r2 = start;
+  TangentPointAsOpenSim(p1e, r1, p1, semi, n, n4);
+  TangentPointAsOpenSim(p2e, r2, p2, semi, n, n4);
+  // The surface path, the short way seen from a0 unless a constrained wrap's first or last
+  // step turns back towards its end point.
+  const double unit = 0.001 * factor;
+  Eigen::Vector3d w1, w2;
+  int points;
+  double length = SurfacePathAsOpenSim(r1, r2, semi, n, n4, unit, false, w1, w2, points);
+  if (sign != 0 && points > 2 && ((p1 - r1).normalized().dot((w1 - r1).normalized()) > 0 || (p2 - r2).normalized().dot((w2 - r2).normalized()) > 0))
+    length = SurfacePathAsOpenSim(r1, r2, semi, n, n4, unit, true, w1, w2, points);
+  // Where OpenSim's polyline is undefined (a0 outside the section, some ray missing the surface)
+  // it reports NaN; asked to, the shortest wrap stands in, finite and smooth across that region.
+  if (!std::isfinite(length) && undefined_as_shortest) return WrapOverEllipsoid(p1_m, p2_m, semi_m, axis, sign);
+  w.r1 = r1 / factor;
+  w.r2 = r2 / factor;
+  w.surface_length = length / factor;
+  w.status = WrapStatus::kMandatory;
+  return w;
+}
+
+}  // namespace msk
