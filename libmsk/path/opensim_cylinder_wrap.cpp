@@ -4,9 +4,10 @@
 // the tangent points slid along the axis onto the plane through both end points and an apex on
 // the cylinder, and the surface path a helix of length √((Rθ)² + Δz²), its turn taken the long
 // way by OpenSim's rule. With more than one wrap on the path OpenSim then slides the tangent
-// points towards tangency (to 0.1°); we solve that tangency exactly, which leaves the length
-// (stationary there) as OpenSim's and keeps it smooth. Not always the shortest path, but the
-// length OpenSim reports, which is what users compare with.
+// points towards tangency, 1.5× over-relaxed, until the line meets the helix's first 2 mm chord
+// within 0.1° or 100 slides have been made (not at all on a helix under 4 mm): reproduced as
+// such, since where it stops moves the contacts and so the moment arms. Not the shortest path,
+// but the length OpenSim reports, which is what users compare with.
 
 #include <algorithm>
 #include <cmath>
@@ -46,6 +47,66 @@ void TangentCandidates(const Eigen::Vector3d& p, double R, Eigen::Vector3d& a, E
 double Turn(const Eigen::Vector3d& r1, const Eigen::Vector3d& r2, bool long_way) {
   const double theta = std::atan2(r1.x() * r2.y() - r1.y() * r2.x(), r1.x() * r2.x() + r1.y() * r2.y());
   return long_way ? -(2 * M_PI - theta) : theta;
+}
+
+
+// OpenSim's tangency slide on multi-wrap paths: the helix from r1 to r2 is cut into 2 mm chords;
+// where the line from an end point meets the first chord at an angle to the axis more than 0.1°
+// off the chord's, the tangent point moves along the axis 1.5 times the way to where that line,
+// carried on to the chord's far end, passes its surface line; then the helix is redone, at most
+// 100 times. A helix under 4 mm has one chord and is not slid at all.
+void SlideTowardsTangency(const Eigen::Vector3d& p1, const Eigen::Vector3d& p2, double R, double turn, Eigen::Vector3d& r1, Eigen::Vector3d& r2) {
+  // Only heights change: the tangent points slide along their surface lines, and the helix's
+  // first and last chord points keep their radii while the chord count stays. So each end's
+  // horizontal distances (end point to tangent point ρa, tangent point to chord point ρb) and
+  // where the line from the end point through the chord point passes the tangent point's surface
+  // line (λ along that line) are kept per chord count, and an iteration is a few flops.
+  const double cos_threshold = std::cos(0.1 * M_PI / 180);
+  struct End {
+    const Eigen::Vector3d& p;
+    Eigen::Vector3d& r;
+    double rho_a = 0, rho_b = 0, lambda = 0;
+    bool degenerate = false;
+    void Prepare(const Eigen::Vector2d& w_xy) {
+      const Eigen::Vector2d r_xy(r.x(), r.y()), p_xy(p.x(), p.y()), d = w_xy - p_xy;
+      rho_a = (r_xy - p_xy).norm();
+      rho_b = (w_xy - r_xy).norm();
+      degenerate = !(d.squaredNorm() > 0);
+      lambda = degenerate ? 0 : -(p_xy - r_xy).dot(d) / d.squaredNorm();
+    }
+    // |α − ω| > 0.1° for the two lines' angles α, ω to the axis, as cos(α − ω) < cos 0.1°; then
+    // the tangent point moves 1.5 times the way to where the line from p through w passes.
+    bool Slide(double w_z, double cos_threshold) {
+      const double dza = r.z() - p.z(), dzb = w_z - r.z();
+      const double cos_diff = (dza * dzb + rho_a * rho_b) / std::sqrt((rho_a * rho_a + dza * dza) * (rho_b * rho_b + dzb * dzb));
+      if (!(cos_diff < cos_threshold) || degenerate) return false;
+      r.z() += 1.5 * (p.z() + lambda * (w_z - p.z()) - r.z());
+      return true;
+    }
+  };
+  End e1{p1, r1}, e2{p2, r2};
+  int chords_cached = -1;
+  const double arc2 = R * turn * R * turn;
+  for (int it = 0; it < 100; ++it) {
+    const double dz = r2.z() - r1.z();
+    const int chords = std::max(1, static_cast<int>(std::sqrt(arc2 + dz * dz) / 0.002));
+    if (chords < 2) return;
+    const double t = 1.0 / chords;
+    if (chords != chords_cached) {
+      // The helix's points at t and 1 − t: r1's radius turned by t·turn and (1 − t)·turn.
+      auto rotated = [&](double angle) {
+        const double c = std::cos(angle), s = std::sin(angle);
+        return Eigen::Vector2d(c * r1.x() - s * r1.y(), s * r1.x() + c * r1.y());
+      };
+      e1.Prepare(rotated(t * turn));
+      e2.Prepare(rotated((1 - t) * turn));
+      chords_cached = chords;
+    }
+    const double w1_z = r1.z() + t * dz, w2_z = r1.z() + (1 - t) * dz;
+    const bool moved1 = e1.Slide(w1_z, cos_threshold);
+    const bool moved2 = e2.Slide(w2_z, cos_threshold);
+    if (!moved1 && !moved2) return;
+  }
 }
 
 }  // namespace
@@ -125,16 +186,7 @@ WrapSolution WrapOverCylinderAsOpenSim(const Eigen::Vector3d& p1, const Eigen::V
   const double half = length / 2;
   if ((r1.z() < -half || r1.z() > half) && (r2.z() < -half || r2.z() > half)) return WrapSolution{};
   const double turn = Turn(r1, r2, long_way);
-  if (adjust_tangency) {
-    // Unrolled, tangent lines and helix are one straight line: the tangent points' heights
-    // divide the rise in proportion to the planar lengths.
-    const double s1 = std::sqrt(std::max(d1 * d1 - R * R, 0.0)), s2 = std::sqrt(std::max(d2 * d2 - R * R, 0.0));
-    const double arc = R * std::abs(turn), total = s1 + arc + s2, dz = p2.z() - p1.z();
-    if (total > 0) {
-      r1.z() = p1.z() + dz * s1 / total;
-      r2.z() = p1.z() + dz * (s1 + arc) / total;
-    }
-  }
+  if (adjust_tangency) SlideTowardsTangency(p1, p2, R, turn, r1, r2);
   w.r1 = r1;
   w.r2 = r2;
   w.surface_length = std::hypot(R * turn, r2.z() - r1.z());

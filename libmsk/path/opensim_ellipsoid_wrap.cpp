@@ -33,7 +33,7 @@ constexpr double kSegment = 0.001;         // OpenSim's surface polyline step (m
 // kept inside a bracket. A zero component along the smallest axis whose root would lie past that
 // axis's pole puts the point on the positive side of that axis, as OpenSim's Graphics Gems code does.
 template <int n>
-Eigen::Matrix<double, n, 1> NearestOnEllipsoid(const Eigen::Matrix<double, n, 1>& a, const Eigen::Matrix<double, n, 1>& y) {
+Eigen::Matrix<double, n, 1> NearestOnEllipsoid(const Eigen::Matrix<double, n, 1>& a, const Eigen::Matrix<double, n, 1>& y, double* t_hint = nullptr) {
   const Eigen::Matrix<double, n, 1> a2 = a.cwiseProduct(a);
   auto F = [&](double t, double& dF) {
     double f = -1;
@@ -64,7 +64,7 @@ Eigen::Matrix<double, n, 1> NearestOnEllipsoid(const Eigen::Matrix<double, n, 1>
     }
   }
   double hi = F(0, dF) < 0 ? 0 : a.maxCoeff() * y.norm();
-  double t = hi;
+  double t = t_hint && *t_hint > lo && *t_hint < hi ? *t_hint : hi;
   for (int it = 0; it < 100; ++it) {
     const double f = F(t, dF);
     if (f > 0) lo = t; else hi = t;
@@ -73,12 +73,15 @@ Eigen::Matrix<double, n, 1> NearestOnEllipsoid(const Eigen::Matrix<double, n, 1>
     if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
     t = next;
   }
+  if (t_hint) *t_hint = t;
   Eigen::Matrix<double, n, 1> x;
   for (int i = 0; i < n; ++i) x[i] = a2[i] * y[i] / (t + a2[i]);
   return x;
 }
 
-Eigen::Vector3d NearestOnEllipsoid3(const Eigen::Vector3d& a, const Eigen::Vector3d& y) { return NearestOnEllipsoid<3>(a, y); }
+Eigen::Vector3d NearestOnEllipsoid3(const Eigen::Vector3d& a, const Eigen::Vector3d& y, double* t_hint = nullptr) {
+  return NearestOnEllipsoid<3>(a, y, t_hint);
+}
 
 // Nearest point within the coordinate plane x_k = 0 (OpenSim's special case for Frans' chord points).
 Eigen::Vector3d NearestInPlane(const Eigen::Vector3d& a, const Eigen::Vector3d& y, int k) {
@@ -106,9 +109,10 @@ struct Fan {
   const Eigen::Vector3d& semi;
   const Eigen::Vector3d& r1;
   const Eigen::Vector3d& chord;
+  mutable double t_last = 1e300;  // the last root found: neighbouring samples start from it
   Eigen::Vector3d V(double tau) const {
     const Eigen::Vector3d s = r1 + tau * chord;
-    return (NearestOnEllipsoid3(semi, s) - s).normalized();
+    return (NearestOnEllipsoid3(semi, s, &t_last) - s).normalized();
   }
   Eigen::Vector3d Rule(double a, double b) const {
     Eigen::Vector3d sum = Eigen::Vector3d::Zero();

@@ -20,8 +20,8 @@ const char* to_string(WrapShape shape);
 /// How paths over wrap surfaces are placed and their lengths summed (docs/moment_arms.md).
 /// - kOpenSim (default): the lengths OpenSim 4.6 reports (GeometryPath::getLength, MuscleAnalysis).
 ///   Each surface is wrapped by OpenSim's own rule, none of which is the shortest path:
-///   cylinders by its apex-plane rule with its long-way turn (the tangency of multi-wrap paths
-///   solved exactly rather than by its 0.1° slide), torus tubes at the point its search stops,
+///   cylinders by its apex-plane rule with its long-way turn and, on multi-wrap paths, its 0.1°
+///   tangency slide; torus tubes at the point its search stops;
 ///   ellipsoids in the plane through its "hybrid" surface point with its tangent-point search
 ///   and surface polyline. The length is summed from the tangent-point locations as first read
 ///   in the realization: OpenSim caches a point's ground location at its first read and does not

@@ -42,7 +42,8 @@ WrapSolution WrapOverTorus(const Eigen::Vector3d& p1, const Eigen::Vector3d& p2,
 
 /// A cylinder wrap as OpenSim 4.6 places it (tangent points slid onto the apex plane, the long
 /// way round by its own rule, and with `adjust_tangency` — OpenSim does it only when the path has
-/// more than one wrap — the tangent points moved to exact tangency): the length users compare with.
+/// more than one wrap — the tangent points slid towards tangency by its 0.1° rule): the length
+/// users compare with.
 WrapSolution WrapOverCylinderAsOpenSim(const Eigen::Vector3d& p1, const Eigen::Vector3d& p2, double radius, double length, int axis, int sign,
                                        bool adjust_tangency);
 
