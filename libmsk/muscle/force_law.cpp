@@ -37,6 +37,18 @@ MuscleForceCoefficients MuscleForceLaw::ForceLengthVelocity(double l_mt, double 
   return model_ == MuscleModel::kThelen2003 ? ForceLengthVelocityForce(thelen_, l_mt, v_mt) : ForceLengthVelocityForce(millard_, l_mt, v_mt);
 }
 
+MuscleForceCoefficients MuscleForceLaw::OpenSimOptimalForce(double l_mt, double v_mt) const {
+  MuscleForceCoefficients c = ForceLengthVelocity(l_mt, v_mt);
+  if (model_ == MuscleModel::kThelen2003) return c;
+  // ForceLengthVelocityForce's rigid-tendon kinematics: x along the tendon, l the fibre.
+  const MillardMuscle& m = millard_;
+  const double h = m.thickness();
+  const double x = std::max(l_mt - m.tendon_slack_length, std::sqrt(std::max(std::pow(m.min_fiber_length(), 2) - h * h, 0.0)));
+  const double cos_a = x / std::sqrt(x * x + h * h);
+  c.active /= cos_a;
+  return c;
+}
+
 MuscleForceCoefficients MuscleForceLaw::ForceLengthVelocityElastic(double l_mt, double v_mt) const {
   if (model_ == MuscleModel::kThelen2003 || millard_.rigid_tendon) return ForceLengthVelocity(l_mt, v_mt);
   const MuscleState relaxed = SolveStaticEquilibrium(millard_, l_mt, 0.0);

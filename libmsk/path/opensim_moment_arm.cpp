@@ -20,11 +20,13 @@ struct Contact {
 // Σ u·(x_b − x_a) over the straight segments whose ends lie on different bodies, the directions
 // u held at their values at q, at the body poses in `kin` and the coordinates q: its rate is the
 // power of a unit tension applied OpenSim's way.
-double AppliedWork(const std::vector<Contact>& contacts, const KinematicsWorkspace& kin, const Eigen::VectorXd& q) {
+// With `every_segment` the same-body segments count too: the rate is then OpenSim's lengthening
+// speed per unit coordinate speed (a moving point's motion counts on every segment it ends).
+double AppliedWork(const std::vector<Contact>& contacts, const KinematicsWorkspace& kin, const Eigen::VectorXd& q, bool every_segment) {
   double W = 0;
   for (size_t i = 0; i + 1 < contacts.size(); ++i) {
     const Contact &a = contacts[i], &b = contacts[i + 1];
-    if (a.body == b.body) continue;
+    if (a.body == b.body && !every_segment) continue;
     auto at = [&](const Contact& c) {
       return Eigen::Vector3d(kin.X_GB[static_cast<size_t>(c.body)] * (c.moving ? PathPointLocation(*c.moving, q) : c.p_B));
     };
@@ -36,7 +38,8 @@ double AppliedWork(const std::vector<Contact>& contacts, const KinematicsWorkspa
 }  // namespace
 
 void CalcOpenSimAppliedMomentArms(const Model& model, const std::vector<const PathDescription*>& paths, const Eigen::Ref<const Eigen::VectorXd>& q,
-                                  const std::vector<int>& coordinates, PathWorkspace& ws, Eigen::Ref<Eigen::MatrixXd> arms, double h) {
+                                  const std::vector<int>& coordinates, PathWorkspace& ws, Eigen::Ref<Eigen::MatrixXd> arms, double h,
+                                  Eigen::MatrixXd* speed_arms) {
   ws.q = q;
   ApplyCouplers(model, ws.q);
   CalcBodyPoses(model, ws.kinematics, ws.q);
@@ -56,16 +59,23 @@ void CalcOpenSimAppliedMomentArms(const Model& model, const std::vector<const Pa
   // Central differences of the applied work: each coordinate (and what its couplers derive
   // from it) moves the bodies, the contacts ride along.
   Eigen::VectorXd step;
+  const Eigen::Index np = static_cast<Eigen::Index>(paths.size());
+  if (speed_arms) speed_arms->resize(np, static_cast<Eigen::Index>(coordinates.size()));
+  Eigen::MatrixXd plus(np, 2), minus(np, 2);  // columns: applied forces, lengthening speed
   for (size_t c = 0; c < coordinates.size(); ++c) {
-    Eigen::VectorXd plus(static_cast<Eigen::Index>(paths.size())), minus(static_cast<Eigen::Index>(paths.size()));
     for (const double s : {+h, -h}) {
       step = q;
       step[coordinates[c]] += s;
       ApplyCouplers(model, step);
       CalcBodyPoses(model, ws.kinematics, step);
-      for (size_t m = 0; m < paths.size(); ++m) (s > 0 ? plus : minus)[static_cast<Eigen::Index>(m)] = AppliedWork(contacts[m], ws.kinematics, step);
+      Eigen::MatrixXd& out = s > 0 ? plus : minus;
+      for (Eigen::Index m = 0; m < np; ++m) {
+        out(m, 0) = AppliedWork(contacts[static_cast<size_t>(m)], ws.kinematics, step, false);
+        if (speed_arms) out(m, 1) = AppliedWork(contacts[static_cast<size_t>(m)], ws.kinematics, step, true);
+      }
     }
-    arms.col(static_cast<Eigen::Index>(c)) = -(plus - minus) / (2 * h);
+    arms.col(static_cast<Eigen::Index>(c)) = -(plus.col(0) - minus.col(0)) / (2 * h);
+    if (speed_arms) speed_arms->col(static_cast<Eigen::Index>(c)) = -(plus.col(1) - minus.col(1)) / (2 * h);
   }
 }
 

@@ -75,14 +75,18 @@ void StaticOptimizer::Solve(const Eigen::Ref<const Eigen::VectorXd>& q, const Ei
   const bool flv = options_.force_model == SoForceModel::kForceLengthVelocity;
   speed_.noalias() = -R_ * u(independent_);  // MTU lengthening speeds, dL/dt = −Σ_j r_j u_j
   // OpenSim applies path tension with its contact points held in their bodies, which is not
-  // −dL/dq (path/opensim_moment_arm.hpp); its objective balances the torques the way it does.
-  if (opensim && options_.opensim_moment_arms) CalcOpenSimAppliedMomentArms(model_, paths_, q, independent_, lengths_ws_, R_);
+  // −dL/dq (path/opensim_moment_arm.hpp); its objective balances the torques the way it does,
+  // with the fibre velocities its own lengthening speed gives.
+  if (opensim && options_.opensim_moment_arms) {
+    CalcOpenSimAppliedMomentArms(model_, paths_, q, independent_, lengths_ws_, R_, 1e-6, &speed_arms_);
+    speed_.noalias() = -speed_arms_ * u(independent_);
+  }
   for (int i = 0; i < nm; ++i) {
     const double v = speed_[i];
     const MuscleForceLaw& law = laws_[static_cast<size_t>(i)];
     // OpenSim's optimal force is the rigid-tendon one; the torque objective keeps the tendon's
     // compliance for the passive force it adds (force_law.hpp).
-    const MuscleForceCoefficients c = !flv ? law.Ideal() : opensim ? law.ForceLengthVelocity(L_[i], v) : law.ForceLengthVelocityElastic(L_[i], v);
+    const MuscleForceCoefficients c = !flv ? law.Ideal() : opensim ? law.OpenSimOptimalForce(L_[i], v) : law.ForceLengthVelocityElastic(L_[i], v);
     active_[i] = c.active;
     passive_[i] = opensim ? 0.0 : c.passive;  // OpenSim overrides the muscle force with a·F_opt
   }

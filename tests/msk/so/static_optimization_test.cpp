@@ -164,10 +164,11 @@ TEST_CASE("so: MoBL-ARMS with OpenSim's objective against OpenSim 4.6 (thorax we
     CHECK(f.converged);
     CHECK(f.residual < 1e-6);
   }
-  // Issue 7 asks for 0.02 at every frame. With OpenSim's applied moment arms (contacts frozen,
-  // docs/moment_arms.md) today 97.0 % of (frame, muscle) samples, 94.9 % with −dL/dq; the rest
-  // are shoulder muscles (INFSP, DELT1–2, SUPSP).
-  CHECK(within >= 0.965 * total);
+  // Issue 7: within 0.02 of OpenSim's at every frame. It takes OpenSim's applied moment arms
+  // (contacts frozen, docs/moment_arms.md), its lengthening speeds, and its optimal force for
+  // Millard muscles, which is not projected onto the tendon (force_law.hpp). With −dL/dq
+  // instead, 96.7 % of (frame, muscle) samples; the shoulder muscles move most.
+  CHECK(within == total);
   CHECK(within > within_consistent);
 }
 

@@ -42,6 +42,12 @@ class MuscleForceLaw {
   /// the slack length into the fibre and overstate the passive force many times at long
   /// lengths. Thelen muscles and rigid tendons: as ForceLengthVelocity.
   MuscleForceCoefficients ForceLengthVelocityElastic(double mtu_length, double mtu_speed) const;
+  /// The optimal force OpenSim 4.6's StaticOptimization gives the muscle with muscle physiology
+  /// (Muscle::calcInextensibleTendonActiveFiberForce at activation 1): the rigid-tendon bound,
+  /// except that for a Millard2012EquilibriumMuscle it is the fibre's force F0 f_L f_V, not
+  /// projected onto the tendon (no cos α) — measured: it reproduces OpenSim's MoBL-ARMS optimal
+  /// forces, which exceed F0 f_L f_V cos α by 1/cos α (PECM1 6–8 %), docs/static_optimization.md.
+  MuscleForceCoefficients OpenSimOptimalForce(double mtu_length, double mtu_speed) const;
   /// Static equilibrium of the fibre and tendon at MTU length l_MT and activation a (the fibre
   /// at rest), whichever the muscle model.
   MuscleState StaticEquilibrium(double mtu_length, double activation) const;

@@ -25,8 +25,12 @@ namespace msk {
 /// OpenSim's applied moment arms (paths × coordinates) at q: central differences (step h) of the
 /// work of unit forces along the different-body straight segments, the contacts found at q
 /// frozen in their bodies (moving points following their functions) and the directions held.
-/// With PathConvention::kOpenSim the directions are the ones OpenSim reads. Uses ws.
+/// With PathConvention::kOpenSim the directions are the ones OpenSim reads. `speed_arms`, if
+/// given, gets the same rate over every straight segment, same-body ones included: OpenSim's
+/// lengthening speed (GeometryPath::getLengtheningSpeed, which its muscles' fibre velocity and so
+/// its StaticOptimization's optimal forces follow) is −speed_arms·u. Uses ws.
 void CalcOpenSimAppliedMomentArms(const Model& model, const std::vector<const PathDescription*>& paths, const Eigen::Ref<const Eigen::VectorXd>& q,
-                                  const std::vector<int>& coordinates, PathWorkspace& ws, Eigen::Ref<Eigen::MatrixXd> arms, double h = 1e-6);
+                                  const std::vector<int>& coordinates, PathWorkspace& ws, Eigen::Ref<Eigen::MatrixXd> arms, double h = 1e-6,
+                                  Eigen::MatrixXd* speed_arms = nullptr);
 
 }  // namespace msk

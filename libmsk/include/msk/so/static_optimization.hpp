@@ -114,7 +114,7 @@ class StaticOptimizer {
   std::vector<const PathDescription*> paths_;
   Eigen::VectorXd lower_, upper_;
   PathWorkspace paths_ws_, lengths_ws_;
-  Eigen::MatrixXd J_, R_, G_;
+  Eigen::MatrixXd J_, R_, G_, speed_arms_;
   Eigen::VectorXd L_, speed_, g0_, tau_, active_, passive_, last_, lambda_;
   std::vector<int> last_rows_;
   LeastNormWorkspace dense_ws_;
