@@ -110,14 +110,25 @@ TEST_CASE("so: arm26 with OpenSim's objective matches OpenSim 4.6 StaticOptimiza
       INFO(name);
       CHECK(e <= 0.01);  // issue 7's tolerance
     }
-    // Issue 7 asks for 2 N. OpenSim's own optimizer stops at its convergence criterion 1e-4:
-    // rerun with 1e-10 its BRA and BICshort forces move by up to 2.45 N onto the 0.01 bound where
-    // ours are; what remains (TRIlat/TRImed up to 2.15 N at the last frame) follows from BIClong's
-    // shoulder moment arm, which OpenSim's force-based computeMomentArm puts 1.3 % above its own
-    // −dL/dq over the ellipsoid BIClonghh (ours equals its −dL/dq). 3 N guards today's agreement.
+    // Issue 7 asks for 2 N. OpenSim stops its interior-point solver at the setup's convergence
+    // criterion, 1e-4, which leaves its forces up to 2.45 N (BRA) from the optimum; 3 N guards
+    // today's agreement with that unconverged answer (worst 2.18 N / 2.45 N, all of it BRA and
+    // BICshort). The same problem run by OpenSim 4.6 to 1e-10
+    // (tests/fixtures/opensim_so_tight, scripts/make_so_tight_fixture.py) is what we solve:
+    // forces within 0.01 N, activations within 1e-5 at every frame (today 0.0003 N).
     for (const auto& [name, e] : wf) {
       INFO(name);
       CHECK(e <= 3.0);
+    }
+    const std::string tight = std::string("tests/fixtures/opensim_so_tight/") + (physiology ? "physiological_" : "nonphysiological_");
+    const msk::Table tight_act = msk::ReadStorage(test::ProjectPath(tight + "activation.sto"));
+    const msk::Table tight_frc = msk::ReadStorage(test::ProjectPath(tight + "force.sto"));
+    const auto ta = WorstPerMuscle(r, r.activation, tight_act, n);
+    const auto tf = WorstPerMuscle(r, r.force, tight_frc, n);
+    for (const auto& [name, e] : ta) {
+      INFO(name << " against OpenSim converged to 1e-10: activation " << e << ", force " << tf.at(name) << " N");
+      CHECK(e <= 1e-5);
+      CHECK(tf.at(name) <= 0.01);
     }
   }
 }
