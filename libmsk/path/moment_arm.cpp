@@ -5,6 +5,11 @@
 namespace msk {
 namespace {
 
+// One-sided slopes differing by more than this (m/rad) on a path whose make-up does not change
+// within ±h mean a jump of the length inside the step, not curvature: a smooth path's slopes
+// differ by about L''·h, under 1e-6 here.
+const double kJump = 0.01;
+
 // A signature of the path's make-up: its point indices and wrap indices in order.
 std::uint64_t Topology(const std::vector<PathNode>& nodes) {
   std::uint64_t h = 1469598103934665603ull;
@@ -137,6 +142,9 @@ void CalcLengthsAndMomentArms(const Model& model, const std::vector<const PathDe
       const double dp = (ws.plus[k] - base[k]) / h, dm = (base[k] - ws.minus[k]) / h;
       double d;  // dL/dq
       if (same_plus != same_minus) d = same_plus ? dp : dm;
+      // The same make-up on both sides but the length jumps inside one of them (a wrap's search
+      // landing on another solution): the one-sided difference of the smooth side.
+      else if (std::abs(dp - dm) > kJump) d = std::abs(dp) < std::abs(dm) ? dp : dm;
       else d = (ws.plus[k] - ws.minus[k]) / (2 * h);
       out(k, static_cast<Eigen::Index>(c)) = -d;  // r = −dL/dq
     }

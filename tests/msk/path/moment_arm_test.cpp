@@ -7,6 +7,7 @@
 #include <catch2/catch.hpp>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include "msk/io/osim_file.hpp"
@@ -275,4 +276,56 @@ TEST_CASE("paths: OpenSim's computeMomentArm is the work of tension along its co
   CHECK(o.n > 1000);
   CHECK(o.fixed >= 0.965 * o.n);
   CHECK(o.agree_all >= 0.997 * o.n_all);
+}
+
+TEST_CASE("paths: 0.1-degree sweeps of every independent coordinate give moment arms continuous wherever OpenSim's are") {
+  // tests/fixtures/opensim_sweeps (scripts/make_sweep_fixture.py): each independent coordinate
+  // swept over its range in 0.1° steps from one base pose; listed are the (coordinate, step,
+  // muscle) where OpenSim 4.6's own −dL/dq changes by more than 2 mm to the next step — its
+  // wrap transitions, and the steps its multi-wrap iteration and tangency slide put into its
+  // lengths. Everywhere else ours should not change by more than 2 mm either. Today 39 of
+  // 549 516 neighbouring steps do: where our wrap lifts off a few tenths of a degree from where
+  // OpenSim's does (LAT1 at shoulder_elv 154.9°: OpenSim's at step 1549, ours at 1553, with the
+  // moment arm rising steeply before both), TMIN about shoulder_rot and ECRL/EDCM about flexion
+  // (torus). Guarded at that count; issue 4 asks for none.
+  const msk::Model& m = Mobl();
+  std::set<std::string> jumps;
+  std::ifstream f(test::ProjectPath("tests/fixtures/opensim_sweeps/moment_arm_jumps.csv"));
+  REQUIRE(f.good());
+  for (std::string line; std::getline(f, line);)
+    if (!line.empty() && line[0] != '#') jumps.insert(line);
+  REQUIRE(jumps.size() > 100);
+  const double base[7] = {0.6, 0.9, 0.3, 1.0, 0.2, 0.05, 0.1};
+  const double step = 0.1 * M_PI / 180;
+  std::vector<const msk::PathDescription*> paths;
+  for (const msk::Muscle& mu : m.muscles) paths.push_back(&mu.path);
+  msk::PathWorkspace ws(m);
+  int compared = 0, bad = 0;
+  std::ostringstream worst;
+  for (int ci = 0; ci < 7; ++ci) {
+    const int c = m.GetCoordinate(kCoords[ci]);
+    const msk::Coordinate& co = m.coordinates[static_cast<size_t>(c)];
+    const int n = static_cast<int>(std::floor((co.range_max - co.range_min) / step + 1e-9)) + 1;
+    Eigen::VectorXd q = m.DefaultCoordinates();
+    for (int k = 0; k < 7; ++k) q[m.GetCoordinate(kCoords[k])] = base[k];
+    Eigen::MatrixXd R(static_cast<Eigen::Index>(paths.size()), 1), prev;
+    for (int k = 0; k < n; ++k) {
+      q[c] = co.range_min + k * step;
+      msk::CalcMomentArms(m, paths, q, {c}, ws, R);
+      if (k > 0)
+        for (size_t j = 0; j < paths.size(); ++j) {
+          if (jumps.count(std::string(kCoords[ci]) + "," + std::to_string(k - 1) + "," + m.muscles[j].name)) continue;
+          ++compared;
+          const double d = std::abs(R(static_cast<Eigen::Index>(j), 0) - prev(static_cast<Eigen::Index>(j), 0));
+          if (!(d <= 2e-3)) {
+            if (bad < 12) worst << kCoords[ci] << " step " << k - 1 << " " << m.muscles[j].name << ": " << 1e3 * d << " mm\n";
+            ++bad;
+          }
+        }
+      prev = R;
+    }
+  }
+  INFO(bad << " of " << compared << " neighbouring steps where OpenSim's moment arm is continuous jump by more than 2 mm in ours:\n" << worst.str());
+  CHECK(compared > 500000);
+  CHECK(bad <= 45);
 }
