@@ -287,8 +287,15 @@ WrapSolution WrapOver(const WrapObject& o, const Eigen::Vector3d& p1, const Eige
   int axis, sign;
   ParseQuadrant(o.quadrant, axis, sign);
   switch (o.shape) {
-    case WrapShape::kSphere:
-      return WrapOverSphere(p1, p2, o.radius, axis, sign);
+    case WrapShape::kSphere: {
+      WrapSolution s = WrapOverSphere(p1, p2, o.radius, axis, sign);
+      // OpenSim's sphere reports a segment that cuts it as a mandatory wrap only when it is
+      // constrained and an end lies on the allowed side; otherwise the wrap competes with the
+      // path's other segments on the length it adds.
+      const bool mandatory = sign != 0 && (internal::SignOf(p1[axis]) == sign || internal::SignOf(p2[axis]) == sign);
+      if (convention != PathConvention::kShortest && s.status == WrapStatus::kMandatory && !mandatory) s.status = WrapStatus::kWrapped;
+      return s;
+    }
     case WrapShape::kCylinder:
       if (convention != PathConvention::kShortest) return WrapOverCylinderAsOpenSim(p1, p2, o.radius, o.length, axis, sign, !single_wrap);
       return WrapOverCylinder(p1, p2, o.radius, o.length, axis, sign);
