@@ -63,7 +63,7 @@ void RemoveWrap(std::vector<PathNode>& nodes, int wrap) {
 // its range it wraps mandatorily or lengthens least, repeated (with two or more wraps) until a
 // pass changes the length by under 0.5 mm, at most 8 passes.
 double WrapPath(const Model& model, const PathDescription& path, const KinematicsWorkspace& ws, const Eigen::Ref<const Eigen::VectorXd>& q,
-                std::vector<PathNode>& nodes, std::vector<WrapHint>* hints, bool local, bool undefined_as_shortest) {
+                std::vector<PathNode>& nodes, std::vector<WrapHint>* hints, bool local, PathConvention convention, bool undefined_as_shortest) {
   nodes.clear();
   for (size_t i = 0; i < path.points.size(); ++i) {
     const PathPoint& p = path.points[i];
@@ -82,7 +82,7 @@ double WrapPath(const Model& model, const PathDescription& path, const Kinematic
   for (int i = 0; i < W; ++i) order[static_cast<size_t>(i)] = i;
   std::vector<WrapStatus> result(static_cast<size_t>(W), WrapStatus::kNoWrap);
   GroundReads reads;
-  reads.emulate = model.path_convention == PathConvention::kOpenSim;
+  reads.emulate = convention == PathConvention::kOpenSim;
   reads.at.resize(2 * static_cast<size_t>(W));
   reads.valid.assign(2 * static_cast<size_t>(W), 0);
   const int passes = W < 2 ? 1 : 8;
@@ -126,7 +126,7 @@ double WrapPath(const Model& model, const PathDescription& path, const Kinematic
         if (a.wrap >= 0 && b.wrap >= 0 && path.wraps[static_cast<size_t>(a.wrap)].wrap_object == path.wraps[static_cast<size_t>(b.wrap)].wrap_object)
           continue;  // the two tangent points of one surface
         WrapHint* hint = hints ? &(*hints)[static_cast<size_t>(wi) * (path.points.size() + 2 * static_cast<size_t>(W)) + static_cast<size_t>(k)] : nullptr;
-        const WrapSolution s = WrapOver(obj, X_WG * a.p_G, X_WG * b.p_G, hint, local, W == 1, model.path_convention, undefined_as_shortest);
+        const WrapSolution s = WrapOver(obj, X_WG * a.p_G, X_WG * b.p_G, hint, local, W == 1, convention, undefined_as_shortest);
         result[static_cast<size_t>(oi)] = s.status;
         if (s.status == WrapStatus::kMandatory) {
           best = s;
@@ -167,17 +167,43 @@ double WrapPath(const Model& model, const PathDescription& path, const Kinematic
   return L;
 }
 
+// The longest a wrapped path can sensibly be: twice the polyline through its points plus one
+// and a half turns round every surface it may wrap (OpenSim's cylinder can go one and a half
+// times round, SUP in MoBL-ARMS).
+double PlausibleLength(const Model& model, const PathDescription& path, const std::vector<PathNode>& nodes) {
+  double L = 0;
+  const PathNode* last = nullptr;
+  for (const PathNode& n : nodes) {
+    if (n.point < 0) continue;
+    if (last) L += (n.p_G - last->p_G).norm();
+    last = &n;
+  }
+  double turns = 0;
+  for (const PathWrap& w : path.wraps) {
+    const WrapObject& o = model.wrap_objects[static_cast<size_t>(w.wrap_object)];
+    const double size = o.shape == WrapShape::kEllipsoid ? o.dimensions.maxCoeff() : o.shape == WrapShape::kTorus ? o.outer_radius + o.inner_radius : o.radius;
+    turns += 3 * M_PI * size;
+  }
+  return 2 * L + turns;
+}
+
 }  // namespace
 
 double CalcPathLength(const Model& model, const PathDescription& path, const KinematicsWorkspace& ws, const Eigen::Ref<const Eigen::VectorXd>& q_bodies,
                       std::vector<PathNode>& nodes, const Eigen::VectorXd* q_points, std::vector<WrapHint>* hints, bool local) {
   const Eigen::Ref<const Eigen::VectorXd> q = q_points ? Eigen::Ref<const Eigen::VectorXd>(*q_points) : q_bodies;
-  const double L = WrapPath(model, path, ws, q, nodes, hints, local, false);
-  if (std::isfinite(L) || model.path_convention == PathConvention::kShortest) return L;
+  const PathConvention c = model.path_convention;
+  double L = WrapPath(model, path, ws, q, nodes, hints, local, c, false);
+  if (c == PathConvention::kShortest) return L;
   // OpenSim's ellipsoid rule is undefined somewhere on this path (OpenSim reports NaN): the
   // shortest wrap stands in for it there, and only there, so that the length stays finite and
   // continuous while everywhere OpenSim has a length it is OpenSim's.
-  return WrapPath(model, path, ws, q, nodes, hints, local, true);
+  if (!std::isfinite(L)) L = WrapPath(model, path, ws, q, nodes, hints, local, c, true);
+  // OpenSim's rules can also run away (its ellipsoid tangent-point search, its cylinder slide:
+  // TMIN at 15–98 m in the reference): a length no path could have is replaced by the shortest
+  // path, a length, where OpenSim's is not one.
+  if (!(L <= PlausibleLength(model, path, nodes))) L = WrapPath(model, path, ws, q, nodes, hints, local, PathConvention::kShortest, false);
+  return L;
 }
 
 }  // namespace msk
