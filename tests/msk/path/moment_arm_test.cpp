@@ -329,3 +329,68 @@ TEST_CASE("paths: 0.1-degree sweeps of every independent coordinate give moment 
   CHECK(compared > 500000);
   CHECK(bad <= 45);
 }
+
+TEST_CASE("paths: each of OpenSim's wrap rules alone reproduces its lengths (one surface active at a time)") {
+  // tests/fixtures/opensim_single_wrap (scripts/make_single_wrap_fixture.py): OpenSim 4.6's length
+  // of every muscle with one of its wrap objects active at a time, 50 poses each. The multi-wrap
+  // iteration still runs (the path's other wraps count, inactive), but no surface moves another's
+  // end points, so each rule — cylinder with its slide, ellipsoid, sphere, torus — is compared on
+  // its own. Where OpenSim has a length (DELT3 is NaN at pose 41) all agree within 0.5 mm: what
+  // remains against the full reference is the interplay of several surfaces on one path.
+  msk::Model m = Mobl();
+  std::map<int, Eigen::VectorXd> poses;
+  for (const Sample& r : Reference())
+    if (r.pose < 50 && !poses.count(r.pose)) poses[r.pose] = Pose(r);
+  std::ifstream f(test::ProjectPath("tests/fixtures/opensim_single_wrap/lengths.csv"));
+  REQUIRE(f.good());
+  std::string line;
+  std::getline(f, line);
+  msk::PathWorkspace ws(m);
+  Eigen::VectorXd L(1);
+  std::map<std::string, std::pair<int, int>> by_shape;  // within 0.5 mm, compared
+  int nan_refs = 0;
+  double worst = 0;
+  std::string worst_at;
+  while (std::getline(f, line)) {
+    std::stringstream s(line);
+    std::string muscle, wrap, pose, length;
+    std::getline(s, muscle, ',');
+    std::getline(s, wrap, ',');
+    std::getline(s, pose, ',');
+    std::getline(s, length, ',');
+    const msk::PathDescription& p = m.muscles[static_cast<size_t>(m.GetMuscle(muscle))].path;
+    std::vector<char> saved;
+    std::string shape;
+    for (const msk::PathWrap& w : p.wraps) {
+      msk::WrapObject& o = m.wrap_objects[static_cast<size_t>(w.wrap_object)];
+      saved.push_back(o.active);
+      if (o.name == wrap) shape = msk::to_string(o.shape);
+      else o.active = false;
+    }
+    msk::CalcPathLengths(m, {&p}, poses.at(std::stoi(pose)), ws, L);
+    for (size_t k = 0; k < p.wraps.size(); ++k) m.wrap_objects[static_cast<size_t>(p.wraps[k].wrap_object)].active = saved[k];
+    const double ref = length == "nan" ? NAN : std::stod(length);
+    if (!std::isfinite(ref)) {
+      ++nan_refs;
+      CHECK(std::isfinite(L[0]));
+      continue;
+    }
+    const double e = std::abs(L[0] - ref);
+    auto& t = by_shape[shape];
+    t.first += e <= 0.5e-3;
+    ++t.second;
+    if (e > worst) {
+      worst = e;
+      worst_at = muscle + " over " + wrap + " at pose " + pose;
+    }
+  }
+  std::ostringstream s;
+  for (const auto& [shape, t] : by_shape) s << shape << ": " << t.first << "/" << t.second << " within 0.5 mm\n";
+  WARN(s.str() << "worst " << 1e3 * worst << " mm (" << worst_at << "); " << nan_refs << " samples where OpenSim's length is NaN");
+  CHECK(by_shape.size() == 4);
+  for (const auto& [shape, t] : by_shape) {
+    INFO(shape);
+    CHECK(t.first == t.second);
+  }
+  CHECK(nan_refs <= 1);
+}
