@@ -20,8 +20,12 @@ Eigen::Vector3d PathPointLocation(const PathPoint& p, const Eigen::Ref<const Eig
 
 bool PathPointActive(const PathPoint& p, const Eigen::Ref<const Eigen::VectorXd>& q) {
   if (p.type != PathPointType::kConditional) return true;
+  // OpenSim's ConditionalPathPoint is active within its range widened by 1e-5 at both ends: a
+  // range written to fewer digits than its coordinate's (LAT2's −1.65806 against elv_angle's
+  // −1.65806279) still holds at the coordinate's limit.
+  constexpr double kRangeTolerance = 1e-5;
   const double v = q[p.coordinate];
-  return v >= p.range_min && v <= p.range_max;
+  return v >= p.range_min - kRangeTolerance && v <= p.range_max + kRangeTolerance;
 }
 
 namespace {

@@ -283,7 +283,7 @@ TEST_CASE("paths: 0.1-degree sweeps of every independent coordinate give moment 
   // swept over its range in 0.1° steps from one base pose; listed are the (coordinate, step,
   // muscle) where OpenSim 4.6's own −dL/dq changes by more than 2 mm to the next step — its
   // wrap transitions, and the steps its multi-wrap iteration and tangency slide put into its
-  // lengths. Everywhere else ours should not change by more than 2 mm either. Today 39 of
+  // lengths. Everywhere else ours should not change by more than 2 mm either. Today 37 of
   // 549 516 neighbouring steps do: where our wrap lifts off a few tenths of a degree from where
   // OpenSim's does (LAT1 at shoulder_elv 154.9°: OpenSim's at step 1549, ours at 1553, with the
   // moment arm rising steeply before both), TMIN about shoulder_rot and ECRL/EDCM about flexion
@@ -327,7 +327,7 @@ TEST_CASE("paths: 0.1-degree sweeps of every independent coordinate give moment 
   }
   INFO(bad << " of " << compared << " neighbouring steps where OpenSim's moment arm is continuous jump by more than 2 mm in ours:\n" << worst.str());
   CHECK(compared > 500000);
-  CHECK(bad <= 45);
+  CHECK(bad <= 42);
 }
 
 TEST_CASE("paths: each of OpenSim's wrap rules alone reproduces its lengths (one surface active at a time)") {
