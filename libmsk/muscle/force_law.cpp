@@ -5,17 +5,32 @@
 
 namespace msk {
 
+namespace {
+
+// A Millard fibre on a rigid tendon: along the tendon x = l_MT − l_Ts (held where the fibre
+// reaches its minimum length), the fibre l = √(x² + h²) at the constant parallelogram height h.
+struct RigidTendonFibre {
+  double length, cos_pennation;
+};
+
+RigidTendonFibre RigidTendonFibreOf(const MillardMuscle& m, double l_mt) {
+  const double h = m.thickness();
+  const double x = std::max(l_mt - m.tendon_slack_length, std::sqrt(std::max(std::pow(m.min_fiber_length(), 2) - h * h, 0.0)));
+  const double l = std::sqrt(x * x + h * h);
+  return {l, x / l};
+}
+
+}  // namespace
+
 MuscleForceCoefficients IdealForce(const MillardMuscle& m) { return {m.max_isometric_force, 0.0}; }
 
 MuscleForceCoefficients ForceLengthVelocityForce(const MillardMuscle& m, double l_mt, double v_mt) {
-  const double h = m.thickness();
-  const double x = std::max(l_mt - m.tendon_slack_length, std::sqrt(std::max(std::pow(m.min_fiber_length(), 2) - h * h, 0.0)));
-  const double l = std::sqrt(x * x + h * h), cos_a = x / l;
-  const double v = v_mt * cos_a;  // d/dt sqrt(x² + h²) = x ẋ / l with ẋ = v_MT
-  const MuscleState s = FiberStateAt(m, l, v, 1.0, l_mt);
+  const RigidTendonFibre f = RigidTendonFibreOf(m, l_mt);
+  const double v = v_mt * f.cos_pennation;  // d/dt sqrt(x² + h²) = x ẋ / l with ẋ = v_MT
+  const MuscleState s = FiberStateAt(m, f.length, v, 1.0, l_mt);
   // FiberStateAt's passive part includes damping; the bound uses the elastic part only.
   const double F0 = m.max_isometric_force;
-  return {s.active_fiber_force * cos_a, F0 * m.fiber_force_length.Value(l / m.optimal_fiber_length) * cos_a};
+  return {s.active_fiber_force * f.cos_pennation, F0 * m.fiber_force_length.Value(f.length / m.optimal_fiber_length) * f.cos_pennation};
 }
 
 MuscleForceCoefficients ForceLengthVelocityForce(const ThelenParameters& p, double l_mt, double v_mt) {
@@ -40,12 +55,7 @@ MuscleForceCoefficients MuscleForceLaw::ForceLengthVelocity(double l_mt, double 
 MuscleForceCoefficients MuscleForceLaw::OpenSimOptimalForce(double l_mt, double v_mt) const {
   MuscleForceCoefficients c = ForceLengthVelocity(l_mt, v_mt);
   if (model_ == MuscleModel::kThelen2003) return c;
-  // ForceLengthVelocityForce's rigid-tendon kinematics: x along the tendon, l the fibre.
-  const MillardMuscle& m = millard_;
-  const double h = m.thickness();
-  const double x = std::max(l_mt - m.tendon_slack_length, std::sqrt(std::max(std::pow(m.min_fiber_length(), 2) - h * h, 0.0)));
-  const double cos_a = x / std::sqrt(x * x + h * h);
-  c.active /= cos_a;
+  c.active /= RigidTendonFibreOf(millard_, l_mt).cos_pennation;  // the fibre's force, not along the tendon
   return c;
 }
 

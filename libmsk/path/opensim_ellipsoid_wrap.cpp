@@ -1,14 +1,15 @@
 // An ellipsoid wrap placed the way OpenSim 4.6 places it (its WrapEllipsoid "hybrid" method,
-// re-derived from its documented procedure and checked against its lengths; docs/moment_arms.md).
+// re-derived from the procedure its source describes and checked against its lengths; docs/moment_arms.md).
 // OpenSim does not search for the shortest path: it takes the plane through both end points and
 // one surface point c1, found from the chord the straight segment cuts through the ellipsoid —
 // the surface point nearest the chord's crossing of the coordinate plane most nearly
 // perpendicular to the segment ("Frans" technique), or the averaged direction from the chord's
 // points to their nearest surface points ("fan"), blended between the two by how closely the
-// segment follows an axis. The path then goes round that plane's section ellipse on c1's side,
-// unless the arc OpenSim measures (the one under 180° seen from where the plane meets the axis
-// most nearly normal to it) is the other one. Not the shortest path, but the length OpenSim
-// reports, which is what users compare with.
+// segment follows an axis. The tangent points in that plane come from OpenSim's damped Newton
+// search started at c1, and the surface length from its polyline swept about the point where the
+// plane meets the axis most nearly normal to it, the short way round unless a constrained wrap's
+// first step turns back. Not the shortest path, but the length OpenSim reports, which is what
+// users compare with.
 
 #include <Eigen/LU>
 #include <algorithm>

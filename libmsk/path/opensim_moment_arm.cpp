@@ -17,20 +17,21 @@ struct Contact {
   Eigen::Vector3d u;        ///< unit direction to the next contact, as OpenSim reads the two in ground
 };
 
-// Σ u·(x_b − x_a) over the straight segments whose ends lie on different bodies, the directions
-// u held at their values at q, at the body poses in `kin` and the coordinates q: its rate is the
-// power of a unit tension applied OpenSim's way.
-// With `every_segment` the same-body segments count too: the rate is then OpenSim's lengthening
-// speed per unit coordinate speed (a moving point's motion counts on every segment it ends).
-double AppliedWork(const std::vector<Contact>& contacts, const KinematicsWorkspace& kin, const Eigen::VectorXd& q, bool every_segment) {
-  double W = 0;
+// Σ u·(x_b − x_a) over the straight segments, the directions u held at their values at q, at the
+// body poses in `kin` and the coordinates q. Over the segments whose ends lie on different bodies
+// (`.x`) its rate is the power of a unit tension applied OpenSim's way; over every segment (`.y`)
+// it is OpenSim's lengthening speed per unit coordinate speed (a moving point's motion counts on
+// every segment it ends).
+Eigen::Vector2d AppliedWork(const std::vector<Contact>& contacts, const KinematicsWorkspace& kin, const Eigen::VectorXd& q) {
+  Eigen::Vector2d W(0, 0);
+  auto at = [&](const Contact& c) {
+    return Eigen::Vector3d(kin.X_GB[static_cast<size_t>(c.body)] * (c.moving ? PathPointLocation(*c.moving, q) : c.p_B));
+  };
   for (size_t i = 0; i + 1 < contacts.size(); ++i) {
     const Contact &a = contacts[i], &b = contacts[i + 1];
-    if (a.body == b.body && !every_segment) continue;
-    auto at = [&](const Contact& c) {
-      return Eigen::Vector3d(kin.X_GB[static_cast<size_t>(c.body)] * (c.moving ? PathPointLocation(*c.moving, q) : c.p_B));
-    };
-    W += a.u.dot(at(b) - at(a));
+    const double w = a.u.dot(at(b) - at(a));
+    if (a.body != b.body) W.x() += w;
+    W.y() += w;
   }
   return W;
 }
@@ -69,10 +70,7 @@ void CalcOpenSimAppliedMomentArms(const Model& model, const std::vector<const Pa
       ApplyCouplers(model, step);
       CalcBodyPoses(model, ws.kinematics, step);
       Eigen::MatrixXd& out = s > 0 ? plus : minus;
-      for (Eigen::Index m = 0; m < np; ++m) {
-        out(m, 0) = AppliedWork(contacts[static_cast<size_t>(m)], ws.kinematics, step, false);
-        if (speed_arms) out(m, 1) = AppliedWork(contacts[static_cast<size_t>(m)], ws.kinematics, step, true);
-      }
+      for (Eigen::Index m = 0; m < np; ++m) out.row(m) = AppliedWork(contacts[static_cast<size_t>(m)], ws.kinematics, step).transpose();
     }
     arms.col(static_cast<Eigen::Index>(c)) = -(plus.col(0) - minus.col(0)) / (2 * h);
     if (speed_arms) speed_arms->col(static_cast<Eigen::Index>(c)) = -(plus.col(1) - minus.col(1)) / (2 * h);

@@ -273,8 +273,9 @@ WrapSolution WrapOverTorus(const Eigen::Vector3d& p1, const Eigen::Vector3d& p2,
   R << ex.transpose(), ey.transpose(), ez.transpose();  // torus → cylinder
   // The tube wraps like a cylinder constrained to its hole side; OpenSim's own cylinder rule
   // (tangency solved when the path has other wraps) unless PathConvention::kShortest.
-  WrapSolution s = as_opensim ? WrapOverCylinderAsOpenSim(R * (p1 - c), R * (p2 - c), inner, 10000.0, 0, +1, !single_wrap)
-                                                          : WrapOverCylinder(R * (p1 - c), R * (p2 - c), inner, 10.0, 0, +1);
+  constexpr double kTubeLength = 1e4;  // OpenSim's CYL_LENGTH: the tube's cylinder never ends
+  WrapSolution s = as_opensim ? WrapOverCylinderAsOpenSim(R * (p1 - c), R * (p2 - c), inner, kTubeLength, 0, +1, !single_wrap)
+                              : WrapOverCylinder(R * (p1 - c), R * (p2 - c), inner, kTubeLength, 0, +1);
   if (s.status != WrapStatus::kMandatory && s.status != WrapStatus::kWrapped) return WrapSolution{};
   s.r1 = R.transpose() * s.r1 + c;
   s.r2 = R.transpose() * s.r2 + c;

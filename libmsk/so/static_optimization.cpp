@@ -69,17 +69,19 @@ void StaticOptimizer::Solve(const Eigen::Ref<const Eigen::VectorXd>& q, const Ei
                             const Eigen::Ref<const Eigen::VectorXd>& tau_id, const Eigen::VectorXd& fixed, SoFrameResult& out) {
   const int nm = num_muscles(), na = num_actuators(), nr = na - nm;
   const Eigen::Index ni = static_cast<Eigen::Index>(independent_.size());
-  CalcLengthsAndMomentArms(force_paths_, paths_, q, independent_, paths_ws_, L_, R_);
-  if (model_.path_convention != force_paths_.path_convention) CalcPathLengths(model_, paths_, q, lengths_ws_, L_);
   const bool opensim = options_.objective == SoObjective::kOpenSim;
   const bool flv = options_.force_model == SoForceModel::kForceLengthVelocity;
-  speed_.noalias() = -R_ * u(independent_);  // MTU lengthening speeds, dL/dt = −Σ_j r_j u_j
-  // OpenSim applies path tension with its contact points held in their bodies, which is not
-  // −dL/dq (path/opensim_moment_arm.hpp); its objective balances the torques the way it does,
-  // with the fibre velocities its own lengthening speed gives.
   if (opensim && options_.opensim_moment_arms) {
+    // OpenSim applies path tension with its contact points held in their bodies, which is not
+    // −dL/dq (path/opensim_moment_arm.hpp); its objective balances the torques the way it does,
+    // with the fibre velocities its own lengthening speed gives.
+    CalcPathLengths(model_, paths_, q, lengths_ws_, L_);
     CalcOpenSimAppliedMomentArms(model_, paths_, q, independent_, lengths_ws_, R_, 1e-6, &speed_arms_);
     speed_.noalias() = -speed_arms_ * u(independent_);
+  } else {
+    CalcLengthsAndMomentArms(force_paths_, paths_, q, independent_, paths_ws_, L_, R_);
+    if (model_.path_convention != force_paths_.path_convention) CalcPathLengths(model_, paths_, q, lengths_ws_, L_);
+    speed_.noalias() = -R_ * u(independent_);  // MTU lengthening speeds, dL/dt = −Σ_j r_j u_j
   }
   for (int i = 0; i < nm; ++i) {
     const double v = speed_[i];

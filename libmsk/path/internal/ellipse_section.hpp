@@ -1,7 +1,7 @@
 #pragma once
 // A path that goes round an ellipsoid inside one plane: the ellipse the plane cuts from the
-// ellipsoid, the tangent points on it seen from the two ends, and the arc between them. Both
-// ellipsoid wraps use it: the shortest one searches the plane, OpenSim's rule picks it.
+// ellipsoid, the tangent points on it seen from the two ends, and the arc between them: what the
+// shortest ellipsoid wrap searches over the plane's rotation about the segment.
 
 #include <Eigen/Core>
 #include <cmath>
