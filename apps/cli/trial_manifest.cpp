@@ -67,6 +67,12 @@ TrialManifest ReadTrialManifest(const std::string& path) {
       m.grip_slope_low = g.value("slope_low", m.grip_slope_low);
       m.grip_slope_high = g.value("slope_high", m.grip_slope_high);
     }
+    if (j.contains("arm_edits")) {
+      const auto& e = j.at("arm_edits");
+      if (e.contains("locked"))
+        for (const auto& [k, v] : e.at("locked").items()) m.locked[k] = v.get<double>();
+      m.placeholder_mass_properties = e.value("placeholder_mass_properties", m.placeholder_mass_properties);
+    }
     if (j.contains("truth")) {
       for (const auto& [k, v] : j.at("truth").items()) {
         if (v.is_string()) m.truth[k] = v.get<std::string>();
@@ -92,6 +98,9 @@ void WriteTrialManifest(std::ostream& out, const TrialManifest& m) {
                      {"knee_activation", m.grip_knee_activation},
                      {"slope_low", m.grip_slope_low},
                      {"slope_high", m.grip_slope_high}};
+  nlohmann::json locked = nlohmann::json::object();
+  for (const auto& [k, v] : m.locked) locked[k] = v;
+  j["arm_edits"] = {{"locked", locked}, {"placeholder_mass_properties", m.placeholder_mass_properties}};
   nlohmann::json truth;
   for (const auto& [k, v] : m.truth) truth[k] = v;
   for (const auto& [k, v] : m.truth_values) truth[k] = v;

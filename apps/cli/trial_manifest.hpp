@@ -22,6 +22,11 @@ struct TrialManifest {
   bool has_hand_in_sensor = false;
   double grip_mvc = 400;  ///< N, the grip force at full activation
   double grip_knee_force = 0.3, grip_knee_activation = 0.5, grip_slope_low = 1, grip_slope_high = 1;  ///< msk::GripModel
+  /// The edits that turn the .osim into the model the trial was recorded with (see
+  /// cli/trial_arm_model.hpp): coordinates locked (rad) besides the thorax, and the mass
+  /// properties given to placeholder bodies (kg and kg·m²; negative: as in the file).
+  std::map<std::string, double> locked;
+  double placeholder_mass_properties = -1;
   std::map<std::string, std::string> truth;  ///< "coordinates", "inverse_dynamics", "activation", "hand_load" → file
   std::map<std::string, double> truth_values;  ///< e.g. "grip_activation", "marker_noise_m"
   std::string directory;  ///< folder of the manifest (set on reading)

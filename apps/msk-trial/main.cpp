@@ -14,12 +14,14 @@
 #include "cli/hand_load_files.hpp"
 #include "cli/placement.hpp"
 #include "cli/tool.hpp"
+#include "cli/trial_arm_model.hpp"
 #include "cli/trial_manifest.hpp"
 #include "msk/core/error.hpp"
 #include "msk/emg/envelope.hpp"
 #include "msk/emg/grip_model.hpp"
 #include "msk/id/coordinate_smoothing.hpp"
 #include "msk/id/inverse_dynamics.hpp"
+#include "msk/id/residual_cutoff.hpp"
 #include "msk/ik/marker_ik.hpp"
 #include "msk/io/atomic_file.hpp"
 #include "msk/io/coordinate_table.hpp"
@@ -37,7 +39,6 @@
 
 namespace {
 
-constexpr const char* kThorax[] = {"r_x", "r_y", "r_z", "t_x", "t_y", "t_z"};
 constexpr const char* kGripMuscles[] = {"FDPL", "FDPR", "FDPM", "FDPI", "EDCL", "EDCR", "EDCM", "EDCI"};
 
 phri::Transform Placement(const std::array<double, 6>& v) { return cli::PlacementFromXyzRpy(v[0], v[1], v[2], v[3], v[4], v[5]); }
@@ -59,13 +60,30 @@ std::string Fmt(const char* f, double v) {
 int main(int argc, char** argv) {
   cli::Tool tool("msk-trial", "Analyse a coupled arm/robot trial end to end (hand load, IK, ID, EMG, grip, SO) into a report");
   std::string manifest_path, output;
-  double lowpass = 4;  // Hz: a 1 s reach lives below ~3 Hz; 6 Hz (OpenSim's tutorial value) leaves more acceleration noise
+  // 2 Hz for every coordinate: of 1.5, 2, 2.5, 3 Hz and a per-coordinate cutoff by Winter's
+  // residual analysis ("auto"), 2 Hz gave the smallest ID error on 30 simulated 1 mm-noise
+  // trials (docs/coupled_trial.md). A Fitts reach of 1.1–1.5 s lives below it. Per-coordinate
+  // cutoffs lose because a coordinate's torque also carries the others' accelerations (the
+  // mass matrix couples them), so one noisy coordinate spoils all.
+  std::string lowpass = "2";
   bool free_thorax = false, handle_constraint = true;
   double handle_weight = 100;
   auto& app = tool.app();
   app.add_option("--manifest", manifest_path, "Trial manifest (.json, e.g. from phri-sim)")->required();
   tool.AddOutput(output, "Output folder: report.md, hand load, ik.mot, id.sto, activations");
-  app.add_option("--lowpass", lowpass, "Low-pass cutoff for the coordinates before ID and SO, Hz (negative: none)")->capture_default_str();
+  app.add_option("--lowpass", lowpass,
+                 "Low-pass cutoff for the coordinates before ID and SO: Hz (negative: none), or auto (per coordinate, Winter's residual analysis)")
+      ->check([](const std::string& v) {
+        if (v == "auto") return std::string();
+        try {
+          size_t used = 0;
+          std::stod(v, &used);
+          if (used == v.size()) return std::string();
+        } catch (const std::exception&) {
+        }
+        return "--lowpass takes a number (Hz) or auto, not '" + v + "'";
+      })
+      ->capture_default_str();
   app.add_flag("--free-thorax", free_thorax, "Do not hold the thorax (groundthorax) at its default pose");
   app.add_flag("!--no-handle-constraint", handle_constraint,
                "Do not pull the hand's Handle marker onto the grip point the robot reports (on by default when the model has that marker)");
@@ -73,17 +91,31 @@ int main(int argc, char** argv) {
   return tool.Run(argc, argv, [&]() {
     const auto start = std::chrono::steady_clock::now();
     const cli::TrialManifest man = cli::ReadTrialManifest(manifest_path);
-    msk::Model arm = msk::ReadOsim(man.Path(man.arm_model));
-    if (!free_thorax) {
-      std::map<std::string, double> lock;
-      for (const char* c : kThorax)
-        if (arm.FindCoordinate(c) >= 0) lock[c] = arm.coordinates[static_cast<size_t>(arm.GetCoordinate(c))].default_value;
-      arm = msk::LockCoordinates(arm, lock);
-    }
+    // The model the trial was recorded with: the manifest's edits on the .osim.
+    cli::TrialArmEdits edits;
+    edits.hold_thorax = !free_thorax;
+    edits.locked = man.locked;
+    edits.placeholder_mass_properties = man.placeholder_mass_properties;
+    const msk::Model arm = [&] {
+      try {
+        return cli::TrialArmModel(man.Path(man.arm_model), edits);
+      } catch (const std::invalid_argument& e) {  // a locked coordinate the model does not have
+        throw msk::ParseError(manifest_path, std::string("arm_edits: ") + e.what());
+      }
+    }();
     const phri::RobotModel robot = phri::ReadUrdf(man.Path(man.robot_model), man.base_link, man.tip_link);
     const phri::HandleDescription handle = phri::ReadHandle(man.Path(man.handle));
     std::ostringstream report;
-    report << "# Trial report\n\nManifest: `" << manifest_path << "`.\n\n";
+    report << "# Trial report\n\nManifest: `" << manifest_path << "`.\n\nArm model: `" << man.arm_model << "`"
+           << (edits.hold_thorax ? ", thorax held" : ", thorax free");
+    for (const auto& [c, v] : man.locked) report << ", " << c << " locked at " << v;
+    if (man.placeholder_mass_properties >= 0)
+      report << ", mass properties of the placeholder bodies (under 1 g: " << [&] {
+        std::string n;
+        for (const auto& b : msk::PlaceholderBodies(arm)) n += (n.empty() ? "" : ", ") + b;
+        return n;
+      }() << ") set to " << man.placeholder_mass_properties;
+    report << ".\n\n";
     std::vector<std::pair<bool, std::string>> checks;
 
     // 1. The load on the hand from the robot's joints and the sensor's readings.
@@ -147,6 +179,7 @@ int main(int argc, char** argv) {
     }
     const bool constrain = !hand_tasks.empty();
     msk::MarkerIk ik(arm_ik, tasks);
+    const std::vector<int> ind = arm.IndependentCoordinates();
     const int nf = trc.num_frames();
     std::vector<Eigen::Matrix3Xd> hand_targets(static_cast<size_t>(nf), Eigen::Matrix3Xd(3, static_cast<Eigen::Index>(hand_points.size())));
     if (constrain) {
@@ -176,25 +209,35 @@ int main(int argc, char** argv) {
       ik_failed += ik.Solve(targets, q).status != msk::Status::kOk;
       Q.col(f) = q;
     }
-    const std::vector<int> ind = arm.IndependentCoordinates();
     report << "\n## Inverse kinematics\n\n" << nf << " frames, " << tasks.size() << " markers"
            << (constrain ? std::string(man.has_hand_in_sensor ? " and the hand's pose from the robot" : " and the Handle marker on the robot's grip point") +
                                " (weight " + Fmt("%g", handle_weight) + ")"
                          : std::string())
            << "; " << ik_failed
            << " frames not converged.\n";
-    // The coordinates the later stages use: low-passed as for ID (OpenSim's practice).
-    const msk::SmoothedCoordinates sm = msk::SmoothCoordinates(trc.time, Q.transpose(), lowpass);
+    // The coordinates the later stages use: each independent coordinate low-passed (OpenSim's
+    // filter), the dependent ones through their couplers.
+    std::vector<double> cutoffs;
+    const double dt = (trc.time[nf - 1] - trc.time[0]) / (nf - 1);
+    for (const int c : ind) cutoffs.push_back(lowpass == "auto" ? msk::ChooseCutoffByResidual(Q.row(c).transpose(), dt).cutoff_hz : std::stod(lowpass));
+    const msk::SmoothedCoordinates sm = msk::SmoothCoupledCoordinates(arm, trc.time, Q.transpose(), cutoffs);
+    if (!man.truth.count("coordinates") && lowpass == "auto") {  // else the table below lists them
+      report << "\nLow-pass cutoffs by residual analysis (Hz):";
+      for (size_t i = 0; i < ind.size(); ++i) report << (i ? ", " : " ") << arm.coordinates[static_cast<size_t>(ind[i])].name << " " << Fmt("%.2f", cutoffs[i]);
+      report << ".\n";
+    }
     if (man.truth.count("coordinates")) {
       const msk::Table truth = msk::ReadStorage(man.Path(man.truth.at("coordinates")));
       const Eigen::MatrixXd QT = msk::CoordinatesFromTable(arm, truth);
-      report << "\n| coordinate | RMS error, IK frames (deg) | RMS error, low-passed (deg) |\n|---|---|---|\n";
+      report << "\n| coordinate | RMS error, IK frames (deg) | low-pass cutoff (Hz) | RMS error, low-passed (deg) |\n|---|---|---|---|\n";
       double worst = 0;
-      for (const int c : ind) {
+      for (size_t i = 0; i < ind.size(); ++i) {
+        const int c = ind[i];
         const double raw = std::sqrt((Q.row(c) - QT.row(c)).squaredNorm() / nf) * 180 / M_PI;
         const double used = std::sqrt((sm.q.col(c).transpose() - QT.row(c)).squaredNorm() / nf) * 180 / M_PI;
         worst = std::max(worst, used);
-        report << "| " << arm.coordinates[static_cast<size_t>(c)].name << " | " << Fmt("%.3f", raw) << " | " << Fmt("%.3f", used) << " |\n";
+        report << "| " << arm.coordinates[static_cast<size_t>(c)].name << " | " << Fmt("%.3f", raw) << " | "
+               << (cutoffs[i] > 0 ? Fmt("%.2f", cutoffs[i]) : std::string("none")) << " | " << Fmt("%.3f", used) << " |\n";
       }
       checks.push_back({worst <= 0.5, "IK RMS error <= 0.5 deg per independent coordinate (the low-passed coordinates ID and SO use): worst " +
                                           Fmt("%.3f", worst) + " deg"});
@@ -213,7 +256,9 @@ int main(int argc, char** argv) {
       id.Calc(qf, uf, af, applied, tau);
       TAU.row(f) = tau.transpose();
     }
-    report << "\n## Inverse dynamics\n\nCoordinates low-passed at " << lowpass << " Hz; the hand load applied to `" << man.hand_body << "`.\n";
+    report << "\n## Inverse dynamics\n\nCoordinates low-passed "
+           << (lowpass == "auto" ? std::string("at the cutoffs residual analysis chose (above)") : "at " + lowpass + " Hz") << "; the hand load applied to `"
+           << man.hand_body << "`.\n";
     if (man.truth.count("inverse_dynamics")) {
       const msk::Table truth = msk::ReadStorage(man.Path(man.truth.at("inverse_dynamics")));
       report << "\n| coordinate | RMS error (N m) | % of the true range |\n|---|---|---|\n";

@@ -7,6 +7,7 @@
 
 #include "cli/hand_grip.hpp"
 #include "cli/hand_load_files.hpp"
+#include "cli/trial_arm_model.hpp"
 #include "cli/trial_manifest.hpp"
 #include "msk/emg/butterworth.hpp"
 #include "msk/emg/grip_model.hpp"
@@ -33,26 +34,18 @@
 namespace {
 
 constexpr double kRest = 0.25;  // s of stillness before and after the reach
-constexpr const char* kThorax[] = {"r_x", "r_y", "r_z", "t_x", "t_y", "t_z"};
+constexpr double kHandTolerance = 1e-3;  // m: how far the simulated hand may be from the grip point
 constexpr const char* kGripMuscles[] = {"FDPL", "FDPR", "FDPM", "FDPI", "EDCL", "EDCR", "EDCM", "EDCI"};
 
 // Movement time by Fitts' law, MT = a + b·ID with ID = log2(2D/W) (seed eq 2.1).
 double FittsDuration(const TrialSpec& s) { return s.fitts_a + s.fitts_b * std::log2(2 * s.distance / s.width); }
-
-msk::Model ArmWithThoraxFixed(const std::string& path) {
-  const msk::Model m = msk::ReadOsim(path);
-  std::map<std::string, double> lock;
-  for (const char* c : kThorax)
-    if (m.FindCoordinate(c) >= 0) lock[c] = m.coordinates[static_cast<size_t>(m.GetCoordinate(c))].default_value;
-  return msk::LockCoordinates(m, lock);
-}
 
 }  // namespace
 
 std::string SimulateTrial(const TrialSpec& s) {
   const phri::RobotModel robot = phri::ReadUrdf(s.robot_model, "base", "right_hand");
   const phri::HandleDescription handle = phri::ReadHandle(s.handle);
-  const msk::Model arm = ArmWithThoraxFixed(s.arm_model);
+  const msk::Model arm = cli::TrialArmModel(s.arm_model, s.arm_edits);
   if (static_cast<int>(s.home.size()) != robot.num_joints()) throw std::invalid_argument("--home needs one angle per robot joint");
   std::mt19937_64 rng(s.seed);
   std::normal_distribution<double> N01(0, 1);
@@ -116,7 +109,10 @@ std::string SimulateTrial(const TrialSpec& s) {
   Eigen::VectorXd q_nom = arm.DefaultCoordinates();
   const std::map<std::string, double> nominal = {{"elv_angle", 1.2}, {"shoulder_elv", 0.7}, {"shoulder_rot", 0.2}, {"elbow_flexion", 1.5},
                                                  {"pro_sup", 0.3}, {"deviation", 0}, {"flexion", 0}};
-  for (const auto& [c, v] : nominal) q_nom[arm.GetCoordinate(c)] = v;
+  // A coordinate the trial model locks stays at its locked value (seed §5.3.6: the distal joints
+  // held at the experiment's posture).
+  for (const auto& [c, v] : nominal)
+    if (!arm.coordinates[static_cast<size_t>(arm.GetCoordinate(c))].locked) q_nom[arm.GetCoordinate(c)] = v;
   msk::ApplyCouplers(arm, q_nom);
   msk::KinematicsWorkspace kw(arm);
   msk::CalcBodyPoses(arm, kw, q_nom);
@@ -140,6 +136,7 @@ std::string SimulateTrial(const TrialSpec& s) {
   for (const int m : cli::AddGripMarkers(arm_ik, hand, grip_points, "grip_")) grip_tasks.push_back({m, 1.0});
   std::vector<msk::IkCoordinateTask> posture;
   for (const auto& [c, v] : nominal) {
+    if (arm.coordinates[static_cast<size_t>(arm.GetCoordinate(c))].locked) continue;
     // Without a firm grip the forearm and wrist are held near neutral (the handle is vertical).
     const bool distal = c == "pro_sup" || c == "deviation" || c == "flexion";
     posture.push_back({arm.GetCoordinate(c), distal && !s.firm_grip ? 1e-1 : 1e-5, v});
@@ -159,6 +156,23 @@ std::string SimulateTrial(const TrialSpec& s) {
     const msk::IkFrameResult r = ik.Solve(target, qa);
     worst_hand = std::max(worst_hand, r.max_error);
     Q.col(f) = qa;
+    // A reach out of the arm's workspace would make a truth that is not a motion of a hand on
+    // the handle (the posture jumps once a joint reaches its limit): refuse it.
+    if (r.max_error > kHandTolerance) {
+      std::string at_limit;
+      for (const int c : arm.IndependentCoordinates()) {
+        const msk::Coordinate& cd = arm.coordinates[static_cast<size_t>(c)];
+        if (qa[c] <= cd.range_min + 1e-6 || qa[c] >= cd.range_max - 1e-6) at_limit += (at_limit.empty() ? "" : ", ") + cd.name;
+      }
+      std::ostringstream m;
+      m << "the arm cannot follow the handle: the hand is " << 1e3 * r.max_error << " mm from it at t = " << tm[f] << " s"
+        << (at_limit.empty() ? std::string() : " (at the end of its range: " + at_limit + ")")
+        << "; the reach leaves the arm's workspace, try a shorter --distance or another --direction"
+        << (s.firm_grip ? " (a firm grip also asks the arm to keep the hand's orientation: " + std::to_string(arm.IndependentCoordinates().size()) +
+                              " free coordinates for 6 hand degrees of freedom)"
+                        : std::string());
+      throw std::invalid_argument(m.str());
+    }
   }
   // 6. Markers with noise.
   msk::MarkerTable trc;
@@ -289,6 +303,8 @@ std::string SimulateTrial(const TrialSpec& s) {
   const Eigen::Vector3d hrpy = X_S_hand.linear().eulerAngles(2, 1, 0).reverse();
   man.hand_in_sensor = {X_S_hand.translation().x(), X_S_hand.translation().y(), X_S_hand.translation().z(), hrpy[0], hrpy[1], hrpy[2]};
   man.has_hand_in_sensor = s.firm_grip;
+  man.locked = s.arm_edits.locked;
+  man.placeholder_mass_properties = s.arm_edits.placeholder_mass_properties;
   man.grip_mvc = mvc;
   man.grip_knee_force = grip.knee_force;
   man.grip_knee_activation = grip.knee_activation;

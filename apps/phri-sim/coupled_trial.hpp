@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "cli/trial_arm_model.hpp"
+
 struct TrialSpec {
   std::string arm_model, robot_model, handle;  ///< .osim, .urdf, handle .json
   double distance = 0.18;       ///< m, Fitts distance (thesis §4.1.1: 0.12, 0.18, 0.24)
@@ -22,6 +24,9 @@ struct TrialSpec {
   /// for msk-trial's handle-pose constraint); otherwise only the hand's Handle marker follows
   /// the grip point and the forearm and wrist stay near neutral.
   bool firm_grip = false;
+  /// The arm model's edits (thorax held, joints locked, placeholder mass properties); the
+  /// manifest records them so that msk-trial analyses the same model.
+  cli::TrialArmEdits arm_edits = cli::ThesisTrialEdits();
   std::vector<double> home{0, -0.9, 0, 1.8, 0, 0.6, 0};  ///< robot joint angles at the start, rad
   std::string output;           ///< folder; trial.json and the data files
 };

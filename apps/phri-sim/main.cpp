@@ -22,9 +22,16 @@ int main(int argc, char** argv) {
   app.add_option("--fitts-b", s.fitts_b, "Fitts slope b, s/bit (default: mean of thesis Table 4.1)")->check(CLI::Range(0.0, 2.0))->capture_default_str();
   app.add_option("--home", s.home, "Robot joint angles at the start, rad")->delimiter(',');
   app.add_option("--seed", s.seed, "Random seed (marker and EMG noise)")->capture_default_str();
-  app.add_flag("--firm-grip", s.firm_grip, "The hand keeps its pose in the handle's frame (the manifest records it for msk-trial)");
+  app.add_flag("--firm-grip", s.firm_grip, "The hand keeps its pose in the handle's frame (the manifest records it for msk-trial); needs --arm-model as-given, whose forearm can turn");
+  std::string arm_model = "thesis";
+  app.add_option("--arm-model", arm_model,
+                 "thesis: the grip-strength experiments' model (seed §5.3.6, §5.1: pro_sup and deviation locked at 0, placeholder "
+                 "bodies' mass properties 1e-8); as-given: the .osim as it is (thorax held either way)")
+      ->check(CLI::IsMember({"thesis", "as-given"}))
+      ->capture_default_str();
   tool.AddOutput(s.output, "Output folder (trial.json and the data files)");
   return tool.Run(argc, argv, [&]() {
+    if (arm_model == "as-given") s.arm_edits = cli::TrialArmEdits{};
     tool.Info(SimulateTrial(s));
     return cli::kExitOk;
   });

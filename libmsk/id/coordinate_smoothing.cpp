@@ -6,6 +6,9 @@
 #include <string>
 #include <vector>
 
+#include "msk/model/coupler_jacobian.hpp"
+#include "msk/model/kinematics.hpp"
+
 namespace msk {
 
 void QuinticSplineDerivatives(const Eigen::Ref<const Eigen::VectorXd>& t, const Eigen::Ref<const Eigen::MatrixXd>& y, Eigen::MatrixXd& dy,
@@ -154,6 +157,50 @@ SmoothedCoordinates SmoothCoordinates(const Eigen::Ref<const Eigen::VectorXd>& t
   out.q = filtered.middleRows(pad, n);
   out.u = du.middleRows(pad, n);
   out.udot = ddu.middleRows(pad, n);
+  return out;
+}
+
+SmoothedCoordinates SmoothCoupledCoordinates(const Model& model, const Eigen::Ref<const Eigen::VectorXd>& t, const Eigen::Ref<const Eigen::MatrixXd>& q,
+                                             const std::vector<double>& cutoffs, AccelerationSource source) {
+  const std::vector<int> ind = model.IndependentCoordinates();
+  const Eigen::Index ni = static_cast<Eigen::Index>(ind.size()), n = t.size(), nq = model.num_coordinates();
+  if (cutoffs.size() != ind.size())
+    throw std::invalid_argument("coupled smoothing: " + std::to_string(ind.size()) + " independent coordinates but " + std::to_string(cutoffs.size()) +
+                                " cutoffs");
+  if (q.cols() != nq || q.rows() != n) throw std::invalid_argument("coupled smoothing: q must be samples x " + std::to_string(nq));
+  Eigen::MatrixXd qi(n, ni), ui(n, ni), ai(n, ni);
+  for (Eigen::Index k = 0; k < ni; ++k) {
+    const SmoothedCoordinates one = SmoothCoordinates(t, q.col(ind[static_cast<size_t>(k)]), cutoffs[static_cast<size_t>(k)], source);
+    qi.col(k) = one.q.col(0);
+    ui.col(k) = one.u.col(0);
+    ai.col(k) = one.udot.col(0);
+  }
+  SmoothedCoordinates out;
+  out.q.resize(n, nq);
+  out.u.resize(n, nq);
+  out.udot.resize(n, nq);
+  Eigen::MatrixXd J(nq, ni), Jp(nq, ni), Jm(nq, ni);
+  Eigen::VectorXd qf(nq), qp(nq), qm(nq);
+  constexpr double kEps = 1e-6;  // s: the central difference of J along the motion
+  for (Eigen::Index f = 0; f < n; ++f) {
+    qf = q.row(0).transpose();  // locked coordinates keep their value
+    for (Eigen::Index k = 0; k < ni; ++k) qf[ind[static_cast<size_t>(k)]] = qi(f, k);
+    ApplyCouplers(model, qf);
+    qp = qf, qm = qf;
+    for (Eigen::Index k = 0; k < ni; ++k) {
+      qp[ind[static_cast<size_t>(k)]] += kEps * ui(f, k);
+      qm[ind[static_cast<size_t>(k)]] -= kEps * ui(f, k);
+    }
+    ApplyCouplers(model, qp);
+    ApplyCouplers(model, qm);
+    CalcCouplerJacobian(model, qf, ind, J);
+    CalcCouplerJacobian(model, qp, ind, Jp);
+    CalcCouplerJacobian(model, qm, ind, Jm);
+    const Eigen::VectorXd u = ui.row(f).transpose();
+    out.q.row(f) = qf.transpose();
+    out.u.row(f) = (J * u).transpose();
+    out.udot.row(f) = (J * ai.row(f).transpose() + (Jp - Jm) / (2 * kEps) * u).transpose();
+  }
   return out;
 }
 

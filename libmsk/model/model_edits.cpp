@@ -33,6 +33,23 @@ Model SetBodyMassProperties(Model model, const std::string& body, double mass, c
   return model;
 }
 
+std::vector<std::string> PlaceholderBodies(const Model& model, double mass_below) {
+  std::vector<std::string> names;
+  for (size_t b = 1; b < model.bodies.size(); ++b)  // body 0 is ground
+    if (model.bodies[b].mass < mass_below) names.push_back(model.bodies[b].name);
+  return names;
+}
+
+Model SetPlaceholderMassProperties(Model model, double value, double mass_below) {
+  if (!(value >= 0)) throw std::invalid_argument("placeholder mass properties must not be negative");
+  for (const std::string& name : PlaceholderBodies(model, mass_below)) {
+    Body& b = model.bodies[model.GetBody(name)];
+    b.mass = value;
+    b.inertia = value * Eigen::Matrix3d::Identity();
+  }
+  return model;
+}
+
 Model ScaleBody(Model model, const std::string& body, double factor) {
   if (!(factor > 0)) throw std::invalid_argument("scale factor of body '" + body + "' must be positive");
   const int b = model.GetBody(body);

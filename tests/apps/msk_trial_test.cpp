@@ -52,6 +52,38 @@ TEST_CASE("msk-trial: a noise-free simulated trial comes back exactly (IK, ID, S
     CHECK(test::FileExists(dir + "/out/" + f));
 }
 
+TEST_CASE("msk-trial: the demo trial (1 mm marker noise, thesis trial model) meets every acceptance figure") {
+  // scripts/demo.sh's trial: 180 mm Fitts reach, 1 mm noise, seed 1, the thesis' trial model
+  // (pro_sup and deviation locked, placeholder bodies at 1e-8), coordinates at 2 Hz.
+  const std::string dir = test::ScratchDir("msk_trial_demo");
+  auto r = test::RunTool("phri-sim", SimArgs(dir + "/trial", 1e-3) + " --distance 0.18 --width 0.0375");
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  r = test::RunTool("msk-trial", "--manifest " + dir + "/trial/trial.json -o " + dir + "/out");
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  const std::string rep = test::ReadText(dir + "/out/report.md");
+  INFO(rep);
+  CHECK_THAT(rep, Catch::Contains("pro_sup locked at 0") && Catch::Contains("set to 1e-08"));
+  CHECK(Number(rep, "(the low-passed coordinates ID and SO use): worst ") <= 0.5);
+  CHECK(Number(rep, "ID RMS error <= 2 % of each coordinate's range: worst ") <= 2.0);
+  CHECK(Number(rep, "(active shoulder and elbow muscles): worst ") >= 0.95);
+  CHECK(Number(rep, "hand load within 1e-6 N of the simulated one: ") <= 1e-6);
+  CHECK_THAT(rep, Catch::Contains("PASS — FDP/EDC activations equal the grip estimate"));
+  CHECK(Number(rep, "Analysed in ") <= 5.0);
+  CHECK(rep.find("FAIL") == std::string::npos);
+}
+
+TEST_CASE("phri-sim: a reach out of the arm's workspace is refused, naming the joint at its limit, and writes nothing") {
+  const std::string dir = test::ScratchDir("phri_sim_reach");
+  // 240 mm toward the person: the elbow reaches its 130° flexion limit before the end.
+  const auto r = test::RunTool("phri-sim", SimArgs(dir + "/trial", 1e-3) + " --distance 0.24 --direction 90");
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Catch::Contains("cannot follow the handle") && Catch::Contains("elbow_flexion"));
+  CHECK_FALSE(test::FileExists(dir + "/trial/trial.json"));
+  CHECK_FALSE(test::FileExists(dir + "/trial/markers.trc"));
+}
+
 TEST_CASE("msk-trial: a corrupt or missing input fails with the file named and writes nothing") {
   const std::string dir = test::ScratchDir("msk_trial_bad");
   REQUIRE(test::RunTool("phri-sim", SimArgs(dir + "/trial", 1e-3)).exit_code == 0);
@@ -63,6 +95,14 @@ TEST_CASE("msk-trial: a corrupt or missing input fails with the file named and w
   CHECK(r.exit_code == 2);
   CHECK_THAT(r.err, Catch::Contains("broken.json") && Catch::Contains("files"));
   CHECK_FALSE(test::FileExists(dir + "/out1/report.md"));
+  // A locked coordinate the model does not have.
+  json = test::ReadText(dir + "/trial/trial.json");
+  json = std::regex_replace(json, std::regex("\"pro_sup\""), "\"pronation\"");
+  test::WriteText(dir + "/trial/badlock.json", json);
+  r = test::RunTool("msk-trial", "--manifest " + dir + "/trial/badlock.json -o " + dir + "/out3");
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Catch::Contains("badlock.json") && Catch::Contains("arm_edits") && Catch::Contains("pronation"));
+  CHECK_FALSE(test::FileExists(dir + "/out3/report.md"));
   // A missing marker file.
   std::filesystem::remove(dir + "/trial/markers.trc");
   r = test::RunTool("msk-trial", "--manifest " + dir + "/trial/trial.json -o " + dir + "/out2");

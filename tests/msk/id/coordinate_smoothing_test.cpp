@@ -3,6 +3,10 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
+#include "msk/io/osim_file.hpp"
+#include "msk/model/kinematics.hpp"
+#include "support/paths.hpp"
+
 TEST_CASE("quintic spline: reproduces quadratics exactly and differentiates a sine to O(h^4) inside") {
   const int n = 101;
   const Eigen::VectorXd t = Eigen::VectorXd::LinSpaced(n, 0, 1);
@@ -42,4 +46,52 @@ TEST_CASE("OpenSim IIR low-pass: half-power at the cutoff per pass, unit DC gain
   CHECK(p[1] == 2 * 1 - 2);
   CHECK(p[6] == 2 * 8 - 4);
   CHECK(p[7] == 2 * 8 - 2);
+}
+
+TEST_CASE("coupled smoothing: dependent coordinates follow their couplers in q, u and u-dot, the independent ones are smoothed as if alone") {
+  const msk::Model m = msk::ReadOsim(test::ProjectPath("models/mobl_arms/MOBL_ARMS_41.osim"));
+  const std::vector<int> ind = m.IndependentCoordinates();
+  const int n = 200, se = m.GetCoordinate("shoulder_elv"), ea = m.GetCoordinate("elv_angle");
+  const double dt = 0.008;
+  Eigen::VectorXd t(n);
+  Eigen::MatrixXd q(n, m.num_coordinates());
+  for (int k = 0; k < n; ++k) {
+    t[k] = k * dt;
+    Eigen::VectorXd qk = m.DefaultCoordinates();
+    qk[se] = 0.6 + 0.4 * std::sin(2 * M_PI * 0.7 * t[k]) + 0.004 * std::sin(2 * M_PI * 20 * t[k]);  // a motion and a 20 Hz ripple
+    qk[ea] = 1.0 + 0.2 * t[k];
+    msk::ApplyCouplers(m, qk);
+    q.row(k) = qk.transpose();
+  }
+  std::vector<double> cutoffs(ind.size(), 4.0);
+  const msk::SmoothedCoordinates s = msk::SmoothCoupledCoordinates(m, t, q, cutoffs);
+  // The independent coordinates are smoothed exactly as one column alone.
+  const msk::SmoothedCoordinates alone = msk::SmoothCoordinates(t, q.col(se), 4.0);
+  CHECK((s.q.col(se) - alone.q.col(0)).cwiseAbs().maxCoeff() < 1e-14);
+  CHECK((s.udot.col(se) - alone.udot.col(0)).cwiseAbs().maxCoeff() < 1e-12);
+  // The ripple is gone from shoulder_elv's acceleration: (2π·20)²·0.004 = 63 rad/s² before.
+  // Checked away from the ends, where the odd-reflection padding bends the acceleration
+  // toward zero.
+  double worst = 0;
+  for (int k = 50; k < n - 50; ++k) worst = std::max(worst, std::abs(s.udot(k, se) + std::pow(2 * M_PI * 0.7, 2) * 0.4 * std::sin(2 * M_PI * 0.7 * t[k])));
+  INFO("shoulder_elv acceleration error after the 4 Hz filter: " << worst << " rad/s^2");
+  CHECK(worst < 0.05);
+  // Every dependent coordinate: q from its coupler; u and u-dot the time derivatives of that q
+  // (central differences of the smoothed, coupled q).
+  Eigen::MatrixXd du, d2u;
+  msk::QuinticSplineDerivatives(t, s.q, du, d2u);
+  for (int c = 0; c < m.num_coordinates(); ++c) {
+    if (m.coordinates[static_cast<size_t>(c)].coupler < 0) continue;
+    for (int k = 0; k < n; ++k) {
+      Eigen::VectorXd qk = s.q.row(k).transpose();
+      msk::ApplyCouplers(m, qk);
+      REQUIRE(std::abs(qk[c] - s.q(k, c)) < 1e-15);
+    }
+    for (int k = 10; k < n - 10; ++k) {
+      REQUIRE(std::abs(du(k, c) - s.u(k, c)) < 1e-5);
+      REQUIRE(std::abs(d2u(k, c) - s.udot(k, c)) < 1e-3);
+    }
+  }
+  cutoffs.pop_back();
+  CHECK_THROWS_WITH(msk::SmoothCoupledCoordinates(m, t, q, cutoffs), Catch::Contains("cutoffs"));
 }

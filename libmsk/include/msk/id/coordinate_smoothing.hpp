@@ -13,6 +13,9 @@
 /// derivatives at interior knots and the end conditions give a banded linear system in (v, a).
 
 #include <Eigen/Core>
+#include <vector>
+
+#include "msk/model/model.hpp"
 
 namespace msk {
 
@@ -45,5 +48,16 @@ enum class AccelerationSource { kCoordinateSpline, kSpeedSpline };
 /// sampled when filtering.
 SmoothedCoordinates SmoothCoordinates(const Eigen::Ref<const Eigen::VectorXd>& t, const Eigen::Ref<const Eigen::MatrixXd>& q,
                                       double cutoff_hz, AccelerationSource source = AccelerationSource::kCoordinateSpline);
+
+/// The same preparation with a cutoff per independent coordinate (`cutoffs_hz`, in the order of
+/// model.IndependentCoordinates(); <= 0: not filtered), for q (samples x nq) in the model's
+/// coordinate order. Coupler-dependent coordinates are not filtered on their own: they follow
+/// their couplers from the smoothed independent ones, q_dep = s·f(q_ind), u = J u_ind and
+/// u̇ = J u̇_ind + J̇ u_ind (J from CalcCouplerJacobian, J̇ u by a central difference along u),
+/// so that the kinematics ID and SO see satisfy the constraints. Locked coordinates keep their
+/// first sample's value with zero speed.
+SmoothedCoordinates SmoothCoupledCoordinates(const Model& model, const Eigen::Ref<const Eigen::VectorXd>& t,
+                                             const Eigen::Ref<const Eigen::MatrixXd>& q, const std::vector<double>& cutoffs_hz,
+                                             AccelerationSource source = AccelerationSource::kCoordinateSpline);
 
 }  // namespace msk

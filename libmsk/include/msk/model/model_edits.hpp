@@ -20,6 +20,16 @@ Model RemoveMuscles(Model model, const std::vector<std::string>& names);
 /// Replaces a body's mass (kg), mass centre (m, in B) and inertia about the mass centre (kg·m², in B).
 Model SetBodyMassProperties(Model model, const std::string& body, double mass, const Eigen::Vector3d& mass_center,
                             const Eigen::Matrix3d& inertia);
+/// The bodies lighter than `mass_below` (kg) that are not ground: placeholders that only carry
+/// a joint's extra frames. MoBL-ARMS has four (clavphant, scapphant, humphant, humphant1), each
+/// 0.1 g with 1 kg·m² principal inertias, a radius of gyration of 100 m.
+std::vector<std::string> PlaceholderBodies(const Model& model, double mass_below = 1e-3);
+/// Seed §5.1 (modification 1): the thesis set the mass properties of the bodies it did not
+/// take from anthropometry to 1e-8. Here every placeholder body (PlaceholderBodies) gets mass
+/// `value` (kg) and principal inertias `value` (kg·m²) about its mass centre. On MoBL-ARMS
+/// this removes ~1 kg·m² about the shoulder's elevation axes, which otherwise dominates the
+/// shoulder torques of any accelerating arm.
+Model SetPlaceholderMassProperties(Model model, double value, double mass_below = 1e-3);
 /// Scales every length expressed in `body`'s frame by `factor`: its mass centre, the joint
 /// frames fixed on it, its markers, path points and wrap surfaces (translation and size).
 Model ScaleBody(Model model, const std::string& body, double factor);
