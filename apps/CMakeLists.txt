@@ -1,7 +1,7 @@
 find_package(CLI11 CONFIG REQUIRED)
 
 # The shared CLI layer: common flags, --version, error reporting and exit codes, progress.
-add_library(msk_cli STATIC cli/tool.cpp cli/progress.cpp cli/motion_inputs.cpp cli/trial_manifest.cpp cli/trial_arm_model.cpp cli/hand_load_files.cpp cli/hand_grip.cpp cli/placement.cpp)
+add_library(msk_cli STATIC cli/tool.cpp cli/progress.cpp cli/motion_inputs.cpp cli/trial_manifest.cpp cli/trial_arm_model.cpp cli/trial_interaction.cpp cli/trial_intent.cpp cli/hand_load_files.cpp cli/hand_grip.cpp cli/placement.cpp)
 target_include_directories(msk_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(msk_cli PUBLIC CLI11::CLI11 msk::msk phri::phri nlohmann_json::nlohmann_json PRIVATE msk_warnings)
 

@@ -34,11 +34,23 @@ STO
 "$bin/phri-robot" admittance --robot models/sawyer/sawyer.urdf --initial 0 -0.9 0 1.8 0 0.6 0 --forces out/push.sto \
   -o out/sawyer_joints.sto
 "$bin/phri-robot" fk --robot models/sawyer/sawyer.urdf --joints out/sawyer_joints.sto -o out/sawyer_endpoint.sto
+# Intent model: pHRIP trained on 12 simulated trials, 180 mm reaches to three targets (45°,
+# 90°, 135°) by four people (Fitts intercepts 0.7-1.0 s).
+sim=("$bin/phri-sim" -q --model models/mobl_arms/MOBL_ARMS_41.osim --robot models/sawyer/sawyer.urdf --handle models/sawyer/handle.json)
+demos=()
+for direction in 45 90 135; do
+  for a in 0.7 0.8 0.9 1.0; do
+    "${sim[@]}" --distance 0.18 --direction "$direction" --fitts-a "$a" --seed $((${#demos[@]} + 2)) -o "out/intent_demos/d${direction}_a$a"
+    demos+=("out/intent_demos/d${direction}_a$a/trial.json")
+  done
+done
+"$bin/phri-mp" train --trials "$(IFS=,; echo "${demos[*]}")" -o out/intent_model.json
 # The coupled trial: simulate the MoBL-ARMS arm holding the Sawyer handle in a 180 mm Fitts
-# reach (1 mm marker noise), then analyse it end to end and print the report's checks.
-"$bin/phri-sim" --model models/mobl_arms/MOBL_ARMS_41.osim --robot models/sawyer/sawyer.urdf --handle models/sawyer/handle.json \
-  --distance 0.18 --width 0.0375 --marker-noise 0.001 -o out/trial
-"$bin/msk-trial" --manifest out/trial/trial.json -o out/trial_analysis
+# reach (1 mm marker noise), then analyse it end to end, with the intent inferred from the
+# first 30 % of the reach, and print the report's checks.
+"${sim[@]}" --distance 0.18 --width 0.0375 --marker-noise 0.001 -o out/trial
+"$bin/msk-trial" --manifest out/trial/trial.json --intent-model out/intent_model.json -o out/trial_analysis
+sed -n '/^## Intent/,/^## Checks/p' out/trial_analysis/report.md | sed '$d'
 sed -n '/^## Checks/,$p' out/trial_analysis/report.md
 # Plots into the report when matplotlib is there (Python is never needed by the tools).
 if python3 -c "import matplotlib" 2>/dev/null; then python3 scripts/plot_trial.py out/trial out/trial_analysis; fi

@@ -4,6 +4,8 @@ joint angles and torques against the truth, activations against the EMG envelope
 hand path. Adds PNGs to the analysis folder and links them from its report.md.
 
     python3 scripts/plot_trial.py TRIAL_DIR ANALYSIS_DIR"""
+import json
+import math
 import os
 import sys
 
@@ -27,6 +29,15 @@ def read_sto(path):
         for lab, v in zip(labels, l.split("\t")):
             cols[lab].append(float(v))
     return cols
+
+
+def rotation_zyx(roll, pitch, yaw):
+    """R = Rz(yaw) Ry(pitch) Rx(roll), as cli/placement builds it; rows of the result index the
+    arm ground, columns the robot world."""
+    cr, sr, cp, sp, cy, sy = math.cos(roll), math.sin(roll), math.cos(pitch), math.sin(pitch), math.cos(yaw), math.sin(yaw)
+    return [[cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr],
+            [sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr],
+            [-sp, cp * sr, cp * cr]]
 
 
 def main(trial, out):
@@ -62,16 +73,27 @@ def main(trial, out):
         fig.tight_layout()
         fig.savefig(os.path.join(out, "trial_activation_emg.png"), dpi=110)
         figs.append(("Activations against the EMG envelopes (seed Fig 5.3/5.14)", "trial_activation_emg.png"))
+    # The hand path in the robot's world (the plane of the reach), and the inferred intent.
     load = read_sto(os.path.join(out, "hand_load.mot"))
+    with open(os.path.join(trial, "trial.json")) as f:
+        x, y, z, roll, pitch, yaw = json.load(f)["robot_in_ground"]
+    R = rotation_zyx(roll, pitch, yaw)
+    world = [[sum(R[r][c] * (p[r] - o) for r, o in zip(range(3), (x, y, z))) for c in range(3)]
+             for p in zip(load["hand_force_px"], load["hand_force_py"], load["hand_force_pz"])]
     fig, ax = plt.subplots(figsize=(4, 3.4))
-    ax.plot(load["hand_force_px"], load["hand_force_pz"], "b-")
-    ax.set_xlabel("x (m, arm ground)")
-    ax.set_ylabel("z (m)")
-    ax.set_title("hand path (grip point)", fontsize=9)
+    ax.plot([w[0] for w in world], [w[1] for w in world], "k-", label="handle (grip point)")
+    intent_path = os.path.join(out, "intent.sto")
+    if os.path.exists(intent_path):
+        intent = read_sto(intent_path)
+        ax.plot(intent["x"], intent["y"], "r--", label="inferred intent")
+    ax.set_xlabel("x (m, robot world)")
+    ax.set_ylabel("y (m)")
+    ax.set_title("hand path", fontsize=9)
     ax.axis("equal")
+    ax.legend(fontsize=6)
     fig.tight_layout()
     fig.savefig(os.path.join(out, "trial_hand_path.png"), dpi=110)
-    figs.append(("The hand's path", "trial_hand_path.png"))
+    figs.append(("The hand's path and the inferred intent", "trial_hand_path.png"))
     with open(os.path.join(out, "report.md"), "a") as f:
         f.write("\n## Plots\n\n")
         for title, png in figs:

@@ -1,8 +1,8 @@
 // msk-trial: the coupled human-arm/robot trial end to end (issue 11): robot FK → handle pose →
 // the load on the hand from the force-torque readings → IK from the markers → ID with that
 // load → EMG envelopes → grip estimate → static optimisation with the forearm muscles held at
-// the grip estimate → a report (Markdown), with every stage checked against the truth when
-// the manifest carries one (a simulated trial from phri-sim).
+// the grip estimate → pHRIP intent when a model is given → a report (Markdown), with every
+// stage checked against the truth when the manifest carries one (a simulated trial from phri-sim).
 
 #include <algorithm>
 #include <chrono>
@@ -15,6 +15,8 @@
 #include "cli/placement.hpp"
 #include "cli/tool.hpp"
 #include "cli/trial_arm_model.hpp"
+#include "cli/trial_intent.hpp"
+#include "cli/trial_interaction.hpp"
 #include "cli/trial_manifest.hpp"
 #include "msk/core/error.hpp"
 #include "msk/emg/envelope.hpp"
@@ -88,6 +90,15 @@ int main(int argc, char** argv) {
   app.add_flag("!--no-handle-constraint", handle_constraint,
                "Do not pull the hand's Handle marker onto the grip point the robot reports (on by default when the model has that marker)");
   app.add_option("--handle-weight", handle_weight, "Weight of the handle constraint relative to a marker")->capture_default_str();
+  std::string intent_model, intent_method = "force";
+  double intent_fraction = 0.3;
+  app.add_option("--intent-model", intent_model, "pHRIP model (.json from phri-mp train): infer the reach's continuation from its first part");
+  app.add_option("--intent-fraction", intent_fraction, "Fraction of the movement the intent model observes")
+      ->check(CLI::Range(0.05, 0.95))
+      ->capture_default_str();
+  app.add_option("--intent-method", intent_method, "force (pHRIP), trajectory (IP) or force-trajectory")
+      ->check(CLI::IsMember({"force", "trajectory", "force-trajectory"}))
+      ->capture_default_str();
   return tool.Run(argc, argv, [&]() {
     const auto start = std::chrono::steady_clock::now();
     const cli::TrialManifest man = cli::ReadTrialManifest(manifest_path);
@@ -351,6 +362,27 @@ int main(int argc, char** argv) {
         report << "| " << it->first << " | " << Fmt("%.3f", Correlation(env, act.values.col(act.GetColumn(it->second)))) << " |\n";
       }
     }
+    // 6. Intent: the model sees the first part of the handle's movement and generates the rest.
+    msk::Table intent;
+    if (!intent_model.empty()) {
+      const phri::PhripModelFile model = phri::ReadPhripModel(intent_model);
+      const cli::TrialInteraction inter = cli::ReadTrialInteraction(man);
+      const auto what = intent_method == "force" ? phri::PhripObservation::kForceOnly
+                        : intent_method == "trajectory" ? phri::PhripObservation::kTrajectoryOnly
+                                                        : phri::PhripObservation::kForceAndTrajectory;
+      const cli::TrialIntent r = cli::InferTrialIntent(model, inter, intent_fraction, what);
+      intent.name = "pHRIP intent";
+      intent.labels = {"x", "y"};
+      const double step = 1 / model.options.dmp.rate;
+      intent.time = Eigen::VectorXd::LinSpaced(r.trajectory.rows(), inter.time[0], inter.time[0] + step * static_cast<double>(r.trajectory.rows() - 1));
+      intent.values = r.trajectory;
+      intent.comments.push_back("the handle's grip point in the robot's world, m; observed " + std::to_string(r.observed) + " movement samples");
+      report << "\n## Intent\n\n`" << intent_model << "` (" << model.demonstrations.size() << " demonstrations), method " << intent_method << ": "
+             << r.observed << " of " << inter.time.size() << " movement samples observed (" << Fmt("%.0f", 100 * intent_fraction)
+             << " %), estimated phase " << Fmt("%.2f", r.phase) << ".\n\n| | continuation RMSE (mm) |\n|---|---|\n| inferred | "
+             << Fmt("%.1f", 1e3 * r.rmse) << " |\n| prior mean (baseline) | " << Fmt("%.1f", 1e3 * r.prior_rmse) << " |\n\nThe inferred end is "
+             << Fmt("%.1f", 1e3 * r.endpoint_error) << " mm from where the handle ended.\n";
+    }
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     report << "\n## Checks\n\n";
     for (const auto& [ok, what] : checks) report << "- " << (ok ? "PASS" : "FAIL") << " — " << what << "\n";
@@ -373,6 +405,7 @@ int main(int argc, char** argv) {
     out.Stage(p("id.sto"), [&](std::ostream& o) { msk::WriteStorage(o, id_table); });
     out.Stage(p("StaticOptimization_activation.sto"), [&](std::ostream& o) { msk::WriteStorage(o, act); });
     if (emg_env.num_frames() > 0) out.Stage(p("emg_envelopes.sto"), [&](std::ostream& o) { msk::WriteStorage(o, emg_env, 9); });
+    if (intent.num_frames() > 0) out.Stage(p("intent.sto"), [&](std::ostream& o) { msk::WriteStorage(o, intent); });
     out.Stage(p("report.md"), [&](std::ostream& o) { o << rep; });
     out.Commit();
     int passed = 0;

@@ -6,11 +6,12 @@
 
 #include "cli/tool.hpp"
 #include "evaluate_command.hpp"
+#include "intent_commands.hpp"
 #include "phri/io/matrix_csv.hpp"
 #include "phri/mp/dmp.hpp"
 
 int main(int argc, char** argv) {
-  cli::Tool tool("phri-mp", "Movement primitives: DMP learning and rollout; the IP vs pHRIP intent-inference comparison");
+  cli::Tool tool("phri-mp", "Movement primitives: DMP learning and rollout; pHRIP training and inference on trials; the IP vs pHRIP intent-inference comparison");
   auto& app = tool.app();
   app.require_subcommand(1);
   std::string learn, observation, reference, output, learner = "lai";
@@ -39,8 +40,16 @@ int main(int argc, char** argv) {
   EvaluateArgs eval_args;
   CLI::App* evaluate = app.add_subcommand("evaluate", "Compare IP, pHRIP (force) and pHRIP (force + trajectory) on generated handle trials");
   AddEvaluateOptions(*evaluate, eval_args);
+  TrainArgs train_args;
+  CLI::App* train = app.add_subcommand("train", "Train a pHRIP model on coupled trials (manifests: robot joints + wrench per demonstration)");
+  AddTrainOptions(*train, train_args);
+  InferArgs infer_args;
+  CLI::App* infer = app.add_subcommand("infer", "Infer the rest of a trial's movement from its first part with a pHRIP model");
+  AddInferOptions(*infer, infer_args);
   return tool.Run(argc, argv, [&]() -> int {
     if (evaluate->parsed()) return RunEvaluate(tool, eval_args);
+    if (train->parsed()) return RunTrain(tool, train_args);
+    if (infer->parsed()) return RunInfer(tool, infer_args);
     if (D >= 0) p.D = D;
     if (tau > 0) p.tau = tau;
     const Eigen::MatrixXd demo = phri::ReadMatrixCsv(learn), obs = phri::ReadMatrixCsv(observation), ref = phri::ReadMatrixCsv(reference);

@@ -130,3 +130,49 @@ TEST_CASE("phri-sim: the reach lasts Fitts' a + b log2(2D/W) (thesis Table 4.1 m
     CHECK(std::abs(span - expected) < 0.011);
   }
 }
+
+TEST_CASE("phri-mp train/infer and msk-trial --intent-model: trained on trials to two targets, pHRIP tells a new trial's target from its first 30 %") {
+  const std::string dir = test::ScratchDir("trial_intent");
+  // Demonstrations: 180 mm reaches to 45° and to 135°, three people each (Fitts intercepts).
+  std::string trials;
+  for (const char* direction : {"45", "135"})
+    for (const char* a : {"0.7", "0.9", "1.1"}) {
+      const std::string out = dir + "/demo_" + direction + "_" + a;
+      const auto r = test::RunTool("phri-sim", SimArgs(out, 1e-3) + " --direction " + direction + " --fitts-a " + a);
+      INFO(r.err);
+      REQUIRE(r.exit_code == 0);
+      trials += (trials.empty() ? "" : ",") + out + "/trial.json";
+    }
+  auto r = test::RunTool("phri-mp", "train --trials " + trials + " -o " + dir + "/model.json");
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  // A new person reaching to 135°.
+  r = test::RunTool("phri-sim", SimArgs(dir + "/test", 1e-3) + " --direction 135 --fitts-a 0.8 --seed 9");
+  REQUIRE(r.exit_code == 0);
+  r = test::RunTool("phri-mp", "infer --model " + dir + "/model.json --trial " + dir + "/test/trial.json --fraction 0.3 -o " + dir + "/intent.sto");
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  const double rmse = Number(r.err, "continuation RMSE "), prior = Number(r.err, "(prior mean ");
+  // The prior mean goes between the two targets (~85 mm off); the forces of the first 30 % pick the target.
+  CHECK(prior > 50);
+  CHECK(rmse < 15);
+  const msk::Table intent = msk::ReadStorage(dir + "/intent.sto");
+  CHECK(intent.labels == std::vector<std::string>{"x", "y"});
+  CHECK(intent.num_frames() > 50);
+  // msk-trial runs the same inference as its intent step.
+  r = test::RunTool("msk-trial", "--manifest " + dir + "/test/trial.json --intent-model " + dir + "/model.json -o " + dir + "/out");
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  const std::string rep = test::ReadText(dir + "/out/report.md");
+  CHECK(Number(rep, "| inferred | ") == Approx(rmse).margin(0.06));
+  CHECK(test::FileExists(dir + "/out/intent.sto"));
+  // A model file that is not one: the file named, exit 2, nothing written.
+  test::WriteText(dir + "/bad.json", "{\"format\": \"something else\"}");
+  r = test::RunTool("msk-trial", "--manifest " + dir + "/test/trial.json --intent-model " + dir + "/bad.json -o " + dir + "/out_bad");
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Catch::Contains("bad.json") && Catch::Contains("not a pHRIP model"));
+  CHECK_FALSE(test::FileExists(dir + "/out_bad/report.md"));
+  r = test::RunTool("phri-mp", "train --trials " + dir + "/test/trial.json -o " + dir + "/one.json");
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Catch::Contains("at least 2"));
+}

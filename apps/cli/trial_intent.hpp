@@ -1,0 +1,27 @@
+#pragma once
+// The intent step of a coupled trial: a trained pHRIP model (phri/io/phrip_model_file.hpp)
+// sees the first part of the trial's movement and generates the rest (thesis §4.4); scored
+// like the intent evaluation (phri/mp/intent_evaluation.hpp): only the generated continuation,
+// against the trial's own, both resampled to 50 points.
+
+#include <Eigen/Core>
+
+#include "cli/trial_interaction.hpp"
+#include "phri/io/phrip_model_file.hpp"
+
+namespace cli {
+
+struct TrialIntent {
+  int observed = 0;            ///< samples of the movement given to the model
+  double phase = 0;            ///< the estimated phase of the last observed sample
+  int from = 0;                ///< first generated sample of the continuation
+  Eigen::MatrixXd trajectory;  ///< the generated trajectory (robot clock), x, y
+  double rmse = 0;             ///< m, continuation against the trial's own
+  double endpoint_error = 0;   ///< m, generated end against the trial's end
+  double prior_rmse = 0;       ///< m, the same score for the prior mean (nothing observed conditions it)
+};
+
+/// `what`: force only (pHRIP), trajectory only (IP) or both; fraction of the movement observed.
+TrialIntent InferTrialIntent(const phri::PhripModelFile& model, const TrialInteraction& trial, double fraction, phri::PhripObservation what);
+
+}  // namespace cli

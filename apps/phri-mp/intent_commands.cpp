@@ -1,0 +1,88 @@
+#include "intent_commands.hpp"
+
+#include <sstream>
+
+#include "cli/trial_intent.hpp"
+#include "cli/trial_interaction.hpp"
+#include "cli/trial_manifest.hpp"
+#include "msk/io/atomic_file.hpp"
+#include "msk/io/storage_file.hpp"
+
+namespace {
+
+phri::PhripObservation Observation(const std::string& method) {
+  if (method == "force") return phri::PhripObservation::kForceOnly;
+  if (method == "trajectory") return phri::PhripObservation::kTrajectoryOnly;
+  return phri::PhripObservation::kForceAndTrajectory;
+}
+
+}  // namespace
+
+void AddTrainOptions(CLI::App& sub, TrainArgs& a) {
+  sub.add_option("--trials", a.trials, "Demonstrations: trial manifests (robot_joints.sto 100 Hz + wrench.sto 125 Hz each), at least 2")
+      ->required()
+      ->delimiter(',');
+  sub.add_option("--basis", a.basis, "DMP basis functions per DoF")->check(CLI::Range(2, 200))->capture_default_str();
+  sub.add_option("--force-samples", a.force_samples, "z: samples per force DoF in θ")->check(CLI::Range(2, 2000))->capture_default_str();
+  sub.add_option("--ridge", a.ridge, "Added to Σ_θ's diagonal")->check(CLI::PositiveNumber)->capture_default_str();
+  sub.add_option("--force-variance", a.force_variance, "Observation noise σ² of the forces, N²")->check(CLI::PositiveNumber)->capture_default_str();
+  sub.add_option("--trajectory-variance", a.trajectory_variance, "Observation noise σ² of the positions, m²")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  sub.add_option("-o,--output", a.output, "Model file (.json)")->required();
+}
+
+int RunTrain(const cli::Tool& tool, const TrainArgs& a) {
+  if (a.trials.size() < 2) throw std::invalid_argument("--trials needs at least 2 trial manifests");
+  phri::PhripModelFile m;
+  m.options.dmp.num_basis = a.basis;
+  m.options.force_samples = a.force_samples;
+  m.options.ridge = a.ridge;
+  m.force_variance = a.force_variance;
+  m.trajectory_variance = a.trajectory_variance;
+  m.position_labels = {"x", "y"};
+  m.force_labels = {"fx", "fy"};
+  for (const std::string& path : a.trials) {
+    const cli::TrialManifest man = cli::ReadTrialManifest(path);
+    m.options.dmp.rate = man.robot_rate;
+    m.demonstrations.push_back(cli::Demonstration(cli::ReadTrialInteraction(man)));
+    m.demonstration_names.push_back(path);
+  }
+  m.reference = phri::PhaseReference(m.demonstrations);
+  const phri::Phrip check(m.demonstrations, m.options);  // fails here, not at inference, on bad demonstrations
+  msk::WriteFileAtomically(a.output, [&](std::ostream& o) { phri::WritePhripModel(o, m); });
+  tool.Info("trained pHRIP on " + std::to_string(m.demonstrations.size()) + " demonstrations (θ of " + std::to_string(check.prior().mean.size()) +
+            " parameters); wrote " + a.output);
+  return cli::kExitOk;
+}
+
+void AddInferOptions(CLI::App& sub, InferArgs& a) {
+  sub.add_option("--model", a.model, "pHRIP model (.json from phri-mp train)")->required();
+  sub.add_option("--trial", a.trial, "The trial (manifest) whose movement's first part is observed")->required();
+  sub.add_option("--fraction", a.fraction, "Fraction of the movement observed")->check(CLI::Range(0.05, 0.95))->capture_default_str();
+  sub.add_option("--method", a.method, "force (pHRIP), trajectory (IP) or force-trajectory (pHRIP with both)")
+      ->check(CLI::IsMember({"force", "trajectory", "force-trajectory"}))
+      ->capture_default_str();
+  sub.add_option("-o,--output", a.output, "Generated trajectory (.sto: time, x, y in the robot's world)")->required();
+}
+
+int RunInfer(const cli::Tool& tool, const InferArgs& a) {
+  const phri::PhripModelFile model = phri::ReadPhripModel(a.model);
+  const cli::TrialInteraction trial = cli::ReadTrialInteraction(cli::ReadTrialManifest(a.trial));
+  const cli::TrialIntent r = cli::InferTrialIntent(model, trial, a.fraction, Observation(a.method));
+  msk::Table t;
+  t.name = "pHRIP intent";
+  t.labels = {"x", "y"};
+  const double dt = 1 / model.options.dmp.rate;
+  t.time = Eigen::VectorXd::LinSpaced(r.trajectory.rows(), trial.time[0], trial.time[0] + dt * static_cast<double>(r.trajectory.rows() - 1));
+  t.values = r.trajectory;
+  std::ostringstream c;
+  c << "observed " << r.observed << " of " << trial.time.size() << " movement samples; phase " << r.phase << "; continuation from sample " << r.from;
+  t.comments.push_back(c.str());
+  msk::WriteFileAtomically(a.output, [&](std::ostream& o) { msk::WriteStorage(o, t); });
+  std::ostringstream msg;
+  msg << a.method << ": continuation RMSE " << 1e3 * r.rmse << " mm against the trial's own (prior mean " << 1e3 * r.prior_rmse << " mm), endpoint "
+      << 1e3 * r.endpoint_error << " mm off; wrote " << a.output;
+  tool.Info(msg.str());
+  return cli::kExitOk;
+}

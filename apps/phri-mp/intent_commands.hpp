@@ -1,0 +1,26 @@
+#pragma once
+// phri-mp train: coupled trials (each a manifest whose robot_joints.sto and wrench.sto are the
+// demonstration) → a pHRIP model file. phri-mp infer: a model and the first part of a trial →
+// the generated trajectory (.sto) and its score against the trial's own continuation.
+
+#include <string>
+#include <vector>
+
+#include "cli/tool.hpp"
+
+struct TrainArgs {
+  std::vector<std::string> trials;
+  int basis = 20, force_samples = 100;
+  double ridge = 1e-6, force_variance = 1, trajectory_variance = 1e-6;
+  std::string output;
+};
+
+struct InferArgs {
+  std::string model, trial, method = "force", output;
+  double fraction = 0.3;
+};
+
+void AddTrainOptions(CLI::App& sub, TrainArgs& a);
+int RunTrain(const cli::Tool& tool, const TrainArgs& a);
+void AddInferOptions(CLI::App& sub, InferArgs& a);
+int RunInfer(const cli::Tool& tool, const InferArgs& a);
