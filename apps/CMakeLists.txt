@@ -18,3 +18,8 @@ foreach(tool ${MSK_TOOL_DIRS})
   file(GLOB tool_sources ${CMAKE_CURRENT_SOURCE_DIR}/${tool}/*.cpp)
   msk_add_tool(${tool} ${tool_sources})
 endforeach()
+
+# `cmake --build build --target msk_tools`: the command-line tools alone (scripts/demo.sh), not
+# the tests and benchmarks.
+get_property(msk_all_tools GLOBAL PROPERTY MSK_TOOLS)
+add_custom_target(msk_tools DEPENDS ${msk_all_tools})

@@ -6,7 +6,7 @@
 # (msk-trial); the IP vs pHRIP intent-inference comparison (one seed).
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-"$here/scripts/setup.sh"
+"$here/scripts/setup.sh" msk_tools  # the tools only: scripts/test.sh builds the tests
 cd "$here"
 mkdir -p out
 bin=build/apps

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian packages the toolkit needs (only those missing), then configures and
-# builds into build/. Idempotent; works as root, or with sudo when not root.
+# builds into build/ (everything, or the targets given as arguments). Idempotent; works as
+# root, or with sudo when not root.
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$here"
@@ -25,4 +26,7 @@ build_type="${MSK_BUILD_TYPE:-Release}"
 if [ ! -f build/CMakeCache.txt ]; then
   cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE="$build_type" ${MSK_CMAKE_ARGS:-}
 fi
-cmake --build build --parallel "$(nproc)"
+# Arguments, if any, are the targets to build (demo.sh: msk_tools); else everything.
+targets=()
+for t in "$@"; do targets+=(--target "$t"); done
+cmake --build build --parallel "$(nproc)" "${targets[@]}"
