@@ -16,12 +16,16 @@ struct TrialIntent {
   double phase = 0;            ///< the estimated phase of the last observed sample
   int from = 0;                ///< first generated sample of the continuation
   Eigen::MatrixXd trajectory;  ///< the generated trajectory (robot clock), x, y
+  bool scored = false;         ///< false when the whole file was the observation (nothing left to compare)
   double rmse = 0;             ///< m, continuation against the trial's own
+  double dtw = 0;              ///< m, their DTW distance
   double endpoint_error = 0;   ///< m, generated end against the trial's end
   double prior_rmse = 0;       ///< m, the same score for the prior mean (nothing observed conditions it)
+  double prior_dtw = 0;
 };
 
-/// `what`: force only (pHRIP), trajectory only (IP) or both; fraction of the movement observed.
+/// `what`: force only (pHRIP), trajectory only (IP) or both; fraction of the movement observed,
+/// in (0, 1]. 1: the trial is itself a partial observation, all of it observed and nothing scored.
 TrialIntent InferTrialIntent(const phri::PhripModelFile& model, const TrialInteraction& trial, double fraction, phri::PhripObservation what);
 
 }  // namespace cli

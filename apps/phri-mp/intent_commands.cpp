@@ -1,5 +1,8 @@
 #include "intent_commands.hpp"
 
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
 #include <sstream>
 
 #include "cli/trial_intent.hpp"
@@ -59,7 +62,9 @@ int RunTrain(const cli::Tool& tool, const TrainArgs& a) {
 void AddInferOptions(CLI::App& sub, InferArgs& a) {
   sub.add_option("--model", a.model, "pHRIP model (.json from phri-mp train)")->required();
   sub.add_option("--trial", a.trial, "The trial (manifest) whose movement's first part is observed")->required();
-  sub.add_option("--fraction", a.fraction, "Fraction of the movement observed")->check(CLI::Range(0.05, 0.95))->capture_default_str();
+  sub.add_option("--fraction", a.fraction, "Fraction of the movement observed; 1: the trial is a partial observation, all observed, nothing scored")
+      ->check(CLI::Range(0.05, 1.0))
+      ->capture_default_str();
   sub.add_option("--method", a.method, "force (pHRIP), trajectory (IP) or force-trajectory (pHRIP with both)")
       ->check(CLI::IsMember({"force", "trajectory", "force-trajectory"}))
       ->capture_default_str();
@@ -81,8 +86,72 @@ int RunInfer(const cli::Tool& tool, const InferArgs& a) {
   t.comments.push_back(c.str());
   msk::WriteFileAtomically(a.output, [&](std::ostream& o) { msk::WriteStorage(o, t); });
   std::ostringstream msg;
-  msg << a.method << ": continuation RMSE " << 1e3 * r.rmse << " mm against the trial's own (prior mean " << 1e3 * r.prior_rmse << " mm), endpoint "
-      << 1e3 * r.endpoint_error << " mm off; wrote " << a.output;
+  if (r.scored)
+    msg << a.method << ": continuation RMSE " << 1e3 * r.rmse << " mm against the trial's own (prior mean " << 1e3 * r.prior_rmse
+        << " mm), endpoint " << 1e3 * r.endpoint_error << " mm off; wrote " << a.output;
+  else
+    msg << a.method << ": observed all " << r.observed << " movement samples, phase " << r.phase << " (nothing left to score); wrote " << a.output;
   tool.Info(msg.str());
+  return cli::kExitOk;
+}
+
+void AddEvalOptions(CLI::App& sub, EvalArgs& a) {
+  sub.add_option("--model", a.model, "pHRIP model (.json from phri-mp train)")->required();
+  sub.add_option("--trials", a.trials, "Test trials (manifests)")->required()->delimiter(',');
+  sub.add_option("--fractions", a.fractions, "Observed fractions of the movement")->delimiter(',')->check(CLI::Range(0.05, 0.95))->capture_default_str();
+  sub.add_option("-o,--output", a.output, "Output folder: intent_eval_trials.csv (per trial) and intent_eval.md (mean ± std per method and fraction)")
+      ->required();
+}
+
+int RunEval(const cli::Tool& tool, const EvalArgs& a) {
+  const phri::PhripModelFile model = phri::ReadPhripModel(a.model);
+  std::vector<cli::TrialInteraction> trials;
+  for (const auto& path : a.trials) trials.push_back(cli::ReadTrialInteraction(cli::ReadTrialManifest(path)));
+  struct Method {
+    const char* name;
+    phri::PhripObservation what;
+  };
+  const Method methods[] = {{"IP (trajectory)", phri::PhripObservation::kTrajectoryOnly},
+                            {"pHRIP (force)", phri::PhripObservation::kForceOnly},
+                            {"pHRIP (force + trajectory)", phri::PhripObservation::kForceAndTrajectory}};
+  std::ostringstream csv, md;
+  csv << "trial,fraction,method,rmse_m,dtw_m,endpoint_error_m\n";
+  md << "# pHRIP on " << trials.size() << " test trials\n\nModel `" << a.model << "` (" << model.demonstrations.size()
+     << " demonstrations). Continuation RMSE and DTW distance (mm), mean ± std over the trials.\n\n| method | observed | RMSE (mm) | DTW (mm) |\n|---|---|---|---|\n";
+  auto stats = [](const std::vector<double>& v) {
+    double m = 0, s = 0;
+    for (double x : v) m += x / static_cast<double>(v.size());
+    for (double x : v) s += (x - m) * (x - m) / std::max<double>(1.0, static_cast<double>(v.size()) - 1);
+    char b[64];
+    std::snprintf(b, sizeof b, "%.1f ± %.1f", 1e3 * m, 1e3 * std::sqrt(s));
+    return std::string(b);
+  };
+  for (const double f : a.fractions) {
+    std::vector<double> prior_rmse, prior_dtw;
+    for (size_t k = 0; k < trials.size(); ++k) {
+      const cli::TrialIntent r = cli::InferTrialIntent(model, trials[k], f, phri::PhripObservation::kForceOnly);
+      prior_rmse.push_back(r.prior_rmse);
+      prior_dtw.push_back(r.prior_dtw);
+      csv << a.trials[k] << "," << f << ",prior mean," << r.prior_rmse << "," << r.prior_dtw << ",\n";
+    }
+    md << "| prior mean | " << 100 * f << " % | " << stats(prior_rmse) << " | " << stats(prior_dtw) << " |\n";
+    for (const Method& m : methods) {
+      std::vector<double> rmse, dtw;
+      for (size_t k = 0; k < trials.size(); ++k) {
+        const cli::TrialIntent r = cli::InferTrialIntent(model, trials[k], f, m.what);
+        rmse.push_back(r.rmse);
+        dtw.push_back(r.dtw);
+        csv << a.trials[k] << "," << f << "," << m.name << "," << r.rmse << "," << r.dtw << "," << r.endpoint_error << "\n";
+      }
+      md << "| " << m.name << " | " << 100 * f << " % | " << stats(rmse) << " | " << stats(dtw) << " |\n";
+    }
+  }
+  std::filesystem::create_directories(a.output);
+  msk::StagedOutputs out;
+  const std::string c = csv.str(), t = md.str();
+  out.Stage((std::filesystem::path(a.output) / "intent_eval_trials.csv").string(), [&](std::ostream& o) { o << c; });
+  out.Stage((std::filesystem::path(a.output) / "intent_eval.md").string(), [&](std::ostream& o) { o << t; });
+  out.Commit();
+  tool.Info("evaluated " + std::to_string(trials.size()) + " trials x " + std::to_string(a.fractions.size()) + " fractions; wrote " + a.output);
   return cli::kExitOk;
 }

@@ -46,7 +46,11 @@ int main(int argc, char** argv) {
   InferArgs infer_args;
   CLI::App* infer = app.add_subcommand("infer", "Infer the rest of a trial's movement from its first part with a pHRIP model");
   AddInferOptions(*infer, infer_args);
+  EvalArgs score_args;
+  CLI::App* eval = app.add_subcommand("eval", "Score a pHRIP model on test trials: RMSE and DTW per method and observed fraction");
+  AddEvalOptions(*eval, score_args);
   return tool.Run(argc, argv, [&]() -> int {
+    if (eval->parsed()) return RunEval(tool, score_args);
     if (evaluate->parsed()) return RunEvaluate(tool, eval_args);
     if (train->parsed()) return RunTrain(tool, train_args);
     if (infer->parsed()) return RunInfer(tool, infer_args);

@@ -1,6 +1,7 @@
 // The coupled trial end to end: phri-sim makes a trial with known truth, msk-trial analyses it.
 // Without marker noise every stage must give the truth back; broken inputs must fail cleanly.
 
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <cmath>
@@ -131,7 +132,7 @@ TEST_CASE("phri-sim: the reach lasts Fitts' a + b log2(2D/W) (thesis Table 4.1 m
   }
 }
 
-TEST_CASE("phri-mp train/infer and msk-trial --intent-model: trained on trials to two targets, pHRIP tells a new trial's target from its first 30 %") {
+TEST_CASE("phri-mp train/infer/eval and msk-trial --intent-model: trained on trials to two targets, pHRIP tells a new trial's target from its first 30 %") {
   const std::string dir = test::ScratchDir("trial_intent");
   // Demonstrations: 180 mm reaches to 45° and to 135°, three people each (Fitts intercepts).
   std::string trials;
@@ -159,6 +160,18 @@ TEST_CASE("phri-mp train/infer and msk-trial --intent-model: trained on trials t
   const msk::Table intent = msk::ReadStorage(dir + "/intent.sto");
   CHECK(intent.labels == std::vector<std::string>{"x", "y"});
   CHECK(intent.num_frames() > 50);
+  // eval over test trials: a row per trial, fraction and method (prior, IP, pHRIP-F, pHRIP-FT).
+  r = test::RunTool("phri-mp", "eval --model " + dir + "/model.json --trials " + dir + "/test/trial.json --fractions 0.2,0.3 -o " + dir + "/eval");
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  const std::string table = test::ReadText(dir + "/eval/intent_eval_trials.csv");
+  CHECK(std::count(table.begin(), table.end(), '\n') == 1 + 2 * 4);
+  const std::string summary = test::ReadText(dir + "/eval/intent_eval.md");
+  CHECK_THAT(summary, Catch::Contains("| pHRIP (force) | 30 % | ") && Catch::Contains("| IP (trajectory) | 20 % | "));
+  // The whole trial as the partial observation: a trajectory, nothing to score.
+  r = test::RunTool("phri-mp", "infer --model " + dir + "/model.json --trial " + dir + "/test/trial.json --fraction 1 -o " + dir + "/all.sto");
+  CHECK(r.exit_code == 0);
+  CHECK_THAT(r.err, Catch::Contains("nothing left to score"));
   // msk-trial runs the same inference as its intent step.
   r = test::RunTool("msk-trial", "--manifest " + dir + "/test/trial.json --intent-model " + dir + "/model.json -o " + dir + "/out");
   INFO(r.err);
