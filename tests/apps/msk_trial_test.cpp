@@ -73,6 +73,23 @@ TEST_CASE("msk-trial: the demo trial (1 mm marker noise, thesis trial model) mee
   CHECK_THAT(rep, Catch::Contains("PASS — FDP/EDC activations equal the grip estimate"));
   CHECK(Number(rep, "Analysed in ") <= 5.0);
   CHECK(rep.find("FAIL") == std::string::npos);
+  // Residual analysis picks a cutoff per coordinate: lower for elv_angle (0.3° of noise on a
+  // small motion) than for elbow_flexion (0.02° on the largest).
+  r = test::RunTool("msk-trial", "--manifest " + dir + "/trial/trial.json --lowpass auto -o " + dir + "/auto");
+  REQUIRE(r.exit_code == 0);
+  const std::string autorep = test::ReadText(dir + "/auto/report.md");
+  INFO(autorep);
+  // The IK table's third column (coordinate | RMS raw | cutoff | RMS low-passed).
+  const auto cutoff = [&](const std::string& c) {
+    const size_t at = autorep.find("| " + c + " | ");
+    REQUIRE(at != std::string::npos);
+    const size_t second = autorep.find(" | ", at + c.size() + 4);
+    return std::stod(autorep.substr(second + 3));
+  };
+  CHECK(cutoff("elv_angle") < cutoff("elbow_flexion"));
+  r = test::RunTool("msk-trial", "--manifest " + dir + "/trial/trial.json --lowpass fast -o " + dir + "/bad");
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Catch::Contains("--lowpass takes a number (Hz) or auto"));
 }
 
 TEST_CASE("phri-sim: a reach out of the arm's workspace is refused, naming the joint at its limit, and writes nothing") {
