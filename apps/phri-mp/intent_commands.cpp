@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <sstream>
 
 #include "cli/trial_intent.hpp"
@@ -19,6 +20,35 @@ phri::PhripObservation Observation(const std::string& method) {
   return phri::PhripObservation::kForceAndTrajectory;
 }
 
+// The candidate σ² with the lowest mean continuation RMSE when each fold's demonstrations are
+// inferred, at `fraction` observed, by a model of the others (fold f: every k-th from f).
+double CrossValidatedVariance(const phri::PhripModelFile& all, int folds, double fraction, phri::PhripObservation what,
+                              const std::vector<double>& candidates) {
+  double best = candidates.front(), best_rmse = std::numeric_limits<double>::infinity();
+  for (const double v : candidates) {
+    double sum = 0;
+    int count = 0;
+    for (int f = 0; f < folds; ++f) {
+      phri::PhripModelFile train = all;
+      train.demonstrations.clear();
+      std::vector<const phri::PhripDemonstration*> held;
+      for (size_t k = 0; k < all.demonstrations.size(); ++k)
+        (static_cast<int>(k % static_cast<size_t>(folds)) == f ? held.push_back(&all.demonstrations[k]) : train.demonstrations.push_back(all.demonstrations[k]));
+      train.reference = phri::PhaseReference(train.demonstrations);
+      (what == phri::PhripObservation::kForceOnly ? train.force_variance : train.trajectory_variance) = v;
+      for (const phri::PhripDemonstration* d : held) {
+        cli::TrialInteraction t;
+        t.position = d->positions;
+        t.force = d->forces;
+        sum += cli::InferTrialIntent(train, t, fraction, what).rmse;
+        ++count;
+      }
+    }
+    if (sum / count < best_rmse) best_rmse = sum / count, best = v;
+  }
+  return best;
+}
+
 }  // namespace
 
 void AddTrainOptions(CLI::App& sub, TrainArgs& a) {
@@ -32,6 +62,10 @@ void AddTrainOptions(CLI::App& sub, TrainArgs& a) {
   sub.add_option("--trajectory-variance", a.trajectory_variance, "Observation noise σ² of the positions, m²")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
+  sub.add_option("--cv-folds", a.cv_folds, "Choose both variances by k-fold cross-validation over the demonstrations (0: use the values given)")
+      ->check(CLI::Range(0, 20))
+      ->capture_default_str();
+  sub.add_option("--cv-fraction", a.cv_fraction, "Observed fraction the cross-validation scores")->check(CLI::Range(0.05, 0.95))->capture_default_str();
   sub.add_option("-o,--output", a.output, "Model file (.json)")->required();
 }
 
@@ -53,9 +87,21 @@ int RunTrain(const cli::Tool& tool, const TrainArgs& a) {
   }
   m.reference = phri::PhaseReference(m.demonstrations);
   const phri::Phrip check(m.demonstrations, m.options);  // fails here, not at inference, on bad demonstrations
+  std::string chosen;
+  if (a.cv_folds > 0) {
+    if (m.demonstrations.size() < 2 * static_cast<size_t>(a.cv_folds))
+      throw std::invalid_argument(std::to_string(a.cv_folds) + "-fold cross-validation needs at least " + std::to_string(2 * a.cv_folds) +
+                                  " demonstrations, got " + std::to_string(m.demonstrations.size()) + " (--cv-folds 0 uses the variances given)");
+    m.force_variance = CrossValidatedVariance(m, a.cv_folds, a.cv_fraction, phri::PhripObservation::kForceOnly, {0.01, 0.03, 0.1, 0.3, 1, 3, 10});
+    m.trajectory_variance =
+        CrossValidatedVariance(m, a.cv_folds, a.cv_fraction, phri::PhripObservation::kTrajectoryOnly, {1e-9, 1e-8, 1e-7, 1e-6, 1e-5, 1e-4});
+    std::ostringstream c;
+    c << "; σ² by " << a.cv_folds << "-fold cross-validation: forces " << m.force_variance << " N², positions " << m.trajectory_variance << " m²";
+    chosen = c.str();
+  }
   msk::WriteFileAtomically(a.output, [&](std::ostream& o) { phri::WritePhripModel(o, m); });
   tool.Info("trained pHRIP on " + std::to_string(m.demonstrations.size()) + " demonstrations (θ of " + std::to_string(check.prior().mean.size()) +
-            " parameters); wrote " + a.output);
+            " parameters)" + chosen + "; wrote " + a.output);
   return cli::kExitOk;
 }
 
