@@ -267,8 +267,24 @@ IntentEvaluation EvaluateIntent(IntentTask task, const IntentEvaluationOptions& 
     IntentCell pft{IntentMethod::kPhripForceTrajectory, fraction, 0, 0, {}, {}};
     ip.position_variance = choose(IntentMethod::kIp, o.position_variances, false, ip);
     pf.force_variance = choose(IntentMethod::kPhripForce, o.force_variances, true, pf);
-    pft.force_variance = pf.force_variance;
-    pft.position_variance = ip.position_variance;
+    // Force + trajectory gets its own pair by cross-validation: the two observations share one
+    // posterior, so each single-modality choice need not be its best. Searched over the grid
+    // points next to those choices (3 x 3); the whole 7 x 6 grid costs ten times the
+    // evaluation's time.
+    {
+      auto near = [](const std::vector<double>& grid, double chosen) {
+        const auto i = static_cast<long>(std::find(grid.begin(), grid.end(), chosen) - grid.begin());
+        std::vector<double> out;
+        for (long k = std::max(0L, i - 1); k <= std::min(static_cast<long>(grid.size()) - 1, i + 1); ++k) out.push_back(grid[static_cast<size_t>(k)]);
+        return out;
+      };
+      double best = std::numeric_limits<double>::infinity();
+      for (const double fv : near(o.force_variances, pf.force_variance))
+        for (const double pv : near(o.position_variances, ip.position_variance)) {
+          const double e = cv(IntentMethod::kPhripForceTrajectory, fraction, fv, pv);
+          if (e < best) best = e, pft.force_variance = fv, pft.position_variance = pv;
+        }
+    }
     for (IntentCell* c : {&prior, &ip, &pf, &pft})
       for (const IntentTrial& t : test) c->trials.push_back(Infer(model, reference, task, t, fraction, c->method, c->force_variance, c->position_variance));
     for (IntentCell* c : {&prior, &ip, &pf, &pft}) out.cells.push_back(std::move(*c));

@@ -8,6 +8,7 @@
 #include "support/paths.hpp"
 
 #include <Eigen/QR>
+#include <algorithm>
 #include <catch2/catch.hpp>
 
 TEST_CASE("intent trials: measured forces are m a + b v + bias, recovered by least squares from the true path") {
@@ -87,9 +88,15 @@ TEST_CASE("intent evaluation: deterministic for a seed, cross-validated, every m
   }
   CHECK(a.Cell(phri::IntentMethod::kIp, 0.3).cv_curve.size() == 2);
   CHECK(a.Cell(phri::IntentMethod::kPhripForce, 0.3).cv_curve.size() == 2);
-  // Force + trajectory takes the variances the other two chose.
-  CHECK(a.Cell(phri::IntentMethod::kPhripForceTrajectory, 0.3).force_variance == a.Cell(phri::IntentMethod::kPhripForce, 0.3).force_variance);
-  CHECK(a.Cell(phri::IntentMethod::kPhripForceTrajectory, 0.3).position_variance == a.Cell(phri::IntentMethod::kIp, 0.3).position_variance);
+  // Force + trajectory picks its own pair from the grid points next to the other two's choices.
+  auto within_one_step = [](const std::vector<double>& grid, double chosen, double other) {
+    const auto i = std::find(grid.begin(), grid.end(), chosen) - grid.begin(), j = std::find(grid.begin(), grid.end(), other) - grid.begin();
+    return i < static_cast<long>(grid.size()) && j < static_cast<long>(grid.size()) && std::abs(i - j) <= 1;
+  };
+  CHECK(within_one_step(o.force_variances, a.Cell(phri::IntentMethod::kPhripForceTrajectory, 0.3).force_variance,
+                        a.Cell(phri::IntentMethod::kPhripForce, 0.3).force_variance));
+  CHECK(within_one_step(o.position_variances, a.Cell(phri::IntentMethod::kPhripForceTrajectory, 0.3).position_variance,
+                        a.Cell(phri::IntentMethod::kIp, 0.3).position_variance));
 }
 
 TEST_CASE("intent evaluation: the endpoint error ellipse of errors drawn from a known Gaussian") {

@@ -8,7 +8,8 @@
 /// Rules: every method uses the same phase reference (the mean of the training trials, time
 /// normalised) and infers the goal; each method's observation noise σ² is chosen by
 /// cross-validation on the training trials (the error-vs-σ² curve is kept); force + trajectory
-/// uses the force σ² of pHRIP and the position σ² of IP so chosen; only the generated
+/// gets its own pair, cross-validated over the grid points next to the σ² pHRIP and IP chose
+/// (3 x 3); only the generated
 /// continuation is scored — RMSE after resampling generated and true continuations to 50
 /// points, and their DTW distance — and, for the obstacle task, whether it passes on the true
 /// side and clear of the obstacle.
