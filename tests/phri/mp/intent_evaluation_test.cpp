@@ -11,7 +11,7 @@
 #include <algorithm>
 #include <catch2/catch.hpp>
 
-TEST_CASE("intent trials: measured forces are m a + b v + bias, recovered by least squares from the true path") {
+TEST_CASE("intent trials: measured forces are m a + b v + bias, recovered by least squares from the true path, over the movement only") {
   phri::HandlePhysics ph;
   ph.force_noise = 0;
   ph.position_noise = 0;
@@ -20,7 +20,8 @@ TEST_CASE("intent trials: measured forces are m a + b v + bias, recovered by lea
     const auto trials = phri::GenerateIntentTrials(task, 1, 3, ph, rng);
     for (const phri::IntentTrial& t : trials) {
       const Eigen::Index n = t.truth.rows();
-      // Interior central differences of the true path, as the generator's physics uses them.
+      // Interior central differences of the true path: O(dt²) from the exact derivatives the
+      // sensor reads at 125 Hz and the spline that resamples them, so m and b to 0.5 %.
       const double dt = 1.0 / ph.rate;
       for (int axis = 0; axis < 2; ++axis) {
         Eigen::MatrixXd X(n - 4, 3);
@@ -32,11 +33,19 @@ TEST_CASE("intent trials: measured forces are m a + b v + bias, recovered by lea
           y[k - 2] = t.forces(k, axis);
         }
         const Eigen::Vector3d c = X.colPivHouseholderQr().solve(y);
-        CHECK(c[0] == Approx(ph.mass).epsilon(1e-9));
-        CHECK(c[1] == Approx(ph.damping).epsilon(1e-9));
+        CHECK(c[0] == Approx(ph.mass).epsilon(5e-3));
+        CHECK(c[1] == Approx(ph.damping).epsilon(5e-3));
       }
       CHECK((t.positions - t.truth).cwiseAbs().maxCoeff() == 0.0);
-      CHECK(t.truth.rows() >= 121);
+      // Cut at 2.5 cm/s: the first and last kept samples move at about that speed, the middle
+      // much faster. A 1.2–1.6 s reach keeps most of its samples.
+      const double dt_r = 1.0 / ph.rate;
+      const double v_first = (t.truth.row(1) - t.truth.row(0)).norm() / dt_r, v_last = (t.truth.row(n - 1) - t.truth.row(n - 2)).norm() / dt_r;
+      CHECK(v_first > 0.025);
+      CHECK(v_first < 0.05);
+      CHECK(v_last > 0.02);
+      CHECK(v_last < 0.05);
+      CHECK(t.truth.rows() >= 100);
     }
   }
   // Obstacle paths pass clear of the obstacle on their own side.

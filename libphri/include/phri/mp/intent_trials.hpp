@@ -6,6 +6,9 @@
 ///   F = m a + b v + bias + noise   (force-torque sensor, the handle's apparent mass and damping),
 ///   y = p + position noise         (the robot's measured endpoint; large for an elastic-joint
 ///                                   robot or a compliant handle).
+/// The forces are read at the sensor's 125 Hz and resampled onto the robot's 100 Hz clock by
+/// natural cubic spline; each trial keeps the movement only, where the robot's speed is above
+/// 2.5 cm/s (thesis §4.5).
 /// Paths are minimum-jerk in time, s(τ) = 10τ³ − 15τ⁴ + 6τ⁵:
 /// - two targets: from a start near the origin to (0.20, ±0.10) m, with a sideways bow of
 ///   N(0, 1 cm) so that no two demonstrations are alike;
@@ -25,6 +28,7 @@ struct HandlePhysics {
   double bias = 0.3;            ///< N, standard deviation of each trial's constant offset per axis
   double position_noise = 5e-5; ///< m, standard deviation per sample and axis
   double rate = 100;            ///< Hz, robot clock (forces resampled onto it)
+  double sensor_rate = 125;     ///< Hz, force-torque sensor clock
 };
 
 enum class IntentTask { kTwoTargets, kObstacle };
