@@ -6,7 +6,8 @@
 # (msk-trial); the IP vs pHRIP intent-inference comparison (one seed).
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-"$here/scripts/setup.sh" msk_tools  # the tools only: scripts/test.sh builds the tests
+# The tools only (scripts/test.sh builds the tests), and matplotlib for the trial report's plots.
+MSK_EXTRA_PACKAGES="python3-matplotlib" "$here/scripts/setup.sh" msk_tools
 cd "$here"
 mkdir -p out
 bin=build/apps
@@ -53,7 +54,10 @@ done
 sed -n '/^## Intent/,/^## Checks/p' out/trial_analysis/report.md | sed '$d'
 sed -n '/^## Checks/,$p' out/trial_analysis/report.md
 # Plots into the report when matplotlib is there (Python is never needed by the tools).
-if python3 -c "import matplotlib" 2>/dev/null; then python3 scripts/plot_trial.py out/trial out/trial_analysis; fi
+# The Debian python3 has it after set-up; a python3 earlier on PATH (pyenv, conda) may not.
+for py in python3 /usr/bin/python3; do
+  if "$py" -c "import matplotlib" 2>/dev/null; then "$py" scripts/plot_trial.py out/trial out/trial_analysis; break; fi
+done
 # Intent: IP vs pHRIP on generated handle trials (both tasks, three settings, one seed).
 "$bin/phri-mp" evaluate --seeds 1 --robot models/sawyer/sawyer.urdf -o out/intent
 echo "demo: outputs in out/: $(ls out | tr '\n' ' ')"

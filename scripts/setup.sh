@@ -9,6 +9,9 @@ cd "$here"
 packages=(build-essential cmake ninja-build pkg-config git
   libsimbody-dev libeigen3-dev coinor-libipopt-dev liburdfdom-dev libassimp-dev
   libcli11-dev catch2 libtinyxml2-dev nlohmann-json3-dev libbenchmark-dev)
+# Callers may ask for more (demo.sh: python3-matplotlib for the report's plots).
+read -r -a extra <<< "${MSK_EXTRA_PACKAGES:-}"
+packages+=("${extra[@]}")
 
 missing=()
 for p in "${packages[@]}"; do
