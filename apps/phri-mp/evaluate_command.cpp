@@ -1,10 +1,14 @@
 #include "evaluate_command.hpp"
 
+#include <atomic>
 #include <cmath>
 #include <cstdio>
+#include <exception>
 #include <filesystem>
 #include <map>
+#include <mutex>
 #include <sstream>
+#include <thread>
 
 #include "msk/io/atomic_file.hpp"
 #include "phri/assess/wilcoxon.hpp"
@@ -67,6 +71,14 @@ int RunEvaluate(const cli::Tool& tool, const EvaluateArgs& a) {
     if (static_cast<int>(a.home.size()) != robot.num_joints())
       throw std::invalid_argument("--home needs " + std::to_string(robot.num_joints()) + " joint angles");
   }
+  // Every (task, setting, seed) is an independent, deterministic evaluation: they run on all
+  // cores, and the results keep the order of the loops.
+  struct Job {
+    std::string task, setting;
+    phri::IntentTask kind;
+    phri::IntentEvaluationOptions options;
+  };
+  std::vector<Job> jobs;
   for (const std::string& task : a.tasks)
     for (const std::string& setting : a.settings)
       for (int seed = 1; seed <= a.seeds; ++seed) {
@@ -76,14 +88,35 @@ int RunEvaluate(const cli::Tool& tool, const EvaluateArgs& a) {
         const bool two = task == "two-targets";
         o.train_per_label = a.train > 0 ? a.train : (two ? 45 : 15);
         o.test_per_label = a.test > 0 ? a.test : (two ? 14 : 10);
-        const phri::IntentTask t = two ? phri::IntentTask::kTwoTargets : phri::IntentTask::kObstacle;
         if (!a.robot.empty()) {
           o.robot = &robot;
           o.robot_home = Eigen::Map<const Eigen::VectorXd>(a.home.data(), static_cast<Eigen::Index>(a.home.size()));
         }
-        runs.push_back({task, setting, o.seed, phri::EvaluateIntent(t, o)});
-        tool.Info("evaluated " + task + " / " + setting + " / seed " + std::to_string(seed));
+        jobs.push_back({task, setting, two ? phri::IntentTask::kTwoTargets : phri::IntentTask::kObstacle, o});
       }
+  std::vector<phri::IntentEvaluation> results(jobs.size());
+  std::vector<std::exception_ptr> errors(jobs.size());
+  std::atomic<size_t> next{0};
+  std::mutex report;
+  auto worker = [&] {
+    for (size_t j; (j = next++) < jobs.size();) {
+      try {
+        results[j] = phri::EvaluateIntent(jobs[j].kind, jobs[j].options);
+        const std::lock_guard<std::mutex> lock(report);
+        tool.Info("evaluated " + jobs[j].task + " / " + jobs[j].setting + " / seed " + std::to_string(jobs[j].options.seed));
+      } catch (...) {
+        errors[j] = std::current_exception();
+      }
+    }
+  };
+  const unsigned threads = std::max(1u, std::min(std::thread::hardware_concurrency(), static_cast<unsigned>(jobs.size())));
+  std::vector<std::thread> pool;
+  for (unsigned k = 1; k < threads; ++k) pool.emplace_back(worker);
+  worker();
+  for (std::thread& t : pool) t.join();
+  for (const auto& e : errors)
+    if (e) std::rethrow_exception(e);
+  for (size_t j = 0; j < jobs.size(); ++j) runs.push_back({jobs[j].task, jobs[j].setting, jobs[j].options.seed, std::move(results[j])});
   std::vector<phri::IntentMethod> methods = {phri::IntentMethod::kPriorMean, phri::IntentMethod::kIp, phri::IntentMethod::kPhripForce,
                                              phri::IntentMethod::kPhripForceTrajectory};
   if (!a.robot.empty()) methods.push_back(phri::IntentMethod::kPhripJointForce);
