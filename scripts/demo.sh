@@ -3,7 +3,8 @@
 # writing into out/: arm26 markers -> IK -> ID -> muscle lengths/moment arms -> static
 # optimisation (OpenSim's tutorial, 6 Hz filter); the Sawyer arm pushed under admittance
 # control -> its endpoint path; a simulated coupled arm/robot trial analysed end to end
-# (msk-trial); the IP vs pHRIP intent-inference comparison (one seed).
+# (msk-trial), with the reach's intent inferred by pHRIP trained on 12 simulated trials. The IP
+# vs pHRIP comparison is `build/apps/phri-mp evaluate -o DIR` (about 1 min; docs/intent_evaluation.md).
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 # The tools only (scripts/test.sh builds the tests), and matplotlib for the trial report's plots.
@@ -58,6 +59,4 @@ sed -n '/^## Checks/,$p' out/trial_analysis/report.md
 for py in python3 /usr/bin/python3; do
   if "$py" -c "import matplotlib" 2>/dev/null; then "$py" scripts/plot_trial.py out/trial out/trial_analysis; break; fi
 done
-# Intent: IP vs pHRIP on generated handle trials (both tasks, three settings, one seed).
-"$bin/phri-mp" evaluate --seeds 1 --robot models/sawyer/sawyer.urdf -o out/intent
 echo "demo: outputs in out/: $(ls out | tr '\n' ' ')"
