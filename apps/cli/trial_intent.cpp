@@ -8,12 +8,12 @@
 
 namespace cli {
 
-TrialIntent InferTrialIntent(const phri::PhripModelFile& file, const TrialInteraction& trial, double fraction, phri::PhripObservation what) {
+TrialIntent InferTrialIntent(const phri::Phrip& model, const phri::PhripModelFile& file, const TrialInteraction& trial, double fraction,
+                             phri::PhripObservation what) {
   if (!(fraction > 0 && fraction <= 1)) throw std::invalid_argument("the observed fraction must lie in (0, 1]");
   if (file.position_labels.size() != 2 || file.force_labels.size() != 2)
     throw std::invalid_argument("the intent model must have 2 position and 2 force DoF (the handle's plane), not " +
                                 std::to_string(file.position_labels.size()) + " and " + std::to_string(file.force_labels.size()));
-  const phri::Phrip model(file.demonstrations, file.options);
   const auto N = static_cast<int>(trial.position.rows());
   TrialIntent out;
   out.scored = fraction < 1;

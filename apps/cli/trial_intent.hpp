@@ -26,6 +26,8 @@ struct TrialIntent {
 
 /// `what`: force only (pHRIP), trajectory only (IP) or both; fraction of the movement observed,
 /// in (0, 1]. 1: the trial is itself a partial observation, all of it observed and nothing scored.
-TrialIntent InferTrialIntent(const phri::PhripModelFile& model, const TrialInteraction& trial, double fraction, phri::PhripObservation what);
+/// `model` is built once from `file` (phri::Phrip(file.demonstrations, file.options)) and reused.
+TrialIntent InferTrialIntent(const phri::Phrip& model, const phri::PhripModelFile& file, const TrialInteraction& trial, double fraction,
+                             phri::PhripObservation what);
 
 }  // namespace cli

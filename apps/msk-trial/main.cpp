@@ -370,7 +370,7 @@ int main(int argc, char** argv) {
       const auto what = intent_method == "force" ? phri::PhripObservation::kForceOnly
                         : intent_method == "trajectory" ? phri::PhripObservation::kTrajectoryOnly
                                                         : phri::PhripObservation::kForceAndTrajectory;
-      const cli::TrialIntent r = cli::InferTrialIntent(model, inter, intent_fraction, what);
+      const cli::TrialIntent r = cli::InferTrialIntent(phri::Phrip(model.demonstrations, model.options), model, inter, intent_fraction, what);
       intent.name = "pHRIP intent";
       intent.labels = {"x", "y"};
       const double step = 1 / model.options.dmp.rate;

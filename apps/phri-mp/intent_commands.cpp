@@ -35,12 +35,13 @@ double CrossValidatedVariance(const phri::PhripModelFile& all, int folds, double
       for (size_t k = 0; k < all.demonstrations.size(); ++k)
         (static_cast<int>(k % static_cast<size_t>(folds)) == f ? held.push_back(&all.demonstrations[k]) : train.demonstrations.push_back(all.demonstrations[k]));
       train.reference = phri::PhaseReference(train.demonstrations);
+      const phri::Phrip model(train.demonstrations, train.options);
       (what == phri::PhripObservation::kForceOnly ? train.force_variance : train.trajectory_variance) = v;
       for (const phri::PhripDemonstration* d : held) {
         cli::TrialInteraction t;
         t.position = d->positions;
         t.force = d->forces;
-        sum += cli::InferTrialIntent(train, t, fraction, what).rmse;
+        sum += cli::InferTrialIntent(model, train, t, fraction, what).rmse;
         ++count;
       }
     }
@@ -119,8 +120,9 @@ void AddInferOptions(CLI::App& sub, InferArgs& a) {
 
 int RunInfer(const cli::Tool& tool, const InferArgs& a) {
   const phri::PhripModelFile model = phri::ReadPhripModel(a.model);
+  const phri::Phrip built(model.demonstrations, model.options);
   const cli::TrialInteraction trial = cli::ReadTrialInteraction(cli::ReadTrialManifest(a.trial));
-  const cli::TrialIntent r = cli::InferTrialIntent(model, trial, a.fraction, Observation(a.method));
+  const cli::TrialIntent r = cli::InferTrialIntent(built, model, trial, a.fraction, Observation(a.method));
   msk::Table t;
   t.name = "pHRIP intent";
   t.labels = {"x", "y"};
@@ -151,6 +153,7 @@ void AddEvalOptions(CLI::App& sub, EvalArgs& a) {
 
 int RunEval(const cli::Tool& tool, const EvalArgs& a) {
   const phri::PhripModelFile model = phri::ReadPhripModel(a.model);
+  const phri::Phrip built(model.demonstrations, model.options);  // once, for every trial and method
   std::vector<cli::TrialInteraction> trials;
   for (const auto& path : a.trials) trials.push_back(cli::ReadTrialInteraction(cli::ReadTrialManifest(path)));
   struct Method {
@@ -175,7 +178,7 @@ int RunEval(const cli::Tool& tool, const EvalArgs& a) {
   for (const double f : a.fractions) {
     std::vector<double> prior_rmse, prior_dtw;
     for (size_t k = 0; k < trials.size(); ++k) {
-      const cli::TrialIntent r = cli::InferTrialIntent(model, trials[k], f, phri::PhripObservation::kForceOnly);
+      const cli::TrialIntent r = cli::InferTrialIntent(built, model, trials[k], f, phri::PhripObservation::kForceOnly);
       prior_rmse.push_back(r.prior_rmse);
       prior_dtw.push_back(r.prior_dtw);
       csv << a.trials[k] << "," << f << ",prior mean," << r.prior_rmse << "," << r.prior_dtw << ",\n";
@@ -184,7 +187,7 @@ int RunEval(const cli::Tool& tool, const EvalArgs& a) {
     for (const Method& m : methods) {
       std::vector<double> rmse, dtw;
       for (size_t k = 0; k < trials.size(); ++k) {
-        const cli::TrialIntent r = cli::InferTrialIntent(model, trials[k], f, m.what);
+        const cli::TrialIntent r = cli::InferTrialIntent(built, model, trials[k], f, m.what);
         rmse.push_back(r.rmse);
         dtw.push_back(r.dtw);
         csv << a.trials[k] << "," << f << "," << m.name << "," << r.rmse << "," << r.dtw << "," << r.endpoint_error << "\n";

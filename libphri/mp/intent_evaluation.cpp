@@ -1,5 +1,7 @@
 #include "phri/mp/intent_evaluation.hpp"
 
+#include "phri/io/phrip_model_file.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -51,17 +53,8 @@ std::vector<PhripDemonstration> Demos(const std::vector<IntentTrial>& trials) {
   return d;
 }
 
-// The phase reference: the training trials' measured paths, time-normalised to their median
-// length and averaged.
-Eigen::MatrixXd Reference(const std::vector<IntentTrial>& trials) {
-  std::vector<Eigen::Index> len;
-  for (const IntentTrial& t : trials) len.push_back(t.positions.rows());
-  std::nth_element(len.begin(), len.begin() + static_cast<long>(len.size() / 2), len.end());
-  const int n = static_cast<int>(len[len.size() / 2]);
-  Eigen::MatrixXd ref = Eigen::MatrixXd::Zero(n, 2);
-  for (const IntentTrial& t : trials) ref += Resample(t.positions, n);
-  return ref / static_cast<double>(trials.size());
-}
+// The phase reference: the training trials' measured paths, time-normalised and averaged.
+Eigen::MatrixXd Reference(const std::vector<IntentTrial>& trials) { return PhaseReference(Demos(trials)); }
 
 int Observed(const IntentTrial& t, double fraction) {
   return std::max(3, static_cast<int>(std::lround(fraction * static_cast<double>(t.positions.rows()))));
