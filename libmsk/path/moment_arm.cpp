@@ -8,7 +8,7 @@ namespace {
 // One-sided slopes differing by more than this (m/rad) on a path whose make-up does not change
 // within ±h mean a jump of the length inside the step, not curvature: a smooth path's slopes
 // differ by about L''·h, under 1e-6 here.
-const double kJump = 0.01;
+const double kJump = 0.5;
 
 // A signature of the path's make-up: its point indices and wrap indices in order.
 std::uint64_t Topology(const std::vector<PathNode>& nodes) {

@@ -53,8 +53,9 @@ double Turn(const Eigen::Vector3d& r1, const Eigen::Vector3d& r2, bool long_way)
 // OpenSim's tangency slide on multi-wrap paths: the helix from r1 to r2 is cut into 2 mm chords;
 // where the line from an end point meets the first chord at an angle to the axis more than 0.1°
 // off the chord's, the tangent point moves along the axis 1.5 times the way to where that line,
-// carried on to the chord's far end, passes its surface line; then the helix is redone, at most
-// 100 times. A helix under 4 mm has one chord and is not slid at all.
+// carried on to the chord's far end, passes its surface line; r1 first, then r2 against the helix
+// point of the r1 just moved; then the helix is redone, at most 100 times. A helix under 4 mm has
+// one chord and is not slid at all.
 void SlideTowardsTangency(const Eigen::Vector3d& p1, const Eigen::Vector3d& p2, double R, double turn, Eigen::Vector3d& r1, Eigen::Vector3d& r2) {
   // Only heights change: the tangent points slide along their surface lines, and the helix's
   // first and last chord points keep their radii while the chord count stays. So each end's
@@ -102,9 +103,12 @@ void SlideTowardsTangency(const Eigen::Vector3d& p1, const Eigen::Vector3d& p2, 
       e2.Prepare(rotated((1 - t) * turn));
       chords_cached = chords;
     }
-    const double w1_z = r1.z() + t * dz, w2_z = r1.z() + (1 - t) * dz;
-    const bool moved1 = e1.Slide(w1_z, cos_threshold);
-    const bool moved2 = e2.Slide(w2_z, cos_threshold);
+    const bool moved1 = e1.Slide(r1.z() + t * dz, cos_threshold);
+    // The far end's helix point is taken from r1 as just slid (its height moved, the helix's
+    // rise dz not yet): OpenSim 4.6 builds both chord points from the current r1, so the second
+    // sees the first end's slide within the same iteration. Reading it from r1 before the slide
+    // stopped 60 µm short of OpenSim's points (PEC12hum on PECM2, reference pose 67).
+    const bool moved2 = e2.Slide(r1.z() + (1 - t) * dz, cos_threshold);
     if (!moved1 && !moved2) return;
   }
 }
