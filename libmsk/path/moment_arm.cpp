@@ -6,8 +6,10 @@ namespace msk {
 namespace {
 
 // One-sided slopes differing by more than this (m/rad) on a path whose make-up does not change
-// within ±h mean a jump of the length inside the step, not curvature: a smooth path's slopes
-// differ by about L''·h, under 1e-6 here.
+// within ±h mean a jump of the length inside the step (a jump J gives J/h, 0.5 m/rad for half a
+// micrometre at h = 1e-6): the smooth side's slope is taken. Less is curvature (L''·h, under 1e-6)
+// or a kink (a slope change, under 0.4 m/rad since moment arms are under 0.2 m), where the
+// central difference is kept — the mean of the two slopes, as OpenSim's own −dL/dq takes it.
 const double kJump = 0.5;
 
 // A signature of the path's make-up: its point indices and wrap indices in order.

@@ -9,24 +9,85 @@ namespace {
 
 /// OpenSim's residual along the line x(u) = p + u·n: d/du of |x|² − 4·r·ρ(x), ρ the distance
 /// from the torus axis (its factor 2 on the radius term makes this the stationarity condition
-/// of the distance to a circle of radius 2r).
+/// of the distance to a circle of radius 2r). Evaluated term by term in OpenSim's order: the
+/// search differentiates it by forward differences with steps of 1.5e-8·|u|, which turn a
+/// last-bit difference in the residual into a different path to the same root and a stop a few
+/// nanometres away, enough to put the long tube wraps micrometres off (ECRL about flexion).
 double Residual(const Eigen::Vector3d& p, const Eigen::Vector3d& n, double r, double u) {
+  const double c2 = 2.0 * (p.x() * n.x() + p.y() * n.y() + p.z() * n.z());
   const double c3 = p.x() * n.x() + p.y() * n.y();
   const double c4 = n.x() * n.x() + n.y() * n.y();
   const double c5 = p.x() * p.x() + p.y() * p.y();
-  const double rho = std::sqrt(u * u * c4 + 2 * c3 * u + c5);
-  return 2 * p.dot(n) + 2 * u - 4 * r * (c4 * u + c3) / rho;
+  return c2 + 2.0 * u - 2.0 * r * (2.0 * c4 * u + 2.0 * c3) / std::sqrt(u * u * c4 + 2.0 * c3 * u + c5);
+}
+
+/// MINPACK's lmpar for one unknown: the step x minimising |R x − qtb|² + par·|d x|² with |d x|
+/// within 10 % of δ (Gauss–Newton, par = 0, when that step is already inside 1.1 δ). R and qtb
+/// are the QR factor and rotated residual of lmdif (R = −J, qtb = −f); the damped system is
+/// solved by qrsolv's Givens rotation, and par updated by Moré's Newton step on the secular
+/// equation, which for one unknown lands on the boundary in a single step. `par` carries over.
+double LevenbergStep(double R, double qtb, double d, double delta, double& par) {
+  constexpr double kDwarf = std::numeric_limits<double>::min();
+  double x = qtb / R;
+  double dx = d * x, dxnorm = std::abs(dx), fp = dxnorm - delta;
+  if (fp <= 0.1 * delta) {
+    par = 0;
+    return x;
+  }
+  double temp = std::abs((d * (dx / dxnorm)) / R);
+  double parl = ((fp / delta) / temp) / temp;
+  const double gnorm = std::abs((R * qtb) / d);
+  double paru = gnorm / delta;
+  if (paru == 0) paru = kDwarf / std::min(delta, 0.1);
+  par = std::min(std::max(par, parl), paru);
+  if (par == 0) par = gnorm / dxnorm;
+  for (int iter = 1;; ++iter) {
+    if (par == 0) par = std::max(kDwarf, 0.001 * paru);
+    // qrsolv: one Givens rotation folds √par·d into R.
+    const double s = std::sqrt(par) * d;
+    double sdiag = R, w = qtb;
+    if (s != 0) {
+      double sn, cs;
+      if (std::abs(R) < std::abs(s)) {
+        const double cot = R / s;
+        sn = 0.5 / std::sqrt(0.25 + 0.25 * cot * cot);
+        cs = sn * cot;
+      } else {
+        const double tn = s / R;
+        cs = 0.5 / std::sqrt(0.25 + 0.25 * tn * tn);
+        sn = cs * tn;
+      }
+      sdiag = cs * R + sn * s;
+      w = cs * qtb;
+    }
+    x = sdiag != 0 ? w / sdiag : 0.0;
+    dx = d * x;
+    dxnorm = std::abs(dx);
+    temp = fp;
+    fp = dxnorm - delta;
+    if (std::abs(fp) <= 0.1 * delta || (parl == 0 && fp <= temp && temp < 0) || iter == 10) break;
+    temp = std::abs((d * (dx / dxnorm)) / sdiag);
+    const double parc = ((fp / delta) / temp) / temp;
+    if (fp > 0) parl = std::max(parl, par);
+    if (fp < 0) paru = std::min(paru, par);
+    par = std::max(parl, par + parc);
+  }
+  return x;
 }
 
 }  // namespace
 
 Eigen::Vector3d OpenSimTorusSearchPoint(const Eigen::Vector3d& from, const Eigen::Vector3d& to, double circle_radius) {
-  // Moré's trust-region Levenberg–Marquardt (MINPACK lmdif, mode 1) in one unknown, where the
-  // Levenberg parameter that puts a step on the trust-region boundary is known in closed form.
+  // Moré's trust-region Levenberg–Marquardt (MINPACK lmdif, mode 1) in one unknown, each
+  // operation in MINPACK's order: its stopping point (xtol = 1e-4) depends on the path, and the
+  // path on the last bits (checked call by call against SciPy's MINPACK leastsq).
   constexpr double kFactor = 0.2, kFtol = 1e-4, kXtol = 1e-4;
   constexpr int kMaxCalls = 500;
   const double eps = std::sqrt(std::numeric_limits<double>::epsilon());
-  const Eigen::Vector3d n = (to - from).normalized();
+  // The unit direction as OpenSim forms it: each component divided by the norm.
+  const Eigen::Vector3d d = to - from;
+  const double mag = std::sqrt(d.x() * d.x() + d.y() * d.y() + d.z() * d.z());
+  const Eigen::Vector3d n(d.x() / mag, d.y() / mag, d.z() / mag);
   auto f = [&](double u) { return Residual(from, n, circle_radius, u); };
 
   double u = 0, r = f(u), fnorm = std::abs(r);
@@ -48,27 +109,14 @@ Eigen::Vector3d OpenSimTorusSearchPoint(const Eigen::Vector3d& from, const Eigen
     diag = std::max(diag, std::abs(J));
     bool done = false;
     for (;;) {
-      // The step: Gauss–Newton if it lies within 1.1 δ, else on the boundary (lmpar keeps the
-      // previous parameter when that already gives a step within 10 % of δ).
-      const double gn = -r / J, gn_norm = diag * std::abs(gn);
-      double p;
-      if (gn_norm <= 1.1 * delta) {
-        par = 0;
-        p = gn;
-      } else {
-        const double parl = (gn_norm - delta) / delta * J * J / (diag * diag);  // |D·p| = δ exactly
-        const double paru = std::abs(J * r) / diag / delta;
-        par = std::min(std::max(par, parl), paru);
-        if (diag * std::abs(J * r) / (J * J + par * diag * diag) < 0.9 * delta) par = parl;
-        p = -J * r / (J * J + par * diag * diag);
-      }
-      const double pnorm = diag * std::abs(p);
+      const double p = -LevenbergStep(-J, -r, diag, delta, par);
+      const double pnorm = std::abs(diag * p);
       if (iter == 1) delta = std::min(delta, pnorm);
       const double r1 = f(u + p);
       ++calls;
       const double fnorm1 = std::abs(r1);
       const double actred = 0.1 * fnorm1 < fnorm ? 1 - (fnorm1 / fnorm) * (fnorm1 / fnorm) : -1.0;
-      const double t1 = std::abs(J * p) / fnorm, t2 = std::sqrt(par) * pnorm / fnorm;
+      const double t1 = std::abs(-J * p) / fnorm, t2 = std::sqrt(par) * pnorm / fnorm;
       const double prered = t1 * t1 + t2 * t2 / 0.5, dirder = -(t1 * t1 + t2 * t2);
       const double ratio = prered != 0 ? actred / prered : 0;
       if (ratio <= 0.25) {

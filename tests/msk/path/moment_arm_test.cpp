@@ -133,23 +133,26 @@ TEST_CASE("paths: lengths and moment arms against OpenSim 4.6 on 200 poses x 50 
   WARN(table.str() << "lengths within 0.5 mm: " << lok << "/" << n << "; moment arms within 1 mm: " << maok << "/" << man << "; worse than 5 mm: " << over5);
   // Where OpenSim's procedures are reproduced completely (its cylinder rule, tangency slide and
   // reported-length cache, its ellipsoid "hybrid" plane and tangent-point search, its torus
-  // search point) the agreement is complete: every muscle below, multi-wrap paths included.
-  for (const char* name : {"APL", "BRA", "BICshort", "BRD", "ANC", "EPB", "EPL", "FDPL", "FDPM", "FDPR", "FDSI", "FDSM", "FPL", "PQ", "PT", "SUPSP",
-                           "TRIlat", "TRImed", "ECRB", "EDCR", "EDCL", "FCR", "EIP", "PL", "SUBSC", "FDPI", "FDSL", "FDSR", "ECU", "EDCI",
-                           "SUP", "CORB", "DELT2", "PECM3", "BIClong", "DELT1", "EDCM", "EDM", "PECM1", "LAT3"}) {
+  // search point, to the last bits where a search's stop depends on them) the agreement is
+  // complete: every length of every muscle but three, multi-wrap shoulder paths included. The
+  // three: TMIN's and INFSP's OpenSim lengths of 0.7–98 m (its ellipsoid iteration and cylinder
+  // slide running away, docs/moment_arms.md) and DELT3's pose where OpenSim returns NaN.
+  for (const auto& [name, a] : t) {
+    if (name == "TMIN" || name == "INFSP" || name == "DELT3") continue;
     INFO(name);
-    CHECK(t[name].len_ok == t[name].n);
-    CHECK(t[name].ma_ok >= 0.98 * t[name].ma_n);
+    CHECK(a.len_ok == a.n);
+    CHECK(a.ma_ok >= 0.98 * a.ma_n);
   }
-  // The whole model, issue 4's acceptance: 99 % of lengths within 0.5 mm (today 99.72 %) and of
-  // moment arms within 1 mm of OpenSim's −dL/dq (today 99.82 %). What remains: TMIN's and
-  // INFSP's OpenSim lengths of 0.7–98 m (its ellipsoid iteration diverging), DELT3's NaN pose,
-  // multi-wrap shoulder paths whose wrapping passes cycle (TMAJ, LAT1, PECM2), and moment arms
-  // at OpenSim kinks (docs/moment_arms.md). Issue 4 also asks for none worse than 5 mm: today
-  // 46 of 69932, most where OpenSim's length itself is off or kinked; guarded, not yet met.
-  CHECK(lok >= 0.99 * n);
-  CHECK(maok >= 0.99 * man);
-  CHECK(over5 <= 55);
+  // The whole model, issue 4's acceptance: 99 % of lengths within 0.5 mm (today 99.85 %) and of
+  // moment arms within 1 mm of OpenSim's −dL/dq (today 99.95 %). Issue 4 also asks for none
+  // worse than 5 mm: today 7 of 69932 (ECRL 3, EDM 2, TRIlong 2), each where our length equals
+  // OpenSim's within 11 µm but OpenSim's own −dL/dq is not a slope at that scale (it changes by
+  // more than 5 mm between h = 1e-6 and 1e-5 or between its one-sided 1e-4 differences);
+  // guarded, not met (docs/moment_arms.md). Before the cylinder slide and torus search were
+  // reproduced to the last bits: 46.
+  CHECK(lok >= 0.998 * n);
+  CHECK(maok >= 0.999 * man);
+  CHECK(over5 <= 7);
   // The geodesic convention stays what it was (a consistent length, not OpenSim's).
   {
     msk::Model shortest = m;
@@ -327,7 +330,9 @@ TEST_CASE("paths: 0.1-degree sweeps of every independent coordinate give moment 
   }
   INFO(bad << " of " << compared << " neighbouring steps where OpenSim's moment arm is continuous jump by more than 2 mm in ours:\n" << worst.str());
   CHECK(compared > 500000);
-  CHECK(bad <= 42);
+  // Today 6, all ECRL about flexion (its tube wrapped the long way), 37 before the cylinder
+  // slide and the torus search were reproduced to the last bits.
+  CHECK(bad <= 6);
 }
 
 TEST_CASE("paths: each of OpenSim's wrap rules alone reproduces its lengths (one surface active at a time)") {
