@@ -75,30 +75,28 @@ double LevenbergStep(double R, double qtb, double d, double delta, double& par) 
   return x;
 }
 
-}  // namespace
 
-Eigen::Vector3d OpenSimTorusSearchPoint(const Eigen::Vector3d& from, const Eigen::Vector3d& to, double circle_radius) {
-  // Moré's trust-region Levenberg–Marquardt (MINPACK lmdif, mode 1) in one unknown, each
-  // operation in MINPACK's order: its stopping point (xtol = 1e-4) depends on the path, and the
-  // path on the last bits (checked call by call against SciPy's MINPACK leastsq).
+// Moré's trust-region Levenberg–Marquardt (MINPACK lmdif, mode 1) in one unknown u, started at
+// 0, each operation in MINPACK's order: its stopping point (xtol = 1e-4) depends on the path,
+// and the path on the last bits. `lmdif` is MINPACK's (the Jacobian by fdjac2's relative step
+// √ε·|u|, its calls counted towards the 500); otherwise the variant OpenSim 4.6 links
+// (Common/Lmdif: a constant step of 1e-5 and only the trial points counted), whose stop can lie
+// tens of micrometres along the line from MINPACK's (ECRL at flexion step 194 of the sweep: the
+// tube's circle point 0.0728 rad round, where MINPACK's search stops at 0.0742).
+template <class F>
+double LmdifSearch(const F& f, bool lmdif) {
   constexpr double kFactor = 0.2, kFtol = 1e-4, kXtol = 1e-4;
   constexpr int kMaxCalls = 500;
   const double eps = std::sqrt(std::numeric_limits<double>::epsilon());
-  // The unit direction as OpenSim forms it: each component divided by the norm.
-  const Eigen::Vector3d d = to - from;
-  const double mag = std::sqrt(d.x() * d.x() + d.y() * d.y() + d.z() * d.z());
-  const Eigen::Vector3d n(d.x() / mag, d.y() / mag, d.z() / mag);
-  auto f = [&](double u) { return Residual(from, n, circle_radius, u); };
-
   double u = 0, r = f(u), fnorm = std::abs(r);
   int calls = 1;
   double par = 0, diag = 0, delta = 0, xnorm = 0;
   for (int iter = 1;; ) {
     if (!std::isfinite(r) || fnorm == 0) break;
-    // Forward-difference derivative, as lmdif's fdjac2 takes it.
-    const double h = u != 0 ? eps * std::abs(u) : eps;
+    // Forward-difference derivative.
+    const double h = lmdif ? (u != 0 ? eps * std::abs(u) : eps) : 1e-5;
     const double J = (f(u + h) - r) / h;
-    ++calls;
+    if (lmdif) ++calls;
     if (!std::isfinite(J) || J == 0) break;
     if (iter == 1) {
       diag = std::abs(J);
@@ -140,7 +138,30 @@ Eigen::Vector3d OpenSimTorusSearchPoint(const Eigen::Vector3d& from, const Eigen
     }
     if (done) break;
   }
+  return u;
+}
+
+/// The unit direction from `from` to `to` as OpenSim forms it: each component divided by the norm.
+Eigen::Vector3d Direction(const Eigen::Vector3d& from, const Eigen::Vector3d& to) {
+  const Eigen::Vector3d d = to - from;
+  const double mag = std::sqrt(d.x() * d.x() + d.y() * d.y() + d.z() * d.z());
+  return Eigen::Vector3d(d.x() / mag, d.y() / mag, d.z() / mag);
+}
+
+Eigen::Vector3d SearchPoint(const Eigen::Vector3d& from, const Eigen::Vector3d& to, double circle_radius, bool lmdif) {
+  const Eigen::Vector3d n = Direction(from, to);
+  const double u = LmdifSearch([&](double v) { return Residual(from, n, circle_radius, v); }, lmdif);
   return from + u * n;
+}
+
+}  // namespace
+
+Eigen::Vector3d OpenSimTorusSearchPoint(const Eigen::Vector3d& from, const Eigen::Vector3d& to, double circle_radius) {
+  return SearchPoint(from, to, circle_radius, false);
+}
+
+Eigen::Vector3d MinpackTorusSearchPoint(const Eigen::Vector3d& from, const Eigen::Vector3d& to, double circle_radius) {
+  return SearchPoint(from, to, circle_radius, true);
 }
 
 }  // namespace msk::internal

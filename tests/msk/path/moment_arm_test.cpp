@@ -144,15 +144,15 @@ TEST_CASE("paths: lengths and moment arms against OpenSim 4.6 on 200 poses x 50 
     CHECK(a.ma_ok >= 0.98 * a.ma_n);
   }
   // The whole model, issue 4's acceptance: 99 % of lengths within 0.5 mm (today 99.85 %) and of
-  // moment arms within 1 mm of OpenSim's −dL/dq (today 99.95 %). Issue 4 also asks for none
-  // worse than 5 mm: today 7 of 69932 (ECRL 3, EDM 2, TRIlong 2), each where our length equals
-  // OpenSim's within 11 µm but OpenSim's own −dL/dq is not a slope at that scale (it changes by
+  // moment arms within 1 mm of OpenSim's −dL/dq (today 99.98 %). Issue 4 also asks for none
+  // worse than 5 mm: today 6 of 69932 (ECRL 2, EDM 2, TRIlong 2), each where our length equals
+  // OpenSim's within 2.3 µm but OpenSim's own −dL/dq is not a slope at that scale (it changes by
   // more than 5 mm between h = 1e-6 and 1e-5 or between its one-sided 1e-4 differences);
   // guarded, not met (docs/moment_arms.md). Before the cylinder slide and torus search were
   // reproduced to the last bits: 46.
   CHECK(lok >= 0.998 * n);
-  CHECK(maok >= 0.999 * man);
-  CHECK(over5 <= 7);
+  CHECK(maok >= 0.9995 * man);
+  CHECK(over5 <= 6);
   // The geodesic convention stays what it was (a consistent length, not OpenSim's).
   {
     msk::Model shortest = m;
@@ -330,9 +330,9 @@ TEST_CASE("paths: 0.1-degree sweeps of every independent coordinate give moment 
   }
   INFO(bad << " of " << compared << " neighbouring steps where OpenSim's moment arm is continuous jump by more than 2 mm in ours:\n" << worst.str());
   CHECK(compared > 500000);
-  // Today 6, all ECRL about flexion (its tube wrapped the long way), 37 before the cylinder
-  // slide and the torus search were reproduced to the last bits.
-  CHECK(bad <= 6);
+  // Issue 4's acceptance: none. (37 before the cylinder slide and the torus search were
+  // reproduced to the last bits, 6 before the search took OpenSim's constant Jacobian step.)
+  CHECK(bad == 0);
 }
 
 TEST_CASE("paths: each of OpenSim's wrap rules alone reproduces its lengths (one surface active at a time)") {

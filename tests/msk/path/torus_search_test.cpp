@@ -1,7 +1,9 @@
-// Where OpenSim's torus puts its tube: the point MINPACK's lmdif stops at on WrapTorus's
+// Where OpenSim's torus puts its tube: the point a MINPACK lmdif search stops at on WrapTorus's
 // residual. The stop (xtol = 1e-4) depends on the search's path and that on the last bits of
-// each operation, so ours is checked point by point against SciPy's MINPACK on 1001 segments
-// (tests/fixtures/scipy/torus_search.csv, scripts/make_minpack_fixture.py). A reproduction that
+// each operation, so the search's arithmetic is checked point by point against SciPy's MINPACK
+// on 1001 segments (tests/fixtures/scipy/torus_search.csv, scripts/make_minpack_fixture.py),
+// with MINPACK's own Jacobian step; OpenSim's variant (a constant step) is checked by OpenSim's
+// own lengths and moment arms (moment_arm_test.cpp). A reproduction that
 // took the same steps in a different order (a closed-form Levenberg parameter, the residual
 // summed differently) stopped up to 6e-9 m away on 1.6 % of them, and put ECRL's, INFSP's and
 // TMIN's moment arms off OpenSim's −dL/dq.
@@ -20,7 +22,7 @@ TEST_CASE("torus: the tube's placement is where MINPACK's lmdif stops, to the la
   for (Eigen::Index i = 0; i < t.values.rows(); ++i) {
     const auto row = t.values.row(i);
     const Eigen::Vector3d p1(row[0], row[1], row[2]), p2(row[3], row[4], row[5]), ref(row[7], row[8], row[9]);
-    const Eigen::Vector3d x = msk::internal::OpenSimTorusSearchPoint(p1, p2, row[6]);
+    const Eigen::Vector3d x = msk::internal::MinpackTorusSearchPoint(p1, p2, row[6]);
     const double d = (x - ref).norm();
     worst = std::max(worst, d);
     if (d <= 1e-15) ++exact;
