@@ -196,9 +196,9 @@ TEST_CASE("paths: moment arms are -dL/dq — step-size independent where the pat
     msk::CalcMomentArms(m, one, q, Coords(), ws, R4, 1e-4);
     for (int k = 0; k < 7; ++k) off_reported += std::abs(R6(0, k) - R4(0, k)) > 0.05e-3;
   }
-  INFO(off << " of " << samples << " differ by more than 0.05 mm between h = 1e-6 and 1e-4 (" << off_reported << " on the reported length)");
-  CHECK(off < 0.01 * samples);           // today 34: OpenSim's 0.1° tangency slide is step-wise
-  CHECK(off_reported < 0.01 * samples);  // today 51
+  WARN(off << " of " << samples << " differ by more than 0.05 mm between h = 1e-6 and 1e-4 (" << off_reported << " on the reported length)");
+  CHECK(off < 0.01 * samples);           // today 19: OpenSim's 0.1° tangency slide is step-wise
+  CHECK(off_reported < 0.01 * samples);  // today 45
   for (const Sample& r : ref) {
     if (r.muscle != "DELT3") continue;
     one[0] = &m.muscles[static_cast<size_t>(m.GetMuscle("DELT3"))].path;
@@ -353,7 +353,7 @@ TEST_CASE("paths: each of OpenSim's wrap rules alone reproduces its lengths (one
   msk::PathWorkspace ws(m);
   Eigen::VectorXd L(1);
   std::map<std::string, std::pair<int, int>> by_shape;  // within 0.5 mm, compared
-  int nan_refs = 0;
+  int nan_refs = 0, within_10um = 0;
   double worst = 0;
   std::string worst_at;
   while (std::getline(f, line)) {
@@ -384,6 +384,7 @@ TEST_CASE("paths: each of OpenSim's wrap rules alone reproduces its lengths (one
     auto& t = by_shape[shape];
     t.first += e <= 0.5e-3;
     ++t.second;
+    within_10um += e <= 1e-5;
     if (e > worst) {
       worst = e;
       worst_at = muscle + " over " + wrap + " at pose " + pose;
@@ -391,7 +392,7 @@ TEST_CASE("paths: each of OpenSim's wrap rules alone reproduces its lengths (one
   }
   std::ostringstream s;
   for (const auto& [shape, t] : by_shape) s << shape << ": " << t.first << "/" << t.second << " within 0.5 mm\n";
-  WARN(s.str() << "worst " << 1e3 * worst << " mm (" << worst_at << "); " << nan_refs << " samples where OpenSim's length is NaN");
+  WARN(s.str() << within_10um << " within 0.01 mm; worst " << 1e3 * worst << " mm (" << worst_at << "); " << nan_refs << " samples where OpenSim's length is NaN");
   CHECK(by_shape.size() == 4);
   for (const auto& [shape, t] : by_shape) {
     INFO(shape);
