@@ -23,7 +23,7 @@
 namespace msk {
 namespace {
 
-using internal::NearestOnEllipsoid;
+
 
 constexpr double kBlendMin = 0.7073;       // |cos| of the segment with its nearest axis: below, fan only
 constexpr double kBlendMax = 0.9;          // above, Frans only
@@ -31,66 +31,83 @@ constexpr double kBoundaryBlend = 0.3;     // Frans faded out where its chord po
 constexpr int kFanSamples = 300;           // the chord split in 300; its interior points 1 … 298 are used
 constexpr double kSegment = 0.001;         // OpenSim's surface polyline step (m)
 
-Eigen::Vector3d NearestOnEllipsoid3(const Eigen::Vector3d& a, const Eigen::Vector3d& y, double* t_hint = nullptr) {
-  return NearestOnEllipsoid<3>(a, y, t_hint);
-}
+// Nearest points as OpenSim finds them (internal::GemsNearestOnEllipsoid: its Newton iteration
+// stops short of the root, and where it stops tilts the wrapping plane by up to a milliradian).
+Eigen::Vector3d NearestOnEllipsoid3(const Eigen::Vector3d& a, const Eigen::Vector3d& y) { return internal::GemsNearestOnEllipsoid(a, y); }
 
 // Nearest point within the coordinate plane x_k = 0 (OpenSim's special case for Frans' chord points).
-Eigen::Vector3d NearestInPlane(const Eigen::Vector3d& a, const Eigen::Vector3d& y, int k) {
-  const int i = (k + 1) % 3, j = (k + 2) % 3;
-  const Eigen::Vector2d x = NearestOnEllipsoid<2>(Eigen::Vector2d(a[i], a[j]), Eigen::Vector2d(y[i], y[j]));
-  Eigen::Vector3d out;
-  out[k] = y[k];
-  out[i] = x[0];
-  out[j] = x[1];
-  return out;
-}
+Eigen::Vector3d NearestInPlane(const Eigen::Vector3d& a, const Eigen::Vector3d& y, int k) { return internal::GemsNearestOnEllipsoid(a, y, k); }
 
 
 // OpenSim's fan sum Σ v(i/300), i = 1 … 298, of the unit vectors v(τ) from the chord point
-// r1 + τ·chord to its nearest surface point. v is smooth except where the chord crosses the plane
-// of the smallest axis (the ellipsoid's medial disk, where the nearest point jumps to the other
-// side), so the sum is 300 × the integral of v over the samples' cells, [0.5, 298.5]/300, split at
-// that crossing τ*, plus the part of a cell the jump moves from one side to the other:
-// (n_left + ½ − 300 τ*)·(v(τ*⁻) − v(τ*⁺)). Adaptive Gauss–Legendre on each piece: the same
-// direction as the 298 evaluations to ~1e-9 for a tenth of the work.
-const double kGl5X[5] = {-0.9061798459386640, -0.5384693101056831, 0.0, 0.5384693101056831, 0.9061798459386640};
-const double kGl5W[5] = {0.2369268850561891, 0.4786286704993665, 0.5688888888888889, 0.4786286704993665, 0.2369268850561891};
-
-struct Fan {
-  const Eigen::Vector3d& semi;
-  const Eigen::Vector3d& r1;
-  const Eigen::Vector3d& chord;
-  mutable double t_last = 1e300;  // the last root found: neighbouring samples start from it
-  Eigen::Vector3d V(double tau) const {
-    const Eigen::Vector3d s = r1 + tau * chord;
-    return (NearestOnEllipsoid3(semi, s, &t_last) - s).normalized();
-  }
-  Eigen::Vector3d Rule(double a, double b) const {
-    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-    for (int i = 0; i < 5; ++i) sum += kGl5W[i] * V(0.5 * (a + b) + 0.5 * (b - a) * kGl5X[i]);
-    return 0.5 * (b - a) * sum;
-  }
-  Eigen::Vector3d Adaptive(double a, double b, const Eigen::Vector3d& whole, int depth) const {
-    const double m = 0.5 * (a + b);
-    const Eigen::Vector3d left = Rule(a, m), right = Rule(m, b);
-    if (depth == 0 || (left + right - whole).norm() <= 1e-10) return left + right;
-    return Adaptive(a, m, left, depth - 1) + Adaptive(m, b, right, depth - 1);
-  }
-  Eigen::Vector3d Integral(double a, double b) const { return b > a ? Adaptive(a, b, Rule(a, b), 8) : Eigen::Vector3d::Zero(); }
-};
-
+// r1 + τ·chord to its "nearest" surface point as OpenSim finds it (GemsNearestOnEllipsoid, whose
+// Newton iteration ends at another root for some chord points: the sum has those blades too).
+// Taken sample by sample: an integral of v over exact nearest points (our former rule) tilted the
+// wrapping plane by up to 0.7 mrad from OpenSim's and left 6 moment arms more than 5 mm off. The
+// samples run eight at a time, each stopping at its own step as alone, so that their Newton
+// chains overlap (a quarter less time than one by one).
 Eigen::Vector3d FanSum(const Eigen::Vector3d& semi, const Eigen::Vector3d& r1, const Eigen::Vector3d& chord) {
-  const Fan fan{semi, r1, chord};
-  const double n = kFanSamples, lo = 0.5 / n, hi = (n - 1.5) / n;
-  int k = 0;
-  for (int i = 1; i < 3; ++i)
-    if (semi[i] < semi[k]) k = i;
-  const double cross = chord[k] != 0 ? -r1[k] / chord[k] : -1;
-  if (!(cross > lo && cross < hi)) return n * fan.Integral(lo, hi);
-  const double n_left = std::ceil(n * cross) - 1;  // samples i with i/300 < τ*
-  const double eps = 1e-12;
-  return n * (fan.Integral(lo, cross) + fan.Integral(cross, hi)) + (n_left + 0.5 - n * cross) * (fan.V(cross - eps) - fan.V(cross + eps));
+  constexpr int kLanes = 8;
+  const double a2[3] = {semi[0] * semi[0], semi[1] * semi[1], semi[2] * semi[2]};
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  auto add = [&](const Eigen::Vector3d& s, const Eigen::Vector3d& x) {
+    Eigen::Vector3d v = x - s;
+    const double nv = v.norm();
+    if (nv > 0) v /= nv;
+    sum += v;
+  };
+  constexpr int kFirst = 1, kLast = kFanSamples - 2;  // samples 1 … 298
+  int i = kFirst;
+  for (; i + kLanes - 1 <= kLast; i += kLanes) {
+    double y[kLanes][3], A[kLanes], B[kLanes], C[kLanes], t[kLanes], P[kLanes], Q[kLanes], R[kLanes];
+    bool running[kLanes], special = false;
+    for (int l = 0; l < kLanes; ++l) {
+      const Eigen::Vector3d s = r1 + (static_cast<double>(i + l) / kFanSamples) * chord;
+      for (int k = 0; k < 3; ++k) {
+        y[l][k] = s[k];
+        special = special || std::abs(s[k]) <= 2e-13;
+      }
+      A[l] = a2[0] * y[l][0] * y[l][0];
+      B[l] = a2[1] * y[l][1] * y[l][1];
+      C[l] = a2[2] * y[l][2] * y[l][2];
+      const double e = (y[l][0] / semi[0]) * (y[l][0] / semi[0]) + (y[l][1] / semi[1]) * (y[l][1] / semi[1]) + (y[l][2] / semi[2]) * (y[l][2] / semi[2]);
+      t[l] = e < 1.0 ? 0.0 : semi.maxCoeff() * std::sqrt(y[l][0] * y[l][0] + y[l][1] * y[l][1] + y[l][2] * y[l][2]);
+      running[l] = true;
+      P[l] = Q[l] = R[l] = 0;
+    }
+    if (special) {  // a sample on a coordinate plane: OpenSim's planar case, one by one
+      for (int l = 0; l < kLanes; ++l) {
+        const Eigen::Vector3d s(y[l][0], y[l][1], y[l][2]);
+        add(s, NearestOnEllipsoid3(semi, s));
+      }
+      continue;
+    }
+    // The lanes step together, each frozen at its own stop, as GemsNearestOnEllipsoid steps one.
+    for (int it = 0, live = kLanes; it < 64 && live > 0; ++it) {
+      for (int l = 0; l < kLanes; ++l) {
+        if (!running[l]) continue;
+        const double p = t[l] + a2[0], q = t[l] + a2[1], r = t[l] + a2[2];
+        P[l] = p;
+        Q[l] = q;
+        R[l] = r;
+        const double pq = p * q, pr = p * r, qr = q * r, pqr = pq * r;
+        const double f = pqr * pqr - A[l] * (qr * qr) - B[l] * (pr * pr) - C[l] * (pq * pq);
+        if (std::abs(f) < 1e-09) {
+          running[l] = false;
+          --live;
+          continue;
+        }
+        t[l] -= f / (2.0 * (pqr * (qr + pr + pq) - A[l] * qr * (q + r) - B[l] * pr * (p + r) - C[l] * pq * (p + q)));
+      }
+    }
+    for (int l = 0; l < kLanes; ++l)
+      add(Eigen::Vector3d(y[l][0], y[l][1], y[l][2]), Eigen::Vector3d(a2[0] * y[l][0] / P[l], a2[1] * y[l][1] / Q[l], a2[2] * y[l][2] / R[l]));
+  }
+  for (; i <= kLast; ++i) {
+    const Eigen::Vector3d s = r1 + (static_cast<double>(i) / kFanSamples) * chord;
+    add(s, NearestOnEllipsoid3(semi, s));
+  }
+  return sum;
 }
 
 

@@ -1,63 +1,94 @@
 #pragma once
-// The point of an ellipse or ellipsoid nearest a given point: what OpenSim's ellipsoid wrap
-// asks of it many times per wrap (path/opensim_ellipsoid_wrap.cpp).
+// The point of an ellipse or ellipsoid "nearest" a given point as OpenSim's ellipsoid wrap finds
+// it, many times per wrap (path/opensim_ellipsoid_wrap.cpp).
 
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace msk::internal {
 
-// The point of the ellipse or ellipsoid Σ (x_i/a_i)² = 1 (dimension n = 2 or 3) nearest y:
-// x_i = a_i² y_i / (t + a_i²) with t the root of F(t) = Σ (a_i y_i / (t + a_i²))² − 1 above
-// −min a_i² (Eberly, "Distance from a point to an ellipse, an ellipsoid…"), by Newton's method
-// kept inside a bracket. A zero component along the smallest axis whose root would lie past that
-// axis's pole puts the point on the positive side of that axis, as OpenSim's Graphics Gems code does.
-template <int n>
-inline Eigen::Matrix<double, n, 1> NearestOnEllipsoid(const Eigen::Matrix<double, n, 1>& a, const Eigen::Matrix<double, n, 1>& y, double* t_hint = nullptr) {
-  const Eigen::Matrix<double, n, 1> a2 = a.cwiseProduct(a);
-  auto F = [&](double t, double& dF) {
-    double f = -1;
-    dF = 0;
-    for (int i = 0; i < n; ++i) {
-      const double r = a[i] * y[i] / (t + a2[i]);
-      f += r * r;
-      dF -= 2 * r * r / (t + a2[i]);
-    }
-    return f;
-  };
-  int kmin = 0;
-  for (int i = 1; i < n; ++i)
-    if (a2[i] < a2[kmin]) kmin = i;
-  double lo = -a2[kmin];
-  double dF;
-  if (y[kmin] == 0) {
-    // F has no pole at −a_kmin²: if it is already ≤ 0 there, the nearest point leaves the plane y_kmin = 0.
-    if (F(lo, dF) <= 0) {
-      Eigen::Matrix<double, n, 1> x;
-      double s = 0;
-      for (int i = 0; i < n; ++i) {
-        x[i] = i == kmin ? 0 : a2[i] * y[i] / (lo + a2[i]);
-        if (i != kmin) s += (x[i] / a[i]) * (x[i] / a[i]);
+// The nearest point as OpenSim 4.6's WrapEllipsoid finds it (Eberly's Graphics Gems IV method):
+// Newton's method on the polynomial form of the condition, Π(t + a_i²)² − Σ a_i² y_i² Π_{j≠i}
+// (t + a_j²)² = 0, from t = 0 (y inside) or t = max a_i · |y| (outside), stopped as soon as the
+// polynomial is under 1e-9 in absolute value (64 steps at most), in the coordinates OpenSim works
+// in (scaled so that the semi-axes sum to 3). Usually that is the nearest point; but Newton's
+// method can end at another root of the polynomial, which is then no nearest point at all. On
+// TRIlonghh (semi-axes 35, 20, 20 mm) at reference pose 0, 23 of the fan's 298 chord points get
+// such a point, up to 13 mm from the true one and its fan blade turned by up to 0.94 rad; their sum
+// tilts the wrapping plane by 0.7 mrad. Used only under OpenSim's conventions.
+// A point within 2e-13 of a coordinate plane (or `plane` ≥ 0: that plane) is solved in the plane's
+// ellipse, the one with the smaller semi-axes when several planes qualify.
+inline Eigen::Vector2d GemsNearestOnEllipse(double a, double b, double u, double v) {
+  constexpr double kRoundoff = 2e-13;  // OpenSim's EQUAL_WITHIN_ERROR
+  const double a2 = a * a, b2 = b * b, a2u2 = a2 * u * u, b2v2 = b2 * v * v;
+  const bool on_y_axis = std::abs(u) <= kRoundoff, on_x_axis = std::abs(v) <= kRoundoff;
+  if (on_y_axis && on_x_axis) return a < b ? Eigen::Vector2d(u < 0 ? -a : a, v) : Eigen::Vector2d(u, v < 0 ? -b : b);
+  if (on_y_axis) {
+    if (a >= b || std::abs(v) >= b - a2 / b) return Eigen::Vector2d(u, v >= 0 ? b : -b);
+    const double y = b2 * v / (b2 - a2), yb = y / b;
+    return Eigen::Vector2d(a * std::sqrt(std::abs(1 - yb * yb)), y);
+  }
+  if (on_x_axis) {
+    if (b >= a || std::abs(u) >= a - b2 / a) return Eigen::Vector2d(u >= 0 ? a : -a, v);
+    const double x = a2 * u / (a2 - b2), xa = x / a;
+    return Eigen::Vector2d(x, b * std::sqrt(std::abs(1 - xa * xa)));
+  }
+  double t = (u / a) * (u / a) + (v / b) * (v / b) < 1.0 ? 0.0 : std::max(a, b) * std::sqrt(u * u + v * v);
+  double P = 0, Q = 0;
+  for (int i = 0; i < 64; ++i) {
+    P = t + a2;
+    Q = t + b2;
+    const double f = P * P * Q * Q - a2u2 * Q * Q - b2v2 * P * P;
+    if (std::abs(f) < 1e-9) break;
+    t -= f / (2.0 * (P * Q * (P + Q) - a2u2 * Q - b2v2 * P));
+  }
+  return Eigen::Vector2d(a2 * u / P, b2 * v / Q);
+}
+
+inline Eigen::Vector3d GemsNearestOnEllipsoid(const Eigen::Vector3d& a, const Eigen::Vector3d& y, int plane = -1) {
+  constexpr double kRoundoff = 2e-13;
+  if (plane < 0) {
+    double smallest = std::numeric_limits<double>::infinity();
+    for (int i = 0; i < 3; ++i) {
+      if (!(std::abs(y[i]) <= kRoundoff)) continue;
+      double sum = 0;
+      for (int j = 0; j < 3; ++j)
+        if (j != i) sum += a[j];
+      if (smallest > sum) {
+        plane = i;
+        smallest = sum;
       }
-      x[kmin] = a[kmin] * std::sqrt(std::max(0.0, 1 - s));
-      return x;
     }
   }
-  double hi = F(0, dF) < 0 ? 0 : a.maxCoeff() * y.norm();
-  double t = t_hint && *t_hint > lo && *t_hint < hi ? *t_hint : hi;
-  for (int it = 0; it < 100; ++it) {
-    const double f = F(t, dF);
-    if (f > 0) lo = t; else hi = t;
-    if (std::abs(f) < 1e-14 || hi - lo <= 1e-15 * std::max(1.0, std::abs(t))) break;
-    double next = t - f / dF;
-    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
-    t = next;
+  if (plane >= 0) {
+    // The ellipse in the plane y_plane = 0, its axes in OpenSim's order (yz, zx, xy).
+    const int i = (plane + 1) % 3, j = (plane + 2) % 3;
+    const Eigen::Vector2d x = GemsNearestOnEllipse(a[i], a[j], y[i], y[j]);
+    Eigen::Vector3d out = y;
+    out[i] = x[0];
+    out[j] = x[1];
+    return out;
   }
-  if (t_hint) *t_hint = t;
-  Eigen::Matrix<double, n, 1> x;
-  for (int i = 0; i < n; ++i) x[i] = a2[i] * y[i] / (t + a2[i]);
-  return x;
+  const Eigen::Vector3d a2 = a.cwiseProduct(a);
+  const double a2u2 = a2[0] * y[0] * y[0], b2v2 = a2[1] * y[1] * y[1], c2w2 = a2[2] * y[2] * y[2];
+  const double inside = (y[0] / a[0]) * (y[0] / a[0]) + (y[1] / a[1]) * (y[1] / a[1]) + (y[2] / a[2]) * (y[2] / a[2]);
+  double t = inside < 1.0 ? 0.0 : a.maxCoeff() * std::sqrt(y[0] * y[0] + y[1] * y[1] + y[2] * y[2]);
+  double P = 0, Q = 0, R = 0;
+  for (int it = 0; it < 64; ++it) {
+    P = t + a2[0];
+    Q = t + a2[1];
+    R = t + a2[2];
+    // The polynomial and its derivative from the pairwise products (the same values as
+    // OpenSim's term-by-term form to rounding, in 18 multiplications instead of 25).
+    const double PQ = P * Q, PR = P * R, QR = Q * R, PQR = PQ * R;
+    const double f = PQR * PQR - a2u2 * (QR * QR) - b2v2 * (PR * PR) - c2w2 * (PQ * PQ);
+    if (std::abs(f) < 1e-09) break;
+    t -= f / (2.0 * (PQR * (QR + PR + PQ) - a2u2 * QR * (Q + R) - b2v2 * PR * (P + R) - c2w2 * PQ * (P + Q)));
+  }
+  // (After 64 steps without the stop OpenSim leaves its output unset; the last step's point is kept here.)
+  return Eigen::Vector3d(a2[0] * y[0] / P, a2[1] * y[1] / Q, a2[2] * y[2] / R);
 }
 
 }  // namespace msk::internal

@@ -143,16 +143,13 @@ TEST_CASE("paths: lengths and moment arms against OpenSim 4.6 on 200 poses x 50 
     CHECK(a.len_ok == a.n);
     CHECK(a.ma_ok >= 0.98 * a.ma_n);
   }
-  // The whole model, issue 4's acceptance: 99 % of lengths within 0.5 mm (today 99.85 %) and of
-  // moment arms within 1 mm of OpenSim's −dL/dq (today 99.98 %). Issue 4 also asks for none
-  // worse than 5 mm: today 6 of 69932 (ECRL 2, EDM 2, TRIlong 2), each where our length equals
-  // OpenSim's within 2.3 µm but OpenSim's own −dL/dq is not a slope at that scale (it changes by
-  // more than 5 mm between h = 1e-6 and 1e-5 or between its one-sided 1e-4 differences);
-  // guarded, not met (docs/moment_arms.md). Before the cylinder slide and torus search were
-  // reproduced to the last bits: 46.
+  // The whole model, issue 4's acceptance: 99 % of lengths within 0.5 mm (today 99.85 %, all
+  // but OpenSim's non-lengths above) and of moment arms within 1 mm of OpenSim's −dL/dq (today
+  // every one), none worse than 5 mm. (Before the cylinder slide, the torus search and the
+  // ellipsoid's nearest points were reproduced as OpenSim computes them: 46 worse than 5 mm.)
   CHECK(lok >= 0.998 * n);
-  CHECK(maok >= 0.9995 * man);
-  CHECK(over5 <= 6);
+  CHECK(maok >= 0.9999 * man);
+  CHECK(over5 == 0);
   // The geodesic convention stays what it was (a consistent length, not OpenSim's).
   {
     msk::Model shortest = m;
@@ -394,9 +391,15 @@ TEST_CASE("paths: each of OpenSim's wrap rules alone reproduces its lengths (one
   for (const auto& [shape, t] : by_shape) s << shape << ": " << t.first << "/" << t.second << " within 0.5 mm\n";
   WARN(s.str() << within_10um << " within 0.01 mm; worst " << 1e3 * worst << " mm (" << worst_at << "); " << nan_refs << " samples where OpenSim's length is NaN");
   CHECK(by_shape.size() == 4);
+  int total = 0;
   for (const auto& [shape, t] : by_shape) {
     INFO(shape);
     CHECK(t.first == t.second);
+    total += t.second;
   }
+  // Each rule reproduced as OpenSim computes it: every sample within 0.01 mm (today the worst is
+  // 5e-11 m; 0.44 mm on ECRL's torus before its search took OpenSim's Jacobian step, 0.11 mm on
+  // TRIlonghh before the ellipsoid took OpenSim's nearest points and its 298-blade fan).
+  CHECK(within_10um == total);
   CHECK(nan_refs <= 1);
 }
