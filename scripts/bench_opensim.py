@@ -48,9 +48,11 @@ def main():
     welded = os.path.join(ref, "inputs", "mobl41_thoraxwelded.osim")
     so = [run_ours([os.path.join(a.build, "apps", "msk-so"), "--model", welded, "--coordinates", mot, "--external-loads", loads,
                     "--objective", "opensim", "-o", os.path.join(tmp, "so")]) for _ in range(a.reps)]
-    ma = [run_ours([os.path.join(a.build, "apps", "msk-ma"), "--model", model, "--coordinates", mot, "-o", os.path.join(tmp, "ma")])
-          for _ in range(a.reps)]
+    def run_ma():
+        return run_ours([os.path.join(a.build, "apps", "msk-ma"), "--model", model, "--coordinates", mot, "-o", os.path.join(tmp, "ma")])
+    ma = [run_ma() for _ in range(a.reps)]
     ours = {"IK": statistics.median(ik), "ID": statistics.median(idt), "SO": statistics.median(so), "MA": statistics.median(ma)}
+    ma_ratios = []
     theirs = {}
     try:
         import opensim as osim  # noqa: F401
@@ -113,28 +115,38 @@ def main():
         coords = [m.getCoordinateSet().get(n) for n in ("elv_angle", "shoulder_elv", "shoulder_rot", "elbow_flexion", "pro_sup", "deviation", "flexion")]
         motion = osim.TimeSeriesTable(mot)
         labels = list(motion.getColumnLabels())
-        times = []
-        for r in range(0, motion.getNumRows(), 10):
-            row = motion.getRowAtIndex(r)
-            for j, lab in enumerate(labels):
-                c = m.getCoordinateSet().get(lab)
-                v = row[j]
-                if c.getMotionType() == 1:  # rotational: the file is in degrees
-                    v = v * 3.141592653589793 / 180
-                c.setValue(state, v, False)
-            m.assemble(state)
-            t0 = time.perf_counter()
-            for i in range(mus.getSize()):
-                mu = mus.get(i)
-                mu.getLength(state)
-                for c in coords:
-                    mu.computeMomentArm(state, c)
-            times.append((time.perf_counter() - t0) * 1e3)
-        theirs["MA"] = statistics.median(times)
+        # On a shared machine the speed of both drifts from minute to minute, so each repetition
+        # times OpenSim on every 10th pose and msk-ma right after it, and the ratio is taken per
+        # repetition (its median is reported, with the range).
+        rep_medians = []
+        for _ in range(a.reps):
+            times = []
+            for r in range(0, motion.getNumRows(), 10):
+                row = motion.getRowAtIndex(r)
+                for j, lab in enumerate(labels):
+                    c = m.getCoordinateSet().get(lab)
+                    v = row[j]
+                    if c.getMotionType() == 1:  # rotational: the file is in degrees
+                        v = v * 3.141592653589793 / 180
+                    c.setValue(state, v, False)
+                m.assemble(state)
+                t0 = time.perf_counter()
+                for i in range(mus.getSize()):
+                    mu = mus.get(i)
+                    mu.getLength(state)
+                    for c in coords:
+                        mu.computeMomentArm(state, c)
+                times.append((time.perf_counter() - t0) * 1e3)
+            rep_medians.append(statistics.median(times))
+            ma_ratios.append(rep_medians[-1] / run_ma())
+        theirs["MA"] = statistics.median(rep_medians)
     print(f"{'stage':6s} {'msk ms/frame':>14s} {'OpenSim ms/frame':>18s} {'ratio':>8s}   (median of {a.reps}, whole tool runs incl. file I/O)")
     for k in ("IK", "ID", "MA", "SO"):
         t = theirs.get(k)
         print(f"{k:6s} {ours[k]:14.4f} {t if t else float('nan'):18.4f} {t / ours[k] if t else float('nan'):8.1f}")
+    if ma_ratios:
+        print(f"MA ratio per repetition (OpenSim, then msk-ma right after): median {statistics.median(ma_ratios):.1f}, "
+              f"range {min(ma_ratios):.1f}-{max(ma_ratios):.1f} over {len(ma_ratios)}")
 
 
 if __name__ == "__main__":

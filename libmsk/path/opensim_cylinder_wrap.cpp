@@ -89,6 +89,7 @@ void SlideTowardsTangency(const Eigen::Vector3d& p1, const Eigen::Vector3d& p2, 
   int chords_cached = -1;
   const double arc2 = R * turn * R * turn;
   for (int it = 0; it < 100; ++it) {
+    const double z1_before = r1.z(), z2_before = r2.z();
     const double dz = r2.z() - r1.z();
     const int chords = std::max(1, static_cast<int>(std::sqrt(arc2 + dz * dz) / 0.002));
     if (chords < 2) return;
@@ -110,6 +111,10 @@ void SlideTowardsTangency(const Eigen::Vector3d& p1, const Eigen::Vector3d& p2, 
     // stopped 60 µm short of OpenSim's points (PEC12hum on PECM2, reference pose 67).
     const bool moved2 = e2.Slide(r1.z() + (1 - t) * dz, cos_threshold);
     if (!moved1 && !moved2) return;
+    // Slides that round to no change leave the same state, and so will every later iteration:
+    // OpenSim runs out its 100 iterations there (2 % of the slides on the benchmark's poses) and
+    // ends where it is.
+    if (r1.z() == z1_before && r2.z() == z2_before) return;
   }
 }
 

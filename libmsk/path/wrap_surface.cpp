@@ -34,19 +34,24 @@ double CircleWrap(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double R, 
 }  // namespace
 
 void ParseQuadrant(const std::string& q, int& axis, int& sign) {
+  // Read in place (it runs for every wrap of every path evaluation): "all", or an optional sign
+  // and one of x, y, z, in either case.
   axis = -1;
   sign = 0;
-  if (q.empty() || q == "all") return;
-  std::string s = q;
+  if (q.empty() || q == "all" || q == "ALL" || q == "All" || q == "Unassigned") return;
+  size_t i = 0;
   sign = 1;
-  if (s[0] == '-' || s[0] == '+') {
-    sign = s[0] == '-' ? -1 : 1;
-    s = s.substr(1);
+  if (q[0] == '-' || q[0] == '+') {
+    sign = q[0] == '-' ? -1 : 1;
+    i = 1;
   }
-  if (s == "x") axis = 0;
-  else if (s == "y") axis = 1;
-  else if (s == "z") axis = 2;
-  else throw std::invalid_argument("unknown wrap quadrant '" + q + "'");
+  if (q.size() == i + 1) {
+    const char c = q[i];
+    if (c == 'x' || c == 'X') axis = 0;
+    else if (c == 'y' || c == 'Y') axis = 1;
+    else if (c == 'z' || c == 'Z') axis = 2;
+  }
+  if (axis < 0) throw std::invalid_argument("unknown wrap quadrant '" + q + "'");
 }
 
 WrapSolution WrapOverSphere(const Eigen::Vector3d& p1, const Eigen::Vector3d& p2, double R, int axis, int sign) {
