@@ -269,13 +269,16 @@ TEST_CASE("paths: OpenSim's computeMomentArm is the work of tension along its co
   // terms on different-body segments only. −dL/dq also moves the contacts; the two agree only
   // where that motion leaves the length unchanged to first order, which OpenSim's placements
   // (ellipsoid plane through c1, torus tube at its search point, 0.1° cylinder slide) and its
-  // same-body moving points do not. Today: 97.1 % of the discrepant samples, 99.8 % of all.
+  // same-body moving points do not. Today every sample, discrepant or not, within 2.3e-10 m
+  // (97.1 % and 99.8 % before the slide, the torus search and the ellipsoid's nearest points
+  // were OpenSim's).
   const AppliedTally o = TallyApplied(Mobl());
   WARN("computeMomentArm vs −dL/dq differ by > 1 mm on " << o.n << " samples where our geometry matches OpenSim's; reproduced within 0.1 mm: " << o.fixed
        << " (worst " << 1e3 * o.worst << " mm); all geometry-matching samples: " << o.agree_all << "/" << o.n_all << " within 0.1 mm");
   CHECK(o.n > 1000);
-  CHECK(o.fixed >= 0.965 * o.n);
-  CHECK(o.agree_all >= 0.997 * o.n_all);
+  CHECK(o.fixed == o.n);
+  CHECK(o.agree_all == o.n_all);
+  CHECK(o.worst < 1e-8);
 }
 
 TEST_CASE("paths: 0.1-degree sweeps of every independent coordinate give moment arms continuous wherever OpenSim's are") {
