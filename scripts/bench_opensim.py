@@ -50,9 +50,8 @@ def main():
                     "--objective", "opensim", "-o", os.path.join(tmp, "so")]) for _ in range(a.reps)]
     def run_ma():
         return run_ours([os.path.join(a.build, "apps", "msk-ma"), "--model", model, "--coordinates", mot, "-o", os.path.join(tmp, "ma")])
-    ma = [run_ma() for _ in range(a.reps)]
-    ours = {"IK": statistics.median(ik), "ID": statistics.median(idt), "SO": statistics.median(so), "MA": statistics.median(ma)}
-    ma_ratios = []
+    ours = {"IK": statistics.median(ik), "ID": statistics.median(idt), "SO": statistics.median(so)}
+    ma, ma_ratios = [], []
     theirs = {}
     try:
         import opensim as osim  # noqa: F401
@@ -138,8 +137,12 @@ def main():
                         mu.computeMomentArm(state, c)
                 times.append((time.perf_counter() - t0) * 1e3)
             rep_medians.append(statistics.median(times))
-            ma_ratios.append(rep_medians[-1] / run_ma())
+            ma.append(run_ma())
+            ma_ratios.append(rep_medians[-1] / ma[-1])
         theirs["MA"] = statistics.median(rep_medians)
+    if not ma:  # no OpenSim: our own runs only
+        ma = [run_ma() for _ in range(a.reps)]
+    ours["MA"] = statistics.median(ma)
     print(f"{'stage':6s} {'msk ms/frame':>14s} {'OpenSim ms/frame':>18s} {'ratio':>8s}   (median of {a.reps}, whole tool runs incl. file I/O)")
     for k in ("IK", "ID", "MA", "SO"):
         t = theirs.get(k)
