@@ -90,6 +90,16 @@ double WrapPath(const Model& model, const PathDescription& path, const Kinematic
   reads.at.resize(2 * static_cast<size_t>(W));
   reads.valid.assign(2 * static_cast<size_t>(W), 0);
   const int passes = W < 2 ? 1 : 8;
+  // Under OpenSim's conventions a wrap is a function of its segment's two end points alone; a
+  // later pass that meets a segment whose ends have not moved (bit for bit) reuses the solution
+  // (most multi-wrap paths: their second pass repeats the first for every surface but one).
+  struct Solved {
+    int wrap;
+    Eigen::Vector3d a, b;
+    WrapSolution solution;
+  };
+  std::vector<Solved> solved;
+  const bool reuse = convention != PathConvention::kShortest && W > 1;
   double last = std::numeric_limits<double>::infinity();
   const int npoints = static_cast<int>(path.points.size());
   for (int pass = 0; pass < passes; ++pass) {
@@ -130,7 +140,15 @@ double WrapPath(const Model& model, const PathDescription& path, const Kinematic
         if (a.wrap >= 0 && b.wrap >= 0 && path.wraps[static_cast<size_t>(a.wrap)].wrap_object == path.wraps[static_cast<size_t>(b.wrap)].wrap_object)
           continue;  // the two tangent points of one surface
         WrapHint* hint = hints ? &(*hints)[static_cast<size_t>(wi) * (path.points.size() + 2 * static_cast<size_t>(W)) + static_cast<size_t>(k)] : nullptr;
-        const WrapSolution s = WrapOver(obj, X_WG * a.p_G, X_WG * b.p_G, hint, local, W == 1, convention, undefined_as_shortest);
+        const Solved* seen = nullptr;
+        if (reuse)
+          for (const Solved& e : solved)
+            if (e.wrap == wi && e.a == a.p_G && e.b == b.p_G) {
+              seen = &e;
+              break;
+            }
+        const WrapSolution s = seen ? seen->solution : WrapOver(obj, X_WG * a.p_G, X_WG * b.p_G, hint, local, W == 1, convention, undefined_as_shortest);
+        if (reuse && !seen) solved.push_back({wi, a.p_G, b.p_G, s});
         result[static_cast<size_t>(oi)] = s.status;
         if (s.status == WrapStatus::kMandatory) {
           best = s;
