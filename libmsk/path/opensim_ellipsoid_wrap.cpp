@@ -23,21 +23,13 @@
 namespace msk {
 namespace {
 
-
+using internal::GemsNearestOnEllipsoid;
 
 constexpr double kBlendMin = 0.7073;       // |cos| of the segment with its nearest axis: below, fan only
 constexpr double kBlendMax = 0.9;          // above, Frans only
 constexpr double kBoundaryBlend = 0.3;     // Frans faded out where its chord point nears a chord end
 constexpr int kFanSamples = 300;           // the chord split in 300; its interior points 1 … 298 are used
 constexpr double kSegment = 0.001;         // OpenSim's surface polyline step (m)
-
-// Nearest points as OpenSim finds them (internal::GemsNearestOnEllipsoid: its Newton iteration
-// stops short of the root, and where it stops tilts the wrapping plane by up to a milliradian).
-Eigen::Vector3d NearestOnEllipsoid3(const Eigen::Vector3d& a, const Eigen::Vector3d& y) { return internal::GemsNearestOnEllipsoid(a, y); }
-
-// Nearest point within the coordinate plane x_k = 0 (OpenSim's special case for Frans' chord points).
-Eigen::Vector3d NearestInPlane(const Eigen::Vector3d& a, const Eigen::Vector3d& y, int k) { return internal::GemsNearestOnEllipsoid(a, y, k); }
-
 
 // OpenSim's fan sum Σ v(i/300), i = 1 … 298, of the unit vectors v(τ) from the chord point
 // r1 + τ·chord to its "nearest" surface point as OpenSim finds it (GemsNearestOnEllipsoid, whose
@@ -48,7 +40,6 @@ Eigen::Vector3d NearestInPlane(const Eigen::Vector3d& a, const Eigen::Vector3d& 
 // chains overlap (a quarter less time than one by one).
 Eigen::Vector3d FanSum(const Eigen::Vector3d& semi, const Eigen::Vector3d& r1, const Eigen::Vector3d& chord) {
   constexpr int kLanes = 8;
-  const double a2[3] = {semi[0] * semi[0], semi[1] * semi[1], semi[2] * semi[2]};
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   auto add = [&](const Eigen::Vector3d& s, const Eigen::Vector3d& x) {
     Eigen::Vector3d v = x - s;
@@ -56,57 +47,34 @@ Eigen::Vector3d FanSum(const Eigen::Vector3d& semi, const Eigen::Vector3d& r1, c
     if (nv > 0) v /= nv;
     sum += v;
   };
+  auto sample = [&](int i) { return Eigen::Vector3d(r1 + (static_cast<double>(i) / kFanSamples) * chord); };
   constexpr int kFirst = 1, kLast = kFanSamples - 2;  // samples 1 … 298
   int i = kFirst;
   for (; i + kLanes - 1 <= kLast; i += kLanes) {
-    double y[kLanes][3], A[kLanes], B[kLanes], C[kLanes], t[kLanes], P[kLanes], Q[kLanes], R[kLanes];
-    bool running[kLanes], special = false;
+    Eigen::Vector3d y[kLanes];
+    bool planar = false;
     for (int l = 0; l < kLanes; ++l) {
-      const Eigen::Vector3d s = r1 + (static_cast<double>(i + l) / kFanSamples) * chord;
-      for (int k = 0; k < 3; ++k) {
-        y[l][k] = s[k];
-        special = special || std::abs(s[k]) <= 2e-13;
-      }
-      A[l] = a2[0] * y[l][0] * y[l][0];
-      B[l] = a2[1] * y[l][1] * y[l][1];
-      C[l] = a2[2] * y[l][2] * y[l][2];
-      const double e = (y[l][0] / semi[0]) * (y[l][0] / semi[0]) + (y[l][1] / semi[1]) * (y[l][1] / semi[1]) + (y[l][2] / semi[2]) * (y[l][2] / semi[2]);
-      t[l] = e < 1.0 ? 0.0 : semi.maxCoeff() * std::sqrt(y[l][0] * y[l][0] + y[l][1] * y[l][1] + y[l][2] * y[l][2]);
-      running[l] = true;
-      P[l] = Q[l] = R[l] = 0;
+      y[l] = sample(i + l);
+      planar = planar || internal::GemsOnCoordinatePlane(y[l]);
     }
-    if (special) {  // a sample on a coordinate plane: OpenSim's planar case, one by one
-      for (int l = 0; l < kLanes; ++l) {
-        const Eigen::Vector3d s(y[l][0], y[l][1], y[l][2]);
-        add(s, NearestOnEllipsoid3(semi, s));
-      }
+    if (planar) {  // OpenSim's planar case for one of them: the eight one by one
+      for (int l = 0; l < kLanes; ++l) add(y[l], GemsNearestOnEllipsoid(semi, y[l]));
       continue;
     }
     // The lanes step together, each frozen at its own stop, as GemsNearestOnEllipsoid steps one.
-    for (int it = 0, live = kLanes; it < 64 && live > 0; ++it) {
-      for (int l = 0; l < kLanes; ++l) {
-        if (!running[l]) continue;
-        const double p = t[l] + a2[0], q = t[l] + a2[1], r = t[l] + a2[2];
-        P[l] = p;
-        Q[l] = q;
-        R[l] = r;
-        const double pq = p * q, pr = p * r, qr = q * r, pqr = pq * r;
-        const double f = pqr * pqr - A[l] * (qr * qr) - B[l] * (pr * pr) - C[l] * (pq * pq);
-        if (std::abs(f) < 1e-09) {
+    internal::GemsSextic lane[kLanes] = {{semi, y[0]}, {semi, y[1]}, {semi, y[2]}, {semi, y[3]},
+                                         {semi, y[4]}, {semi, y[5]}, {semi, y[6]}, {semi, y[7]}};
+    bool running[kLanes];
+    std::fill(running, running + kLanes, true);
+    for (int it = 0, live = kLanes; it < 64 && live > 0; ++it)
+      for (int l = 0; l < kLanes; ++l)
+        if (running[l] && lane[l].Step()) {
           running[l] = false;
           --live;
-          continue;
         }
-        t[l] -= f / (2.0 * (pqr * (qr + pr + pq) - A[l] * qr * (q + r) - B[l] * pr * (p + r) - C[l] * pq * (p + q)));
-      }
-    }
-    for (int l = 0; l < kLanes; ++l)
-      add(Eigen::Vector3d(y[l][0], y[l][1], y[l][2]), Eigen::Vector3d(a2[0] * y[l][0] / P[l], a2[1] * y[l][1] / Q[l], a2[2] * y[l][2] / R[l]));
+    for (int l = 0; l < kLanes; ++l) add(y[l], lane[l].Point(y[l]));
   }
-  for (; i <= kLast; ++i) {
-    const Eigen::Vector3d s = r1 + (static_cast<double>(i) / kFanSamples) * chord;
-    add(s, NearestOnEllipsoid3(semi, s));
-  }
+  for (; i <= kLast; ++i) add(sample(i), GemsNearestOnEllipsoid(semi, sample(i)));
   return sum;
 }
 
@@ -240,7 +208,7 @@ WrapSolution WrapOverEllipsoidAsOpenSim(const Eigen::Vector3d& p1_m, const Eigen
   Eigen::Vector3d c1k[3];
   for (int k = 0; k < 3; ++k) {
     t[k] = -x1[k] / chord[k];
-    c1k[k] = chord[k] != 0 ? NearestInPlane(semi, x1 + t[k] * chord, k) : Eigen::Vector3d(x1);
+    c1k[k] = chord[k] != 0 ? GemsNearestOnEllipsoid(semi, x1 + t[k] * chord, k) : Eigen::Vector3d(x1);
   }
   int best = 0;
   for (int k = 1; k < 3; ++k)
@@ -257,13 +225,13 @@ WrapSolution WrapOverEllipsoidAsOpenSim(const Eigen::Vector3d& p1_m, const Eigen
   double fan_weight = -1;  // unset
   if (m < kBlendMax) {
     // Fan: the mean direction from chord points to their nearest surface points, one unit from the chord's midpoint.
-    const Eigen::Vector3d fan = NearestOnEllipsoid3(semi, x1 + 0.5 * chord + FanSum(semi, x1, chord).normalized());
+    const Eigen::Vector3d fan = GemsNearestOnEllipsoid(semi, x1 + 0.5 * chord + FanSum(semi, x1, chord).normalized());
     if (m <= kBlendMin) {
       c1 = fan;
       fan_weight = 1;
     } else {
       const double tt = (m - kBlendMin) / (kBlendMax - kBlendMin);
-      c1 = NearestOnEllipsoid3(semi, tt * c1 + (1 - tt) * fan);
+      c1 = GemsNearestOnEllipsoid(semi, tt * c1 + (1 - tt) * fan);
       fan_weight = 1 - tt;
     }
   }
@@ -277,7 +245,7 @@ WrapSolution WrapOverEllipsoidAsOpenSim(const Eigen::Vector3d& p1_m, const Eigen
     fan_weight = std::min(fan_weight, 1.0);
     if (fan_weight > 0) {
       c1[axis] *= 1 - fan_weight;
-      c1 = NearestOnEllipsoid3(semi, c1);
+      c1 = GemsNearestOnEllipsoid(semi, c1);
     }
   }
   // The plane through p1, p2 and c1; the tangent points in it sought from the start point.

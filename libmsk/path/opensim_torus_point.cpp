@@ -78,13 +78,14 @@ double LevenbergStep(double R, double qtb, double d, double delta, double& par) 
 
 // Moré's trust-region Levenberg–Marquardt (MINPACK lmdif, mode 1) in one unknown u, started at
 // 0, each operation in MINPACK's order: its stopping point (xtol = 1e-4) depends on the path,
-// and the path on the last bits. `lmdif` is MINPACK's (the Jacobian by fdjac2's relative step
-// √ε·|u|, its calls counted towards the 500); otherwise the variant OpenSim 4.6 links
+// and the path on the last bits. With `minpack_jacobian`, MINPACK's own (the Jacobian by
+// fdjac2's relative step √ε·|u|, its calls counted towards the 500); otherwise the variant OpenSim
+// 4.6 links
 // (Common/Lmdif: a constant step of 1e-5 and only the trial points counted), whose stop can lie
 // tens of micrometres along the line from MINPACK's (ECRL at flexion step 194 of the sweep: the
 // tube's circle point 0.0728 rad round, where MINPACK's search stops at 0.0742).
 template <class F>
-double LmdifSearch(const F& f, bool lmdif) {
+double LmdifSearch(const F& f, bool minpack_jacobian) {
   constexpr double kFactor = 0.2, kFtol = 1e-4, kXtol = 1e-4;
   constexpr int kMaxCalls = 500;
   const double eps = std::sqrt(std::numeric_limits<double>::epsilon());
@@ -94,9 +95,9 @@ double LmdifSearch(const F& f, bool lmdif) {
   for (int iter = 1;; ) {
     if (!std::isfinite(r) || fnorm == 0) break;
     // Forward-difference derivative.
-    const double h = lmdif ? (u != 0 ? eps * std::abs(u) : eps) : 1e-5;
+    const double h = minpack_jacobian ? (u != 0 ? eps * std::abs(u) : eps) : 1e-5;
     const double J = (f(u + h) - r) / h;
-    if (lmdif) ++calls;
+    if (minpack_jacobian) ++calls;
     if (!std::isfinite(J) || J == 0) break;
     if (iter == 1) {
       diag = std::abs(J);
@@ -148,9 +149,9 @@ Eigen::Vector3d Direction(const Eigen::Vector3d& from, const Eigen::Vector3d& to
   return Eigen::Vector3d(d.x() / mag, d.y() / mag, d.z() / mag);
 }
 
-Eigen::Vector3d SearchPoint(const Eigen::Vector3d& from, const Eigen::Vector3d& to, double circle_radius, bool lmdif) {
+Eigen::Vector3d SearchPoint(const Eigen::Vector3d& from, const Eigen::Vector3d& to, double circle_radius, bool minpack_jacobian) {
   const Eigen::Vector3d n = Direction(from, to);
-  const double u = LmdifSearch([&](double v) { return Residual(from, n, circle_radius, v); }, lmdif);
+  const double u = LmdifSearch([&](double v) { return Residual(from, n, circle_radius, v); }, minpack_jacobian);
   return from + u * n;
 }
 

@@ -47,6 +47,43 @@ inline Eigen::Vector2d GemsNearestOnEllipse(double a, double b, double u, double
   return Eigen::Vector2d(a2 * u / P, b2 * v / Q);
 }
 
+// The general (off-plane) case of GemsNearestOnEllipsoid as a state one Newton step at a time,
+// so that several points can be stepped in lock step (the fan, path/opensim_ellipsoid_wrap.cpp)
+// with each one's arithmetic and stop exactly as alone.
+struct GemsSextic {
+  Eigen::Vector3d a2;  // squared semi-axes
+  double A = 0, B = 0, C = 0, t = 0;
+  double P = 0, Q = 0, R = 0;  // t + a_i² at the last step taken
+  GemsSextic(const Eigen::Vector3d& a, const Eigen::Vector3d& y) : a2(a.cwiseProduct(a)) {
+    A = a2[0] * y[0] * y[0];
+    B = a2[1] * y[1] * y[1];
+    C = a2[2] * y[2] * y[2];
+    const double inside = (y[0] / a[0]) * (y[0] / a[0]) + (y[1] / a[1]) * (y[1] / a[1]) + (y[2] / a[2]) * (y[2] / a[2]);
+    t = inside < 1.0 ? 0.0 : a.maxCoeff() * std::sqrt(y[0] * y[0] + y[1] * y[1] + y[2] * y[2]);
+  }
+  // One step; true once the polynomial is under 1e-9 at t (t then stays).
+  bool Step() {
+    P = t + a2[0];
+    Q = t + a2[1];
+    R = t + a2[2];
+    // The polynomial and its derivative from the pairwise products (the same values as
+    // OpenSim's term-by-term form to rounding, in 18 multiplications instead of 25).
+    const double PQ = P * Q, PR = P * R, QR = Q * R, PQR = PQ * R;
+    const double f = PQR * PQR - A * (QR * QR) - B * (PR * PR) - C * (PQ * PQ);
+    if (std::abs(f) < 1e-09) return true;
+    t -= f / (2.0 * (PQR * (QR + PR + PQ) - A * QR * (Q + R) - B * PR * (P + R) - C * PQ * (P + Q)));
+    return false;
+  }
+  // The point at the last step (after 64 steps without the stop OpenSim leaves its output unset;
+  // the last step's point is kept here).
+  Eigen::Vector3d Point(const Eigen::Vector3d& y) const { return Eigen::Vector3d(a2[0] * y[0] / P, a2[1] * y[1] / Q, a2[2] * y[2] / R); }
+};
+
+// True when y lies within OpenSim's 2e-13 of a coordinate plane (its planar special case).
+inline bool GemsOnCoordinatePlane(const Eigen::Vector3d& y) {
+  return std::abs(y[0]) <= 2e-13 || std::abs(y[1]) <= 2e-13 || std::abs(y[2]) <= 2e-13;
+}
+
 inline Eigen::Vector3d GemsNearestOnEllipsoid(const Eigen::Vector3d& a, const Eigen::Vector3d& y, int plane = -1) {
   constexpr double kRoundoff = 2e-13;
   if (plane < 0) {
@@ -71,24 +108,10 @@ inline Eigen::Vector3d GemsNearestOnEllipsoid(const Eigen::Vector3d& a, const Ei
     out[j] = x[1];
     return out;
   }
-  const Eigen::Vector3d a2 = a.cwiseProduct(a);
-  const double a2u2 = a2[0] * y[0] * y[0], b2v2 = a2[1] * y[1] * y[1], c2w2 = a2[2] * y[2] * y[2];
-  const double inside = (y[0] / a[0]) * (y[0] / a[0]) + (y[1] / a[1]) * (y[1] / a[1]) + (y[2] / a[2]) * (y[2] / a[2]);
-  double t = inside < 1.0 ? 0.0 : a.maxCoeff() * std::sqrt(y[0] * y[0] + y[1] * y[1] + y[2] * y[2]);
-  double P = 0, Q = 0, R = 0;
-  for (int it = 0; it < 64; ++it) {
-    P = t + a2[0];
-    Q = t + a2[1];
-    R = t + a2[2];
-    // The polynomial and its derivative from the pairwise products (the same values as
-    // OpenSim's term-by-term form to rounding, in 18 multiplications instead of 25).
-    const double PQ = P * Q, PR = P * R, QR = Q * R, PQR = PQ * R;
-    const double f = PQR * PQR - a2u2 * (QR * QR) - b2v2 * (PR * PR) - c2w2 * (PQ * PQ);
-    if (std::abs(f) < 1e-09) break;
-    t -= f / (2.0 * (PQR * (QR + PR + PQ) - a2u2 * QR * (Q + R) - b2v2 * PR * (P + R) - c2w2 * PQ * (P + Q)));
+  GemsSextic sextic(a, y);
+  for (int it = 0; it < 64 && !sextic.Step(); ++it) {
   }
-  // (After 64 steps without the stop OpenSim leaves its output unset; the last step's point is kept here.)
-  return Eigen::Vector3d(a2[0] * y[0] / P, a2[1] * y[1] / Q, a2[2] * y[2] / R);
+  return sextic.Point(y);
 }
 
 }  // namespace msk::internal
