@@ -80,8 +80,7 @@ double LevenbergStep(double R, double qtb, double d, double delta, double& par) 
 // 0, each operation in MINPACK's order: its stopping point (xtol = 1e-4) depends on the path,
 // and the path on the last bits. With `minpack_jacobian`, MINPACK's own (the Jacobian by
 // fdjac2's relative step √ε·|u|, its calls counted towards the 500); otherwise the variant OpenSim
-// 4.6 links
-// (Common/Lmdif: a constant step of 1e-5 and only the trial points counted), whose stop can lie
+// 4.6 links (Common/Lmdif: a constant step of 1e-5 and only the trial points counted), whose stop can lie
 // tens of micrometres along the line from MINPACK's (ECRL at flexion step 194 of the sweep: the
 // tube's circle point 0.0728 rad round, where MINPACK's search stops at 0.0742).
 template <class F>
