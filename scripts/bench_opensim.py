@@ -2,7 +2,7 @@
 """Times msk-ik, msk-id, msk-ma and msk-so against OpenSim 4.6 on the same MoBL-ARMS inputs, in the same run,
 and prints per-frame costs and their ratios.
 
-    python3 scripts/bench_opensim.py [--build build] [--shared ../shared] [--reps 3]
+    python3 scripts/bench_opensim.py [--build build] [--reference tests/reference] [--reps 3]
 
 OpenSim comes from PyPI (`pip install opensim`); it is never a dependency of the project. Without
 it the script prints our figures only. The google-benchmark programs (build/benchmarks/bench_*)
@@ -29,17 +29,17 @@ def run_ours(cmd):
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--build", default=os.path.join(ROOT, "build"))
-    ap.add_argument("--shared", default=os.path.join(ROOT, "..", "shared"))
+    ap.add_argument("--reference", default=os.path.join(ROOT, "tests", "reference"))
     ap.add_argument("--reps", type=int, default=3)
     a = ap.parse_args()
-    ref = os.path.join(a.shared, "reference", "opensim-4.6", "mobl")
+    ref = os.path.join(a.reference, "opensim-4.6", "mobl")
     model = os.path.join(ROOT, "models", "mobl_arms", "MOBL_ARMS_41.osim")
     trc = os.path.join(ref, "synthetic_markers.trc")
     mot = os.path.join(ref, "synthetic_motion.mot")
     loads = os.path.join(ref, "inputs", "hand_load_ExternalLoads.xml")
     for f in (trc, mot, loads):
         if not os.path.exists(f):
-            sys.exit(f"missing reference input {f} (is ../shared beside the project?)")
+            sys.exit(f"missing reference input {f} (the repository copies them under tests/reference/)")
     tmp = tempfile.mkdtemp(prefix="msk_bench_")
     ik = [run_ours([os.path.join(a.build, "apps", "msk-ik"), "--model", model, "--markers", trc, "-o", os.path.join(tmp, "ik.mot")])
           for _ in range(a.reps)]

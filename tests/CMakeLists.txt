@@ -1,17 +1,13 @@
 find_package(Catch2 2 CONFIG REQUIRED)
 include(Catch)
 
-# Reference data outside the project tree (../shared); tests that need it fail, saying so,
-# when it is absent (tests/support/paths.hpp).
-get_filename_component(MSK_SHARED_DIR ${PROJECT_SOURCE_DIR}/../shared ABSOLUTE)
-
 add_library(msk_test_main STATIC support/main.cpp support/paths.cpp support/run_tool.cpp)
 target_include_directories(msk_test_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # White-box tests of a library's internal pieces (libmsk/path/internal/...) include them from the source tree.
 target_include_directories(msk_test_main PUBLIC ${PROJECT_SOURCE_DIR}/libmsk)
 target_link_libraries(msk_test_main PUBLIC Catch2::Catch2 msk::msk phri::phri nlohmann_json::nlohmann_json)
 target_compile_definitions(msk_test_main PUBLIC
-  MSK_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MSK_SHARED_DIR="${MSK_SHARED_DIR}"
+  MSK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   MSK_BINARY_DIR="${PROJECT_BINARY_DIR}")
 
 # catch_discover_tests splits test names at ';' (CMake lists): such a test would be registered

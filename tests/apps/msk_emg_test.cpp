@@ -1,4 +1,4 @@
-// msk-emg recomputes every case of ../shared/reference/scipy-emg from the command line, in the
+// msk-emg recomputes every case of tests/reference/scipy-emg from the command line, in the
 // reference's own CSV layouts; and fits/applies the grip model; and rejects bad input.
 
 #include <catch2/catch.hpp>
@@ -15,7 +15,7 @@
 
 namespace {
 
-std::string Ref(const std::string& name) { return test::SharedPath("reference/scipy-emg/" + name); }
+std::string Ref(const std::string& name) { return test::ReferencePath("reference/scipy-emg/" + name); }
 
 // Worst difference over the reference's columns, scaled per column by `scale(column)`.
 double Compare(const std::string& ours_path, const std::string& ref_path, bool relative_to_max) {

@@ -6,13 +6,13 @@
 
 TEST_CASE("msk-fk: markers along the MoBL synthetic motion equal OpenSim's within 0.01 mm") {
   const std::string dir = test::ScratchDir("fk_ok");
-  const std::string motion = test::SharedPath("reference/opensim-4.6/mobl/synthetic_motion.mot");
+  const std::string motion = test::ReferencePath("reference/opensim-4.6/mobl/synthetic_motion.mot");
   const auto r = test::RunTool("msk-fk", "--model " + test::ProjectPath("models/mobl_arms/MOBL_ARMS_41.osim") +
                                              " --coordinates " + motion + " -o " + dir + "/m.trc --bodies " + dir + "/b.sto");
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
   const auto ours = msk::ReadTrc(dir + "/m.trc");
-  const auto ref = msk::ReadTrc(test::SharedPath("reference/opensim-4.6/mobl/synthetic_markers.trc"));
+  const auto ref = msk::ReadTrc(test::ReferencePath("reference/opensim-4.6/mobl/synthetic_markers.trc"));
   REQUIRE(ours.num_frames() == ref.num_frames());
   double worst = 0;
   for (int k = 0; k < ref.num_markers(); ++k) {

@@ -6,7 +6,7 @@
 
 TEST_CASE("msk-id: the arm26 tutorial setup with its 6 Hz filter reproduces OpenSim's FilteredResults") {
   const std::string dir = test::ScratchDir("msk_id_arm26");
-  const std::string d = test::SharedPath("data/arm26_tutorial");
+  const std::string d = test::ReferencePath("data/arm26_tutorial");
   const auto r = test::RunTool("msk-id", "--setup " + d + "/InverseDynamics/arm26_Setup_InverseDynamics.xml --model " +
                                              test::ProjectPath("models/arm26/arm26.osim") + " --coordinates " + d +
                                              "/InverseKinematics/arm26_InverseKinematics.mot -o " + dir + "/id.sto");
@@ -24,7 +24,7 @@ TEST_CASE("msk-id: the arm26 tutorial setup with its 6 Hz filter reproduces Open
 
 TEST_CASE("msk-id: the phri-robot hand load drives the MoBL-ARMS hand, and bad inputs are clear errors") {
   const std::string dir = test::ScratchDir("msk_id_bad");
-  const std::string R = test::SharedPath("reference/opensim-4.6/mobl");
+  const std::string R = test::ReferencePath("reference/opensim-4.6/mobl");
   const std::string model = test::ProjectPath("models/mobl_arms/MOBL_ARMS_41.osim");
   auto r = test::RunTool("msk-id", "--model " + model + " --coordinates " + R + "/synthetic_motion.mot --external-loads " + R +
                                        "/inputs/hand_load_ExternalLoads.xml -o " + dir + "/id.sto");

@@ -8,7 +8,7 @@
 
 TEST_CASE("msk-ik: arm26 tutorial equals OpenSim's arm26_InverseKinematics.mot within 0.05 deg") {
   const std::string dir = test::ScratchDir("msk_ik_arm26");
-  const std::string d = test::SharedPath("data/arm26_tutorial");
+  const std::string d = test::ReferencePath("data/arm26_tutorial");
   // The tutorial's own setup file (tasks, time range); the model from our tree.
   const auto r = test::RunTool("msk-ik", "--setup " + d + "/InverseKinematics/arm26_Setup_InverseKinematics.xml --model " +
                                              test::ProjectPath("models/arm26/arm26.osim") + " --markers " + d +
@@ -31,7 +31,7 @@ TEST_CASE("msk-ik: arm26 tutorial equals OpenSim's arm26_InverseKinematics.mot w
 
 TEST_CASE("msk-ik: unknown marker weights, a time range outside the data and bad TRC units are clear errors") {
   const std::string dir = test::ScratchDir("msk_ik_bad");
-  const std::string d = test::SharedPath("data/arm26_tutorial");
+  const std::string d = test::ReferencePath("data/arm26_tutorial");
   const std::string base = "--model " + test::ProjectPath("models/arm26/arm26.osim") + " --markers " + d + "/arm26_elbow_flex.trc -o " + dir + "/ik.mot";
   auto r = test::RunTool("msk-ik", base + " --weights r_acromion=2,R.Knee=1");
   CHECK(r.exit_code == 2);

@@ -11,8 +11,8 @@ TEST_CASE("msk-ma: lengths, moment arms and, with --activation, fibre states in 
     std::string model, motion, muscles, prefix;
   };
   const std::vector<Case> cases = {
-      {test::ProjectPath("models/arm26/arm26.osim"), test::SharedPath("data/arm26_tutorial/InverseKinematics/arm26_InverseKinematics.mot"), "", "arm26"},
-      {test::ProjectPath("models/mobl_arms/MOBL_ARMS_41.osim"), test::SharedPath("reference/opensim-4.6/mobl/synthetic_motion.mot"),
+      {test::ProjectPath("models/arm26/arm26.osim"), test::ReferencePath("data/arm26_tutorial/InverseKinematics/arm26_InverseKinematics.mot"), "", "arm26"},
+      {test::ProjectPath("models/mobl_arms/MOBL_ARMS_41.osim"), test::ReferencePath("reference/opensim-4.6/mobl/synthetic_motion.mot"),
        " --muscles BIClong,ECRB,FDPL,DELT1", "Right"}};
   for (const Case& c : cases) {
     const std::string out = dir + "/" + c.prefix;
@@ -49,7 +49,7 @@ TEST_CASE("msk-ma: lengths, moment arms and, with --activation, fibre states in 
 
 TEST_CASE("msk-ma --opensim-moment-arms: OpenSim's applied moment arms differ from -dL/dq exactly where moving points sit in one body") {
   const std::string dir = test::ScratchDir("msk_ma_opensim");
-  const std::string model = test::ProjectPath("models/mobl_arms/MOBL_ARMS_41.osim"), motion = test::SharedPath("reference/opensim-4.6/mobl/synthetic_motion.mot");
+  const std::string model = test::ProjectPath("models/mobl_arms/MOBL_ARMS_41.osim"), motion = test::ReferencePath("reference/opensim-4.6/mobl/synthetic_motion.mot");
   REQUIRE(test::RunTool("msk-ma", "--model " + model + " --coordinates " + motion + " --muscles APL,BRA -o " + dir + "/plain").exit_code == 0);
   REQUIRE(test::RunTool("msk-ma", "--model " + model + " --coordinates " + motion + " --muscles APL,BRA --opensim-moment-arms -o " + dir + "/os").exit_code == 0);
   const msk::Table a = msk::ReadStorage(dir + "/plain/Right_MuscleAnalysis_MomentArm_flexion.sto"),
@@ -62,7 +62,7 @@ TEST_CASE("msk-ma --opensim-moment-arms: OpenSim's applied moment arms differ fr
 
 TEST_CASE("msk-ma --paths: OpenSim's reported lengths, its force path, and geodesics (SUP the long way round)") {
   const std::string dir = test::ScratchDir("msk_ma_paths");
-  const std::string model = test::ProjectPath("models/mobl_arms/MOBL_ARMS_41.osim"), motion = test::SharedPath("reference/opensim-4.6/mobl/synthetic_motion.mot");
+  const std::string model = test::ProjectPath("models/mobl_arms/MOBL_ARMS_41.osim"), motion = test::ReferencePath("reference/opensim-4.6/mobl/synthetic_motion.mot");
   for (const char* c : {"opensim", "opensim-path", "shortest"})
     REQUIRE(test::RunTool("msk-ma", "--model " + model + " --coordinates " + motion + " --muscles SUP --paths " + c + " -o " + dir + "/" + c).exit_code ==
             0);

@@ -11,13 +11,13 @@ const char* kIk = "data/arm26_tutorial/InverseKinematics/arm26_InverseKinematics
 
 TEST_CASE("msk-so: OpenSim's objective on the arm26 tutorial writes OpenSim's files, within 0.01 of its activations") {
   const std::string dir = test::ScratchDir("msk_so_arm26");
-  const auto r = test::RunTool("msk-so", "--model " + test::ProjectPath("models/arm26/arm26.osim") + " --coordinates " + test::SharedPath(kIk) +
+  const auto r = test::RunTool("msk-so", "--model " + test::ProjectPath("models/arm26/arm26.osim") + " --coordinates " + test::ReferencePath(kIk) +
                                              " --lowpass 6 --objective opensim --output " + dir);
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
   CHECK_THAT(r.err, Catch::Contains("121 frames, 121 solved"));
   const msk::Table ours = msk::ReadStorage(dir + "/arm26_StaticOptimization_activation.sto");
-  const msk::Table ref = msk::ReadStorage(test::SharedPath("reference/opensim-4.6/arm26/SO_physiological/arm26_StaticOptimization_activation.sto"));
+  const msk::Table ref = msk::ReadStorage(test::ReferencePath("reference/opensim-4.6/arm26/SO_physiological/arm26_StaticOptimization_activation.sto"));
   REQUIRE(ours.num_frames() == ref.num_frames());
   double worst = 0;
   for (const std::string m : {"TRIlong", "TRIlat", "TRImed", "BIClong", "BICshort", "BRA"})
@@ -31,7 +31,7 @@ TEST_CASE("msk-so: OpenSim's objective on the arm26 tutorial writes OpenSim's fi
 
 TEST_CASE("msk-so: held activations, unsolvable frames with --strict, and bad inputs") {
   const std::string dir = test::ScratchDir("msk_so_bad");
-  const std::string model = test::ProjectPath("models/arm26/arm26.osim"), ik = test::SharedPath(kIk);
+  const std::string model = test::ProjectPath("models/arm26/arm26.osim"), ik = test::ReferencePath(kIk);
   // Every muscle held at zero: nothing balances the elbow torque. Reported per frame; --strict fails.
   test::WriteText(dir + "/zero.sto",
                   "act\nversion=1\nnRows=2\nnColumns=7\ninDegrees=no\nendheader\ntime\tTRIlong\tTRIlat\tTRImed\tBIClong\tBICshort\tBRA\n"
@@ -64,13 +64,13 @@ TEST_CASE("msk-so: held activations, unsolvable frames with --strict, and bad in
 
 TEST_CASE("msk-so: OpenSim's own StaticOptimization setup file runs as is, and a setup without the analysis is refused") {
   const std::string dir = test::ScratchDir("msk_so_setup");
-  const std::string ref = test::SharedPath("reference/opensim-4.6/arm26/SO_nonphysiological");
+  const std::string ref = test::ReferencePath("reference/opensim-4.6/arm26/SO_nonphysiological");
   // The layout the setup names: ../inputs/arm26.osim, ../IK/arm26_InverseKinematics.mot, results in ./
   std::filesystem::create_directories(dir + "/inputs");
   std::filesystem::create_directories(dir + "/IK");
   std::filesystem::create_directories(dir + "/run");
   std::filesystem::copy_file(test::ProjectPath("models/arm26/arm26.osim"), dir + "/inputs/arm26.osim");
-  std::filesystem::copy_file(test::SharedPath(kIk), dir + "/IK/arm26_InverseKinematics.mot");
+  std::filesystem::copy_file(test::ReferencePath(kIk), dir + "/IK/arm26_InverseKinematics.mot");
   std::filesystem::copy_file(ref + "/arm26_Setup_StaticOptimization_used.xml", dir + "/run/setup.xml");
   auto r = test::RunTool("msk-so", "--setup " + dir + "/run/setup.xml");
   INFO(r.err);

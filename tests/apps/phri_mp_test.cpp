@@ -1,4 +1,4 @@
-// phri-mp dmp reruns every case of ../shared/reference/lai-dmp/cases from the command line.
+// phri-mp dmp reruns every case of tests/reference/lai-dmp/cases from the command line.
 
 #include <catch2/catch.hpp>
 #include <fstream>
@@ -9,7 +9,7 @@
 #include "support/run_tool.hpp"
 
 TEST_CASE("phri-mp dmp: every lai-dmp case from the command line, outputs within 1e-9 relative") {
-  const std::string lai = test::SharedPath("reference/lai-dmp");
+  const std::string lai = test::ReferencePath("reference/lai-dmp");
   for (const char* c : {"a_example_p5", "b_p20", "b_p50", "c_K130", "d_tau05_rbf20_w05", "e_tau05_learn_only"}) {
     INFO(c);
     const std::string dir = lai + "/cases/" + c;

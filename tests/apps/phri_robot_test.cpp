@@ -15,7 +15,7 @@ double WorstDifference(const std::string& ours_path, const std::string& ref_path
 }  // namespace
 
 TEST_CASE("phri-robot: every Pinocchio case recomputes from the command line in the same layout") {
-  const std::string ref = test::SharedPath("reference/pinocchio-sawyer");
+  const std::string ref = test::ReferencePath("reference/pinocchio-sawyer");
   const std::string dir = test::ScratchDir("phri_robot");
   const std::string common = "--robot " + test::ProjectPath("models/sawyer/sawyer.urdf") + " --joints " + ref + "/q.csv";
   struct Case {

@@ -9,10 +9,10 @@ namespace test {
 
 std::string ProjectPath(const std::string& relative) { return std::string(MSK_SOURCE_DIR) + "/" + relative; }
 
-std::string SharedPath(const std::string& relative) {
-  const std::string p = std::string(MSK_SHARED_DIR) + "/" + relative;
-  if (!std::filesystem::exists(p))
-    FAIL("reference data absent: " << p << " (the ../shared folder beside the project is needed for this test)");
+std::string ReferencePath(const std::string& relative) {
+  const bool reference = relative.rfind("reference/", 0) == 0;
+  const std::string p = std::string(MSK_SOURCE_DIR) + (reference ? "/tests/" : "/") + relative;
+  if (!std::filesystem::exists(p)) FAIL("reference data absent from the repository: " << p);
   return p;
 }
 

@@ -1,7 +1,7 @@
 #pragma once
-// Where test inputs live: the project's own tree (always there) and ../shared (reference
-// data, possibly absent: a test that needs it fails and says that the data is missing,
-// rather than passing without checking).
+// Where test inputs live: all of them in the project's own tree. Reference results computed
+// by other tools (OpenSim 4.6, SciPy, Pinocchio, the thesis author's DMP code) are copies in
+// tests/reference/, each folder with the README that says how its numbers were produced.
 
 #include <string>
 
@@ -9,8 +9,9 @@ namespace test {
 
 /// Absolute path of a file in the project tree, e.g. ProjectPath("data/arm26_tutorial/...").
 std::string ProjectPath(const std::string& relative);
-/// Absolute path of a file under ../shared; FAILs the test with a clear message if absent.
-std::string SharedPath(const std::string& relative);
+/// Absolute path of a reference file: "reference/..." is under tests/, anything else
+/// ("data/...", "models/...") under the project root. FAILs the test if the file is absent.
+std::string ReferencePath(const std::string& relative);
 /// A fresh empty scratch folder for this test case under the build tree.
 std::string ScratchDir(const std::string& name);
 /// Reads a whole file (for comparing outputs).

@@ -1,4 +1,4 @@
-// Every processing step against SciPy 1.17 on the synthetic sEMG of ../shared/reference/scipy-emg
+// Every processing step against SciPy 1.17 on the synthetic sEMG of tests/reference/scipy-emg
 // (its README gives the exact calls). Tolerances are the issue's: 1e-9 relative, filtered signals
 // within 1e-9 of the signal's range, a PSD within 1e-9 of that spectrum's maximum.
 
@@ -21,7 +21,7 @@ namespace {
 
 const char* kChannels[3] = {"FDP", "EDC", "BIC"};
 
-msk::CsvTable Ref(const std::string& name) { return msk::ReadCsv(test::SharedPath("reference/scipy-emg/" + name)); }
+msk::CsvTable Ref(const std::string& name) { return msk::ReadCsv(test::ReferencePath("reference/scipy-emg/" + name)); }
 
 Eigen::VectorXd Col(const msk::CsvTable& t, const std::string& name) {
   const int c = t.FindColumn(name);
@@ -171,7 +171,7 @@ TEST_CASE("emg vs SciPy: FFT magnitude spectra and their features, whole trial a
 TEST_CASE("emg vs SciPy: ANOVA, Pearson and Spearman with p-values, ties included") {
   const msk::CsvTable in = Ref("stats_inputs.csv");
   // stats_results.csv has text columns: "test",quantity,value.
-  std::ifstream f(test::SharedPath("reference/scipy-emg/stats_results.csv"));
+  std::ifstream f(test::ReferencePath("reference/scipy-emg/stats_results.csv"));
   std::string line;
   std::getline(f, line);
   std::map<std::string, double> ref;

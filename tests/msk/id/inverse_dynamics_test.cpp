@@ -38,7 +38,7 @@ Eigen::MatrixXd Run(const msk::Model& model, const msk::Table& motion, double cu
 
 TEST_CASE("id: MoBL-ARMS with the hand load equals OpenSim's ID_exclude_muscles for all 26 coordinates") {
   const msk::Model model = msk::ReadOsim(test::ProjectPath("models/mobl_arms/MOBL_ARMS_41.osim"));
-  const std::string R = test::SharedPath("reference/opensim-4.6/mobl");
+  const std::string R = test::ReferencePath("reference/opensim-4.6/mobl");
   const msk::ExternalLoads spec = msk::ReadExternalLoads(R + "/inputs/hand_load_ExternalLoads.xml");
   const std::string data = msk::ResolveExternalLoadsData(R + "/inputs/hand_load_ExternalLoads.xml", spec);
   const msk::ExternalLoadSet loads(model, spec, msk::ReadStorage(data), data);
@@ -63,7 +63,7 @@ TEST_CASE("id: MoBL-ARMS with the hand load equals OpenSim's ID_exclude_muscles 
 
 TEST_CASE("id: without the model's forces it equals OpenSim's ID_exclude_all_model_forces, the limit forces matter") {
   const msk::Model model = msk::ReadOsim(test::ProjectPath("models/mobl_arms/MOBL_ARMS_41.osim"));
-  const std::string R = test::SharedPath("reference/opensim-4.6/mobl");
+  const std::string R = test::ReferencePath("reference/opensim-4.6/mobl");
   const msk::ExternalLoads spec = msk::ReadExternalLoads(R + "/inputs/hand_load_ExternalLoads.xml");
   const std::string data = msk::ResolveExternalLoadsData(R + "/inputs/hand_load_ExternalLoads.xml", spec);
   const msk::ExternalLoadSet loads(model, spec, msk::ReadStorage(data), data);
@@ -83,7 +83,7 @@ TEST_CASE("id: without the model's forces it equals OpenSim's ID_exclude_all_mod
 
 TEST_CASE("id: arm26 tutorial with the 6 Hz filter equals OpenSim's FilteredResults, unfiltered its UnfilteredResults") {
   const msk::Model model = msk::ReadOsim(test::ProjectPath("models/arm26/arm26.osim"));
-  const std::string D = test::SharedPath("data/arm26_tutorial");
+  const std::string D = test::ReferencePath("data/arm26_tutorial");
   const msk::Table motion = msk::ReadStorage(D + "/InverseKinematics/arm26_InverseKinematics.mot");
   for (const auto& [cutoff, folder] : std::vector<std::pair<double, std::string>>{{6.0, "FilteredResults"}, {-1.0, "UnfilteredResults"}}) {
     const Eigen::MatrixXd T = Run(model, motion, cutoff, msk::ExternalLoadSet());

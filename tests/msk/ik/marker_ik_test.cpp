@@ -24,9 +24,9 @@ struct Trial {
 const Trial& Mobl() {
   static const Trial t = [] {
     Trial x{msk::ReadOsim(test::ProjectPath("models/mobl_arms/MOBL_ARMS_41.osim")),
-            msk::ReadTrc(test::SharedPath("reference/opensim-4.6/mobl/synthetic_markers.trc")), {}};
+            msk::ReadTrc(test::ReferencePath("reference/opensim-4.6/mobl/synthetic_markers.trc")), {}};
     x.trc.ConvertUnits(msk::LengthUnit::kMetre);
-    x.truth = msk::CoordinatesFromTable(x.model, msk::ReadStorage(test::SharedPath("reference/opensim-4.6/mobl/synthetic_motion.mot")));
+    x.truth = msk::CoordinatesFromTable(x.model, msk::ReadStorage(test::ReferencePath("reference/opensim-4.6/mobl/synthetic_motion.mot")));
     return x;
   }();
   return t;

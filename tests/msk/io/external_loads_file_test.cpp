@@ -7,7 +7,7 @@
 #include "support/paths.hpp"
 
 TEST_CASE("external loads: OpenSim's hand load setup reads, resolves its data file and writes back the same") {
-  const std::string setup = test::SharedPath("reference/opensim-4.6/mobl/inputs/hand_load_ExternalLoads.xml");
+  const std::string setup = test::ReferencePath("reference/opensim-4.6/mobl/inputs/hand_load_ExternalLoads.xml");
   const msk::ExternalLoads loads = msk::ReadExternalLoads(setup);
   REQUIRE(loads.forces.size() == 1);
   const msk::ExternalForceSpec& f = loads.forces[0];

@@ -20,8 +20,8 @@ const msk::Model& Mobl() {
 
 TEST_CASE("kinematics: MoBL-ARMS markers along the synthetic motion equal OpenSim 4.6") {
   const msk::Model& model = Mobl();
-  const msk::Table motion = msk::ReadStorage(test::SharedPath("reference/opensim-4.6/mobl/synthetic_motion.mot"));
-  const msk::MarkerTable ref = msk::ReadTrc(test::SharedPath("reference/opensim-4.6/mobl/synthetic_markers.trc"));
+  const msk::Table motion = msk::ReadStorage(test::ReferencePath("reference/opensim-4.6/mobl/synthetic_motion.mot"));
+  const msk::MarkerTable ref = msk::ReadTrc(test::ReferencePath("reference/opensim-4.6/mobl/synthetic_markers.trc"));
   REQUIRE(ref.units == msk::LengthUnit::kMillimetre);
   REQUIRE(ref.num_frames() == motion.num_frames());
   const Eigen::MatrixXd q = msk::CoordinatesFromTable(model, motion);
@@ -43,7 +43,7 @@ TEST_CASE("kinematics: MoBL-ARMS markers along the synthetic motion equal OpenSi
 
 TEST_CASE("kinematics: dependent coordinates from the couplers equal those OpenSim wrote") {
   const msk::Model& model = Mobl();
-  const msk::Table motion = msk::ReadStorage(test::SharedPath("reference/opensim-4.6/mobl/synthetic_motion_radians.mot"));
+  const msk::Table motion = msk::ReadStorage(test::ReferencePath("reference/opensim-4.6/mobl/synthetic_motion_radians.mot"));
   REQUIRE_FALSE(motion.in_degrees);
   const Eigen::MatrixXd q = msk::CoordinatesFromTable(model, motion);
   double worst = 0;
@@ -60,8 +60,8 @@ TEST_CASE("kinematics: dependent coordinates from the couplers equal those OpenS
 
 TEST_CASE("kinematics: degree files follow OpenSim's rule (Coupled coordinates stay in radians)") {
   const msk::Model& model = Mobl();
-  const msk::Table deg = msk::ReadStorage(test::SharedPath("reference/opensim-4.6/mobl/synthetic_motion.mot"));
-  const msk::Table rad = msk::ReadStorage(test::SharedPath("reference/opensim-4.6/mobl/synthetic_motion_radians.mot"));
+  const msk::Table deg = msk::ReadStorage(test::ReferencePath("reference/opensim-4.6/mobl/synthetic_motion.mot"));
+  const msk::Table rad = msk::ReadStorage(test::ReferencePath("reference/opensim-4.6/mobl/synthetic_motion_radians.mot"));
   REQUIRE(deg.in_degrees);
   const Eigen::MatrixXd qd = msk::CoordinatesFromTable(model, deg), qr = msk::CoordinatesFromTable(model, rad);
   CHECK((qd - qr).cwiseAbs().maxCoeff() < 1e-6);

@@ -1,4 +1,4 @@
-// Millard 2012 curves against OpenSim 4.6 (../shared/reference/opensim-4.6/mobl/millard_curves.csv,
+// Millard 2012 curves against OpenSim 4.6 (tests/reference/opensim-4.6/mobl/millard_curves.csv,
 // BIClong's curve parameters, shared by all 50 MoBL-ARMS muscles) and their own properties.
 
 #include "msk/muscle/millard_curves.hpp"
@@ -26,7 +26,7 @@ struct CurveRow {
 };
 
 std::vector<CurveRow> Reference() {
-  std::ifstream f(test::SharedPath("reference/opensim-4.6/mobl/millard_curves.csv"));
+  std::ifstream f(test::ReferencePath("reference/opensim-4.6/mobl/millard_curves.csv"));
   std::string line;
   std::getline(f, line);
   std::vector<CurveRow> rows;

@@ -1,5 +1,5 @@
 // Millard 2012 static equilibria against OpenSim 4.6's equilibrateMuscles
-// (../shared/reference/opensim-4.6/mobl/millard_equilibrium.csv: 5 muscles × 5 MTU lengths × 3
+// (tests/reference/opensim-4.6/mobl/millard_equilibrium.csv: 5 muscles × 5 MTU lengths × 3
 // activations, PECM1 with a rigid tendon).
 
 #include <catch2/catch.hpp>
@@ -26,7 +26,7 @@ msk::MillardMuscle Muscle(const std::string& name) {
 }
 
 std::vector<std::map<std::string, std::string>> Rows() {
-  std::ifstream f(test::SharedPath("reference/opensim-4.6/mobl/millard_equilibrium.csv"));
+  std::ifstream f(test::ReferencePath("reference/opensim-4.6/mobl/millard_equilibrium.csv"));
   std::string line;
   std::getline(f, line);
   std::vector<std::string> header;

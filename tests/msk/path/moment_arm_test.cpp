@@ -50,7 +50,7 @@ struct Sample {
 const std::vector<Sample>& Reference() {
   static const std::vector<Sample> rows = [] {
     std::vector<Sample> out;
-    std::ifstream f(test::SharedPath("reference/opensim-4.6/mobl/moment_arms_seed1.csv"));
+    std::ifstream f(test::ReferencePath("reference/opensim-4.6/mobl/moment_arms_seed1.csv"));
     std::string line;
     std::getline(f, line);
     while (std::getline(f, line)) {

@@ -90,15 +90,15 @@ const char* kArm26Ik = "data/arm26_tutorial/InverseKinematics/arm26_InverseKinem
 }  // namespace
 
 TEST_CASE("so: arm26 with OpenSim's objective matches OpenSim 4.6 StaticOptimization (physiological and not)") {
-  const Trial t = Load(test::ProjectPath("models/arm26/arm26.osim"), test::SharedPath(kArm26Ik), 6.0, "", msk::AccelerationSource::kSpeedSpline);
+  const Trial t = Load(test::ProjectPath("models/arm26/arm26.osim"), test::ReferencePath(kArm26Ik), 6.0, "", msk::AccelerationSource::kSpeedSpline);
   for (const bool physiology : {true, false}) {
     msk::StaticOptimizationOptions o;
     o.objective = msk::SoObjective::kOpenSim;
     o.force_model = physiology ? msk::SoForceModel::kForceLengthVelocity : msk::SoForceModel::kIdeal;
     const Run r = Solve(t, o);
     const std::string dir = std::string("reference/opensim-4.6/arm26/") + (physiology ? "SO_physiological/" : "SO_nonphysiological/");
-    const msk::Table act = msk::ReadStorage(test::SharedPath(dir + "arm26_StaticOptimization_activation.sto"));
-    const msk::Table frc = msk::ReadStorage(test::SharedPath(dir + "arm26_StaticOptimization_force.sto"));
+    const msk::Table act = msk::ReadStorage(test::ReferencePath(dir + "arm26_StaticOptimization_activation.sto"));
+    const msk::Table frc = msk::ReadStorage(test::ReferencePath(dir + "arm26_StaticOptimization_force.sto"));
     int n = 0;
     const auto wa = WorstPerMuscle(r, r.activation, act, n);
     const auto wf = WorstPerMuscle(r, r.force, frc, n);
@@ -135,13 +135,13 @@ TEST_CASE("so: arm26 with OpenSim's objective matches OpenSim 4.6 StaticOptimiza
 
 TEST_CASE("so: MoBL-ARMS with OpenSim's objective against OpenSim 4.6 (thorax welded, hand load)") {
   const std::string ref = "reference/opensim-4.6/mobl/";
-  const Trial t = Load(test::SharedPath(ref + "inputs/mobl41_thoraxwelded.osim"), test::SharedPath(ref + "synthetic_motion.mot"), -1,
-                       test::SharedPath(ref + "inputs/hand_load_ExternalLoads.xml"), msk::AccelerationSource::kSpeedSpline);
+  const Trial t = Load(test::ReferencePath(ref + "inputs/mobl41_thoraxwelded.osim"), test::ReferencePath(ref + "synthetic_motion.mot"), -1,
+                       test::ReferencePath(ref + "inputs/hand_load_ExternalLoads.xml"), msk::AccelerationSource::kSpeedSpline);
   msk::StaticOptimizationOptions o;
   o.objective = msk::SoObjective::kOpenSim;
   o.force_model = msk::SoForceModel::kForceLengthVelocity;
   const Run r = Solve(t, o);
-  const msk::Table act = msk::ReadStorage(test::SharedPath(ref + "SO_phys/mobl_StaticOptimization_activation.sto"));
+  const msk::Table act = msk::ReadStorage(test::ReferencePath(ref + "SO_phys/mobl_StaticOptimization_activation.sto"));
   int frames = 0;
   const auto worst = WorstPerMuscle(r, r.activation, act, frames);
   int within = 0, total = 0;
@@ -184,8 +184,8 @@ TEST_CASE("so: MoBL-ARMS with OpenSim's objective against OpenSim 4.6 (thorax we
 }
 
 TEST_CASE("so: torque objective on MoBL-ARMS balances the torques and equals the closed form where no bound is active") {
-  const Trial t = Load(test::ProjectPath("models/mobl_arms/MOBL_ARMS_41.osim"), test::SharedPath("reference/opensim-4.6/mobl/synthetic_motion.mot"),
-                       -1, test::SharedPath("reference/opensim-4.6/mobl/inputs/hand_load_ExternalLoads.xml"),
+  const Trial t = Load(test::ProjectPath("models/mobl_arms/MOBL_ARMS_41.osim"), test::ReferencePath("reference/opensim-4.6/mobl/synthetic_motion.mot"),
+                       -1, test::ReferencePath("reference/opensim-4.6/mobl/inputs/hand_load_ExternalLoads.xml"),
                        msk::AccelerationSource::kCoordinateSpline);
   msk::StaticOptimizationOptions o;
   o.objective = msk::SoObjective::kTorque;
@@ -245,8 +245,8 @@ TEST_CASE("so: torque objective on MoBL-ARMS balances the torques and equals the
 
 TEST_CASE("so: held activations stay as given and the other muscles still balance the torques") {
   const std::string ref = "reference/opensim-4.6/mobl/";
-  const Trial t = Load(test::SharedPath(ref + "inputs/mobl41_thoraxwelded.osim"), test::SharedPath(ref + "synthetic_motion.mot"), -1,
-                       test::SharedPath(ref + "inputs/hand_load_ExternalLoads.xml"), msk::AccelerationSource::kCoordinateSpline);
+  const Trial t = Load(test::ReferencePath(ref + "inputs/mobl41_thoraxwelded.osim"), test::ReferencePath(ref + "synthetic_motion.mot"), -1,
+                       test::ReferencePath(ref + "inputs/hand_load_ExternalLoads.xml"), msk::AccelerationSource::kCoordinateSpline);
   msk::StaticOptimizationOptions o;
   // Ideal muscles: with force-length-velocity, 32 frames of this motion are infeasible in the
   // torque objective because our ECRL and EDCM torus paths stretch to 0.85-0.91 m there and
@@ -276,7 +276,7 @@ TEST_CASE("so: held activations stay as given and the other muscles still balanc
 }
 
 TEST_CASE("so: a frame beyond the muscles' strength is reported, and reserve actuators make it solvable") {
-  const Trial t = Load(test::ProjectPath("models/arm26/arm26.osim"), test::SharedPath(kArm26Ik), 6.0, "", msk::AccelerationSource::kCoordinateSpline);
+  const Trial t = Load(test::ProjectPath("models/arm26/arm26.osim"), test::ReferencePath(kArm26Ik), 6.0, "", msk::AccelerationSource::kCoordinateSpline);
   msk::StaticOptimizationOptions o;
   o.force_model = msk::SoForceModel::kIdeal;
   msk::StaticOptimizer so(t.model, o);

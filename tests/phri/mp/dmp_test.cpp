@@ -14,7 +14,7 @@ namespace {
 
 const char* kCases[] = {"a_example_p5", "b_p20", "b_p50", "c_K130", "d_tau05_rbf20_w05", "e_tau05_learn_only"};
 
-std::string Lai(const std::string& f) { return test::SharedPath("reference/lai-dmp/" + f); }
+std::string Lai(const std::string& f) { return test::ReferencePath("reference/lai-dmp/" + f); }
 
 double Rel(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
   REQUIRE(a.rows() == b.rows());
