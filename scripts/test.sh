@@ -9,4 +9,4 @@ if [ $# -eq 0 ]; then
   # Long conformance and benchmark runs carry their own labels and are left out by default.
   set -- -LE "benchmark|long"
 fi
-ctest --output-on-failure --parallel "$(nproc)" "$@"
+ctest --output-on-failure --no-tests=error --parallel "$(nproc)" "$@"

@@ -41,7 +41,7 @@ foreach(dir ${MSK_TEST_MODULES})
   set(target test_${lib}_${module})
   add_executable(${target} ${sources})
   target_link_libraries(${target} PRIVATE msk_test_main msk_warnings)
-  catch_discover_tests(${target} TEST_PREFIX "${lib}/${module}: " PROPERTIES LABELS "${lib}")
+  catch_discover_tests(${target} TEST_PREFIX "${lib}/${module}: " PROPERTIES LABELS "${lib}" TIMEOUT 300)
 endforeach()
 
 if(MSK_BUILD_APPS)
@@ -50,7 +50,7 @@ if(MSK_BUILD_APPS)
   target_link_libraries(test_apps PRIVATE msk_test_main msk_warnings)
   get_property(tools GLOBAL PROPERTY MSK_TOOLS)
   add_dependencies(test_apps ${tools})
-  catch_discover_tests(test_apps TEST_PREFIX "apps: " PROPERTIES LABELS "apps")
+  catch_discover_tests(test_apps TEST_PREFIX "apps: " PROPERTIES LABELS "apps" TIMEOUT 300)
 endif()
 
 # Installs the libraries into a scratch prefix and builds a small consumer project against

@@ -12,6 +12,7 @@
 #include "msk/io/storage_file.hpp"
 #include "support/paths.hpp"
 #include "support/run_tool.hpp"
+#include "support/worst.hpp"
 
 namespace {
 
@@ -29,9 +30,9 @@ double Compare(const std::string& ours_path, const std::string& ref_path, bool r
     const Eigen::VectorXd a = ours.values.col(oc), b = ref.values.col(static_cast<Eigen::Index>(c));
     if (relative_to_max) {
       const double range = std::max(b.maxCoeff() - b.minCoeff(), b.cwiseAbs().maxCoeff());
-      worst = std::max(worst, (a - b).cwiseAbs().maxCoeff() / (range > 0 ? range : 1));
+      worst = test::Worst(worst, (a - b).cwiseAbs().maxCoeff() / (range > 0 ? range : 1));
     } else {
-      worst = std::max(worst, ((a - b).array().abs() / b.array().abs().max(1e-300)).maxCoeff());
+      worst = test::Worst(worst, ((a - b).array().abs() / b.array().abs().max(1e-300)).maxCoeff());
     }
   }
   return worst;
@@ -54,13 +55,13 @@ TEST_CASE("msk-emg: butter, process and fatigue reproduce every SciPy reference 
   double rect = 0, env = 0, rms = 0, psd = 0, mag = 0;
   for (int k = 1; k <= 3; ++k) {
     const std::string ours = dir + "/signal_trial" + std::to_string(k), n = std::to_string(k);
-    rect = std::max(rect, Compare(ours + "_rectified.csv", Ref("rectified_trial" + n + ".csv"), false));
-    env = std::max(env, Compare(ours + "_envelope.csv", Ref("envelope_trial" + n + ".csv"), true));
-    env = std::max(env, Compare(ours + "_envelope_trimmed.csv", Ref("envelope_trimmed_trial" + n + ".csv"), true));
-    rms = std::max(rms, Compare(ours + "_rms.csv", Ref("rms_trial" + n + ".csv"), false));
+    rect = test::Worst(rect, Compare(ours + "_rectified.csv", Ref("rectified_trial" + n + ".csv"), false));
+    env = test::Worst(env, Compare(ours + "_envelope.csv", Ref("envelope_trial" + n + ".csv"), true));
+    env = test::Worst(env, Compare(ours + "_envelope_trimmed.csv", Ref("envelope_trimmed_trial" + n + ".csv"), true));
+    rms = test::Worst(rms, Compare(ours + "_rms.csv", Ref("rms_trial" + n + ".csv"), false));
     for (const char* kind : {"welch_psd", "welch_psd_gauss", "welch_psd_gauss_matlablike"})
-      psd = std::max(psd, Compare(ours + "_" + kind + ".csv", Ref(std::string(kind) + "_trial" + n + ".csv"), true));
-    mag = std::max(mag, Compare(ours + "_fft_magnitude.csv", Ref("fft_magnitude_trial" + n + ".csv"), true));
+      psd = test::Worst(psd, Compare(ours + "_" + kind + ".csv", Ref(std::string(kind) + "_trial" + n + ".csv"), true));
+    mag = test::Worst(mag, Compare(ours + "_fft_magnitude.csv", Ref("fft_magnitude_trial" + n + ".csv"), true));
   }
   const double welch = Compare(dir + "/welch_features.csv", Ref("welch_features.csv"), false);
   const double fft = Compare(dir + "/fft_features.csv", Ref("fft_features.csv"), false);
@@ -103,7 +104,7 @@ TEST_CASE("msk-emg stats: ANOVA and correlations equal SciPy's table") {
   for (const auto& [key, value] : ref) {
     INFO(key);
     REQUIRE(ours.count(key) == 1);
-    worst = std::max(worst, std::abs(ours.at(key) - value) / std::abs(value));
+    worst = test::Worst(worst, std::abs(ours.at(key) - value) / std::abs(value));
   }
   INFO("worst relative difference " << worst);
   CHECK(worst < 1e-9);

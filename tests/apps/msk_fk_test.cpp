@@ -3,6 +3,7 @@
 #include "msk/io/trc_file.hpp"
 #include "support/paths.hpp"
 #include "support/run_tool.hpp"
+#include "support/worst.hpp"
 
 TEST_CASE("msk-fk: markers along the MoBL synthetic motion equal OpenSim's within 0.01 mm") {
   const std::string dir = test::ScratchDir("fk_ok");
@@ -18,7 +19,7 @@ TEST_CASE("msk-fk: markers along the MoBL synthetic motion equal OpenSim's withi
   for (int k = 0; k < ref.num_markers(); ++k) {
     const int m = ours.FindMarker(ref.marker_names[k]);
     REQUIRE(m >= 0);
-    for (int f = 0; f < ref.num_frames(); ++f) worst = std::max(worst, (ours.position(f, m) - ref.position(f, k)).cwiseAbs().maxCoeff());
+    for (int f = 0; f < ref.num_frames(); ++f) worst = test::Worst(worst, (ours.position(f, m) - ref.position(f, k)).cwiseAbs().maxCoeff());
   }
   CHECK(worst < 0.01);  // mm
   CHECK(test::FileExists(dir + "/b.sto"));

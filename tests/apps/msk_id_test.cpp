@@ -3,6 +3,7 @@
 #include "msk/io/storage_file.hpp"
 #include "support/paths.hpp"
 #include "support/run_tool.hpp"
+#include "support/worst.hpp"
 
 TEST_CASE("msk-id: the arm26 tutorial setup with its 6 Hz filter reproduces OpenSim's FilteredResults") {
   const std::string dir = test::ScratchDir("msk_id_arm26");
@@ -17,7 +18,7 @@ TEST_CASE("msk-id: the arm26 tutorial setup with its 6 Hz filter reproduces Open
   REQUIRE(ours.num_frames() == ref.num_frames());
   double worst = 0;
   for (const std::string c : {"r_shoulder_elev_moment", "r_elbow_flex_moment"})
-    worst = std::max(worst, (ours.values.col(ours.GetColumn(c)) - ref.values.col(ref.GetColumn(c))).cwiseAbs().maxCoeff());
+    worst = test::Worst(worst, (ours.values.col(ours.GetColumn(c)) - ref.values.col(ref.GetColumn(c))).cwiseAbs().maxCoeff());
   INFO("worst " << worst << " N m");
   CHECK(worst < 0.05);
 }

@@ -5,6 +5,7 @@
 #include "msk/io/storage_file.hpp"
 #include "support/paths.hpp"
 #include "support/run_tool.hpp"
+#include "support/worst.hpp"
 
 TEST_CASE("msk-ik: arm26 tutorial equals OpenSim's arm26_InverseKinematics.mot within 0.05 deg") {
   const std::string dir = test::ScratchDir("msk_ik_arm26");
@@ -20,7 +21,7 @@ TEST_CASE("msk-ik: arm26 tutorial equals OpenSim's arm26_InverseKinematics.mot w
   CHECK(ours.in_degrees);
   double worst = 0;
   for (const std::string c : {"r_shoulder_elev", "r_elbow_flex"})
-    worst = std::max(worst, (ours.values.col(ours.GetColumn(c)) - ref.values.col(ref.GetColumn(c))).cwiseAbs().maxCoeff());
+    worst = test::Worst(worst, (ours.values.col(ours.GetColumn(c)) - ref.values.col(ref.GetColumn(c))).cwiseAbs().maxCoeff());
   INFO("worst difference " << worst << " deg");
   CHECK(worst < 0.05);
   const msk::Table err = msk::ReadStorage(dir + "/ik_ik_marker_errors.sto");

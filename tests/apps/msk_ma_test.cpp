@@ -4,6 +4,7 @@
 #include "msk/io/storage_file.hpp"
 #include "support/paths.hpp"
 #include "support/run_tool.hpp"
+#include "support/worst.hpp"
 
 TEST_CASE("msk-ma: lengths, moment arms and, with --activation, fibre states in equilibrium (Thelen arm26, Millard MoBL)") {
   const std::string dir = test::ScratchDir("msk_ma");
@@ -30,8 +31,8 @@ TEST_CASE("msk-ma: lengths, moment arms and, with --activation, fibre states in 
       for (int m = 0; m < L.num_columns(); ++m) {
         // The tendon carries what the fibre pulls along it, and the fibre fits inside the path.
         const double along = (af.values(k, m) + pf.values(k, m)) * std::cos(pa.values(k, m));
-        worst = std::max(worst, std::abs(tf.values(k, m) - along) / std::max(1.0, tf.values(k, m)));
-        longest = std::max(longest, lf.values(k, m) * std::cos(pa.values(k, m)) - L.values(k, m));
+        worst = test::Worst(worst, std::abs(tf.values(k, m) - along) / std::max(1.0, tf.values(k, m)));
+        longest = test::Worst(longest, lf.values(k, m) * std::cos(pa.values(k, m)) - L.values(k, m));
         CHECK(nl.values(k, m) > 0);
         CHECK(af.values(k, m) >= 0);
       }
@@ -73,14 +74,14 @@ TEST_CASE("msk-ma --paths: OpenSim's reported lengths, its force path, and geode
   double sup_path = 0, sup_long = 0;
   for (int k = 0; k < os.num_frames(); ++k) {
     // One wrap: a single pass, so the reported length is the path's own.
-    sup_path = std::max(sup_path, std::abs(os.values(k, sup) - path.values(k, sup)));
+    sup_path = test::Worst(sup_path, std::abs(os.values(k, sup) - path.values(k, sup)));
     // The geodesic is never longer than OpenSim's placement of the same wrap.
     CHECK(geo.values(k, sup) <= os.values(k, sup) + 1e-9);
-    sup_long = std::max(sup_long, os.values(k, sup) - geo.values(k, sup));
+    sup_long = test::Worst(sup_long, os.values(k, sup) - geo.values(k, sup));
   }
   INFO("SUP: reported vs path " << sup_path << " m, OpenSim longer than the geodesic by up to " << sup_long << " m");
   CHECK(sup_path < 1e-12);
   CHECK(sup_long > 0.02);  // OpenSim's long-way turn: 43.5 mm on this motion
-  CHECK(test::RunTool("msk-ma", "--model " + model + " --coordinates " + motion + " --paths nope -o " + dir + "/bad").exit_code != 0);
+  CHECK(test::RunTool("msk-ma", "--model " + model + " --coordinates " + motion + " --paths nope -o " + dir + "/bad").exit_code == 2);
   CHECK_FALSE(test::FileExists(dir + "/bad/Right_MuscleAnalysis_Length.sto"));
 }

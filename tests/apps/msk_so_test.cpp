@@ -4,6 +4,7 @@
 #include "msk/io/storage_file.hpp"
 #include "support/paths.hpp"
 #include "support/run_tool.hpp"
+#include "support/worst.hpp"
 
 namespace {
 const char* kIk = "data/arm26_tutorial/InverseKinematics/arm26_InverseKinematics.mot";
@@ -21,7 +22,7 @@ TEST_CASE("msk-so: OpenSim's objective on the arm26 tutorial writes OpenSim's fi
   REQUIRE(ours.num_frames() == ref.num_frames());
   double worst = 0;
   for (const std::string m : {"TRIlong", "TRIlat", "TRImed", "BIClong", "BICshort", "BRA"})
-    worst = std::max(worst, (ours.values.col(ours.GetColumn(m)) - ref.values.col(ref.GetColumn(m))).cwiseAbs().maxCoeff());
+    worst = test::Worst(worst, (ours.values.col(ours.GetColumn(m)) - ref.values.col(ref.GetColumn(m))).cwiseAbs().maxCoeff());
   CHECK(worst < 0.01);
   const msk::Table status = msk::ReadStorage(dir + "/arm26_StaticOptimization_status.sto");
   CHECK(status.values.col(status.GetColumn("converged")).minCoeff() == 1.0);
@@ -79,7 +80,7 @@ TEST_CASE("msk-so: OpenSim's own StaticOptimization setup file runs as is, and a
   const msk::Table theirs = msk::ReadStorage(ref + "/arm26_StaticOptimization_activation.sto");
   double worst = 0;
   for (const std::string m : {"TRIlong", "TRIlat", "TRImed", "BIClong", "BICshort", "BRA"})
-    worst = std::max(worst, (ours.values.col(ours.GetColumn(m)) - theirs.values.col(theirs.GetColumn(m))).cwiseAbs().maxCoeff());
+    worst = test::Worst(worst, (ours.values.col(ours.GetColumn(m)) - theirs.values.col(theirs.GetColumn(m))).cwiseAbs().maxCoeff());
   CHECK(worst < 0.01);  // use_muscle_physiology false, 6 Hz, exponent 2 all taken from the file
   std::string xml = test::ReadText(dir + "/run/setup.xml");
   xml.replace(xml.find("<StaticOptimization"), 19, "<InducedAccelerat");

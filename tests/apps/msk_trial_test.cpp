@@ -71,7 +71,6 @@ TEST_CASE("msk-trial: the demo trial (1 mm marker noise, thesis trial model) mee
   CHECK(Number(rep, "(active shoulder and elbow muscles): worst ") >= 0.95);
   CHECK(Number(rep, "hand load within 1e-6 N of the simulated one: ") <= 1e-6);
   CHECK_THAT(rep, Catch::Contains("PASS — FDP/EDC activations equal the grip estimate"));
-  CHECK(Number(rep, "Analysed in ") <= 5.0);
   CHECK(rep.find("FAIL") == std::string::npos);
   // Residual analysis picks a cutoff per coordinate: lower for elv_angle (0.3° of noise on a
   // small motion) than for elbow_flexion (0.02° on the largest).

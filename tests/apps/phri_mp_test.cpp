@@ -7,6 +7,7 @@
 #include "phri/io/matrix_csv.hpp"
 #include "support/paths.hpp"
 #include "support/run_tool.hpp"
+#include "support/worst.hpp"
 
 TEST_CASE("phri-mp dmp: every lai-dmp case from the command line, outputs within 1e-9 relative") {
   const std::string lai = test::ReferencePath("reference/lai-dmp");
@@ -32,7 +33,7 @@ TEST_CASE("phri-mp dmp: every lai-dmp case from the command line, outputs within
     for (const char* name : {"weights.csv", "run_forcing.csv", "gen_pos.csv", "gen_vel.csv", "gen_accel.csv"}) {
       const Eigen::MatrixXd a = phri::ReadMatrixCsv(out + "/" + name), b = phri::ReadMatrixCsv(dir + "/" + name);
       REQUIRE(a.rows() == b.rows());
-      worst = std::max(worst, ((a - b).array().abs() / b.array().abs().max(1.0)).maxCoeff());
+      worst = test::Worst(worst, ((a - b).array().abs() / b.array().abs().max(1.0)).maxCoeff());
     }
     INFO("worst " << worst);
     CHECK(worst < 1e-9);

@@ -14,6 +14,7 @@
 #include "phri/robot/kinematics.hpp"
 #include "support/paths.hpp"
 #include "support/run_tool.hpp"
+#include "support/worst.hpp"
 
 namespace {
 
@@ -111,9 +112,9 @@ TEST_CASE("phri-robot hand-load: 100 Hz joints and 125 Hz readings give the hand
     const Eigen::Vector3d grip = ws.X_WE * handle.X_ES * handle.grip_point;
     const phri::Wrench h = HandOnHandle(t);
     for (int i = 0; i < 3; ++i) {
-      e_f = std::max(e_f, std::abs(data.values(k, fc[i]) - (-(R * h.force)[i])));  // the reaction on the hand
-      e_t = std::max(e_t, std::abs(data.values(k, tc[i]) - (-(R * h.torque)[i])));
-      e_p = std::max(e_p, std::abs(data.values(k, pc[i]) - (R * grip + p)[i]));
+      e_f = test::Worst(e_f, std::abs(data.values(k, fc[i]) - (-(R * h.force)[i])));  // the reaction on the hand
+      e_t = test::Worst(e_t, std::abs(data.values(k, tc[i]) - (-(R * h.torque)[i])));
+      e_p = test::Worst(e_p, std::abs(data.values(k, pc[i]) - (R * grip + p)[i]));
     }
   }
   INFO("force " << e_f << " N, torque " << e_t << " N m, point " << e_p << " m");
@@ -174,10 +175,10 @@ TEST_CASE("phri-robot admittance and fk: a constant push moves the endpoint at K
     phri::CalcRobotKinematics(robot, ws, q.values.row(k).transpose());
     phri::CalcEndpointJacobian(robot, ws, J);
     phri::CalcDampedLeastSquares(J, xd, 0.1, qdot);
-    step_error = std::max(step_error, (q.values.row(k + 1) - q.values.row(k) - 0.01 * qdot.transpose()).cwiseAbs().maxCoeff());
+    step_error = test::Worst(step_error, (q.values.row(k + 1) - q.values.row(k) - 0.01 * qdot.transpose()).cwiseAbs().maxCoeff());
     predicted += 0.01 * (J * qdot).head<3>();
     const double smin = Eigen::JacobiSVD<Eigen::MatrixXd>(J).singularValues().minCoeff();
-    damping_bound = std::max(damping_bound, 0.01 / (smin * smin + 0.01));
+    damping_bound = test::Worst(damping_bound, 0.01 / (smin * smin + 0.01));
   }
   INFO("moved " << moved.transpose() << " m, predicted " << predicted.transpose() << ", damping bound " << damping_bound);
   CHECK(step_error < 1e-12);

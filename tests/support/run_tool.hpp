@@ -6,7 +6,10 @@
 namespace test {
 
 struct ToolResult {
+  /// The tool's exit status; a tool killed by a signal gets 128 + the signal (as shells
+  /// report it), which no tool returns on purpose (0 ok, 1 frame failure, 2 bad input).
   int exit_code = -1;
+  int signal = 0;  ///< the signal that killed the tool, or 0
   std::string out;
   std::string err;
 };

@@ -10,6 +10,7 @@
 #include "msk/emg/linear_filter.hpp"
 #include "msk/io/csv_file.hpp"
 #include "support/paths.hpp"
+#include "support/worst.hpp"
 
 namespace {
 
@@ -41,7 +42,7 @@ TEST_CASE("butterworth: low, high, band-pass and band-stop responses equal the a
       const double W0 = std::sqrt(Warp(20, fs) * Warp(450, fs)), B = Warp(450, fs) - Warp(20, fs);
       const double S0 = std::sqrt(Warp(60, fs) * Warp(180, fs)), SB = Warp(180, fs) - Warp(60, fs);
       const double r_bp = (W * W - W0 * W0) / (W * B), r_bs = (W * SB) / (W * W - S0 * S0);
-      worst = std::max({worst, std::abs(Magnitude2(lp, w) - 1 / (1 + std::pow(r_lp, 2 * N))),
+      worst = test::Worst({worst, std::abs(Magnitude2(lp, w) - 1 / (1 + std::pow(r_lp, 2 * N))),
                         std::abs(Magnitude2(hp, w) - 1 / (1 + std::pow(r_hp, 2 * N))),
                         std::abs(Magnitude2(bp, w) - 1 / (1 + std::pow(r_bp, 2 * N))),
                         std::abs(Magnitude2(bs, w) - 1 / (1 + std::pow(r_bs, 2 * N)))});
@@ -70,7 +71,7 @@ TEST_CASE("butterworth: every band and order up to 8 equals scipy.signal.butter 
       REQUIRE(k < tf.a.size());
       const double b = t.values(r + k, t.FindColumn("b")), a = t.values(r + k, t.FindColumn("a"));
       // Relative to the largest coefficient of the same polynomial (b's span many decades).
-      worst = std::max({worst, std::abs(tf.b[k] - b) / tf.b.cwiseAbs().maxCoeff(), std::abs(tf.a[k] - a) / tf.a.cwiseAbs().maxCoeff()});
+      worst = test::Worst({worst, std::abs(tf.b[k] - b) / tf.b.cwiseAbs().maxCoeff(), std::abs(tf.a[k] - a) / tf.a.cwiseAbs().maxCoeff()});
     }
     CHECK(k == tf.a.size());
     r += k;
@@ -96,7 +97,7 @@ TEST_CASE("filtfilt: zero phase, unit DC gain, and too-short signals are errors"
   const Eigen::VectorXd y = msk::FiltFilt(lp, x);
   const double H2 = 1 / (1 + std::pow(std::tan(M_PI * 2 / 1000) / std::tan(M_PI * 10 / 1000), 8));
   double worst = 0;
-  for (int n = 1000; n < 3000; ++n) worst = std::max(worst, std::abs(y[n] - (2.0 + H2 * std::sin(2 * M_PI * 2.0 * n / 1000.0))));
+  for (int n = 1000; n < 3000; ++n) worst = test::Worst(worst, std::abs(y[n] - (2.0 + H2 * std::sin(2 * M_PI * 2.0 * n / 1000.0))));
   INFO("interior error " << worst);
   CHECK(worst < 1e-6);
   CHECK_THROWS_WITH(msk::FiltFilt(lp, Eigen::VectorXd::Zero(15)), Catch::Contains("needs more than 15"));

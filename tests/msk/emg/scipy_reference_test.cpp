@@ -16,6 +16,7 @@
 #include "msk/emg/statistics.hpp"
 #include "msk/io/csv_file.hpp"
 #include "support/paths.hpp"
+#include "support/worst.hpp"
 
 namespace {
 
@@ -60,18 +61,18 @@ TEST_CASE("emg vs SciPy: rectification, filtfilt envelope (full and trimmed) and
     const msk::CsvTable trim = Ref("envelope_trimmed_trial" + k + ".csv"), rms = Ref("rms_trial" + k + ".csv");
     for (int c = 0; c < 3; ++c) {
       const Eigen::VectorXd x = Signal(trial, c);
-      e_rect = std::max(e_rect, MaxRelative(msk::Rectify(x), Col(rect, kChannels[c])));
+      e_rect = test::Worst(e_rect, MaxRelative(msk::Rectify(x), Col(rect, kChannels[c])));
       const Eigen::VectorXd e = msk::LinearEnvelope(x, 1000);
       const Eigen::VectorXd e_ref = Col(env, kChannels[c]);
-      e_env = std::max(e_env, MaxScaled(e, e_ref, Range(e_ref)));
+      e_env = test::Worst(e_env, MaxScaled(e, e_ref, Range(e_ref)));
       const msk::SampleRange r = msk::TrimEnds(static_cast<int>(x.size()), 1000, 0.5);
       CHECK(r.first == 500);
       CHECK(r.count == 7000);
-      e_trim = std::max(e_trim, MaxScaled(e.segment(r.first, r.count), Col(trim, kChannels[c]), Range(e_ref)));
+      e_trim = test::Worst(e_trim, MaxScaled(e.segment(r.first, r.count), Col(trim, kChannels[c]), Range(e_ref)));
       const msk::RmsWindows w = msk::SlidingRms(x, 250, 50);
       REQUIRE(w.rms.size() == 156);
       CHECK(w.start[155] == 7750);
-      e_rms = std::max(e_rms, MaxRelative(w.rms, Col(rms, std::string("rms_") + kChannels[c])));
+      e_rms = test::Worst(e_rms, MaxRelative(w.rms, Col(rms, std::string("rms_") + kChannels[c])));
     }
   }
   INFO("rectified " << e_rect << ", envelope " << e_env << " of range, trimmed " << e_trim << ", RMS " << e_rms);
@@ -101,11 +102,11 @@ TEST_CASE("emg vs SciPy: Welch PSD per third, Gaussian smoothing, mean and peak 
         CHECK(P.segments == 19);
         const Eigen::VectorXd ref = Col(psd, kChannels[c]).segment(129 * p, 129);
         CHECK(P.frequency[128] == 500);
-        e_psd = std::max(e_psd, MaxScaled(P.density, ref, ref.maxCoeff()));
+        e_psd = test::Worst(e_psd, MaxScaled(P.density, ref, ref.maxCoeff()));
         const Eigen::VectorXd G = msk::GaussianSmooth(P.density, 8.0), M = msk::WindowedGaussianSmooth(P.density, 40);
         const Eigen::VectorXd gref = Col(gauss, kChannels[c]).segment(129 * p, 129), mref = Col(ml, kChannels[c]).segment(129 * p, 129);
-        e_gauss = std::max(e_gauss, MaxScaled(G, gref, gref.maxCoeff()));
-        e_ml = std::max(e_ml, MaxScaled(M, mref, mref.maxCoeff()));
+        e_gauss = test::Worst(e_gauss, MaxScaled(G, gref, gref.maxCoeff()));
+        e_ml = test::Worst(e_ml, MaxScaled(M, mref, mref.maxCoeff()));
         // The features row of (trial, third, channel).
         int row = -1;
         for (int r = 0; r < feat.values.rows(); ++r)
@@ -113,7 +114,7 @@ TEST_CASE("emg vs SciPy: Welch PSD per third, Gaussian smoothing, mean and peak 
         REQUIRE(row >= 0);
         ++rows;
         auto f = [&](const char* name) { return feat.values(row, feat.FindColumn(name)); };
-        e_mean = std::max({e_mean, std::abs(msk::MeanFrequency(P.frequency, P.density) - f("welch_mean_freq_hz")),
+        e_mean = test::Worst({e_mean, std::abs(msk::MeanFrequency(P.frequency, P.density) - f("welch_mean_freq_hz")),
                            std::abs(msk::MeanFrequency(P.frequency, G) - f("gauss_mean_freq_hz")),
                            std::abs(msk::MeanFrequency(P.frequency, M) - f("gauss_matlablike_mean_freq_hz"))});
         peak_mismatch += msk::PeakFrequency(P.frequency, P.density) != f("welch_peak_freq_hz");
@@ -153,9 +154,9 @@ TEST_CASE("emg vs SciPy: FFT magnitude spectra and their features, whole trial a
           if (mag.values(k, 0) == segment) ref.push_back(mag.values(k, mag.FindColumn(kChannels[c])));
         REQUIRE(static_cast<Eigen::Index>(ref.size()) == S.size());
         const Eigen::Map<Eigen::VectorXd> R(ref.data(), static_cast<Eigen::Index>(ref.size()));
-        e_mag = std::max(e_mag, MaxScaled(S, R, R.maxCoeff()));
+        e_mag = test::Worst(e_mag, MaxScaled(S, R, R.maxCoeff()));
         auto v = [&](const char* name) { return feat.values(r, feat.FindColumn(name)); };
-        e_mean = std::max({e_mean, std::abs(msk::MeanFrequency(f, S) - v("fft_mag_mean_freq_hz")),
+        e_mean = test::Worst({e_mean, std::abs(msk::MeanFrequency(f, S) - v("fft_mag_mean_freq_hz")),
                            std::abs(msk::MeanFrequency(f, D) - v("fft_mag_demeaned_mean_freq_hz"))});
         peak_mismatch += std::abs(msk::PeakFrequency(f, S) - v("fft_mag_peak_freq_hz")) > 1e-12 * (1 + v("fft_mag_peak_freq_hz"));
         peak_mismatch += std::abs(msk::PeakFrequency(f, D) - v("fft_mag_demeaned_peak_freq_hz")) > 1e-12 * (1 + v("fft_mag_demeaned_peak_freq_hz"));
@@ -190,7 +191,7 @@ TEST_CASE("emg vs SciPy: ANOVA, Pearson and Spearman with p-values, ties include
   for (const auto& [x, y] : std::vector<std::pair<std::string, std::string>>{{"x", "y"}, {"x_ties", "y_ties"}, {"group1", "group2"}}) {
     const msk::Correlation p = msk::Pearson(Col(in, x), Col(in, y)), s = msk::Spearman(Col(in, x), Col(in, y));
     const std::string args = "(" + x + "," + y + ")";
-    worst = std::max({worst, rel(p.r, ref["pearsonr" + args + "/r"]), rel(p.p, ref["pearsonr" + args + "/p"]),
+    worst = test::Worst({worst, rel(p.r, ref["pearsonr" + args + "/r"]), rel(p.p, ref["pearsonr" + args + "/p"]),
                       rel(s.r, ref["spearmanr" + args + "/rho"]), rel(s.p, ref["spearmanr" + args + "/p"])});
   }
   INFO("worst relative difference " << worst);

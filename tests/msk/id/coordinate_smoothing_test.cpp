@@ -6,6 +6,7 @@
 #include "msk/io/osim_file.hpp"
 #include "msk/model/kinematics.hpp"
 #include "support/paths.hpp"
+#include "support/worst.hpp"
 
 TEST_CASE("quintic spline: reproduces quadratics exactly and differentiates a sine to O(h^4) inside") {
   const int n = 101;
@@ -20,8 +21,8 @@ TEST_CASE("quintic spline: reproduces quadratics exactly and differentiates a si
   const double w = 2 * M_PI * 1.5;
   double e1 = 0, e2 = 0;
   for (int k = 10; k < n - 10; ++k) {
-    e1 = std::max(e1, std::abs(dy(k, 1) - w * std::cos(w * t[k])));
-    e2 = std::max(e2, std::abs(d2y(k, 1) + w * w * std::sin(w * t[k])));
+    e1 = test::Worst(e1, std::abs(dy(k, 1) - w * std::cos(w * t[k])));
+    e2 = test::Worst(e2, std::abs(d2y(k, 1) + w * w * std::sin(w * t[k])));
   }
   INFO("interior errors: first derivative " << e1 << ", second " << e2);
   CHECK(e1 < 1e-6 * w);      // relative to the derivative's amplitude: 2e-7
@@ -38,7 +39,7 @@ TEST_CASE("OpenSim IIR low-pass: half-power at the cutoff per pass, unit DC gain
   for (int k = 0; k < n; ++k) x[k] = 1.5 + std::sin(2 * M_PI * fc * k * dt);
   const Eigen::VectorXd y = msk::OpenSimLowpassIir(x, dt, fc);
   double amp = 0;
-  for (int k = 800; k < 1200; ++k) amp = std::max(amp, std::abs(y[k] - 1.5));
+  for (int k = 800; k < 1200; ++k) amp = test::Worst(amp, std::abs(y[k] - 1.5));
   CHECK(amp == Approx(0.5).epsilon(2e-3));
   const Eigen::VectorXd p = msk::OddPad((Eigen::VectorXd(4) << 1, 2, 4, 8).finished(), 2);
   CHECK(p.size() == 8);
@@ -73,7 +74,7 @@ TEST_CASE("coupled smoothing: dependent coordinates follow their couplers in q, 
   // Checked away from the ends, where the odd-reflection padding bends the acceleration
   // toward zero.
   double worst = 0;
-  for (int k = 50; k < n - 50; ++k) worst = std::max(worst, std::abs(s.udot(k, se) + std::pow(2 * M_PI * 0.7, 2) * 0.4 * std::sin(2 * M_PI * 0.7 * t[k])));
+  for (int k = 50; k < n - 50; ++k) worst = test::Worst(worst, std::abs(s.udot(k, se) + std::pow(2 * M_PI * 0.7, 2) * 0.4 * std::sin(2 * M_PI * 0.7 * t[k])));
   INFO("shoulder_elv acceleration error after the 4 Hz filter: " << worst << " rad/s^2");
   CHECK(worst < 0.05);
   // Every dependent coordinate: q from its coupler; u and u-dot the time derivatives of that q

@@ -12,6 +12,7 @@
 #include "msk/io/osim_file.hpp"
 #include "msk/io/storage_file.hpp"
 #include "support/paths.hpp"
+#include "support/worst.hpp"
 
 namespace {
 
@@ -53,7 +54,7 @@ TEST_CASE("id: MoBL-ARMS with the hand load equals OpenSim's ID_exclude_muscles 
     const Eigen::VectorXd r = ref.values.col(rc);
     const double range = r.maxCoeff() - r.minCoeff(), tol = std::max(0.01 * range, 0.05);
     const double d = (T.col(c) - r).cwiseAbs().maxCoeff();
-    worst_fraction = std::max(worst_fraction, d / tol);
+    worst_fraction = test::Worst(worst_fraction, d / tol);
     INFO(label << ": worst " << d << " (tolerance " << tol << ")");
     CHECK(d < tol);
   }
@@ -71,7 +72,7 @@ TEST_CASE("id: without the model's forces it equals OpenSim's ID_exclude_all_mod
   const msk::Table ref = msk::ReadStorage(R + "/ID_exclude_all_model_forces/mobl_id.sto");
   double worst = 0;
   for (int c = 0; c < model.num_coordinates(); ++c)
-    worst = std::max(worst, (T.col(c) - ref.values.col(ref.GetColumn(msk::GeneralizedForceLabel(model, c)))).cwiseAbs().maxCoeff());
+    worst = test::Worst(worst, (T.col(c) - ref.values.col(ref.GetColumn(msk::GeneralizedForceLabel(model, c)))).cwiseAbs().maxCoeff());
   INFO("worst " << worst << " N m");
   CHECK(worst < 1e-5);
   // shoulder_elv_damping: 0.001745 N m per deg/s of viscous damping everywhere (its limits are
@@ -90,7 +91,7 @@ TEST_CASE("id: arm26 tutorial with the 6 Hz filter equals OpenSim's FilteredResu
     const msk::Table ref = msk::ReadStorage(D + "/InverseDynamics/" + folder + "/arm26_InverseDynamics.sto");
     double worst = 0;
     for (const std::string c : {"r_shoulder_elev", "r_elbow_flex"})
-      worst = std::max(worst, (T.col(model.GetCoordinate(c)) - ref.values.col(ref.GetColumn(c + "_moment"))).cwiseAbs().maxCoeff());
+      worst = test::Worst(worst, (T.col(model.GetCoordinate(c)) - ref.values.col(ref.GetColumn(c + "_moment"))).cwiseAbs().maxCoeff());
     INFO(folder << ": worst " << worst << " N m");
     CHECK(worst < 0.05);
     CHECK(worst < 1e-4);  // measured 7e-6 filtered, 5e-9 unfiltered

@@ -10,6 +10,7 @@
 #include "msk/io/storage_file.hpp"
 #include "msk/io/trc_file.hpp"
 #include "support/paths.hpp"
+#include "support/worst.hpp"
 
 namespace {
 
@@ -52,7 +53,7 @@ Eigen::MatrixXd SolveAll(const msk::Model& model, const msk::MarkerTable& trc, d
     }
     const msk::IkFrameResult r = ik.Solve(targets, q);
     *failed += r.status != msk::Status::kOk;
-    *worst_rms = std::max(*worst_rms, r.rms_error);
+    *worst_rms = test::Worst(*worst_rms, r.rms_error);
     Q.col(f) = q;
   }
   return Q;

@@ -7,6 +7,7 @@
 #include "msk/io/osim_file.hpp"
 #include "msk/model/kinematics.hpp"
 #include "support/paths.hpp"
+#include "support/worst.hpp"
 
 TEST_CASE("coupler jacobian: MoBL-ARMS dq/dq_ind equals central differences of the couplers") {
   const msk::Model model = msk::ReadOsim(test::ProjectPath("models/mobl_arms/MOBL_ARMS_41.osim"));
@@ -29,7 +30,7 @@ TEST_CASE("coupler jacobian: MoBL-ARMS dq/dq_ind equals central differences of t
     msk::ApplyCouplers(model, qp);
     msk::ApplyCouplers(model, qm);
     const Eigen::VectorXd fd = (qp - qm) / (2 * h);
-    worst = std::max(worst, (fd - J.col(static_cast<Eigen::Index>(k))).cwiseAbs().maxCoeff());
+    worst = test::Worst(worst, (fd - J.col(static_cast<Eigen::Index>(k))).cwiseAbs().maxCoeff());
     for (int c = 0; c < model.num_coordinates(); ++c) nonzero_dependent += model.coordinates[c].coupler >= 0 && std::abs(J(c, k)) > 1e-3;
   }
   CHECK(worst < 1e-8);

@@ -10,6 +10,7 @@
 #include "msk/io/trc_file.hpp"
 #include "msk/model/simbody_system.hpp"
 #include "support/paths.hpp"
+#include "support/worst.hpp"
 
 namespace {
 const msk::Model& Mobl() {
@@ -33,7 +34,7 @@ TEST_CASE("kinematics: MoBL-ARMS markers along the synthetic motion equal OpenSi
     msk::CalcMarkerPositions(model, ws, p);
     for (int k = 0; k < ref.num_markers(); ++k) {
       const int m = model.GetMarker(ref.marker_names[k]);
-      worst = std::max(worst, (p.col(m) * 1e3 - ref.position(f, k)).cwiseAbs().maxCoeff());
+      worst = test::Worst(worst, (p.col(m) * 1e3 - ref.position(f, k)).cwiseAbs().maxCoeff());
     }
   }
   INFO("worst marker coordinate difference " << worst << " mm");
@@ -50,7 +51,7 @@ TEST_CASE("kinematics: dependent coordinates from the couplers equal those OpenS
   int checked = 0;
   for (const auto& c : model.couplers) {
     const int col = motion.GetColumn(model.coordinates[c.dependent].name);
-    worst = std::max(worst, (q.row(c.dependent).transpose() - motion.values.col(col)).cwiseAbs().maxCoeff());
+    worst = test::Worst(worst, (q.row(c.dependent).transpose() - motion.values.col(col)).cwiseAbs().maxCoeff());
     ++checked;
   }
   CHECK(checked == 13);
@@ -90,8 +91,8 @@ TEST_CASE("kinematics: the Simbody system's body poses equal the model's kinemat
   for (int b = 1; b < model.num_bodies(); ++b) {
     const SimTK::Transform X = sys.matter().getMobilizedBody(SimTK::MobilizedBodyIndex(sys.mobilized_body(b))).getBodyTransform(state);
     for (int r = 0; r < 3; ++r) {
-      worst_p = std::max(worst_p, std::abs(X.p()[r] - ws.X_GB[b].translation()[r]));
-      for (int c = 0; c < 3; ++c) worst_R = std::max(worst_R, std::abs(X.R()[r][c] - ws.X_GB[b].linear()(r, c)));
+      worst_p = test::Worst(worst_p, std::abs(X.p()[r] - ws.X_GB[b].translation()[r]));
+      for (int c = 0; c < 3; ++c) worst_R = test::Worst(worst_R, std::abs(X.R()[r][c] - ws.X_GB[b].linear()(r, c)));
     }
   }
   CHECK(worst_p < 1e-12);

@@ -9,6 +9,7 @@
 
 #include "msk/io/osim_file.hpp"
 #include "support/paths.hpp"
+#include "support/worst.hpp"
 
 namespace {
 
@@ -63,8 +64,8 @@ TEST_CASE("millard curves: values and slopes equal OpenSim 4.6 within 1e-6 on al
   for (const CurveRow& r : rows) {
     const msk::SmoothCurve c = Curve(r.curve);
     auto& w = worst[r.curve];
-    w.first = std::max(w.first, std::abs(c.Value(r.x) - r.y));
-    w.second = std::max(w.second, std::abs(c.Derivative(r.x) - r.dydx) / std::max(1.0, std::abs(r.dydx)));
+    w.first = test::Worst(w.first, std::abs(c.Value(r.x) - r.y));
+    w.second = test::Worst(w.second, std::abs(c.Derivative(r.x) - r.dydx) / std::max(1.0, std::abs(r.dydx)));
   }
   REQUIRE(worst.size() == 4);
   for (const auto& [name, w] : worst) {

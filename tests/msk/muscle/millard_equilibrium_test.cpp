@@ -10,6 +10,7 @@
 #include "msk/io/osim_file.hpp"
 #include "msk/muscle/millard_muscle.hpp"
 #include "support/paths.hpp"
+#include "support/worst.hpp"
 
 namespace {
 
@@ -69,7 +70,7 @@ TEST_CASE("millard equilibrium: fibre length, pennation, tendon, active and pass
       const double ref = std::stod(r.at(col)), d = std::abs(ours - ref);
       const bool tiny = force && std::abs(ref) < 1e-4 * F0 && d <= 1e-8 * F0;
       const double e = tiny ? 0.0 : ref == 0 ? d : d / std::abs(ref);  // α = 0: absolute
-      worst[col] = std::max(worst[col], e);
+      worst[col] = test::Worst(worst[col], e);
     };
     rel("fiber_length", s.fiber_length, false);
     rel("pennation_angle", s.pennation_angle, false);
@@ -77,7 +78,7 @@ TEST_CASE("millard equilibrium: fibre length, pennation, tendon, active and pass
     rel("active_fiber_force", s.active_fiber_force, true);
     rel("passive_fiber_force", s.passive_fiber_force, true);
     rel("tendon_length", s.tendon_length, false);
-    worst_residual = std::max(worst_residual, std::abs(s.residual) / m.max_isometric_force);
+    worst_residual = test::Worst(worst_residual, std::abs(s.residual) / m.max_isometric_force);
   }
   for (const auto& [col, w] : worst) {
     INFO(col << ": worst relative difference " << w);

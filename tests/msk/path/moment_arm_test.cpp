@@ -12,6 +12,7 @@
 
 #include "msk/io/osim_file.hpp"
 #include "support/paths.hpp"
+#include "support/worst.hpp"
 
 namespace {
 
@@ -107,14 +108,14 @@ TEST_CASE("paths: lengths and moment arms against OpenSim 4.6 on 200 poses x 50 
     ++a.n;
     const double e = std::abs(L[0] - r.length);
     if (e <= 0.5e-3) ++a.len_ok;
-    if (std::isfinite(e)) a.worst_len = std::max(a.worst_len, e);
+    if (std::isfinite(e)) a.worst_len = test::Worst(a.worst_len, e);
     for (int k = 0; k < 7; ++k) {
       if (!(std::abs(r.fdma[k]) <= 0.2)) continue;  // OpenSim's −dL/dq across a wrap transition: undefined
       ++a.ma_n;
       const double d = std::abs(R(0, k) - r.fdma[k]);
       if (d <= 1e-3) ++a.ma_ok;
       if (!(d <= 5e-3)) ++a.ma_over5;
-      a.worst_ma = std::max(a.worst_ma, d);
+      a.worst_ma = test::Worst(a.worst_ma, d);
     }
   }
   std::ostringstream table;
@@ -218,7 +219,7 @@ TEST_CASE("paths: a 0.1-degree sweep of elbow flexion gives continuous moment ar
          deg += 0.1) {
       q[c] = deg * M_PI / 180;
       msk::CalcMomentArms(m, one, q, coords, ws, R);
-      if (std::isfinite(prev)) worst = std::max(worst, std::abs(R(0, 0) - prev));
+      if (std::isfinite(prev)) worst = test::Worst(worst, std::abs(R(0, 0) - prev));
       prev = R(0, 0);
     }
     INFO(name << ": largest step-to-step change " << 1e3 * worst << " mm");
@@ -254,7 +255,7 @@ AppliedTally TallyApplied(const msk::Model& m) {
       ++t.n;
       const double e = std::abs(R(0, k) - r.ma[k]);
       t.fixed += e <= 1e-4;
-      t.worst = std::max(t.worst, e);
+      t.worst = test::Worst(t.worst, e);
     }
   }
   return t;

@@ -13,6 +13,7 @@
 #include "msk/io/csv_file.hpp"
 #include "path/internal/opensim_torus_point.hpp"
 #include "support/paths.hpp"
+#include "support/worst.hpp"
 
 TEST_CASE("torus: the tube's placement is where MINPACK's lmdif stops, to the last bits, on 1001 segments") {
   const msk::CsvTable t = msk::ReadCsv(test::ProjectPath("tests/fixtures/scipy/torus_search.csv"));
@@ -24,7 +25,7 @@ TEST_CASE("torus: the tube's placement is where MINPACK's lmdif stops, to the la
     const Eigen::Vector3d p1(row[0], row[1], row[2]), p2(row[3], row[4], row[5]), ref(row[7], row[8], row[9]);
     const Eigen::Vector3d x = msk::internal::MinpackTorusSearchPoint(p1, p2, row[6]);
     const double d = (x - ref).norm();
-    worst = std::max(worst, d);
+    worst = test::Worst(worst, d);
     if (d <= 1e-15) ++exact;
   }
   INFO("worst distance to MINPACK's stop: " << worst << " m");

@@ -15,6 +15,7 @@
 #include "msk/io/osim_file.hpp"
 #include "msk/io/storage_file.hpp"
 #include "support/paths.hpp"
+#include "support/worst.hpp"
 
 namespace {
 
@@ -165,7 +166,7 @@ TEST_CASE("so: MoBL-ARMS with OpenSim's objective against OpenSim 4.6 (thorax we
     double moved = 0;
     for (int k = 0; k < frames; ++k) {
       within_consistent += std::abs(consistent.activation(k, static_cast<Eigen::Index>(i)) - act.values(k, c)) <= 0.02;
-      moved = std::max(moved, std::abs(consistent.activation(k, static_cast<Eigen::Index>(i)) - r.activation(k, static_cast<Eigen::Index>(i))));
+      moved = test::Worst(moved, std::abs(consistent.activation(k, static_cast<Eigen::Index>(i)) - r.activation(k, static_cast<Eigen::Index>(i))));
     }
     if (moved > 0.01) shift << r.names[i] << " " << moved << "; ";
   }
@@ -200,7 +201,7 @@ TEST_CASE("so: torque objective on MoBL-ARMS balances the torques and equals the
     const msk::SoFrameResult& f = r.frames[k];
     if (!f.converged) continue;
     ++solved;
-    worst_residual = std::max(worst_residual, f.residual);
+    worst_residual = test::Worst(worst_residual, f.residual);
     // Closed form on the matched rows for the activations off their bounds, the others held:
     // a_F = G_Fᵀ λ with λ = (G_F G_Fᵀ)⁻¹ (τ − G_B a_B); and the multipliers certify the
     // optimum: (Gᵀλ)_i ≤ a_i at a lower bound, ≥ a_i at an upper one.
@@ -227,10 +228,10 @@ TEST_CASE("so: torque objective on MoBL-ARMS balances the torques and equals the
     const Eigen::VectorXd g = G.transpose() * lambda;
     for (Eigen::Index i = 0; i < n; ++i) {
       if (!bounded[static_cast<size_t>(i)]) {
-        worst_closed = std::max(worst_closed, std::abs(g[i] - a[i]));
+        worst_closed = test::Worst(worst_closed, std::abs(g[i] - a[i]));
         ++interior;
       } else {
-        worst_kkt = std::max(worst_kkt, a[i] <= 1e-9 ? g[i] - a[i] : a[i] - g[i]);  // must be <= 0
+        worst_kkt = test::Worst(worst_kkt, a[i] <= 1e-9 ? g[i] - a[i] : a[i] - g[i]);  // must be <= 0
       }
     }
   }
@@ -270,7 +271,7 @@ TEST_CASE("so: held activations stay as given and the other muscles still balanc
     REQUIRE(r.frames[k].converged);
     CHECK(r.frames[k].residual <= 1e-6);
     for (int i : held) CHECK(r.activation(static_cast<Eigen::Index>(k), i) == 0.2);
-    moved = std::max(moved, (r.activation.row(static_cast<Eigen::Index>(k)) - free.activation.row(static_cast<Eigen::Index>(k))).cwiseAbs().maxCoeff());
+    moved = test::Worst(moved, (r.activation.row(static_cast<Eigen::Index>(k)) - free.activation.row(static_cast<Eigen::Index>(k))).cwiseAbs().maxCoeff());
   }
   CHECK(moved > 0.05);  // holding the forearm muscles does redistribute the others
 }

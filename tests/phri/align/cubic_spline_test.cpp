@@ -2,6 +2,7 @@
 
 #include <catch2/catch.hpp>
 #include <cmath>
+#include "support/worst.hpp"
 
 // A natural cubic spline is the unique C² piecewise cubic that interpolates its knots and has
 // zero second derivative at both ends; these tests check exactly those properties.
@@ -34,7 +35,7 @@ TEST_CASE("cubic spline: interpolates, is C2 at the knots, has natural ends") {
     for (int d : {0, 1, 2}) {  // the left and right pieces meet with the same value and slopes
       a = limit(t[k], -1, d);
       b = limit(t[k], +1, d);
-      worst[d] = std::max(worst[d], (a - b).cwiseAbs().maxCoeff() / (1 + a.cwiseAbs().maxCoeff()));
+      worst[d] = test::Worst(worst[d], (a - b).cwiseAbs().maxCoeff() / (1 + a.cwiseAbs().maxCoeff()));
     }
   }
   INFO("relative jumps at the knots: value " << worst[0] << ", slope " << worst[1] << ", curvature " << worst[2]);

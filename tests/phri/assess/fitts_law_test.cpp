@@ -4,6 +4,7 @@
 
 #include "msk/io/csv_file.hpp"
 #include "support/paths.hpp"
+#include "support/worst.hpp"
 
 namespace {
 const double kA[10] = {0.75, 0.96, 1.41, 0.26, 0.92, 0.92, 1.09, 1.09, 0.79, 0.75};  // thesis Table 4.1
@@ -42,11 +43,11 @@ TEST_CASE("fitts: on noisy trials R², p-values and the per-I_d t-tests equal Sc
     const Eigen::Map<const Eigen::VectorXd> X(x.data(), static_cast<Eigen::Index>(x.size())), Y(y.data(), static_cast<Eigen::Index>(y.size()));
     const phri::FittsFit f = phri::FitFittsLaw(X, Y);
     const Eigen::RowVectorXd ref = fits.values.row(p - 1);
-    worst = std::max({worst, rel(f.a, ref[1]), rel(f.b, ref[2]), rel(f.r2, ref[3]), rel(f.p_slope, ref[4]), rel(f.stderr_b, ref[5])});
+    worst = test::Worst({worst, rel(f.a, ref[1]), rel(f.b, ref[2]), rel(f.r2, ref[3]), rel(f.p_slope, ref[4]), rel(f.stderr_b, ref[5])});
     for (const auto& c : phri::TestFittsConditions(f, X, Y)) {
       for (Eigen::Index r = 0; r < tests.values.rows(); ++r)
         if (tests.values(r, 0) == p && std::abs(tests.values(r, 1) - c.index_of_difficulty) < 1e-12) {
-          worst = std::max({worst, rel(c.test.t, tests.values(r, 2)), rel(c.test.p, tests.values(r, 3))});
+          worst = test::Worst({worst, rel(c.test.t, tests.values(r, 2)), rel(c.test.p, tests.values(r, 3))});
           ++conditions;
         }
     }

@@ -7,6 +7,7 @@
 #include "phri/io/urdf_file.hpp"
 #include "phri/robot/kinematics.hpp"
 #include "support/paths.hpp"
+#include "support/worst.hpp"
 
 namespace {
 
@@ -114,7 +115,7 @@ TEST_CASE("handle: sensor reading and hand load agree with RNEA of the robot car
     };
     const Eigen::VectorXd tau_without = phri::CalcInverseDynamics(robot, ws, x.q, x.v, x.a);
     const Eigen::VectorXd tau_with = phri::CalcInverseDynamics(carrying, ws_carrying, x.q, x.v, x.a);
-    worst = std::max(worst, (tau_with - tau_without - generalized(hand) + generalized(sensor)).cwiseAbs().maxCoeff());
+    worst = test::Worst(worst, (tau_with - tau_without - generalized(hand) + generalized(sensor)).cwiseAbs().maxCoeff());
   }
   INFO("worst joint-torque residual " << worst << " N m");
   CHECK(worst < 1e-10);
@@ -133,8 +134,8 @@ TEST_CASE("handle: round trip, known hand force on a moving handle to sensor rea
     const phri::Vector6d reading = phri::SensorReadingFromHandWrench(h, s, hand, robot.gravity);
     const phri::Wrench back = phri::HandWrenchFromSensor(h, s, reading, robot.gravity);
     const phri::Wrench truth = phri::ShiftWrench(hand, back.point);
-    e_force = std::max(e_force, (back.force - truth.force).norm());
-    e_torque = std::max(e_torque, (back.torque - truth.torque).norm());
+    e_force = test::Worst(e_force, (back.force - truth.force).norm());
+    e_torque = test::Worst(e_torque, (back.torque - truth.torque).norm());
     CHECK((back.point - s.X_WS * h.grip_point).norm() < 1e-15);
     // The load on the hand is the reaction.
     const phri::Wrench load = phri::LoadOnHand(back);

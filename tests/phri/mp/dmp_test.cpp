@@ -9,6 +9,7 @@
 
 #include "phri/io/matrix_csv.hpp"
 #include "support/paths.hpp"
+#include "support/worst.hpp"
 
 namespace {
 
@@ -48,25 +49,25 @@ TEST_CASE("dmp: every reference case, learning and rollout, equals the author's 
     CHECK(L.tau == Approx(le["tauval"].get<double>()).epsilon(1e-15));
     CHECK(L.D == le["D"].get<double>());
     double worst = 0;
-    worst = std::max(worst, Rel(L.phase, phri::ReadMatrixCsv(Lai(dir + "learn_phase.csv"))));
-    worst = std::max(worst, Rel(L.centres, phri::ReadMatrixCsv(Lai(dir + "centers.csv"))));
-    worst = std::max(worst, Rel(L.inv_var, phri::ReadMatrixCsv(Lai(dir + "rbf_inv_var.csv"))));
-    worst = std::max(worst, Rel(L.psi, phri::ReadMatrixCsv(Lai(dir + "learn_psi.csv"))));
-    worst = std::max(worst, Rel(L.velocity, phri::ReadMatrixCsv(Lai(dir + "learn_vel_fd.csv"))));
-    worst = std::max(worst, Rel(L.acceleration, phri::ReadMatrixCsv(Lai(dir + "learn_accel_fd.csv"))));
-    worst = std::max(worst, Rel(L.forcing, phri::ReadMatrixCsv(Lai(dir + "learn_forcing.csv"))));
-    worst = std::max(worst, Rel(L.weights, phri::ReadMatrixCsv(Lai(dir + "weights.csv"))));
+    worst = test::Worst(worst, Rel(L.phase, phri::ReadMatrixCsv(Lai(dir + "learn_phase.csv"))));
+    worst = test::Worst(worst, Rel(L.centres, phri::ReadMatrixCsv(Lai(dir + "centers.csv"))));
+    worst = test::Worst(worst, Rel(L.inv_var, phri::ReadMatrixCsv(Lai(dir + "rbf_inv_var.csv"))));
+    worst = test::Worst(worst, Rel(L.psi, phri::ReadMatrixCsv(Lai(dir + "learn_psi.csv"))));
+    worst = test::Worst(worst, Rel(L.velocity, phri::ReadMatrixCsv(Lai(dir + "learn_vel_fd.csv"))));
+    worst = test::Worst(worst, Rel(L.acceleration, phri::ReadMatrixCsv(Lai(dir + "learn_accel_fd.csv"))));
+    worst = test::Worst(worst, Rel(L.forcing, phri::ReadMatrixCsv(Lai(dir + "learn_forcing.csv"))));
+    worst = test::Worst(worst, Rel(L.weights, phri::ReadMatrixCsv(Lai(dir + "weights.csv"))));
     phri::DmpRolloutOptions o;
     if (in["generation"]["run_options_passed"].contains("tauval")) o.tau = in["generation"]["run_options_passed"]["tauval"].get<double>();
     const Eigen::MatrixXd obs = phri::ReadMatrixCsv(Lai(dir + "obs_pos.csv")), ref = phri::ReadMatrixCsv(Lai(dir + "ref_pos.csv"));
     const phri::DmpRollout r = phri::RolloutDmp(L, static_cast<int>(ref.rows()), obs, ref.row(ref.rows() - 1).transpose(), o);
     CHECK(r.tau == Approx(in["generation"]["effective"]["tauval"].get<double>()).epsilon(1e-15));
-    worst = std::max(worst, Rel(r.phase, phri::ReadMatrixCsv(Lai(dir + "run_phase.csv"))));
-    worst = std::max(worst, Rel(r.psi, phri::ReadMatrixCsv(Lai(dir + "run_psi.csv"))));
-    worst = std::max(worst, Rel(r.forcing, phri::ReadMatrixCsv(Lai(dir + "run_forcing.csv"))));
-    worst = std::max(worst, Rel(r.position, phri::ReadMatrixCsv(Lai(dir + "gen_pos.csv"))));
-    worst = std::max(worst, Rel(r.velocity, phri::ReadMatrixCsv(Lai(dir + "gen_vel.csv"))));
-    worst = std::max(worst, Rel(r.acceleration, phri::ReadMatrixCsv(Lai(dir + "gen_accel.csv"))));
+    worst = test::Worst(worst, Rel(r.phase, phri::ReadMatrixCsv(Lai(dir + "run_phase.csv"))));
+    worst = test::Worst(worst, Rel(r.psi, phri::ReadMatrixCsv(Lai(dir + "run_psi.csv"))));
+    worst = test::Worst(worst, Rel(r.forcing, phri::ReadMatrixCsv(Lai(dir + "run_forcing.csv"))));
+    worst = test::Worst(worst, Rel(r.position, phri::ReadMatrixCsv(Lai(dir + "gen_pos.csv"))));
+    worst = test::Worst(worst, Rel(r.velocity, phri::ReadMatrixCsv(Lai(dir + "gen_vel.csv"))));
+    worst = test::Worst(worst, Rel(r.acceleration, phri::ReadMatrixCsv(Lai(dir + "gen_accel.csv"))));
     INFO("worst relative difference " << worst);
     CHECK(worst < 1e-9);
   }

@@ -10,6 +10,7 @@
 #include <Eigen/QR>
 #include <algorithm>
 #include <catch2/catch.hpp>
+#include "support/worst.hpp"
 
 TEST_CASE("intent trials: measured forces are m a + b v + bias, recovered by least squares from the true path, over the movement only") {
   phri::HandlePhysics ph;
@@ -137,7 +138,7 @@ TEST_CASE("intent evaluation: pHRIP-q tracks the paths with the Sawyer and is sc
   for (const phri::IntentTask task : {phri::IntentTask::kTwoTargets, phri::IntentTask::kObstacle})
     for (const phri::IntentTrial& t : phri::GenerateIntentTrials(task, 0, 2, ph, rng)) {
       const Eigen::MatrixXd q = phri::RobotJointPath(robot, home, t.truth);
-      worst = std::max(worst, (phri::RobotEndpointPath(robot, home, q) - t.truth).cwiseAbs().maxCoeff());
+      worst = test::Worst(worst, (phri::RobotEndpointPath(robot, home, q) - t.truth).cwiseAbs().maxCoeff());
     }
   CHECK(worst < 1e-6);  // the robot's endpoint follows every path within a micrometre
   phri::IntentEvaluationOptions o;

@@ -5,6 +5,7 @@
 #include "phri/io/urdf_file.hpp"
 #include "phri/robot/kinematics.hpp"
 #include "support/paths.hpp"
+#include "support/worst.hpp"
 
 namespace {
 
@@ -33,15 +34,15 @@ TEST_CASE("endpoint motion: velocity and acceleration equal finite differences o
     const phri::Transform Xp = ws.X_WE;
     phri::CalcRobotKinematics(m, ws, traj.q(t - h));
     const phri::Transform Xm = ws.X_WE;
-    e_v = std::max(e_v, (mo.v - (Xp.translation() - Xm.translation()) / (2 * h)).norm());
+    e_v = test::Worst(e_v, (mo.v - (Xp.translation() - Xm.translation()) / (2 * h)).norm());
     const Eigen::Matrix3d Rdot_Rt = (Xp.linear() - Xm.linear()) / (2 * h) * ws.X_WE.linear().transpose();
     const Eigen::Matrix3d W = 0.5 * (Rdot_Rt - Rdot_Rt.transpose());  // skew(ω) to O(h²)
-    e_w = std::max(e_w, (mo.w - Eigen::Vector3d(W(2, 1), W(0, 2), W(1, 0))).norm());
+    e_w = test::Worst(e_w, (mo.w - Eigen::Vector3d(W(2, 1), W(0, 2), W(1, 0))).norm());
     // Acceleration against central differences of the velocity.
     const phri::FrameMotion p = phri::CalcEndpointMotion(m, ws, traj.q(t + h), traj.v(t + h), traj.a(t + h));
     const phri::FrameMotion q = phri::CalcEndpointMotion(m, ws, traj.q(t - h), traj.v(t - h), traj.a(t - h));
-    e_a = std::max(e_a, (mo.a - (p.v - q.v) / (2 * h)).norm());
-    e_alpha = std::max(e_alpha, (mo.alpha - (p.w - q.w) / (2 * h)).norm());
+    e_a = test::Worst(e_a, (mo.a - (p.v - q.v) / (2 * h)).norm());
+    e_alpha = test::Worst(e_alpha, (mo.alpha - (p.w - q.w) / (2 * h)).norm());
   }
   INFO("velocity " << e_v << " m/s, angular velocity " << e_w << " rad/s, acceleration " << e_a << ", angular " << e_alpha);
   CHECK(e_v < 1e-8);

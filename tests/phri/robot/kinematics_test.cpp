@@ -6,6 +6,7 @@
 #include "phri/core/error.hpp"
 #include "phri/io/urdf_file.hpp"
 #include "support/paths.hpp"
+#include "support/worst.hpp"
 
 namespace {
 
@@ -45,19 +46,19 @@ TEST_CASE("sawyer: endpoint pose, Jacobian, RNEA and DLS equal Pinocchio 4.1 on 
   for (int r = 0; r < 200; ++r) {
     phri::CalcRobotKinematics(m, ws, Row(q, r));
     const Eigen::VectorXd p = Row(pose, r);
-    e_pose = std::max(e_pose, (ws.X_WE.translation() - p.head<3>()).cwiseAbs().maxCoeff());
+    e_pose = test::Worst(e_pose, (ws.X_WE.translation() - p.head<3>()).cwiseAbs().maxCoeff());
     for (int i = 0; i < 3; ++i)
-      for (int k = 0; k < 3; ++k) e_rot = std::max(e_rot, std::abs(ws.X_WE.linear()(i, k) - p[3 + 3 * i + k]));
+      for (int k = 0; k < 3; ++k) e_rot = test::Worst(e_rot, std::abs(ws.X_WE.linear()(i, k) - p[3 + 3 * i + k]));
     phri::CalcEndpointJacobian(m, ws, J);
     const Eigen::VectorXd jr = Row(jac, r);
     for (int i = 0; i < 6; ++i)
-      for (int k = 0; k < 7; ++k) e_jac = std::max(e_jac, std::abs(J(i, k) - jr[7 * i + k]));
+      for (int k = 0; k < 7; ++k) e_jac = test::Worst(e_jac, std::abs(J(i, k) - jr[7 * i + k]));
     phri::CalcDampedLeastSquares(J, Row(xd, r), 0.1, qdot);
-    e_dls = std::max(e_dls, (qdot - Row(dls, r)).cwiseAbs().maxCoeff());
+    e_dls = test::Worst(e_dls, (qdot - Row(dls, r)).cwiseAbs().maxCoeff());
     const Eigen::VectorXd t = phri::CalcInverseDynamics(m, ws, Row(q, r), Row(v, r), Row(a, r));
-    e_tau = std::max(e_tau, ((t - Row(tau, r)).array().abs() / (1.0 + Row(tau, r).array().abs())).maxCoeff());
+    e_tau = test::Worst(e_tau, ((t - Row(tau, r)).array().abs() / (1.0 + Row(tau, r).array().abs())).maxCoeff());
     const Eigen::VectorXd g = phri::CalcInverseDynamics(m, ws, Row(q, r), Eigen::VectorXd::Zero(7), Eigen::VectorXd::Zero(7));
-    e_grav = std::max(e_grav, (g - Row(grav, r)).cwiseAbs().maxCoeff());
+    e_grav = test::Worst(e_grav, (g - Row(grav, r)).cwiseAbs().maxCoeff());
   }
   INFO("pose " << e_pose << " m, rotation " << e_rot << ", Jacobian " << e_jac << ", RNEA " << e_tau << " (rel), gravity "
                << e_grav << " N·m, DLS " << e_dls);
