@@ -1,5 +1,7 @@
 #include "msk/io/osim_file.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <fstream>
 #include <map>
@@ -14,6 +16,9 @@ using tinyxml2::XMLElement;
 using internal::OsimXml;
 
 bool Is(const XMLElement* e, const char* tag) { return std::strcmp(e->Name(), tag) == 0; }
+
+// Muscle curve objects (Millard2012EquilibriumMuscle's four, and the same names elsewhere).
+bool IsCurveTag(const std::string& tag) { return tag.size() > 5 && tag.compare(tag.size() - 5, 5, "Curve") == 0; }
 
 // A frame a joint, marker or path point can attach to: a body plus a fixed offset.
 struct FrameRef {
@@ -200,7 +205,8 @@ class OsimReader {
 
   // Identity rotation/translation axes for the joint types that are special cases of a
   // CustomJoint (OpenSim's definitions: Pin about z, Slider along x, Universal x then y,
-  // Gimbal body-fixed x-y-z).
+  // Gimbal and Ball body-fixed x-y-z, Free body-fixed x-y-z then translations along the parent
+  // frame's x, y, z, Planar about z then along x and y).
   void StandardAxes(const XMLElement* e, Joint& j) {
     const Eigen::Vector3d ex = Eigen::Vector3d::UnitX(), ey = Eigen::Vector3d::UnitY(), ez = Eigen::Vector3d::UnitZ();
     j.axes = {TransformAxis{ex}, TransformAxis{ey}, TransformAxis{ez}, TransformAxis{ex}, TransformAxis{ey}, TransformAxis{ez}};
@@ -216,7 +222,12 @@ class OsimReader {
       case JointType::kPin: use(0, ez, 0), j.axes[1].axis = ex, j.axes[2].axis = ey, expected = 1; break;
       case JointType::kSlider: use(3, ex, 0), expected = 1; break;
       case JointType::kUniversal: use(0, ex, 0), use(1, ey, 1), expected = 2; break;
-      case JointType::kGimbal: use(0, ex, 0), use(1, ey, 1), use(2, ez, 2), expected = 3; break;
+      case JointType::kGimbal:
+      case JointType::kBall: use(0, ex, 0), use(1, ey, 1), use(2, ez, 2), expected = 3; break;
+      case JointType::kFree:
+        use(0, ex, 0), use(1, ey, 1), use(2, ez, 2), use(3, ex, 3), use(4, ey, 4), use(5, ez, 5), expected = 6;
+        break;
+      case JointType::kPlanar: use(0, ez, 0), j.axes[1].axis = ex, j.axes[2].axis = ey, use(3, ex, 1), use(4, ey, 2), expected = 3; break;
       case JointType::kCustom: break;
     }
     if (j.coordinates.size() != expected)
@@ -273,7 +284,12 @@ class OsimReader {
       else if (tag == "SliderJoint") j.type = JointType::kSlider;
       else if (tag == "UniversalJoint") j.type = JointType::kUniversal;
       else if (tag == "GimbalJoint") j.type = JointType::kGimbal;
-      else x_.Fail(e, "unsupported joint type <" + tag + ">; supported: CustomJoint, WeldJoint, PinJoint, SliderJoint, UniversalJoint, GimbalJoint");
+      else if (tag == "BallJoint") j.type = JointType::kBall;
+      else if (tag == "FreeJoint") j.type = JointType::kFree;
+      else if (tag == "PlanarJoint") j.type = JointType::kPlanar;
+      else
+        x_.Fail(e, "unsupported joint type <" + tag +
+                       ">; supported: CustomJoint, WeldJoint, PinJoint, SliderJoint, UniversalJoint, GimbalJoint, BallJoint, FreeJoint, PlanarJoint");
       const int index = static_cast<int>(model_.joints.size());
       ReadCoordinates(e, index, j);
       std::map<std::string, FrameRef> frames;
@@ -352,23 +368,25 @@ class OsimReader {
     model_.joints = std::move(sorted);
   }
 
-  // OpenSim's rule: a coordinate that moves its joint through identity functions only, about
-  // rotation axes or along translation axes, is Rotational or Translational; anything else
-  // (a spline of the coordinate, or both kinds of axis) is Coupled. OpenSim neither converts
-  // Coupled coordinates from degrees when reading inDegrees=yes files nor when writing them.
+  // OpenSim 4's rule (CustomJoint::constructCoordinates), axis by axis in order: an axis the
+  // coordinate drives through a LinearFunction of slope ±1 makes it Rotational (axes 1–3) or
+  // Translational (axes 4–6), the later such axis winning; any other function makes it
+  // Coupled unless an axis has already made it Rotational or Translational. So the knee of
+  // gait models (a rotation plus spline translations) is Rotational, MoBL-ARMS' wrist
+  // (splines only) Coupled. The other joint types are CustomJoints with unit axes here. OpenSim
+  // neither converts Coupled coordinates from degrees when reading inDegrees=yes files nor
+  // when writing them, and names their generalized forces `_force`.
   void ResolveMotionTypes() {
     for (size_t i = 0; i < model_.coordinates.size(); ++i) {
       Coordinate& q = model_.coordinates[i];
       const Joint& j = model_.joints[q.joint];
-      bool rot = false, trans = false, identity = true;
+      enum { kUndefined, kRot, kTrans, kCoupled } mt = kUndefined;
       for (int k = 0; k < 6; ++k) {
         if (j.axes[k].coordinate != static_cast<int>(i)) continue;
-        (k < 3 ? rot : trans) = true;
-        identity = identity && j.axes[k].function.IsIdentity();
+        if (j.axes[k].function.IsUnitSlopeLinear()) mt = k < 3 ? kRot : kTrans;
+        else if (mt == kUndefined) mt = kCoupled;
       }
-      if (rot && trans) q.motion_type = MotionType::kCoupled;
-      else if (!identity) q.motion_type = MotionType::kCoupled;
-      else q.motion_type = trans ? MotionType::kTranslational : MotionType::kRotational;
+      q.motion_type = mt == kRot ? MotionType::kRotational : mt == kTrans ? MotionType::kTranslational : MotionType::kCoupled;
     }
   }
 
@@ -487,17 +505,31 @@ class OsimReader {
         (*functions)[tag] = x_.ParseFunction(c);
         continue;
       }
-      if (c->FirstChildElement()) {
+      // A function-valued property: <active_force_length_curve><SimmSpline …/></…>.
+      if (const XMLElement* only = c->FirstChildElement();
+          functions && only && !only->NextSiblingElement() && OsimXml::IsFunction(only->Name())) {
+        (*functions)[tag] = x_.ParseFunction(only);
+        continue;
+      }
+      // A force's own offset frames (BushingForce) and sub-components: not used by the analyses
+      // that read these forces' properties.
+      if (!curves && (tag == "frames" || tag == "components")) continue;
+      // An object property (a curve): its own properties, possibly none at all ("All
+      // properties of this object have their default values"), which an object element with a
+      // name attribute tells apart from an unset scalar property.
+      if (c->FirstChildElement() || (curves && c->Attribute("name") && IsCurveTag(tag))) {
         if (!curves) x_.Fail(c, "unsupported element <" + tag + "> in " + OsimXml::Describe(e));
         auto& props = (*curves)[tag];
         for (const XMLElement* p = c->FirstChildElement(); p; p = p->NextSiblingElement()) {
           if (p->FirstChildElement()) x_.Fail(p, "unsupported nested element <" + std::string(p->Name()) + "> in <" + tag + ">");
+          if (x_.IsEmpty(p)) continue;  // an optional property left unset: the curve computes it
           const std::string t = x_.Text(p);
           if (t == "true" || t == "false") props[p->Name()] = t == "true" ? 1.0 : 0.0;
           else props[p->Name()] = x_.Number(p);
         }
         continue;
       }
+      if (x_.IsEmpty(c)) continue;  // an optional property left unset takes its default
       const std::string t = x_.Text(c);
       if (t == "true" || t == "false") {
         numbers[tag] = t == "true" ? 1.0 : 0.0;
@@ -511,51 +543,152 @@ class OsimReader {
     }
   }
 
+  // The muscle classes and how each names its pennation property.
+  static bool MuscleModelOf(const std::string& tag, MuscleModel& model) {
+    static const std::map<std::string, MuscleModel> kModels = {
+        {"Millard2012EquilibriumMuscle", MuscleModel::kMillard2012Equilibrium},
+        {"Thelen2003Muscle", MuscleModel::kThelen2003},
+        {"RigidTendonMuscle", MuscleModel::kRigidTendon},
+        {"DeGrooteFregly2016Muscle", MuscleModel::kDeGrooteFregly2016},
+        {"Schutte1993Muscle_Deprecated", MuscleModel::kSchutte1993},
+        {"Delp1990Muscle_Deprecated", MuscleModel::kDelp1990}};
+    const auto it = kModels.find(tag);
+    if (it == kModels.end()) return false;
+    model = it->second;
+    return true;
+  }
+
+  void ReadMuscle(const XMLElement* e, MuscleModel model) {
+    Muscle mu;
+    mu.name = e->Attribute("name") ? e->Attribute("name") : "";
+    mu.model = model;
+    mu.source_line = e->GetLineNum();
+    mu.path = ReadPath(x_.RequireChild(e, "GeometryPath"));
+    ReadProperties(e, mu.properties, nullptr, &mu.functions, &mu.curves);
+    auto take = [&](const char* key, double& out) {
+      const auto it = mu.properties.find(key);
+      if (it != mu.properties.end()) {
+        out = it->second;
+        mu.properties.erase(it);
+      }
+    };
+    take("max_isometric_force", mu.max_isometric_force);
+    take("optimal_fiber_length", mu.optimal_fiber_length);
+    take("tendon_slack_length", mu.tendon_slack_length);
+    take("pennation_angle_at_optimal", mu.pennation_angle_at_optimal);
+    take("pennation_angle", mu.pennation_angle_at_optimal);  // the deprecated muscles' name for it
+    take("max_contraction_velocity", mu.max_contraction_velocity);
+    double flag = mu.ignore_tendon_compliance ? 1.0 : 0.0;
+    take("ignore_tendon_compliance", flag);
+    mu.ignore_tendon_compliance = flag != 0.0;
+    mu.applies_force = AppliesForce(mu.properties);
+    if (model_.FindMuscle(mu.name) >= 0) x_.Fail(e, "duplicate muscle name '" + mu.name + "'");
+    model_.muscles.push_back(std::move(mu));
+  }
+
+  // appliesForce (4.x) or isDisabled (3.x), taken out of the property bag.
+  static bool AppliesForce(std::map<std::string, double>& properties) {
+    bool applies = true;
+    if (auto it = properties.find("appliesForce"); it != properties.end()) applies = it->second != 0.0, properties.erase(it);
+    if (auto it = properties.find("isDisabled"); it != properties.end()) applies = applies && it->second == 0.0, properties.erase(it);
+    return applies;
+  }
+
+  void ReadActuator(const XMLElement* e, ActuatorType type) {
+    Actuator a;
+    a.name = e->Attribute("name") ? e->Attribute("name") : "";
+    a.type = type;
+    a.source_line = e->GetLineNum();
+    a.optimal_force = x_.NumberOf(e, "optimal_force", 1.0);
+    a.min_control = x_.NumberOf(e, "min_control", a.min_control);
+    a.max_control = x_.NumberOf(e, "max_control", a.max_control);
+    a.applies_force = x_.BoolOf(e, "appliesForce", true) && !x_.BoolOf(e, "isDisabled", false);
+    if (!(a.min_control <= a.max_control)) x_.Fail(e, OsimXml::Describe(e) + ": min_control exceeds max_control");
+    if (!std::isfinite(a.optimal_force)) x_.Fail(e, OsimXml::Describe(e) + ": optimal_force must be finite");
+    // An actuator names its body or coordinate by name (3.x and 4.x alike) or by socket path.
+    auto named = [&](const char* tag, const char* socket) -> const XMLElement* {
+      if (const XMLElement* c = e->FirstChildElement(tag)) return c;
+      if (const XMLElement* c = e->FirstChildElement(socket)) return c;
+      x_.Fail(e, OsimXml::Describe(e) + " needs <" + tag + ">");
+    };
+    switch (type) {
+      case ActuatorType::kCoordinate: {
+        const XMLElement* c = named("coordinate", "socket_coordinate");
+        a.coordinate = CoordinateByPath(c, x_.Text(c));
+        break;
+      }
+      case ActuatorType::kPoint: {
+        const XMLElement* b = named("body", "socket_body");
+        a.body = BodyByPath(b, x_.Text(b));
+        a.point = x_.Vec3Of(e, "point", Eigen::Vector3d::Zero());
+        a.point_is_global = x_.BoolOf(e, "point_is_global", false);
+        a.direction = x_.Vec3Of(e, "direction", Eigen::Vector3d::UnitX());
+        a.force_is_global = x_.BoolOf(e, "force_is_global", false);
+        if (!(a.direction.norm() > 0)) x_.Fail(e, OsimXml::Describe(e) + ": <direction> must be a non-zero vector");
+        a.direction.normalize();  // OpenSim applies the unit direction
+        break;
+      }
+      case ActuatorType::kTorque: {
+        const XMLElement* ba = named("bodyA", "socket_bodyA");
+        const XMLElement* bb = named("bodyB", "socket_bodyB");
+        a.body_a = BodyByPath(ba, x_.Text(ba));
+        a.body_b = BodyByPath(bb, x_.Text(bb));
+        a.axis = x_.Vec3Of(e, "axis", Eigen::Vector3d::UnitZ());
+        a.torque_is_global = x_.BoolOf(e, "torque_is_global", true);
+        if (!(a.axis.norm() > 0)) x_.Fail(e, OsimXml::Describe(e) + ": <axis> must be a non-zero vector");
+        a.axis.normalize();
+        break;
+      }
+      case ActuatorType::kPath: a.path = ReadPath(x_.RequireChild(e, "GeometryPath")); break;
+    }
+    for (const auto& other : model_.actuators)
+      if (other.name == a.name) x_.Fail(e, "duplicate actuator name '" + a.name + "'");
+    model_.actuators.push_back(std::move(a));
+  }
+
   void ReadForces(const XMLElement* set) {
     const XMLElement* objects = Objects(set);
     if (!objects) return;
+    static const std::map<std::string, ActuatorType> kActuators = {{"CoordinateActuator", ActuatorType::kCoordinate},
+                                                                   {"PointActuator", ActuatorType::kPoint},
+                                                                   {"TorqueActuator", ActuatorType::kTorque},
+                                                                   {"PathActuator", ActuatorType::kPath}};
+    // Forces kept with their properties: CoordinateLimitForce is applied by ID; the others
+    // are named by the tools that do not apply them.
+    static const char* kPassive[] = {"Ligament", "CoordinateLimitForce", "PathSpring", "PointToPointSpring", "BushingForce"};
+    // Contact forces act only between contact geometry, which these analyses do not use.
+    static const char* kContact[] = {"HuntCrossleyForce", "ElasticFoundationForce", "SmoothSphereHalfSpaceForce"};
     for (const XMLElement* e = objects->FirstChildElement(); e; e = e->NextSiblingElement()) {
       const std::string tag = e->Name();
       const std::string name = e->Attribute("name") ? e->Attribute("name") : "";
-      if (tag == "Millard2012EquilibriumMuscle" || tag == "Thelen2003Muscle") {
-        Muscle mu;
-        mu.name = name;
-        mu.model = tag == "Thelen2003Muscle" ? MuscleModel::kThelen2003 : MuscleModel::kMillard2012Equilibrium;
-        mu.source_line = e->GetLineNum();
-        mu.path = ReadPath(x_.RequireChild(e, "GeometryPath"));
-        ReadProperties(e, mu.properties, nullptr, nullptr, &mu.curves);
-        auto take = [&](const char* key, double& out) {
-          const auto it = mu.properties.find(key);
-          if (it != mu.properties.end()) {
-            out = it->second;
-            mu.properties.erase(it);
-          }
-        };
-        take("max_isometric_force", mu.max_isometric_force);
-        take("optimal_fiber_length", mu.optimal_fiber_length);
-        take("tendon_slack_length", mu.tendon_slack_length);
-        take("pennation_angle_at_optimal", mu.pennation_angle_at_optimal);
-        take("max_contraction_velocity", mu.max_contraction_velocity);
-        double flag = mu.ignore_tendon_compliance ? 1.0 : 0.0;
-        take("ignore_tendon_compliance", flag);
-        mu.ignore_tendon_compliance = flag != 0.0;
-        flag = 1.0;
-        take("appliesForce", flag);
-        mu.applies_force = flag != 0.0;
-        if (model_.FindMuscle(mu.name) >= 0) x_.Fail(e, "duplicate muscle name '" + mu.name + "'");
-        model_.muscles.push_back(std::move(mu));
-      } else if (tag == "Ligament" || tag == "CoordinateLimitForce") {
-        OtherForce f;
-        f.name = name;
-        f.type = tag;
-        f.source_line = e->GetLineNum();
-        if (const XMLElement* gp = e->FirstChildElement("GeometryPath")) f.path = ReadPath(gp);
-        ReadProperties(e, f.properties, &f.text, &f.functions, nullptr);
-        if (tag == "CoordinateLimitForce") CoordinateByPath(e, f.text["coordinate"]);  // must exist
-        model_.other_forces.push_back(std::move(f));
-      } else {
-        x_.Fail(e, "unsupported force <" + tag + ">; supported: Millard2012EquilibriumMuscle, Thelen2003Muscle, Ligament, CoordinateLimitForce");
+      MuscleModel muscle_model;
+      if (MuscleModelOf(tag, muscle_model)) {
+        ReadMuscle(e, muscle_model);
+        continue;
       }
+      if (const auto it = kActuators.find(tag); it != kActuators.end()) {
+        ReadActuator(e, it->second);
+        continue;
+      }
+      if (std::find(std::begin(kContact), std::end(kContact), tag) != std::end(kContact)) {
+        model_.warnings.push_back(x_.file() + ":" + std::to_string(e->GetLineNum()) + ": <" + tag + "> '" + name +
+                                  "' skipped (contact forces are not used by IK, ID or SO)");
+        continue;
+      }
+      if (std::find(std::begin(kPassive), std::end(kPassive), tag) == std::end(kPassive))
+        x_.Fail(e, "unsupported force <" + tag +
+                       ">; supported: Millard2012EquilibriumMuscle, Thelen2003Muscle, RigidTendonMuscle, DeGrooteFregly2016Muscle, "
+                       "Schutte1993Muscle_Deprecated, Delp1990Muscle_Deprecated, CoordinateActuator, PointActuator, "
+                       "TorqueActuator, PathActuator, Ligament, CoordinateLimitForce, PathSpring, PointToPointSpring, "
+                       "BushingForce (contact forces are skipped)");
+      OtherForce f;
+      f.name = name;
+      f.type = tag;
+      f.source_line = e->GetLineNum();
+      if (const XMLElement* gp = e->FirstChildElement("GeometryPath")) f.path = ReadPath(gp);
+      ReadProperties(e, f.properties, &f.text, &f.functions, nullptr);
+      if (tag == "CoordinateLimitForce") CoordinateByPath(e, f.text["coordinate"]);  // must exist
+      model_.other_forces.push_back(std::move(f));
     }
   }
 

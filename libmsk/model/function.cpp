@@ -168,6 +168,8 @@ Function Function::Multiplier(const Function& inner, double scale) {
 
 bool Function::IsIdentity() const { return data_->kind == Kind::kLinear && data_->slope == 1.0 && data_->intercept == 0.0; }
 
+bool Function::IsUnitSlopeLinear() const { return data_->kind == Kind::kLinear && (data_->slope == 1.0 || data_->slope == -1.0); }
+
 double Function::Value(double x) const {
   const Data& f = *data_;
   switch (f.kind) {

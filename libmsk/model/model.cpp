@@ -42,6 +42,9 @@ const char* to_string(JointType type) {
     case JointType::kSlider: return "SliderJoint";
     case JointType::kUniversal: return "UniversalJoint";
     case JointType::kGimbal: return "GimbalJoint";
+    case JointType::kBall: return "BallJoint";
+    case JointType::kFree: return "FreeJoint";
+    case JointType::kPlanar: return "PlanarJoint";
   }
   return "?";
 }
@@ -56,10 +59,24 @@ const char* to_string(WrapShape shape) {
   return "?";
 }
 
+const char* to_string(ActuatorType type) {
+  switch (type) {
+    case ActuatorType::kCoordinate: return "CoordinateActuator";
+    case ActuatorType::kPoint: return "PointActuator";
+    case ActuatorType::kTorque: return "TorqueActuator";
+    case ActuatorType::kPath: return "PathActuator";
+  }
+  return "?";
+}
+
 const char* to_string(MuscleModel model) {
   switch (model) {
     case MuscleModel::kMillard2012Equilibrium: return "Millard2012EquilibriumMuscle";
     case MuscleModel::kThelen2003: return "Thelen2003Muscle";
+    case MuscleModel::kRigidTendon: return "RigidTendonMuscle";
+    case MuscleModel::kDeGrooteFregly2016: return "DeGrooteFregly2016Muscle";
+    case MuscleModel::kSchutte1993: return "Schutte1993Muscle_Deprecated";
+    case MuscleModel::kDelp1990: return "Delp1990Muscle_Deprecated";
   }
   return "?";
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace msk {
 
@@ -44,6 +45,10 @@ MuscleForceCoefficients ForceLengthVelocityForce(const ThelenParameters& p, doub
 
 MuscleForceLaw::MuscleForceLaw(const Muscle& d)
     : name_(d.name), model_(d.model), max_isometric_force_(d.max_isometric_force) {
+  if (model_ != MuscleModel::kThelen2003 && model_ != MuscleModel::kMillard2012Equilibrium)
+    throw std::invalid_argument(std::string(to_string(model_)) + " '" + d.name +
+                                "': its force-length-velocity law is not implemented (Millard2012EquilibriumMuscle and "
+                                "Thelen2003Muscle are); lengths and moment arms work, forces do not");
   if (model_ == MuscleModel::kThelen2003) thelen_ = ThelenParametersFrom(d);
   else millard_ = MillardMuscleFrom(d);
 }

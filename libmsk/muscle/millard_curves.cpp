@@ -1,6 +1,7 @@
 #include "msk/muscle/millard_curves.hpp"
 
 #include <algorithm>
+#include <initializer_list>
 #include <stdexcept>
 
 namespace msk {
@@ -113,8 +114,32 @@ ForceVelocityParameters ForceVelocityFrom(const std::map<std::string, double>& v
   return p;
 }
 
+namespace {
+// How many of `keys` the file set: OpenSim's optional curve properties are set all together
+// or not at all (its ensureCurveUpToDate rejects a mixture).
+int CountSet(const std::map<std::string, double>& v, std::initializer_list<const char*> keys, const char* curve) {
+  int n = 0;
+  for (const char* k : keys) n += v.count(k) ? 1 : 0;
+  if (n != 0 && n != static_cast<int>(keys.size())) {
+    std::string names;
+    for (const char* k : keys) names += std::string(names.empty() ? "" : ", ") + k;
+    throw std::invalid_argument(std::string(curve) + ": the optional properties " + names + " must all be set or all be left empty");
+  }
+  return n;
+}
+}  // namespace
+
 FiberForceLengthParameters FiberForceLengthFrom(const std::map<std::string, double>& v) {
   FiberForceLengthParameters p;
+  // Left empty, OpenSim derives the stiffnesses and curviness from the strains: the slope
+  // 2/(ε₁ − ε₀) at one normalised force, 0.2 at low force, curviness 0.75.
+  if (CountSet(v, {"stiffness_at_low_force", "stiffness_at_one_norm_force", "curviness"}, "FiberForceLengthCurve") == 0) {
+    const double e0 = v.count("strain_at_zero_force") ? v.at("strain_at_zero_force") : p.strain_at_zero_force;
+    const double e1 = v.count("strain_at_one_norm_force") ? v.at("strain_at_one_norm_force") : p.strain_at_one_norm_force;
+    p.stiffness_at_one_norm_force = 2.0 / (e1 - e0);
+    p.stiffness_at_low_force = 0.2;
+    p.curviness = 0.75;
+  }
   Set(v, {{"strain_at_zero_force", &p.strain_at_zero_force}, {"strain_at_one_norm_force", &p.strain_at_one_norm_force},
           {"stiffness_at_low_force", &p.stiffness_at_low_force}, {"stiffness_at_one_norm_force", &p.stiffness_at_one_norm_force},
           {"curviness", &p.curviness}},
@@ -124,6 +149,14 @@ FiberForceLengthParameters FiberForceLengthFrom(const std::map<std::string, doub
 
 TendonForceLengthParameters TendonForceLengthFrom(const std::map<std::string, double>& v) {
   TendonForceLengthParameters p;
+  // Left empty, OpenSim derives them from the strain: slope 1.375/ε₀ at one normalised force,
+  // the toe ending at 2/3 of it, curviness 0.5.
+  if (CountSet(v, {"stiffness_at_one_norm_force", "norm_force_at_toe_end", "curviness"}, "TendonForceLengthCurve") == 0) {
+    const double e0 = v.count("strain_at_one_norm_force") ? v.at("strain_at_one_norm_force") : p.strain_at_one_norm_force;
+    p.stiffness_at_one_norm_force = 1.375 / e0;
+    p.norm_force_at_toe_end = 2.0 / 3.0;
+    p.curviness = 0.5;
+  }
   Set(v, {{"strain_at_one_norm_force", &p.strain_at_one_norm_force}, {"stiffness_at_one_norm_force", &p.stiffness_at_one_norm_force},
           {"norm_force_at_toe_end", &p.norm_force_at_toe_end}, {"curviness", &p.curviness}},
       "TendonForceLengthCurve");

@@ -65,23 +65,25 @@ Eigen::Vector3d OsimXml::Vec3(const tinyxml2::XMLElement* e) const {
 
 double OsimXml::NumberOf(const tinyxml2::XMLElement* parent, const char* tag, double fallback) const {
   const auto* c = parent->FirstChildElement(tag);
-  return c ? Number(c) : fallback;
+  return c && !IsEmpty(c) ? Number(c) : fallback;
 }
 
 bool OsimXml::BoolOf(const tinyxml2::XMLElement* parent, const char* tag, bool fallback) const {
   const auto* c = parent->FirstChildElement(tag);
-  return c ? Bool(c) : fallback;
+  return c && !IsEmpty(c) ? Bool(c) : fallback;
 }
 
 Eigen::Vector3d OsimXml::Vec3Of(const tinyxml2::XMLElement* parent, const char* tag, const Eigen::Vector3d& fallback) const {
   const auto* c = parent->FirstChildElement(tag);
-  return c ? Vec3(c) : fallback;
+  return c && !IsEmpty(c) ? Vec3(c) : fallback;
 }
 
 std::string OsimXml::TextOf(const tinyxml2::XMLElement* parent, const char* tag, const std::string& fallback) const {
   const auto* c = parent->FirstChildElement(tag);
-  return c ? Text(c) : fallback;
+  return c && !IsEmpty(c) ? Text(c) : fallback;
 }
+
+bool OsimXml::IsEmpty(const tinyxml2::XMLElement* e) const { return !e->FirstChildElement() && Text(e).empty(); }
 
 bool OsimXml::IsVisualOnly(const char* tag) {
   static const char* kVisual[] = {"FrameGeometry", "attached_geometry", "Appearance", "SurfaceProperties", "Mesh",

@@ -33,6 +33,10 @@ class OsimXml {
   bool Bool(const tinyxml2::XMLElement* e) const;
   Eigen::Vector3d Vec3(const tinyxml2::XMLElement* e) const;
 
+  /// An element with neither text nor children: OpenSim's way of writing an optional
+  /// property that is not set (e.g. <stiffness_at_one_norm_force></stiffness_at_one_norm_force>).
+  /// The …Of readers below take it as absent and return their fallback.
+  bool IsEmpty(const tinyxml2::XMLElement* e) const;
   double NumberOf(const tinyxml2::XMLElement* parent, const char* tag, double fallback) const;
   bool BoolOf(const tinyxml2::XMLElement* parent, const char* tag, bool fallback) const;
   Eigen::Vector3d Vec3Of(const tinyxml2::XMLElement* parent, const char* tag, const Eigen::Vector3d& fallback) const;

@@ -45,6 +45,9 @@ class Function {
   double SecondDerivative(double x) const;
   /// True for y = x exactly (LinearFunction 1 0): such an axis moves its coordinate 1:1.
   bool IsIdentity() const;
+  /// True for a LinearFunction of slope exactly +1 or −1 (any intercept): what makes a
+  /// CustomJoint axis a pure rotation or translation by its coordinate in OpenSim.
+  bool IsUnitSlopeLinear() const;
   const std::vector<double>& knots_x() const { return data_->x; }
   const std::vector<double>& knots_y() const { return data_->y; }
 

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "msk/core/frames.hpp"
+#include "msk/model/actuator.hpp"
 #include "msk/model/function.hpp"
 #include "msk/model/muscle_description.hpp"
 
@@ -49,7 +50,7 @@ struct TransformAxis {
   Function function = Function::Constant(0.0);
 };
 
-enum class JointType { kCustom, kWeld, kPin, kSlider, kUniversal, kGimbal };
+enum class JointType { kCustom, kWeld, kPin, kSlider, kUniversal, kGimbal, kBall, kFree, kPlanar };
 const char* to_string(JointType type);
 
 /// A joint as OpenSim's CustomJoint: X_FM = rotations about axes 0,1,2 applied in order (each
@@ -84,8 +85,8 @@ struct Marker {
   bool fixed = false;
 };
 
-/// Forces in the model that are not muscles (ligaments, coordinate limit forces): kept with
-/// their numeric properties for the dynamics stages.
+/// Forces in the model that are neither muscles nor actuators (ligaments, coordinate limit
+/// forces, springs, bushings): kept with their numeric properties for the dynamics stages.
 struct OtherForce {
   std::string name;
   std::string type;
@@ -108,6 +109,7 @@ struct Model {
   std::vector<WrapObject> wrap_objects;
   std::vector<Muscle> muscles;
   std::vector<OtherForce> other_forces;
+  std::vector<Actuator> actuators;    ///< non-muscle actuators (CoordinateActuator, PointActuator, …)
   std::vector<std::string> warnings;  ///< ignored elements noted while reading
   PathConvention path_convention = PathConvention::kOpenSim;  ///< how wrapped path lengths are computed
 

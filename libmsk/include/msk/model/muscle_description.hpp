@@ -76,7 +76,17 @@ struct PathDescription {
   std::vector<PathWrap> wraps;
 };
 
-enum class MuscleModel { kMillard2012Equilibrium, kThelen2003 };
+/// The muscle classes an OpenSim model may use. Paths (lengths, moment arms) work for all;
+/// force–length–velocity laws exist for Millard2012EquilibriumMuscle and Thelen2003Muscle, and
+/// the others are refused by name where a force law is needed (muscle/force_law.hpp).
+enum class MuscleModel {
+  kMillard2012Equilibrium,
+  kThelen2003,
+  kRigidTendon,
+  kDeGrooteFregly2016,
+  kSchutte1993,  ///< Schutte1993Muscle_Deprecated
+  kDelp1990,     ///< Delp1990Muscle_Deprecated
+};
 const char* to_string(MuscleModel model);
 
 struct Muscle {
@@ -94,6 +104,8 @@ struct Muscle {
   std::map<std::string, double> properties;
   /// Curve elements (ActiveForceLengthCurve, …): their scalar properties by tag.
   std::map<std::string, std::map<std::string, double>> curves;
+  /// Function-valued properties (the deprecated muscles' and RigidTendonMuscle's curves) by tag.
+  std::map<std::string, Function> functions;
   PathDescription path;
   int source_line = 0;
 
