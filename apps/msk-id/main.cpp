@@ -10,6 +10,7 @@
 #include "cli/progress.hpp"
 #include "cli/tool.hpp"
 #include "msk/core/error.hpp"
+#include "msk/core/frame_range.hpp"
 #include "msk/id/coordinate_smoothing.hpp"
 #include "msk/id/inverse_dynamics.hpp"
 #include "msk/io/coordinate_table.hpp"
@@ -58,18 +59,17 @@ int main(int argc, char** argv) {
       tool.Warn(std::to_string(ligaments) + " Ligament force(s) in the model are not applied (their wrapped paths are not computed yet); "
                 "they matter only where a ligament is stretched beyond its resting length");
     const cli::MotionInputs in = cli::ReadMotionInputs(model, coords_path, lowpass, loads_path);
-    const msk::Table& motion = in.motion;
     const msk::SmoothedCoordinates& sm = in.smoothed;
     const msk::ExternalLoadSet& loads = in.loads;
-    int first = 0, last = motion.num_frames() - 1;
+    msk::FrameRange range{0, static_cast<int>(sm.t.size()) - 1};
     if (!time_range.empty()) {
-      const double eps = 1e-9;
-      if (time_range[0] > motion.time[last] + eps || time_range[1] < motion.time[0] - eps)
-        throw msk::ParseError(coords_path, "time range is outside the coordinates' [" + std::to_string(motion.time[0]) + ", " +
-                                               std::to_string(motion.time[last]) + "] s");
-      while (first <= last && motion.time[first] < time_range[0] - eps) ++first;
-      while (last >= first && motion.time[last] > time_range[1] + eps) --last;
+      try {
+        range = msk::SelectFrames(sm.t, time_range[0], time_range[1]);
+      } catch (const std::invalid_argument& e) {
+        throw msk::ParseError(coords_path, e.what());
+      }
     }
+    const int first = range.first, last = range.last;
     const int frames = last - first + 1;
     msk::InverseDynamicsOptions options;
     options.coordinate_limit_forces = with_limits;
@@ -77,7 +77,7 @@ int main(int argc, char** argv) {
     msk::Table out;
     out.name = "Inverse Dynamics";
     for (int c = 0; c < model.num_coordinates(); ++c) out.labels.push_back(msk::GeneralizedForceLabel(model, c));
-    out.time = motion.time.segment(first, frames);
+    out.time = sm.t.segment(first, frames);
     out.values.resize(frames, model.num_coordinates());
     std::vector<msk::AppliedLoad> applied;
     Eigen::VectorXd tau(model.num_coordinates());
@@ -87,7 +87,7 @@ int main(int argc, char** argv) {
       const int k = first + f;
       const Eigen::VectorXd q = sm.q.row(k).transpose(), u = sm.u.row(k).transpose(), a = sm.udot.row(k).transpose();
       id.UpdateKinematics(q);
-      if (!loads.empty()) loads.At(motion.time[k], id.kinematics(), applied);
+      if (!loads.empty()) loads.At(sm.t[k], id.kinematics(), applied);
       id.Calc(q, u, a, applied, tau);
       out.values.row(f) = tau.transpose();
       progress.Update(f + 1);

@@ -12,6 +12,7 @@
 #include "cli/progress.hpp"
 #include "cli/tool.hpp"
 #include "msk/core/error.hpp"
+#include "msk/core/frame_range.hpp"
 #include "msk/id/coordinate_smoothing.hpp"
 #include "msk/id/inverse_dynamics.hpp"
 #include "msk/io/atomic_file.hpp"
@@ -143,7 +144,6 @@ int main(int argc, char** argv) {
     // OpenSim's StaticOptimization (inside its AnalyzeTool) differentiates a spline of the speeds.
     const cli::MotionInputs in = cli::ReadMotionInputs(
         model, coords_path, lowpass, loads_path, objective == "opensim" ? msk::AccelerationSource::kSpeedSpline : msk::AccelerationSource::kCoordinateSpline);
-    const msk::Table& motion = in.motion;
     const msk::SmoothedCoordinates& sm = in.smoothed;
     const msk::ExternalLoadSet& loads = in.loads;
     msk::StaticOptimizationOptions options;
@@ -155,13 +155,15 @@ int main(int argc, char** argv) {
     msk::StaticOptimizer so(model, options);
     const FixedActivations fixed = fixed_path.empty() ? FixedActivations() : FixedActivations(fixed_path, so.actuator_names());
 
-    int first = 0, last = motion.num_frames() - 1;
+    msk::FrameRange range{0, static_cast<int>(sm.t.size()) - 1};
     if (!time_range.empty()) {
-      const double eps = 1e-9;
-      while (first <= last && motion.time[first] < time_range[0] - eps) ++first;
-      while (last >= first && motion.time[last] > time_range[1] + eps) --last;
-      if (first > last) throw msk::ParseError(coords_path, "no frame inside --time-range");
+      try {
+        range = msk::SelectFrames(sm.t, time_range[0], time_range[1]);
+      } catch (const std::invalid_argument& e) {
+        throw msk::ParseError(coords_path, e.what());
+      }
     }
+    const int first = range.first, last = range.last;
     std::vector<int> frames;
     for (int k = first; k <= last; k += every) frames.push_back(k);
     const int nf = static_cast<int>(frames.size()), na = so.num_actuators();
@@ -189,7 +191,7 @@ int main(int argc, char** argv) {
     cli::Progress progress(tool.show_progress(), "msk-so", nf);
     for (int f = 0; f < nf; ++f) {
       const int k = frames[static_cast<size_t>(f)];
-      const double t = motion.time[k];
+      const double t = sm.t[k];
       const Eigen::VectorXd q = sm.q.row(k).transpose(), u = sm.u.row(k).transpose(), a = sm.udot.row(k).transpose();
       const auto t0 = std::chrono::steady_clock::now();
       id.UpdateKinematics(q);

@@ -1,7 +1,9 @@
 #include "msk/id/coordinate_smoothing.hpp"
 
 #include <Eigen/SparseLU>
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -129,34 +131,97 @@ Eigen::VectorXd OddPad(const Eigen::Ref<const Eigen::VectorXd>& x, int pad) {
   return s;
 }
 
+namespace {
+
+// The natural quintic spline through (t, y) evaluated at x (each column): the quintic Hermite
+// piece of the interval holding x, from the knot values, slopes and curvatures (the
+// coefficients of QuinticSplineDerivatives' comment). x outside [t_0, t_n] takes the end piece.
+Eigen::MatrixXd QuinticSplineValues(const Eigen::VectorXd& t, const Eigen::MatrixXd& y, const std::vector<double>& x) {
+  Eigen::MatrixXd v, a;
+  QuinticSplineDerivatives(t, y, v, a);
+  const Eigen::Index n = t.size();
+  Eigen::MatrixXd out(static_cast<Eigen::Index>(x.size()), y.cols());
+  Eigen::Index k = 0;
+  for (size_t i = 0; i < x.size(); ++i) {
+    while (k + 2 < n && x[i] >= t[k + 1]) ++k;
+    const double h = t[k + 1] - t[k], s = (x[i] - t[k]) / h;
+    for (Eigen::Index c = 0; c < y.cols(); ++c) {
+      const double d = y(k + 1, c) - y(k, c), v0 = h * v(k, c), v1 = h * v(k + 1, c), a0 = h * h * a(k, c), a1 = h * h * a(k + 1, c);
+      const double c3 = 10 * d - 6 * v0 - 4 * v1 - 1.5 * a0 + 0.5 * a1;
+      const double c4 = -15 * d + 8 * v0 + 7 * v1 + 1.5 * a0 - a1;
+      const double c5 = 6 * d - 3 * v0 - 3 * v1 - 0.5 * a0 + 0.5 * a1;
+      out(static_cast<Eigen::Index>(i), c) = y(k, c) + s * (v0 + s * (0.5 * a0 + s * (c3 + s * (c4 + s * c5))));
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
 SmoothedCoordinates SmoothCoordinates(const Eigen::Ref<const Eigen::VectorXd>& t, const Eigen::Ref<const Eigen::MatrixXd>& q, double cutoff,
                                       AccelerationSource source) {
   const Eigen::Index n = t.size();
   SmoothedCoordinates out;
   Eigen::MatrixXd unused;
   if (cutoff <= 0) {
+    out.t = t;
     out.q = q;
     QuinticSplineDerivatives(t, q, out.u, out.udot);
     if (source == AccelerationSource::kSpeedSpline) QuinticSplineDerivatives(t, out.u, out.udot, unused);
     return out;
   }
-  const double dt = (t[n - 1] - t[0]) / static_cast<double>(n - 1);
-  for (Eigen::Index k = 1; k < n; ++k)
-    if (std::abs(t[k] - t[k - 1] - dt) > 1e-6 * dt) throw std::invalid_argument("low-pass filtering needs uniformly sampled coordinates");
+  if (n < 4) throw std::invalid_argument("low-pass: needs at least 4 samples");
+  // OpenSim's Storage::pad(size/2) and lowpassIIR: both ends padded by odd reflection (times
+  // too), then the IIR at the padded series' smallest step.
   const int pad = static_cast<int>(n / 2);
-  Eigen::VectorXd tp(n + 2 * pad);
-  for (Eigen::Index k = 0; k < tp.size(); ++k) tp[k] = t[0] + static_cast<double>(k - pad) * dt;
+  const double dt_mean = (t[n - 1] - t[0]) / static_cast<double>(n - 1);
+  bool uniform = true;
+  for (Eigen::Index k = 1; k < n; ++k) uniform = uniform && std::abs(t[k] - t[k - 1] - dt_mean) <= 1e-6 * dt_mean;
+  Eigen::VectorXd tp;
+  Eigen::MatrixXd padded(n + 2 * pad, q.cols());
+  for (Eigen::Index c = 0; c < q.cols(); ++c) padded.col(c) = OddPad(q.col(c), pad);
+  double dt = dt_mean;
+  if (uniform) {
+    // Uniform to rounding: the exact grid (OpenSim's own step test would resample it at the
+    // smallest rounded step, a change below the file's precision).
+    tp.resize(n + 2 * pad);
+    for (Eigen::Index k = 0; k < tp.size(); ++k) tp[k] = t[0] + static_cast<double>(k - pad) * dt;
+  } else {
+    // Times not uniform (e.g. 60 Hz printed with 3 decimals: steps of 0.016 and 0.017 s).
+    // OpenSim resamples the padded series at its smallest step with the interpolating quintic
+    // spline (GCVSplineSet of degree 5, no smoothing), at x = x_min, x_min + dt, … accumulated
+    // while x <= x_max (GCVSplineSet::constructStorage), and filters that.
+    const Eigen::VectorXd tpad = OddPad(t, pad);
+    dt = std::numeric_limits<double>::infinity();
+    for (Eigen::Index k = 1; k < tpad.size(); ++k) dt = std::min(dt, tpad[k] - tpad[k - 1]);
+    if (!(dt > 0)) throw std::invalid_argument("low-pass filtering needs increasing times");
+    std::vector<double> x;
+    for (double xi = tpad[0]; xi <= tpad[tpad.size() - 1]; xi += dt) x.push_back(xi);
+    padded = QuinticSplineValues(tpad, padded, x);
+    tp = Eigen::Map<const Eigen::VectorXd>(x.data(), static_cast<Eigen::Index>(x.size()));
+  }
   Eigen::MatrixXd filtered(tp.size(), q.cols());
-  for (Eigen::Index c = 0; c < q.cols(); ++c) filtered.col(c) = OpenSimLowpassIir(OddPad(q.col(c), pad), dt, cutoff);
+  for (Eigen::Index c = 0; c < q.cols(); ++c) filtered.col(c) = OpenSimLowpassIir(padded.col(c), dt, cutoff);
   Eigen::MatrixXd du, ddu;
   QuinticSplineDerivatives(tp, filtered, du, ddu);
   if (source == AccelerationSource::kSpeedSpline) {
     const Eigen::MatrixXd speeds = du;
     QuinticSplineDerivatives(tp, speeds, ddu, unused);
   }
-  out.q = filtered.middleRows(pad, n);
-  out.u = du.middleRows(pad, n);
-  out.udot = ddu.middleRows(pad, n);
+  // The frames of the input's span as OpenSim's tools pick them (Storage::findFrameRange): from
+  // the last sample at or before the first time to the last at or before the last time.
+  Eigen::Index first = pad, count = n;
+  if (!uniform) {
+    first = 0;
+    while (first + 1 < tp.size() && tp[first + 1] <= t[0]) ++first;
+    Eigen::Index last = first;
+    while (last + 1 < tp.size() && tp[last + 1] <= t[n - 1]) ++last;
+    count = last - first + 1;
+  }
+  out.t = tp.segment(first, count);
+  out.q = filtered.middleRows(first, count);
+  out.u = du.middleRows(first, count);
+  out.udot = ddu.middleRows(first, count);
   return out;
 }
 
@@ -171,11 +236,13 @@ SmoothedCoordinates SmoothCoupledCoordinates(const Model& model, const Eigen::Re
   Eigen::MatrixXd qi(n, ni), ui(n, ni), ai(n, ni);
   for (Eigen::Index k = 0; k < ni; ++k) {
     const SmoothedCoordinates one = SmoothCoordinates(t, q.col(ind[static_cast<size_t>(k)]), cutoffs[static_cast<size_t>(k)], source);
+    if (one.t.size() != n) throw std::invalid_argument("coupled smoothing: the times must be uniformly sampled (this input would be resampled)");
     qi.col(k) = one.q.col(0);
     ui.col(k) = one.u.col(0);
     ai.col(k) = one.udot.col(0);
   }
   SmoothedCoordinates out;
+  out.t = t;
   out.q.resize(n, nq);
   out.u.resize(n, nq);
   out.udot.resize(n, nq);

@@ -96,3 +96,30 @@ TEST_CASE("coupled smoothing: dependent coordinates follow their couplers in q, 
   cutoffs.pop_back();
   CHECK_THROWS_WITH(msk::SmoothCoupledCoordinates(m, t, q, cutoffs), Catch::Contains("cutoffs"));
 }
+
+TEST_CASE("coordinate smoothing: times printed to the millisecond are resampled at the smallest step, as OpenSim's ID tool does") {
+  // 60 Hz for 2.5 s printed with 3 decimals (steps of 0.016 and 0.017 s), as gait TRC files are.
+  const int n = 151;
+  Eigen::VectorXd t(n);
+  Eigen::MatrixXd q(n, 1);
+  for (int k = 0; k < n; ++k) {
+    t[k] = std::round(1000.0 * k / 60.0) / 1000.0;
+    q(k, 0) = std::sin(2 * M_PI * 0.8 * t[k]);  // well below the 6 Hz cutoff
+  }
+  const msk::SmoothedCoordinates s = msk::SmoothCoordinates(t, q, 6.0);
+  // Padded by 75 samples at each end: from −1.25 s in steps of 0.016 s; the frames kept run
+  // from the last at or before 0 (−0.002 s) to the last at or before 2.5 s (2.494 s): 157.
+  REQUIRE(s.t.size() == 157);
+  CHECK(s.t[0] == Approx(-0.002).margin(1e-12));
+  CHECK(s.t[156] == Approx(2.494).margin(1e-12));
+  CHECK((s.t.tail(156) - s.t.head(156)).cwiseAbs().maxCoeff() == Approx(0.016).margin(1e-12));
+  // The 0.8 Hz sine passes the filter nearly unchanged (IIR, two passes: gain > 0.999 there).
+  double worst = 0;
+  for (int k = 0; k < 157; ++k) worst = test::Worst(worst, std::abs(s.q(k, 0) - std::sin(2 * M_PI * 0.8 * s.t[k])));
+  INFO("worst " << worst);
+  CHECK(worst < 2e-3);
+  // Uniform times keep their own frames.
+  Eigen::VectorXd tu(n);
+  for (int k = 0; k < n; ++k) tu[k] = k / 60.0;
+  CHECK(msk::SmoothCoordinates(tu, q, 6.0).t.size() == n);
+}

@@ -127,3 +127,82 @@ TEST_CASE("osim: malformed models name the element and line") {
   CHECK_THAT(elem.what(), Catch::Contains("unsupported model element <SomethingNew>"));
   CHECK(elem.line() == 20);
 }
+
+TEST_CASE("osim: coordinate motion types follow OpenSim 4's CustomJoint rule") {
+  // A unit-slope LinearFunction on a rotation axis makes it Rotational even when translations
+  // are splines of it (the gait models' knee); slope −1 counts too; splines alone make it Coupled.
+  const std::string spline = "<SimmSpline name=\"function\"><x>-1 0 1</x><y>-0.1 0 0.2</y></SimmSpline>";
+  auto with_translation = [&](const std::string& rotation_function, const std::string& translation_function) {
+    std::string text = MiniModel("/ground", rotation_function);
+    const std::string t1 = "<TransformAxis name=\"translation1\"><coordinates></coordinates><axis>1 0 0</axis><Constant name=\"function\"><value>0</value></Constant></TransformAxis>";
+    text.replace(text.find(t1), t1.size(), "<TransformAxis name=\"translation1\"><coordinates>q</coordinates><axis>1 0 0</axis>" + translation_function + "</TransformAxis>");
+    return msk::ParseOsim("mini.osim", text).coordinates[0].motion_type;
+  };
+  CHECK(with_translation(kLinear, spline) == msk::MotionType::kRotational);
+  CHECK(with_translation("<LinearFunction name=\"function\"><coefficients>-1 0.3</coefficients></LinearFunction>", spline) == msk::MotionType::kRotational);
+  CHECK(with_translation(spline, kLinear) == msk::MotionType::kTranslational);
+  CHECK(with_translation(spline, spline) == msk::MotionType::kCoupled);
+  CHECK(with_translation("<LinearFunction name=\"function\"><coefficients>2 0</coefficients></LinearFunction>", spline) == msk::MotionType::kCoupled);
+  // The shared models, as OpenSim 4.6 reports them (Coordinate::getMotionType).
+  const msk::Model gait = msk::ReadOsim(test::ReferencePath("reference/opensim-models/gait10dof18musc/subject01.osim"));
+  CHECK(gait.coordinates[gait.GetCoordinate("knee_angle_r")].motion_type == msk::MotionType::kRotational);
+  CHECK(gait.coordinates[gait.GetCoordinate("pelvis_tx")].motion_type == msk::MotionType::kTranslational);
+  const msk::Model raj = msk::ReadOsim(test::ReferencePath("reference/opensim-models/rajagopal2016/Rajagopal2016.osim"));
+  CHECK(raj.coordinates[raj.GetCoordinate("knee_angle_r_beta")].motion_type == msk::MotionType::kCoupled);
+  CHECK(raj.coordinates[raj.GetCoordinate("knee_angle_r")].motion_type == msk::MotionType::kRotational);
+  CHECK(raj.coordinates[raj.GetCoordinate("pelvis_tz")].motion_type == msk::MotionType::kTranslational);
+  const msk::Model mobl = msk::ReadOsim(test::ProjectPath("models/mobl_arms/MOBL_ARMS_41.osim"));
+  CHECK(mobl.coordinates[mobl.GetCoordinate("deviation")].motion_type == msk::MotionType::kCoupled);
+  CHECK(mobl.coordinates[mobl.GetCoordinate("elbow_flexion")].motion_type == msk::MotionType::kRotational);
+}
+
+TEST_CASE("osim: actuators, default-valued curves, empty optional properties and the other joint types read") {
+  const msk::Model raj = msk::ReadOsim(test::ReferencePath("reference/opensim-models/rajagopal2016/Rajagopal2016.osim"));
+  CHECK(raj.muscles.size() == 80);
+  CHECK(raj.actuators.size() == 17);
+  const msk::Model gait = msk::ReadOsim(test::ReferencePath("reference/opensim-models/gait10dof18musc/osim46/subject01_with_reserves.osim"));
+  REQUIRE(gait.actuators.size() == 10);
+  int point = 0, torque = 0, coordinate = 0;
+  for (const auto& a : gait.actuators) {
+    point += a.type == msk::ActuatorType::kPoint;
+    torque += a.type == msk::ActuatorType::kTorque;
+    coordinate += a.type == msk::ActuatorType::kCoordinate;
+  }
+  CHECK((point == 2 && torque == 1 && coordinate == 7));
+  // An actuator's fields: FY of the reserve set (point in pelvis, direction in ground, 2 N).
+  for (const auto& a : gait.actuators)
+    if (a.name == "FY") {
+      CHECK(a.body == gait.GetBody("pelvis"));
+      CHECK(a.point.isApprox(Eigen::Vector3d(-0.034, 0, 0)));
+      CHECK(a.direction.isApprox(Eigen::Vector3d::UnitY()));
+      CHECK((a.force_is_global && !a.point_is_global));
+      CHECK(a.optimal_force == 2);
+      CHECK(std::isinf(a.max_control));
+    }
+  // Joints that are special cases of CustomJoint: Free (6), Planar (rz, tx, ty), Ball (3).
+  for (const auto& [tag, n] : {std::pair<std::string, int>{"FreeJoint", 6}, {"PlanarJoint", 3}, {"BallJoint", 3}}) {
+    std::string coords;
+    for (int k = 0; k < n; ++k) coords += "<Coordinate name=\"c" + std::to_string(k) + "\"/>";
+    const std::string text = "<?xml version=\"1.0\"?>\n<OpenSimDocument Version=\"40000\"><Model name=\"m\">"
+                             "<BodySet><objects><Body name=\"b\"><mass>1</mass><inertia>1 1 1 0 0 0</inertia></Body></objects></BodySet>"
+                             "<JointSet><objects><" + tag + " name=\"j\"><socket_parent_frame>/ground</socket_parent_frame>"
+                             "<socket_child_frame>/bodyset/b</socket_child_frame><coordinates>" + coords +
+                             "</coordinates></" + tag + "></objects></JointSet></Model></OpenSimDocument>\n";
+    INFO(tag);
+    const msk::Model m = msk::ParseOsim("j.osim", text);
+    REQUIRE(m.num_coordinates() == n);
+    if (tag == "PlanarJoint") {
+      CHECK(m.coordinates[0].motion_type == msk::MotionType::kRotational);
+      CHECK(m.coordinates[1].motion_type == msk::MotionType::kTranslational);
+      CHECK(m.joints[0].axes[0].axis.isApprox(Eigen::Vector3d::UnitZ()));
+      CHECK(m.joints[0].axes[4].coordinate == 2);
+    }
+    if (tag == "FreeJoint") CHECK(m.coordinates[5].motion_type == msk::MotionType::kTranslational);
+  }
+  // A force the analyses cannot use is an error naming it; a contact force is skipped, noted.
+  const auto bad = OsimErrorOf(MiniModel("/ground", kLinear, "<ForceSet><objects><ExpressionBasedCoordinateForce name=\"e\"/></objects></ForceSet>\n"));
+  CHECK_THAT(bad.what(), Catch::Contains("unsupported force <ExpressionBasedCoordinateForce>"));
+  const msk::Model contact = msk::ParseOsim("c.osim", MiniModel("/ground", kLinear, "<ForceSet><objects><HuntCrossleyForce name=\"foot\"/></objects></ForceSet>\n"));
+  REQUIRE(contact.warnings.size() == 1);
+  CHECK_THAT(contact.warnings[0], Catch::Contains("HuntCrossleyForce> 'foot' skipped"));
+}

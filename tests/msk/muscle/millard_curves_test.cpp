@@ -114,3 +114,22 @@ TEST_CASE("millard curves: C2 across segment joins, monotone where they should b
   const msk::SmoothCurve f = msk::ForceVelocityCurve(fv), finv = msk::ForceVelocityInverseCurve(fv);
   for (double v = -1; v <= 1; v += 0.05) CHECK(finv.Value(f.Value(v)) == Approx(v).margin(1e-12));
 }
+
+TEST_CASE("millard curves: optional properties left empty are derived from the strains as OpenSim does") {
+  // FiberForceLengthCurve: k_iso = 2/(ε₁ − ε₀), k_low = 0.2, curviness 0.75.
+  const msk::FiberForceLengthParameters f = msk::FiberForceLengthFrom({{"strain_at_zero_force", 0.1}, {"strain_at_one_norm_force", 0.5}});
+  CHECK(f.stiffness_at_one_norm_force == Approx(2.0 / 0.4).epsilon(1e-15));
+  CHECK(f.stiffness_at_low_force == 0.2);
+  CHECK(f.curviness == 0.75);
+  // The derived curve passes through one normalised force at 1 + ε₁.
+  CHECK(msk::FiberForceLengthCurve(f).Value(1.5) == Approx(1.0).margin(1e-12));
+  // TendonForceLengthCurve: k_iso = 1.375/ε₀, toe end 2/3, curviness 0.5.
+  const msk::TendonForceLengthParameters t = msk::TendonForceLengthFrom({{"strain_at_one_norm_force", 0.033}});
+  CHECK(t.stiffness_at_one_norm_force == Approx(1.375 / 0.033).epsilon(1e-15));
+  CHECK(t.norm_force_at_toe_end == Approx(2.0 / 3.0));
+  CHECK(t.curviness == 0.5);
+  CHECK(msk::TendonForceLengthCurve(t).Value(1.033) == Approx(1.0).margin(1e-12));
+  // Some set and some not is an error in OpenSim too.
+  CHECK_THROWS_WITH(msk::TendonForceLengthFrom({{"curviness", 0.4}}), Catch::Contains("must all be set or all be left empty"));
+  CHECK_THROWS_WITH(msk::FiberForceLengthFrom({{"stiffness_at_low_force", 0.3}}), Catch::Contains("must all be set or all be left empty"));
+}

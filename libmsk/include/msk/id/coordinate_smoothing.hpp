@@ -36,7 +36,8 @@ Eigen::VectorXd OpenSimLowpassIir(const Eigen::Ref<const Eigen::VectorXd>& x, do
 Eigen::VectorXd OddPad(const Eigen::Ref<const Eigen::VectorXd>& x, int pad);
 
 struct SmoothedCoordinates {
-  Eigen::MatrixXd q, u, udot;  ///< samples x channels, at the input times
+  Eigen::VectorXd t;           ///< the frame times: the input's, or the resampled ones (below)
+  Eigen::MatrixXd q, u, udot;  ///< samples x channels, at the times t
 };
 
 /// Where accelerations come from. OpenSim's InverseDynamicsTool takes the second derivative of
@@ -44,8 +45,11 @@ struct SmoothedCoordinates {
 /// the speeds the first one gives and differentiates that — the two differ most near the ends.
 enum class AccelerationSource { kCoordinateSpline, kSpeedSpline };
 
-/// The whole preparation: cutoff_hz <= 0 means no filtering. Times must be uniformly
-/// sampled when filtering.
+/// The whole preparation: cutoff_hz <= 0 means no filtering. Filtering needs a uniform step;
+/// times that are not uniform (beyond 1e-6 of the step, e.g. 60 Hz printed to the millisecond)
+/// are resampled first as OpenSim's ID and Analyze tools do: at the padded series' smallest
+/// step, by the interpolating quintic spline. The result then has its own frames, those of the
+/// resampled grid covering the input's span (t), as OpenSim's output does.
 SmoothedCoordinates SmoothCoordinates(const Eigen::Ref<const Eigen::VectorXd>& t, const Eigen::Ref<const Eigen::MatrixXd>& q,
                                       double cutoff_hz, AccelerationSource source = AccelerationSource::kCoordinateSpline);
 

@@ -1,0 +1,123 @@
+// OpenSim's own example models and trials (tests/reference/opensim-models/, the opensim-models
+// collection with OpenSim 4.6's results): the gait10dof18musc walk through the command-line
+// tools with OpenSim's own setup files, and Rajagopal 2016's kinematics and muscle paths.
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <map>
+
+#include "msk/io/csv_file.hpp"
+#include "msk/io/osim_file.hpp"
+#include "msk/io/storage_file.hpp"
+#include "msk/io/trc_file.hpp"
+#include "support/paths.hpp"
+#include "support/run_tool.hpp"
+#include "support/worst.hpp"
+
+namespace {
+
+const std::string kGait = "reference/opensim-models/gait10dof18musc";
+const std::string kRaj = "reference/opensim-models/rajagopal2016";
+
+}  // namespace
+
+TEST_CASE("opensim-models: gait10dof18musc IK with OpenSim's setup agrees with OpenSim 4.6 within 0.1 deg, in degrees") {
+  const std::string dir = test::ScratchDir("osm_gait_ik");
+  const std::string g = test::ReferencePath(kGait);
+  // The setup names its model and markers relative to itself (../subject01.osim).
+  const auto r = test::RunTool("msk-ik", "--setup " + g + "/IK/walk_Setup_IK.xml -o " + dir + "/ik.mot");
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  const msk::Table ours = msk::ReadStorage(dir + "/ik.mot"), ref = msk::ReadStorage(g + "/osim46/subject01_walk_IK.mot");
+  CHECK(ours.in_degrees);
+  REQUIRE(ours.num_frames() == ref.num_frames());
+  CHECK((ours.time - ref.time).cwiseAbs().maxCoeff() < 1e-9);
+  const msk::Model model = msk::ReadOsim(g + "/subject01.osim");
+  for (const auto& q : model.coordinates) {
+    const double d = (ours.values.col(ours.GetColumn(q.name)) - ref.values.col(ref.GetColumn(q.name))).cwiseAbs().maxCoeff();
+    INFO(q.name << ": worst " << d << (q.motion_type == msk::MotionType::kRotational ? " deg" : " m"));
+    // Rotational in degrees (the knee too: a rotation whose translations are splines of it).
+    if (q.motion_type == msk::MotionType::kRotational) CHECK(test::Worst(0, d) <= 0.1);
+    else CHECK(test::Worst(0, d) <= 1e-4);  // pelvis translations, m
+  }
+}
+
+TEST_CASE("opensim-models: gait10dof18musc ID with OpenSim's setup on OpenSim's IK gives OpenSim's 157 resampled frames") {
+  const std::string dir = test::ScratchDir("osm_gait_id");
+  const std::string g = test::ReferencePath(kGait);
+  // The IK file prints 60 Hz times to the millisecond (steps of 0.016 and 0.017 s): OpenSim
+  // resamples at 0.016 s before its 6 Hz filter, and so must we.
+  const auto r = test::RunTool("msk-id", "--setup " + g + "/ID/walk_Setup_ID.xml --coordinates " + g + "/osim46/subject01_walk_IK.mot -o " + dir +
+                                             "/id.sto");
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  const msk::Table ours = msk::ReadStorage(dir + "/id.sto"), ref = msk::ReadStorage(g + "/osim46/subject01_walk_ID.sto");
+  REQUIRE(ours.num_frames() == ref.num_frames());
+  CHECK((ours.time - ref.time).cwiseAbs().maxCoeff() < 1e-9);
+  REQUIRE(ours.labels.size() == ref.labels.size());
+  for (const std::string& c : ref.labels) {
+    REQUIRE(ours.FindColumn(c) >= 0);  // knee_angle_r_moment: the knee is Rotational
+    const Eigen::VectorXd d = ours.values.col(ours.GetColumn(c)) - ref.values.col(ref.GetColumn(c));
+    const Eigen::VectorXd y = ref.values.col(ref.GetColumn(c));
+    const double rms_pct = 100 * std::sqrt(d.squaredNorm() / static_cast<double>(d.size())) / (y.maxCoeff() - y.minCoeff());
+    INFO(c << ": RMS " << rms_pct << " % of range, worst " << d.cwiseAbs().maxCoeff());
+    CHECK(test::Worst(0, rms_pct) < 1.0);                       // the acceptance
+    CHECK(test::Worst(0, d.cwiseAbs().maxCoeff()) < 1e-6);  // what we reach: OpenSim's printed digits
+  }
+}
+
+TEST_CASE("opensim-models: Rajagopal 2016 markers, muscle lengths and moment arms agree with OpenSim 4.6") {
+  const std::string dir = test::ScratchDir("osm_rajagopal");
+  const std::string m = test::ReferencePath(kRaj + "/Rajagopal2016.osim"), poses = test::ReferencePath(kRaj + "/poses_seed7/poses.mot");
+  auto r = test::RunTool("msk-fk", "--model " + m + " --coordinates " + poses + " --units m -o " + dir + "/markers.trc");
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  const msk::MarkerTable fk = msk::ReadTrc(dir + "/markers.trc");
+  const msk::CsvTable mk = msk::ReadCsv(test::ReferencePath(kRaj + "/poses_seed7/markers.csv"));
+  REQUIRE(fk.num_frames() == mk.values.rows());
+  double worst_marker = 0;
+  for (int i = 0; i < fk.num_markers(); ++i)
+    for (int a = 0; a < 3; ++a) {
+      const int c = mk.GetColumn(fk.marker_names[static_cast<size_t>(i)] + "_" + "xyz"[a]);
+      worst_marker = test::Worst(worst_marker, (fk.positions.col(3 * i + a) - mk.values.col(c)).cwiseAbs().maxCoeff());
+    }
+  INFO("markers: worst " << worst_marker << " m over " << fk.num_markers() << " markers");
+  CHECK(worst_marker < 1e-5);
+
+  r = test::RunTool("msk-ma", "--model " + m + " --coordinates " + poses + " -o " + dir + "/ma");
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  const msk::Table len = msk::ReadStorage(dir + "/ma/Rajagopal2016_MuscleAnalysis_Length.sto");
+  const msk::CsvTable lref = msk::ReadCsv(test::ReferencePath(kRaj + "/poses_seed7/lengths.csv"));
+  double worst_length = 0;
+  for (size_t c = 1; c < lref.labels.size(); ++c)
+    worst_length = test::Worst(worst_length, (len.values.col(len.GetColumn(lref.labels[c])) - lref.values.col(static_cast<int>(c))).cwiseAbs().maxCoeff());
+  INFO("lengths: worst " << worst_length << " m over " << lref.labels.size() - 1 << " muscles");
+  CHECK(worst_length < 5e-4);
+  CHECK(worst_length < 1e-9);  // no ellipsoid or torus here: the same cylinders, to rounding
+
+  // moment_arms.csv: pose, muscle, coordinate, fdma (−dL/dq, central difference h = 1e-6).
+  const std::string text = test::ReadText(test::ReferencePath(kRaj + "/poses_seed7/moment_arms.csv"));
+  std::map<std::string, msk::Table> by_coord;
+  double worst_arm = 0;
+  int rows = 0;
+  size_t at = text.find('\n') + 1;
+  while (at < text.size()) {
+    const size_t end = text.find('\n', at);
+    const std::string line = text.substr(at, end - at);
+    at = end == std::string::npos ? text.size() : end + 1;
+    if (line.empty()) continue;
+    const size_t c1 = line.find(','), c2 = line.find(',', c1 + 1), c3 = line.find(',', c2 + 1);
+    const int pose = std::stoi(line.substr(0, c1));
+    const std::string muscle = line.substr(c1 + 1, c2 - c1 - 1), coord = line.substr(c2 + 1, c3 - c2 - 1);
+    const double fdma = std::stod(line.substr(c3 + 1));
+    auto it = by_coord.find(coord);
+    if (it == by_coord.end()) it = by_coord.emplace(coord, msk::ReadStorage(dir + "/ma/Rajagopal2016_MuscleAnalysis_MomentArm_" + coord + ".sto")).first;
+    worst_arm = test::Worst(worst_arm, std::abs(it->second.values(pose, it->second.GetColumn(muscle)) - fdma));
+    ++rows;
+  }
+  INFO("moment arms: worst " << worst_arm << " m over " << rows << " (pose, muscle, coordinate)");
+  CHECK(rows == 30 * 80 * 29);
+  CHECK(worst_arm < 1e-3);
+  CHECK(worst_arm < 1e-8);
+}
