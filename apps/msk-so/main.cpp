@@ -91,9 +91,9 @@ int main(int argc, char** argv) {
   std::string model_path, coords_path, output, loads_path, fixed_path, objective = "torque", force_model = "flv", setup_path;
   double lowpass = -1, exponent = 2, skip_below = 0.1;
   int every = 1;
-  std::vector<std::string> reserves;
+  std::vector<std::string> reserves, force_sets;
   std::vector<double> time_range;
-  bool strict = false, with_limits = true;
+  bool strict = false, with_limits = true, replace_force_set = false;
   tool.AddModel(model_path, false);
   tool.AddCoordinates(coords_path, false);
   tool.AddOutput(output, "Output folder (<model>_StaticOptimization_{activation,force,status}.sto)", false);
@@ -109,6 +109,9 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--exponent", exponent, "Activation exponent p of the cost sum a^p")->check(CLI::Range(1.0, 10.0))->capture_default_str();
   app.add_option("--reserves", reserves, "Reserve actuators: coordinate=optimal_force,...")->delimiter(',');
+  app.add_option("--force-set", force_sets,
+                 "OpenSim ForceSet file(s) whose actuators join the model's (reserves and residuals, as AnalyzeTool's force_set_files)")
+      ->check(CLI::ExistingFile);
   app.add_option("--every", every, "Solve every K-th frame")->check(CLI::PositiveNumber)->capture_default_str();
   app.add_option("--skip-below", skip_below, "Torque objective: leave coordinates with |tau| below this unconstrained, N m")->capture_default_str();
   app.add_option("--fix-activations", fixed_path, "Activations to hold (.sto: time + muscle columns, e.g. from msk-emg apply-grip)");
@@ -134,10 +137,15 @@ int main(int argc, char** argv) {
       if (app.count("--lowpass") == 0) lowpass = st.lowpass_cutoff;
       if (app.count("--every") == 0) every = st.step_interval;
       if (time_range.empty() && st.has_time_range) time_range = {st.initial_time, st.final_time};
+      if (force_sets.empty()) force_sets = st.force_set_files;
+      replace_force_set = st.replace_force_set;
     }
     if (model_path.empty() || coords_path.empty() || output.empty())
       throw std::invalid_argument("give --model, --coordinates and --output (or a setup file that names them)");
-    const msk::Model model = msk::ReadOsim(model_path);
+    msk::Model model = msk::ReadOsim(model_path);
+    if (replace_force_set && force_sets.empty())
+      throw std::invalid_argument("the setup replaces the model's force set (replace_force_set true) but names no force_set_files");
+    for (size_t k = 0; k < force_sets.size(); ++k) msk::AppendForceSet(model, force_sets[k], replace_force_set && k == 0);
     int ligaments = 0;
     for (const auto& f : model.other_forces) ligaments += f.type == "Ligament";
     if (ligaments > 0) tool.Warn(std::to_string(ligaments) + " Ligament force(s) in the model are not applied (see msk-id)");

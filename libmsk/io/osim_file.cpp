@@ -30,6 +30,23 @@ class OsimReader {
  public:
   OsimReader(const std::string& file) : x_(file) {}
 
+  // Forces of a ForceSet document read against an existing model's bodies and coordinates.
+  void AppendForces(Model& model, const tinyxml2::XMLDocument& doc) {
+    const XMLElement* root = doc.RootElement();
+    if (!root || !Is(root, "OpenSimDocument")) x_.Fail(root, "not an OpenSim document: the root element must be <OpenSimDocument>");
+    const XMLElement* set = x_.RequireChild(root, "ForceSet");
+    model_ = std::move(model);
+    for (size_t b = 0; b < model_.bodies.size(); ++b) body_index_[model_.bodies[b].name] = static_cast<int>(b);
+    for (size_t w = 0; w < model_.wrap_objects.size(); ++w) wrap_index_[model_.wrap_objects[w].name] = static_cast<int>(w);
+    try {
+      ReadForces(set);
+    } catch (...) {
+      model = std::move(model_);
+      throw;
+    }
+    model = std::move(model_);
+  }
+
   Model Read(const tinyxml2::XMLDocument& doc) {
     const XMLElement* root = doc.RootElement();
     if (!root || !Is(root, "OpenSimDocument")) x_.Fail(root, "not an OpenSim model: the root element must be <OpenSimDocument>");
@@ -713,6 +730,26 @@ Model ReadOsim(const std::string& path) {
   std::ostringstream s;
   s << in.rdbuf();
   return ParseOsim(path, s.str());
+}
+
+void AppendForceSet(Model& model, const std::string& path, bool replace) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ParseError(path, "cannot open force set file for reading");
+  std::ostringstream s;
+  s << in.rdbuf();
+  const std::string content = s.str();
+  if (content.empty()) throw ParseError(path, "empty force set file");
+  tinyxml2::XMLDocument doc;
+  doc.Parse(content.c_str(), content.size());
+  if (doc.Error()) throw ParseError(path, doc.ErrorLineNum(), 0, std::string("malformed XML: ") + doc.ErrorStr());
+  Model work = model;
+  if (replace) {
+    work.muscles.clear();
+    work.actuators.clear();
+    work.other_forces.clear();
+  }
+  OsimReader(path).AppendForces(work, doc);
+  model = std::move(work);
 }
 
 Model ParseOsim(const std::string& name, const std::string& content) {

@@ -3,6 +3,8 @@
 #include <tinyxml2.h>
 
 #include <cstring>
+#include <filesystem>
+#include <sstream>
 
 #include "io/internal/setup_xml.hpp"
 #include "msk/core/error.hpp"
@@ -22,6 +24,15 @@ SoSetup ReadSoSetup(const std::string& path) {
   s.external_loads_file = file("external_loads_file");
   s.results_directory = file("results_directory");
   s.lowpass_cutoff = x.NumberOf(tool, "lowpass_cutoff_frequency_for_coordinates", -1.0);
+  s.replace_force_set = x.BoolOf(tool, "replace_force_set", false);
+  {
+    std::istringstream names(x.TextOf(tool, "force_set_files"));
+    for (std::string f; names >> f;) {
+      if (f == "Unassigned") continue;
+      const std::filesystem::path fp(f);
+      s.force_set_files.push_back((fp.is_absolute() ? fp : std::filesystem::path(path).parent_path() / fp).lexically_normal().string());
+    }
+  }
   if (tool->FirstChildElement("initial_time") && tool->FirstChildElement("final_time")) {
     s.has_time_range = true;
     s.initial_time = x.NumberOf(tool, "initial_time", 0.0);

@@ -13,6 +13,7 @@ StaticOptimizer::StaticOptimizer(const Model& model, StaticOptimizationOptions o
       force_paths_(model),
       options_(std::move(options)),
       independent_(model.IndependentCoordinates()),
+      actuator_ws_(model),
       paths_ws_(force_paths_),
       lengths_ws_(model) {
   force_paths_.path_convention = ForcePathConvention(model.path_convention);
@@ -24,9 +25,24 @@ StaticOptimizer::StaticOptimizer(const Model& model, StaticOptimizationOptions o
     laws_.emplace_back(d);
     paths_.push_back(&d.path);
   }
-  const int nm = num_muscles(), nr = static_cast<int>(options_.reserves.size());
-  lower_.resize(nm + nr);
-  upper_.resize(nm + nr);
+  const int nm = num_muscles();
+  for (int k = 0; k < static_cast<int>(model.actuators.size()); ++k) {
+    const Actuator& a = model.actuators[static_cast<size_t>(k)];
+    if (!a.applies_force) continue;
+    if (a.type == ActuatorType::kPath)
+      throw std::invalid_argument("PathActuator '" + a.name + "': path actuators are not part of static optimisation yet");
+    if (!(a.optimal_force > 0)) throw std::invalid_argument(std::string(to_string(a.type)) + " '" + a.name + "': optimal_force must be positive");
+    actuators_.push_back(k);
+    names_.push_back(a.name);
+  }
+  const int nx = static_cast<int>(actuators_.size()), nr = static_cast<int>(options_.reserves.size());
+  lower_.resize(nm + nx + nr);
+  upper_.resize(nm + nx + nr);
+  for (int k = 0; k < nx; ++k) {
+    const Actuator& a = model.actuators[static_cast<size_t>(actuators_[static_cast<size_t>(k)])];
+    lower_[nm + k] = a.min_control;
+    upper_[nm + k] = a.max_control;
+  }
   // OpenSim 4.6 bounds its muscles' activations below by 0.01 in static optimisation (its log
   // prints "Bounds for 'X': 0.01 to 1"); the thesis' formulation allows 0. A control range in
   // the model file wins in both.
@@ -47,27 +63,28 @@ StaticOptimizer::StaticOptimizer(const Model& model, StaticOptimizationOptions o
                                   "': only independent (unlocked, not coupler-driven) coordinates can carry one");
     if (!(a.optimal_force > 0)) throw std::invalid_argument("reserve actuator optimal force must be positive");
     names_.push_back(model.coordinates[static_cast<size_t>(a.coordinate)].name + "_reserve");
-    lower_[nm + r] = a.lower;
-    upper_[nm + r] = a.upper;
+    lower_[nm + nx + r] = a.lower;
+    upper_[nm + nx + r] = a.upper;
   }
   const Eigen::Index ni = static_cast<Eigen::Index>(independent_.size());
   J_.resize(model.num_coordinates(), ni);
   R_.resize(nm, ni);
   L_.resize(nm);
   speed_.resize(nm);
-  G_.resize(ni, nm + nr);
+  G_.resize(ni, nm + nx + nr);
   g0_.resize(ni);
   tau_.resize(ni);
-  active_.resize(nm + nr);
-  passive_.resize(nm + nr);
-  last_ = Eigen::VectorXd::Zero(nm + nr);
+  actuator_column_.resize(ni);
+  active_.resize(nm + nx + nr);
+  passive_.resize(nm + nx + nr);
+  last_ = Eigen::VectorXd::Zero(nm + nx + nr);
 }
 
 StaticOptimizer::~StaticOptimizer() = default;
 
 void StaticOptimizer::Solve(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& u,
                             const Eigen::Ref<const Eigen::VectorXd>& tau_id, const Eigen::VectorXd& fixed, SoFrameResult& out) {
-  const int nm = num_muscles(), na = num_actuators(), nr = na - nm;
+  const int nm = num_muscles(), na = num_actuators(), nx = static_cast<int>(actuators_.size()), nr = na - nm - nx;
   const Eigen::Index ni = static_cast<Eigen::Index>(independent_.size());
   const bool opensim = options_.objective == SoObjective::kOpenSim;
   const bool flv = options_.force_model == SoForceModel::kForceLengthVelocity;
@@ -98,12 +115,19 @@ void StaticOptimizer::Solve(const Eigen::Ref<const Eigen::VectorXd>& q, const Ei
     G_.col(i) = R_.row(i).transpose() * active_[i];
     g0_ += R_.row(i).transpose() * passive_[i];
   }
+  for (int k = 0; k < nx; ++k) {
+    const Actuator& a = model_.actuators[static_cast<size_t>(actuators_[static_cast<size_t>(k)])];
+    CalcActuatorGeneralizedForce(model_, a, q, independent_, actuator_ws_, actuator_column_);
+    G_.col(nm + k) = actuator_column_ * a.optimal_force;
+    active_[nm + k] = a.optimal_force;
+    passive_[nm + k] = 0;
+  }
   for (int r = 0; r < nr; ++r) {
     const ReserveActuator& a = options_.reserves[static_cast<size_t>(r)];
     for (Eigen::Index j = 0; j < ni; ++j)
-      if (independent_[static_cast<size_t>(j)] == a.coordinate) G_(j, nm + r) = a.optimal_force;
-    active_[nm + r] = a.optimal_force;
-    passive_[nm + r] = 0;
+      if (independent_[static_cast<size_t>(j)] == a.coordinate) G_(j, nm + nx + r) = a.optimal_force;
+    active_[nm + nx + r] = a.optimal_force;
+    passive_[nm + nx + r] = 0;
   }
   CalcCouplerJacobian(model_, q, independent_, J_);
   tau_.noalias() = J_.transpose() * tau_id;
@@ -165,7 +189,7 @@ void StaticOptimizer::Solve(const Eigen::Ref<const Eigen::VectorXd>& q, const Ei
   out.force = a_all.cwiseProduct(active_) + passive_;
   const Eigen::VectorXd err = G_ * a_all + g0_ - tau_;
   for (int r : rows) out.residual = std::max(out.residual, std::fabs(err[r]));
-  for (int r = 0; r < nr; ++r) out.reserve_torque = std::max(out.reserve_torque, std::fabs(out.force[nm + r]));
+  for (int r = nm; r < na; ++r) out.reserve_torque = std::max(out.reserve_torque, std::fabs(out.force[r]));
   if (solved) last_ = a_all;
 }
 

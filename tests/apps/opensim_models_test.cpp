@@ -121,3 +121,57 @@ TEST_CASE("opensim-models: Rajagopal 2016 markers, muscle lengths and moment arm
   CHECK(worst_arm < 1e-3);
   CHECK(worst_arm < 1e-8);
 }
+
+TEST_CASE("opensim-models: gait10dof18musc SO with the reserve set agrees with OpenSim 4.6 within 0.03 activation at every frame") {
+  const std::string dir = test::ScratchDir("osm_gait_so");
+  const std::string g = test::ReferencePath(kGait);
+  const msk::Table ref = msk::ReadStorage(g + "/osim46/walk_StaticOptimization_activation.sto");
+  auto check = [&](const std::string& out) {
+    const msk::Table ours = msk::ReadStorage(out + "/walk_StaticOptimization_activation.sto");
+    const msk::Table status = msk::ReadStorage(out + "/walk_StaticOptimization_status.sto");
+    REQUIRE(ours.num_frames() == ref.num_frames());  // 0.59 to 1.598 s on the resampled grid
+    CHECK((ours.time - ref.time).cwiseAbs().maxCoeff() < 1e-9);
+    CHECK(status.values.col(status.GetColumn("converged")).minCoeff() == 1);
+    double worst_muscle = 0, worst_residual = 0;
+    for (const std::string& c : ref.labels) {
+      REQUIRE(ours.FindColumn(c) >= 0);
+      const double d = (ours.values.col(ours.GetColumn(c)) - ref.values.col(ref.GetColumn(c))).cwiseAbs().maxCoeff();
+      // Muscles and coordinate reserves are activations; FX, FY, MZ are controls of 1–2 N
+      // (N·m) actuators, tens in size: compare those relative to OpenSim's range.
+      const bool residual = c == "FX" || c == "FY" || c == "MZ" || c == "lumbar_extension_reserve";
+      if (residual) {
+        const Eigen::VectorXd y = ref.values.col(ref.GetColumn(c));
+        worst_residual = test::Worst(worst_residual, d / (y.maxCoeff() - y.minCoeff()));
+      } else {
+        worst_muscle = test::Worst(worst_muscle, d);
+      }
+    }
+    INFO("activations: worst " << worst_muscle << "; residual actuators: worst " << worst_residual << " of their range");
+    CHECK(worst_muscle < 0.03);
+    CHECK(worst_muscle < 0.01);  // measured 0.0048: OpenSim's optimizer stops at its 1e-4 criterion
+    CHECK(worst_residual < 1e-4);
+  };
+  // OpenSim's own AnalyzeTool setup: the model with the reserve set already appended.
+  auto r = test::RunTool("msk-so", "--setup " + g + "/osim46/walk_Setup_SO.xml -o " + dir + "/a");
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  check(dir + "/a");
+  // The generic model plus the reserve file, as an AnalyzeTool setup appends it
+  // (replace_force_set false, force_set_files).
+  std::string setup = test::ReadText(g + "/osim46/walk_Setup_SO.xml");
+  auto swap = [&](const std::string& from, const std::string& to) {
+    const size_t at = setup.find(from);
+    REQUIRE(at != std::string::npos);
+    setup.replace(at, from.size(), to);
+  };
+  swap("<model_file>./subject01_with_reserves.osim</model_file>", "<model_file>" + g + "/subject01.osim</model_file>");
+  swap("<force_set_files />", "<force_set_files>" + g + "/gait10dof_Reserve_Actuators.xml</force_set_files>");
+  swap("<coordinates_file>./subject01_walk_IK.mot</coordinates_file>", "<coordinates_file>" + g + "/osim46/subject01_walk_IK.mot</coordinates_file>");
+  swap("<external_loads_file>../ExperimentalData/subject01_walk_grf.xml</external_loads_file>",
+       "<external_loads_file>" + g + "/ExperimentalData/subject01_walk_grf.xml</external_loads_file>");
+  test::WriteText(dir + "/setup.xml", setup);
+  r = test::RunTool("msk-so", "--setup " + dir + "/setup.xml -o " + dir + "/b");
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  check(dir + "/b");
+}

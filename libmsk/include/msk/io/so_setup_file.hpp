@@ -4,6 +4,7 @@
 /// resolved against the setup file's folder.
 
 #include <string>
+#include <vector>
 
 namespace msk {
 
@@ -16,6 +17,10 @@ struct SoSetup {
   double activation_exponent = 2;
   bool use_muscle_physiology = true;
   int step_interval = 1;
+  /// AnalyzeTool's force_set_files (resolved) and replace_force_set: forces to add to the
+  /// model's (reserve actuators), or to use in place of them.
+  std::vector<std::string> force_set_files;
+  bool replace_force_set = false;
 };
 
 /// Throws ParseError with file and line for malformed XML, a missing AnalyzeTool or a missing

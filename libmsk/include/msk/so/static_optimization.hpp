@@ -19,8 +19,12 @@
 ///   couplers enforced that is the same linear system premultiplied by the reduced mass matrix,
 ///   so it has the same solutions), and the lower bound is 0.01 as OpenSim 4.6 uses for its
 ///   muscles.
-/// Activations given as fixed (the grip-strength override) are held; their forces move to the
-/// right-hand side before the rest are optimised.
+/// The model's own actuators that apply force (CoordinateActuator, PointActuator,
+/// TorqueActuator: OpenSim's reserves and residuals) take part as OpenSim's StaticOptimization
+/// has them: control in [min_control, max_control], force control · optimal_force, and its
+/// control in the objective Σ |a|^p like a muscle's activation. Activations given as fixed
+/// (the grip-strength override) are held; their forces move to the right-hand side before the
+/// rest are optimised.
 
 #include <Eigen/Core>
 #include <limits>
@@ -31,6 +35,7 @@
 #include "msk/model/model.hpp"
 #include "msk/muscle/force_law.hpp"
 #include "msk/path/moment_arm.hpp"
+#include "msk/so/actuator_generalized_force.hpp"
 #include "msk/so/bounded_least_norm.hpp"
 #include "msk/so/interior_point.hpp"
 
@@ -61,12 +66,12 @@ struct StaticOptimizationOptions {
 };
 
 struct SoFrameResult {
-  Eigen::VectorXd activation;  ///< per actuator (muscles, then reserves)
+  Eigen::VectorXd activation;  ///< per actuator (muscles, the model's actuators, then reserves)
   Eigen::VectorXd force;       ///< N for muscles (along the path), N·m or N for reserves
   bool converged = false;
   int iterations = 0;
   double residual = 0;        ///< max |Σ r F − τ| over the matched coordinates
-  double reserve_torque = 0;  ///< largest |reserve generalized force|
+  double reserve_torque = 0;  ///< largest |force| of a non-muscle actuator (model actuators and reserves), N or N·m
   int constrained = 0;        ///< coordinates matched this frame
   const char* solver = "";    ///< "dense", "ipopt", or "none" (no free actuator)
   std::string message;        ///< why a frame failed
@@ -74,8 +79,8 @@ struct SoFrameResult {
 
 class StaticOptimizer {
  public:
-  /// Uses every muscle that applies force. Throws std::invalid_argument for reserves on
-  /// coordinates that are not independent.
+  /// Uses every muscle and actuator that applies force. Throws std::invalid_argument for
+  /// reserves on coordinates that are not independent, and for actuators it cannot apply.
   StaticOptimizer(const Model& model, StaticOptimizationOptions options);
   ~StaticOptimizer();
 
@@ -109,6 +114,9 @@ class StaticOptimizer {
   Model force_paths_;
   StaticOptimizationOptions options_;
   std::vector<int> muscles_, independent_;
+  std::vector<int> actuators_;  ///< model indices of the actuators, in actuator order after the muscles
+  ActuatorForceWorkspace actuator_ws_;
+  Eigen::VectorXd actuator_column_;
   std::vector<std::string> names_;
   std::vector<MuscleForceLaw> laws_;
   std::vector<const PathDescription*> paths_;
