@@ -7,23 +7,37 @@
 
 namespace msk {
 
+namespace {
+// The coordinates IK moves: independent of the couplers and not locked by the options.
+std::vector<int> FreeCoordinates(const Model& model, const IkOptions& options) {
+  std::vector<int> free;
+  for (int c : model.IndependentCoordinates())
+    if (std::find(options.locked.begin(), options.locked.end(), c) == options.locked.end()) free.push_back(c);
+  return free;
+}
+}  // namespace
+
 MarkerIk::MarkerIk(const Model& model, std::vector<IkMarkerTask> markers, std::vector<IkCoordinateTask> coordinates, IkOptions options)
-    : model_(model), markers_(std::move(markers)), coords_(std::move(coordinates)), options_(std::move(options)), ws_(model),
+    : model_(model),
+      markers_(std::move(markers)),
+      coords_(std::move(coordinates)),
+      options_(std::move(options)),
+      free_(FreeCoordinates(model, options_)),
+      ws_(model),
+      jac_(model, free_),
+      point_jacobian_(3, static_cast<Eigen::Index>(free_.size())),
       p_(3, model.markers.size()) {
   for (const auto& t : markers_)
     if (t.marker < 0 || t.marker >= static_cast<int>(model.markers.size())) throw std::invalid_argument("IK: marker task index out of range");
   for (const auto& t : coords_)
     if (t.coordinate < 0 || t.coordinate >= model.num_coordinates()) throw std::invalid_argument("IK: coordinate task index out of range");
-  for (int c : model.IndependentCoordinates())
-    if (std::find(options_.locked.begin(), options_.locked.end(), c) == options_.locked.end()) free_.push_back(c);
   const Eigen::Index rows = 3 * static_cast<Eigen::Index>(markers_.size()) + static_cast<Eigen::Index>(coords_.size());
   const Eigen::Index n = static_cast<Eigen::Index>(free_.size());
   r_.resize(rows);
   r_trial_.resize(rows);
-  r_plus_.resize(rows);
-  r_minus_.resize(rows);
   J_.resize(rows, n);
   A_.resize(n, n);
+  JtJ_.resize(n, n);
   g_.resize(n);
   delta_.resize(n);
   q_trial_.resize(model.num_coordinates());
@@ -77,27 +91,36 @@ IkFrameResult MarkerIk::Solve(const Eigen::Ref<const Eigen::Matrix3Xd>& targets,
         res.status = Status::kOk;
         break;
       }
-      // Central-difference Jacobian of the residuals in the free coordinates.
-      for (Eigen::Index j = 0; j < n; ++j) {
-        const int c = free_[static_cast<size_t>(j)];
-        const double h = 1e-7 * std::max(1.0, std::abs(q[c]));
-        q_trial_ = q;
-        q_trial_[c] += h;
-        ApplyCouplers(model_, q_trial_);
-        Residual(q_trial_, targets, r_plus_);
-        q_trial_ = q;
-        q_trial_[c] -= h;
-        ApplyCouplers(model_, q_trial_);
-        Residual(q_trial_, targets, r_minus_);
-        J_.col(j) = (r_plus_ - r_minus_) / (2 * h);
+      // Jacobian of the weighted residuals in the free coordinates, analytic: each marker's
+      // ∂x/∂q_free (motion_jacobian.hpp), each coordinate task's ∂q_c/∂q_free through the couplers.
+      CalcBodyPoses(model_, ws_, q);
+      CalcMotionJacobians(model_, ws_, q, jac_);
+      J_.setZero();
+      for (int k : used_) {
+        const IkMarkerTask& t = markers_[static_cast<size_t>(k)];
+        const Marker& mk = model_.markers[static_cast<size_t>(t.marker)];
+        CalcPointJacobian(jac_, mk.body, ws_.X_GB[static_cast<size_t>(mk.body)] * mk.location, point_jacobian_);
+        J_.middleRows<3>(3 * k) = std::sqrt(t.weight) * point_jacobian_;
       }
+      const Eigen::Index base = 3 * static_cast<Eigen::Index>(markers_.size());
+      for (size_t c = 0; c < coords_.size(); ++c)
+        J_.row(base + static_cast<Eigen::Index>(c)) = std::sqrt(coords_[c].weight) * jac_.dq.row(coords_[c].coordinate);
       g_.noalias() = J_.transpose() * r_;
+      JtJ_.noalias() = J_.transpose().lazyProduct(J_);  // once per Jacobian (small: no blocked GEMM); each damping below starts from it
       bool accepted = false;
       for (int tries = 0; tries < 30 && !accepted; ++tries) {
-        A_.noalias() = J_.transpose() * J_;
+        A_ = JtJ_;
         const double scale = A_.diagonal().maxCoeff();
         A_.diagonal() += mu * A_.diagonal() + Eigen::VectorXd::Constant(n, 1e-12 * (scale > 0 ? scale : 1.0));
         delta_ = -A_.ldlt().solve(g_);
+        // A step below the tolerance: converged. Testing its cost would only compare round-off
+        // (and raising the damping on a "failed" test costs up to 30 more evaluations).
+        const double step = delta_.cwiseAbs().maxCoeff();
+        if (tries == 0 && step < options_.step_tolerance) {
+          res.status = Status::kOk;
+          accepted = true;
+          break;
+        }
         q_trial_ = q;
         for (Eigen::Index j = 0; j < n; ++j) q_trial_[free_[static_cast<size_t>(j)]] += delta_[j];
         clamp(q_trial_);
@@ -111,6 +134,11 @@ IkFrameResult MarkerIk::Solve(const Eigen::Ref<const Eigen::Matrix3Xd>& targets,
           mu = std::max(mu / 3, 1e-12);
           accepted = true;
           if (moved < options_.step_tolerance) res.status = Status::kOk;
+        } else if (step < 1e4 * options_.step_tolerance) {
+          // An undamped-size step that does not lower the cost this close to the optimum: the
+          // cost's round-off floor (its relative change is ~1e-16 here), a minimum.
+          res.status = Status::kOk;
+          accepted = true;
         } else {
           mu *= 4;
         }

@@ -5,9 +5,10 @@
 /// over the free coordinates (independent of the couplers and not locked), with the dependent
 /// coordinates following their couplers and clamped coordinates kept in range. Solved by
 /// projected Levenberg–Marquardt (Moré 1978, "The Levenberg-Marquardt algorithm:
-/// implementation and theory") from the previous frame's solution, the Jacobian by central
-/// differences of the forward kinematics. A small absolute damping keeps steps finite at
-/// kinematic singularities (MoBL-ARMS's thorax sits at a gimbal lock).
+/// implementation and theory") from the previous frame's solution, the Jacobian analytic
+/// (model/motion_jacobian.hpp: one pass over the joints instead of 2n forward kinematics). A
+/// small absolute damping keeps steps finite at kinematic singularities (MoBL-ARMS's thorax
+/// sits at a gimbal lock).
 
 #include <Eigen/Core>
 #include <string>
@@ -16,6 +17,7 @@
 #include "msk/core/status.hpp"
 #include "msk/model/kinematics.hpp"
 #include "msk/model/model.hpp"
+#include "msk/model/motion_jacobian.hpp"
 
 namespace msk {
 
@@ -66,11 +68,13 @@ class MarkerIk {
   IkOptions options_;
   std::vector<int> free_;
   KinematicsWorkspace ws_;
+  MotionJacobianWorkspace jac_;
+  Eigen::Matrix3Xd point_jacobian_;
   Eigen::Matrix3Xd p_;
   std::vector<int> used_;  // marker tasks present this frame
   // Scratch, sized once.
-  Eigen::VectorXd r_, r_trial_, r_plus_, r_minus_, q_trial_, q_step_, g_, delta_;
-  Eigen::MatrixXd J_, A_;
+  Eigen::VectorXd r_, r_trial_, q_trial_, q_step_, g_, delta_;
+  Eigen::MatrixXd J_, A_, JtJ_;
 };
 
 }  // namespace msk
