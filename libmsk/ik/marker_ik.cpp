@@ -106,7 +106,9 @@ IkFrameResult MarkerIk::Solve(const Eigen::Ref<const Eigen::Matrix3Xd>& targets,
       for (size_t c = 0; c < coords_.size(); ++c)
         J_.row(base + static_cast<Eigen::Index>(c)) = std::sqrt(coords_[c].weight) * jac_.dq.row(coords_[c].coordinate);
       g_.noalias() = J_.transpose() * r_;
-      JtJ_.noalias() = J_.transpose().lazyProduct(J_);  // once per Jacobian (small: no blocked GEMM); each damping below starts from it
+      JtJ_.setZero();  // once per Jacobian; each damping below starts from it
+      JtJ_.selfadjointView<Eigen::Lower>().rankUpdate(J_.transpose());
+      JtJ_ = JtJ_.selfadjointView<Eigen::Lower>();
       bool accepted = false;
       for (int tries = 0; tries < 30 && !accepted; ++tries) {
         A_ = JtJ_;

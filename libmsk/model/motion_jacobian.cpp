@@ -17,8 +17,12 @@ MotionJacobianWorkspace::MotionJacobianWorkspace(const Model& m, std::vector<int
       origin(m.joints.size(), Eigen::Vector3d::Zero()),
       W(m.bodies.size(), Eigen::Matrix3Xd::Zero(3, static_cast<Eigen::Index>(independent.size()))),
       U(m.bodies.size(), Eigen::Matrix3Xd::Zero(3, static_cast<Eigen::Index>(independent.size()))) {
-  for (int c : independent)
+  column_of.assign(static_cast<size_t>(m.num_coordinates()), -1);
+  for (size_t k = 0; k < independent.size(); ++k) {
+    const int c = independent[k];
     if (c < 0 || c >= m.num_coordinates()) throw std::invalid_argument("motion Jacobian: coordinate index " + std::to_string(c) + " out of range");
+    column_of[static_cast<size_t>(c)] = static_cast<int>(k);
+  }
 }
 
 namespace {
@@ -47,12 +51,18 @@ void CalcMotionJacobians(const Model& model, const KinematicsWorkspace& kin, con
       const TransformAxis& a = joint.axes[static_cast<size_t>(k)];
       const double x = a.coordinate >= 0 ? q[a.coordinate] : 0.0;
       const double f = a.function.Value(x);
+      if (a.coordinate >= 0) {
+        // An independent coordinate's row of ∂q/∂q_ind is a unit row: one column to update.
+        const int col = ws.column_of[static_cast<size_t>(a.coordinate)];
+        const Eigen::Vector3d dir = k < 3 ? Eigen::Vector3d(R * a.axis) : a.axis;
+        Eigen::Matrix3Xd& out = k < 3 ? w : v;
+        if (col >= 0) out.col(col) += dir * a.function.Derivative(x);
+        else out.noalias() += dir * (a.function.Derivative(x) * ws.dq.row(a.coordinate));
+      }
       if (k < 3) {
-        if (a.coordinate >= 0) w.noalias() += (R * a.axis) * (a.function.Derivative(x) * ws.dq.row(a.coordinate));
         if (f != 0.0) R = R * Eigen::AngleAxisd(f, a.axis).toRotationMatrix();
       } else {
         p += f * a.axis;
-        if (a.coordinate >= 0) v.noalias() += a.axis * (a.function.Derivative(x) * ws.dq.row(a.coordinate));
       }
     }
     w = X_GF.linear() * w;

@@ -27,6 +27,7 @@ struct MotionJacobianWorkspace {
   const Model* model = nullptr;
   std::vector<int> independent;           ///< model coordinate indices the Jacobians are taken in
   Eigen::MatrixXd dq;                     ///< ∂q/∂q_ind (nq x n), CalcCouplerJacobian
+  std::vector<int> column_of;             ///< per coordinate: its column if it is one of `independent`, else -1
   std::vector<Eigen::Matrix3Xd> omega;    ///< per joint: its angular velocity in ground per unit q_ind (3 x n)
   std::vector<Eigen::Matrix3Xd> velocity; ///< per joint: velocity of its M origin relative to F, in ground (3 x n)
   std::vector<Eigen::Vector3d> origin;    ///< per joint: its M origin in ground
