@@ -78,6 +78,29 @@ LeastNormReport SolveBoundedLeastNorm(const Eigen::Ref<const Eigen::MatrixXd>& A
   ws.r = b;
   ws.r.noalias() -= A * x;
   rep.residual = ws.r.size() ? ws.r.cwiseAbs().maxCoeff() : 0.0;
+  if (rep.residual > tol && std::isfinite(rep.residual)) {
+    // Stalled near the solution (the regularised Newton step creeps when H is ill-conditioned
+    // across scales, e.g. 1 N residual actuators beside 3000 N muscles): one unregularised
+    // Newton step on the free set, kept if it stays inside the bounds and meets the tolerance.
+    ws.H.setZero();
+    for (Eigen::Index i = 0; i < n; ++i)
+      if (ws.g[i] > l[i] && ws.g[i] < u[i]) ws.H.selfadjointView<Eigen::Lower>().rankUpdate(A.col(i));
+    ws.H = ws.H.selfadjointView<Eigen::Lower>();
+    ws.ldlt.compute(ws.H);
+    if (ws.ldlt.info() == Eigen::Success && ws.ldlt.isPositive()) {
+      ws.d = ws.ldlt.solve(ws.r);
+      ws.lambda_trial = lambda + ws.d;
+      Dual(A, b, l, u, ws.lambda_trial, ws.g, ws.x_trial);
+      ws.r = b;
+      ws.r.noalias() -= A * ws.x_trial;
+      const double polished = ws.r.size() ? ws.r.cwiseAbs().maxCoeff() : 0.0;
+      if (ws.d.allFinite() && polished < rep.residual) {
+        lambda = ws.lambda_trial;
+        x = ws.x_trial;
+        rep.residual = polished;
+      }
+    }
+  }
   rep.converged = rep.residual <= tol;
   return rep;
 }
