@@ -93,7 +93,8 @@ IkFrameResult MarkerIk::Solve(const Eigen::Ref<const Eigen::Matrix3Xd>& targets,
       }
       // Jacobian of the weighted residuals in the free coordinates, analytic: each marker's
       // ∂x/∂q_free (motion_jacobian.hpp), each coordinate task's ∂q_c/∂q_free through the couplers.
-      CalcBodyPoses(model_, ws_, q);
+      // ws_ holds the poses at q: the last residual evaluated is that of the accepted step
+      // (or of the start point).
       CalcMotionJacobians(model_, ws_, q, jac_);
       J_.setZero();
       for (int k : used_) {
@@ -106,9 +107,10 @@ IkFrameResult MarkerIk::Solve(const Eigen::Ref<const Eigen::Matrix3Xd>& targets,
       for (size_t c = 0; c < coords_.size(); ++c)
         J_.row(base + static_cast<Eigen::Index>(c)) = std::sqrt(coords_[c].weight) * jac_.dq.row(coords_[c].coordinate);
       g_.noalias() = J_.transpose() * r_;
-      JtJ_.setZero();  // once per Jacobian; each damping below starts from it
-      JtJ_.selfadjointView<Eigen::Lower>().rankUpdate(J_.transpose());
-      JtJ_ = JtJ_.selfadjointView<Eigen::Lower>();
+      // JᵀJ once per Jacobian (each damping below starts from it), as column dot products:
+      // for these sizes (3·markers x ~10) faster than a blocked product.
+      for (Eigen::Index i = 0; i < n; ++i)
+        for (Eigen::Index j = 0; j <= i; ++j) JtJ_(i, j) = JtJ_(j, i) = J_.col(i).dot(J_.col(j));
       bool accepted = false;
       for (int tries = 0; tries < 30 && !accepted; ++tries) {
         A_ = JtJ_;

@@ -4,7 +4,10 @@
 
 namespace msk {
 
-KinematicsWorkspace::KinematicsWorkspace(const Model& m) : X_GB(m.bodies.size(), Transform::Identity()), model(&m) {}
+KinematicsWorkspace::KinematicsWorkspace(const Model& m) : X_GB(m.bodies.size(), Transform::Identity()), model(&m) {
+  X_MB.reserve(m.joints.size());
+  for (const Joint& j : m.joints) X_MB.push_back(j.X_BM.inverse());
+}
 
 void ApplyCouplers(const Model& model, Eigen::Ref<Eigen::VectorXd> q) {
   for (const int c : model.coupler_order) {
@@ -43,7 +46,7 @@ void CalcBodyPoses(const Model& model, KinematicsWorkspace& ws, const Eigen::Ref
   for (int j = 0; j < static_cast<int>(model.joints.size()); ++j) {
     const Joint& joint = model.joints[j];
     // X_GB(child) = X_GB(parent) · X_PF · X_FM(q) · X_BM⁻¹
-    ws.X_GB[joint.child_body] = ws.X_GB[joint.parent_body] * joint.X_PF * CalcJointTransform(model, j, q) * joint.X_BM.inverse();
+    ws.X_GB[joint.child_body] = ws.X_GB[joint.parent_body] * joint.X_PF * CalcJointTransform(model, j, q) * ws.X_MB[static_cast<size_t>(j)];
   }
 }
 

@@ -12,11 +12,12 @@ MotionJacobianWorkspace::MotionJacobianWorkspace(const Model& m, std::vector<int
     : model(&m),
       independent(std::move(ind)),
       dq(m.num_coordinates(), static_cast<Eigen::Index>(independent.size())),
-      omega(m.joints.size(), Eigen::Matrix3Xd::Zero(3, static_cast<Eigen::Index>(independent.size()))),
-      velocity(m.joints.size(), Eigen::Matrix3Xd::Zero(3, static_cast<Eigen::Index>(independent.size()))),
+      omega(m.joints.size(), Jacobian3::Zero(3, static_cast<Eigen::Index>(independent.size()))),
+      velocity(m.joints.size(), Jacobian3::Zero(3, static_cast<Eigen::Index>(independent.size()))),
       origin(m.joints.size(), Eigen::Vector3d::Zero()),
-      W(m.bodies.size(), Eigen::Matrix3Xd::Zero(3, static_cast<Eigen::Index>(independent.size()))),
-      U(m.bodies.size(), Eigen::Matrix3Xd::Zero(3, static_cast<Eigen::Index>(independent.size()))) {
+      W(m.bodies.size(), Jacobian3::Zero(3, static_cast<Eigen::Index>(independent.size()))),
+      U(m.bodies.size(), Jacobian3::Zero(3, static_cast<Eigen::Index>(independent.size()))),
+      scratch(Jacobian3::Zero(3, static_cast<Eigen::Index>(independent.size()))) {
   column_of.assign(static_cast<size_t>(m.num_coordinates()), -1);
   for (size_t k = 0; k < independent.size(); ++k) {
     const int c = independent[k];
@@ -27,7 +28,8 @@ MotionJacobianWorkspace::MotionJacobianWorkspace(const Model& m, std::vector<int
 
 namespace {
 // out += a × B column by column (a fixed, B 3 x n).
-void AddCross(const Eigen::Vector3d& a, const Eigen::Matrix3Xd& B, Eigen::Ref<Eigen::Matrix3Xd> out, double sign) {
+template <typename Out>
+void AddCross(const Eigen::Vector3d& a, const Jacobian3& B, Out&& out, double sign) {
   out.row(0) += sign * (a.y() * B.row(2) - a.z() * B.row(1));
   out.row(1) += sign * (a.z() * B.row(0) - a.x() * B.row(2));
   out.row(2) += sign * (a.x() * B.row(1) - a.y() * B.row(0));
@@ -41,8 +43,8 @@ void CalcMotionJacobians(const Model& model, const KinematicsWorkspace& kin, con
   for (size_t j = 0; j < model.joints.size(); ++j) {
     const Joint& joint = model.joints[j];
     const Transform X_GF = kin.X_GB[static_cast<size_t>(joint.parent_body)] * joint.X_PF;
-    Eigen::Matrix3Xd& w = ws.omega[j];
-    Eigen::Matrix3Xd& v = ws.velocity[j];
+    Jacobian3& w = ws.omega[j];
+    Jacobian3& v = ws.velocity[j];
     w.setZero();
     v.setZero();
     Eigen::Matrix3d R = Eigen::Matrix3d::Identity();  // R₁…R_{k−1}
@@ -55,7 +57,7 @@ void CalcMotionJacobians(const Model& model, const KinematicsWorkspace& kin, con
         // An independent coordinate's row of ∂q/∂q_ind is a unit row: one column to update.
         const int col = ws.column_of[static_cast<size_t>(a.coordinate)];
         const Eigen::Vector3d dir = k < 3 ? Eigen::Vector3d(R * a.axis) : a.axis;
-        Eigen::Matrix3Xd& out = k < 3 ? w : v;
+        Jacobian3& out = k < 3 ? w : v;
         if (col >= 0) out.col(col) += dir * a.function.Derivative(x);
         else out.noalias() += dir * (a.function.Derivative(x) * ws.dq.row(a.coordinate));
       }
@@ -65,8 +67,11 @@ void CalcMotionJacobians(const Model& model, const KinematicsWorkspace& kin, con
         p += f * a.axis;
       }
     }
-    w = X_GF.linear() * w;
-    v = X_GF.linear() * v;
+    // Into ground, through a scratch matrix (an aliased product would allocate a temporary).
+    ws.scratch.noalias() = X_GF.linear() * w;
+    w.swap(ws.scratch);
+    ws.scratch.noalias() = X_GF.linear() * v;
+    v.swap(ws.scratch);
     ws.origin[j] = X_GF * p;
     // The child's sums: its parent's plus this joint's (joints are ordered parent first).
     const size_t child = static_cast<size_t>(joint.child_body), parent = static_cast<size_t>(joint.parent_body);

@@ -34,7 +34,7 @@ struct IkCoordinateTask {
 
 struct IkOptions {
   int max_iterations = 100;
-  double step_tolerance = 1e-11;  ///< stop when no free coordinate moves by more (rad or m)
+  double step_tolerance = 1e-9;  ///< stop when no free coordinate moves by more (rad or m); linear convergence at ~0.25 per step leaves q within ~3e-10 of the optimum
   double cost_tolerance = 1e-16;  ///< ... or the weighted cost falls below this (m²)
   std::vector<int> locked;        ///< extra coordinates held at their given value
 };

@@ -15,6 +15,7 @@ namespace msk {
 struct KinematicsWorkspace {
   explicit KinematicsWorkspace(const Model& model);
   std::vector<Transform> X_GB;  ///< pose of every body in ground, size num_bodies
+  std::vector<Transform> X_MB;  ///< per joint, X_BM⁻¹ of the model (computed once)
   const Model* model = nullptr;
 };
 

@@ -21,6 +21,9 @@
 
 namespace msk {
 
+/// 3 x n, each row contiguous (the cross products below work row by row).
+using Jacobian3 = Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::RowMajor>;
+
 /// Per-thread scratch and results for one set of independent coordinates; sized once.
 struct MotionJacobianWorkspace {
   MotionJacobianWorkspace(const Model& model, std::vector<int> independent);
@@ -28,10 +31,11 @@ struct MotionJacobianWorkspace {
   std::vector<int> independent;           ///< model coordinate indices the Jacobians are taken in
   Eigen::MatrixXd dq;                     ///< ∂q/∂q_ind (nq x n), CalcCouplerJacobian
   std::vector<int> column_of;             ///< per coordinate: its column if it is one of `independent`, else -1
-  std::vector<Eigen::Matrix3Xd> omega;    ///< per joint: its angular velocity in ground per unit q_ind (3 x n)
-  std::vector<Eigen::Matrix3Xd> velocity; ///< per joint: velocity of its M origin relative to F, in ground (3 x n)
+  std::vector<Jacobian3> omega;    ///< per joint: its angular velocity in ground per unit q_ind (3 x n)
+  std::vector<Jacobian3> velocity; ///< per joint: velocity of its M origin relative to F, in ground (3 x n)
   std::vector<Eigen::Vector3d> origin;    ///< per joint: its M origin in ground
-  std::vector<Eigen::Matrix3Xd> W, U;     ///< per body: Σ ω_j and Σ (v_j − ω_j × o_j) over the joints above it (3 x n)
+  std::vector<Jacobian3> W, U;
+  Jacobian3 scratch;     ///< per body: Σ ω_j and Σ (v_j − ω_j × o_j) over the joints above it (3 x n)
 };
 
 /// Fills ws.dq, omega, velocity and origin at q; `kin` must hold CalcBodyPoses(q).
