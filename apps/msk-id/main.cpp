@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   std::string model_path, coords_path, output, loads_path, setup_path;
   double lowpass = -1;
   std::vector<double> time_range;
+  std::vector<std::string> exclude;
   bool with_limits = true;
   tool.AddModel(model_path, false);
   tool.AddCoordinates(coords_path, false);
@@ -34,6 +35,10 @@ int main(int argc, char** argv) {
   app.add_option("--lowpass", lowpass, "Low-pass cutoff for the coordinates, Hz (negative: none; OpenSim's IIR + padding)");
   app.add_option("--time-range", time_range, "First and last time, s")->expected(2);
   app.add_flag("!--no-limit-forces", with_limits, "Leave out the model's CoordinateLimitForces");
+  app.add_option("--exclude-forces", exclude,
+                 "Forces to leave out, by name or group (Muscles, Actuators, All), as OpenSim's forces_to_exclude; "
+                 "muscles are never applied here")
+      ->delimiter(',');
   return tool.Run(argc, argv, [&]() {
     bool lowpass_given = app.count("--lowpass") > 0;
     if (!setup_path.empty()) {
@@ -47,17 +52,30 @@ int main(int argc, char** argv) {
                      .string();
       if (!lowpass_given) lowpass = s.lowpass_cutoff;
       if (time_range.empty() && s.has_time_range) time_range = {s.time_start, s.time_end};
-      for (const auto& f : s.forces_to_exclude)
-        if (f == "All" || f == "all") with_limits = false;
+      if (exclude.empty()) exclude = s.forces_to_exclude;
     }
     if (model_path.empty() || coords_path.empty() || output.empty())
       throw std::invalid_argument("give --model, --coordinates and --output (or a setup file that names them)");
     const msk::Model model = msk::ReadOsim(model_path);
-    int ligaments = 0;
-    for (const auto& f : model.other_forces) ligaments += f.type == "Ligament";
-    if (ligaments > 0)
-      tool.Warn(std::to_string(ligaments) + " Ligament force(s) in the model are not applied (their wrapped paths are not computed yet); "
-                "they matter only where a ligament is stretched beyond its resting length");
+    // OpenSim's forces_to_exclude: group names or the names of the model's forces. Without a
+    // list (no setup, no flag) muscles are left out, as the tool has always done.
+    bool muscles_excluded = exclude.empty(), all_excluded = false;
+    std::vector<std::string> named;
+    for (const std::string& f : exclude) {
+      if (f == "All" || f == "all") with_limits = false, muscles_excluded = all_excluded = true;
+      else if (f == "Muscles" || f == "muscles") muscles_excluded = true;
+      else if (f == "Actuators" || f == "actuators") continue;  // no controls: they apply no force
+      else if (model.FindMuscle(f) >= 0) named.push_back(f);
+      else {
+        bool known = false;
+        for (const auto& o : model.other_forces) known = known || o.name == f;
+        for (const auto& a : model.actuators) known = known || a.name == f;
+        if (!known) throw std::invalid_argument("forces to exclude: the model has no force or force group '" + f + "' (groups: Muscles, Actuators, All)");
+        named.push_back(f);
+      }
+    }
+    if (!all_excluded)
+      for (const std::string& line : msk::ForcesNotApplied(model, named, muscles_excluded)) tool.Warn(line);
     const cli::MotionInputs in = cli::ReadMotionInputs(model, coords_path, lowpass, loads_path);
     const msk::SmoothedCoordinates& sm = in.smoothed;
     const msk::ExternalLoadSet& loads = in.loads;
@@ -73,6 +91,7 @@ int main(int argc, char** argv) {
     const int frames = last - first + 1;
     msk::InverseDynamicsOptions options;
     options.coordinate_limit_forces = with_limits;
+    options.excluded_forces = named;
     msk::InverseDynamics id(model, options);
     msk::Table out;
     out.name = "Inverse Dynamics";

@@ -146,9 +146,7 @@ int main(int argc, char** argv) {
     if (replace_force_set && force_sets.empty())
       throw std::invalid_argument("the setup replaces the model's force set (replace_force_set true) but names no force_set_files");
     for (size_t k = 0; k < force_sets.size(); ++k) msk::AppendForceSet(model, force_sets[k], replace_force_set && k == 0);
-    int ligaments = 0;
-    for (const auto& f : model.other_forces) ligaments += f.type == "Ligament";
-    if (ligaments > 0) tool.Warn(std::to_string(ligaments) + " Ligament force(s) in the model are not applied (see msk-id)");
+    for (const std::string& line : msk::ForcesNotApplied(model, {}, true)) tool.Warn(line);
     // OpenSim's StaticOptimization (inside its AnalyzeTool) differentiates a spline of the speeds.
     const cli::MotionInputs in = cli::ReadMotionInputs(
         model, coords_path, lowpass, loads_path, objective == "opensim" ? msk::AccelerationSource::kSpeedSpline : msk::AccelerationSource::kCoordinateSpline);

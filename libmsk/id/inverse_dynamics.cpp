@@ -1,10 +1,36 @@
 #include "msk/id/inverse_dynamics.hpp"
 
+#include <algorithm>
 #include <Simbody.h>
 
 #include <stdexcept>
 
 namespace msk {
+
+std::vector<std::string> ForcesNotApplied(const Model& model, const std::vector<std::string>& excluded, bool muscles_excluded) {
+  auto is_excluded = [&](const std::string& name) { return std::find(excluded.begin(), excluded.end(), name) != excluded.end(); };
+  std::vector<std::string> lines;
+  for (const char* type : {"Ligament", "PathSpring", "PointToPointSpring", "BushingForce"}) {
+    int count = 0;
+    std::string names;
+    for (const OtherForce& f : model.other_forces) {
+      const auto on = f.properties.find("appliesForce"), off = f.properties.find("isDisabled");
+      const bool applies = (on == f.properties.end() || on->second != 0) && (off == f.properties.end() || off->second == 0);
+      if (f.type == type && applies && !is_excluded(f.name)) names += (count++ ? ", " : "") + f.name;
+    }
+    if (count > 0)
+      lines.push_back(std::to_string(count) + " " + type + " force(s) in the model are not applied (" + names +
+                      "); they matter only where they are stretched or displaced from rest");
+  }
+  if (!muscles_excluded) {
+    int count = 0;
+    for (const Muscle& m : model.muscles) count += m.applies_force && !is_excluded(m.name);
+    if (count > 0)
+      lines.push_back(std::to_string(count) + " muscle(s) are not applied in inverse dynamics (OpenSim applies them at their default state "
+                      "unless forces_to_exclude lists Muscles, as its example setups do)");
+  }
+  return lines;
+}
 
 struct InverseDynamics::Impl {
   explicit Impl(const Model& m) : system(m), state(system.default_state()) {}
@@ -17,6 +43,11 @@ struct InverseDynamics::Impl {
 InverseDynamics::InverseDynamics(const Model& model, InverseDynamicsOptions options)
     : model_(model), impl_(std::make_unique<Impl>(model)), ws_(model) {
   if (options.coordinate_limit_forces) limits_ = CoordinateLimitForcesOf(model);
+  limits_.erase(std::remove_if(limits_.begin(), limits_.end(),
+                               [&](const CoordinateLimitForce& c) {
+                                 return std::find(options.excluded_forces.begin(), options.excluded_forces.end(), c.name) != options.excluded_forces.end();
+                               }),
+                limits_.end());
   const int nu = impl_->state.getNU(), nb = impl_->system.matter().getNumBodies();
   impl_->mobility_forces.resize(nu);
   impl_->known_udot.resize(nu);

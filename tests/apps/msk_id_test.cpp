@@ -47,3 +47,37 @@ TEST_CASE("msk-id: the phri-robot hand load drives the MoBL-ARMS hand, and bad i
   CHECK_THAT(r.err, Catch::Contains("synthetic_motion.mot") && Catch::Contains("outside"));
   CHECK_FALSE(test::FileExists(dir + "/bad.sto"));
 }
+
+TEST_CASE("msk-id: forces_to_exclude by name and group, unknown names refused, forces not applied named once") {
+  const std::string dir = test::ScratchDir("msk_id_exclude");
+  const std::string R = test::ReferencePath("reference/opensim-4.6/mobl");
+  const std::string model = test::ProjectPath("models/mobl_arms/MOBL_ARMS_41.osim");
+  const std::string base = "--model " + model + " --coordinates " + R + "/synthetic_motion.mot";
+  auto r = test::RunTool("msk-id", base + " -o " + dir + "/all.sto");
+  REQUIRE(r.exit_code == 0);
+  // Leaving out the shoulder_elv damping and ligaments changes shoulder_elv's moment and no other.
+  r = test::RunTool("msk-id", base + " --exclude-forces Muscles,shoulder_elv_ligaments,shoulder_elv_damping -o " + dir + "/some.sto");
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  const msk::Table all = msk::ReadStorage(dir + "/all.sto"), some = msk::ReadStorage(dir + "/some.sto");
+  const Eigen::MatrixXd d = (all.values - some.values).cwiseAbs();
+  CHECK(d.col(all.GetColumn("shoulder_elv_moment")).maxCoeff() > 1e-6);
+  double others = 0;
+  for (int c = 0; c < all.num_columns(); ++c)
+    if (c != all.GetColumn("shoulder_elv_moment")) others = test::Worst(others, d.col(c).maxCoeff());
+  CHECK(others == 0);
+  // "All" leaves out every model force: the ID without any CoordinateLimitForce.
+  r = test::RunTool("msk-id", base + " --external-loads " + R + "/inputs/hand_load_ExternalLoads.xml --exclude-forces All -o " + dir + "/none.sto");
+  REQUIRE(r.exit_code == 0);
+  CHECK(r.err.find("not applied") == std::string::npos);  // nothing of the model's is meant to be
+  const msk::Table none = msk::ReadStorage(dir + "/none.sto"), ref = msk::ReadStorage(R + "/ID_exclude_all_model_forces/mobl_id.sto");
+  CHECK((none.values.col(none.GetColumn("elbow_flexion_moment")) - ref.values.col(ref.GetColumn("elbow_flexion_moment"))).cwiseAbs().maxCoeff() < 1e-5);
+  // A list without Muscles: the muscles OpenSim would apply are named, once.
+  r = test::RunTool("msk-id", base + " --exclude-forces Actuators -o " + dir + "/act.sto");
+  REQUIRE(r.exit_code == 0);
+  CHECK_THAT(r.err, Catch::Contains("50 muscle(s) are not applied"));
+  r = test::RunTool("msk-id", base + " --exclude-forces Muscles,no_such_force -o " + dir + "/bad.sto");
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Catch::Contains("no force or force group 'no_such_force'"));
+  CHECK_FALSE(test::FileExists(dir + "/bad.sto"));
+}

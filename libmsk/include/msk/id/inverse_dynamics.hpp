@@ -8,6 +8,7 @@
 
 #include <Eigen/Core>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "msk/id/coordinate_limit_force.hpp"
@@ -20,7 +21,16 @@ namespace msk {
 
 struct InverseDynamicsOptions {
   bool coordinate_limit_forces = true;  ///< include the model's CoordinateLimitForces
+  /// Forces left out by name (OpenSim's forces_to_exclude, less its group names).
+  std::vector<std::string> excluded_forces;
 };
+
+/// The model's forces that the dynamics here do not apply, one line per force type for a
+/// one-time note on stderr: Ligament, PathSpring, PointToPointSpring, BushingForce (their
+/// forces are not computed yet) and, unless `muscles_excluded`, the muscles (OpenSim's ID
+/// applies them at their default state when forces_to_exclude does not list Muscles). Forces
+/// named in `excluded` are not listed. Empty when everything the model has is applied.
+std::vector<std::string> ForcesNotApplied(const Model& model, const std::vector<std::string>& excluded, bool muscles_excluded);
 
 class InverseDynamics {
  public:
