@@ -51,8 +51,8 @@ class OsimReader {
     const XMLElement* root = doc.RootElement();
     if (!root || !Is(root, "OpenSimDocument")) x_.Fail(root, "not an OpenSim model: the root element must be <OpenSimDocument>");
     const int version = root->IntAttribute("Version", 0);
-    if (version < 30000)
-      x_.Fail(root, "OpenSimDocument Version " + std::to_string(version) + " is too old; this reader takes OpenSim 4.x files (40000 and up)");
+    if (version < 20000)
+      x_.Fail(root, "OpenSimDocument Version " + std::to_string(version) + " is too old; this reader takes OpenSim 2.x to 4.x files (20000 and up)");
     const XMLElement* m = x_.RequireChild(root, "Model");
     model_.name = m->Attribute("name") ? m->Attribute("name") : "";
     model_.source_file = x_.file();
@@ -66,10 +66,14 @@ class OsimReader {
       if (Is(c, "BodySet")) ReadBodies(c);
     }
     for (const XMLElement* c = m->FirstChildElement(); c; c = c->NextSiblingElement()) {
-      if (Is(c, "Ground")) ReadWrapObjects(c, 0);
+      if (Is(c, "Ground")) {
+        ReadWrapObjects(c, 0);
+        if (const XMLElement* comps = c->FirstChildElement("components")) ReadOffsetFrames(comps, 0);
+      }
     }
     for (const XMLElement* c = m->FirstChildElement(); c; c = c->NextSiblingElement())
       if (Is(c, "JointSet")) ReadJoints(c);
+    for (const auto& [e, child] : v3_joints_) ReadJoint(e, child);  // 3.x: joints inside their bodies
     OrderJoints(m);
     for (const XMLElement* c = m->FirstChildElement(); c; c = c->NextSiblingElement()) {
       const std::string tag = c->Name();
@@ -117,17 +121,28 @@ class OsimReader {
         I << xx, xy, xz, xy, yy, yz, xz, yz, zz;
       }
       body.inertia = I;
-      if (body_index_.count(body.name)) x_.Fail(b, "duplicate body name '" + body.name + "'");
-      body_index_[body.name] = static_cast<int>(model_.bodies.size());
-      model_.bodies.push_back(body);
+      // 3.x and earlier list ground as a body of the BodySet, with an empty <Joint/>.
+      const bool ground = body.name == "ground" && b->FirstChildElement("Joint") && !b->FirstChildElement("Joint")->FirstChildElement();
+      if (!ground) {
+        if (body_index_.count(body.name)) x_.Fail(b, "duplicate body name '" + body.name + "'");
+        body_index_[body.name] = static_cast<int>(model_.bodies.size());
+        model_.bodies.push_back(body);
+      }
+      const int index = ground ? 0 : model_.num_bodies() - 1;
       for (const XMLElement* c = b->FirstChildElement(); c; c = c->NextSiblingElement()) {
         const std::string tag = c->Name();
         if (tag == "mass" || tag == "mass_center" || tag == "inertia" || tag.rfind("inertia_", 0) == 0 ||
             OsimXml::IsVisualOnly(c->Name()))
           continue;
-        if (tag == "WrapObjectSet") ReadWrapObjects(b, model_.num_bodies() - 1);
-        else if (tag == "components" && !c->FirstChildElement()) continue;
-        else x_.Fail(c, "unsupported element <" + tag + "> in body '" + body.name + "'");
+        if (tag == "WrapObjectSet") ReadWrapObjects(b, index);
+        else if (tag == "components") ReadOffsetFrames(c, index);
+        else if (tag == "Joint") {  // 3.x: the joint to this body's parent
+          const XMLElement* j = c->FirstChildElement();
+          if (j && j->NextSiblingElement()) x_.Fail(j->NextSiblingElement(), "body '" + body.name + "' holds more than one joint");
+          if (j) v3_joints_.emplace_back(j, index);
+        } else {
+          x_.Fail(c, "unsupported element <" + tag + "> in body '" + body.name + "'");
+        }
       }
     }
   }
@@ -167,6 +182,33 @@ class OsimReader {
     }
   }
 
+  // PhysicalOffsetFrames among a body's (or ground's) components: frames that joints, markers
+  // and path points may name. Other components are not used by the analyses.
+  void ReadOffsetFrames(const XMLElement* components, int owner) {
+    for (const XMLElement* f = components->FirstChildElement(); f; f = f->NextSiblingElement()) {
+      if (!Is(f, "PhysicalOffsetFrame")) {
+        model_.warnings.push_back(x_.file() + ":" + std::to_string(f->GetLineNum()) + ": component <" + f->Name() + "> of body '" +
+                                  model_.bodies[static_cast<size_t>(owner)].name + "' ignored (not used by the analyses)");
+        continue;
+      }
+      const std::string parent = x_.TextOf(f, "socket_parent", "..");
+      FrameRef r;
+      r.body = parent == ".." ? owner : BodyByPath(f, parent);
+      r.X_BF = internal::FromXyzBodyRotation(x_.Vec3Of(f, "orientation", Eigen::Vector3d::Zero()), x_.Vec3Of(f, "translation", Eigen::Vector3d::Zero()));
+      frames_[f->Attribute("name") ? f->Attribute("name") : ""] = r;
+    }
+  }
+
+  // A body or an offset frame of one, by socket path.
+  FrameRef FrameByPath(const XMLElement* where, const std::string& path) const {
+    const std::string name = internal::LastPathComponent(path);
+    if (!body_index_.count(name))
+      if (const auto it = frames_.find(name); it != frames_.end()) return it->second;
+    FrameRef f;
+    f.body = BodyByPath(where, path);
+    return f;
+  }
+
   // A body by socket path ("/bodyset/humerus", "/ground", "humerus").
   int BodyByPath(const XMLElement* where, const std::string& path) const {
     const std::string name = internal::LastPathComponent(path);
@@ -181,9 +223,7 @@ class OsimReader {
     const std::string name = internal::LastPathComponent(path);
     const auto it = local.find(name);
     if (it != local.end()) return it->second;
-    FrameRef f;
-    f.body = BodyByPath(where, path);
-    return f;
+    return FrameByPath(where, path);
   }
 
   int CoordinateByPath(const XMLElement* where, const std::string& path) const {
@@ -197,6 +237,8 @@ class OsimReader {
 
   void ReadCoordinates(const XMLElement* joint_e, int joint_index, Joint& joint) {
     const XMLElement* coords = joint_e->FirstChildElement("coordinates");
+    if (!coords)
+      if (const XMLElement* set = joint_e->FirstChildElement("CoordinateSet")) coords = Objects(set);  // 3.x
     if (!coords) return;
     for (const XMLElement* c = coords->FirstChildElement(); c; c = c->NextSiblingElement()) {
       if (!Is(c, "Coordinate")) x_.Fail(c, "unexpected <" + std::string(c->Name()) + "> in <coordinates>");
@@ -280,7 +322,8 @@ class OsimReader {
         if (f) x_.Fail(c, "TransformAxis '" + std::string(name) + "' holds more than one function");
         f = c;
       }
-      if (f) axis.function = x_.ParseFunction(f);
+      if (f && Is(f, "function")) axis.function = x_.FunctionIn(f);  // 2.x/3.x: the function inside <function>
+      else if (f) axis.function = x_.ParseFunction(f);
       else if (axis.coordinate >= 0) axis.function = Function::Linear(1.0, 0.0);
       j.axes[k] = axis;
     }
@@ -290,25 +333,39 @@ class OsimReader {
   void ReadJoints(const XMLElement* set) {
     const XMLElement* objects = Objects(set);
     if (!objects) return;
-    for (const XMLElement* e = objects->FirstChildElement(); e; e = e->NextSiblingElement()) {
-      Joint j;
-      j.name = e->Attribute("name") ? e->Attribute("name") : "";
-      j.source_line = e->GetLineNum();
-      const std::string tag = e->Name();
-      if (tag == "CustomJoint") j.type = JointType::kCustom;
-      else if (tag == "WeldJoint") j.type = JointType::kWeld;
-      else if (tag == "PinJoint") j.type = JointType::kPin;
-      else if (tag == "SliderJoint") j.type = JointType::kSlider;
-      else if (tag == "UniversalJoint") j.type = JointType::kUniversal;
-      else if (tag == "GimbalJoint") j.type = JointType::kGimbal;
-      else if (tag == "BallJoint") j.type = JointType::kBall;
-      else if (tag == "FreeJoint") j.type = JointType::kFree;
-      else if (tag == "PlanarJoint") j.type = JointType::kPlanar;
-      else
-        x_.Fail(e, "unsupported joint type <" + tag +
-                       ">; supported: CustomJoint, WeldJoint, PinJoint, SliderJoint, UniversalJoint, GimbalJoint, BallJoint, FreeJoint, PlanarJoint");
-      const int index = static_cast<int>(model_.joints.size());
-      ReadCoordinates(e, index, j);
+    for (const XMLElement* e = objects->FirstChildElement(); e; e = e->NextSiblingElement()) ReadJoint(e, -1);
+  }
+
+  // One joint element. 4.x (JointSet): frames by socket paths. 3.x and earlier (the joint
+  // inside its child body's <Joint>, `child_body` >= 0): <parent_body>, the joint frame in the
+  // parent as location_in_parent/orientation_in_parent and in the child as
+  // location/orientation, coordinates in a <CoordinateSet>.
+  void ReadJoint(const XMLElement* e, int child_body) {
+    Joint j;
+    j.name = e->Attribute("name") ? e->Attribute("name") : "";
+    j.source_line = e->GetLineNum();
+    const std::string tag = e->Name();
+    static const std::map<std::string, JointType> kTypes = {
+        {"CustomJoint", JointType::kCustom},       {"WeldJoint", JointType::kWeld},   {"PinJoint", JointType::kPin},
+        {"SliderJoint", JointType::kSlider},       {"UniversalJoint", JointType::kUniversal},
+        {"GimbalJoint", JointType::kGimbal},       {"BallJoint", JointType::kBall},   {"FreeJoint", JointType::kFree},
+        {"PlanarJoint", JointType::kPlanar}};
+    const auto type = kTypes.find(tag);
+    if (type == kTypes.end())
+      x_.Fail(e, "unsupported joint type <" + tag +
+                     ">; supported: CustomJoint, WeldJoint, PinJoint, SliderJoint, UniversalJoint, GimbalJoint, BallJoint, FreeJoint, PlanarJoint");
+    j.type = type->second;
+    const int index = static_cast<int>(model_.joints.size());
+    ReadCoordinates(e, index, j);
+    const bool v3 = child_body >= 0;
+    if (v3) {
+      const XMLElement* parent = x_.RequireChild(e, "parent_body");
+      j.parent_body = BodyByPath(parent, x_.Text(parent));
+      j.X_PF = internal::FromXyzBodyRotation(x_.Vec3Of(e, "orientation_in_parent", Eigen::Vector3d::Zero()),
+                                             x_.Vec3Of(e, "location_in_parent", Eigen::Vector3d::Zero()));
+      j.child_body = child_body;
+      j.X_BM = internal::FromXyzBodyRotation(x_.Vec3Of(e, "orientation", Eigen::Vector3d::Zero()), x_.Vec3Of(e, "location", Eigen::Vector3d::Zero()));
+    } else {
       std::map<std::string, FrameRef> frames;
       if (const XMLElement* fs = e->FirstChildElement("frames")) {
         for (const XMLElement* f = fs->FirstChildElement(); f; f = f->NextSiblingElement()) {
@@ -329,19 +386,19 @@ class OsimReader {
       j.child_body = cf.body;
       j.X_BM = cf.X_BF;
       if (j.child_body == 0) x_.Fail(child, "joint '" + j.name + "' has ground as its child");
-      if (j.type == JointType::kCustom) ReadSpatialTransform(e, j);
-      else StandardAxes(e, j);
-      for (const XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
-        const std::string t = c->Name();
-        if (t == "socket_parent_frame" || t == "socket_child_frame" || t == "coordinates" || t == "frames" ||
-            t == "SpatialTransform" || t == "reverse" || OsimXml::IsVisualOnly(c->Name()))
-          continue;
-        x_.Fail(c, "unsupported element <" + t + "> in joint '" + j.name + "'");
-      }
-      if (x_.BoolOf(e, "reverse", false)) x_.Fail(e, "joint '" + j.name + "' is reversed; reversed joints are not supported");
-      joint_lines_.push_back(e);
-      model_.joints.push_back(j);
     }
+    if (j.type == JointType::kCustom) ReadSpatialTransform(e, j);
+    else StandardAxes(e, j);
+    static const char* kKnown[] = {"socket_parent_frame", "socket_child_frame", "coordinates", "frames", "SpatialTransform", "reverse",
+                                   "parent_body", "location_in_parent", "orientation_in_parent", "location", "orientation", "CoordinateSet"};
+    for (const XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
+      const std::string t = c->Name();
+      if (std::find(std::begin(kKnown), std::end(kKnown), t) != std::end(kKnown) || OsimXml::IsVisualOnly(c->Name())) continue;
+      x_.Fail(c, "unsupported element <" + t + "> in joint '" + j.name + "'");
+    }
+    if (x_.BoolOf(e, "reverse", false)) x_.Fail(e, "joint '" + j.name + "' is reversed; reversed joints are not supported");
+    joint_lines_.push_back(e);
+    model_.joints.push_back(j);
   }
 
   // Joints in parent-before-child order; every body but ground must have exactly one joint.
@@ -443,9 +500,12 @@ class OsimReader {
       if (!Is(e, "Marker")) x_.Fail(e, "unsupported marker type <" + std::string(e->Name()) + ">");
       Marker mk;
       mk.name = e->Attribute("name") ? e->Attribute("name") : "";
-      const XMLElement* frame = x_.RequireChild(e, "socket_parent_frame");
-      mk.body = BodyByPath(frame, x_.Text(frame));
-      mk.location = x_.Vec3Of(e, "location", Eigen::Vector3d::Zero());
+      const XMLElement* frame = e->FirstChildElement("socket_parent_frame");
+      if (!frame) frame = e->FirstChildElement("body");  // 3.x
+      if (!frame) x_.Fail(e, "marker '" + mk.name + "' names no <socket_parent_frame> (or 3.x <body>)");
+      const FrameRef f = FrameByPath(frame, x_.Text(frame));
+      mk.body = f.body;
+      mk.location = f.X_BF * x_.Vec3Of(e, "location", Eigen::Vector3d::Zero());
       mk.fixed = x_.BoolOf(e, "fixed", false);
       if (model_.FindMarker(mk.name) >= 0) x_.Fail(e, "duplicate marker name '" + mk.name + "'");
       model_.markers.push_back(mk);
@@ -459,15 +519,25 @@ class OsimReader {
       for (const XMLElement* p = objects ? objects->FirstChildElement() : nullptr; p; p = p->NextSiblingElement()) {
         PathPoint pt;
         pt.name = p->Attribute("name") ? p->Attribute("name") : "";
-        const XMLElement* frame = x_.RequireChild(p, "socket_parent_frame");
-        pt.body = BodyByPath(frame, x_.Text(frame));
+        const XMLElement* frame = p->FirstChildElement("socket_parent_frame");
+        if (!frame) frame = p->FirstChildElement("body");  // 3.x
+        if (!frame) x_.Fail(p, "path point '" + pt.name + "' names no <socket_parent_frame> (or 3.x <body>)");
+        const FrameRef f = FrameByPath(frame, x_.Text(frame));
+        pt.body = f.body;
+        // 3.x names a point's coordinate directly, 4.x by socket.
+        auto coordinate_of = [&](const char* socket, const char* v3) {
+          const XMLElement* c = p->FirstChildElement(socket);
+          if (!c) c = p->FirstChildElement(v3);
+          if (!c) x_.Fail(p, "path point '" + pt.name + "' names no <" + socket + ">");
+          return CoordinateByPath(c, x_.Text(c));
+        };
         if (Is(p, "PathPoint")) {
           pt.type = PathPointType::kFixed;
-          pt.location = x_.Vec3(x_.RequireChild(p, "location"));
+          pt.location = f.X_BF * x_.Vec3(x_.RequireChild(p, "location"));
         } else if (Is(p, "ConditionalPathPoint")) {
           pt.type = PathPointType::kConditional;
-          pt.location = x_.Vec3(x_.RequireChild(p, "location"));
-          pt.coordinate = CoordinateByPath(p, x_.Text(x_.RequireChild(p, "socket_coordinate")));
+          pt.location = f.X_BF * x_.Vec3(x_.RequireChild(p, "location"));
+          pt.coordinate = coordinate_of("socket_coordinate", "coordinate");
           const auto r = x_.Numbers(x_.RequireChild(p, "range"));
           if (r.size() != 2) x_.Fail(p, "<range> of a ConditionalPathPoint must hold 2 numbers");
           pt.range_min = r[0];
@@ -476,9 +546,12 @@ class OsimReader {
           pt.type = PathPointType::kMoving;
           static const char* kLoc[3] = {"x_location", "y_location", "z_location"};
           static const char* kCoord[3] = {"socket_x_coordinate", "socket_y_coordinate", "socket_z_coordinate"};
+          static const char* kCoord3[3] = {"x_coordinate", "y_coordinate", "z_coordinate"};
+          if (!f.X_BF.isApprox(Transform::Identity()))
+            x_.Fail(p, "MovingPathPoint '" + pt.name + "' on an offset frame: not supported (only on a body)");
           for (int k = 0; k < 3; ++k) {
             pt.location_functions[k] = x_.FunctionIn(x_.RequireChild(p, kLoc[k]));
-            pt.location_coordinates[k] = CoordinateByPath(p, x_.Text(x_.RequireChild(p, kCoord[k])));
+            pt.location_coordinates[k] = coordinate_of(kCoord[k], kCoord3[k]);
           }
         } else {
           x_.Fail(p, "unsupported path point <" + std::string(p->Name()) + ">; supported: PathPoint, ConditionalPathPoint, MovingPathPoint");
@@ -568,7 +641,10 @@ class OsimReader {
         {"RigidTendonMuscle", MuscleModel::kRigidTendon},
         {"DeGrooteFregly2016Muscle", MuscleModel::kDeGrooteFregly2016},
         {"Schutte1993Muscle_Deprecated", MuscleModel::kSchutte1993},
-        {"Delp1990Muscle_Deprecated", MuscleModel::kDelp1990}};
+        {"Delp1990Muscle_Deprecated", MuscleModel::kDelp1990},
+        {"Schutte1993Muscle", MuscleModel::kSchutte1993},  // their names before OpenSim 4
+        {"Delp1990Muscle", MuscleModel::kDelp1990},
+        {"Thelen2003Muscle_Deprecated", MuscleModel::kThelen2003}};
     const auto it = kModels.find(tag);
     if (it == kModels.end()) return false;
     model = it->second;
@@ -714,6 +790,8 @@ class OsimReader {
   std::map<std::string, int> body_index_;
   std::map<std::string, int> wrap_index_;
   std::vector<const XMLElement*> joint_lines_;
+  std::map<std::string, FrameRef> frames_;                      // offset frames among components
+  std::vector<std::pair<const XMLElement*, int>> v3_joints_;  // 3.x: joint element, child body
 };
 
 Model ParseDocument(const std::string& name, const tinyxml2::XMLDocument& doc) {

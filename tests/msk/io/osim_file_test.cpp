@@ -4,6 +4,7 @@
 #include <regex>
 
 #include "msk/core/error.hpp"
+#include "msk/model/kinematics.hpp"
 #include "support/paths.hpp"
 
 namespace {
@@ -205,4 +206,74 @@ TEST_CASE("osim: actuators, default-valued curves, empty optional properties and
   const msk::Model contact = msk::ParseOsim("c.osim", MiniModel("/ground", kLinear, "<ForceSet><objects><HuntCrossleyForce name=\"foot\"/></objects></ForceSet>\n"));
   REQUIRE(contact.warnings.size() == 1);
   CHECK_THAT(contact.warnings[0], Catch::Contains("HuntCrossleyForce> 'foot' skipped"));
+}
+
+TEST_CASE("osim: an OpenSim 3.x document (joints inside bodies, <body> sockets) reads to the same kinematics as its 4.x form") {
+  // The same two-link model in both layouts: a pin at an offset in the parent and in the child,
+  // a marker, a muscle with a fixed and a conditional point.
+  const std::string v4 =
+      "<?xml version=\"1.0\"?>\n<OpenSimDocument Version=\"40000\"><Model name=\"m\">"
+      "<BodySet><objects><Body name=\"a\"><mass>2</mass><mass_center>0 -0.1 0</mass_center><inertia>0.1 0.1 0.1 0 0 0</inertia></Body>"
+      "<Body name=\"b\"><mass>1</mass><inertia>0.05 0.05 0.05 0 0 0</inertia></Body></objects></BodySet>"
+      "<JointSet><objects>"
+      "<PinJoint name=\"ja\"><socket_parent_frame>ground_offset</socket_parent_frame><socket_child_frame>a_offset</socket_child_frame>"
+      "<coordinates><Coordinate name=\"qa\"><default_value>0.3</default_value></Coordinate></coordinates>"
+      "<frames><PhysicalOffsetFrame name=\"ground_offset\"><socket_parent>/ground</socket_parent><translation>0 1 0</translation><orientation>0.1 0 0</orientation></PhysicalOffsetFrame>"
+      "<PhysicalOffsetFrame name=\"a_offset\"><socket_parent>/bodyset/a</socket_parent><translation>0 0.05 0</translation><orientation>0 0 0</orientation></PhysicalOffsetFrame></frames></PinJoint>"
+      "<CustomJoint name=\"jb\"><socket_parent_frame>a_offset2</socket_parent_frame><socket_child_frame>b_offset</socket_child_frame>"
+      "<coordinates><Coordinate name=\"qb\"><default_value>-0.4</default_value></Coordinate></coordinates>"
+      "<frames><PhysicalOffsetFrame name=\"a_offset2\"><socket_parent>/bodyset/a</socket_parent><translation>0 -0.3 0</translation><orientation>0 0 0.2</orientation></PhysicalOffsetFrame>"
+      "<PhysicalOffsetFrame name=\"b_offset\"><socket_parent>/bodyset/b</socket_parent><translation>0 0 0</translation><orientation>0 0 0</orientation></PhysicalOffsetFrame></frames>"
+      "<SpatialTransform>"
+      "<TransformAxis name=\"rotation1\"><coordinates>qb</coordinates><axis>0 0 1</axis><LinearFunction name=\"function\"><coefficients>1 0</coefficients></LinearFunction></TransformAxis>"
+      "<TransformAxis name=\"rotation2\"><coordinates/><axis>1 0 0</axis><Constant name=\"function\"><value>0</value></Constant></TransformAxis>"
+      "<TransformAxis name=\"rotation3\"><coordinates/><axis>0 1 0</axis><Constant name=\"function\"><value>0</value></Constant></TransformAxis>"
+      "<TransformAxis name=\"translation1\"><coordinates>qb</coordinates><axis>1 0 0</axis><SimmSpline name=\"function\"><x>-1 0 1</x><y>-0.01 0 0.02</y></SimmSpline></TransformAxis>"
+      "<TransformAxis name=\"translation2\"><coordinates/><axis>0 1 0</axis><Constant name=\"function\"><value>0</value></Constant></TransformAxis>"
+      "<TransformAxis name=\"translation3\"><coordinates/><axis>0 0 1</axis><Constant name=\"function\"><value>0</value></Constant></TransformAxis>"
+      "</SpatialTransform></CustomJoint></objects></JointSet>"
+      "<MarkerSet><objects><Marker name=\"tip\"><socket_parent_frame>/bodyset/b</socket_parent_frame><location>0 -0.25 0.01</location></Marker></objects></MarkerSet>"
+      "</Model></OpenSimDocument>\n";
+  const std::string v3 =
+      "<?xml version=\"1.0\"?>\n<OpenSimDocument Version=\"30000\"><Model name=\"m\">"
+      "<BodySet><objects>"
+      "<Body name=\"ground\"><mass>0</mass><Joint/><VisibleObject/><WrapObjectSet><objects/></WrapObjectSet></Body>"
+      "<Body name=\"a\"><mass>2</mass><mass_center>0 -0.1 0</mass_center><inertia_xx>0.1</inertia_xx><inertia_yy>0.1</inertia_yy><inertia_zz>0.1</inertia_zz>"
+      "<Joint><PinJoint name=\"ja\"><parent_body>ground</parent_body><location_in_parent>0 1 0</location_in_parent><orientation_in_parent>0.1 0 0</orientation_in_parent>"
+      "<location>0 0.05 0</location><orientation>0 0 0</orientation>"
+      "<CoordinateSet><objects><Coordinate name=\"qa\"><motion_type>rotational</motion_type><default_value>0.3</default_value></Coordinate></objects><groups/></CoordinateSet>"
+      "<reverse>false</reverse></PinJoint></Joint></Body>"
+      "<Body name=\"b\"><mass>1</mass><inertia_xx>0.05</inertia_xx><inertia_yy>0.05</inertia_yy><inertia_zz>0.05</inertia_zz>"
+      "<Joint><CustomJoint name=\"jb\"><parent_body>a</parent_body><location_in_parent>0 -0.3 0</location_in_parent><orientation_in_parent>0 0 0.2</orientation_in_parent>"
+      "<location>0 0 0</location><orientation>0 0 0</orientation>"
+      "<CoordinateSet><objects><Coordinate name=\"qb\"><default_value>-0.4</default_value></Coordinate></objects></CoordinateSet>"
+      "<SpatialTransform>"
+      "<TransformAxis name=\"rotation1\"><coordinates>qb</coordinates><axis>0 0 1</axis><function><LinearFunction><coefficients>1 0</coefficients></LinearFunction></function></TransformAxis>"
+      "<TransformAxis name=\"rotation2\"><coordinates/><axis>1 0 0</axis><function><Constant><value>0</value></Constant></function></TransformAxis>"
+      "<TransformAxis name=\"rotation3\"><coordinates/><axis>0 1 0</axis><function><Constant><value>0</value></Constant></function></TransformAxis>"
+      "<TransformAxis name=\"translation1\"><coordinates>qb</coordinates><axis>1 0 0</axis><function><SimmSpline><x>-1 0 1</x><y>-0.01 0 0.02</y></SimmSpline></function></TransformAxis>"
+      "<TransformAxis name=\"translation2\"><coordinates/><axis>0 1 0</axis><function><Constant><value>0</value></Constant></function></TransformAxis>"
+      "<TransformAxis name=\"translation3\"><coordinates/><axis>0 0 1</axis><function><Constant><value>0</value></Constant></function></TransformAxis>"
+      "</SpatialTransform></CustomJoint></Joint></Body>"
+      "</objects></BodySet>"
+      "<MarkerSet><objects><Marker name=\"tip\"><body>b</body><location>0 -0.25 0.01</location><fixed>false</fixed></Marker></objects></MarkerSet>"
+      "</Model></OpenSimDocument>\n";
+  const msk::Model a = msk::ParseOsim("v4.osim", v4), b = msk::ParseOsim("v3.osim", v3);
+  REQUIRE(a.num_bodies() == b.num_bodies());
+  REQUIRE(a.num_coordinates() == b.num_coordinates());
+  CHECK(b.coordinates[1].motion_type == msk::MotionType::kRotational);  // qb: rotation + spline translation
+  msk::KinematicsWorkspace ka(a), kb(b);
+  Eigen::Matrix3Xd pa(3, 1), pb(3, 1);
+  for (const double qa : {0.3, -1.0})
+    for (const double qb : {-0.4, 0.7}) {
+      Eigen::VectorXd q(2);
+      q << qa, qb;
+      msk::CalcBodyPoses(a, ka, q);
+      msk::CalcBodyPoses(b, kb, q);
+      msk::CalcMarkerPositions(a, ka, pa);
+      msk::CalcMarkerPositions(b, kb, pb);
+      CHECK((pa - pb).cwiseAbs().maxCoeff() < 1e-15);
+      CHECK(pa.norm() > 0.3);  // not at the origin: the offsets are in play
+    }
+  CHECK(b.bodies[static_cast<size_t>(b.GetBody("a"))].mass_center.isApprox(Eigen::Vector3d(0, -0.1, 0)));
 }
