@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 
@@ -51,26 +52,66 @@ void Tool::Info(const std::string& message) const {
 
 void Tool::Warn(const std::string& message) const { std::cerr << name_ << ": warning: " << message << "\n"; }
 
+std::string OneLine(const std::string& message) {
+  // Line breaks (third-party messages, CLI11's two-line usage errors) become "; ", and a run of
+  // more than 120 characters without a space (a 2 MB number echoed from the input) is cut in
+  // the middle, so that every error stays one readable line.
+  std::string out;
+  out.reserve(std::min<size_t>(message.size(), 4096));
+  size_t word = 0;
+  for (size_t i = 0; i < message.size(); ++i) {
+    char c = message[i];
+    if (c == '\r') continue;
+    if (c == '\n') {
+      while (!out.empty() && out.back() == ' ') out.pop_back();
+      if (!out.empty() && i + 1 < message.size()) out += "; ";
+      word = 0;
+      continue;
+    }
+    if (c == '\t') c = ' ';
+    word = c == ' ' ? 0 : word + 1;
+    if (word == 60) {  // keep the first 60 and the last 60 characters of a long run
+      size_t end = i;
+      while (end < message.size() && message[end] != ' ' && message[end] != '\n') ++end;
+      if (end - i > 61) {
+        out += "…";
+        i = end - 61;
+        word = 0;
+        continue;
+      }
+    }
+    out += c;
+  }
+  while (!out.empty() && (out.back() == ' ' || out.back() == ';')) out.pop_back();
+  return out;
+}
+
 int Tool::Run(int argc, char** argv, const std::function<int()>& body) {
   try {
     app_.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app_.exit(e) == 0 ? kExitOk : kExitBadInput;
+  } catch (const CLI::CallForAllHelp& e) {
+    return app_.exit(e) == 0 ? kExitOk : kExitBadInput;
+  } catch (const CLI::CallForVersion& e) {
+    return app_.exit(e) == 0 ? kExitOk : kExitBadInput;
   } catch (const CLI::ParseError& e) {
-    const int code = app_.exit(e);  // prints help/version (code 0) or the usage error
-    return code == 0 ? kExitOk : kExitBadInput;
+    std::cerr << name_ << ": error: " << OneLine(e.what()) << " (see --help)\n";
+    return kExitBadInput;
   }
   try {
     return body();
   } catch (const msk::ParseError& e) {
-    std::cerr << name_ << ": error: " << e.what() << "\n";
+    std::cerr << name_ << ": error: " << OneLine(e.what()) << "\n";
     return kExitBadInput;
   } catch (const phri::ParseError& e) {
-    std::cerr << name_ << ": error: " << e.what() << "\n";
+    std::cerr << name_ << ": error: " << OneLine(e.what()) << "\n";
     return kExitBadInput;
   } catch (const std::invalid_argument& e) {
-    std::cerr << name_ << ": error: " << e.what() << "\n";
+    std::cerr << name_ << ": error: " << OneLine(e.what()) << "\n";
     return kExitBadInput;
   } catch (const std::exception& e) {
-    std::cerr << name_ << ": internal error: " << e.what() << "\n";
+    std::cerr << name_ << ": internal error: " << OneLine(e.what()) << "\n";
     return kExitFailure;
   }
 }

@@ -12,6 +12,10 @@ namespace cli {
 
 enum ExitCode { kExitOk = 0, kExitFailure = 1, kExitBadInput = 2 };
 
+/// `message` as one line: line breaks become "; ", runs of over 120 characters without a space
+/// are cut in the middle. Every error the tools print goes through it.
+std::string OneLine(const std::string& message);
+
 class Tool {
  public:
   Tool(std::string name, const std::string& description);

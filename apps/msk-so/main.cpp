@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <iostream>
 #include <sstream>
 
 #include "cli/motion_inputs.hpp"
@@ -117,7 +118,7 @@ int main(int argc, char** argv) {
   app.add_option("--fix-activations", fixed_path, "Activations to hold (.sto: time + muscle columns, e.g. from msk-emg apply-grip)");
   app.add_option("--lowpass", lowpass, "Low-pass cutoff for the coordinates, Hz (negative: none; OpenSim's IIR + padding)");
   app.add_option("--time-range", time_range, "First and last time, s")->expected(2);
-  app.add_flag("--strict", strict, "Exit non-zero if any frame cannot be solved");
+  app.add_flag("--strict", strict, "Write nothing if any frame cannot be solved (exit 1 either way)");
   app.add_option("--setup", setup_path,
                  "OpenSim AnalyzeTool setup with a StaticOptimization (.xml): model, coordinates, external loads, filter, time range, "
                  "exponent, use_muscle_physiology, step_interval; it implies --objective opensim; flags override it");
@@ -221,6 +222,10 @@ int main(int argc, char** argv) {
     }
     progress.Finish();
     force.time = status.time = act.time;
+    if (failed > 0 && strict) {
+      std::cerr << tool.name() << ": error: " << failed << " of " << nf << " frames not solved (--strict: nothing written)\n";
+      return cli::kExitFailure;
+    }
     std::filesystem::create_directories(output);
     const std::string base = (std::filesystem::path(output) / ((prefix.empty() ? model.name : prefix) + "_StaticOptimization_")).string();
     msk::StagedOutputs out;
@@ -232,6 +237,7 @@ int main(int argc, char** argv) {
     std::snprintf(line, sizeof line, "%d frames, %d solved, %.4f ms per frame (ID + moment arms + solve); wrote %s*.sto", nf, nf - failed,
                   solve_ms / std::max(nf, 1), base.c_str());
     tool.Info(line);
-    return failed > 0 && strict ? cli::kExitFailure : cli::kExitOk;
+    // The contract of every tool: 1 when some frame failed (the outputs say which).
+    return failed > 0 ? cli::kExitFailure : cli::kExitOk;
   });
 }

@@ -411,6 +411,11 @@ int main(int argc, char** argv) {
     int passed = 0;
     for (const auto& c : checks) passed += c.first;
     tool.Info(std::to_string(passed) + "/" + std::to_string(checks.size()) + " checks pass; analysed in " + Fmt("%.2f", seconds) + " s; wrote " + p("report.md"));
+    // The contract of every tool: 1 when some frame failed (the report says how many).
+    if (ik_failed + so_failed > 0) {
+      tool.Warn(std::to_string(ik_failed) + " IK and " + std::to_string(so_failed) + " SO frames failed (see the report)");
+      return cli::kExitFailure;
+    }
     return cli::kExitOk;
   });
 }

@@ -39,7 +39,14 @@ TEST_CASE("msk-so: held activations, unsolvable frames with --strict, and bad in
                   "0\t0\t0\t0\t0\t0\t0\n2\t0\t0\t0\t0\t0\t0\n");
   auto r = test::RunTool("msk-so", "--model " + model + " --coordinates " + ik + " --fix-activations " + dir + "/zero.sto --strict -o " + dir + "/out1");
   CHECK(r.exit_code == 1);
-  CHECK_THAT(r.err, Catch::Contains("not solved"));
+  CHECK_THAT(r.err, Catch::Contains("not solved") && Catch::Contains("--strict: nothing written"));
+  CHECK_FALSE(test::FileExists(dir + "/out1/arm26_StaticOptimization_activation.sto"));
+  // Without --strict: the same frames reported, the outputs written (status says which), exit 1.
+  r = test::RunTool("msk-so", "--model " + model + " --coordinates " + ik + " --fix-activations " + dir + "/zero.sto -o " + dir + "/out1b");
+  CHECK(r.exit_code == 1);
+  CHECK(r.signal == 0);
+  REQUIRE(test::FileExists(dir + "/out1b/arm26_StaticOptimization_status.sto"));
+  CHECK(msk::ReadStorage(dir + "/out1b/arm26_StaticOptimization_status.sto").values.col(0).maxCoeff() == 0);
   // Held at 0.2 for BRA only: it stays there and the others balance.
   test::WriteText(dir + "/bra.sto", "act\nversion=1\nnRows=2\nnColumns=2\ninDegrees=no\nendheader\ntime\tBRA\n0\t0.2\n2\t0.2\n");
   r = test::RunTool("msk-so", "--model " + model + " --coordinates " + ik + " --lowpass 6 --fix-activations " + dir + "/bra.sto --strict -o " + dir + "/out2");
