@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 
 #include "msk/core/error.hpp"
@@ -84,6 +85,20 @@ std::string OneLine(const std::string& message) {
   }
   while (!out.empty() && (out.back() == ' ' || out.back() == ';')) out.pop_back();
   return out;
+}
+
+void RefuseOverwrite(const std::string& output, const std::vector<std::string>& inputs) {
+  if (output.empty()) return;
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path out = fs::weakly_canonical(fs::absolute(output, ec), ec);
+  for (const std::string& in : inputs) {
+    if (in.empty()) continue;
+    std::error_code e1, e2;
+    const bool same = fs::exists(output, e1) && fs::exists(in, e2) ? fs::equivalent(output, in, e1)
+                                                                   : fs::weakly_canonical(fs::absolute(in, e2), e2) == out;
+    if (same) throw std::invalid_argument("the output " + output + " is also an input (" + in + "); choose another output");
+  }
 }
 
 int Tool::Run(int argc, char** argv, const std::function<int()>& body) {

@@ -7,6 +7,7 @@
 #include <CLI/CLI.hpp>
 #include <functional>
 #include <string>
+#include <vector>
 
 namespace cli {
 
@@ -15,6 +16,11 @@ enum ExitCode { kExitOk = 0, kExitFailure = 1, kExitBadInput = 2 };
 /// `message` as one line: line breaks become "; ", runs of over 120 characters without a space
 /// are cut in the middle. Every error the tools print goes through it.
 std::string OneLine(const std::string& message);
+
+/// Throws std::invalid_argument if `output` names the same file as one of `inputs` (by
+/// filesystem identity when both exist, else by normalised path): writing it would destroy the
+/// input. Empty names are ignored.
+void RefuseOverwrite(const std::string& output, const std::vector<std::string>& inputs);
 
 class Tool {
  public:

@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   return tool.Run(argc, argv, [&]() {
     if (markers.empty() == coordinates.empty())
       throw std::invalid_argument("give exactly one of --markers and --coordinates");
+    cli::RefuseOverwrite(output, {markers, coordinates});
     if (!markers.empty()) {
       msk::MarkerTable m = msk::ReadTrc(markers);
       const std::string from = msk::to_string(m.units);

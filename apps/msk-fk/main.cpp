@@ -21,6 +21,8 @@ int main(int argc, char** argv) {
   tool.app().add_option("--units", units, "Length unit of the .trc: mm or m")->capture_default_str();
   tool.app().add_option("--bodies", bodies, "Also write body origins (m) and x-y-z body-fixed orientations (deg) (.sto)");
   return tool.Run(argc, argv, [&]() {
+    cli::RefuseOverwrite(output, {model_path, coordinates});
+    cli::RefuseOverwrite(bodies, {model_path, coordinates, output});
     const msk::LengthUnit unit = msk::ParseLengthUnit(units);
     const msk::Model model = msk::ReadOsim(model_path);
     for (const auto& w : model.warnings) tool.Warn(w);

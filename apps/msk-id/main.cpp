@@ -56,6 +56,7 @@ int main(int argc, char** argv) {
     }
     if (model_path.empty() || coords_path.empty() || output.empty())
       throw std::invalid_argument("give --model, --coordinates and --output (or a setup file that names them)");
+    cli::RefuseOverwrite(output, {model_path, coords_path, loads_path, setup_path});
     const msk::Model model = msk::ReadOsim(model_path);
     // OpenSim's forces_to_exclude: group names or the names of the model's forces. Without a
     // list (no setup, no flag) muscles are left out, as the tool has always done.

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <map>
 
+#include "cli/tool.hpp"
 #include "msk/core/error.hpp"
 #include "msk/ik/marker_ik.hpp"
 #include "msk/io/atomic_file.hpp"
@@ -52,6 +53,8 @@ Summary Run(Inputs in, bool show_progress) {
   if (in.markers.empty()) throw std::invalid_argument("no markers: give --markers or a setup file with <marker_file>");
   if (in.output.empty()) throw std::invalid_argument("no output: give --output or a setup file with <output_motion_file>");
   if (in.errors.empty()) in.errors = ErrorsPath(in.output);
+  cli::RefuseOverwrite(in.output, {in.model, in.markers, in.setup});
+  cli::RefuseOverwrite(in.errors, {in.model, in.markers, in.setup, in.output});
 
   const msk::Model model = msk::ReadOsim(in.model);
   msk::MarkerTable trc = msk::ReadTrc(in.markers);

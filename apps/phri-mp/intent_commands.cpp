@@ -119,6 +119,7 @@ void AddInferOptions(CLI::App& sub, InferArgs& a) {
 }
 
 int RunInfer(const cli::Tool& tool, const InferArgs& a) {
+  cli::RefuseOverwrite(a.output, {a.model, a.trial});
   const phri::PhripModelFile model = phri::ReadPhripModel(a.model);
   const phri::Phrip built(model.demonstrations, model.options);
   const cli::TrialInteraction trial = cli::ReadTrialInteraction(cli::ReadTrialManifest(a.trial));

@@ -1,11 +1,15 @@
 #include "msk/io/atomic_file.hpp"
 
+#include <fcntl.h>
+#include <sys/file.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <vector>
 
 #include "msk/core/error.hpp"
 
@@ -69,7 +73,29 @@ void StagedOutputs::Stage(const std::string& path, const std::function<void(std:
 }
 
 void StagedOutputs::Commit() {
-  for (size_t i = 0; i < temps_.size(); ++i) RenameInto(temps_[i], finals_[i]);
+  // Runs writing the same folder at once must not leave a mixture of their files: the renames
+  // of one set happen under an exclusive lock on the folder (a hidden lock file in it), so
+  // the set seen afterwards is all one run's.
+  std::vector<std::string> dirs;
+  for (const auto& f : finals_) {
+    const std::string d = std::filesystem::path(f).parent_path().string();
+    dirs.push_back(d.empty() ? "." : d);
+  }
+  std::sort(dirs.begin(), dirs.end());  // one order for every process: no deadlock
+  dirs.erase(std::unique(dirs.begin(), dirs.end()), dirs.end());
+  std::vector<int> locks;
+  for (const auto& d : dirs) {
+    const int fd = ::open((std::filesystem::path(d) / ".msk_outputs.lock").c_str(), O_CREAT | O_RDWR | O_CLOEXEC, 0644);
+    if (fd >= 0 && ::flock(fd, LOCK_EX) == 0) locks.push_back(fd);
+    else if (fd >= 0) ::close(fd);
+  }
+  try {
+    for (size_t i = 0; i < temps_.size(); ++i) RenameInto(temps_[i], finals_[i]);
+  } catch (...) {
+    for (int fd : locks) ::close(fd);  // closing releases the lock
+    throw;
+  }
+  for (int fd : locks) ::close(fd);
   committed_ = true;
 }
 

@@ -1,5 +1,8 @@
 #include "phri/io/matrix_csv.hpp"
 
+#include <unistd.h>
+
+#include <atomic>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -49,7 +52,13 @@ Eigen::MatrixXd ReadMatrixCsv(const std::string& path) {
 }
 
 void WriteMatrixCsv(const std::string& path, const Eigen::Ref<const Eigen::MatrixXd>& m) {
-  const std::string tmp = path + ".tmp" + std::to_string(std::rand());
+  // Unique across processes and within one (std::rand() unseeded gave every process the same
+  // name, and concurrent writers died on the rename).
+  static std::atomic<unsigned> counter{0};
+  const std::filesystem::path dest(path);
+  const std::string tmp = (dest.parent_path() / ("." + dest.filename().string() + ".tmp." + std::to_string(::getpid()) + "." +
+                                                 std::to_string(counter.fetch_add(1))))
+                              .string();
   {
     std::ofstream out(tmp);
     if (!out) throw ParseError(path, "cannot open for writing");
@@ -66,7 +75,12 @@ void WriteMatrixCsv(const std::string& path, const Eigen::Ref<const Eigen::Matri
       throw ParseError(path, "write failed");
     }
   }
-  std::filesystem::rename(tmp, path);
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) {
+    std::filesystem::remove(tmp, ec);
+    throw ParseError(path, "cannot move the finished file into place");
+  }
 }
 
 }  // namespace phri

@@ -2,9 +2,11 @@
 // error, 2 bad usage or bad input, with one `tool: error:` line on stderr and no crash.
 
 #include <catch2/catch.hpp>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
+#include "msk/io/storage_file.hpp"
 #include "support/paths.hpp"
 #include "support/run_tool.hpp"
 
@@ -70,4 +72,42 @@ TEST_CASE("exit codes: an error that echoes a huge input token stays one short l
   CHECK(Lines(r.err) == 1);
   CHECK(r.err.size() < 1000);
   CHECK_FALSE(test::FileExists(dir + "/x.sto"));
+}
+
+TEST_CASE("exit codes: an output that would overwrite an input is refused and the input survives") {
+  const std::string dir = test::ScratchDir("exit_codes_overwrite");
+  const std::string model = dir + "/arm26.osim", ik = dir + "/ik.mot";
+  test::WriteText(model, test::ReadText(test::ProjectPath("models/arm26/arm26.osim")));
+  test::WriteText(ik, test::ReadText(test::ReferencePath("data/arm26_tutorial/InverseKinematics/arm26_InverseKinematics.mot")));
+  const std::string model_text = test::ReadText(model), ik_text = test::ReadText(ik);
+  const std::string trc = test::ReferencePath("data/arm26_tutorial/arm26_elbow_flex.trc");
+  for (const auto& [tool, args] : std::vector<std::pair<std::string, std::string>>{
+           {"msk-id", "--model " + model + " --coordinates " + ik + " -o " + ik},
+           {"msk-fk", "--model " + model + " --coordinates " + ik + " -o " + model},
+           {"msk-ik", "--model " + model + " --markers " + trc + " -o " + model},
+           {"msk-convert", "--coordinates " + ik + " -o " + dir + "/../exit_codes_overwrite/ik.mot"}}) {
+    const auto r = test::RunTool(tool, args);
+    CheckBadInput(tool, r, "is also an input");
+  }
+  CHECK(test::ReadText(model) == model_text);
+  CHECK(test::ReadText(ik) == ik_text);
+}
+
+TEST_CASE("outputs: concurrent runs into one folder leave one run's complete set, never a mixture") {
+  const std::string dir = test::ScratchDir("outputs_concurrent");
+  const std::string tool = std::string(MSK_BINARY_DIR) + "/apps/msk-so";
+  const std::string args = " --model " + test::ProjectPath("models/arm26/arm26.osim") + " --coordinates " +
+                           test::ReferencePath("data/arm26_tutorial/InverseKinematics/arm26_InverseKinematics.mot") + " -q -o " + dir + "/out";
+  for (int round = 0; round < 5; ++round) {
+    // Four runs at once, each over a different time range: their files differ in row count.
+    std::string cmd = "(";
+    for (int k = 0; k < 4; ++k) cmd += tool + args + " --time-range 0 " + std::to_string(0.2 + 0.2 * k) + " & ";
+    cmd += "wait) >/dev/null 2>&1";
+    REQUIRE(std::system(cmd.c_str()) == 0);
+    const std::string base = dir + "/out/arm26_StaticOptimization_";
+    const int rows = msk::ReadStorage(base + "activation.sto").num_frames();
+    INFO("round " << round);
+    CHECK(msk::ReadStorage(base + "force.sto").num_frames() == rows);
+    CHECK(msk::ReadStorage(base + "status.sto").num_frames() == rows);
+  }
 }
