@@ -1,5 +1,6 @@
 #include "cli/trial_manifest.hpp"
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -19,7 +20,7 @@ TrialManifest ReadTrialManifest(const std::string& path) {
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(f);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {  // syntax, or a number too large for a double
     throw msk::ParseError(path, std::string("not valid JSON: ") + e.what());
   }
   TrialManifest m;
@@ -51,7 +52,13 @@ TrialManifest ReadTrialManifest(const std::string& path) {
     // A placement: x y z (m) roll pitch yaw (rad), as cli/placement takes it.
     auto placement = [&](const nlohmann::json& v, const char* key, std::array<double, 6>& out) {
       if (!v.is_array() || v.size() != 6) throw msk::ParseError(path, std::string("\"") + key + "\" needs 6 numbers: x y z roll pitch yaw");
-      for (size_t k = 0; k < 6; ++k) out[k] = v.at(k).get<double>();
+      for (size_t k = 0; k < 6; ++k) {
+        out[k] = v.at(k).get<double>();
+        // Metres and radians of a lab: a placement of 1e308 stalls the IK and the hand load.
+        if (!(std::abs(out[k]) <= 100.0))
+          throw msk::ParseError(path, std::string("\"") + key + "\"[" + std::to_string(k) + "] is " + std::to_string(out[k]) +
+                                          "; expected a finite value within ±100 (m or rad)");
+      }
     };
     placement(need(j, "", "robot_in_ground"), "robot_in_ground", m.robot_in_ground);
     m.hand_body = j.value("hand_body", m.hand_body);
@@ -59,6 +66,13 @@ TrialManifest ReadTrialManifest(const std::string& path) {
       placement(j.at("hand_in_sensor"), "hand_in_sensor", m.hand_in_sensor);
       m.has_hand_in_sensor = true;
     }
+    auto rate = [&](double v, const char* key) {
+      if (!(v > 0 && v <= 1e6)) throw msk::ParseError(path, std::string("\"rates.") + key + "\" is " + std::to_string(v) + "; expected (0, 1e6] Hz");
+    };
+    rate(m.marker_rate, "markers");
+    rate(m.robot_rate, "robot");
+    rate(m.wrench_rate, "wrench");
+    rate(m.emg_rate, "emg");
     if (j.contains("grip_model")) {
       const auto& g = j.at("grip_model");
       m.grip_mvc = g.value("mvc_N", m.grip_mvc);
@@ -66,11 +80,17 @@ TrialManifest ReadTrialManifest(const std::string& path) {
       m.grip_knee_activation = g.value("knee_activation", m.grip_knee_activation);
       m.grip_slope_low = g.value("slope_low", m.grip_slope_low);
       m.grip_slope_high = g.value("slope_high", m.grip_slope_high);
+      for (const double v : {m.grip_mvc, m.grip_knee_force, m.grip_knee_activation, m.grip_slope_low, m.grip_slope_high})
+        if (!(std::abs(v) <= 1e6)) throw msk::ParseError(path, "\"grip_model\" values must be finite (within ±1e6)");
+      if (!(m.grip_mvc > 0)) throw msk::ParseError(path, "\"grip_model.mvc_N\" must be positive");
     }
     if (j.contains("arm_edits")) {
       const auto& e = j.at("arm_edits");
       if (e.contains("locked"))
-        for (const auto& [k, v] : e.at("locked").items()) m.locked[k] = v.get<double>();
+        for (const auto& [k, v] : e.at("locked").items()) {
+          m.locked[k] = v.get<double>();
+          if (!(std::abs(m.locked[k]) <= 1e3)) throw msk::ParseError(path, "\"arm_edits.locked." + k + "\" must be a finite coordinate value");
+        }
       m.placeholder_mass_properties = e.value("placeholder_mass_properties", m.placeholder_mass_properties);
     }
     if (j.contains("truth")) {

@@ -108,16 +108,21 @@ class OsimReader {
       Body body;
       body.name = b->Attribute("name") ? b->Attribute("name") : "";
       body.source_line = b->GetLineNum();
-      body.mass = x_.NumberOf(b, "mass", 0.0);
+      body.mass = x_.FiniteNumberOf(b, "mass", 0.0, 0.0, OsimXml::kMaxMagnitude);
       body.mass_center = x_.Vec3Of(b, "mass_center", Eigen::Vector3d::Zero());
       Eigen::Matrix3d I = Eigen::Matrix3d::Zero();
       if (const XMLElement* in = b->FirstChildElement("inertia")) {
         const auto v = x_.Numbers(in);
         if (v.size() != 6) x_.Fail(in, "<inertia> must hold 6 numbers (Ixx Iyy Izz Ixy Ixz Iyz), found " + std::to_string(v.size()));
+        for (double x : v)
+          if (!(std::abs(x) <= OsimXml::kMaxMagnitude)) x_.Fail(in, "<inertia> holds " + std::to_string(x) + "; expected finite values within ±1e6");
         I << v[0], v[3], v[4], v[3], v[1], v[5], v[4], v[5], v[2];
       } else {  // OpenSim 3 layout
-        const double xx = x_.NumberOf(b, "inertia_xx", 0), yy = x_.NumberOf(b, "inertia_yy", 0), zz = x_.NumberOf(b, "inertia_zz", 0);
-        const double xy = x_.NumberOf(b, "inertia_xy", 0), xz = x_.NumberOf(b, "inertia_xz", 0), yz = x_.NumberOf(b, "inertia_yz", 0);
+        constexpr double M = OsimXml::kMaxMagnitude;
+        const double xx = x_.FiniteNumberOf(b, "inertia_xx", 0, -M, M), yy = x_.FiniteNumberOf(b, "inertia_yy", 0, -M, M),
+                     zz = x_.FiniteNumberOf(b, "inertia_zz", 0, -M, M);
+        const double xy = x_.FiniteNumberOf(b, "inertia_xy", 0, -M, M), xz = x_.FiniteNumberOf(b, "inertia_xz", 0, -M, M),
+                     yz = x_.FiniteNumberOf(b, "inertia_yz", 0, -M, M);
         I << xx, xy, xz, xy, yy, yz, xz, yz, zz;
       }
       body.inertia = I;
@@ -157,18 +162,19 @@ class OsimReader {
       o.source_line = w->GetLineNum();
       if (Is(w, "WrapCylinder")) {
         o.shape = WrapShape::kCylinder;
-        o.radius = x_.Number(x_.RequireChild(w, "radius"));
-        o.length = x_.NumberOf(w, "length", 1.0);
+        o.radius = x_.FiniteNumber(x_.RequireChild(w, "radius"), 1e-9, 100.0);
+        o.length = x_.FiniteNumberOf(w, "length", 1.0, 0.0, 1000.0);
       } else if (Is(w, "WrapSphere")) {
         o.shape = WrapShape::kSphere;
-        o.radius = x_.Number(x_.RequireChild(w, "radius"));
+        o.radius = x_.FiniteNumber(x_.RequireChild(w, "radius"), 1e-9, 100.0);
       } else if (Is(w, "WrapEllipsoid")) {
         o.shape = WrapShape::kEllipsoid;
         o.dimensions = x_.Vec3(x_.RequireChild(w, "dimensions"));
+        if (!(o.dimensions.minCoeff() > 0)) x_.Fail(w, "WrapEllipsoid '" + o.name + "' needs positive <dimensions>");
       } else if (Is(w, "WrapTorus")) {
         o.shape = WrapShape::kTorus;
-        o.inner_radius = x_.Number(x_.RequireChild(w, "inner_radius"));
-        o.outer_radius = x_.Number(x_.RequireChild(w, "outer_radius"));
+        o.inner_radius = x_.FiniteNumber(x_.RequireChild(w, "inner_radius"), 1e-9, 100.0);
+        o.outer_radius = x_.FiniteNumber(x_.RequireChild(w, "outer_radius"), 1e-9, 100.0);
       } else {
         x_.Fail(w, "unsupported wrap object <" + std::string(w->Name()) + ">; supported: WrapCylinder, WrapSphere, WrapEllipsoid, WrapTorus");
       }
@@ -246,10 +252,12 @@ class OsimReader {
       q.name = c->Attribute("name") ? c->Attribute("name") : "";
       if (model_.FindCoordinate(q.name) >= 0) x_.Fail(c, "duplicate coordinate name '" + q.name + "'");
       q.joint = joint_index;
-      q.default_value = x_.NumberOf(c, "default_value", 0.0);
+      q.default_value = x_.FiniteNumberOf(c, "default_value", 0.0, -OsimXml::kMaxMagnitude, OsimXml::kMaxMagnitude);
       if (const XMLElement* r = c->FirstChildElement("range")) {
         const auto v = x_.Numbers(r);
         if (v.size() != 2) x_.Fail(r, "<range> must hold 2 numbers");
+        if (!(std::abs(v[0]) <= OsimXml::kMaxMagnitude && std::abs(v[1]) <= OsimXml::kMaxMagnitude))
+          x_.Fail(r, "<range> of coordinate '" + q.name + "' must be finite");
         q.range_min = v[0];
         q.range_max = v[1];
       }
@@ -675,6 +683,18 @@ class OsimReader {
     take("ignore_tendon_compliance", flag);
     mu.ignore_tendon_compliance = flag != 0.0;
     mu.applies_force = AppliesForce(mu.properties);
+    // The numbers every force law divides by or scales with: physical, or the file is corrupt
+    // (a force of 1e308 N makes every solver crawl; a zero length divides by zero).
+    auto check = [&](double v, const char* what, double lo, double hi) {
+      if (!(v >= lo && v <= hi))
+        x_.Fail(e, "muscle '" + mu.name + "': " + what + " is " + std::to_string(v) + "; expected a value in [" + std::to_string(lo) + ", " +
+                       std::to_string(hi) + "]");
+    };
+    check(mu.max_isometric_force, "max_isometric_force (N)", 0.0, 1e6);
+    check(mu.optimal_fiber_length, "optimal_fiber_length (m)", 1e-6, 10.0);
+    check(mu.tendon_slack_length, "tendon_slack_length (m)", 0.0, 10.0);
+    check(mu.pennation_angle_at_optimal, "pennation_angle_at_optimal (rad)", 0.0, 1.5707);
+    check(mu.max_contraction_velocity, "max_contraction_velocity (optimal lengths/s)", 1e-6, 1e3);
     if (model_.FindMuscle(mu.name) >= 0) x_.Fail(e, "duplicate muscle name '" + mu.name + "'");
     model_.muscles.push_back(std::move(mu));
   }

@@ -72,6 +72,8 @@ HandleDescription ReadHandle(const std::string& path) {
     std::string what = e.what();
     const auto colon = what.find("syntax error");
     throw ParseError(path, line, col, colon == std::string::npos ? what : what.substr(colon));
+  } catch (const json::exception& e) {  // e.g. a number too large for a double
+    throw ParseError(path, std::string("not valid JSON: ") + e.what());
   }
   if (!root.is_object()) throw ParseError(path, "a handle description must be a JSON object");
   const Fields f(path, root);

@@ -2,6 +2,7 @@
 
 #include <cerrno>
 #include <cstdlib>
+#include <cmath>
 #include <cstring>
 #include <sstream>
 
@@ -38,6 +39,9 @@ std::vector<double> OsimXml::Numbers(const tinyxml2::XMLElement* e) const {
     const double v = std::strtod(p, &end);
     if (end == p || (*end && !std::strchr(" \t\r\n", *end)))
       Fail(e, "<" + std::string(e->Name()) + "> holds '" + text + "'; expected numbers");
+    // NaN means nothing in a model; ±Inf is OpenSim's way of saying "unbounded" (controls),
+    // which the readers of geometry and mass refuse on their own (Vec3, FiniteNumber).
+    if (std::isnan(v)) Fail(e, "<" + std::string(e->Name()) + "> holds NaN");
     out.push_back(v);
     p = end;
   }
@@ -60,7 +64,23 @@ bool OsimXml::Bool(const tinyxml2::XMLElement* e) const {
 Eigen::Vector3d OsimXml::Vec3(const tinyxml2::XMLElement* e) const {
   const auto v = Numbers(e);
   if (v.size() != 3) Fail(e, "<" + std::string(e->Name()) + "> must hold 3 numbers, found " + std::to_string(v.size()));
+  // Positions, axes, angles and gravity: finite and of a physical size (a body 1e6 m away, or an
+  // angle of 1e6 rad, is a corrupt file, and would stall or overflow the kinematics).
+  for (double x : v)
+    if (!(std::abs(x) <= kMaxMagnitude)) Fail(e, "<" + std::string(e->Name()) + "> holds " + std::to_string(x) + "; expected finite values within ±1e6");
   return {v[0], v[1], v[2]};
+}
+
+double OsimXml::FiniteNumber(const tinyxml2::XMLElement* e, double lo, double hi) const {
+  const double v = Number(e);
+  if (!(v >= lo && v <= hi))
+    Fail(e, "<" + std::string(e->Name()) + "> is " + std::to_string(v) + "; expected a value in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+  return v;
+}
+
+double OsimXml::FiniteNumberOf(const tinyxml2::XMLElement* parent, const char* tag, double fallback, double lo, double hi) const {
+  const auto* c = parent->FirstChildElement(tag);
+  return c && !IsEmpty(c) ? FiniteNumber(c, lo, hi) : fallback;
 }
 
 double OsimXml::NumberOf(const tinyxml2::XMLElement* parent, const char* tag, double fallback) const {
@@ -105,20 +125,30 @@ bool OsimXml::IsFunction(const char* tag) {
 Function OsimXml::ParseFunction(const tinyxml2::XMLElement* e) const {
   const std::string tag = e->Name();
   try {
-    if (tag == "Constant") return Function::Constant(Number(RequireChild(e, "value")));
+    if (tag == "Constant") return Function::Constant(FiniteNumber(RequireChild(e, "value"), -kMaxMagnitude, kMaxMagnitude));
     if (tag == "LinearFunction") {
       const auto c = Numbers(RequireChild(e, "coefficients"));
       if (c.size() != 2) Fail(e, "<LinearFunction> needs 2 coefficients (slope intercept), found " + std::to_string(c.size()));
+      for (double k : c)
+        if (!(std::abs(k) <= kMaxMagnitude)) Fail(e, "<LinearFunction> coefficient " + std::to_string(k) + "; expected finite values within ±1e6");
       return Function::Linear(c[0], c[1]);
     }
     if (tag == "SimmSpline" || tag == "NaturalCubicSpline" || tag == "PiecewiseLinearFunction") {
       auto x = Numbers(RequireChild(e, "x"));
       auto y = Numbers(RequireChild(e, "y"));
+      for (const auto* v : {&x, &y})
+        for (double k : *v)
+          if (!(std::abs(k) <= kMaxMagnitude)) Fail(e, "<" + tag + "> has a knot of " + std::to_string(k) + "; expected finite values within ±1e6");
       if (tag == "SimmSpline") return Function::SimmSpline(std::move(x), std::move(y));
       if (tag == "NaturalCubicSpline") return Function::NaturalCubicSpline(std::move(x), std::move(y));
       return Function::PiecewiseLinear(std::move(x), std::move(y));
     }
-    if (tag == "PolynomialFunction") return Function::Polynomial(Numbers(RequireChild(e, "coefficients")));
+    if (tag == "PolynomialFunction") {
+      auto c = Numbers(RequireChild(e, "coefficients"));
+      for (double k : c)
+        if (!(std::abs(k) <= kMaxMagnitude)) Fail(e, "<PolynomialFunction> coefficient " + std::to_string(k) + "; expected finite values within ±1e6");
+      return Function::Polynomial(std::move(c));
+    }
     if (tag == "MultiplierFunction") {
       const auto* holder = RequireChild(e, "function");
       return Function::Multiplier(FunctionIn(holder), NumberOf(e, "scale", 1.0));

@@ -31,7 +31,13 @@ class OsimXml {
   std::vector<double> Numbers(const tinyxml2::XMLElement* e) const;
   double Number(const tinyxml2::XMLElement* e) const;
   bool Bool(const tinyxml2::XMLElement* e) const;
+  /// Three numbers, each finite and within ±kMaxMagnitude.
   Eigen::Vector3d Vec3(const tinyxml2::XMLElement* e) const;
+  /// One number in [lo, hi] (finite when the bounds are).
+  double FiniteNumber(const tinyxml2::XMLElement* e, double lo, double hi) const;
+  double FiniteNumberOf(const tinyxml2::XMLElement* parent, const char* tag, double fallback, double lo, double hi) const;
+  /// The largest magnitude a model's geometry, angle, mass or function value may have.
+  static constexpr double kMaxMagnitude = 1e6;
 
   /// An element with neither text nor children: OpenSim's way of writing an optional
   /// property that is not set (e.g. <stiffness_at_one_norm_force></stiffness_at_one_norm_force>).

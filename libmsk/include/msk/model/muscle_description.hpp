@@ -92,9 +92,9 @@ const char* to_string(MuscleModel model);
 struct Muscle {
   std::string name;
   MuscleModel model = MuscleModel::kMillard2012Equilibrium;
-  double max_isometric_force = 0;      ///< N
-  double optimal_fiber_length = 0;     ///< m
-  double tendon_slack_length = 0;      ///< m
+  double max_isometric_force = 1000;   ///< N (OpenSim Muscle's default when the file leaves it out)
+  double optimal_fiber_length = 0.1;   ///< m (OpenSim's default)
+  double tendon_slack_length = 0.2;    ///< m (OpenSim's default)
   double pennation_angle_at_optimal = 0;  ///< rad
   double max_contraction_velocity = 10;   ///< optimal fibre lengths per second
   bool ignore_tendon_compliance = false;
