@@ -16,8 +16,8 @@ MotionInputs ReadMotionInputs(const msk::Model& model, const std::string& coords
   for (int k = 1; k < motion.num_frames(); ++k)
     if (!(motion.time[k] > motion.time[k - 1]))
       throw msk::ParseError(coords_path, "time must increase: row " + std::to_string(k + 1) + " at t = " + std::to_string(motion.time[k]));
-  const Eigen::MatrixXd Q = msk::CoordinatesFromTable(model, motion);  // nq x frames
   try {
+    const Eigen::MatrixXd Q = msk::CoordinatesFromTable(model, motion);  // nq x frames
     in.smoothed = msk::SmoothCoordinates(motion.time, Q.transpose(), lowpass, source);
   } catch (const std::invalid_argument& e) {
     throw msk::ParseError(coords_path, e.what());

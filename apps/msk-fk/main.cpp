@@ -28,7 +28,12 @@ int main(int argc, char** argv) {
     for (const auto& w : model.warnings) tool.Warn(w);
     const msk::Table motion = msk::ReadStorage(coordinates);
     if (motion.num_frames() == 0) throw msk::ParseError(coordinates, "the motion has no frames");
-    const Eigen::MatrixXd q = msk::CoordinatesFromTable(model, motion);
+    Eigen::MatrixXd q;
+    try {
+      q = msk::CoordinatesFromTable(model, motion);
+    } catch (const std::invalid_argument& e) {
+      throw msk::ParseError(coordinates, e.what());
+    }
     msk::KinematicsWorkspace ws(model);
     msk::MarkerTable markers;
     for (const auto& m : model.markers) markers.marker_names.push_back(m.name);

@@ -47,7 +47,12 @@ int main(int argc, char** argv) {
                             : convention == "opensim-path" ? msk::PathConvention::kOpenSimPath
                                                            : msk::PathConvention::kOpenSim;
     const msk::Table motion = msk::ReadStorage(coords_path);
-    const Eigen::MatrixXd Q = msk::CoordinatesFromTable(model, motion);
+    Eigen::MatrixXd Q;
+    try {
+      Q = msk::CoordinatesFromTable(model, motion);
+    } catch (const std::invalid_argument& e) {
+      throw msk::ParseError(coords_path, e.what());
+    }
     std::vector<int> sel;
     if (muscles.empty()) {
       for (int m = 0; m < static_cast<int>(model.muscles.size()); ++m) sel.push_back(m);

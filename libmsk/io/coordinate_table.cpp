@@ -31,6 +31,10 @@ Eigen::MatrixXd CoordinatesFromTable(const Model& model, const Table& table) {
     const int i = model.FindCoordinate(CoordinateNameOfColumn(table.labels[c]));
     if (i < 0) continue;
     const double scale = table.in_degrees && IsStoredInDegrees(model, i) ? kRadPerDeg : 1.0;
+    for (int f = 0; f < table.num_frames(); ++f)
+      if (!std::isfinite(table.values(f, c)))  // a coordinate cannot be missing: every stage needs the pose
+        throw std::invalid_argument("coordinate '" + table.labels[static_cast<size_t>(c)] + "' is not finite at t = " + std::to_string(table.time[f]) +
+                                    " s (row " + std::to_string(f + 1) + ")");
     q.row(i) = table.values.col(c).transpose() * scale;
   }
   for (int f = 0; f < table.num_frames(); ++f) ApplyCouplers(model, q.col(f));

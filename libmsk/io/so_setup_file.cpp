@@ -44,7 +44,7 @@ SoSetup ReadSoSetup(const std::string& path) {
     if (const tinyxml2::XMLElement* objects = set->FirstChildElement("objects"))
       so = objects->FirstChildElement("StaticOptimization");
   if (!so) x.Fail(tool, "the AnalyzeTool has no StaticOptimization analysis");
-  s.activation_exponent = x.NumberOf(so, "activation_exponent", 2.0);
+  s.activation_exponent = x.FiniteNumberOf(so, "activation_exponent", 2.0, 1.0, 10.0);  // Σ a^p: p < 1 is not convex
   s.use_muscle_physiology = x.BoolOf(so, "use_muscle_physiology", true);
   s.step_interval = static_cast<int>(x.NumberOf(so, "step_interval", 1.0));
   if (s.step_interval < 1) x.Fail(so, "<step_interval> must be a positive integer");

@@ -1,5 +1,6 @@
 #include "msk/io/storage_file.hpp"
 
+#include <cmath>
 #include <cctype>
 #include <cstdio>
 #include <optional>
@@ -117,7 +118,20 @@ Table ParseLines(const TextLines& lines) {
       lines.Fail(i, 0,
                  "row has " + std::to_string(tokens.size()) + " columns; expected " + std::to_string(n_cols) +
                      " as in the label row (line " + std::to_string(label_line + 1) + ")");
-    for (const auto& t : tokens) cells.push_back(internal::ParseNumber(lines, i, t));
+    for (const auto& t : tokens) {
+      const double v = internal::ParseNumber(lines, i, t);
+      // A table is time samples of physical quantities: NaN marks a missing sample, but an
+      // infinity or a magnitude beyond 1e12 is a corrupt cell (1e308 N of external load made
+      // static optimisation crawl).
+      if (!std::isnan(v) && !(std::abs(v) <= 1e12))
+        lines.Fail(i, t.column, "value " + std::string(t.text.substr(0, 40)) + " is infinite or beyond ±1e12");
+      cells.push_back(v);
+    }
+    // Time strictly increasing, as every reader of a motion assumes.
+    if (n_rows > 0 && !(cells[cells.size() - n_cols] > cells[cells.size() - 2 * static_cast<size_t>(n_cols)]))
+      lines.Fail(i, tokens[0].column,
+                 "time must increase: " + std::string(tokens[0].text.substr(0, 40)) + " after " +
+                     std::to_string(cells[cells.size() - 2 * static_cast<size_t>(n_cols)]));
     ++n_rows;
   }
   if (counts.rows && *counts.rows != n_rows)

@@ -86,11 +86,20 @@ MarkerTable ParseLines(const TextLines& lines) {
                  "row has " + std::to_string(tokens.size()) + " columns; expected " + std::to_string(width) +
                      " (Frame#, Time and X/Y/Z of " + std::to_string(num_markers) + " markers)");
     m.frame_numbers.push_back(static_cast<int>(std::lround(internal::ParseNumber(lines, i, tokens[0], "frame number"))));
-    cells.push_back(internal::ParseNumber(lines, i, tokens[1], "time"));
+    const double t_row = internal::ParseNumber(lines, i, tokens[1], "time");
+    if (!std::isfinite(t_row)) lines.Fail(i, tokens[1].column, "time is not finite");
+    if (n_rows > 0 && !(t_row > cells[cells.size() - static_cast<size_t>(width - 1)]))
+      lines.Fail(i, tokens[1].column, "time must increase: " + std::string(tokens[1].text.substr(0, 40)) + " after " +
+                                          std::to_string(cells[cells.size() - static_cast<size_t>(width - 1)]));
+    cells.push_back(t_row);
     for (int k = 2; k < width; ++k) {
       const auto& t = tokens[k];
-      cells.push_back(t.text.empty() ? std::numeric_limits<double>::quiet_NaN()
-                                     : internal::ParseNumber(lines, i, t, "marker coordinate"));
+      // Empty cells and NaN (some exporters write it) are missing markers; anything beyond
+      // ±1e7 (10 km in mm) is a corrupt cell, which would freeze the IK on a pose.
+      double v = t.text.empty() ? std::numeric_limits<double>::quiet_NaN() : internal::ParseNumber(lines, i, t, "marker coordinate");
+      if (!std::isnan(v) && !(std::abs(v) <= 1e7))
+        lines.Fail(i, t.column, "marker coordinate " + std::string(t.text.substr(0, 40)) + " is not finite or beyond ±1e7");
+      cells.push_back(v);
     }
     ++n_rows;
   }

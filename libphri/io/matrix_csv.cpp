@@ -37,7 +37,11 @@ Eigen::MatrixXd ReadMatrixCsv(const std::string& path) {
       const double v = std::strtod(cell.c_str(), &end);
       while (end && (*end == ' ' || *end == '\t')) ++end;
       if (cell.empty() || end == cell.c_str() || *end != '\0' || (errno == ERANGE && std::abs(v) > 1.0))  // subnormals are fine
-        throw ParseError(path, line_no, col, "'" + cell + "' is not a number");
+        throw ParseError(path, line_no, col, "'" + (cell.size() > 40 ? cell.substr(0, 40) + "…" : cell) + "' is not a number");
+      // Every table these tools read holds samples (joint angles, forces, times, paths): NaN or
+      // a magnitude beyond 1e12 is a corrupt cell, which the algorithms must never see (a NaN
+      // in a path crashed the DTW of lwss).
+      if (!(std::abs(v) <= 1e12)) throw ParseError(path, line_no, col, "'" + (cell.size() > 40 ? cell.substr(0, 40) + "…" : cell) + "' is not finite or beyond ±1e12");
       row.push_back(v);
     }
     if (!rows.empty() && row.size() != rows.front().size())
