@@ -25,6 +25,9 @@ if [ ${#missing[@]} -gt 0 ]; then
   "${sudo[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
 fi
 
+# MSK_SETUP_NO_BUILD=1: packages only (scripts/fuzz.sh builds its own tree).
+[ "${MSK_SETUP_NO_BUILD:-0}" = 1 ] && exit 0
+
 build_type="${MSK_BUILD_TYPE:-Release}"
 if [ ! -f build/CMakeCache.txt ]; then
   cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE="$build_type" ${MSK_CMAKE_ARGS:-}

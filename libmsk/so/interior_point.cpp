@@ -109,6 +109,7 @@ InteriorPointSolver::InteriorPointSolver(InteriorPointOptions options) : impl_(s
   o.SetNumericValue("tol", options.tolerance);
   o.SetNumericValue("constr_viol_tol", options.constraint_tolerance);
   o.SetIntegerValue("max_iter", options.max_iterations);
+  o.SetNumericValue("max_wall_time", options.max_seconds);
   o.SetStringValue("jac_c_constant", "yes");
   o.SetNumericValue("acceptable_constr_viol_tol", options.constraint_tolerance);
   o.SetStringValue("mu_strategy", "adaptive");
