@@ -87,7 +87,20 @@ std::string RunApplyGrip(const Inputs& in) {
   } catch (const nlohmann::json::exception& e) {
     throw msk::ParseError(in.model, std::string("grip model field: ") + e.what());
   }
-  if (in.force_range.size() != 2 || !(in.force_range[1] > in.force_range[0]))
+  // The model maps range-normalised force to activation: its knee finite and near the unit
+  // square (a fit may put it slightly outside), both slopes positive and finite (a zero slope
+  // divides by zero).
+  auto check = [&](double v, const char* key, double lo, double hi) {
+    if (!(v >= lo && v <= hi))
+      throw msk::ParseError(in.model, std::string(key) + " is " + std::to_string(v) + "; expected a value in [" + std::to_string(lo) + ", " +
+                                          std::to_string(hi) + "]");
+  };
+  check(m.knee_force, "knee_force", -10, 10);
+  check(m.knee_activation, "knee_activation", -10, 10);
+  check(m.slope_low, "slope_low", 1e-9, 1e6);
+  check(m.slope_high, "slope_high", 1e-9, 1e6);
+  if (in.force_range.size() != 2 || !(std::isfinite(in.force_range[0]) && std::isfinite(in.force_range[1])) ||
+      !(in.force_range[1] > in.force_range[0]))
     throw std::invalid_argument("--force-range takes the participant's minimum and maximum grip force (N), max > min");
   const Recording r = ReadRecording(in.force, in.channels.empty() ? std::vector<std::string>{} : in.channels);
   if (r.channels.size() != 1)

@@ -183,3 +183,17 @@ TEST_CASE("msk-emg: non-monotone time, a missing channel and a sampling rate too
     CHECK_FALSE(test::FileExists(dir + o + "/normalisation_ranges.csv"));
   CHECK_FALSE(test::FileExists(dir + "/out3/slow_rectified.csv"));
 }
+
+TEST_CASE("msk-emg apply-grip: a grip model with a zero or non-finite slope is refused by name") {
+  const std::string dir = test::ScratchDir("msk_emg_grip_bad");
+  test::WriteText(dir + "/grip.sto", "grip\nversion=1\nnRows=2\nnColumns=2\ninDegrees=no\nendheader\ntime\tgrip_force\n0\t50\n1\t60\n");
+  for (const std::string& bad : {std::string("\"slope_low\": 0"), std::string("\"slope_low\": 1e400")}) {
+    test::WriteText(dir + "/grip.json", "{\"knee_force\": 0.3, \"knee_activation\": 0.5, " + bad + ", \"slope_high\": 1}");
+    const auto r = test::RunTool("msk-emg", "apply-grip --model " + dir + "/grip.json --force " + dir + "/grip.sto --force-range 20 320 -o " + dir + "/act.sto");
+    INFO(bad << ": " << r.err);
+    CHECK(r.exit_code == 2);
+    CHECK(r.signal == 0);
+    CHECK_THAT(r.err, Catch::Contains("grip.json"));
+    CHECK_FALSE(test::FileExists(dir + "/act.sto"));
+  }
+}
