@@ -1,6 +1,7 @@
 #include "phri/io/handle_file.hpp"
 
 #include <Eigen/Eigenvalues>
+#include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -37,7 +38,10 @@ class Fields {
   double Number(const json& obj, const std::string& key, const std::string& where = "") const {
     const json& v = Get(obj, key, where);
     if (!v.is_number()) throw ParseError(file_, "field '" + where + key + "' must be a number");
-    return v.get<double>();
+    const double x = v.get<double>();
+    // A handle's metres, kilograms and radians: anything beyond ±1e6 is a corrupt file.
+    if (!(std::abs(x) <= 1e6)) throw ParseError(file_, "field '" + where + key + "' is " + std::to_string(x) + "; expected a value within ±1e6");
+    return x;
   }
   Eigen::Vector3d Vec3(const json& obj, const std::string& key, const std::string& where = "") const {
     const json& v = Get(obj, key, where);
@@ -46,6 +50,7 @@ class Fields {
     for (int i = 0; i < 3; ++i) {
       if (!v[i].is_number()) throw ParseError(file_, "field '" + where + key + "' must be an array of 3 numbers");
       out[i] = v[i].get<double>();
+      if (!(std::abs(out[i]) <= 1e6)) throw ParseError(file_, "field '" + where + key + "' holds " + std::to_string(out[i]) + "; expected values within ±1e6");
     }
     return out;
   }
@@ -78,6 +83,8 @@ HandleDescription ReadHandle(const std::string& path) {
   if (!root.is_object()) throw ParseError(path, "a handle description must be a JSON object");
   const Fields f(path, root);
   HandleDescription h;
+  // A field of the wrong JSON type ("name": 0) is a bad file, not an internal error.
+  if (root.contains("name") && !root.at("name").is_string()) throw ParseError(path, "field 'name' must be a string");
   h.name = root.value("name", std::string("handle"));
   const json& mount = f.Get(root, "sensor_in_endpoint", "");
   const Eigen::Vector3d xyz = f.Vec3(mount, "xyz", "sensor_in_endpoint."), rpy = f.Vec3(mount, "rpy", "sensor_in_endpoint.");
