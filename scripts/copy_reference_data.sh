@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Refreshes tests/reference/ from the team's reference folder (default ../shared): the
+# Refreshes tests/reference/ from the team's shared data folder (given as the argument): the
 # results computed by OpenSim 4.6, SciPy, Pinocchio and the thesis author's DMP code that the
 # tests compare with, plus OpenSim's example models and trials. The tests read only these
 # copies, so a clone needs nothing beside it. Run by hand when the references change; the
@@ -7,7 +7,8 @@
 # folder's README, which says how its numbers were produced.
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-src="${1:-$here/../shared}/reference"
+[ $# -eq 1 ] || { echo "usage: scripts/copy_reference_data.sh SHARED_DATA_FOLDER" >&2; exit 2; }
+src="$1/reference"
 dst="$here/tests/reference"
 [ -d "$src" ] || { echo "copy_reference_data: error: no reference folder at $src" >&2; exit 2; }
 

@@ -1,12 +1,12 @@
 #!/usr/bin/env python3
 """Writes tests/fixtures/opensim_single_wrap/lengths.csv: OpenSim 4.6's MTU length of every MoBL-ARMS
 4.1 muscle with only one of its wrap objects active, for each of its wrap objects, at the first 50
-poses of ../shared/reference/opensim-4.6/mobl/moment_arms_seed1.csv. With one surface at a time the
+poses of tests/reference/opensim-4.6/mobl/moment_arms_seed1.csv. With one surface at a time the
 multi-wrap iteration still runs (OpenSim counts the path's wraps, active or not), but no surface
 moves another's end points: the comparison isolates each of OpenSim's wrap rules. Needs OpenSim 4.6
 (pip install opensim).
 
-    python3 scripts/make_single_wrap_fixture.py [--shared ../shared]"""
+    python3 scripts/make_single_wrap_fixture.py [--reference tests/reference]"""
 import argparse
 import csv
 import pathlib
@@ -15,11 +15,11 @@ import opensim as osim
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-ap.add_argument("--shared", default=str(ROOT.parent / "shared"))
+ap.add_argument("--reference", default=str(ROOT / "tests" / "reference"))
 a = ap.parse_args()
 osim.Logger.setLevelString("error")
 NAMES = ["elv_angle", "shoulder_elv", "shoulder_rot", "elbow_flexion", "pro_sup", "deviation", "flexion"]
-rows = list(csv.DictReader(open(pathlib.Path(a.shared) / "reference/opensim-4.6/mobl/moment_arms_seed1.csv")))
+rows = list(csv.DictReader(open(pathlib.Path(a.reference) / "opensim-4.6/mobl/moment_arms_seed1.csv")))
 poses = {}
 for r in rows:
     if int(r["pose_id"]) < 50:
@@ -71,5 +71,5 @@ with open(out / "lengths.csv", "w") as f:
         print(name, keep)
 (out / "README.md").write_text(
     "OpenSim 4.6 (PyPI) MTU lengths of every MoBL-ARMS 4.1 muscle with one of its wrap objects active\n"
-    "at a time, at the first 50 poses of `../shared/reference/opensim-4.6/mobl/moment_arms_seed1.csv`.\n"
+    "at a time, at the first 50 poses of `tests/reference/opensim-4.6/mobl/moment_arms_seed1.csv`.\n"
     "Written by `scripts/make_single_wrap_fixture.py`; see its docstring.\n")

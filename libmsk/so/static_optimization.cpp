@@ -13,7 +13,7 @@ StaticOptimizer::StaticOptimizer(const Model& model, StaticOptimizationOptions o
       force_paths_(model),
       options_(std::move(options)),
       independent_(model.IndependentCoordinates()),
-      actuator_ws_(model),
+      actuator_ws_(model, independent_),
       paths_ws_(force_paths_),
       lengths_ws_(model) {
   force_paths_.path_convention = ForcePathConvention(model.path_convention);
@@ -115,9 +115,10 @@ void StaticOptimizer::Solve(const Eigen::Ref<const Eigen::VectorXd>& q, const Ei
     G_.col(i) = R_.row(i).transpose() * active_[i];
     g0_ += R_.row(i).transpose() * passive_[i];
   }
+  if (nx > 0) UpdateActuatorKinematics(model_, q, actuator_ws_);
   for (int k = 0; k < nx; ++k) {
     const Actuator& a = model_.actuators[static_cast<size_t>(actuators_[static_cast<size_t>(k)])];
-    CalcActuatorGeneralizedForce(model_, a, q, independent_, actuator_ws_, actuator_column_);
+    CalcActuatorGeneralizedForce(a, actuator_ws_, actuator_column_);
     G_.col(nm + k) = actuator_column_ * a.optimal_force;
     active_[nm + k] = a.optimal_force;
     passive_[nm + k] = 0;
