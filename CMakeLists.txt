@@ -34,9 +34,13 @@ pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 # Warnings for our own targets only (not propagated to consumers).
 add_library(msk_warnings INTERFACE)
 target_compile_options(msk_warnings INTERFACE -Wall -Wextra -Wpedantic)
-if(MSK_SANITIZE OR MSK_FUZZ)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined)
+if(MSK_FUZZ)
+  set(MSK_SANITIZE ON)  # the harnesses run under ASan + UBSan; the same build can run the tests
+endif()
+if(MSK_SANITIZE)
+  # Every undefined-behaviour report is fatal (a test or a fuzz input fails on it).
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined)
 endif()
 if(MSK_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")

@@ -1,5 +1,9 @@
-// The JSON files: handle descriptions and pHRIP models. The first byte picks the reader.
+// The JSON files: handle descriptions, pHRIP models, grip models and trial manifests. The first
+// byte picks the reader.
+#include "cli/trial_manifest.hpp"
 #include "fuzz_input.hpp"
+#include "msk/core/error.hpp"
+#include "msk/io/grip_model_file.hpp"
 #include "phri/core/error.hpp"
 #include "phri/io/handle_file.hpp"
 #include "phri/io/phrip_model_file.hpp"
@@ -8,9 +12,14 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   if (size < 1) return 0;
   const std::string path = fuzz::File(data + 1, size - 1, ".json");
   try {
-    if (data[0] % 2 == 0) (void)phri::ReadHandle(path);
-    else (void)phri::ReadPhripModel(path);
+    switch (data[0] % 4) {
+      case 0: (void)phri::ReadHandle(path); break;
+      case 1: (void)phri::ReadPhripModel(path); break;
+      case 2: (void)msk::ReadGripModel(path); break;
+      default: (void)cli::ReadTrialManifest(path); break;
+    }
   } catch (const phri::ParseError&) {
+  } catch (const msk::ParseError&) {
   } catch (const std::invalid_argument&) {
   }
   return 0;

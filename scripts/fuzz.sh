@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
-# Builds the libFuzzer harnesses of fuzz/ (clang, ASan + UBSan) into build-fuzz/ and runs each
+# Builds the libFuzzer harnesses of fuzz/ (clang, ASan + UBSan) into build-fuzz/ (or
+# $MSK_FUZZ_BUILD, e.g. scripts/sanitize.sh's build-asan/) and runs each
 # for SECONDS (default 60), seeded with the repository's own files. Prints executions, coverage
 # and the outcome per harness; exits non-zero if any harness found a crash, a leak or a hang
-# (the reproducer is left in build-fuzz/findings/<harness>/).
+# (the reproducer is left in <build>/findings/<harness>/).
 #
 #   scripts/fuzz.sh [SECONDS] [HARNESS...]
 set -euo pipefail
@@ -13,20 +14,21 @@ shift || true
 
 # clang and its fuzzer runtime come from Debian; the rest from setup.sh's list.
 MSK_SETUP_NO_BUILD=1 MSK_EXTRA_PACKAGES="clang libclang-rt-14-dev ${MSK_EXTRA_PACKAGES:-}" scripts/setup.sh
-if [ ! -f build-fuzz/CMakeCache.txt ]; then
-  cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ -DMSK_FUZZ=ON \
+B="${MSK_FUZZ_BUILD:-build-fuzz}"
+if [ ! -f "$B/CMakeCache.txt" ]; then
+  cmake -S . -B "$B" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ -DMSK_FUZZ=ON \
     -DMSK_BUILD_TESTS=OFF -DMSK_BUILD_APPS=OFF -DMSK_BUILD_BENCHMARKS=OFF >/dev/null
 fi
-cmake --build build-fuzz --target msk_fuzzers --parallel "$(nproc)"
+cmake --build "$B" --target msk_fuzzers --parallel "$(nproc)"
 
 corpus() {  # corpus NAME FILE...: a fresh seed folder from repository files
-  local d="build-fuzz/corpus/$1"
+  local d="$B/corpus/$1"
   shift
   rm -rf "$d" && mkdir -p "$d"
   for f in "$@"; do cp "$f" "$d/"; done
 }
 prefixed() {  # prefixed NAME BYTE FILE...: seeds whose first byte picks a reader
-  local d="build-fuzz/corpus/$1" byte="$2"
+  local d="$B/corpus/$1" byte="$2"
   shift 2
   mkdir -p "$d"
   for f in "$@"; do { printf "\\x$(printf %02x "$byte")"; cat "$f"; } >"$d/$byte-$(basename "$f")"; done
@@ -37,32 +39,28 @@ corpus fuzz_storage data/arm26_tutorial/InverseKinematics/arm26_InverseKinematic
   $R/opensim-models/rajagopal2016/poses_seed7/poses.mot
 corpus fuzz_csv tests/fixtures/assess/fitts_trials.csv tests/fixtures/assess/gpc_train.csv tests/fixtures/scipy/butter_designs.csv
 corpus fuzz_osim models/arm26/arm26.osim $R/opensim-models/gait10dof18musc/subject01.osim
-rm -rf build-fuzz/corpus/fuzz_setup
+rm -rf "$B/corpus/fuzz_setup"
 prefixed fuzz_setup 0 $R/opensim-4.6/mobl/inputs/hand_load_ExternalLoads.xml $R/opensim-models/gait10dof18musc/ExperimentalData/subject01_walk_grf.xml
 prefixed fuzz_setup 1 data/arm26_tutorial/InverseKinematics/arm26_Setup_InverseKinematics.xml $R/opensim-models/gait10dof18musc/IK/walk_Setup_IK.xml
 prefixed fuzz_setup 2 data/arm26_tutorial/InverseDynamics/arm26_Setup_InverseDynamics.xml $R/opensim-models/gait10dof18musc/ID/walk_Setup_ID.xml
 prefixed fuzz_setup 3 $R/opensim-4.6/arm26/SO_physiological/arm26_Setup_StaticOptimization_used.xml $R/opensim-models/gait10dof18musc/osim46/walk_Setup_SO.xml
 corpus fuzz_urdf models/sawyer/sawyer.urdf
-rm -rf build-fuzz/corpus/fuzz_json
+rm -rf "$B/corpus/fuzz_json"
 prefixed fuzz_json 0 models/sawyer/handle.json
-phrip="$(mktemp)"
-printf '%s' '{"format": "phrip-model", "version": 1, "options": {"alpha": 0.8, "basis": 10, "force_samples": 20},
- "position_labels": ["x","y"], "force_labels": ["fx","fy"], "reference": [[0,0],[0.01,0.02],[0.02,0.05],[0.03,0.08]],
- "demonstrations": [{"positions": [[0,0],[0.01,0.02],[0.02,0.05]], "forces": [[1,0],[1,1],[0,1]]},
-                    {"positions": [[0,0],[0.02,0.01],[0.04,0.02]], "forces": [[0,1],[1,1],[1,0]]}]}' >"$phrip"
-prefixed fuzz_json 1 "$phrip"
-rm -f "$phrip"
+prefixed fuzz_json 1 fuzz/seeds/phrip_model.json
+prefixed fuzz_json 2 fuzz/seeds/grip_model.json
+prefixed fuzz_json 3 fuzz/seeds/trial_manifest.json
 
 harnesses=("$@")
 [ ${#harnesses[@]} -gt 0 ] || harnesses=(fuzz_trc fuzz_storage fuzz_csv fuzz_osim fuzz_setup fuzz_urdf fuzz_json)
 failed=0
 printf '%-14s %12s %8s %10s  %s\n' harness executions cov exec/s outcome
 for h in "${harnesses[@]}"; do
-  findings="build-fuzz/findings/$h"
+  findings="$B/findings/$h"
   mkdir -p "$findings"
-  log="build-fuzz/findings/$h.log"
+  log="$B/findings/$h.log"
   # 3 GiB address space per input, 20 s per input counts as a hang; leaks are errors.
-  if build-fuzz/fuzz/"$h" "build-fuzz/corpus/$h" -max_total_time="$seconds" -timeout=20 -rss_limit_mb=3072 -max_len=262144 \
+  if "$B/fuzz/$h" "$B/corpus/$h" -max_total_time="$seconds" -timeout=20 -rss_limit_mb=3072 -max_len=262144 \
        -print_final_stats=1 -artifact_prefix="$findings/" >"$log" 2>&1; then
     outcome=ok
   else

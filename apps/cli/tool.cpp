@@ -51,7 +51,7 @@ void Tool::Info(const std::string& message) const {
   if (!quiet_) std::cerr << name_ << ": " << message << "\n";
 }
 
-void Tool::Warn(const std::string& message) const { std::cerr << name_ << ": warning: " << message << "\n"; }
+void Tool::Warn(const std::string& message) const { std::cerr << name_ << ": warning: " << Printable(message) << "\n"; }
 
 std::string OneLine(const std::string& message) {
   // Line breaks (third-party messages, CLI11's two-line usage errors) become "; ", and a run of
@@ -84,7 +84,55 @@ std::string OneLine(const std::string& message) {
     out += c;
   }
   while (!out.empty() && (out.back() == ' ' || out.back() == ';')) out.pop_back();
+  return Printable(out);
+}
+
+std::string Printable(const std::string& text) {
+  // Input bytes echoed in a message (a corrupt token) may be control characters — a form feed or
+  // vertical tab is a line break on a terminal — or not UTF-8 at all: both become \xNN, valid
+  // UTF-8 sequences stay as they are.
+  static const char* kHex = "0123456789abcdef";
+  std::string out;
+  out.reserve(text.size());
+  auto escape = [&](unsigned char c) {
+    out += "\\x";
+    out += kHex[c >> 4];
+    out += kHex[c & 15];
+  };
+  for (size_t i = 0; i < text.size();) {
+    const unsigned char c = static_cast<unsigned char>(text[i]);
+    if (c < 0x80) {
+      if (c < 0x20 || c == 0x7f) escape(c);
+      else out += static_cast<char>(c);
+      ++i;
+      continue;
+    }
+    // The length of a UTF-8 sequence from its lead byte (RFC 3629: no overlongs, ≤ U+10FFFF).
+    const size_t n = c >= 0xc2 && c <= 0xdf ? 2 : c >= 0xe0 && c <= 0xef ? 3 : c >= 0xf0 && c <= 0xf4 ? 4 : 0;
+    bool ok = n > 0 && i + n <= text.size();
+    for (size_t k = 1; ok && k < n; ++k) ok = (static_cast<unsigned char>(text[i + k]) & 0xc0) == 0x80;
+    if (ok && n == 3) {
+      const unsigned char c1 = static_cast<unsigned char>(text[i + 1]);
+      ok = !(c == 0xe0 && c1 < 0xa0) && !(c == 0xed && c1 >= 0xa0);  // overlong, surrogate
+    }
+    if (ok && n == 4) {
+      const unsigned char c1 = static_cast<unsigned char>(text[i + 1]);
+      ok = !(c == 0xf0 && c1 < 0x90) && !(c == 0xf4 && c1 >= 0x90);
+    }
+    if (ok) {
+      out.append(text, i, n);
+      i += n;
+    } else {
+      escape(c);
+      ++i;
+    }
+  }
   return out;
+}
+
+int Tool::FramesFailed(const std::string& message) const {
+  std::cerr << name_ << ": error: " << OneLine(message) << "\n";
+  return kExitFailure;
 }
 
 void RefuseOverwrite(const std::string& output, const std::vector<std::string>& inputs) {

@@ -16,6 +16,8 @@ enum ExitCode { kExitOk = 0, kExitFailure = 1, kExitBadInput = 2 };
 /// `message` as one line: line breaks become "; ", runs of over 120 characters without a space
 /// are cut in the middle. Every error the tools print goes through it.
 std::string OneLine(const std::string& message);
+/// `text` with control characters and bytes that are not UTF-8 written as \xNN (OneLine does it too).
+std::string Printable(const std::string& text);
 
 /// Throws std::invalid_argument if `output` names the same file as one of `inputs` (by
 /// filesystem identity when both exist, else by normalised path): writing it would destroy the
@@ -46,6 +48,9 @@ class Tool {
   /// A one-line message on stderr unless --quiet.
   void Info(const std::string& message) const;
   void Warn(const std::string& message) const;
+  /// Ends a run in which some frames failed (the outputs say which): prints "tool: error: message"
+  /// as the last line and returns kExitFailure.
+  int FramesFailed(const std::string& message) const;
 
  private:
   std::string name_;

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "msk/core/error.hpp"
+#include "msk/io/grip_model_file.hpp"
 
 namespace cli {
 
@@ -80,9 +81,8 @@ TrialManifest ReadTrialManifest(const std::string& path) {
       m.grip_knee_activation = g.value("knee_activation", m.grip_knee_activation);
       m.grip_slope_low = g.value("slope_low", m.grip_slope_low);
       m.grip_slope_high = g.value("slope_high", m.grip_slope_high);
-      for (const double v : {m.grip_mvc, m.grip_knee_force, m.grip_knee_activation, m.grip_slope_low, m.grip_slope_high})
-        if (!(std::abs(v) <= 1e6)) throw msk::ParseError(path, "\"grip_model\" values must be finite (within ±1e6)");
-      if (!(m.grip_mvc > 0)) throw msk::ParseError(path, "\"grip_model.mvc_N\" must be positive");
+      msk::CheckGripModel({m.grip_knee_force, m.grip_knee_activation, m.grip_slope_low, m.grip_slope_high}, path, "grip_model.");
+      if (!(m.grip_mvc > 0 && m.grip_mvc <= 1e5)) throw msk::ParseError(path, "\"grip_model.mvc_N\" must be in (0, 1e5] N");
     }
     if (j.contains("arm_edits")) {
       const auto& e = j.at("arm_edits");

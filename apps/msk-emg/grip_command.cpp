@@ -13,6 +13,7 @@
 #include "msk/emg/grip_model.hpp"
 #include "msk/io/atomic_file.hpp"
 #include "msk/io/csv_file.hpp"
+#include "msk/io/grip_model_file.hpp"
 #include "msk/io/storage_file.hpp"
 #include "recording.hpp"
 
@@ -28,7 +29,10 @@ std::string RunFitGrip(const Inputs& in) {
   const int cp = col("participant"), ck = col("kind"), ca = col("activation"), cf = col("force");
   std::vector<msk::GripSample> isometric, exercise;
   for (Eigen::Index r = 0; r < t.values.rows(); ++r) {
-    const msk::GripSample s{static_cast<int>(t.values(r, cp)), t.values(r, ca), t.values(r, cf)};
+    const double participant = t.values(r, cp);
+    if (!(participant == std::floor(participant) && std::abs(participant) <= 1e9))
+      throw msk::ParseError(in.samples, static_cast<int>(r) + 2, cp + 1, "participant must be an integer id");
+    const msk::GripSample s{static_cast<int>(participant), t.values(r, ca), t.values(r, cf)};
     const double kind = t.values(r, ck);
     if (kind == 0) isometric.push_back(s);
     else if (kind == 1) exercise.push_back(s);
@@ -70,35 +74,7 @@ std::string RunFitGrip(const Inputs& in) {
 }
 
 std::string RunApplyGrip(const Inputs& in) {
-  std::ifstream f(in.model);
-  if (!f) throw msk::ParseError(in.model, "cannot open grip model");
-  nlohmann::json j;
-  try {
-    f >> j;
-  } catch (const nlohmann::json::exception& e) {
-    throw msk::ParseError(in.model, std::string("not a grip model: ") + e.what());
-  }
-  msk::GripModel m;
-  try {
-    m.knee_force = j.at("knee_force").get<double>();
-    m.knee_activation = j.at("knee_activation").get<double>();
-    m.slope_low = j.at("slope_low").get<double>();
-    m.slope_high = j.at("slope_high").get<double>();
-  } catch (const nlohmann::json::exception& e) {
-    throw msk::ParseError(in.model, std::string("grip model field: ") + e.what());
-  }
-  // The model maps range-normalised force to activation: its knee finite and near the unit
-  // square (a fit may put it slightly outside), both slopes positive and finite (a zero slope
-  // divides by zero).
-  auto check = [&](double v, const char* key, double lo, double hi) {
-    if (!(v >= lo && v <= hi))
-      throw msk::ParseError(in.model, std::string(key) + " is " + std::to_string(v) + "; expected a value in [" + std::to_string(lo) + ", " +
-                                          std::to_string(hi) + "]");
-  };
-  check(m.knee_force, "knee_force", -10, 10);
-  check(m.knee_activation, "knee_activation", -10, 10);
-  check(m.slope_low, "slope_low", 1e-9, 1e6);
-  check(m.slope_high, "slope_high", 1e-9, 1e6);
+  const msk::GripModel m = msk::ReadGripModel(in.model);
   if (in.force_range.size() != 2 || !(std::isfinite(in.force_range[0]) && std::isfinite(in.force_range[1])) ||
       !(in.force_range[1] > in.force_range[0]))
     throw std::invalid_argument("--force-range takes the participant's minimum and maximum grip force (N), max > min");

@@ -123,7 +123,7 @@ int main(int argc, char** argv) {
                  "OpenSim AnalyzeTool setup with a StaticOptimization (.xml): model, coordinates, external loads, filter, time range, "
                  "exponent, use_muscle_physiology, step_interval; it implies --objective opensim; flags override it");
   app.add_flag("!--no-limit-forces", with_limits, "Leave out the model's CoordinateLimitForces");
-  return tool.Run(argc, argv, [&]() {
+  return tool.Run(argc, argv, [&]() -> int {
     std::string prefix;  // OpenSim names the outputs after its AnalyzeTool; without a setup, the model
     if (!setup_path.empty()) {
       const msk::SoSetup st = msk::ReadSoSetup(setup_path);
@@ -223,8 +223,7 @@ int main(int argc, char** argv) {
     progress.Finish();
     force.time = status.time = act.time;
     if (failed > 0 && strict) {
-      std::cerr << tool.name() << ": error: " << failed << " of " << nf << " frames not solved (--strict: nothing written)\n";
-      return cli::kExitFailure;
+      return tool.FramesFailed(std::to_string(failed) + " of " + std::to_string(nf) + " frames not solved (--strict: nothing written)");
     }
     std::filesystem::create_directories(output);
     const std::string base = (std::filesystem::path(output) / ((prefix.empty() ? model.name : prefix) + "_StaticOptimization_")).string();
@@ -238,6 +237,7 @@ int main(int argc, char** argv) {
                   solve_ms / std::max(nf, 1), base.c_str());
     tool.Info(line);
     // The contract of every tool: 1 when some frame failed (the outputs say which).
-    return failed > 0 ? cli::kExitFailure : cli::kExitOk;
+    if (failed > 0) return tool.FramesFailed(std::to_string(failed) + " of " + std::to_string(nf) + " frames not solved (see " + base + "status.sto)");
+    return cli::kExitOk;
   });
 }

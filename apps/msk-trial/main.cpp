@@ -99,7 +99,7 @@ int main(int argc, char** argv) {
   app.add_option("--intent-method", intent_method, "force (pHRIP), trajectory (IP) or force-trajectory")
       ->check(CLI::IsMember({"force", "trajectory", "force-trajectory"}))
       ->capture_default_str();
-  return tool.Run(argc, argv, [&]() {
+  return tool.Run(argc, argv, [&]() -> int {
     const auto start = std::chrono::steady_clock::now();
     const cli::TrialManifest man = cli::ReadTrialManifest(manifest_path);
     // The model the trial was recorded with: the manifest's edits on the .osim.
@@ -413,8 +413,7 @@ int main(int argc, char** argv) {
     tool.Info(std::to_string(passed) + "/" + std::to_string(checks.size()) + " checks pass; analysed in " + Fmt("%.2f", seconds) + " s; wrote " + p("report.md"));
     // The contract of every tool: 1 when some frame failed (the report says how many).
     if (ik_failed + so_failed > 0) {
-      tool.Warn(std::to_string(ik_failed) + " IK and " + std::to_string(so_failed) + " SO frames failed (see the report)");
-      return cli::kExitFailure;
+      return tool.FramesFailed(std::to_string(ik_failed) + " IK and " + std::to_string(so_failed) + " SO frames failed (see the report)");
     }
     return cli::kExitOk;
   });

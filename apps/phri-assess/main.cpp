@@ -68,7 +68,10 @@ int main(int argc, char** argv) {
       for (Eigen::Index r = 0; r < t.values.rows(); ++r) {
         const double mt = cmt >= 0 ? t.values(r, cmt) : t.values(r, ce) - t.values(r, cs);
         if (!(mt > 0)) throw msk::ParseError(trials, static_cast<int>(r) + 2, 0, "movement time must be positive");
-        auto& v = by[static_cast<int>(t.values(r, cp))];
+        const double participant = t.values(r, cp);
+        if (!(participant == std::floor(participant) && std::abs(participant) <= 1e9))
+          throw msk::ParseError(trials, static_cast<int>(r) + 2, 0, "participant must be an integer id");
+        auto& v = by[static_cast<int>(participant)];
         try {
           v.first.push_back(phri::IndexOfDifficulty(t.values(r, cd), t.values(r, cw)));
         } catch (const std::invalid_argument& e) {

@@ -14,7 +14,7 @@
 namespace msk {
 namespace {
 
-CsvTable ParseLines(const internal::TextLines& lines) {
+CsvTable ParseLines(const internal::TextLines& lines, CsvMissing missing) {
   int i = 0;
   while (i < lines.size() && internal::Trim(lines.line(i)).empty()) ++i;
   if (i >= lines.size()) throw ParseError(lines.file(), "empty file; expected a CSV header row");
@@ -32,8 +32,15 @@ CsvTable ParseLines(const internal::TextLines& lines) {
     if (static_cast<int>(tokens.size()) != width)
       lines.Fail(i, 0, "row has " + std::to_string(tokens.size()) + " columns; expected " + std::to_string(width) +
                            " as in the header");
-    for (const auto& tok : tokens)
-      cells.push_back(tok.text.empty() ? std::numeric_limits<double>::quiet_NaN() : internal::ParseNumber(lines, i, tok));
+    for (const auto& tok : tokens) {
+      const double v = tok.text.empty() ? std::numeric_limits<double>::quiet_NaN() : internal::ParseNumber(lines, i, tok);
+      if (std::isnan(v)) {
+        if (missing == CsvMissing::kRefused) lines.Fail(i, tok.column, tok.text.empty() ? "empty cell; expected a number" : "value is not finite (nan)");
+      } else if (!(std::abs(v) <= 1e12)) {
+        lines.Fail(i, tok.column, "value " + std::string(tok.text.substr(0, 40)) + " is infinite or beyond ±1e12");
+      }
+      cells.push_back(v);
+    }
     ++rows;
   }
   t.values.resize(rows, width);
@@ -48,10 +55,10 @@ int CsvTable::FindColumn(const std::string& label) const { return internal::Find
 
 int CsvTable::GetColumn(const std::string& label) const { return internal::GetLabel(labels, label); }
 
-CsvTable ReadCsv(const std::string& path) { return ParseLines(internal::TextLines(path)); }
+CsvTable ReadCsv(const std::string& path, CsvMissing missing) { return ParseLines(internal::TextLines(path), missing); }
 
-CsvTable ParseCsv(const std::string& name, std::string content) {
-  return ParseLines(internal::TextLines(name, std::move(content)));
+CsvTable ParseCsv(const std::string& name, std::string content, CsvMissing missing) {
+  return ParseLines(internal::TextLines(name, std::move(content)), missing);
 }
 
 void WriteCsv(const std::string& path, const CsvTable& t, int digits) {

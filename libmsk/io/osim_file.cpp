@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "io/internal/osim_xml.hpp"
+#include "msk/model/joint_axes.hpp"
 
 namespace msk {
 namespace {
@@ -336,6 +337,12 @@ class OsimReader {
       j.axes[k] = axis;
     }
     if (k != 6) x_.Fail(st, "a <SpatialTransform> holds exactly six <TransformAxis>, found " + std::to_string(k));
+    j.name = joint_e->Attribute("name") ? joint_e->Attribute("name") : j.name;
+    try {
+      (void)IndependentJointAxes(j);  // Simbody would abort on such a joint
+    } catch (const std::invalid_argument& e) {
+      x_.Fail(st, e.what());
+    }
   }
 
   void ReadJoints(const XMLElement* set) {

@@ -4,6 +4,7 @@
 
 #include <stdexcept>
 
+#include "msk/model/joint_axes.hpp"
 #include "msk/model/kinematics.hpp"
 
 namespace msk {
@@ -57,31 +58,6 @@ class CouplerFunction : public SimTK::Function {
   double scale_;
 };
 
-// Simbody needs three independent rotation (and translation) axes. An axis that never moves
-// (a constant zero function) may be replaced by any direction independent of the others; this
-// is what OpenSim does for CustomJoints whose unused axes are parallel.
-void MakeAxesIndependent(const Joint& joint, std::array<Eigen::Vector3d, 6>& axes) {
-  for (int base = 0; base < 6; base += 3) {
-    Eigen::Matrix3d A;
-    for (int k = 0; k < 3; ++k) A.col(k) = axes[base + k];
-    if (std::abs(A.determinant()) > 1e-9) continue;
-    for (int k = 0; k < 3; ++k) {
-      const TransformAxis& t = joint.axes[base + k];
-      const bool unused = t.coordinate < 0 && t.function.kind() == Function::Kind::kConstant && t.function.Value(0) == 0.0;
-      if (!unused) continue;
-      const Eigen::Vector3d a = axes[base + (k + 1) % 3], b = axes[base + (k + 2) % 3];
-      Eigen::Vector3d n = a.cross(b);
-      if (n.norm() < 1e-9) n = a.unitOrthogonal();
-      axes[base + k] = n.normalized();
-      for (int m = 0; m < 3; ++m) A.col(m) = axes[base + m];
-      if (std::abs(A.determinant()) > 1e-9) break;
-    }
-    if (std::abs(A.determinant()) <= 1e-9)
-      throw std::invalid_argument("joint '" + joint.name + "': its " + (base ? "translation" : "rotation") +
-                                  " axes are not independent");
-  }
-}
-
 }  // namespace
 
 struct SimbodySystem::Impl {
@@ -119,9 +95,7 @@ SimbodySystem::SimbodySystem(const Model& model) : impl_(std::make_unique<Impl>(
     } else {
       std::vector<const SimTK::Function*> functions;
       std::vector<std::vector<int>> indices;
-      std::array<Eigen::Vector3d, 6> axes;
-      for (int k = 0; k < 6; ++k) axes[k] = joint.axes[k].axis;
-      MakeAxesIndependent(joint, axes);
+      const std::array<Eigen::Vector3d, 6> axes = IndependentJointAxes(joint);
       std::vector<SimTK::Vec3> simbody_axes;
       for (int k = 0; k < 6; ++k) {
         const TransformAxis& t = joint.axes[k];

@@ -37,6 +37,7 @@ double IncompleteBeta(double a, double b, double x) {
 double StudentTTwoSided(double t, double dof) {
   if (!(dof > 0)) throw std::invalid_argument("Student t: degrees of freedom must be positive");
   if (std::isinf(t)) return 0;
+  if (std::isnan(t)) return t;  // 0/0 (no spread and no difference): the test is undefined
   return IncompleteBeta(dof / 2, 0.5, dof / (dof + t * t));
 }
 

@@ -85,3 +85,54 @@ TEST_CASE("bad inputs: corrupt numbers in marker, motion, load, setup, model and
   CHECK_FALSE(test::FileExists(dir + "/s.csv"));
   CHECK_FALSE(test::FileExists(dir + "/id.sto"));
 }
+
+TEST_CASE("bad inputs: found by scripts/mutate_cli.py — parallel joint axes, infinite CSV cells, control bytes in a token") {
+  const std::string dir = test::ScratchDir("bad_inputs_mutants");
+  const std::string arm = test::ProjectPath("models/arm26/arm26.osim");
+  const std::string mot = test::ReferencePath("data/arm26_tutorial/InverseKinematics/arm26_InverseKinematics.mot");
+  // Two elbow rotation axes that move (rotation2 given a constant 0.1 rad) and are 1e-8 from
+  // parallel: Simbody asserts (|a x b| > 1e-5) and aborted msk-id and msk-so.
+  const std::string osim = test::ReadText(arm);
+  const size_t r_elbow = osim.find("<CustomJoint name=\"r_elbow\"");
+  REQUIRE(r_elbow != std::string::npos);
+  std::string parallel = osim;
+  const size_t second = parallel.find("<axis>0 1 0</axis>", r_elbow);
+  REQUIRE(second != std::string::npos);
+  parallel.replace(second, 18, "<axis>0.049400010000000001 0.036600010000000002 0.99810826</axis>");
+  const size_t value = parallel.find("<value>0</value>", second);
+  parallel.replace(value, 16, "<value>0.1</value>");
+  test::WriteText(dir + "/parallel.osim", parallel);
+  for (const std::string tool : {"msk-id", "msk-so"})
+    CheckRefused(test::RunTool(tool, "--model " + dir + "/parallel.osim --coordinates " + mot + " -o " + dir + "/out_" + tool), "parallel.osim",
+                 "parallel or coplanar");
+  // Unused (constant zero) shoulder translation axes made parallel, as the fuzzer did
+  // (<axis>0 -1e6 1</axis> against 0 1 0): replaced by independent directions, as OpenSim does;
+  // the generalized forces are those of the original model.
+  std::string unused = osim;
+  const size_t t3 = unused.find("<axis>0 0 1</axis>", unused.find("<CustomJoint name=\"r_shoulder\""));
+  REQUIRE(t3 < r_elbow);
+  unused.replace(t3, 18, "<axis>0 -1e6 1</axis>");
+  test::WriteText(dir + "/unused.osim", unused);
+  const auto a = test::RunTool("msk-id", "--model " + dir + "/unused.osim --coordinates " + mot + " -o " + dir + "/id_unused.sto");
+  const auto b = test::RunTool("msk-id", "--model " + arm + " --coordinates " + mot + " -o " + dir + "/id_original.sto");
+  INFO(a.err);
+  REQUIRE(a.exit_code == 0);
+  REQUIRE(b.exit_code == 0);
+  CHECK(test::ReadText(dir + "/id_unused.sto") == test::ReadText(dir + "/id_original.sto"));
+  // An infinite movement time (the t-test's continued fraction never converged: exit 1).
+  std::string fitts = "participant,D,W,movement_time\n";
+  for (int p = 1; p <= 2; ++p)
+    for (const int d : {100, 200, 300})
+      for (const int w : {10, 20, 40}) fitts += std::to_string(p) + "," + std::to_string(d) + "," + std::to_string(w) + "," + std::to_string(0.3 + 0.015 * d / w + 0.1 * p) + "\n";
+  test::WriteText(dir + "/fitts.csv", fitts + "2,300,40,inf\n");
+  CheckRefused(test::RunTool("phri-assess", "fitts --trials " + dir + "/fitts.csv -o " + dir + "/fitts"), "fitts.csv:20:", "infinite");
+  CHECK_FALSE(test::FileExists(dir + "/fitts_fit.csv"));
+  // A participant id that is no integer.
+  test::WriteText(dir + "/fitts2.csv", fitts + "1e11,300,40,1\n");
+  CheckRefused(test::RunTool("phri-assess", "fitts --trials " + dir + "/fitts2.csv -o " + dir + "/fitts"), "fitts2.csv:20", "integer id");
+  // Bytes that are control characters or not UTF-8 in a number: one line, escaped.
+  test::WriteText(dir + "/ctrl.csv", std::string("0,0\n1,1\n0.\x0c\xff\x0b5,2\n3,3\n"));
+  const auto r = test::RunTool("phri-assess", "lwss --model " + dir + "/ctrl.csv --paths " + dir + "/ctrl.csv -o " + dir + "/s.csv");
+  CheckRefused(r, "ctrl.csv:3", "\\x0c\\xff\\x0b");
+  for (const char c : r.err) CHECK_FALSE(((c >= 0 && c < 0x20 && c != '\n' && c != '\t') || c == 0x7f));
+}

@@ -20,7 +20,7 @@ std::string Ref(const std::string& name) { return test::ReferencePath("reference
 
 // Worst difference over the reference's columns, scaled per column by `scale(column)`.
 double Compare(const std::string& ours_path, const std::string& ref_path, bool relative_to_max) {
-  const msk::CsvTable ours = msk::ReadCsv(ours_path), ref = msk::ReadCsv(ref_path);
+  const msk::CsvTable ours = msk::ReadCsv(ours_path, msk::CsvMissing::kAllowed), ref = msk::ReadCsv(ref_path, msk::CsvMissing::kAllowed);
   REQUIRE(ours.values.rows() == ref.values.rows());
   double worst = 0;
   for (size_t c = 0; c < ref.labels.size(); ++c) {
@@ -75,9 +75,9 @@ TEST_CASE("msk-emg: butter, process and fatigue reproduce every SciPy reference 
   CHECK(welch < 1e-9);
   CHECK(fft < 1e-9);
   // Normalisation ranges and normalised RMS are there too.
-  const msk::CsvTable ranges = msk::ReadCsv(dir + "/normalisation_ranges.csv");
+  const msk::CsvTable ranges = msk::ReadCsv(dir + "/normalisation_ranges.csv", msk::CsvMissing::kAllowed);
   CHECK(ranges.values.rows() == 3);
-  const msk::CsvTable norm = msk::ReadCsv(dir + "/signal_trial3_rms_normalised.csv");
+  const msk::CsvTable norm = msk::ReadCsv(dir + "/signal_trial3_rms_normalised.csv", msk::CsvMissing::kAllowed);
   CHECK(norm.values.col(norm.GetColumn("FDP")).maxCoeff() == Approx(1.0));  // the 100 % trial holds the maximum
 }
 

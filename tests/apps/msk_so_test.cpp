@@ -45,6 +45,12 @@ TEST_CASE("msk-so: held activations, unsolvable frames with --strict, and bad in
   r = test::RunTool("msk-so", "--model " + model + " --coordinates " + ik + " --fix-activations " + dir + "/zero.sto -o " + dir + "/out1b");
   CHECK(r.exit_code == 1);
   CHECK(r.signal == 0);
+  // The per-frame warnings, then one error line, the last: how many frames failed.
+  REQUIRE(!r.err.empty());
+  const size_t last = r.err.rfind('\n', r.err.size() - 2);
+  const std::string last_line = r.err.substr(last == std::string::npos ? 0 : last + 1);
+  CHECK_THAT(last_line, Catch::StartsWith("msk-so: error: ") && Catch::Contains(" frames not solved"));
+  CHECK(r.err.find(": error: ") == r.err.size() - last_line.size() + std::string("msk-so").size());
   REQUIRE(test::FileExists(dir + "/out1b/arm26_StaticOptimization_status.sto"));
   CHECK(msk::ReadStorage(dir + "/out1b/arm26_StaticOptimization_status.sto").values.col(0).maxCoeff() == 0);
   // Held at 0.2 for BRA only: it stays there and the others balance.

@@ -73,7 +73,7 @@ TEST_CASE("opensim-models: Rajagopal 2016 markers, muscle lengths and moment arm
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
   const msk::MarkerTable fk = msk::ReadTrc(dir + "/markers.trc");
-  const msk::CsvTable mk = msk::ReadCsv(test::ReferencePath(kRaj + "/poses_seed7/markers.csv"));
+  const msk::CsvTable mk = msk::ReadCsv(test::ReferencePath(kRaj + "/poses_seed7/markers.csv"), msk::CsvMissing::kAllowed);
   REQUIRE(fk.num_frames() == mk.values.rows());
   double worst_marker = 0;
   for (int i = 0; i < fk.num_markers(); ++i)
@@ -88,7 +88,7 @@ TEST_CASE("opensim-models: Rajagopal 2016 markers, muscle lengths and moment arm
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
   const msk::Table len = msk::ReadStorage(dir + "/ma/Rajagopal2016_MuscleAnalysis_Length.sto");
-  const msk::CsvTable lref = msk::ReadCsv(test::ReferencePath(kRaj + "/poses_seed7/lengths.csv"));
+  const msk::CsvTable lref = msk::ReadCsv(test::ReferencePath(kRaj + "/poses_seed7/lengths.csv"), msk::CsvMissing::kAllowed);
   double worst_length = 0;
   for (size_t c = 1; c < lref.labels.size(); ++c)
     worst_length = test::Worst(worst_length, (len.values.col(len.GetColumn(lref.labels[c])) - lref.values.col(static_cast<int>(c))).cwiseAbs().maxCoeff());

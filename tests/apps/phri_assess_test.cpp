@@ -11,7 +11,7 @@ TEST_CASE("phri-assess fitts and gp reproduce SciPy's and scikit-learn's numbers
   auto r = test::RunTool("phri-assess", "fitts --trials " + fx + "/fitts_trials.csv -o " + dir + "/fitts");
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
-  const msk::CsvTable ours = msk::ReadCsv(dir + "/fitts_fit.csv"), ref = msk::ReadCsv(fx + "/fitts_scipy_fit.csv");
+  const msk::CsvTable ours = msk::ReadCsv(dir + "/fitts_fit.csv", msk::CsvMissing::kAllowed), ref = msk::ReadCsv(fx + "/fitts_scipy_fit.csv", msk::CsvMissing::kAllowed);
   REQUIRE(ours.values.rows() == 10);
   for (const char* c : {"a", "b", "r2", "p_slope", "stderr_b"})
     CHECK(((ours.values.col(ours.GetColumn(c)) - ref.values.col(ref.GetColumn(c))).array().abs() / ref.values.col(ref.GetColumn(c)).array().abs())
@@ -21,14 +21,14 @@ TEST_CASE("phri-assess fitts and gp reproduce SciPy's and scikit-learn's numbers
   // gpr_sklearn_predict.csv has x, mean, std: give only x.
   CHECK(r.exit_code == 2);
   CHECK_THAT(r.err, Catch::Contains("needs 1 input columns"));
-  const msk::CsvTable sk = msk::ReadCsv(fx + "/gpr_sklearn_predict.csv");
+  const msk::CsvTable sk = msk::ReadCsv(fx + "/gpr_sklearn_predict.csv", msk::CsvMissing::kAllowed);
   std::string xs = "x\n";
   for (Eigen::Index i = 0; i < sk.values.rows(); ++i) xs += std::to_string(sk.values(i, 0)) + "\n";
   test::WriteText(dir + "/xs.csv", xs);
   r = test::RunTool("phri-assess", "gp --train " + fx + "/gpr_train.csv --predict " + dir + "/xs.csv -o " + dir + "/gp.csv");
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
-  const msk::CsvTable gp = msk::ReadCsv(dir + "/gp.csv");
+  const msk::CsvTable gp = msk::ReadCsv(dir + "/gp.csv", msk::CsvMissing::kAllowed);
   CHECK((gp.values.col(gp.GetColumn("mean")) - sk.values.col(1)).cwiseAbs().maxCoeff() < 1e-5);  // x printed with 6 decimals
   CHECK((gp.values.col(gp.GetColumn("std")) - sk.values.col(2)).cwiseAbs().maxCoeff() < 1e-5);
 }
@@ -50,7 +50,7 @@ TEST_CASE("phri-assess lwss: a model path, an identical, a locally changed and a
                                                   "/novel.csv -o " + dir + "/lwss.csv");
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
-  const msk::CsvTable t = msk::ReadCsv(dir + "/lwss.csv");
+  const msk::CsvTable t = msk::ReadCsv(dir + "/lwss.csv", msk::CsvMissing::kAllowed);
   const int l = t.GetColumn("lwss"), e = t.GetColumn("rmse");
   CHECK(t.values(0, l) == Approx(0.01));
   CHECK(t.values(1, l) > 5 * t.values(0, l));  // a 20-sample detour of 100: a run of 8

@@ -7,7 +7,7 @@
 namespace {
 // Largest |ours − reference| over every column the reference has, after checking the layout.
 double WorstDifference(const std::string& ours_path, const std::string& ref_path) {
-  const msk::CsvTable ours = msk::ReadCsv(ours_path), ref = msk::ReadCsv(ref_path);
+  const msk::CsvTable ours = msk::ReadCsv(ours_path, msk::CsvMissing::kAllowed), ref = msk::ReadCsv(ref_path, msk::CsvMissing::kAllowed);
   REQUIRE(ours.labels == ref.labels);
   REQUIRE(ours.values.rows() == ref.values.rows());
   return (ours.values - ref.values).cwiseAbs().maxCoeff();

@@ -56,7 +56,7 @@ TEST_CASE("butterworth: low, high, band-pass and band-stop responses equal the a
 }
 
 TEST_CASE("butterworth: every band and order up to 8 equals scipy.signal.butter (tests/fixtures/scipy)") {
-  const msk::CsvTable t = msk::ReadCsv(test::ProjectPath("tests/fixtures/scipy/butter_designs.csv"));
+  const msk::CsvTable t = msk::ReadCsv(test::ProjectPath("tests/fixtures/scipy/butter_designs.csv"), msk::CsvMissing::kAllowed);
   const msk::FilterBand bands[4] = {msk::FilterBand::kLowPass, msk::FilterBand::kHighPass, msk::FilterBand::kBandPass,
                                     msk::FilterBand::kBandStop};
   double worst = 0;

@@ -22,7 +22,7 @@ namespace {
 
 const char* kChannels[3] = {"FDP", "EDC", "BIC"};
 
-msk::CsvTable Ref(const std::string& name) { return msk::ReadCsv(test::ReferencePath("reference/scipy-emg/" + name)); }
+msk::CsvTable Ref(const std::string& name) { return msk::ReadCsv(test::ReferencePath("reference/scipy-emg/" + name), msk::CsvMissing::kAllowed); }
 
 Eigen::VectorXd Col(const msk::CsvTable& t, const std::string& name) {
   const int c = t.FindColumn(name);

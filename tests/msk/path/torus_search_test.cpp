@@ -16,7 +16,7 @@
 #include "support/worst.hpp"
 
 TEST_CASE("torus: the tube's placement is where MINPACK's lmdif stops, to the last bits, on 1001 segments") {
-  const msk::CsvTable t = msk::ReadCsv(test::ProjectPath("tests/fixtures/scipy/torus_search.csv"));
+  const msk::CsvTable t = msk::ReadCsv(test::ProjectPath("tests/fixtures/scipy/torus_search.csv"), msk::CsvMissing::kAllowed);
   REQUIRE(t.values.rows() == 1001);
   int exact = 0;
   double worst = 0;

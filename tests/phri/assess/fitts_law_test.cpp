@@ -27,9 +27,9 @@ TEST_CASE("fitts: noise-free times from the thesis' Table 4.1 give a and b back 
 }
 
 TEST_CASE("fitts: on noisy trials R², p-values and the per-I_d t-tests equal SciPy's within 1e-9") {
-  const msk::CsvTable trials = msk::ReadCsv(test::ProjectPath("tests/fixtures/assess/fitts_trials.csv"));
-  const msk::CsvTable fits = msk::ReadCsv(test::ProjectPath("tests/fixtures/assess/fitts_scipy_fit.csv"));
-  const msk::CsvTable tests = msk::ReadCsv(test::ProjectPath("tests/fixtures/assess/fitts_scipy_ttest.csv"));
+  const msk::CsvTable trials = msk::ReadCsv(test::ProjectPath("tests/fixtures/assess/fitts_trials.csv"), msk::CsvMissing::kAllowed);
+  const msk::CsvTable fits = msk::ReadCsv(test::ProjectPath("tests/fixtures/assess/fitts_scipy_fit.csv"), msk::CsvMissing::kAllowed);
+  const msk::CsvTable tests = msk::ReadCsv(test::ProjectPath("tests/fixtures/assess/fitts_scipy_ttest.csv"), msk::CsvMissing::kAllowed);
   auto rel = [](double a, double b) { return std::abs(a - b) / std::max(std::abs(b), 1e-300); };
   double worst = 0;
   int conditions = 0;

@@ -13,7 +13,7 @@
 
 namespace {
 
-msk::CsvTable Fixture(const std::string& name) { return msk::ReadCsv(test::ProjectPath("tests/fixtures/assess/" + name)); }
+msk::CsvTable Fixture(const std::string& name) { return msk::ReadCsv(test::ProjectPath("tests/fixtures/assess/" + name), msk::CsvMissing::kAllowed); }
 
 nlohmann::json Params() {
   std::ifstream f(test::ProjectPath("tests/fixtures/assess/gpr_sklearn_params.json"));

@@ -15,7 +15,7 @@ const phri::RobotModel& Sawyer() {
   return m;
 }
 
-msk::CsvTable Reference(const std::string& name) { return msk::ReadCsv(test::ReferencePath("reference/pinocchio-sawyer/" + name)); }
+msk::CsvTable Reference(const std::string& name) { return msk::ReadCsv(test::ReferencePath("reference/pinocchio-sawyer/" + name), msk::CsvMissing::kAllowed); }
 
 // Row r of a reference table without its id column.
 Eigen::VectorXd Row(const msk::CsvTable& t, int r) { return t.values.row(r).tail(t.values.cols() - 1).transpose(); }

@@ -19,10 +19,17 @@ struct CsvTable {
   int GetColumn(const std::string& label) const;
 };
 
-/// Reads a numeric CSV file; empty cells and "nan" are NaN. Throws ParseError naming the line
-/// and column for rows of the wrong width or non-numeric cells.
-CsvTable ReadCsv(const std::string& path);
-CsvTable ParseCsv(const std::string& name, std::string content);
+/// What a cell may hold besides a finite number. A cell that is infinite or beyond ±1e12 is
+/// always an error (a corrupt value that would stall or overflow what reads it).
+enum class CsvMissing {
+  kRefused,  ///< every cell a finite number: what the tools read (a NaN would reach an algorithm)
+  kAllowed,  ///< empty cells and "nan" are NaN (missing samples in reference data)
+};
+
+/// Reads a numeric CSV file. Throws ParseError naming the line and column for rows of the
+/// wrong width, non-numeric cells, and cells that `missing` does not allow.
+CsvTable ReadCsv(const std::string& path, CsvMissing missing = CsvMissing::kRefused);
+CsvTable ParseCsv(const std::string& name, std::string content, CsvMissing missing = CsvMissing::kRefused);
 /// Writes a CSV file atomically with `significant_digits` digits (17: exact round trip).
 void WriteCsv(const std::string& path, const CsvTable& table, int significant_digits = 17);
 /// The same text to a stream (to stage several outputs that must appear together).
