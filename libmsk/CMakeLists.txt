@@ -1,5 +1,16 @@
-# libmsk: musculoskeletal modelling. One folder per module (SPEC §1–7); dependencies only go
-# "up" core -> model -> path/muscle -> ik/id -> so, emg; io joins them (docs/STYLE.md §1).
+# libmsk: musculoskeletal modelling. One folder per module; dependencies only go one way, as
+# declared here and checked at configure time (cmake/ModuleLayering.cmake, docs/architecture.md).
+include(ModuleLayering)
+layering_module(msk core)
+layering_module(msk model DEPENDS core)
+layering_module(msk path DEPENDS model)
+layering_module(msk muscle DEPENDS model)
+layering_module(msk ik DEPENDS model)
+layering_module(msk id DEPENDS model)
+layering_module(msk emg DEPENDS core)
+layering_module(msk so DEPENDS path muscle id)
+layering_module(msk io DEPENDS so emg ik)
+layering_check(msk ${CMAKE_CURRENT_SOURCE_DIR} FORBID phri)
 
 # Every translation unit that includes a Simbody header must be compiled without NDEBUG:
 # Debian's libSimTK was built without it and State's layout depends on it (BUILD_NOTES pitfall 1).

@@ -1,5 +1,17 @@
-# libphri: robot, handle, control, movement primitives and assessment (SPEC §8–10).
-# It never includes libmsk and libmsk never includes it (docs/STYLE.md §1).
+# libphri: robot, handle, control, movement primitives and assessment. It never includes
+# libmsk and libmsk never includes it; its modules depend one way, as declared here and checked
+# at configure time (cmake/ModuleLayering.cmake, docs/architecture.md).
+include(ModuleLayering)
+layering_module(phri core)
+layering_module(phri robot DEPENDS core)
+layering_module(phri control DEPENDS robot)
+layering_module(phri align DEPENDS core)
+layering_module(phri gauss DEPENDS core)
+layering_module(phri assess DEPENDS align)
+layering_module(phri handle DEPENDS robot assess)
+layering_module(phri mp DEPENDS robot gauss assess)
+layering_module(phri io DEPENDS handle mp control)
+layering_check(phri ${CMAKE_CURRENT_SOURCE_DIR} FORBID msk)
 file(GLOB_RECURSE PHRI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/*.cpp)
 list(FILTER PHRI_SOURCES EXCLUDE REGEX "/include/")
 add_library(phri ${PHRI_SOURCES})

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "msk/io/atomic_file.hpp"
-#include "msk/io/table.hpp"
+#include "msk/core/table.hpp"
 
 namespace cli {
 

@@ -7,7 +7,7 @@
 
 #include "msk/id/coordinate_smoothing.hpp"
 #include "msk/id/external_loads.hpp"
-#include "msk/io/table.hpp"
+#include "msk/core/table.hpp"
 #include "msk/model/model.hpp"
 
 namespace cli {

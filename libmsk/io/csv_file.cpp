@@ -6,7 +6,7 @@
 #include <ostream>
 #include <stdexcept>
 
-#include "io/internal/column_lookup.hpp"
+#include "core/internal/column_lookup.hpp"
 
 #include "io/internal/text_lines.hpp"
 #include "msk/io/atomic_file.hpp"

@@ -88,14 +88,4 @@ void WriteExternalLoads(std::ostream& o, const ExternalLoads& loads) {
   }
 }
 
-std::vector<int> ExternalLoadColumns(const Table& data, const std::string& identifier, const std::string& file) {
-  std::vector<int> cols;
-  for (const char* axis : {"x", "y", "z"}) {
-    const int c = data.FindColumn(identifier + axis);
-    if (c < 0) throw ParseError(file, 0, 0, "no column '" + identifier + axis + "' for the external load identifier '" + identifier + "'");
-    cols.push_back(c);
-  }
-  return cols;
-}
-
 }  // namespace msk

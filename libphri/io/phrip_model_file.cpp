@@ -40,29 +40,7 @@ Eigen::MatrixXd JsonMatrix(const json& j, const std::string& path, const std::st
   return m;
 }
 
-Eigen::MatrixXd ResampleRows(const Eigen::MatrixXd& x, int n) {
-  Eigen::MatrixXd out(n, x.cols());
-  for (int k = 0; k < n; ++k) {
-    const double s = n > 1 ? static_cast<double>(k) * static_cast<double>(x.rows() - 1) / (n - 1) : 0.0;
-    const Eigen::Index i = std::min<Eigen::Index>(static_cast<Eigen::Index>(s), std::max<Eigen::Index>(x.rows() - 2, 0));
-    const double w = x.rows() > 1 ? s - static_cast<double>(i) : 0.0;
-    out.row(k) = x.rows() > 1 ? Eigen::RowVectorXd((1 - w) * x.row(i) + w * x.row(i + 1)) : Eigen::RowVectorXd(x.row(0));
-  }
-  return out;
-}
-
 }  // namespace
-
-Eigen::MatrixXd PhaseReference(const std::vector<PhripDemonstration>& demos) {
-  if (demos.empty()) throw std::invalid_argument("phase reference: no demonstrations");
-  std::vector<Eigen::Index> len;
-  for (const auto& d : demos) len.push_back(d.positions.rows());
-  std::nth_element(len.begin(), len.begin() + static_cast<long>(len.size() / 2), len.end());
-  const int n = static_cast<int>(len[len.size() / 2]);
-  Eigen::MatrixXd ref = Eigen::MatrixXd::Zero(n, demos[0].positions.cols());
-  for (const auto& d : demos) ref += ResampleRows(d.positions, n);
-  return ref / static_cast<double>(demos.size());
-}
 
 void WritePhripModel(std::ostream& out, const PhripModelFile& m) {
   const DmpParameters& p = m.options.dmp;

@@ -1,7 +1,5 @@
 #include "phri/mp/intent_evaluation.hpp"
 
-#include "phri/io/phrip_model_file.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -10,6 +8,8 @@
 
 #include "phri/align/cubic_spline.hpp"
 #include "phri/align/dtw.hpp"
+#include "phri/align/resample.hpp"
+#include "phri/mp/phase_reference.hpp"
 #include "phri/robot/kinematics.hpp"
 
 namespace phri {
@@ -34,18 +34,6 @@ const IntentCell& IntentEvaluation::Cell(IntentMethod m, double fraction) const 
 }
 
 namespace {
-
-Eigen::MatrixXd Resample(const Eigen::Ref<const Eigen::MatrixXd>& x, int n) {
-  if (x.rows() < 2) return Eigen::MatrixXd::Constant(n, x.cols(), x.rows() ? x(0, 0) : 0.0).rowwise() + Eigen::RowVectorXd::Zero(x.cols());
-  Eigen::MatrixXd out(n, x.cols());
-  for (int k = 0; k < n; ++k) {
-    const double s = static_cast<double>(k) * static_cast<double>(x.rows() - 1) / (n - 1);
-    const Eigen::Index i = std::min<Eigen::Index>(static_cast<Eigen::Index>(s), x.rows() - 2);
-    const double w = s - static_cast<double>(i);
-    out.row(k) = (1 - w) * x.row(i) + w * x.row(i + 1);
-  }
-  return out;
-}
 
 std::vector<PhripDemonstration> Demos(const std::vector<IntentTrial>& trials) {
   std::vector<PhripDemonstration> d;
@@ -124,7 +112,7 @@ IntentScore ScoreContinuation(IntentTask task, const IntentTrial& t, const Eigen
   s.label = t.label;
   const Eigen::MatrixXd gen = generated.bottomRows(generated.rows() - from);
   const Eigen::MatrixXd truth = t.truth.bottomRows(std::max<Eigen::Index>(t.truth.rows() - observed, 2));
-  const Eigen::MatrixXd a = Resample(gen, 50), b = Resample(truth, 50);
+  const Eigen::MatrixXd a = ResampleRows(gen, 50), b = ResampleRows(truth, 50);
   s.rmse = std::sqrt((a - b).rowwise().squaredNorm().mean());
   s.dtw = Dtw(gen, truth).distance;
   s.endpoint_error = (generated.row(generated.rows() - 1) - t.truth.row(t.truth.rows() - 1)).transpose();
@@ -230,7 +218,7 @@ IntentEvaluation EvaluateIntent(IntentTask task, const IntentEvaluationOptions& 
     joint_model = std::make_unique<Phrip>(demos, po);
     const int n = static_cast<int>(Reference(train).rows());
     joint_reference = Eigen::MatrixXd::Zero(n, o.robot->num_joints());
-    for (const IntentTrial& t : joint_train) joint_reference += Resample(t.positions, n);
+    for (const IntentTrial& t : joint_train) joint_reference += ResampleRows(t.positions, n);
     joint_reference /= static_cast<double>(joint_train.size());
   }
   auto infer_joint = [&](const IntentTrial& t, double fraction, double fvar) {

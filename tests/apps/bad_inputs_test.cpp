@@ -131,7 +131,7 @@ TEST_CASE("bad inputs: found by scripts/mutate_cli.py — parallel joint axes, i
   test::WriteText(dir + "/fitts2.csv", fitts + "1e11,300,40,1\n");
   CheckRefused(test::RunTool("phri-assess", "fitts --trials " + dir + "/fitts2.csv -o " + dir + "/fitts"), "fitts2.csv:20", "integer id");
   // Bytes that are control characters or not UTF-8 in a number: one line, escaped.
-  test::WriteText(dir + "/ctrl.csv", std::string("0,0\n1,1\n0.\x0c\xff\x0b5,2\n3,3\n"));
+  test::WriteText(dir + "/ctrl.csv", std::string("0,0\n1,1\n0.\x0c\xff\x0b" "5,2\n3,3\n"));
   const auto r = test::RunTool("phri-assess", "lwss --model " + dir + "/ctrl.csv --paths " + dir + "/ctrl.csv -o " + dir + "/s.csv");
   CheckRefused(r, "ctrl.csv:3", "\\x0c\\xff\\x0b");
   for (const char c : r.err) CHECK_FALSE(((c >= 0 && c < 0x20 && c != '\n' && c != '\t') || c == 0x7f));

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "msk/io/external_loads_file.hpp"
-#include "msk/io/table.hpp"
+#include "msk/core/table.hpp"
+#include "msk/id/external_load_spec.hpp"
 #include "msk/model/function.hpp"
 #include "msk/model/kinematics.hpp"
 #include "msk/model/model.hpp"

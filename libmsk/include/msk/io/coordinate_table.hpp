@@ -7,7 +7,7 @@
 
 #include <Eigen/Core>
 
-#include "msk/io/table.hpp"
+#include "msk/core/table.hpp"
 #include "msk/model/model.hpp"
 
 namespace msk {

@@ -8,7 +8,7 @@
 #include <ostream>
 #include <string>
 
-#include "msk/io/table.hpp"
+#include "msk/core/table.hpp"
 
 namespace msk {
 

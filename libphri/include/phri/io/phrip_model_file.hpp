@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "phri/mp/phase_reference.hpp"  // PhaseReference, for the files' readers
 #include "phri/mp/phrip.hpp"
 
 namespace phri {
@@ -29,10 +30,6 @@ struct PhripModelFile {
   std::vector<std::string> demonstration_names;
   std::vector<PhripDemonstration> demonstrations;
 };
-
-/// The phase reference of a set of demonstrations: each path resampled linearly to the median
-/// length and averaged (the same rule the intent evaluation uses).
-Eigen::MatrixXd PhaseReference(const std::vector<PhripDemonstration>& demos);
 
 void WritePhripModel(std::ostream& out, const PhripModelFile& model);
 /// Throws phri::ParseError naming the file (and line and column for JSON syntax) and what is wrong.

@@ -1,9 +1,9 @@
-#include "msk/io/table.hpp"
+#include "msk/core/table.hpp"
 
 #include <algorithm>
 #include <stdexcept>
 
-#include "io/internal/column_lookup.hpp"
+#include "core/internal/column_lookup.hpp"
 
 namespace msk {
 

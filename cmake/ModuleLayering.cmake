@@ -1,0 +1,68 @@
+# The module graph of a library, declared once and checked at every configure: each module
+# (a folder of sources, its public headers under include/<ns>/<module>/ and private ones under
+# <module>/internal/) may include only itself and the modules it depends on, directly or
+# through them. A violating #include stops the configure with the file, the line and the rule,
+# so the one-way graph of docs/architecture.md cannot erode unnoticed.
+#
+#   layering_module(<ns> <module> [DEPENDS <module>...])   # in dependency order
+#   layering_check(<ns> <library source dir> [FORBID <other ns>...])  # libraries it must not include
+
+function(layering_module ns module)
+  cmake_parse_arguments(ARG "" "" "DEPENDS" ${ARGN})
+  set(closure ${ARG_DEPENDS})
+  foreach(dep ${ARG_DEPENDS})
+    get_property(known GLOBAL PROPERTY LAYERING_${ns}_${dep}_DEFINED)
+    if(NOT known)
+      message(FATAL_ERROR "layering: ${ns}/${module} depends on ${ns}/${dep}, which is not declared before it")
+    endif()
+    get_property(sub GLOBAL PROPERTY LAYERING_${ns}_${dep})
+    list(APPEND closure ${sub})
+  endforeach()
+  list(REMOVE_DUPLICATES closure)
+  set_property(GLOBAL PROPERTY LAYERING_${ns}_${module} ${closure})
+  set_property(GLOBAL PROPERTY LAYERING_${ns}_${module}_DEFINED TRUE)
+  set_property(GLOBAL APPEND PROPERTY LAYERING_${ns}_MODULES ${module})
+endfunction()
+
+function(layering_check ns dir)
+  cmake_parse_arguments(ARG "" "" "FORBID" ${ARGN})
+  get_property(modules GLOBAL PROPERTY LAYERING_${ns}_MODULES)
+  # Every folder with sources must be a declared module (a new folder gets a place in the graph).
+  file(GLOB entries LIST_DIRECTORIES true RELATIVE ${dir} ${dir}/*)
+  foreach(e ${entries})
+    if(IS_DIRECTORY ${dir}/${e} AND NOT e STREQUAL "include" AND NOT e IN_LIST modules)
+      message(FATAL_ERROR "layering: ${dir}/${e} is not a declared module of ${ns} (add layering_module(${ns} ${e} DEPENDS ...))")
+    endif()
+  endforeach()
+  foreach(module ${modules})
+    get_property(allowed GLOBAL PROPERTY LAYERING_${ns}_${module})
+    list(APPEND allowed ${module})
+    file(GLOB_RECURSE files ${dir}/${module}/*.cpp ${dir}/${module}/*.hpp ${dir}/include/${ns}/${module}/*.hpp)
+    foreach(f ${files})
+      file(STRINGS ${f} lines REGEX "^[ \t]*#[ \t]*include[ \t]*\"")
+      foreach(line ${lines})
+        string(REGEX REPLACE "^[ \t]*#[ \t]*include[ \t]*\"([^\"]*)\".*" "\\1" inc "${line}")
+        string(REPLACE "/" ";" parts "${inc}")
+        list(LENGTH parts n)
+        list(GET parts 0 first)
+        set(target "")
+        if(first STREQUAL ns AND n GREATER 2)
+          list(GET parts 1 target)          # <ns>/<module>/header.hpp
+        elseif(first IN_LIST modules AND n GREATER 2)
+          list(GET parts 1 second)
+          if(second STREQUAL "internal")
+            set(target ${first})             # <module>/internal/header.hpp
+          endif()
+        endif()
+        if(first IN_LIST ARG_FORBID AND n GREATER 1)
+          file(RELATIVE_PATH rel ${PROJECT_SOURCE_DIR} ${f})
+          message(FATAL_ERROR "layering: ${rel}: #include \"${inc}\": ${ns} must not include ${first}")
+        endif()
+        if(target AND NOT target IN_LIST allowed)
+          file(RELATIVE_PATH rel ${PROJECT_SOURCE_DIR} ${f})
+          message(FATAL_ERROR "layering: ${rel}: #include \"${inc}\": ${ns}/${module} may include only ${allowed}")
+        endif()
+      endforeach()
+    endforeach()
+  endforeach()
+endfunction()
