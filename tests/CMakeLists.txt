@@ -20,6 +20,13 @@ foreach(src ${all_test_sources})
   endif()
 endforeach()
 
+# Every test has a timeout: 300 s, four times that under the sanitizers (ASan + UBSan at -O1 run
+# the path sweeps 5-10x slower than Release).
+set(MSK_TEST_TIMEOUT 300)
+if(MSK_SANITIZE)
+  set(MSK_TEST_TIMEOUT 1200)
+endif()
+
 # One test executable per library module folder: tests/<lib>/<module>/*_test.cpp.
 file(GLOB MSK_TEST_MODULES LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/msk/* ${CMAKE_CURRENT_SOURCE_DIR}/phri/*)
 foreach(dir ${MSK_TEST_MODULES})
@@ -41,7 +48,7 @@ foreach(dir ${MSK_TEST_MODULES})
   set(target test_${lib}_${module})
   add_executable(${target} ${sources})
   target_link_libraries(${target} PRIVATE msk_test_main msk_warnings)
-  catch_discover_tests(${target} TEST_PREFIX "${lib}/${module}: " PROPERTIES LABELS "${lib}" TIMEOUT 300)
+  catch_discover_tests(${target} TEST_PREFIX "${lib}/${module}: " PROPERTIES LABELS "${lib}" TIMEOUT ${MSK_TEST_TIMEOUT})
 endforeach()
 
 if(MSK_BUILD_APPS)
@@ -50,7 +57,7 @@ if(MSK_BUILD_APPS)
   target_link_libraries(test_apps PRIVATE msk_test_main msk_warnings)
   get_property(tools GLOBAL PROPERTY MSK_TOOLS)
   add_dependencies(test_apps ${tools})
-  catch_discover_tests(test_apps TEST_PREFIX "apps: " PROPERTIES LABELS "apps" TIMEOUT 300)
+  catch_discover_tests(test_apps TEST_PREFIX "apps: " PROPERTIES LABELS "apps" TIMEOUT ${MSK_TEST_TIMEOUT})
 endif()
 
 # Installs the libraries into a scratch prefix and builds a small consumer project against
