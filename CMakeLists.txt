@@ -1,7 +1,7 @@
 cmake_minimum_required(VERSION 3.25)
 project(msk_toolkit VERSION 0.1.0 DESCRIPTION "Musculoskeletal and pHRI analysis toolkit" LANGUAGES CXX)
 
-# C++17, not 20: Simbody 3.7's headers do not compile as C++20 with GCC 12 (BUILD_NOTES pitfall 2).
+# C++17, not 20: Simbody 3.7's headers do not compile as C++20 with GCC 12 (docs/build_notes.md, pitfall 2).
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
@@ -51,7 +51,7 @@ if(MSK_FUZZ)
 endif()
 
 # Release builds define NDEBUG; Eigen's own asserts go with it. Simbody-including code gets
-# -UNDEBUG from msk::simbody (BUILD_NOTES pitfall 1), so keep Eigen's asserts off explicitly.
+# -UNDEBUG from msk::simbody (docs/build_notes.md, pitfall 1), so keep Eigen's asserts off explicitly.
 add_compile_definitions($<$<NOT:$<CONFIG:Debug>>:EIGEN_NO_DEBUG>)
 
 add_subdirectory(libmsk)

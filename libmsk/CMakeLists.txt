@@ -13,7 +13,7 @@ layering_module(msk io DEPENDS so emg ik)
 layering_check(msk ${CMAKE_CURRENT_SOURCE_DIR} FORBID phri)
 
 # Every translation unit that includes a Simbody header must be compiled without NDEBUG:
-# Debian's libSimTK was built without it and State's layout depends on it (BUILD_NOTES pitfall 1).
+# Debian's libSimTK was built without it and State's layout depends on it (docs/build_notes.md, pitfall 1).
 add_library(msk_simbody INTERFACE)
 target_link_libraries(msk_simbody INTERFACE SimTKsimbody SimTKmath SimTKcommon)
 target_compile_options(msk_simbody INTERFACE -UNDEBUG)

@@ -1,5 +1,5 @@
 #pragma once
-// The shared command-line layer of every msk-* and phri-* tool (docs/STYLE.md §7):
+// The shared command-line layer of every msk-* and phri-* tool (docs/style.md §7):
 // the common flags with the same names everywhere, --version, and one place that turns
 // exceptions into a one-line "tool: error: file:line: message" and an exit code
 // (0 success, 1 some frame failed or internal failure, 2 bad usage or bad input).

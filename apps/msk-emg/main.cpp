@@ -1,4 +1,4 @@
-// msk-emg: sEMG processing and the grip-strength model (SPEC §7, thesis §5.3.4–5.5.1).
+// msk-emg: sEMG processing and the grip-strength model (docs/requirements.md §7, thesis §5.3.4–5.5.1).
 
 #include "cli/tool.hpp"
 #include "commands.hpp"

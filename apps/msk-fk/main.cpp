@@ -1,4 +1,4 @@
-// msk-fk: marker trajectories (and optionally body poses) along a motion (SPEC §1).
+// msk-fk: marker trajectories (and optionally body poses) along a motion (docs/requirements.md §1).
 
 #include <cmath>
 #include <cstdio>

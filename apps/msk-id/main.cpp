@@ -1,4 +1,4 @@
-// msk-id: inverse dynamics (SPEC §5) with OpenSim's file formats: generalized forces for every
+// msk-id: inverse dynamics (docs/requirements.md §5) with OpenSim's file formats: generalized forces for every
 // coordinate from a motion and external loads.
 
 #include <chrono>

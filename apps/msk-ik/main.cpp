@@ -1,4 +1,4 @@
-// msk-ik: marker-based inverse kinematics (SPEC §4) with OpenSim's file formats.
+// msk-ik: marker-based inverse kinematics (docs/requirements.md §4) with OpenSim's file formats.
 
 #include <cstdio>
 

@@ -1,4 +1,4 @@
-// msk-ma: muscle-tendon lengths and moment arms along a motion (SPEC §2), written like
+// msk-ma: muscle-tendon lengths and moment arms along a motion (docs/requirements.md §2), written like
 // OpenSim's MuscleAnalysis: <model>_MuscleAnalysis_Length.sto and one
 // <model>_MuscleAnalysis_MomentArm_<coordinate>.sto per independent coordinate.
 

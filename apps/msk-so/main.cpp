@@ -1,4 +1,4 @@
-// msk-so: static optimisation (SPEC §6, thesis eq 5.5) with OpenSim's file formats: muscle
+// msk-so: static optimisation (docs/requirements.md §6, thesis eq 5.5) with OpenSim's file formats: muscle
 // activations and forces per frame from a motion and external loads, optionally with some
 // activations held (the grip-strength override).
 

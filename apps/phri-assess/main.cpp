@@ -1,4 +1,4 @@
-// phri-assess: task-centric assessment (SPEC §10): Fitts' law over a table of trials, Gaussian
+// phri-assess: task-centric assessment (docs/requirements.md §10): Fitts' law over a table of trials, Gaussian
 // process regression / Bayesian committee machine predictions, and LWSS scores of paths.
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// phri-mp: movement primitives (SPEC §9). `dmp` learns a DMP from one demonstration and rolls it
+// phri-mp: movement primitives (docs/requirements.md §9). `dmp` learns a DMP from one demonstration and rolls it
 // out from an observed prefix towards a reference's end point, with the thesis author's
 // conventions; the files are headerless CSV matrices (one row per sample, one column per DoF).
 

@@ -1,6 +1,6 @@
 #pragma once
 // Joint-state tables of phri-robot in either layout: CSV with an `id` column (the Pinocchio
-// reference cases) or an OpenSim-style .sto/.mot with a time column (robot logs, SPEC §8).
+// reference cases) or an OpenSim-style .sto/.mot with a time column (robot logs, docs/requirements.md §8).
 
 #include <Eigen/Core>
 #include <string>

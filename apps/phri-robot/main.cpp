@@ -1,4 +1,4 @@
-// phri-robot: the robot side of a coupled trial (SPEC §8) — kinematics and dynamics over
+// phri-robot: the robot side of a coupled trial (docs/requirements.md §8) — kinematics and dynamics over
 // tables of joint states, admittance control simulation, and the load on the person's hand.
 // Joint tables are CSV with an `id` column (as in reference/pinocchio-sawyer: q: id,<joint>...;
 // v: id,v_<joint>...; a: id,a_<joint>...; xdot: id,vx,vy,vz,wx,wy,wz) or .sto/.mot with time.

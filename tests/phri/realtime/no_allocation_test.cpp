@@ -1,4 +1,4 @@
-// The per-sample robot, handle and control calls must not touch the heap (docs/STYLE.md §2):
+// The per-sample robot, handle and control calls must not touch the heap (docs/style.md §2):
 // this executable counts every heap allocation of the process while they run.
 
 #include <atomic>

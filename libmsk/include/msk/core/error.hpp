@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// Error types of libmsk (docs/STYLE.md §5): input errors carry where in which file they were
+/// Error types of libmsk (docs/style.md §5): input errors carry where in which file they were
 /// found; API misuse throws std::invalid_argument; numerical failure is data (see status.hpp).
 
 #include <stdexcept>

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// Frame letters of libmsk's monogram notation (docs/STYLE.md §3): `X_GB` is the pose of
+/// Frame letters of libmsk's monogram notation (docs/style.md §3): `X_GB` is the pose of
 /// frame B measured from and expressed in G; `p_BQ` is point Q measured from B's origin,
 /// expressed in B.
 ///   G  ground

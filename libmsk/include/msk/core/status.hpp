@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// Per-frame outcome of a numerical solve (IK, SO, equilibrium). Numerical failure is data,
-/// not an exception, so that one bad frame never aborts a trial (docs/STYLE.md §5).
+/// not an exception, so that one bad frame never aborts a trial (docs/style.md §5).
 
 #include <string>
 

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// Digital Butterworth filter design (SPEC §7: 4th-order low-pass at 4 Hz for the linear
+/// Digital Butterworth filter design (docs/requirements.md §7: 4th-order low-pass at 4 Hz for the linear
 /// envelope), any order, low-, high-, band-pass and band-stop, as a transfer function
 /// b(z)/a(z) with a[0] = 1.
 ///

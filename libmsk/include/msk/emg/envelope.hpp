@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// sEMG intensity (SPEC §7, thesis §5.3.4): full-wave rectification, the linear envelope
+/// sEMG intensity (docs/requirements.md §7, thesis §5.3.4): full-wave rectification, the linear envelope
 /// (a zero-phase low-pass of the rectified signal, 4th order at 4 Hz by default), trimming the
 /// ends where the filter and the trial's partial phases distort it, and RMS intensity in
 /// sliding windows.

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// The grip-strength model (SPEC §7, thesis §5.3.5, §5.4.2): range-normalised grip force as a
+/// The grip-strength model (docs/requirements.md §7, thesis §5.3.5, §5.4.2): range-normalised grip force as a
 /// function of range-normalised FDP activation, after the two-element EMG–force relation of
 /// Woods & Bigland-Ritchie (1983, Am J Phys Med 62(6)): slow (type I) fibres add force until they
 /// saturate at 30 % MVC, after which only the fast fibres add, so force rises along one line up

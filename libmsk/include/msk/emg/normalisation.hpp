@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// Range normalisation of sEMG intensity (SPEC §7, thesis §5.3.4): MVC normalisation gave
+/// Range normalisation of sEMG intensity (docs/requirements.md §7, thesis §5.3.4): MVC normalisation gave
 /// supra-maximal readings for most participants, so each participant's and channel's range
 /// runs from the quietest RMS window of the relaxed hold (0.5–3.0 s into a trial) to the
 /// loudest window of any trial.

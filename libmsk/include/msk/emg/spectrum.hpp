@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// Power spectra for muscle fatigue (SPEC §7, thesis §5.5.1): Welch's averaged periodogram,
+/// Power spectra for muscle fatigue (docs/requirements.md §7, thesis §5.5.1): Welch's averaged periodogram,
 /// Gaussian smoothing of a spectrum, and the mean and peak frequencies of a spectrum.
 
 #include <Eigen/Core>

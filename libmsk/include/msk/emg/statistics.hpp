@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// The statistics of the grip-strength analysis (SPEC §7, thesis §5.4.1): Pearson and
+/// The statistics of the grip-strength analysis (docs/requirements.md §7, thesis §5.4.1): Pearson and
 /// Spearman correlation with two-sided p-values, and one-way ANOVA.
 
 #include <Eigen/Core>

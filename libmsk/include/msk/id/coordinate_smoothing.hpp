@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// Coordinates, speeds and accelerations from sampled coordinates (SPEC §5), the way OpenSim's
+/// Coordinates, speeds and accelerations from sampled coordinates (docs/requirements.md §5), the way OpenSim's
 /// InverseDynamicsTool prepares them so that results agree: optionally pad each coordinate by
 /// half its length with odd reflection and low-pass it forward and back with a 3rd-order
 /// Butterworth IIR filter (its first samples passed through), then interpolate by a natural

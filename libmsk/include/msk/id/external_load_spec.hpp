@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// What an OpenSim ExternalLoads setup says (SPEC §5): which columns of a data table are a
+/// What an OpenSim ExternalLoads setup says (docs/requirements.md §5): which columns of a data table are a
 /// force, its point of application and a torque, which body they act on, and the frames they are
 /// expressed in. io/external_loads_file.hpp reads and writes it; id/ applies it.
 

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// External loads on the model's bodies over time (SPEC §5): each force from an OpenSim
+/// External loads on the model's bodies over time (docs/requirements.md §5): each force from an OpenSim
 /// ExternalLoads setup — force, point of application and torque columns of a data table,
 /// expressed in ground or a body, applied to a body — interpolated at any time by natural
 /// cubic splines of the data columns.

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// Inverse dynamics (SPEC §5): the generalized forces that, with gravity, the external loads
+/// Inverse dynamics (docs/requirements.md §5): the generalized forces that, with gravity, the external loads
 /// and the model's passive forces, produce the given accelerations,
 ///   τ = M(q) q̈ + C(q, q̇) − G(q) − Jᵀ F_ext − f_passive(q, q̇),
 /// for every coordinate — dependent and locked ones included, constraints ignored, as

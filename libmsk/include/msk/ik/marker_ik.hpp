@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// Marker-based inverse kinematics (SPEC §4), frame by frame:
+/// Marker-based inverse kinematics (docs/requirements.md §4), frame by frame:
 ///   min_q  Σ_i w_i ‖x_i^exp − x_i(q)‖² + Σ_c w_c (q_c − q_c^goal)²
 /// over the free coordinates (independent of the couplers and not locked), with the dependent
 /// coordinates following their couplers and clamped coordinates kept in range. Solved by

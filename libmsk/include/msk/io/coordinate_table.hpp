@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// Between Storage/Motion tables and the model's coordinate vector q. This is where degrees
-/// become radians (docs/STYLE.md §3), following OpenSim's convention: with inDegrees=yes only
+/// become radians (docs/style.md §3), following OpenSim's convention: with inDegrees=yes only
 /// Rotational coordinates are in degrees; Translational and Coupled ones are in SI units even
 /// then, both when OpenSim reads and when it writes (reference/opensim-4.6/README.md).
 

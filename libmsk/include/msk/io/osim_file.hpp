@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// Reads OpenSim 4.x model files (.osim) into a msk::Model (SPEC §1).
+/// Reads OpenSim 4.x model files (.osim) into a msk::Model (docs/requirements.md §1).
 
 #include <string>
 

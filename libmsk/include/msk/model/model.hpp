@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// The musculoskeletal model description (SPEC §1): bodies, joints as spatial transforms,
+/// The musculoskeletal model description (docs/requirements.md §1): bodies, joints as spatial transforms,
 /// coordinates, coupler constraints, markers and muscles, as read from an OpenSim 4 model.
 /// Immutable once loaded and cheap to share across threads; everything that changes per
 /// frame lives in a Workspace (kinematics.hpp).

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// The Simbody multibody system of a Model (SPEC §1): every joint with coordinates becomes a
+/// The Simbody multibody system of a Model (docs/requirements.md §1): every joint with coordinates becomes a
 /// MobilizedBody::FunctionBased (OpenSim's CustomJoint mapping: the six TransformAxis
 /// functions of the mobilizer's q), joints without coordinates become welds, couplers become
 /// Constraint::CoordinateCoupler, locked coordinates are prescribed at their value, and

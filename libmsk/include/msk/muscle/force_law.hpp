@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// Muscle force as static optimisation uses it (SPEC §6): the force a muscle puts along its
+/// Muscle force as static optimisation uses it (docs/requirements.md §6): the force a muscle puts along its
 /// path is affine in its activation, F(a) = a·F_active + F_passive, with
 /// - the ideal force generator: F_active = F0, F_passive = 0;
 /// - the force-length-velocity bound (OpenSim's StaticOptimization with muscle physiology):

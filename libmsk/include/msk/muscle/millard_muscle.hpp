@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// The Millard 2012 equilibrium muscle-tendon unit (Millard et al. 2013; SPEC §3, thesis
+/// The Millard 2012 equilibrium muscle-tendon unit (Millard et al. 2013; docs/requirements.md §3, thesis
 /// §5.1.1): a Hill-type fibre (active force-length, force-velocity, passive force-length,
 /// damping) in series with an elastic or rigid tendon, the fibre pennated at constant
 /// thickness h = l_opt sin α_opt. Equilibrium: the tendon carries what the fibre pulls along it,

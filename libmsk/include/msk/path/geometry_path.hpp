@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// A muscle's (or ligament's) path through the body at a pose (SPEC §2): its active points
+/// A muscle's (or ligament's) path through the body at a pose (docs/requirements.md §2): its active points
 /// (fixed, conditional on a coordinate range, or moving with coordinates), the wrap surfaces
 /// applied segment by segment in the order the model lists them, and the resulting length.
 /// Wrapping follows OpenSim's GeometryPath procedure so that lengths agree: for each wrap, in

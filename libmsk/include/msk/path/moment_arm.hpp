@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// Moment arms (SPEC §2, Sherman, Seth & Delp 2013 "What is a moment arm?"): the generalized
+/// Moment arms (docs/requirements.md §2, Sherman, Seth & Delp 2013 "What is a moment arm?"): the generalized
 /// force a unit tension along the path exerts on an independent coordinate once the coupler
 /// constraints have been projected out. By virtual work that is r_i = −dL/dq_i with every
 /// dependent coordinate following its coupler, which is what is computed here, by central

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// Wrapping one straight path segment over one surface, in the surface's own frame (SPEC §2):
+/// Wrapping one straight path segment over one surface, in the surface's own frame (docs/requirements.md §2):
 /// the shortest path from p1 to p2 that does not pass through the surface, as tangent lines
 /// and a geodesic on the surface — great circles on a sphere, helices on a cylinder, and on an
 /// ellipsoid the shortest of the plane-section paths through p1 and p2 (Garner & Pandy 2000,

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// The dense fast path of static optimisation with exponent 2 (SPEC §6): the smallest
+/// The dense fast path of static optimisation with exponent 2 (docs/requirements.md §6): the smallest
 /// activations (in the sum of squares) that meet linear equalities inside their bounds,
 ///   min ½‖x‖²  subject to  A x = b,  l ≤ x ≤ u.
 /// Strictly convex, so its dual is a smooth concave function of the multipliers λ alone,

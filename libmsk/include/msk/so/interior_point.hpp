@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// The general static-optimisation solver (SPEC §6): Ipopt (Wächter & Biegler 2006) on
+/// The general static-optimisation solver (docs/requirements.md §6): Ipopt (Wächter & Biegler 2006) on
 ///   min Σ_i |x_i|^p  subject to  A x = b,  l ≤ x ≤ u,
 /// with the exact gradient p|x|^{p−1}sign(x), the exact (diagonal) Hessian p(p−1)|x|^{p−2} and the
 /// constant constraint Jacobian A. One Ipopt application is created per solver and reused for

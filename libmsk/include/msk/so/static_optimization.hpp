@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// Static optimisation (SPEC §6, thesis eq 5.5): per frame, the activations a of the muscles
+/// Static optimisation (docs/requirements.md §6, thesis eq 5.5): per frame, the activations a of the muscles
 /// (and of optional reserve actuators) that minimise Σ a_i^p while the actuators' generalized
 /// forces balance inverse dynamics on the independent coordinates,
 ///   Σ_i r_ij (a_i F_i^active + F_i^passive) = τ_j,   τ = Jᵀ τ_ID   (couplers projected out),

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// Frame letters of libphri's monogram notation (docs/STYLE.md §3):
+/// Frame letters of libphri's monogram notation (docs/style.md §3):
 ///   W  world (the robot's base link frame in this library)
 ///   B  a moving body of the robot (the child link of a joint)
 ///   E  the endpoint (tip) frame, e.g. Sawyer's right_hand

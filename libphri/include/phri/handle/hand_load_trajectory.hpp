@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// The load on the person's hand over a trial (SPEC §8, thesis §4.5): robot joint states on
+/// The load on the person's hand over a trial (docs/requirements.md §8, thesis §4.5): robot joint states on
 /// the robot clock (100 Hz on Sawyer) and force-torque readings on the sensor clock (125 Hz),
 /// joined on the robot clock. Joint speeds and accelerations are the derivatives of a natural
 /// cubic spline through the joint positions; the readings are resampled by natural cubic spline;

@@ -42,7 +42,7 @@ Vector6d SensorReadingFromHandWrench(const HandleDescription& handle, const Hand
                                      const Eigen::Vector3d& gravity_W);
 
 /// The load the hand receives from the handle (the negative of the wrench it applies), moment
-/// about the grip point: the external load on the arm's hand in inverse dynamics (SPEC §8).
+/// about the grip point: the external load on the arm's hand in inverse dynamics (docs/requirements.md §8).
 Wrench LoadOnHand(const Wrench& hand_on_handle);
 
 }  // namespace phri

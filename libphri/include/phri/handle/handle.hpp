@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// The handle the person holds and the force-torque sensor between it and the robot endpoint
-/// (SPEC §8, thesis §4.5): where the sensor sits on the endpoint, the handle's inertia, and
+/// (docs/requirements.md §8, thesis §4.5): where the sensor sits on the endpoint, the handle's inertia, and
 /// the grip point — the point of the handle the hand's load is applied at.
 ///
 /// Sign convention of a sensor reading: the wrench the handle (tool side) exerts on the sensor,

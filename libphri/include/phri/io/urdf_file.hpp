@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// Reads a robot arm from URDF with urdfdom (SPEC §8).
+/// Reads a robot arm from URDF with urdfdom (docs/requirements.md §8).
 
 #include <string>
 

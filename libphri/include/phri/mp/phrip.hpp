@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// Interaction Primitives and Physical HRI Primitives (thesis §4.3–4.4, eq 4.3–4.12, SPEC §9).
+/// Interaction Primitives and Physical HRI Primitives (thesis §4.3–4.4, eq 4.3–4.12, docs/requirements.md §9).
 /// Each demonstration j gives a parameter vector
 ///   θ_j = [F_1 … F_d (each force DoF resampled to z samples over the movement), w_1 … w_n (DMP
 ///          weights per DoF), g (goal, n)],

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// A serial robot arm from a base link to a tip link (SPEC §8): the fixed placement of every
+/// A serial robot arm from a base link to a tip link (docs/requirements.md §8): the fixed placement of every
 /// joint, its axis and limits, and the inertia of every moving body with everything rigidly
 /// attached to it folded in. Immutable; per-call results live in a RobotWorkspace.
 
