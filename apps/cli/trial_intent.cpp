@@ -21,9 +21,7 @@ TrialIntent InferTrialIntent(const phri::Phrip& model, const phri::PhripModelFil
   const Eigen::MatrixXd pos = trial.position.topRows(out.observed), frc = trial.force.topRows(out.observed);
   const double variance = what == phri::PhripObservation::kTrajectoryOnly ? file.trajectory_variance : file.force_variance;
   const phri::PhripInference inf = model.Infer(pos, frc, file.reference, what, variance, file.trajectory_variance);
-  const int n = static_cast<int>(inf.trajectory.rows());
-  // The continuation starts at the estimated phase (as in the intent evaluation).
-  out.from = std::clamp(static_cast<int>(std::lround(inf.phase * n)), 2, n - 1);
+  out.from = inf.ContinuationStart();  // as in the intent evaluation
   out.phase = inf.phase;
   out.trajectory = inf.trajectory;
   if (!out.scored) return out;
@@ -35,9 +33,7 @@ TrialIntent InferTrialIntent(const phri::Phrip& model, const phri::PhripModelFil
   out.endpoint_error = s.endpoint_error.norm();
   // The prior mean: forces observed with an enormous variance condition nothing.
   const phri::PhripInference prior = model.Infer(pos, frc, file.reference, phri::PhripObservation::kForceOnly, 1e12);
-  const int pn = static_cast<int>(prior.trajectory.rows());
-  const int pfrom = std::clamp(static_cast<int>(std::lround(prior.phase * pn)), 2, pn - 1);
-  const phri::IntentScore ps = phri::ScoreContinuation(phri::IntentTask::kTwoTargets, scored, prior.trajectory, pfrom, out.observed);
+  const phri::IntentScore ps = phri::ScoreContinuation(phri::IntentTask::kTwoTargets, scored, prior.trajectory, prior.ContinuationStart(), out.observed);
   out.prior_rmse = ps.rmse;
   out.prior_dtw = ps.dtw;
   return out;

@@ -62,9 +62,7 @@ IntentScore Infer(const Phrip& model, const Eigen::MatrixXd& reference, IntentTa
     case IntentMethod::kIpThesisProtocol:
     case IntentMethod::kPhripForceThesisProtocol: throw std::invalid_argument("this method is inferred by its own path");
   }
-  const int N = static_cast<int>(inf.trajectory.rows());
-  const int from = std::clamp(static_cast<int>(std::lround(inf.phase * N)), 2, N - 1);
-  return ScoreContinuation(task, t, inf.trajectory, from, v);
+  return ScoreContinuation(task, t, inf.trajectory, inf.ContinuationStart(), v);
 }
 
 }  // namespace
@@ -225,9 +223,7 @@ IntentEvaluation EvaluateIntent(IntentTask task, const IntentEvaluationOptions& 
     const int v = Observed(t, fraction);
     const PhripInference inf =
         joint_model->Infer(t.positions.topRows(v), t.forces.topRows(v), joint_reference, PhripObservation::kForceOnly, fvar);
-    const int N = static_cast<int>(inf.trajectory.rows());
-    const int from = std::clamp(static_cast<int>(std::lround(inf.phase * N)), 2, N - 1);
-    return ScoreContinuation(task, t, RobotEndpointPath(*o.robot, o.robot_home, inf.trajectory), from, v);
+    return ScoreContinuation(task, t, RobotEndpointPath(*o.robot, o.robot_home, inf.trajectory), inf.ContinuationStart(), v);
   };
   IntentEvaluation out;
   out.task = task;
@@ -287,8 +283,7 @@ IntentEvaluation EvaluateIntent(IntentTask task, const IntentEvaluationOptions& 
           const int v = Observed(t, fraction);
           const double var = what == PhripObservation::kTrajectoryOnly ? pvar : fvar;
           const PhripInference inf = model.Infer(t.positions.topRows(v), t.forces.topRows(v), ref->positions, what, var, -1, &goal);
-          const int N = static_cast<int>(inf.trajectory.rows());
-          c.trials.push_back(ScoreContinuation(task, t, inf.trajectory, std::clamp(static_cast<int>(std::lround(inf.phase * N)), 2, N - 1), v));
+          c.trials.push_back(ScoreContinuation(task, t, inf.trajectory, inf.ContinuationStart(), v));
         }
         out.cells.push_back(std::move(c));
       }

@@ -14,6 +14,8 @@
 /// position at the estimated phase.
 
 #include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include "phri/gauss/gaussian.hpp"
@@ -42,6 +44,13 @@ struct PhripInference {
   std::vector<int> phase_index; ///< ρ as reference indices, per observed sample
   double phase = 0;             ///< ρ of the last observed sample, in (0, 1]
   Eigen::MatrixXd trajectory;   ///< the generated trajectory, rollout_samples x n
+
+  /// The row of `trajectory` where the continuation starts: the estimated phase times its
+  /// length, at least 2 and leaving at least one generated sample. What every score compares.
+  int ContinuationStart() const {
+    const int n = static_cast<int>(trajectory.rows());
+    return std::clamp(static_cast<int>(std::lround(phase * n)), 2, n - 1);
+  }
 };
 
 class Phrip {
