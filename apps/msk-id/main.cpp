@@ -80,14 +80,7 @@ int main(int argc, char** argv) {
     const cli::MotionInputs in = cli::ReadMotionInputs(model, coords_path, lowpass, loads_path);
     const msk::SmoothedCoordinates& sm = in.smoothed;
     const msk::ExternalLoadSet& loads = in.loads;
-    msk::FrameRange range{0, static_cast<int>(sm.t.size()) - 1};
-    if (!time_range.empty()) {
-      try {
-        range = msk::SelectFrames(sm.t, time_range[0], time_range[1]);
-      } catch (const std::invalid_argument& e) {
-        throw msk::ParseError(coords_path, e.what());
-      }
-    }
+    const msk::FrameRange range = msk::SelectTimeRange(sm.t, time_range, coords_path, msk::FrameRule::kAnalysis);
     const int first = range.first, last = range.last;
     const int frames = last - first + 1;
     msk::InverseDynamicsOptions options;

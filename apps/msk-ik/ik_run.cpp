@@ -7,6 +7,7 @@
 
 #include "cli/tool.hpp"
 #include "msk/core/error.hpp"
+#include "msk/core/frame_range.hpp"
 #include "msk/ik/marker_ik.hpp"
 #include "msk/io/atomic_file.hpp"
 #include "msk/io/coordinate_table.hpp"
@@ -114,20 +115,9 @@ Summary Run(Inputs in, bool show_progress) {
   }
   msk::ApplyCouplers(model, q);
 
-  // Frames inside the time range.
-  int first = 0, last = trc.num_frames() - 1;
-  if (!in.time_range.empty()) {
-    if (in.time_range.size() != 2 || !(in.time_range[1] >= in.time_range[0]))
-      throw std::invalid_argument("--time-range takes a start and an end time, start <= end");
-    const double t0 = trc.time[0], t1 = trc.time[trc.num_frames() - 1], eps = 1e-9;
-    if (in.time_range[0] > t1 + eps || in.time_range[1] < t0 - eps)
-      throw msk::ParseError(in.markers, "time range [" + std::to_string(in.time_range[0]) + ", " + std::to_string(in.time_range[1]) +
-                                            "] s is outside the marker data [" + std::to_string(t0) + ", " + std::to_string(t1) + "] s");
-    while (first < trc.num_frames() && trc.time[first] < in.time_range[0] - eps) ++first;
-    while (last >= 0 && trc.time[last] > in.time_range[1] + eps) --last;
-  }
-  const int frames = last - first + 1;
-  if (frames <= 0) throw msk::ParseError(in.markers, "no marker frame lies inside the time range");
+  // Frames inside the time range (OpenSim's IK tool runs those whose time lies in it).
+  const msk::FrameRange range = msk::SelectTimeRange(trc.time, in.time_range, in.markers, msk::FrameRule::kInside);
+  const int first = range.first, frames = range.size();
 
   msk::MarkerIk ik(model, tasks, coordinate_tasks, options);
   Eigen::Matrix3Xd targets(3, model.markers.size());

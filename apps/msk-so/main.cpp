@@ -162,14 +162,7 @@ int main(int argc, char** argv) {
     msk::StaticOptimizer so(model, options);
     const FixedActivations fixed = fixed_path.empty() ? FixedActivations() : FixedActivations(fixed_path, so.actuator_names());
 
-    msk::FrameRange range{0, static_cast<int>(sm.t.size()) - 1};
-    if (!time_range.empty()) {
-      try {
-        range = msk::SelectFrames(sm.t, time_range[0], time_range[1]);
-      } catch (const std::invalid_argument& e) {
-        throw msk::ParseError(coords_path, e.what());
-      }
-    }
+    const msk::FrameRange range = msk::SelectTimeRange(sm.t, time_range, coords_path, msk::FrameRule::kAnalysis);
     const int first = range.first, last = range.last;
     std::vector<int> frames;
     for (int k = first; k <= last; k += every) frames.push_back(k);

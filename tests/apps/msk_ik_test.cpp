@@ -39,7 +39,7 @@ TEST_CASE("msk-ik: unknown marker weights, a time range outside the data and bad
   CHECK_THAT(r.err, Catch::Contains("no marker 'R.Knee'"));
   r = test::RunTool("msk-ik", base + " --time-range 5 6");
   CHECK(r.exit_code == 2);
-  CHECK_THAT(r.err, Catch::Contains("arm26_elbow_flex.trc") && Catch::Contains("outside the marker data"));
+  CHECK_THAT(r.err, Catch::Contains("arm26_elbow_flex.trc") && Catch::Contains("outside the data"));
   std::string trc = test::ReadText(d + "/arm26_elbow_flex.trc");
   const auto at = trc.find("\tmm\t");
   REQUIRE(at != std::string::npos);
