@@ -13,6 +13,7 @@
 #include "msk/core/frame_range.hpp"
 #include "msk/id/coordinate_smoothing.hpp"
 #include "msk/id/inverse_dynamics.hpp"
+#include "msk/id/inverse_dynamics_run.hpp"
 #include "msk/io/coordinate_table.hpp"
 #include "msk/io/external_loads_file.hpp"
 #include "msk/io/id_setup_file.hpp"
@@ -92,19 +93,11 @@ int main(int argc, char** argv) {
     for (int c = 0; c < model.num_coordinates(); ++c) out.labels.push_back(msk::GeneralizedForceLabel(model, c));
     out.time = sm.t.segment(first, frames);
     out.values.resize(frames, model.num_coordinates());
-    std::vector<msk::AppliedLoad> applied;
-    Eigen::VectorXd tau(model.num_coordinates());
     cli::Progress progress(tool.show_progress(), "msk-id", frames);
     const auto start = std::chrono::steady_clock::now();
-    for (int f = 0; f < frames; ++f) {
-      const int k = first + f;
-      const Eigen::VectorXd q = sm.q.row(k).transpose(), u = sm.u.row(k).transpose(), a = sm.udot.row(k).transpose();
-      id.UpdateKinematics(q);
-      if (!loads.empty()) loads.At(sm.t[k], id.kinematics(), applied);
-      id.Calc(q, u, a, applied, tau);
-      out.values.row(f) = tau.transpose();
-      progress.Update(f + 1);
-    }
+    msk::InverseDynamicsRunOptions run;
+    run.progress = [&](int done) { progress.Update(done); };
+    out.values = msk::RunInverseDynamics(id, sm, loads, range, run);
     progress.Finish();
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count() / frames;
     msk::WriteStorage(output, out);

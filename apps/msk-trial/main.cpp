@@ -23,6 +23,7 @@
 #include "msk/emg/grip_model.hpp"
 #include "msk/id/coordinate_smoothing.hpp"
 #include "msk/id/inverse_dynamics.hpp"
+#include "msk/id/inverse_dynamics_run.hpp"
 #include "msk/id/residual_cutoff.hpp"
 #include "msk/ik/marker_ik.hpp"
 #include "msk/io/atomic_file.hpp"
@@ -256,17 +257,9 @@ int main(int argc, char** argv) {
 
     // 3. Inverse dynamics with the hand load.
     msk::InverseDynamics id(arm);
-    Eigen::MatrixXd TAU(nf, arm.num_coordinates());
-    std::vector<msk::AppliedLoad> applied;
-    Eigen::VectorXd tau(arm.num_coordinates());
-    for (int f = 0; f < nf; ++f) {
-      const Eigen::VectorXd qf = sm.q.row(f).transpose(), uf = sm.u.row(f).transpose(), af = sm.udot.row(f).transpose();
-      id.UpdateKinematics(qf);
-      const double t = std::clamp(trc.time[f], loads.start(), loads.end());
-      loads.At(t, id.kinematics(), applied);
-      id.Calc(qf, uf, af, applied, tau);
-      TAU.row(f) = tau.transpose();
-    }
+    msk::InverseDynamicsRunOptions id_run;
+    id_run.hold_loads_at_ends = true;  // the markers may start or end a sample beyond the sensor
+    const Eigen::MatrixXd TAU = msk::RunInverseDynamics(id, sm, loads, {0, nf - 1}, id_run);
     report << "\n## Inverse dynamics\n\nCoordinates low-passed "
            << (lowpass == "auto" ? std::string("at the cutoffs residual analysis chose (above)") : "at " + lowpass + " Hz") << "; the hand load applied to `"
            << man.hand_body << "`.\n";
