@@ -16,13 +16,16 @@
 #include "msk/core/frame_range.hpp"
 #include "msk/id/coordinate_smoothing.hpp"
 #include "msk/id/inverse_dynamics.hpp"
+#include "msk/id/inverse_dynamics_run.hpp"
 #include "msk/io/atomic_file.hpp"
 #include "msk/io/coordinate_table.hpp"
 #include "msk/io/external_loads_file.hpp"
 #include "msk/io/osim_file.hpp"
 #include "msk/io/so_setup_file.hpp"
 #include "msk/io/storage_file.hpp"
+#include "msk/so/held_activations.hpp"
 #include "msk/so/static_optimization.hpp"
+#include "msk/so/static_optimization_run.hpp"
 
 namespace {
 
@@ -46,44 +49,6 @@ std::vector<msk::ReserveActuator> ParseReserves(const msk::Model& model, const s
 }
 
 // Activations to hold, by actuator, at time t (linear interpolation; the table must cover t).
-class FixedActivations {
- public:
-  FixedActivations() = default;
-  FixedActivations(const std::string& path, const std::vector<std::string>& actuators) : path_(path), table_(msk::ReadStorage(path)) {
-    if (table_.num_frames() < 1) throw msk::ParseError(path, "has no rows");
-    for (int c = 0; c < table_.num_columns(); ++c) {
-      int a = -1;
-      for (size_t k = 0; k < actuators.size(); ++k)
-        if (actuators[k] == table_.labels[static_cast<size_t>(c)]) a = static_cast<int>(k);
-      if (a < 0) throw msk::ParseError(path, "column " + std::to_string(c + 2) + " '" + table_.labels[static_cast<size_t>(c)] + "' is not a muscle or reserve of the model");
-      columns_.push_back(a);
-      for (int k = 0; k < table_.num_frames(); ++k) {
-        const double v = table_.values(k, c);
-        if (!(v >= 0 && v <= 1))
-          throw msk::ParseError(path, "row " + std::to_string(k + 1) + ", column '" + table_.labels[static_cast<size_t>(c)] + "': activation " + std::to_string(v) + " is outside [0, 1]");
-      }
-    }
-    size_ = actuators.size();
-  }
-  bool empty() const { return columns_.empty(); }
-  const std::vector<int>& columns() const { return columns_; }
-  Eigen::VectorXd At(double t) const {
-    Eigen::VectorXd out = Eigen::VectorXd::Constant(static_cast<Eigen::Index>(size_), std::nan(""));
-    if (empty()) return out;
-    const Eigen::VectorXd& T = table_.time;
-    const double eps = 1e-9;
-    if (t < T[0] - eps || t > T[T.size() - 1] + eps)
-      throw msk::ParseError(path_, "does not cover t = " + std::to_string(t) + " s (it spans " + std::to_string(T[0]) + " to " + std::to_string(T[T.size() - 1]) + " s)");
-    for (size_t c = 0; c < columns_.size(); ++c) out[columns_[c]] = table_.ValueAt(static_cast<int>(c), t);
-    return out;
-  }
-
- private:
-  std::string path_;
-  msk::Table table_;
-  std::vector<int> columns_;
-  size_t size_ = 0;
-};
 
 }  // namespace
 
@@ -160,59 +125,49 @@ int main(int argc, char** argv) {
     options.skip_below = skip_below;
     options.reserves = ParseReserves(model, reserves);
     msk::StaticOptimizer so(model, options);
-    const FixedActivations fixed = fixed_path.empty() ? FixedActivations() : FixedActivations(fixed_path, so.actuator_names());
+    const msk::HeldActivations fixed =
+        fixed_path.empty() ? msk::HeldActivations() : msk::HeldActivations(msk::ReadStorage(fixed_path), so.actuator_names(), fixed_path);
 
     const msk::FrameRange range = msk::SelectTimeRange(sm.t, time_range, coords_path, msk::FrameRule::kAnalysis);
     const int first = range.first, last = range.last;
     std::vector<int> frames;
     for (int k = first; k <= last; k += every) frames.push_back(k);
-    const int nf = static_cast<int>(frames.size()), na = so.num_actuators();
+    const int nf = static_cast<int>(frames.size());
     msk::Table act, force, status;
     act.name = "Static Optimization";
     force.name = "Static Optimization Forces";
     status.name = "Static Optimization Status";
     act.labels = force.labels = so.actuator_names();
-    status.labels = {"converged", "iterations", "constraint_residual", "reserve_max", "constrained_coordinates", "ipopt"};
-    act.time.resize(nf);
-    act.values.resize(nf, na);
-    force.values.resize(nf, na);
-    status.values.resize(nf, 6);
+    status.labels = msk::SoStatusLabels();
     act.comments = {"Activations from msk-so (objective " + objective + ", force model " + force_model + ", exponent " + std::to_string(exponent) + ")."};
     force.comments = {"Muscle forces along the path (N) and reserve generalized forces, from msk-so."};
     status.comments = {"Per frame: converged (1/0), solver iterations, max |R F - tau| (N m), largest reserve generalized force, coordinates matched, 1 if Ipopt solved it."};
     msk::InverseDynamicsOptions id_options;
     id_options.coordinate_limit_forces = with_limits;
     msk::InverseDynamics id(model, id_options);
-    std::vector<msk::AppliedLoad> applied;
-    Eigen::VectorXd tau(model.num_coordinates());
-    msk::SoFrameResult r;
-    int failed = 0;
-    double solve_ms = 0;
+    const auto t0 = std::chrono::steady_clock::now();
+    const Eigen::MatrixXd tau_range = msk::RunInverseDynamics(id, sm, loads, range);
+    Eigen::MatrixXd tau(nf, tau_range.cols());
+    for (int f = 0; f < nf; ++f) tau.row(f) = tau_range.row(frames[static_cast<size_t>(f)] - first);
     cli::Progress progress(tool.show_progress(), "msk-so", nf);
-    for (int f = 0; f < nf; ++f) {
-      const int k = frames[static_cast<size_t>(f)];
-      const double t = sm.t[k];
-      const Eigen::VectorXd q = sm.q.row(k).transpose(), u = sm.u.row(k).transpose(), a = sm.udot.row(k).transpose();
-      const auto t0 = std::chrono::steady_clock::now();
-      id.UpdateKinematics(q);
-      if (!loads.empty()) loads.At(t, id.kinematics(), applied);
-      id.Calc(q, u, a, applied, tau);
-      so.Solve(q, u, tau, fixed.At(t), r);
-      solve_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-      act.time[f] = t;
-      act.values.row(f) = r.activation.transpose();
-      force.values.row(f) = r.force.transpose();
-      status.values.row(f) << (r.converged ? 1.0 : 0.0), r.iterations, r.residual, r.reserve_torque, r.constrained,
-          std::string(r.solver) == "ipopt" ? 1.0 : 0.0;
+    msk::SoRunOptions run;
+    run.held = &fixed;
+    run.on_frame = [&](int f, int k, const msk::SoFrameResult& r) {
       if (!r.converged) {
-        ++failed;
         char line[512];
-        std::snprintf(line, sizeof line, "frame %d (t = %.6g s) not solved: %s; constraint residual %.3g N m", k + 1, t,
+        std::snprintf(line, sizeof line, "frame %d (t = %.6g s) not solved: %s; constraint residual %.3g N m", k + 1, sm.t[k],
                       r.message.empty() ? "no solution within the bounds" : r.message.c_str(), r.residual);
         tool.Warn(line);
       }
       progress.Update(f + 1);
-    }
+    };
+    const msk::SoTrajectory sol = msk::RunStaticOptimization(so, sm, tau, frames, run);
+    const double solve_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    const int failed = sol.failed;
+    act.time = sol.time;
+    act.values = sol.activation;
+    force.values = sol.force;
+    status.values = sol.status;
     progress.Finish();
     force.time = status.time = act.time;
     if (failed > 0 && strict) {

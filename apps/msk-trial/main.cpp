@@ -33,7 +33,9 @@
 #include "msk/io/storage_file.hpp"
 #include "msk/io/trc_file.hpp"
 #include "msk/model/model_edits.hpp"
+#include "msk/so/held_activations.hpp"
 #include "msk/so/static_optimization.hpp"
+#include "msk/so/static_optimization_run.hpp"
 #include "phri/align/cubic_spline.hpp"
 #include "phri/handle/hand_load_trajectory.hpp"
 #include "phri/robot/kinematics.hpp"
@@ -305,23 +307,20 @@ int main(int argc, char** argv) {
     so_options.force_model = msk::SoForceModel::kIdeal;
     for (const int c : ind) so_options.reserves.push_back({c, 1.0});
     msk::StaticOptimizer so(arm, so_options);
-    Eigen::VectorXd held = Eigen::VectorXd::Constant(so.num_actuators(), std::nan(""));
-    if (!std::isnan(grip_activation))
-      for (const char* m : kGripMuscles)
-        for (int i = 0; i < so.num_actuators(); ++i)
-          if (so.actuator_names()[static_cast<size_t>(i)] == m) held[i] = grip_activation;
+    const msk::HeldActivations held = std::isnan(grip_activation)
+                                          ? msk::HeldActivations()
+                                          : msk::HeldActivations::Constant(so.actuator_names(), {std::begin(kGripMuscles), std::end(kGripMuscles)}, grip_activation);
+    std::vector<int> all_frames(static_cast<size_t>(nf));
+    for (int f = 0; f < nf; ++f) all_frames[static_cast<size_t>(f)] = f;
+    msk::SoRunOptions so_run;
+    so_run.held = &held;
+    const msk::SoTrajectory sol = msk::RunStaticOptimization(so, sm, TAU, all_frames, so_run);
+    const int so_failed = sol.failed;
     msk::Table act;
     act.name = "Static Optimization";
     act.labels = so.actuator_names();
     act.time = trc.time;
-    act.values.resize(nf, so.num_actuators());
-    msk::SoFrameResult r;
-    int so_failed = 0;
-    for (int f = 0; f < nf; ++f) {
-      so.Solve(sm.q.row(f).transpose(), sm.u.row(f).transpose(), TAU.row(f).transpose(), held, r);
-      so_failed += !r.converged;
-      act.values.row(f) = r.activation.transpose();
-    }
+    act.values = sol.activation;
     report << "\n## Static optimisation\n\nThesis formulation, ideal muscles, FDP/EDC held; " << so_failed << " frames not solved.\n";
     if (!std::isnan(grip_activation)) {
       bool equal = true;

@@ -14,6 +14,7 @@
 #include "msk/emg/linear_filter.hpp"
 #include "msk/id/coordinate_smoothing.hpp"
 #include "msk/id/inverse_dynamics.hpp"
+#include "msk/id/inverse_dynamics_run.hpp"
 #include "msk/ik/marker_ik.hpp"
 #include "msk/io/atomic_file.hpp"
 #include "msk/io/coordinate_table.hpp"
@@ -22,7 +23,9 @@
 #include "msk/io/storage_file.hpp"
 #include "msk/io/trc_file.hpp"
 #include "msk/model/model_edits.hpp"
+#include "msk/so/held_activations.hpp"
 #include "msk/so/static_optimization.hpp"
+#include "msk/so/static_optimization_run.hpp"
 #include "phri/align/cubic_spline.hpp"
 #include "phri/handle/hand_wrench.hpp"
 #include "phri/io/handle_file.hpp"
@@ -213,32 +216,21 @@ std::string SimulateTrial(const TrialSpec& s) {
   // small wrist torque can be out of the others' reach; the reserves take it at a high cost.
   for (const int c : arm.IndependentCoordinates()) so_options.reserves.push_back({c, 1.0});
   msk::StaticOptimizer so(arm, so_options);
-  Eigen::VectorXd held = Eigen::VectorXd::Constant(so.num_actuators(), std::nan(""));
-  for (const char* m : kGripMuscles)
-    for (int i = 0; i < so.num_actuators(); ++i)
-      if (so.actuator_names()[static_cast<size_t>(i)] == m) held[i] = a_grip;
+  const msk::HeldActivations held = msk::HeldActivations::Constant(so.actuator_names(), {std::begin(kGripMuscles), std::end(kGripMuscles)}, a_grip);
   msk::Table tid, tact;
   tid.name = "Inverse Dynamics";
   tact.name = "Static Optimization";
   for (int c = 0; c < arm.num_coordinates(); ++c) tid.labels.push_back(msk::GeneralizedForceLabel(arm, c));
   tact.labels = so.actuator_names();
   tid.time = tact.time = tm;
-  tid.values.resize(nf, arm.num_coordinates());
-  tact.values.resize(nf, so.num_actuators());
-  std::vector<msk::AppliedLoad> applied;
-  Eigen::VectorXd tau(arm.num_coordinates());
-  msk::SoFrameResult res;
-  int unsolved = 0;
-  for (int f = 0; f < nf; ++f) {
-    const Eigen::VectorXd qf = sm.q.row(f).transpose(), uf = sm.u.row(f).transpose(), af = sm.udot.row(f).transpose();
-    id.UpdateKinematics(qf);
-    loads.At(tm[f], id.kinematics(), applied);
-    id.Calc(qf, uf, af, applied, tau);
-    tid.values.row(f) = tau.transpose();
-    so.Solve(qf, uf, tau, held, res);
-    unsolved += !res.converged;
-    tact.values.row(f) = res.activation.transpose();
-  }
+  tid.values = msk::RunInverseDynamics(id, sm, loads, {0, nf - 1});
+  std::vector<int> all_frames(static_cast<size_t>(nf));
+  for (int f = 0; f < nf; ++f) all_frames[static_cast<size_t>(f)] = f;
+  msk::SoRunOptions so_run;
+  so_run.held = &held;
+  const msk::SoTrajectory sol = msk::RunStaticOptimization(so, sm, tid.values, all_frames, so_run);
+  const int unsolved = sol.failed;
+  tact.values = sol.activation;
   // 9. sEMG at 1 kHz: band-limited (20–450 Hz) noise scaled by activation, plus a baseline;
   //    FDP and EDC co-contract at the grip level. And the grip force.
   const msk::TransferFunction band = msk::DesignButterworth(4, msk::FilterBand::kBandPass, 1000, 20, 450);

@@ -109,7 +109,9 @@ InteriorPointSolver::InteriorPointSolver(InteriorPointOptions options) : impl_(s
   o.SetNumericValue("tol", options.tolerance);
   o.SetNumericValue("constr_viol_tol", options.constraint_tolerance);
   o.SetIntegerValue("max_iter", options.max_iterations);
-  o.SetNumericValue("max_wall_time", options.max_seconds);
+  // Debian 12 ships Ipopt 3.11, whose time guard is max_cpu_time (max_wall_time came in 3.14); a
+  // single-threaded solve uses as much CPU as wall-clock time.
+  o.SetNumericValue("max_cpu_time", options.max_seconds);
   o.SetStringValue("jac_c_constant", "yes");
   o.SetNumericValue("acceptable_constr_viol_tol", options.constraint_tolerance);
   o.SetStringValue("mu_strategy", "adaptive");

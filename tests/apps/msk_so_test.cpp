@@ -103,3 +103,19 @@ TEST_CASE("msk-so: OpenSim's own StaticOptimization setup file runs as is, and a
   CHECK(r.exit_code == 2);
   CHECK_THAT(r.err, Catch::Contains("bad.xml") && Catch::Contains("StaticOptimization"));
 }
+
+TEST_CASE("msk-so: Ipopt (exponent 3) solves quietly: nothing of its own on stdout or stderr") {
+  const std::string dir = test::ScratchDir("msk_so_ipopt");
+  // Ipopt 3.11 (Debian 12) printed "Tried to set Option: max_wall_time..." on every solver
+  // set-up: its time guard is max_cpu_time.
+  const auto r = test::RunTool("msk-so", "--model " + test::ProjectPath("models/arm26/arm26.osim") + " --coordinates " + test::ReferencePath(kIk) +
+                                             " --exponent 3 --time-range 0.5 0.6 -o " + dir);
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK(r.out.empty());
+  CHECK(r.err.find("Tried to set") == std::string::npos);
+  const msk::Table status = msk::ReadStorage(dir + "/arm26_StaticOptimization_status.sto");
+  REQUIRE(status.num_frames() > 5);
+  CHECK(status.values.col(status.GetColumn("ipopt")).minCoeff() == 1.0);
+  CHECK(status.values.col(status.GetColumn("converged")).minCoeff() == 1.0);
+}

@@ -17,7 +17,7 @@ struct InteriorPointOptions {
   double tolerance = 1e-10;             ///< Ipopt tol (scaled KKT error)
   double constraint_tolerance = 1e-9;   ///< Ipopt constr_viol_tol (units of b)
   int max_iterations = 200;
-  double max_seconds = 10;  ///< wall-clock guard per frame (Ipopt max_wall_time): a stalled frame is reported, not waited on
+  double max_seconds = 10;  ///< wall-clock guard per frame (Ipopt max_cpu_time): a stalled frame is reported, not waited on
 };
 
 struct InteriorPointReport {
