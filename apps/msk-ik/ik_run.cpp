@@ -9,6 +9,7 @@
 #include "msk/core/error.hpp"
 #include "msk/core/frame_range.hpp"
 #include "msk/ik/marker_ik.hpp"
+#include "msk/ik/marker_ik_run.hpp"
 #include "msk/io/atomic_file.hpp"
 #include "msk/io/coordinate_table.hpp"
 #include "msk/io/ik_setup_file.hpp"
@@ -120,28 +121,25 @@ Summary Run(Inputs in, bool show_progress) {
   const int first = range.first, frames = range.size();
 
   msk::MarkerIk ik(model, tasks, coordinate_tasks, options);
-  Eigen::Matrix3Xd targets(3, model.markers.size());
-  Eigen::MatrixXd Q(model.num_coordinates(), frames);
-  Eigen::VectorXd time(frames);
-  Eigen::MatrixXd errors(frames, 6);
+  Eigen::VectorXd time = trc.time.segment(first, frames);
   Summary s;
   cli::Progress progress(show_progress, "msk-ik", frames);
   const auto start = std::chrono::steady_clock::now();
-  for (int f = 0; f < frames; ++f) {
-    const int row = first + f;
-    targets.setConstant(std::numeric_limits<double>::quiet_NaN());
-    for (size_t m = 0; m < model.markers.size(); ++m)
-      if (trc_column[m] >= 0) targets.col(static_cast<Eigen::Index>(m)) = trc.position(row, trc_column[m]);
-    const msk::IkFrameResult r = ik.Solve(targets, q);
-    Q.col(f) = q;
-    time[f] = trc.time[row];
-    errors.row(f) << r.total_squared_error, r.rms_error, r.max_error, r.worst_marker, r.iterations, static_cast<int>(r.status);
-    if (r.status != msk::Status::kOk) ++s.failed;
-    s.worst_rms = std::max(s.worst_rms, r.rms_error);
-    s.worst_max = std::max(s.worst_max, r.max_error);
-    progress.Update(f + 1);
-  }
+  msk::IkRunOptions run;
+  run.on_frame = [&](int f, const msk::IkFrameResult&, const Eigen::VectorXd&) { progress.Update(f + 1); };
+  const msk::IkTrajectory sol = msk::RunMarkerIk(
+      ik, frames, q, static_cast<int>(model.markers.size()),
+      [&](int f, Eigen::Matrix3Xd& targets) {
+        targets.setConstant(std::numeric_limits<double>::quiet_NaN());
+        for (size_t m = 0; m < model.markers.size(); ++m)
+          if (trc_column[m] >= 0) targets.col(static_cast<Eigen::Index>(m)) = trc.position(first + f, trc_column[m]);
+      },
+      run);
   progress.Finish();
+  const Eigen::MatrixXd& Q = sol.q;
+  s.failed = sol.failed;
+  s.worst_rms = sol.worst_rms;
+  s.worst_max = sol.worst_max;
   s.frames = frames;
   s.ms_per_frame = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count() / frames;
 
@@ -151,9 +149,9 @@ Summary Run(Inputs in, bool show_progress) {
                      "Written by msk-ik from " + in.markers};
   msk::Table err;
   err.name = "Model Marker Errors from IK";
-  err.labels = {"total_squared_error", "marker_error_RMS", "marker_error_max", "worst_marker", "iterations", "status"};
+  err.labels = msk::IkErrorLabels();
   err.time = time;
-  err.values = errors;
+  err.values = sol.errors;
   err.comments.push_back("worst_marker: index of the marker with the largest error; status: 0 ok, 1 iteration limit, 4 no markers");
   for (size_t m = 0; m < model.markers.size(); ++m) err.comments.push_back("marker " + std::to_string(m) + " = " + model.markers[m].name);
   msk::StagedOutputs out;

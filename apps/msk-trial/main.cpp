@@ -26,6 +26,7 @@
 #include "msk/id/inverse_dynamics_run.hpp"
 #include "msk/id/residual_cutoff.hpp"
 #include "msk/ik/marker_ik.hpp"
+#include "msk/ik/marker_ik_run.hpp"
 #include "msk/io/atomic_file.hpp"
 #include "msk/io/coordinate_table.hpp"
 #include "msk/io/external_loads_file.hpp"
@@ -210,19 +211,17 @@ int main(int argc, char** argv) {
               man.has_hand_in_sensor ? Eigen::Vector3d(X_GS * X_S_hand * hand_points[i]) : Eigen::Vector3d(X_GS * handle.grip_point);
       }
     }
-    Eigen::MatrixXd Q(arm.num_coordinates(), nf);
-    Eigen::VectorXd q = arm.DefaultCoordinates();
-    Eigen::Matrix3Xd targets = Eigen::Matrix3Xd::Constant(3, static_cast<Eigen::Index>(arm_ik.markers.size()), std::nan(""));
-    int ik_failed = 0;
-    for (int f = 0; f < nf; ++f) {
-      for (const auto& t : tasks) {
-        if (t.marker >= static_cast<int>(arm.markers.size())) continue;
-        targets.col(t.marker) = trc.position(f, trc.FindMarker(arm.markers[static_cast<size_t>(t.marker)].name));
-      }
-      for (size_t i = 0; i < hand_tasks.size(); ++i) targets.col(hand_tasks[i]) = hand_targets[static_cast<size_t>(f)].col(static_cast<Eigen::Index>(i));
-      ik_failed += ik.Solve(targets, q).status != msk::Status::kOk;
-      Q.col(f) = q;
-    }
+    const msk::IkTrajectory ik_sol = msk::RunMarkerIk(ik, nf, arm.DefaultCoordinates(), static_cast<int>(arm_ik.markers.size()),
+                                                      [&](int f, Eigen::Matrix3Xd& targets) {
+                                                        for (const auto& t : tasks) {
+                                                          if (t.marker >= static_cast<int>(arm.markers.size())) continue;
+                                                          targets.col(t.marker) = trc.position(f, trc.FindMarker(arm.markers[static_cast<size_t>(t.marker)].name));
+                                                        }
+                                                        for (size_t i = 0; i < hand_tasks.size(); ++i)
+                                                          targets.col(hand_tasks[i]) = hand_targets[static_cast<size_t>(f)].col(static_cast<Eigen::Index>(i));
+                                                      });
+    const Eigen::MatrixXd& Q = ik_sol.q;
+    const int ik_failed = ik_sol.failed;
     report << "\n## Inverse kinematics\n\n" << nf << " frames, " << tasks.size() << " markers"
            << (constrain ? std::string(man.has_hand_in_sensor ? " and the hand's pose from the robot" : " and the Handle marker on the robot's grip point") +
                                " (weight " + Fmt("%g", handle_weight) + ")"

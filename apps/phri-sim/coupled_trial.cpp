@@ -16,6 +16,7 @@
 #include "msk/id/inverse_dynamics.hpp"
 #include "msk/id/inverse_dynamics_run.hpp"
 #include "msk/ik/marker_ik.hpp"
+#include "msk/ik/marker_ik_run.hpp"
 #include "msk/io/atomic_file.hpp"
 #include "msk/io/coordinate_table.hpp"
 #include "msk/io/external_loads_file.hpp"
@@ -146,19 +147,11 @@ std::string SimulateTrial(const TrialSpec& s) {
   }
   msk::MarkerIk ik(arm_ik, grip_tasks, posture);
   Eigen::VectorXd tm(nf);
-  Eigen::MatrixXd Q(arm.num_coordinates(), nf);
-  Eigen::VectorXd qa = q_nom;
-  Eigen::Matrix3Xd target = Eigen::Matrix3Xd::Constant(3, static_cast<Eigen::Index>(arm_ik.markers.size()), std::nan(""));
+  for (int f = 0; f < nf; ++f) tm[f] = frames[static_cast<size_t>(f)] * dt;
   double worst_hand = 0;
-  for (int f = 0; f < nf; ++f) {
-    const int k = frames[static_cast<size_t>(f)];
-    tm[f] = k * dt;
-    const phri::Transform X_G_hand = X_GW * X_WS[static_cast<size_t>(f)] * X_S_hand;
-    for (size_t i = 0; i < grip_points.size(); ++i)
-      target.col(grip_tasks[i].marker) = s.firm_grip ? Eigen::Vector3d(X_G_hand * grip_points[i]) : Eigen::Vector3d(X_GW * Eigen::Vector3d(grip_W.row(f).transpose()));
-    const msk::IkFrameResult r = ik.Solve(target, qa);
+  msk::IkRunOptions ik_run;
+  ik_run.on_frame = [&](int f, const msk::IkFrameResult& r, const Eigen::VectorXd& qa) {
     worst_hand = std::max(worst_hand, r.max_error);
-    Q.col(f) = qa;
     // A reach out of the arm's workspace would make a truth that is not a motion of a hand on
     // the handle (the posture jumps once a joint reaches its limit): refuse it.
     if (r.max_error > kHandTolerance) {
@@ -176,7 +169,16 @@ std::string SimulateTrial(const TrialSpec& s) {
                         : std::string());
       throw std::invalid_argument(m.str());
     }
-  }
+  };
+  const msk::IkTrajectory ik_sol = msk::RunMarkerIk(
+      ik, nf, q_nom, static_cast<int>(arm_ik.markers.size()),
+      [&](int f, Eigen::Matrix3Xd& target) {
+        const phri::Transform X_G_hand = X_GW * X_WS[static_cast<size_t>(f)] * X_S_hand;
+        for (size_t i = 0; i < grip_points.size(); ++i)
+          target.col(grip_tasks[i].marker) = s.firm_grip ? Eigen::Vector3d(X_G_hand * grip_points[i]) : Eigen::Vector3d(X_GW * Eigen::Vector3d(grip_W.row(f).transpose()));
+      },
+      ik_run);
+  const Eigen::MatrixXd& Q = ik_sol.q;
   // 6. Markers with noise.
   msk::MarkerTable trc;
   trc.source_name = "markers.trc";
