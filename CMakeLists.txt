@@ -56,6 +56,7 @@ add_compile_definitions($<$<NOT:$<CONFIG:Debug>>:EIGEN_NO_DEBUG>)
 
 add_subdirectory(libmsk)
 add_subdirectory(libphri)
+add_subdirectory(libtrial)
 if(MSK_BUILD_APPS)
   add_subdirectory(apps)
 endif()

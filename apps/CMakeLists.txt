@@ -1,10 +1,11 @@
 find_package(CLI11 CONFIG REQUIRED)
 find_package(Threads REQUIRED)  # phri-mp evaluate runs its evaluations on all cores
 
-# The shared CLI layer: common flags, --version, error reporting and exit codes, progress.
-add_library(msk_cli STATIC cli/tool.cpp cli/progress.cpp cli/motion_inputs.cpp cli/trial_manifest.cpp cli/trial_arm_model.cpp cli/trial_interaction.cpp cli/trial_intent.cpp cli/hand_load_files.cpp cli/hand_grip.cpp cli/placement.cpp)
+# The shared CLI layer: common flags, --version, error reporting and exit codes, progress, and
+# the motion inputs msk-id and msk-so share. The coupled-trial code is libtrial.
+add_library(msk_cli STATIC cli/tool.cpp cli/progress.cpp cli/motion_inputs.cpp)
 target_include_directories(msk_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(msk_cli PUBLIC CLI11::CLI11 msk::msk phri::phri nlohmann_json::nlohmann_json Threads::Threads PRIVATE msk_warnings)
+target_link_libraries(msk_cli PUBLIC CLI11::CLI11 msk::msk phri::phri trial::trial nlohmann_json::nlohmann_json Threads::Threads PRIVATE msk_warnings)
 
 # One folder per tool, each with main.cpp (and flags in their own file where they grow).
 function(msk_add_tool name)

@@ -7,8 +7,5 @@ foreach(name ${MSK_FUZZ_TARGETS})
   target_link_libraries(${name} PRIVATE msk::msk phri::phri)
   target_link_options(${name} PRIVATE -fsanitize=fuzzer)
 endforeach()
-# The trial manifest's reader lives with the tools (apps/cli); the harness compiles it in.
-target_sources(fuzz_json PRIVATE ${PROJECT_SOURCE_DIR}/apps/cli/trial_manifest.cpp)
-target_include_directories(fuzz_json PRIVATE ${PROJECT_SOURCE_DIR}/apps)
-target_link_libraries(fuzz_json PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(fuzz_json PRIVATE trial::trial)  # the trial manifest's reader
 add_custom_target(msk_fuzzers DEPENDS ${MSK_FUZZ_TARGETS})

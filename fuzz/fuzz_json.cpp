@@ -1,6 +1,6 @@
 // The JSON files: handle descriptions, pHRIP models, grip models and trial manifests. The first
 // byte picks the reader.
-#include "cli/trial_manifest.hpp"
+#include "trial/manifest.hpp"
 #include "fuzz_input.hpp"
 #include "msk/core/error.hpp"
 #include "msk/io/grip_model_file.hpp"
@@ -16,7 +16,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       case 0: (void)phri::ReadHandle(path); break;
       case 1: (void)phri::ReadPhripModel(path); break;
       case 2: (void)msk::ReadGripModel(path); break;
-      default: (void)cli::ReadTrialManifest(path); break;
+      default: (void)trial::ReadTrialManifest(path); break;
     }
   } catch (const phri::ParseError&) {
   } catch (const msk::ParseError&) {

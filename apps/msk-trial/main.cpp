@@ -10,14 +10,14 @@
 #include <filesystem>
 #include <sstream>
 
-#include "cli/hand_grip.hpp"
-#include "cli/hand_load_files.hpp"
-#include "cli/placement.hpp"
+#include "trial/hand_grip.hpp"
+#include "trial/hand_load_files.hpp"
+#include "trial/placement.hpp"
 #include "cli/tool.hpp"
-#include "cli/trial_arm_model.hpp"
-#include "cli/trial_intent.hpp"
-#include "cli/trial_interaction.hpp"
-#include "cli/trial_manifest.hpp"
+#include "trial/arm_model.hpp"
+#include "trial/intent.hpp"
+#include "trial/interaction.hpp"
+#include "trial/manifest.hpp"
 #include "msk/core/error.hpp"
 #include "msk/emg/envelope.hpp"
 #include "msk/emg/grip_model.hpp"
@@ -47,7 +47,7 @@ namespace {
 
 constexpr const char* kGripMuscles[] = {"FDPL", "FDPR", "FDPM", "FDPI", "EDCL", "EDCR", "EDCM", "EDCI"};
 
-phri::Transform Placement(const std::array<double, 6>& v) { return cli::PlacementFromXyzRpy(v[0], v[1], v[2], v[3], v[4], v[5]); }
+phri::Transform Placement(const std::array<double, 6>& v) { return trial::PlacementFromXyzRpy(v[0], v[1], v[2], v[3], v[4], v[5]); }
 
 double Correlation(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
   const Eigen::VectorXd x = a.array() - a.mean(), y = b.array() - b.mean();
@@ -105,15 +105,15 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   return tool.Run(argc, argv, [&]() -> int {
     const auto start = std::chrono::steady_clock::now();
-    const cli::TrialManifest man = cli::ReadTrialManifest(manifest_path);
+    const trial::TrialManifest man = trial::ReadTrialManifest(manifest_path);
     // The model the trial was recorded with: the manifest's edits on the .osim.
-    cli::TrialArmEdits edits;
+    trial::TrialArmEdits edits;
     edits.hold_thorax = !free_thorax;
     edits.locked = man.locked;
     edits.placeholder_mass_properties = man.placeholder_mass_properties;
     const msk::Model arm = [&] {
       try {
-        return cli::TrialArmModel(man.Path(man.arm_model), edits);
+        return trial::TrialArmModel(man.Path(man.arm_model), edits);
       } catch (const std::invalid_argument& e) {  // a locked coordinate the model does not have
         throw msk::ParseError(manifest_path, std::string("arm_edits: ") + e.what());
       }
@@ -147,7 +147,7 @@ int main(int argc, char** argv) {
     phri::HandLoadOptions hl;
     hl.X_GW = Placement(man.robot_in_ground);
     const phri::HandLoadTrajectory load = phri::CalcHandLoadTrajectory(robot, handle, joints.time, q_robot, wrench.time, readings, hl);
-    const msk::Table load_table = cli::HandLoadTable(load.time, load.force, load.point, load.torque);
+    const msk::Table load_table = trial::HandLoadTable(load.time, load.force, load.point, load.torque);
     msk::ExternalLoads spec;
     spec.name = "hand_load";
     spec.forces.push_back({"hand_load", man.hand_body, "ground", "ground", "hand_force_v", "hand_force_p", "hand_torque_", "", false});
@@ -188,8 +188,8 @@ int main(int argc, char** argv) {
     std::vector<int> hand_tasks;               // their marker indices in arm_ik
     const int hand = arm.FindBody(man.hand_body);
     if (handle_constraint && handle_marker >= 0 && hand >= 0) {
-      hand_points = cli::GripPoints(arm, handle_marker, man.has_hand_in_sensor);
-      hand_tasks = cli::AddGripMarkers(arm_ik, hand, hand_points, "robot_grip_");
+      hand_points = trial::GripPoints(arm, handle_marker, man.has_hand_in_sensor);
+      hand_tasks = trial::AddGripMarkers(arm_ik, hand, hand_points, "robot_grip_");
       for (const int m : hand_tasks) tasks.push_back({m, handle_weight});
     }
     const bool constrain = !hand_tasks.empty();
@@ -357,11 +357,11 @@ int main(int argc, char** argv) {
     msk::Table intent;
     if (!intent_model.empty()) {
       const phri::PhripModelFile model = phri::ReadPhripModel(intent_model);
-      const cli::TrialInteraction inter = cli::ReadTrialInteraction(man);
+      const trial::TrialInteraction inter = trial::ReadTrialInteraction(man);
       const auto what = intent_method == "force" ? phri::PhripObservation::kForceOnly
                         : intent_method == "trajectory" ? phri::PhripObservation::kTrajectoryOnly
                                                         : phri::PhripObservation::kForceAndTrajectory;
-      const cli::TrialIntent r = cli::InferTrialIntent(phri::Phrip(model.demonstrations, model.options), model, inter, intent_fraction, what);
+      const trial::TrialIntent r = trial::InferTrialIntent(phri::Phrip(model.demonstrations, model.options), model, inter, intent_fraction, what);
       intent.name = "pHRIP intent";
       intent.labels = {"x", "y"};
       const double step = 1 / model.options.dmp.rate;
@@ -391,7 +391,7 @@ int main(int argc, char** argv) {
     id_table.values = TAU;
     const std::string rep = report.str();
     msk::StagedOutputs out;
-    cli::StageHandLoad(out, p("hand_load_ExternalLoads.xml"), man.hand_body, load_table);
+    trial::StageHandLoad(out, p("hand_load_ExternalLoads.xml"), man.hand_body, load_table);
     out.Stage(p("ik.mot"), [&](std::ostream& o) { msk::WriteStorage(o, ik_table); });
     out.Stage(p("id.sto"), [&](std::ostream& o) { msk::WriteStorage(o, id_table); });
     out.Stage(p("StaticOptimization_activation.sto"), [&](std::ostream& o) { msk::WriteStorage(o, act); });

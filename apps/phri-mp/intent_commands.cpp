@@ -6,9 +6,9 @@
 #include <limits>
 #include <sstream>
 
-#include "cli/trial_intent.hpp"
-#include "cli/trial_interaction.hpp"
-#include "cli/trial_manifest.hpp"
+#include "trial/intent.hpp"
+#include "trial/interaction.hpp"
+#include "trial/manifest.hpp"
 #include "msk/io/atomic_file.hpp"
 #include "msk/io/storage_file.hpp"
 
@@ -38,10 +38,10 @@ double CrossValidatedVariance(const phri::PhripModelFile& all, int folds, double
       const phri::Phrip model(train.demonstrations, train.options);
       (what == phri::PhripObservation::kForceOnly ? train.force_variance : train.trajectory_variance) = v;
       for (const phri::PhripDemonstration* d : held) {
-        cli::TrialInteraction t;
+        trial::TrialInteraction t;
         t.position = d->positions;
         t.force = d->forces;
-        sum += cli::InferTrialIntent(model, train, t, fraction, what).rmse;
+        sum += trial::InferTrialIntent(model, train, t, fraction, what).rmse;
         ++count;
       }
     }
@@ -81,9 +81,9 @@ int RunTrain(const cli::Tool& tool, const TrainArgs& a) {
   m.position_labels = {"x", "y"};
   m.force_labels = {"fx", "fy"};
   for (const std::string& path : a.trials) {
-    const cli::TrialManifest man = cli::ReadTrialManifest(path);
+    const trial::TrialManifest man = trial::ReadTrialManifest(path);
     m.options.dmp.rate = man.robot_rate;
-    m.demonstrations.push_back(cli::Demonstration(cli::ReadTrialInteraction(man)));
+    m.demonstrations.push_back(trial::Demonstration(trial::ReadTrialInteraction(man)));
     m.demonstration_names.push_back(path);
   }
   m.reference = phri::PhaseReference(m.demonstrations);
@@ -122,8 +122,8 @@ int RunInfer(const cli::Tool& tool, const InferArgs& a) {
   cli::RefuseOverwrite(a.output, {a.model, a.trial});
   const phri::PhripModelFile model = phri::ReadPhripModel(a.model);
   const phri::Phrip built(model.demonstrations, model.options);
-  const cli::TrialInteraction trial = cli::ReadTrialInteraction(cli::ReadTrialManifest(a.trial));
-  const cli::TrialIntent r = cli::InferTrialIntent(built, model, trial, a.fraction, Observation(a.method));
+  const trial::TrialInteraction trial = trial::ReadTrialInteraction(trial::ReadTrialManifest(a.trial));
+  const trial::TrialIntent r = trial::InferTrialIntent(built, model, trial, a.fraction, Observation(a.method));
   msk::Table t;
   t.name = "pHRIP intent";
   t.labels = {"x", "y"};
@@ -155,8 +155,8 @@ void AddEvalOptions(CLI::App& sub, EvalArgs& a) {
 int RunEval(const cli::Tool& tool, const EvalArgs& a) {
   const phri::PhripModelFile model = phri::ReadPhripModel(a.model);
   const phri::Phrip built(model.demonstrations, model.options);  // once, for every trial and method
-  std::vector<cli::TrialInteraction> trials;
-  for (const auto& path : a.trials) trials.push_back(cli::ReadTrialInteraction(cli::ReadTrialManifest(path)));
+  std::vector<trial::TrialInteraction> trials;
+  for (const auto& path : a.trials) trials.push_back(trial::ReadTrialInteraction(trial::ReadTrialManifest(path)));
   struct Method {
     const char* name;
     phri::PhripObservation what;
@@ -179,7 +179,7 @@ int RunEval(const cli::Tool& tool, const EvalArgs& a) {
   for (const double f : a.fractions) {
     std::vector<double> prior_rmse, prior_dtw;
     for (size_t k = 0; k < trials.size(); ++k) {
-      const cli::TrialIntent r = cli::InferTrialIntent(built, model, trials[k], f, phri::PhripObservation::kForceOnly);
+      const trial::TrialIntent r = trial::InferTrialIntent(built, model, trials[k], f, phri::PhripObservation::kForceOnly);
       prior_rmse.push_back(r.prior_rmse);
       prior_dtw.push_back(r.prior_dtw);
       csv << a.trials[k] << "," << f << ",prior mean," << r.prior_rmse << "," << r.prior_dtw << ",\n";
@@ -188,7 +188,7 @@ int RunEval(const cli::Tool& tool, const EvalArgs& a) {
     for (const Method& m : methods) {
       std::vector<double> rmse, dtw;
       for (size_t k = 0; k < trials.size(); ++k) {
-        const cli::TrialIntent r = cli::InferTrialIntent(built, model, trials[k], f, m.what);
+        const trial::TrialIntent r = trial::InferTrialIntent(built, model, trials[k], f, m.what);
         rmse.push_back(r.rmse);
         dtw.push_back(r.dtw);
         csv << a.trials[k] << "," << f << "," << m.name << "," << r.rmse << "," << r.dtw << "," << r.endpoint_error << "\n";

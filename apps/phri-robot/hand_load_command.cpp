@@ -3,7 +3,7 @@
 
 #include <filesystem>
 
-#include "cli/hand_load_files.hpp"
+#include "trial/hand_load_files.hpp"
 #include "commands.hpp"
 #include "joint_table.hpp"
 #include "msk/core/error.hpp"
@@ -12,7 +12,7 @@
 #include "msk/io/storage_file.hpp"
 #include "phri/handle/hand_load_trajectory.hpp"
 #include "phri/io/handle_file.hpp"
-#include "cli/placement.hpp"
+#include "trial/placement.hpp"
 #include "phri/io/urdf_file.hpp"
 
 namespace phri_robot {
@@ -21,7 +21,7 @@ namespace {
 phri::Transform BaseInGround(const std::vector<double>& v) {
   if (v.empty()) return phri::Transform::Identity();
   if (v.size() != 6) throw std::invalid_argument("--base-in-ground takes 6 numbers: x y z roll pitch yaw (m, rad)");
-  return cli::PlacementFromXyzRpy(v[0], v[1], v[2], v[3], v[4], v[5]);
+  return trial::PlacementFromXyzRpy(v[0], v[1], v[2], v[3], v[4], v[5]);
 }
 
 }  // namespace
@@ -43,10 +43,10 @@ std::string RunHandLoad(const Inputs& in) {
   options.end_speed = in.end_speed;
   const phri::HandLoadTrajectory load = phri::CalcHandLoadTrajectory(robot, handle, q.keys, q.values, w.keys, w.values, options);
 
-  const std::string setup = in.output, data = cli::HandLoadDataFileFor(setup);
+  const std::string setup = in.output, data = trial::HandLoadDataFileFor(setup);
   // Both files appear together or not at all.
   msk::StagedOutputs out;
-  cli::StageHandLoad(out, setup, in.body, cli::HandLoadTable(load.time, load.force, load.point, load.torque));
+  trial::StageHandLoad(out, setup, in.body, trial::HandLoadTable(load.time, load.force, load.point, load.torque));
   out.Commit();
   std::string summary = std::to_string(load.time.size()) + " samples (" + std::to_string(load.time[0]) + " to " +
                         std::to_string(load.time[load.time.size() - 1]) + " s) written to " + setup + " and " + data;

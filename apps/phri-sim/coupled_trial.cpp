@@ -5,10 +5,10 @@
 #include <random>
 #include <sstream>
 
-#include "cli/hand_grip.hpp"
-#include "cli/hand_load_files.hpp"
-#include "cli/trial_arm_model.hpp"
-#include "cli/trial_manifest.hpp"
+#include "trial/hand_grip.hpp"
+#include "trial/hand_load_files.hpp"
+#include "trial/arm_model.hpp"
+#include "trial/manifest.hpp"
 #include "msk/emg/butterworth.hpp"
 #include "msk/emg/grip_model.hpp"
 #include "msk/emg/linear_filter.hpp"
@@ -49,7 +49,7 @@ double FittsDuration(const TrialSpec& s) { return s.fitts_a + s.fitts_b * std::l
 std::string SimulateTrial(const TrialSpec& s) {
   const phri::RobotModel robot = phri::ReadUrdf(s.robot_model, "base", "right_hand");
   const phri::HandleDescription handle = phri::ReadHandle(s.handle);
-  const msk::Model arm = cli::TrialArmModel(s.arm_model, s.arm_edits);
+  const msk::Model arm = trial::TrialArmModel(s.arm_model, s.arm_edits);
   if (static_cast<int>(s.home.size()) != robot.num_joints()) throw std::invalid_argument("--home needs one angle per robot joint");
   std::mt19937_64 rng(s.seed);
   std::normal_distribution<double> N01(0, 1);
@@ -135,9 +135,9 @@ std::string SimulateTrial(const TrialSpec& s) {
   const int hand = arm.GetBody("hand");
   const phri::Transform X_S_hand = (X_GW * X_WS[0]).inverse() * kw.X_GB[static_cast<size_t>(hand)];
   msk::Model arm_ik = arm;
-  const std::vector<Eigen::Vector3d> grip_points = cli::GripPoints(arm, handle_marker, s.firm_grip);
+  const std::vector<Eigen::Vector3d> grip_points = trial::GripPoints(arm, handle_marker, s.firm_grip);
   std::vector<msk::IkMarkerTask> grip_tasks;
-  for (const int m : cli::AddGripMarkers(arm_ik, hand, grip_points, "grip_")) grip_tasks.push_back({m, 1.0});
+  for (const int m : trial::AddGripMarkers(arm_ik, hand, grip_points, "grip_")) grip_tasks.push_back({m, 1.0});
   std::vector<msk::IkCoordinateTask> posture;
   for (const auto& [c, v] : nominal) {
     if (arm.coordinates[static_cast<size_t>(arm.GetCoordinate(c))].locked) continue;
@@ -201,7 +201,7 @@ std::string SimulateTrial(const TrialSpec& s) {
     lf.row(f) = (X_GW.linear() * -hand_force_W.row(f).transpose()).transpose();  // the handle pushes back
     lp.row(f) = (X_GW * Eigen::Vector3d(grip_W.row(f).transpose())).transpose();
   }
-  const msk::Table load_table = cli::HandLoadTable(tm, lf, lp, lt);
+  const msk::Table load_table = trial::HandLoadTable(tm, lf, lp, lt);
   // 8. Truth: inverse dynamics and static optimisation (thesis formulation, ideal muscles,
   //    the forearm flexors and extensors held at the grip activation) on the true motion.
   const msk::GripModel grip;  // the default two-element relation
@@ -279,7 +279,7 @@ std::string SimulateTrial(const TrialSpec& s) {
   // 11. Files and the manifest, all or nothing.
   std::filesystem::create_directories(s.output);
   auto out_path = [&](const std::string& name) { return (std::filesystem::path(s.output) / name).string(); };
-  cli::TrialManifest man;
+  trial::TrialManifest man;
   man.arm_model = std::filesystem::absolute(s.arm_model).string();
   man.robot_model = std::filesystem::absolute(s.robot_model).string();
   man.handle = std::filesystem::absolute(s.handle).string();
@@ -318,8 +318,8 @@ std::string SimulateTrial(const TrialSpec& s) {
   out.Stage(out_path("truth_coordinates.mot"), [&](std::ostream& o) { msk::WriteStorage(o, truth_q); });
   out.Stage(out_path("truth_id.sto"), [&](std::ostream& o) { msk::WriteStorage(o, tid); });
   out.Stage(out_path("truth_activation.sto"), [&](std::ostream& o) { msk::WriteStorage(o, tact); });
-  cli::StageHandLoad(out, out_path("truth_hand_load_ExternalLoads.xml"), "hand", load_table);
-  out.Stage(out_path("trial.json"), [&](std::ostream& o) { cli::WriteTrialManifest(o, man); });
+  trial::StageHandLoad(out, out_path("truth_hand_load_ExternalLoads.xml"), "hand", load_table);
+  out.Stage(out_path("trial.json"), [&](std::ostream& o) { trial::WriteTrialManifest(o, man); });
   out.Commit();
   std::ostringstream msg;
   msg << "reach " << 1e3 * s.distance << " mm in " << T << " s; " << nf << " marker frames, " << rk.size() << " robot samples; hand on the handle within "

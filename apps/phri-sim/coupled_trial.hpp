@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "cli/trial_arm_model.hpp"
+#include "trial/arm_model.hpp"
 
 struct TrialSpec {
   std::string arm_model, robot_model, handle;  ///< .osim, .urdf, handle .json
@@ -26,7 +26,7 @@ struct TrialSpec {
   bool firm_grip = false;
   /// The arm model's edits (thorax held, joints locked, placeholder mass properties); the
   /// manifest records them so that msk-trial analyses the same model.
-  cli::TrialArmEdits arm_edits = cli::ThesisTrialEdits();
+  trial::TrialArmEdits arm_edits = trial::ThesisTrialEdits();
   std::vector<double> home{0, -0.9, 0, 1.8, 0, 0.6, 0};  ///< robot joint angles at the start, rad
   std::string output;           ///< folder; trial.json and the data files
 };

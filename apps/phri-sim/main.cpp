@@ -31,7 +31,7 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   tool.AddOutput(s.output, "Output folder (trial.json and the data files)");
   return tool.Run(argc, argv, [&]() {
-    if (arm_model == "as-given") s.arm_edits = cli::TrialArmEdits{};
+    if (arm_model == "as-given") s.arm_edits = trial::TrialArmEdits{};
     tool.Info(SimulateTrial(s));
     return cli::kExitOk;
   });

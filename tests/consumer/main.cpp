@@ -1,9 +1,13 @@
-// A downstream project: parses a Storage text with the installed libmsk and prints a value.
+// A downstream project: parses a Storage text with the installed libmsk, places a robot with
+// the installed libtrial (which brings libphri), and prints a value.
 #include <iostream>
 #include <msk/io/storage_file.hpp>
 #include <phri/core/error.hpp>
+#include <trial/placement.hpp>
 int main() {
   const msk::Table t = msk::ParseStorage("x.sto", "x\nendheader\ntime\ta\n0\t41.5\n");
-  std::cout << t.values(0, 0) + 0.5 << "\n";
+  // 0.25 m along x, no rotation.
+  const phri::Transform X = trial::PlacementFromXyzRpy(0.25, 0, 0, 0, 0, 0);
+  std::cout << t.values(0, 0) + 2 * X.translation().x() << "\n";
   return t.values(0, 0) == 41.5 ? 0 : 1;
 }

@@ -5,8 +5,8 @@
 
 #include "phri/core/frames.hpp"
 
-namespace cli {
+namespace trial {
 
 phri::Transform PlacementFromXyzRpy(double x, double y, double z, double roll, double pitch, double yaw);
 
-}  // namespace cli
+}  // namespace trial

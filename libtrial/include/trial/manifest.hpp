@@ -8,7 +8,7 @@
 #include <map>
 #include <string>
 
-namespace cli {
+namespace trial {
 
 struct TrialManifest {
   std::string arm_model, robot_model, handle;      ///< .osim, .urdf, handle .json
@@ -23,7 +23,7 @@ struct TrialManifest {
   double grip_mvc = 400;  ///< N, the grip force at full activation
   double grip_knee_force = 0.3, grip_knee_activation = 0.5, grip_slope_low = 1, grip_slope_high = 1;  ///< msk::GripModel
   /// The edits that turn the .osim into the model the trial was recorded with (see
-  /// cli/trial_arm_model.hpp): coordinates locked (rad) besides the thorax, and the mass
+  /// trial/arm_model.hpp): coordinates locked (rad) besides the thorax, and the mass
   /// properties given to placeholder bodies (kg and kg·m²; negative: as in the file).
   std::map<std::string, double> locked;
   double placeholder_mass_properties = -1;
@@ -38,4 +38,4 @@ struct TrialManifest {
 TrialManifest ReadTrialManifest(const std::string& path);
 void WriteTrialManifest(std::ostream& out, const TrialManifest& m);
 
-}  // namespace cli
+}  // namespace trial

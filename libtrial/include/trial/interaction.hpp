@@ -9,10 +9,10 @@
 
 #include <Eigen/Core>
 
-#include "cli/trial_manifest.hpp"
+#include "trial/manifest.hpp"
 #include "phri/mp/phrip.hpp"
 
-namespace cli {
+namespace trial {
 
 struct TrialInteraction {
   Eigen::VectorXd time;      ///< s, robot clock, the movement only
@@ -26,4 +26,4 @@ TrialInteraction ReadTrialInteraction(const TrialManifest& manifest);
 
 inline phri::PhripDemonstration Demonstration(const TrialInteraction& t) { return {t.position, t.force}; }
 
-}  // namespace cli
+}  // namespace trial

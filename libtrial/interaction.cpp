@@ -1,4 +1,4 @@
-#include "cli/trial_interaction.hpp"
+#include "trial/interaction.hpp"
 
 #include "msk/core/error.hpp"
 #include "msk/io/storage_file.hpp"
@@ -6,7 +6,7 @@
 #include "phri/io/handle_file.hpp"
 #include "phri/io/urdf_file.hpp"
 
-namespace cli {
+namespace trial {
 
 TrialInteraction ReadTrialInteraction(const TrialManifest& man) {
   const phri::RobotModel robot = phri::ReadUrdf(man.Path(man.robot_model), man.base_link, man.tip_link);
@@ -32,4 +32,4 @@ TrialInteraction ReadTrialInteraction(const TrialManifest& man) {
   return t;
 }
 
-}  // namespace cli
+}  // namespace trial

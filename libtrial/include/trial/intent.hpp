@@ -6,10 +6,10 @@
 
 #include <Eigen/Core>
 
-#include "cli/trial_interaction.hpp"
+#include "trial/interaction.hpp"
 #include "phri/io/phrip_model_file.hpp"
 
-namespace cli {
+namespace trial {
 
 struct TrialIntent {
   int observed = 0;            ///< samples of the movement given to the model
@@ -30,4 +30,4 @@ struct TrialIntent {
 TrialIntent InferTrialIntent(const phri::Phrip& model, const phri::PhripModelFile& file, const TrialInteraction& trial, double fraction,
                              phri::PhripObservation what);
 
-}  // namespace cli
+}  // namespace trial

@@ -9,7 +9,7 @@
 #include "msk/io/atomic_file.hpp"
 #include "msk/core/table.hpp"
 
-namespace cli {
+namespace trial {
 
 /// hand_load_ExternalLoads.xml -> hand_load.mot; loads.xml -> loads.mot.
 std::string HandLoadDataFileFor(const std::string& setup);
@@ -20,4 +20,4 @@ msk::Table HandLoadTable(const Eigen::VectorXd& time, const Eigen::MatrixXd& for
 /// Stages the setup (at `setup`) and its data file beside it, the load applied to `body`.
 void StageHandLoad(msk::StagedOutputs& out, const std::string& setup, const std::string& body, const msk::Table& data);
 
-}  // namespace cli
+}  // namespace trial

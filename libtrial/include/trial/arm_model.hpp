@@ -11,7 +11,7 @@
 
 #include "msk/model/model.hpp"
 
-namespace cli {
+namespace trial {
 
 struct TrialArmEdits {
   bool hold_thorax = true;
@@ -24,4 +24,4 @@ TrialArmEdits ThesisTrialEdits();
 
 msk::Model TrialArmModel(const std::string& osim_path, const TrialArmEdits& edits);
 
-}  // namespace cli
+}  // namespace trial

@@ -1,4 +1,4 @@
-#include "cli/trial_intent.hpp"
+#include "trial/intent.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 
 #include "phri/mp/intent_evaluation.hpp"
 
-namespace cli {
+namespace trial {
 
 TrialIntent InferTrialIntent(const phri::Phrip& model, const phri::PhripModelFile& file, const TrialInteraction& trial, double fraction,
                              phri::PhripObservation what) {
@@ -39,4 +39,4 @@ TrialIntent InferTrialIntent(const phri::Phrip& model, const phri::PhripModelFil
   return out;
 }
 
-}  // namespace cli
+}  // namespace trial

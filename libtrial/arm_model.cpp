@@ -1,9 +1,9 @@
-#include "cli/trial_arm_model.hpp"
+#include "trial/arm_model.hpp"
 
 #include "msk/io/osim_file.hpp"
 #include "msk/model/model_edits.hpp"
 
-namespace cli {
+namespace trial {
 
 TrialArmEdits ThesisTrialEdits() {
   TrialArmEdits e;
@@ -23,4 +23,4 @@ msk::Model TrialArmModel(const std::string& osim_path, const TrialArmEdits& edit
   return m;
 }
 
-}  // namespace cli
+}  // namespace trial

@@ -1,4 +1,4 @@
-#include "cli/trial_manifest.hpp"
+#include "trial/manifest.hpp"
 
 #include <cmath>
 #include <filesystem>
@@ -8,7 +8,7 @@
 #include "msk/core/error.hpp"
 #include "msk/io/grip_model_file.hpp"
 
-namespace cli {
+namespace trial {
 
 std::string TrialManifest::Path(const std::string& relative) const {
   const std::filesystem::path p(relative);
@@ -50,7 +50,7 @@ TrialManifest ReadTrialManifest(const std::string& path) {
       m.wrench_rate = r.value("wrench", m.wrench_rate);
       m.emg_rate = r.value("emg", m.emg_rate);
     }
-    // A placement: x y z (m) roll pitch yaw (rad), as cli/placement takes it.
+    // A placement: x y z (m) roll pitch yaw (rad), as trial/placement.hpp takes it.
     auto placement = [&](const nlohmann::json& v, const char* key, std::array<double, 6>& out) {
       if (!v.is_array() || v.size() != 6) throw msk::ParseError(path, std::string("\"") + key + "\" needs 6 numbers: x y z roll pitch yaw");
       for (size_t k = 0; k < 6; ++k) {
@@ -128,4 +128,4 @@ void WriteTrialManifest(std::ostream& out, const TrialManifest& m) {
   out << j.dump(2) << "\n";
 }
 
-}  // namespace cli
+}  // namespace trial

@@ -1,6 +1,6 @@
-#include "cli/hand_grip.hpp"
+#include "trial/hand_grip.hpp"
 
-namespace cli {
+namespace trial {
 
 std::vector<Eigen::Vector3d> GripPoints(const msk::Model& arm, int handle_marker, bool firm) {
   const Eigen::Vector3d p = arm.markers[static_cast<size_t>(handle_marker)].location;
@@ -21,4 +21,4 @@ std::vector<int> AddGripMarkers(msk::Model& arm, int hand_body, const std::vecto
   return out;
 }
 
-}  // namespace cli
+}  // namespace trial

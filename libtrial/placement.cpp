@@ -1,8 +1,8 @@
-#include "cli/placement.hpp"
+#include "trial/placement.hpp"
 
 #include <Eigen/Geometry>
 
-namespace cli {
+namespace trial {
 
 phri::Transform PlacementFromXyzRpy(double x, double y, double z, double roll, double pitch, double yaw) {
   phri::Transform X = phri::Transform::Identity();
@@ -13,4 +13,4 @@ phri::Transform PlacementFromXyzRpy(double x, double y, double z, double roll, d
   return X;
 }
 
-}  // namespace cli
+}  // namespace trial

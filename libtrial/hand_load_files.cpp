@@ -1,11 +1,11 @@
-#include "cli/hand_load_files.hpp"
+#include "trial/hand_load_files.hpp"
 
 #include <filesystem>
 
 #include "msk/io/external_loads_file.hpp"
 #include "msk/io/storage_file.hpp"
 
-namespace cli {
+namespace trial {
 
 std::string HandLoadDataFileFor(const std::string& setup_path) {
   const std::filesystem::path setup(setup_path);
@@ -45,4 +45,4 @@ void StageHandLoad(msk::StagedOutputs& out, const std::string& setup, const std:
   out.Stage(setup, [loads](std::ostream& o) { msk::WriteExternalLoads(o, loads); });
 }
 
-}  // namespace cli
+}  // namespace trial

@@ -10,7 +10,7 @@
 
 #include "msk/model/model.hpp"
 
-namespace cli {
+namespace trial {
 
 /// In the hand body's frame.
 std::vector<Eigen::Vector3d> GripPoints(const msk::Model& arm, int handle_marker, bool firm);
@@ -19,4 +19,4 @@ std::vector<Eigen::Vector3d> GripPoints(const msk::Model& arm, int handle_marker
 /// their marker indices.
 std::vector<int> AddGripMarkers(msk::Model& arm, int hand_body, const std::vector<Eigen::Vector3d>& points, const std::string& prefix);
 
-}  // namespace cli
+}  // namespace trial
