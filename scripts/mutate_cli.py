@@ -245,19 +245,22 @@ def main():
     stats = {}
     failures = []
     for name, rc, bad, secs, err in results:
-        s = stats.setdefault(name, {"runs": 0, "ok": 0, "refused": 0, "bad": 0, "slowest_refusal": 0.0})
+        s = stats.setdefault(name, {"runs": 0, "ok": 0, "refused": 0, "bad": 0, "slowest_refusal": 0.0, "frames_failed": 0})
         s["runs"] += 1
         if bad:
             s["bad"] += 1
             failures.append((name, bad, err.strip().splitlines()[-3:] if err else []))
         elif rc == 0:
             s["ok"] += 1
+        elif rc == 1:
+            s["frames_failed"] += 1  # the run went through; some frame failed (reported)
         else:
             s["refused"] += 1
             s["slowest_refusal"] = max(s["slowest_refusal"], secs)
-    print("%-16s %6s %6s %8s %6s %10s" % ("file type", "runs", "exit0", "refused", "bad", "slowest_s"))
+    print("%-16s %6s %6s %7s %8s %6s %10s" % ("file type", "runs", "exit0", "exit1", "refused", "bad", "slowest_s"))
     for name, s in stats.items():
-        print("%-16s %6d %6d %8d %6d %10.2f" % (name, s["runs"], s["ok"], s["refused"], s["bad"], s["slowest_refusal"]))
+        print("%-16s %6d %6d %7d %8d %6d %10.2f" % (name, s["runs"], s["ok"], s["frames_failed"], s["refused"], s["bad"], s["slowest_refusal"]))
+    print("exit1: some frame failed and was reported; refused: exit 2 (bad input), slowest_s is the slowest of those")
     for name, bad, tail in failures:
         print("FAIL %s: %s: %s" % (name, bad, " | ".join(tail)))
     print("%d runs, %d failures (mutants in %s)" % (len(results), len(failures), a.keep))
