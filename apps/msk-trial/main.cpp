@@ -1,67 +1,17 @@
-// msk-trial: the coupled human-arm/robot trial end to end (issue 11): robot FK → handle pose →
+// msk-trial: the coupled human-arm/robot trial end to end (trial::AnalyseTrial): robot FK → handle pose →
 // the load on the hand from the force-torque readings → IK from the markers → ID with that
 // load → EMG envelopes → grip estimate → static optimisation with the forearm muscles held at
 // the grip estimate → pHRIP intent when a model is given → a report (Markdown), with every
 // stage checked against the truth when the manifest carries one (a simulated trial from phri-sim).
 
-#include <algorithm>
-#include <chrono>
-#include <cmath>
+#include <cstdio>
 #include <filesystem>
-#include <sstream>
 
-#include "trial/hand_grip.hpp"
-#include "trial/hand_load_files.hpp"
-#include "trial/placement.hpp"
 #include "cli/tool.hpp"
-#include "trial/arm_model.hpp"
-#include "trial/intent.hpp"
-#include "trial/interaction.hpp"
-#include "trial/manifest.hpp"
-#include "msk/core/error.hpp"
-#include "msk/emg/envelope.hpp"
-#include "msk/emg/grip_model.hpp"
-#include "msk/id/coordinate_smoothing.hpp"
-#include "msk/id/inverse_dynamics.hpp"
-#include "msk/id/inverse_dynamics_run.hpp"
-#include "msk/id/residual_cutoff.hpp"
-#include "msk/ik/marker_ik.hpp"
-#include "msk/ik/marker_ik_run.hpp"
 #include "msk/io/atomic_file.hpp"
-#include "msk/io/coordinate_table.hpp"
-#include "msk/io/external_loads_file.hpp"
-#include "msk/io/osim_file.hpp"
 #include "msk/io/storage_file.hpp"
-#include "msk/io/trc_file.hpp"
-#include "msk/model/model_edits.hpp"
-#include "msk/so/held_activations.hpp"
-#include "msk/so/static_optimization.hpp"
-#include "msk/so/static_optimization_run.hpp"
-#include "phri/align/cubic_spline.hpp"
-#include "phri/handle/hand_load_trajectory.hpp"
-#include "phri/robot/kinematics.hpp"
-#include "phri/io/handle_file.hpp"
-#include "phri/io/urdf_file.hpp"
-
-namespace {
-
-constexpr const char* kGripMuscles[] = {"FDPL", "FDPR", "FDPM", "FDPI", "EDCL", "EDCR", "EDCM", "EDCI"};
-
-phri::Transform Placement(const std::array<double, 6>& v) { return trial::PlacementFromXyzRpy(v[0], v[1], v[2], v[3], v[4], v[5]); }
-
-double Correlation(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
-  const Eigen::VectorXd x = a.array() - a.mean(), y = b.array() - b.mean();
-  const double d = std::sqrt(x.squaredNorm() * y.squaredNorm());
-  return d > 0 ? x.dot(y) / d : 0.0;
-}
-
-std::string Fmt(const char* f, double v) {
-  char b[64];
-  std::snprintf(b, sizeof b, f, v);
-  return b;
-}
-
-}  // namespace
+#include "trial/analysis.hpp"
+#include "trial/hand_load_files.hpp"
 
 int main(int argc, char** argv) {
   cli::Tool tool("msk-trial", "Analyse a coupled arm/robot trial end to end (hand load, IK, ID, EMG, grip, SO) into a report");
@@ -104,308 +54,35 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"force", "trajectory", "force-trajectory"}))
       ->capture_default_str();
   return tool.Run(argc, argv, [&]() -> int {
-    const auto start = std::chrono::steady_clock::now();
-    const trial::TrialManifest man = trial::ReadTrialManifest(manifest_path);
-    // The model the trial was recorded with: the manifest's edits on the .osim.
-    trial::TrialArmEdits edits;
-    edits.hold_thorax = !free_thorax;
-    edits.locked = man.locked;
-    edits.placeholder_mass_properties = man.placeholder_mass_properties;
-    const msk::Model arm = [&] {
-      try {
-        return trial::TrialArmModel(man.Path(man.arm_model), edits);
-      } catch (const std::invalid_argument& e) {  // a locked coordinate the model does not have
-        throw msk::ParseError(manifest_path, std::string("arm_edits: ") + e.what());
-      }
-    }();
-    const phri::RobotModel robot = phri::ReadUrdf(man.Path(man.robot_model), man.base_link, man.tip_link);
-    const phri::HandleDescription handle = phri::ReadHandle(man.Path(man.handle));
-    std::ostringstream report;
-    report << "# Trial report\n\nManifest: `" << manifest_path << "`.\n\nArm model: `" << man.arm_model << "`"
-           << (edits.hold_thorax ? ", thorax held" : ", thorax free");
-    for (const auto& [c, v] : man.locked) report << ", " << c << " locked at " << v;
-    if (man.placeholder_mass_properties >= 0)
-      report << ", mass properties of the placeholder bodies (under 1 g: " << [&] {
-        std::string n;
-        for (const auto& b : msk::PlaceholderBodies(arm)) n += (n.empty() ? "" : ", ") + b;
-        return n;
-      }() << ") set to " << man.placeholder_mass_properties;
-    report << ".\n\n";
-    std::vector<std::pair<bool, std::string>> checks;
-
-    // 1. The load on the hand from the robot's joints and the sensor's readings.
-    const msk::Table joints = msk::ReadStorage(man.Path(man.robot_joints)), wrench = msk::ReadStorage(man.Path(man.wrench));
-    Eigen::MatrixXd q_robot(joints.num_frames(), robot.num_joints());
-    for (int j = 0; j < robot.num_joints(); ++j) {
-      const int c = joints.FindColumn(robot.joints[static_cast<size_t>(j)].name);
-      if (c < 0) throw msk::ParseError(man.Path(man.robot_joints), "no column for robot joint '" + robot.joints[static_cast<size_t>(j)].name + "'");
-      q_robot.col(j) = joints.values.col(c);
-    }
-    Eigen::MatrixXd readings(wrench.num_frames(), 6);
-    const char* wl[] = {"fx", "fy", "fz", "tx", "ty", "tz"};
-    for (int k = 0; k < 6; ++k) readings.col(k) = wrench.values.col(wrench.GetColumn(wl[k]));
-    phri::HandLoadOptions hl;
-    hl.X_GW = Placement(man.robot_in_ground);
-    const phri::HandLoadTrajectory load = phri::CalcHandLoadTrajectory(robot, handle, joints.time, q_robot, wrench.time, readings, hl);
-    const msk::Table load_table = trial::HandLoadTable(load.time, load.force, load.point, load.torque);
-    msk::ExternalLoads spec;
-    spec.name = "hand_load";
-    spec.forces.push_back({"hand_load", man.hand_body, "ground", "ground", "hand_force_v", "hand_force_p", "hand_torque_", "", false});
-    const msk::ExternalLoadSet loads(arm, spec, load_table, "hand load");
-    report << "## Hand load\n\n" << load.time.size() << " robot samples (" << man.robot_rate << " Hz), wrench resampled from " << man.wrench_rate
-           << " Hz; peak |F| " << Fmt("%.2f", load.force.rowwise().norm().maxCoeff()) << " N.\n";
-    if (man.truth.count("hand_load")) {
-      const msk::ExternalLoads ts = msk::ReadExternalLoads(man.Path(man.truth.at("hand_load")));
-      const msk::Table truth = msk::ReadStorage(msk::ResolveExternalLoadsData(man.Path(man.truth.at("hand_load")), ts));
-      // Compared where both clocks have a sample (every 40 ms for 100 and 125 Hz): in between,
-      // the readings were interpolated onto the robot clock.
-      double worst = 0;
-      int common = 0;
-      for (Eigen::Index k = 0; k < load.time.size(); ++k)
-        for (int j = 0; j < truth.num_frames(); ++j)
-          if (std::abs(truth.time[j] - load.time[k]) < 1e-9) {
-            ++common;
-            for (int a = 0; a < 3; ++a) worst = std::max(worst, std::abs(load.force(k, a) - truth.values(j, a)));
-          }
-      if (common == 0) throw msk::ParseError(man.Path(man.truth.at("hand_load")), "no sample time in common with the robot clock");
-      report << "Against the simulated load at the " << common << " common samples: worst force difference " << Fmt("%.3g", worst) << " N.\n";
-      checks.push_back({worst <= 1e-6, "hand load within 1e-6 N of the simulated one: " + Fmt("%.3g", worst) + " N"});
-    }
-
-    // 2. Inverse kinematics from the markers.
-    msk::MarkerTable trc = msk::ReadTrc(man.Path(man.markers));
-    trc.ConvertUnits(msk::LengthUnit::kMetre);
-    std::vector<msk::IkMarkerTask> tasks;
-    for (int m = 0; m < static_cast<int>(arm.markers.size()); ++m)
-      if (trc.FindMarker(arm.markers[static_cast<size_t>(m)].name) >= 0) tasks.push_back({m, 1.0});
-    // The robot knows where the handle is: with the hand's pose in the sensor frame (a firm
-    // grip, from the manifest) three points of the hand go where the robot puts them; without
-    // it, the hand's Handle marker goes onto the grip point. A heavy weight, not the cameras'
-    // noisy estimate.
-    const int handle_marker = arm.FindMarker("Handle");
-    msk::Model arm_ik = arm;
-    std::vector<Eigen::Vector3d> hand_points;  // in the hand body
-    std::vector<int> hand_tasks;               // their marker indices in arm_ik
-    const int hand = arm.FindBody(man.hand_body);
-    if (handle_constraint && handle_marker >= 0 && hand >= 0) {
-      hand_points = trial::GripPoints(arm, handle_marker, man.has_hand_in_sensor);
-      hand_tasks = trial::AddGripMarkers(arm_ik, hand, hand_points, "robot_grip_");
-      for (const int m : hand_tasks) tasks.push_back({m, handle_weight});
-    }
-    const bool constrain = !hand_tasks.empty();
-    msk::MarkerIk ik(arm_ik, tasks);
-    const std::vector<int> ind = arm.IndependentCoordinates();
-    const int nf = trc.num_frames();
-    std::vector<Eigen::Matrix3Xd> hand_targets(static_cast<size_t>(nf), Eigen::Matrix3Xd(3, static_cast<Eigen::Index>(hand_points.size())));
-    if (constrain) {
-      const phri::NaturalCubicSpline qs(joints.time, q_robot);
-      phri::RobotWorkspace rws(robot);
-      Eigen::RowVectorXd qr(robot.num_joints());
-      const phri::Transform X_S_hand = Placement(man.hand_in_sensor);
-      for (int f = 0; f < nf; ++f) {
-        qs.Evaluate(std::clamp(trc.time[f], joints.time[0], joints.time[joints.num_frames() - 1]), 0, qr);
-        phri::CalcRobotKinematics(robot, rws, qr.transpose());
-        const phri::Transform X_GS = hl.X_GW * rws.X_WE * handle.X_ES;
-        for (size_t i = 0; i < hand_points.size(); ++i)
-          hand_targets[static_cast<size_t>(f)].col(static_cast<Eigen::Index>(i)) =
-              man.has_hand_in_sensor ? Eigen::Vector3d(X_GS * X_S_hand * hand_points[i]) : Eigen::Vector3d(X_GS * handle.grip_point);
-      }
-    }
-    const msk::IkTrajectory ik_sol = msk::RunMarkerIk(ik, nf, arm.DefaultCoordinates(), static_cast<int>(arm_ik.markers.size()),
-                                                      [&](int f, Eigen::Matrix3Xd& targets) {
-                                                        for (const auto& t : tasks) {
-                                                          if (t.marker >= static_cast<int>(arm.markers.size())) continue;
-                                                          targets.col(t.marker) = trc.position(f, trc.FindMarker(arm.markers[static_cast<size_t>(t.marker)].name));
-                                                        }
-                                                        for (size_t i = 0; i < hand_tasks.size(); ++i)
-                                                          targets.col(hand_tasks[i]) = hand_targets[static_cast<size_t>(f)].col(static_cast<Eigen::Index>(i));
-                                                      });
-    const Eigen::MatrixXd& Q = ik_sol.q;
-    const int ik_failed = ik_sol.failed;
-    report << "\n## Inverse kinematics\n\n" << nf << " frames, " << tasks.size() << " markers"
-           << (constrain ? std::string(man.has_hand_in_sensor ? " and the hand's pose from the robot" : " and the Handle marker on the robot's grip point") +
-                               " (weight " + Fmt("%g", handle_weight) + ")"
-                         : std::string())
-           << "; " << ik_failed
-           << " frames not converged.\n";
-    // The coordinates the later stages use: each independent coordinate low-passed (OpenSim's
-    // filter), the dependent ones through their couplers.
-    std::vector<double> cutoffs;
-    const double dt = (trc.time[nf - 1] - trc.time[0]) / (nf - 1);
-    for (const int c : ind) cutoffs.push_back(lowpass == "auto" ? msk::ChooseCutoffByResidual(Q.row(c).transpose(), dt).cutoff_hz : std::stod(lowpass));
-    const msk::SmoothedCoordinates sm = msk::SmoothCoupledCoordinates(arm, trc.time, Q.transpose(), cutoffs);
-    if (!man.truth.count("coordinates") && lowpass == "auto") {  // else the table below lists them
-      report << "\nLow-pass cutoffs by residual analysis (Hz):";
-      for (size_t i = 0; i < ind.size(); ++i) report << (i ? ", " : " ") << arm.coordinates[static_cast<size_t>(ind[i])].name << " " << Fmt("%.2f", cutoffs[i]);
-      report << ".\n";
-    }
-    if (man.truth.count("coordinates")) {
-      const msk::Table truth = msk::ReadStorage(man.Path(man.truth.at("coordinates")));
-      const Eigen::MatrixXd QT = msk::CoordinatesFromTable(arm, truth);
-      report << "\n| coordinate | RMS error, IK frames (deg) | low-pass cutoff (Hz) | RMS error, low-passed (deg) |\n|---|---|---|---|\n";
-      double worst = 0;
-      for (size_t i = 0; i < ind.size(); ++i) {
-        const int c = ind[i];
-        const double raw = std::sqrt((Q.row(c) - QT.row(c)).squaredNorm() / nf) * 180 / M_PI;
-        const double used = std::sqrt((sm.q.col(c).transpose() - QT.row(c)).squaredNorm() / nf) * 180 / M_PI;
-        worst = std::max(worst, used);
-        report << "| " << arm.coordinates[static_cast<size_t>(c)].name << " | " << Fmt("%.3f", raw) << " | "
-               << (cutoffs[i] > 0 ? Fmt("%.2f", cutoffs[i]) : std::string("none")) << " | " << Fmt("%.3f", used) << " |\n";
-      }
-      checks.push_back({worst <= 0.5, "IK RMS error <= 0.5 deg per independent coordinate (the low-passed coordinates ID and SO use): worst " +
-                                          Fmt("%.3f", worst) + " deg"});
-    }
-
-    // 3. Inverse dynamics with the hand load.
-    msk::InverseDynamics id(arm);
-    msk::InverseDynamicsRunOptions id_run;
-    id_run.hold_loads_at_ends = true;  // the markers may start or end a sample beyond the sensor
-    const Eigen::MatrixXd TAU = msk::RunInverseDynamics(id, sm, loads, {0, nf - 1}, id_run);
-    report << "\n## Inverse dynamics\n\nCoordinates low-passed "
-           << (lowpass == "auto" ? std::string("at the cutoffs residual analysis chose (above)") : "at " + lowpass + " Hz") << "; the hand load applied to `"
-           << man.hand_body << "`.\n";
-    if (man.truth.count("inverse_dynamics")) {
-      const msk::Table truth = msk::ReadStorage(man.Path(man.truth.at("inverse_dynamics")));
-      report << "\n| coordinate | RMS error (N m) | % of the true range |\n|---|---|---|\n";
-      double worst = 0;
-      for (const int c : ind) {
-        const int col = truth.GetColumn(msk::GeneralizedForceLabel(arm, c));
-        const Eigen::VectorXd tr = truth.values.col(col);
-        const double range = tr.maxCoeff() - tr.minCoeff(), rms = std::sqrt((TAU.col(c) - tr).squaredNorm() / nf);
-        const double pct = range > 0 ? 100 * rms / range : 0;
-        worst = std::max(worst, pct);
-        report << "| " << arm.coordinates[static_cast<size_t>(c)].name << " | " << Fmt("%.3f", rms) << " | " << Fmt("%.1f", pct) << " |\n";
-      }
-      checks.push_back({worst <= 2, "ID RMS error <= 2 % of each coordinate's range: worst " + Fmt("%.1f", worst) + " %"});
-    }
-
-    // 4. EMG envelopes and the grip estimate.
-    const msk::GripModel grip{man.grip_knee_force, man.grip_knee_activation, man.grip_slope_low, man.grip_slope_high};
-    double grip_activation = std::nan("");
-    msk::Table emg_env;
-    if (!man.emg.empty()) {
-      const msk::Table emg = msk::ReadStorage(man.Path(man.emg));
-      emg_env.name = "emg_envelopes";
-      emg_env.labels = emg.labels;
-      emg_env.time = emg.time;
-      emg_env.values.resize(emg.num_frames(), emg.num_columns());
-      for (int c = 0; c < emg.num_columns(); ++c) {
-        const Eigen::VectorXd env = msk::LinearEnvelope(emg.values.col(c), man.emg_rate);
-        emg_env.values.col(c) = env / std::max(env.maxCoeff(), 1e-12);
-      }
-    }
-    if (!man.grip.empty()) {
-      const msk::Table g = msk::ReadStorage(man.Path(man.grip));
-      grip_activation = grip.Activation(g.values.col(0).mean() / man.grip_mvc);
-      report << "\n## Grip\n\nMean grip force " << Fmt("%.1f", g.values.col(0).mean()) << " N of " << man.grip_mvc << " N MVC: FDP/EDC activation "
-             << Fmt("%.3f", grip_activation) << " (the grip model's inverse).\n";
-    }
-
-    // 5. Static optimisation with the forearm muscles held at the grip estimate.
-    msk::StaticOptimizationOptions so_options;
-    so_options.force_model = msk::SoForceModel::kIdeal;
-    for (const int c : ind) so_options.reserves.push_back({c, 1.0});
-    msk::StaticOptimizer so(arm, so_options);
-    const msk::HeldActivations held = std::isnan(grip_activation)
-                                          ? msk::HeldActivations()
-                                          : msk::HeldActivations::Constant(so.actuator_names(), {std::begin(kGripMuscles), std::end(kGripMuscles)}, grip_activation);
-    std::vector<int> all_frames(static_cast<size_t>(nf));
-    for (int f = 0; f < nf; ++f) all_frames[static_cast<size_t>(f)] = f;
-    msk::SoRunOptions so_run;
-    so_run.held = &held;
-    const msk::SoTrajectory sol = msk::RunStaticOptimization(so, sm, TAU, all_frames, so_run);
-    const int so_failed = sol.failed;
-    msk::Table act;
-    act.name = "Static Optimization";
-    act.labels = so.actuator_names();
-    act.time = trc.time;
-    act.values = sol.activation;
-    report << "\n## Static optimisation\n\nThesis formulation, ideal muscles, FDP/EDC held; " << so_failed << " frames not solved.\n";
-    if (!std::isnan(grip_activation)) {
-      bool equal = true;
-      for (const char* m : kGripMuscles) equal = equal && (act.values.col(act.GetColumn(m)).array() == grip_activation).all();
-      checks.push_back({equal, "FDP/EDC activations equal the grip estimate"});
-    }
-    if (man.truth.count("activation")) {
-      const msk::Table truth = msk::ReadStorage(man.Path(man.truth.at("activation")));
-      report << "\n| muscle | correlation with the truth | mean activation (ours / truth) |\n|---|---|---|\n";
-      double worst = 1;
-      for (const char* m : {"DELT1", "DELT2", "DELT3", "SUPSP", "INFSP", "SUBSC", "PECM1", "TRIlong", "TRIlat", "BIClong", "BICshort", "BRA"}) {
-        const int a = act.FindColumn(m), b = truth.FindColumn(m);
-        if (a < 0 || b < 0) continue;
-        const Eigen::VectorXd x = act.values.col(a), y = truth.values.col(b);
-        const bool active = y.maxCoeff() - y.minCoeff() > 0.01;  // a muscle that does something in this reach
-        const double rho = Correlation(x, y);
-        if (active) worst = std::min(worst, rho);
-        report << "| " << m << " | " << (active ? Fmt("%.3f", rho) : std::string("(inactive)")) << " | " << Fmt("%.3f", x.mean()) << " / "
-               << Fmt("%.3f", y.mean()) << " |\n";
-      }
-      checks.push_back({worst >= 0.95, "SO activations correlate >= 0.95 with the truth (active shoulder and elbow muscles): worst " + Fmt("%.3f", worst)});
-    }
-    if (emg_env.num_frames() > 0) {
-      report << "\n| EMG channel | correlation of its envelope with our activation |\n|---|---|\n";
-      const std::map<std::string, std::string> muscle = {{"BIC", "BIClong"}, {"TRI", "TRIlong"}, {"DELT1", "DELT1"}, {"DELT2", "DELT2"}, {"DELT3", "DELT3"}};
-      for (int c = 0; c < emg_env.num_columns(); ++c) {
-        const auto it = muscle.find(emg_env.labels[static_cast<size_t>(c)]);
-        if (it == muscle.end()) continue;
-        Eigen::VectorXd env(nf);
-        for (int f = 0; f < nf; ++f) env[f] = emg_env.ValueAt(c, trc.time[f]);
-        report << "| " << it->first << " | " << Fmt("%.3f", Correlation(env, act.values.col(act.GetColumn(it->second)))) << " |\n";
-      }
-    }
-    // 6. Intent: the model sees the first part of the handle's movement and generates the rest.
-    msk::Table intent;
-    if (!intent_model.empty()) {
-      const phri::PhripModelFile model = phri::ReadPhripModel(intent_model);
-      const trial::TrialInteraction inter = trial::ReadTrialInteraction(man);
-      const auto what = intent_method == "force" ? phri::PhripObservation::kForceOnly
-                        : intent_method == "trajectory" ? phri::PhripObservation::kTrajectoryOnly
-                                                        : phri::PhripObservation::kForceAndTrajectory;
-      const trial::TrialIntent r = trial::InferTrialIntent(phri::Phrip(model.demonstrations, model.options), model, inter, intent_fraction, what);
-      intent.name = "pHRIP intent";
-      intent.labels = {"x", "y"};
-      const double step = 1 / model.options.dmp.rate;
-      intent.time = Eigen::VectorXd::LinSpaced(r.trajectory.rows(), inter.time[0], inter.time[0] + step * static_cast<double>(r.trajectory.rows() - 1));
-      intent.values = r.trajectory;
-      intent.comments.push_back("the handle's grip point in the robot's world, m; observed " + std::to_string(r.observed) + " movement samples");
-      report << "\n## Intent\n\n`" << intent_model << "` (" << model.demonstrations.size() << " demonstrations), method " << intent_method << ": "
-             << r.observed << " of " << inter.time.size() << " movement samples observed (" << Fmt("%.0f", 100 * intent_fraction)
-             << " %), estimated phase " << Fmt("%.2f", r.phase) << ".\n\n| | continuation RMSE (mm) |\n|---|---|\n| inferred | "
-             << Fmt("%.1f", 1e3 * r.rmse) << " |\n| prior mean (baseline) | " << Fmt("%.1f", 1e3 * r.prior_rmse) << " |\n\nThe inferred end is "
-             << Fmt("%.1f", 1e3 * r.endpoint_error) << " mm from where the handle ended.\n";
-    }
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    report << "\n## Checks\n\n";
-    for (const auto& [ok, what] : checks) report << "- " << (ok ? "PASS" : "FAIL") << " — " << what << "\n";
-    report << "\nAnalysed in " << Fmt("%.2f", seconds) << " s.\n";
-
+    trial::TrialAnalysisOptions o;
+    o.lowpass = lowpass;
+    o.free_thorax = free_thorax;
+    o.handle_constraint = handle_constraint;
+    o.handle_weight = handle_weight;
+    o.intent_model = intent_model;
+    o.intent_method = intent_method;
+    o.intent_fraction = intent_fraction;
+    const trial::TrialAnalysis a = trial::AnalyseTrial(manifest_path, o);
     // Outputs, all or nothing.
     std::filesystem::create_directories(output);
     auto p = [&](const char* n) { return (std::filesystem::path(output) / n).string(); };
-    msk::Table ik_table = msk::TableFromCoordinates(arm, trc.time, Q, true);
-    ik_table.name = "Coordinates";
-    msk::Table id_table;
-    id_table.name = "Inverse Dynamics";
-    for (int c = 0; c < arm.num_coordinates(); ++c) id_table.labels.push_back(msk::GeneralizedForceLabel(arm, c));
-    id_table.time = trc.time;
-    id_table.values = TAU;
-    const std::string rep = report.str();
     msk::StagedOutputs out;
-    trial::StageHandLoad(out, p("hand_load_ExternalLoads.xml"), man.hand_body, load_table);
-    out.Stage(p("ik.mot"), [&](std::ostream& o) { msk::WriteStorage(o, ik_table); });
-    out.Stage(p("id.sto"), [&](std::ostream& o) { msk::WriteStorage(o, id_table); });
-    out.Stage(p("StaticOptimization_activation.sto"), [&](std::ostream& o) { msk::WriteStorage(o, act); });
-    if (emg_env.num_frames() > 0) out.Stage(p("emg_envelopes.sto"), [&](std::ostream& o) { msk::WriteStorage(o, emg_env, 9); });
-    if (intent.num_frames() > 0) out.Stage(p("intent.sto"), [&](std::ostream& o) { msk::WriteStorage(o, intent); });
-    out.Stage(p("report.md"), [&](std::ostream& o) { o << rep; });
+    trial::StageHandLoad(out, p("hand_load_ExternalLoads.xml"), a.hand_body, a.hand_load);
+    out.Stage(p("ik.mot"), [&](std::ostream& s) { msk::WriteStorage(s, a.coordinates); });
+    out.Stage(p("id.sto"), [&](std::ostream& s) { msk::WriteStorage(s, a.generalized_forces); });
+    out.Stage(p("StaticOptimization_activation.sto"), [&](std::ostream& s) { msk::WriteStorage(s, a.activations); });
+    if (a.emg_envelopes.num_frames() > 0) out.Stage(p("emg_envelopes.sto"), [&](std::ostream& s) { msk::WriteStorage(s, a.emg_envelopes, 9); });
+    if (a.intent.num_frames() > 0) out.Stage(p("intent.sto"), [&](std::ostream& s) { msk::WriteStorage(s, a.intent); });
+    out.Stage(p("report.md"), [&](std::ostream& s) { s << a.report; });
     out.Commit();
     int passed = 0;
-    for (const auto& c : checks) passed += c.first;
-    tool.Info(std::to_string(passed) + "/" + std::to_string(checks.size()) + " checks pass; analysed in " + Fmt("%.2f", seconds) + " s; wrote " + p("report.md"));
+    for (const auto& c : a.checks) passed += c.first;
+    char line[512];
+    std::snprintf(line, sizeof line, "%d/%zu checks pass; analysed in %.2f s; wrote %s", passed, a.checks.size(), a.seconds, p("report.md").c_str());
+    tool.Info(line);
     // The contract of every tool: 1 when some frame failed (the report says how many).
-    if (ik_failed + so_failed > 0) {
-      return tool.FramesFailed(std::to_string(ik_failed) + " IK and " + std::to_string(so_failed) + " SO frames failed (see the report)");
-    }
+    if (a.ik_failed + a.so_failed > 0)
+      return tool.FramesFailed(std::to_string(a.ik_failed) + " IK and " + std::to_string(a.so_failed) + " SO frames failed (see the report)");
     return cli::kExitOk;
   });
 }

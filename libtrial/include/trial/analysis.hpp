@@ -1,0 +1,48 @@
+#pragma once
+/// @file
+/// A coupled human-arm/robot trial analysed end to end (docs/requirements.md §11): robot FK →
+/// handle pose → the load on the hand from the force-torque readings → IK from the markers (the
+/// hand pulled onto the handle) → ID with that load → EMG envelopes → grip estimate → static
+/// optimisation with the forearm muscles held at the grip estimate → pHRIP intent when a model
+/// is given → a Markdown report, every stage checked against the truth a simulated trial
+/// (phri-sim) carries. msk-trial is its command line.
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "msk/core/table.hpp"
+
+namespace trial {
+
+struct TrialAnalysisOptions {
+  /// Cutoff for the coordinates before ID and SO: Hz (negative: none) or "auto" (per coordinate,
+  /// Winter's residual analysis). 2 Hz gave the smallest ID error on simulated 1 mm-noise
+  /// trials (docs/coupled_trial.md).
+  std::string lowpass = "2";
+  bool free_thorax = false;        ///< else the thorax is held at its default pose
+  bool handle_constraint = true;   ///< pull the hand onto the grip point the robot reports
+  double handle_weight = 100;      ///< of that constraint, relative to a marker
+  std::string intent_model;        ///< pHRIP model file; none: no intent
+  std::string intent_method = "force";  ///< force, trajectory or force-trajectory
+  double intent_fraction = 0.3;    ///< of the movement observed
+};
+
+struct TrialAnalysis {
+  std::string hand_body;        ///< the body the hand load acts on
+  msk::Table hand_load;         ///< the load's data (for its ExternalLoads setup)
+  msk::Table coordinates;       ///< IK, degrees
+  msk::Table generalized_forces;
+  msk::Table activations;       ///< SO
+  msk::Table emg_envelopes;     ///< empty without EMG
+  msk::Table intent;            ///< empty without an intent model
+  std::string report;           ///< Markdown
+  std::vector<std::pair<bool, std::string>> checks;  ///< pass, what
+  int ik_failed = 0, so_failed = 0;
+  double seconds = 0;
+};
+
+/// Throws msk::ParseError / phri::ParseError naming the file for bad inputs.
+TrialAnalysis AnalyseTrial(const std::string& manifest_path, const TrialAnalysisOptions& options);
+
+}  // namespace trial
