@@ -7,7 +7,7 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   try {
-    (void)msk::ParseCsv("fuzz.csv", fuzz::Text(data, size));
+    (void)msk::ParseCsv("fuzz.csv", fuzz::Text(data, size), size % 2 ? msk::CsvMissing::kAllowed : msk::CsvMissing::kRefused);
   } catch (const msk::ParseError&) {
   }
   try {
