@@ -32,15 +32,5 @@ target_link_libraries(msk PUBLIC Eigen3::Eigen msk_simbody PRIVATE tinyxml2::tin
 target_compile_definitions(msk PUBLIC MSK_VERSION_STRING="${PROJECT_VERSION}")
 set_target_properties(msk PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 
-install(TARGETS msk msk_simbody EXPORT mskTargets
-  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
-  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
-  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(DIRECTORY include/msk DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(EXPORT mskTargets NAMESPACE msk:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/msk)
-configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/mskConfig.cmake.in
-  ${CMAKE_CURRENT_BINARY_DIR}/mskConfig.cmake INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/msk)
-write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/mskConfigVersion.cmake
-  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMajorVersion)
-install(FILES ${CMAKE_CURRENT_BINARY_DIR}/mskConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/mskConfigVersion.cmake
-  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/msk)
+include(InstallPackage)
+install_package(msk TARGETS msk msk_simbody)

@@ -24,15 +24,5 @@ target_link_libraries(phri PUBLIC Eigen3::Eigen PRIVATE urdfdom::urdfdom_model t
 target_compile_definitions(phri PUBLIC PHRI_VERSION_STRING="${PROJECT_VERSION}")
 set_target_properties(phri PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 
-install(TARGETS phri EXPORT phriTargets
-  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
-  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
-  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(DIRECTORY include/phri DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(EXPORT phriTargets NAMESPACE phri:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/phri)
-configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/phriConfig.cmake.in
-  ${CMAKE_CURRENT_BINARY_DIR}/phriConfig.cmake INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/phri)
-write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/phriConfigVersion.cmake
-  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMajorVersion)
-install(FILES ${CMAKE_CURRENT_BINARY_DIR}/phriConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/phriConfigVersion.cmake
-  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/phri)
+include(InstallPackage)
+install_package(phri TARGETS phri)

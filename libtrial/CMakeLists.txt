@@ -12,15 +12,5 @@ target_include_directories(trial PUBLIC
 target_link_libraries(trial PUBLIC msk::msk phri::phri PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> $<BUILD_INTERFACE:msk_warnings>)
 set_target_properties(trial PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR} OUTPUT_NAME msktrial)
 
-install(TARGETS trial EXPORT trialTargets
-  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
-  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
-  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(DIRECTORY include/trial DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(EXPORT trialTargets NAMESPACE trial:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/trial)
-configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/trialConfig.cmake.in
-  ${CMAKE_CURRENT_BINARY_DIR}/trialConfig.cmake INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/trial)
-write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/trialConfigVersion.cmake
-  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMajorVersion)
-install(FILES ${CMAKE_CURRENT_BINARY_DIR}/trialConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/trialConfigVersion.cmake
-  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/trial)
+include(InstallPackage)
+install_package(trial TARGETS trial)

@@ -6,15 +6,25 @@
 #include "msk/core/error.hpp"
 
 namespace msk {
+namespace {
 
-FrameRange SelectFrames(const Eigen::Ref<const Eigen::VectorXd>& time, double t_start, double t_end) {
-  const int n = static_cast<int>(time.size());
+// Times are compared within this, for the rounding of times written with few digits.
+constexpr double kEps = 1e-9;
+
+void CheckRange(const Eigen::Ref<const Eigen::VectorXd>& time, double t_start, double t_end) {
+  const Eigen::Index n = time.size();
   if (!(std::isfinite(t_start) && std::isfinite(t_end) && t_end >= t_start))
     throw std::invalid_argument("time range [" + std::to_string(t_start) + ", " + std::to_string(t_end) + "] s is not an interval");
-  constexpr double kEps = 1e-9;
   if (n == 0 || t_start > time[n - 1] + kEps || t_end < time[0] - kEps)
     throw std::invalid_argument("time range [" + std::to_string(t_start) + ", " + std::to_string(t_end) + "] s is outside the data's [" +
                                 (n ? std::to_string(time[0]) + ", " + std::to_string(time[n - 1]) : std::string("no frames")) + "] s");
+}
+
+}  // namespace
+
+FrameRange SelectFrames(const Eigen::Ref<const Eigen::VectorXd>& time, double t_start, double t_end) {
+  const int n = static_cast<int>(time.size());
+  CheckRange(time, t_start, t_end);
   FrameRange r;
   while (r.first + 1 < n && time[r.first + 1] <= t_start + kEps) ++r.first;
   r.last = r.first;
@@ -24,12 +34,7 @@ FrameRange SelectFrames(const Eigen::Ref<const Eigen::VectorXd>& time, double t_
 
 FrameRange SelectFramesInside(const Eigen::Ref<const Eigen::VectorXd>& time, double t_start, double t_end) {
   const int n = static_cast<int>(time.size());
-  if (!(std::isfinite(t_start) && std::isfinite(t_end) && t_end >= t_start))
-    throw std::invalid_argument("time range [" + std::to_string(t_start) + ", " + std::to_string(t_end) + "] s is not an interval");
-  constexpr double kEps = 1e-9;
-  if (n == 0 || t_start > time[n - 1] + kEps || t_end < time[0] - kEps)
-    throw std::invalid_argument("time range [" + std::to_string(t_start) + ", " + std::to_string(t_end) + "] s is outside the data's [" +
-                                (n ? std::to_string(time[0]) + ", " + std::to_string(time[n - 1]) : std::string("no frames")) + "] s");
+  CheckRange(time, t_start, t_end);
   FrameRange r{0, n - 1};
   while (r.first < n && time[r.first] < t_start - kEps) ++r.first;
   while (r.last >= 0 && time[r.last] > t_end + kEps) --r.last;
