@@ -14,6 +14,7 @@
 
 #include "msk/path/wrap_surface.hpp"
 #include "path/internal/cylinder_contact.hpp"
+#include "path/internal/step_count.hpp"
 
 namespace msk {
 namespace {
@@ -91,7 +92,7 @@ void SlideTowardsTangency(const Eigen::Vector3d& p1, const Eigen::Vector3d& p2, 
   for (int it = 0; it < 100; ++it) {
     const double z1_before = r1.z(), z2_before = r2.z();
     const double dz = r2.z() - r1.z();
-    const int chords = std::max(1, static_cast<int>(std::sqrt(arc2 + dz * dz) / 0.002));
+    const int chords = std::max(1, internal::StepCount(std::sqrt(arc2 + dz * dz) / 0.002, 1 << 20));
     if (chords < 2) return;
     const double t = 1.0 / chords;
     if (chords != chords_cached) {

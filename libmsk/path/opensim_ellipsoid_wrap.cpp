@@ -19,6 +19,7 @@
 #include "msk/path/wrap_surface.hpp"
 #include "path/internal/cylinder_contact.hpp"
 #include "path/internal/ellipsoid_nearest_point.hpp"
+#include "path/internal/step_count.hpp"
 
 namespace msk {
 namespace {
@@ -149,8 +150,10 @@ double SurfacePathAsOpenSim(const Eigen::Vector3d& r1, const Eigen::Vector3d& r2
   w1 = r2;
   w2 = r1;
   points = 2;
-  if (chord < unit) return chord;
-  const int segments = std::min(static_cast<int>(chord / unit), 499);
+  // Tangent points that are NaN (OpenSim's undefined case, handled by the caller) give a NaN
+  // chord: returned as it is.
+  if (!(chord >= unit)) return chord;
+  const int segments = internal::StepCount(chord / unit, 499);
   int k = 0;
   for (int i = 1; i < 3; ++i)
     if (std::abs(n[i]) > std::abs(n[k])) k = i;
