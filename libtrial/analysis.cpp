@@ -40,7 +40,6 @@
 
 namespace {
 
-constexpr const char* kGripMuscles[] = {"FDPL", "FDPR", "FDPM", "FDPI", "EDCL", "EDCR", "EDCM", "EDCI"};
 
 phri::Transform Placement(const std::array<double, 6>& v) { return trial::PlacementFromXyzRpy(v[0], v[1], v[2], v[3], v[4], v[5]); }
 
@@ -222,7 +221,8 @@ TrialAnalysis AnalyseTrial(const std::string& manifest_path, const TrialAnalysis
   msk::InverseDynamics id(arm);
   msk::InverseDynamicsRunOptions id_run;
   id_run.hold_loads_at_ends = true;  // the markers may start or end a sample beyond the sensor
-  const Eigen::MatrixXd TAU = msk::RunInverseDynamics(id, sm, loads, {0, nf - 1}, id_run);
+  const std::vector<int> all_frames = msk::FrameIndices({0, nf - 1});
+  const Eigen::MatrixXd TAU = msk::RunInverseDynamics(id, sm, loads, all_frames, id_run);
   report << "\n## Inverse dynamics\n\nCoordinates low-passed "
          << (lowpass == "auto" ? std::string("at the cutoffs residual analysis chose (above)") : "at " + lowpass + " Hz") << "; the hand load applied to `"
          << man.hand_body << "`.\n";
@@ -270,9 +270,7 @@ TrialAnalysis AnalyseTrial(const std::string& manifest_path, const TrialAnalysis
   msk::StaticOptimizer so(arm, so_options);
   const msk::HeldActivations held = std::isnan(grip_activation)
                                         ? msk::HeldActivations()
-                                        : msk::HeldActivations::Constant(so.actuator_names(), {std::begin(kGripMuscles), std::end(kGripMuscles)}, grip_activation);
-  std::vector<int> all_frames(static_cast<size_t>(nf));
-  for (int f = 0; f < nf; ++f) all_frames[static_cast<size_t>(f)] = f;
+                                        : msk::HeldActivations::Constant(so.actuator_names(), kGripMuscles, grip_activation);
   msk::SoRunOptions so_run;
   so_run.held = &held;
   const msk::SoTrajectory sol = msk::RunStaticOptimization(so, sm, TAU, all_frames, so_run);
@@ -285,7 +283,7 @@ TrialAnalysis AnalyseTrial(const std::string& manifest_path, const TrialAnalysis
   report << "\n## Static optimisation\n\nThesis formulation, ideal muscles, FDP/EDC held; " << so_failed << " frames not solved.\n";
   if (!std::isnan(grip_activation)) {
     bool equal = true;
-    for (const char* m : kGripMuscles) equal = equal && (act.values.col(act.GetColumn(m)).array() == grip_activation).all();
+    for (const std::string& m : kGripMuscles) equal = equal && (act.values.col(act.GetColumn(m)).array() == grip_activation).all();
     checks.push_back({equal, "FDP/EDC activations equal the grip estimate"});
   }
   if (man.truth.count("activation")) {

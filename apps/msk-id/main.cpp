@@ -97,7 +97,7 @@ int main(int argc, char** argv) {
     const auto start = std::chrono::steady_clock::now();
     msk::InverseDynamicsRunOptions run;
     run.progress = [&](int done) { progress.Update(done); };
-    out.values = msk::RunInverseDynamics(id, sm, loads, range, run);
+    out.values = msk::RunInverseDynamics(id, sm, loads, msk::FrameIndices(range), run);
     progress.Finish();
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count() / frames;
     msk::WriteStorage(output, out);

@@ -129,9 +129,7 @@ int main(int argc, char** argv) {
         fixed_path.empty() ? msk::HeldActivations() : msk::HeldActivations(msk::ReadStorage(fixed_path), so.actuator_names(), fixed_path);
 
     const msk::FrameRange range = msk::SelectTimeRange(sm.t, time_range, coords_path, msk::FrameRule::kAnalysis);
-    const int first = range.first, last = range.last;
-    std::vector<int> frames;
-    for (int k = first; k <= last; k += every) frames.push_back(k);
+    const std::vector<int> frames = msk::FrameIndices(range, every);
     const int nf = static_cast<int>(frames.size());
     msk::Table act, force, status;
     act.name = "Static Optimization";
@@ -146,9 +144,7 @@ int main(int argc, char** argv) {
     id_options.coordinate_limit_forces = with_limits;
     msk::InverseDynamics id(model, id_options);
     const auto t0 = std::chrono::steady_clock::now();
-    const Eigen::MatrixXd tau_range = msk::RunInverseDynamics(id, sm, loads, range);
-    Eigen::MatrixXd tau(nf, tau_range.cols());
-    for (int f = 0; f < nf; ++f) tau.row(f) = tau_range.row(frames[static_cast<size_t>(f)] - first);
+    const Eigen::MatrixXd tau = msk::RunInverseDynamics(id, sm, loads, frames);  // the solved frames only
     cli::Progress progress(tool.show_progress(), "msk-so", nf);
     msk::SoRunOptions run;
     run.held = &fixed;

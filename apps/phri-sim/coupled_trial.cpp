@@ -39,7 +39,6 @@ namespace {
 
 constexpr double kRest = 0.25;  // s of stillness before and after the reach
 constexpr double kHandTolerance = 1e-3;  // m: how far the simulated hand may be from the grip point
-constexpr const char* kGripMuscles[] = {"FDPL", "FDPR", "FDPM", "FDPI", "EDCL", "EDCR", "EDCM", "EDCI"};
 
 // Movement time by Fitts' law, MT = a + b·ID with ID = log2(2D/W) (seed eq 2.1).
 double FittsDuration(const TrialSpec& s) { return s.fitts_a + s.fitts_b * std::log2(2 * s.distance / s.width); }
@@ -218,16 +217,15 @@ std::string SimulateTrial(const TrialSpec& s) {
   // small wrist torque can be out of the others' reach; the reserves take it at a high cost.
   for (const int c : arm.IndependentCoordinates()) so_options.reserves.push_back({c, 1.0});
   msk::StaticOptimizer so(arm, so_options);
-  const msk::HeldActivations held = msk::HeldActivations::Constant(so.actuator_names(), {std::begin(kGripMuscles), std::end(kGripMuscles)}, a_grip);
+  const msk::HeldActivations held = msk::HeldActivations::Constant(so.actuator_names(), trial::kGripMuscles, a_grip);
   msk::Table tid, tact;
   tid.name = "Inverse Dynamics";
   tact.name = "Static Optimization";
   for (int c = 0; c < arm.num_coordinates(); ++c) tid.labels.push_back(msk::GeneralizedForceLabel(arm, c));
   tact.labels = so.actuator_names();
   tid.time = tact.time = tm;
-  tid.values = msk::RunInverseDynamics(id, sm, loads, {0, nf - 1});
-  std::vector<int> all_frames(static_cast<size_t>(nf));
-  for (int f = 0; f < nf; ++f) all_frames[static_cast<size_t>(f)] = f;
+  const std::vector<int> all_frames = msk::FrameIndices({0, nf - 1});
+  tid.values = msk::RunInverseDynamics(id, sm, loads, all_frames);
   msk::SoRunOptions so_run;
   so_run.held = &held;
   const msk::SoTrajectory sol = msk::RunStaticOptimization(so, sm, tid.values, all_frames, so_run);

@@ -42,6 +42,13 @@ FrameRange SelectFramesInside(const Eigen::Ref<const Eigen::VectorXd>& time, dou
   return r;
 }
 
+std::vector<int> FrameIndices(FrameRange range, int step) {
+  if (step < 1) throw std::invalid_argument("a frame step must be at least 1");
+  std::vector<int> frames;
+  for (int k = range.first; k <= range.last; k += step) frames.push_back(k);
+  return frames;
+}
+
 FrameRange SelectTimeRange(const Eigen::Ref<const Eigen::VectorXd>& time, const std::vector<double>& range, const std::string& file,
                            FrameRule rule) {
   if (range.empty()) return {0, static_cast<int>(time.size()) - 1};

@@ -5,15 +5,15 @@
 
 namespace msk {
 
-Eigen::MatrixXd RunInverseDynamics(InverseDynamics& id, const SmoothedCoordinates& sm, const ExternalLoadSet& loads, FrameRange frames,
+Eigen::MatrixXd RunInverseDynamics(InverseDynamics& id, const SmoothedCoordinates& sm, const ExternalLoadSet& loads, const std::vector<int>& frames,
                                    const InverseDynamicsRunOptions& options) {
-  const int n = std::max(frames.size(), 0);
+  const int n = static_cast<int>(frames.size());
   const Eigen::Index nc = sm.q.cols();
   Eigen::MatrixXd tau_all(n, nc);
   std::vector<AppliedLoad> applied;
   Eigen::VectorXd q(nc), u(nc), a(nc), tau(nc);
   for (int f = 0; f < n; ++f) {
-    const int k = frames.first + f;
+    const int k = frames[static_cast<size_t>(f)];
     q = sm.q.row(k).transpose();
     u = sm.u.row(k).transpose();
     a = sm.udot.row(k).transpose();

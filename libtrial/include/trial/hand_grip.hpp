@@ -12,6 +12,10 @@
 
 namespace trial {
 
+/// The forearm muscles whose activation the grip model sets (thesis §5.3.6, Table 5.3): FDP and
+/// EDC, four compartments each.
+inline const std::vector<std::string> kGripMuscles = {"FDPL", "FDPR", "FDPM", "FDPI", "EDCL", "EDCR", "EDCM", "EDCI"};
+
 /// In the hand body's frame.
 std::vector<Eigen::Vector3d> GripPoints(const msk::Model& arm, int handle_marker, bool firm);
 

@@ -64,3 +64,10 @@ TEST_CASE("frame range: a tool's --time-range: all frames when absent, usage and
     CHECK_THAT(e.what(), Catch::Contains("outside the data"));
   }
 }
+
+TEST_CASE("frame range: the indices of a range, every k-th") {
+  CHECK(msk::FrameIndices({2, 7}) == std::vector<int>{2, 3, 4, 5, 6, 7});
+  CHECK(msk::FrameIndices({2, 7}, 3) == std::vector<int>{2, 5});
+  CHECK(msk::FrameIndices({0, -1}).empty());
+  CHECK_THROWS_AS(msk::FrameIndices({0, 3}, 0), std::invalid_argument);
+}

@@ -20,6 +20,9 @@ struct FrameRange {
 /// Throws std::invalid_argument when the range is reversed or lies outside the times.
 FrameRange SelectFrames(const Eigen::Ref<const Eigen::VectorXd>& time, double t_start, double t_end);
 
+/// The frame indices of a range, every `step`-th from its first (a tool's --every).
+std::vector<int> FrameIndices(FrameRange range, int step = 1);
+
 /// The frames OpenSim's IK tool runs for [t_start, t_end]: those whose time lies inside it
 /// (within 1e-9 s). Throws std::invalid_argument when the range is reversed, lies outside the
 /// times or holds no frame.

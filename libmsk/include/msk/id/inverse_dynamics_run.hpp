@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 #include <functional>
+#include <vector>
 
 #include "msk/core/frame_range.hpp"
 #include "msk/id/coordinate_smoothing.hpp"
@@ -21,10 +22,10 @@ struct InverseDynamicsRunOptions {
   std::function<void(int)> progress;
 };
 
-/// τ (frames × coordinates, rows in the order of `frames`) for the frames of the smoothed
-/// coordinates, with the external loads (none when `loads` is empty) placed at each frame's
-/// body poses. `id` keeps its options (coordinate limit forces, excluded forces).
+/// τ (one row per entry of `frames`, indices into the smoothed coordinates; FrameIndices makes
+/// them from a range) with the external loads (none when `loads` is empty) placed at each
+/// frame's body poses. `id` keeps its options (coordinate limit forces, excluded forces).
 Eigen::MatrixXd RunInverseDynamics(InverseDynamics& id, const SmoothedCoordinates& coordinates, const ExternalLoadSet& loads,
-                                   FrameRange frames, const InverseDynamicsRunOptions& options = {});
+                                   const std::vector<int>& frames, const InverseDynamicsRunOptions& options = {});
 
 }  // namespace msk
