@@ -1,8 +1,6 @@
 #include "msk/id/inverse_dynamics.hpp"
 
 #include <algorithm>
-#include <Simbody.h>
-
 #include <stdexcept>
 
 namespace msk {
@@ -32,70 +30,28 @@ std::vector<std::string> ForcesNotApplied(const Model& model, const std::vector<
   return lines;
 }
 
-struct InverseDynamics::Impl {
-  explicit Impl(const Model& m) : system(m), state(system.default_state()) {}
-  SimbodySystem system;
-  SimTK::State state;
-  SimTK::Vector mobility_forces, known_udot, residual;
-  SimTK::Vector_<SimTK::SpatialVec> body_forces;
-};
-
-InverseDynamics::InverseDynamics(const Model& model, InverseDynamicsOptions options)
-    : model_(model), impl_(std::make_unique<Impl>(model)), ws_(model) {
-  if (options.coordinate_limit_forces) limits_ = CoordinateLimitForcesOf(model);
-  limits_.erase(std::remove_if(limits_.begin(), limits_.end(),
-                               [&](const CoordinateLimitForce& c) {
-                                 return std::find(options.excluded_forces.begin(), options.excluded_forces.end(), c.name) != options.excluded_forces.end();
-                               }),
-                limits_.end());
-  const int nu = impl_->state.getNU(), nb = impl_->system.matter().getNumBodies();
-  impl_->mobility_forces.resize(nu);
-  impl_->known_udot.resize(nu);
-  impl_->residual.resize(nu);
-  impl_->body_forces.resize(nb);
+std::vector<CoordinateLimitForce> AppliedLimitForces(const Model& model, const InverseDynamicsOptions& options) {
+  std::vector<CoordinateLimitForce> limits;
+  if (options.coordinate_limit_forces) limits = CoordinateLimitForcesOf(model);
+  limits.erase(std::remove_if(limits.begin(), limits.end(),
+                              [&](const CoordinateLimitForce& c) {
+                                return std::find(options.excluded_forces.begin(), options.excluded_forces.end(), c.name) != options.excluded_forces.end();
+                              }),
+               limits.end());
+  return limits;
 }
 
-InverseDynamics::~InverseDynamics() = default;
+InverseDynamics::InverseDynamics(const Model& model, InverseDynamicsOptions options)
+    : model_(model), ws_(model), limits_(AppliedLimitForces(model, options)) {
+  newton_euler_.exact_coupled_rotations = options.exact_coupled_rotations;
+}
 
-void InverseDynamics::UpdateKinematics(const Eigen::Ref<const Eigen::VectorXd>& q) { CalcBodyPoses(model_, ws_, q); }
+void InverseDynamics::UpdateKinematics(const Eigen::Ref<const Eigen::VectorXd>& q) { CalcBodyPoses(model_, ws_.kinematics, q); }
 
 void InverseDynamics::Calc(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& u,
                            const Eigen::Ref<const Eigen::VectorXd>& udot, const std::vector<AppliedLoad>& loads,
                            Eigen::Ref<Eigen::VectorXd> tau) {
-  const int nq = model_.num_coordinates();
-  if (q.size() != nq || u.size() != nq || udot.size() != nq || tau.size() != nq)
-    throw std::invalid_argument("inverse dynamics: q, u, udot and tau need " + std::to_string(nq) + " entries");
-  Impl& s = *impl_;
-  const SimTK::SimbodyMatterSubsystem& matter = s.system.matter();
-  s.system.SetState(s.state, q, u);
-  s.mobility_forces = 0;
-  s.known_udot = 0;
-  s.body_forces = SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0));
-  for (int i = 0; i < nq; ++i) s.known_udot[s.system.state_index(i)] = udot[i];
-  // Gravity on every body, at its mass centre: Simbody body forces are (moment about the body
-  // origin, force), both in ground.
-  const Eigen::Vector3d& g = model_.gravity;
-  const SimTK::Vec3 gv(g.x(), g.y(), g.z());
-  for (int b = 1; b < model_.num_bodies(); ++b) {
-    const SimTK::MobilizedBody& mb = matter.getMobilizedBody(SimTK::MobilizedBodyIndex(s.system.mobilized_body(b)));
-    const double m = mb.getBodyMass(s.state);
-    if (m == 0) continue;
-    const SimTK::Vec3 com_G = mb.getBodyRotation(s.state) * mb.getBodyMassCenterStation(s.state);
-    s.body_forces[mb.getMobilizedBodyIndex()] += SimTK::SpatialVec(com_G % (m * gv), m * gv);
-  }
-  // External loads, each at its point of application.
-  for (const AppliedLoad& l : loads) {
-    const SimTK::MobilizedBody& mb = matter.getMobilizedBody(SimTK::MobilizedBodyIndex(s.system.mobilized_body(l.body)));
-    const SimTK::Vec3 origin = mb.getBodyOriginLocation(s.state);
-    const SimTK::Vec3 f(l.force.x(), l.force.y(), l.force.z()), p(l.point.x(), l.point.y(), l.point.z());
-    const SimTK::Vec3 t(l.torque.x(), l.torque.y(), l.torque.z());
-    s.body_forces[mb.getMobilizedBodyIndex()] += SimTK::SpatialVec((p - origin) % f + t, f);
-  }
-  for (const CoordinateLimitForce& c : limits_)
-    s.mobility_forces[s.system.state_index(c.coordinate)] += c.Force(q[c.coordinate], u[c.coordinate]);
-  matter.calcResidualForceIgnoringConstraints(s.state, s.mobility_forces, s.body_forces, s.known_udot, s.residual);
-  for (int i = 0; i < nq; ++i) tau[i] = s.residual[s.system.state_index(i)];
-  CalcBodyPoses(model_, ws_, q);
+  CalcNewtonEulerInverseDynamics(model_, ws_, q, u, udot, loads, limits_, tau, newton_euler_);
 }
 
 std::string GeneralizedForceLabel(const Model& model, int c) {
