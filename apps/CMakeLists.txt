@@ -2,8 +2,8 @@ find_package(CLI11 CONFIG REQUIRED)
 find_package(Threads REQUIRED)  # phri-mp evaluate runs its evaluations on all cores
 
 # The shared CLI layer: common flags, --version, error reporting and exit codes, progress, and
-# the motion inputs msk-id and msk-so share. The coupled-trial code is libtrial.
-add_library(msk_cli STATIC cli/tool.cpp cli/progress.cpp cli/motion_inputs.cpp)
+# writing a library tool's outputs. The tools themselves are libmsk's tool/ and libtrial.
+add_library(msk_cli STATIC cli/tool.cpp cli/progress.cpp)
 target_include_directories(msk_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(msk_cli PUBLIC CLI11::CLI11 msk::msk phri::phri trial::trial nlohmann_json::nlohmann_json Threads::Threads PRIVATE msk_warnings)
 

@@ -10,6 +10,7 @@ layering_module(msk id DEPENDS model)
 layering_module(msk emg DEPENDS core)
 layering_module(msk so DEPENDS path muscle id)
 layering_module(msk io DEPENDS so emg ik)
+layering_module(msk tool DEPENDS io)
 layering_check(msk ${CMAKE_CURRENT_SOURCE_DIR} FORBID phri)
 
 # Every translation unit that includes a Simbody header must be compiled without NDEBUG:

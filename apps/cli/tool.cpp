@@ -135,20 +135,6 @@ int Tool::FramesFailed(const std::string& message) const {
   return kExitFailure;
 }
 
-void RefuseOverwrite(const std::string& output, const std::vector<std::string>& inputs) {
-  if (output.empty()) return;
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  const fs::path out = fs::weakly_canonical(fs::absolute(output, ec), ec);
-  for (const std::string& in : inputs) {
-    if (in.empty()) continue;
-    std::error_code e1, e2;
-    const bool same = fs::exists(output, e1) && fs::exists(in, e2) ? fs::equivalent(output, in, e1)
-                                                                   : fs::weakly_canonical(fs::absolute(in, e2), e2) == out;
-    if (same) throw std::invalid_argument("the output " + output + " is also an input (" + in + "); choose another output");
-  }
-}
-
 int Tool::Run(int argc, char** argv, const std::function<int()>& body) {
   try {
     app_.parse(argc, argv);
@@ -177,6 +163,26 @@ int Tool::Run(int argc, char** argv, const std::function<int()>& body) {
     std::cerr << name_ << ": internal error: " << OneLine(e.what()) << "\n";
     return kExitFailure;
   }
+}
+
+msk::ToolCallbacks Tool::callbacks() {
+  msk::ToolCallbacks cb;
+  cb.warn = [this](const std::string& line) { Warn(line); };
+  cb.progress = [this](int done, int total) {
+    if (!progress_line_) progress_line_ = std::make_unique<Progress>(show_progress(), name_, total);
+    progress_line_->Update(done);
+  };
+  return cb;
+}
+
+int Tool::Finish(const msk::ToolRun& run, bool strict) {
+  if (progress_line_) progress_line_->Finish();
+  if (run.failed > 0 && strict) return FramesFailed(run.failure + " (--strict: nothing written)");
+  msk::WriteToolOutputs(run);
+  Info(run.summary);
+  // The contract of every tool: 1 when some frame failed (the outputs say which).
+  if (run.failed > 0) return FramesFailed(run.failure + " (" + run.failure_listed + ")");
+  return kExitOk;
 }
 
 }  // namespace cli

@@ -6,8 +6,12 @@
 
 #include <CLI/CLI.hpp>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
+
+#include "cli/progress.hpp"
+#include "msk/tool/tool_run.hpp"
 
 namespace cli {
 
@@ -19,10 +23,7 @@ std::string OneLine(const std::string& message);
 /// `text` with control characters and bytes that are not UTF-8 written as \xNN (OneLine does it too).
 std::string Printable(const std::string& text);
 
-/// Throws std::invalid_argument if `output` names the same file as one of `inputs` (by
-/// filesystem identity when both exist, else by normalised path): writing it would destroy the
-/// input. Empty names are ignored.
-void RefuseOverwrite(const std::string& output, const std::vector<std::string>& inputs);
+using msk::RefuseOverwrite;
 
 class Tool {
  public:
@@ -52,11 +53,19 @@ class Tool {
   /// as the last line and returns kExitFailure.
   int FramesFailed(const std::string& message) const;
 
+  /// Hooks for a library tool (msk::Run…Tool): its warnings through Warn, its progress on one
+  /// progress line labelled with the tool's name.
+  msk::ToolCallbacks callbacks();
+  /// The end of every tool run: writes the outputs together (none with `strict` when a frame
+  /// failed), logs the summary, and returns the exit code (1 when a frame failed).
+  int Finish(const msk::ToolRun& run, bool strict = false);
+
  private:
   std::string name_;
   CLI::App app_;
   bool quiet_ = false;
   bool progress_ = false;
+  std::unique_ptr<Progress> progress_line_;
 };
 
 }  // namespace cli

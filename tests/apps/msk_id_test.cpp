@@ -1,5 +1,9 @@
 #include <catch2/catch.hpp>
 
+#include <cmath>
+
+#include "msk/io/coordinate_table.hpp"
+#include "msk/io/osim_file.hpp"
 #include "msk/io/storage_file.hpp"
 #include "support/paths.hpp"
 #include "support/run_tool.hpp"
@@ -80,4 +84,35 @@ TEST_CASE("msk-id: forces_to_exclude by name and group, unknown names refused, f
   CHECK(r.exit_code == 2);
   CHECK_THAT(r.err, Catch::Contains("no force or force group 'no_such_force'"));
   CHECK_FALSE(test::FileExists(dir + "/bad.sto"));
+}
+
+TEST_CASE("msk-id --exact-coupled-rotations changes Rajagopal 2016's swinging right leg only, where OpenSim's velocity terms are not exact") {
+  const std::string dir = test::ScratchDir("msk_id_coupled");
+  const std::string model_path = test::ReferencePath("reference/opensim-models/rajagopal2016/Rajagopal2016.osim");
+  const msk::Model model = msk::ReadOsim(model_path);
+  // 1 s at 100 Hz: the right knee swings (its three rotations all follow knee_angle_r), the rest holds.
+  const int n = 101, knee = model.GetCoordinate("knee_angle_r");
+  Eigen::VectorXd t(n);
+  Eigen::MatrixXd Q(model.num_coordinates(), n);
+  for (int k = 0; k < n; ++k) {
+    t[k] = 0.01 * k;
+    Q.col(k) = model.DefaultCoordinates();
+    Q(knee, k) = 0.8 + 0.6 * std::sin(2 * M_PI * t[k]);
+  }
+  msk::WriteStorage(dir + "/knee.mot", msk::TableFromCoordinates(model, t, Q, true));
+  for (const char* flag : {"", " --exact-coupled-rotations"}) {
+    const auto r = test::RunTool("msk-id", "--model " + model_path + " --coordinates " + dir + "/knee.mot -o " + dir + "/id" +
+                                               (*flag ? "_exact" : "") + ".sto" + flag);
+    INFO(r.err);
+    REQUIRE(r.exit_code == 0);
+  }
+  const msk::Table opensim = msk::ReadStorage(dir + "/id.sto"), exact = msk::ReadStorage(dir + "/id_exact.sto");
+  auto diff = [&](const std::string& c) { return (exact.values.col(exact.GetColumn(c)) - opensim.values.col(opensim.GetColumn(c))).cwiseAbs().maxCoeff(); };
+  INFO("knee " << diff("knee_angle_r_moment") << " N m, hip " << diff("hip_flexion_r_moment") << " N m");
+  // The tibia's angular acceleration differs (knee speed up to 3.8 rad/s), so every moment from
+  // the ankle to the pelvis on the right does; the left leg, whose motion is prescribed and still, does not.
+  CHECK(diff("knee_angle_r_moment") > 1e-3);
+  CHECK(diff("ankle_angle_r_moment") > 1e-4);
+  CHECK(diff("knee_angle_l_moment") < 1e-12);
+  CHECK(diff("hip_flexion_l_moment") < 1e-12);
 }

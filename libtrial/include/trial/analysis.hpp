@@ -17,8 +17,10 @@ namespace trial {
 
 struct TrialAnalysisOptions {
   /// Cutoff for the coordinates before ID and SO: Hz (negative: none) or "auto" (per coordinate,
-  /// Winter's residual analysis). 2 Hz gave the smallest ID error on simulated 1 mm-noise
-  /// trials (docs/coupled_trial.md).
+  /// Winter's residual analysis). Of 1.5, 2, 2.5, 3 Hz and "auto", 2 Hz gave the smallest ID
+  /// error on 30 simulated 1 mm-noise trials (docs/coupled_trial.md); a Fitts reach of 1.1–1.5 s
+  /// lives below it. Per-coordinate cutoffs lose because a coordinate's torque also carries the
+  /// others' accelerations (the mass matrix couples them), so one noisy coordinate spoils all.
   std::string lowpass = "2";
   bool free_thorax = false;        ///< else the thorax is held at its default pose
   bool handle_constraint = true;   ///< pull the hand onto the grip point the robot reports
@@ -44,5 +46,10 @@ struct TrialAnalysis {
 
 /// Throws msk::ParseError / phri::ParseError naming the file for bad inputs.
 TrialAnalysis AnalyseTrial(const std::string& manifest_path, const TrialAnalysisOptions& options);
+
+/// Writes the analysis into `folder`, all files or none: hand_load_ExternalLoads.xml and its
+/// data, ik.mot, id.sto, StaticOptimization_activation.sto, emg_envelopes.sto and intent.sto
+/// when there are any, report.md. Returns the report's path.
+std::string WriteTrialAnalysis(const TrialAnalysis& analysis, const std::string& folder);
 
 }  // namespace trial

@@ -1,11 +1,11 @@
-#include "cli/motion_inputs.hpp"
+#include "msk/tool/motion_inputs.hpp"
 
 #include "msk/core/error.hpp"
 #include "msk/io/coordinate_table.hpp"
 #include "msk/io/external_loads_file.hpp"
 #include "msk/io/storage_file.hpp"
 
-namespace cli {
+namespace msk {
 
 MotionInputs ReadMotionInputs(const msk::Model& model, const std::string& coords_path, double lowpass, const std::string& loads_path,
                               msk::AccelerationSource source) {
@@ -30,4 +30,4 @@ MotionInputs ReadMotionInputs(const msk::Model& model, const std::string& coords
   return in;
 }
 
-}  // namespace cli
+}  // namespace msk
