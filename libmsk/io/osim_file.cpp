@@ -21,6 +21,26 @@ bool Is(const XMLElement* e, const char* tag) { return std::strcmp(e->Name(), ta
 // Muscle curve objects (Millard2012EquilibriumMuscle's four, and the same names elsewhere).
 bool IsCurveTag(const std::string& tag) { return tag.size() > 5 && tag.compare(tag.size() - 5, 5, "Curve") == 0; }
 
+// OpenSim's quadrant names (WrapObject::extendFinalizeFromProperties): "all" (or unassigned),
+// or an optional sign and one of x, y, z in either case; anything else is an error there too.
+bool ParseQuadrant(const std::string& q, WrapQuadrant& out) {
+  out = WrapQuadrant{};
+  if (q.empty() || q == "all" || q == "ALL" || q == "All" || q == "Unassigned" || q == "unassigned") return true;
+  size_t i = 0;
+  int sign = 1;
+  if (q[0] == '-' || q[0] == '+') {
+    sign = q[0] == '-' ? -1 : 1;
+    i = 1;
+  }
+  if (q.size() != i + 1) return false;
+  const char c = q[i];
+  const int axis = c == 'x' || c == 'X' ? 0 : c == 'y' || c == 'Y' ? 1 : c == 'z' || c == 'Z' ? 2 : -1;
+  if (axis < 0) return false;
+  out.axis = axis;
+  out.sign = sign;
+  return true;
+}
+
 // A frame a joint, marker or path point can attach to: a body plus a fixed offset.
 struct FrameRef {
   int body = 0;
@@ -180,7 +200,9 @@ class OsimReader {
         x_.Fail(w, "unsupported wrap object <" + std::string(w->Name()) + ">; supported: WrapCylinder, WrapSphere, WrapEllipsoid, WrapTorus");
       }
       o.active = x_.BoolOf(w, "active", true);
-      o.quadrant = x_.TextOf(w, "quadrant", "all");
+      const std::string quadrant = x_.TextOf(w, "quadrant", "all");
+      if (!ParseQuadrant(quadrant, o.quadrant))
+        x_.Fail(w, "wrap object '" + o.name + "': quadrant '" + quadrant + "' is not all, x, +x, -x, y, +y, -y, z, +z or -z");
       o.X_BW = internal::FromXyzBodyRotation(x_.Vec3Of(w, "xyz_body_rotation", Eigen::Vector3d::Zero()),
                                              x_.Vec3Of(w, "translation", Eigen::Vector3d::Zero()));
       if (wrap_index_.count(o.name)) x_.Fail(w, "duplicate wrap object name '" + o.name + "'");

@@ -33,27 +33,6 @@ double CircleWrap(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double R, 
 
 }  // namespace
 
-void ParseQuadrant(const std::string& q, int& axis, int& sign) {
-  // Read in place (it runs for every wrap of every path evaluation): "all", or an optional sign
-  // and one of x, y, z, in either case.
-  axis = -1;
-  sign = 0;
-  if (q.empty() || q == "all" || q == "ALL" || q == "All" || q == "Unassigned") return;
-  size_t i = 0;
-  sign = 1;
-  if (q[0] == '-' || q[0] == '+') {
-    sign = q[0] == '-' ? -1 : 1;
-    i = 1;
-  }
-  if (q.size() == i + 1) {
-    const char c = q[i];
-    if (c == 'x' || c == 'X') axis = 0;
-    else if (c == 'y' || c == 'Y') axis = 1;
-    else if (c == 'z' || c == 'Z') axis = 2;
-  }
-  if (axis < 0) throw std::invalid_argument("unknown wrap quadrant '" + q + "'");
-}
-
 WrapSolution WrapOverSphere(const Eigen::Vector3d& p1, const Eigen::Vector3d& p2, double R, int axis, int sign) {
   WrapSolution w;
   if (p1.norm() < R || p2.norm() < R) {
@@ -290,8 +269,7 @@ WrapSolution WrapOverTorus(const Eigen::Vector3d& p1, const Eigen::Vector3d& p2,
 
 WrapSolution WrapOver(const WrapObject& o, const Eigen::Vector3d& p1, const Eigen::Vector3d& p2, WrapHint* hint, bool local, bool single_wrap,
                       PathConvention convention, bool undefined_as_shortest) {
-  int axis, sign;
-  ParseQuadrant(o.quadrant, axis, sign);
+  const int axis = o.quadrant.axis, sign = o.quadrant.sign;
   switch (o.shape) {
     case WrapShape::kSphere: {
       WrapSolution s = WrapOverSphere(p1, p2, o.radius, axis, sign);

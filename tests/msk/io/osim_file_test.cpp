@@ -1,7 +1,9 @@
 #include "msk/io/osim_file.hpp"
 
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <regex>
+#include <tuple>
 
 #include "msk/core/error.hpp"
 #include "msk/model/kinematics.hpp"
@@ -276,4 +278,34 @@ TEST_CASE("osim: an OpenSim 3.x document (joints inside bodies, <body> sockets) 
       CHECK(pa.norm() > 0.3);  // not at the origin: the offsets are in play
     }
   CHECK(b.bodies[static_cast<size_t>(b.GetBody("a"))].mass_center.isApprox(Eigen::Vector3d(0, -0.1, 0)));
+}
+
+TEST_CASE("osim: a wrap quadrant is read once into axis and sign, and one OpenSim does not know is refused at its line") {
+  std::string text = test::ReadText(test::ProjectPath("models/arm26/arm26.osim"));
+  // The first quadrant in the file and the wrap object it belongs to.
+  const size_t at = text.find("<quadrant>");
+  REQUIRE(at != std::string::npos);
+  const size_t value = at + std::string("<quadrant>").size(), end = text.find("</quadrant>", at);
+  const size_t name_at = text.rfind("name=\"", at) + 6;
+  const std::string wrap = text.substr(name_at, text.find('"', name_at) - name_at);
+  for (const auto& [quadrant, axis, sign] : {std::tuple<const char*, int, int>{"-y", 1, -1}, {"Z", 2, 1}, {"+x", 0, 1}, {"x", 0, 1}, {"all", -1, 0}}) {
+    std::string t = text;
+    t.replace(value, end - value, quadrant);
+    const msk::Model m = msk::ParseOsim("arm26.osim", t);
+    INFO(wrap << " with quadrant " << quadrant);
+    bool found = false;
+    for (const msk::WrapObject& w : m.wrap_objects) {
+      if (w.name != wrap) continue;
+      found = true;
+      CHECK(w.quadrant.axis == axis);
+      CHECK(w.quadrant.sign == sign);
+    }
+    CHECK(found);
+  }
+  text.replace(value, end - value, "Un-y");
+  const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
+  const msk::ParseError e = OsimErrorOf(text);
+  CHECK_THAT(e.what(), Catch::Contains("'" + wrap + "': quadrant 'Un-y' is not all, x, +x, -x"));
+  CHECK(e.line() > 0);
+  CHECK(e.line() <= line);  // the wrap object's element, which holds the quadrant
 }

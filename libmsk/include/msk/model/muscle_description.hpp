@@ -35,6 +35,14 @@ enum class PathConvention { kOpenSim, kOpenSimPath, kShortest };
 /// The convention of the path the muscle forces act along: a reported OpenSim length's own path.
 inline PathConvention ForcePathConvention(PathConvention c) { return c == PathConvention::kOpenSim ? PathConvention::kOpenSimPath : c; }
 
+/// The side of a surface a path may wrap over (OpenSim's quadrant "+y", "-x", …): the axis
+/// (0, 1, 2) and its sign (±1), or unconstrained ("all": axis −1, sign 0). Parsed once, by
+/// io/osim_file.cpp.
+struct WrapQuadrant {
+  int axis = -1;
+  int sign = 0;
+};
+
 struct WrapObject {
   std::string name;
   WrapShape shape = WrapShape::kCylinder;
@@ -44,7 +52,7 @@ struct WrapObject {
   double length = 0;                       ///< m (cylinder)
   Eigen::Vector3d dimensions{0, 0, 0};     ///< m, semi-axes (ellipsoid)
   double inner_radius = 0, outer_radius = 0;  ///< m (torus)
-  std::string quadrant = "all";            ///< "all", "+x", "-x", "+y", "-y", "+z", "-z"
+  WrapQuadrant quadrant;                   ///< "all" unless the file names one
   bool active = true;
   int source_line = 0;
 };

@@ -22,9 +22,6 @@ struct WrapSolution {
   double surface_length = 0;                 ///< along the surface from r1 to r2
 };
 
-/// Quadrant as (axis, sign): "all" → (−1, 0), "+y"/"y" → (1, +1), "-x" → (0, −1).
-void ParseQuadrant(const std::string& quadrant, int& axis, int& sign);
-
 WrapSolution WrapOverSphere(const Eigen::Vector3d& p1, const Eigen::Vector3d& p2, double radius, int axis, int sign);
 WrapSolution WrapOverCylinder(const Eigen::Vector3d& p1, const Eigen::Vector3d& p2, double radius, double length, int axis, int sign);
 /// A search hint carried from one evaluation to the next (the ellipsoid's plane angle): with
