@@ -26,7 +26,8 @@ MarkerIk::MarkerIk(const Model& model, std::vector<IkMarkerTask> markers, std::v
       ws_(model),
       jac_(model, free_),
       point_jacobian_(3, static_cast<Eigen::Index>(free_.size())),
-      p_(3, model.markers.size()) {
+      p_(3, model.markers.size()),
+      ldlt_(static_cast<Eigen::Index>(free_.size())) {
   for (const auto& t : markers_)
     if (t.marker < 0 || t.marker >= static_cast<int>(model.markers.size())) throw std::invalid_argument("IK: marker task index out of range");
   for (const auto& t : coords_)
@@ -116,7 +117,9 @@ IkFrameResult MarkerIk::Solve(const Eigen::Ref<const Eigen::Matrix3Xd>& targets,
         A_ = JtJ_;
         const double scale = A_.diagonal().maxCoeff();
         A_.diagonal() += mu * A_.diagonal() + Eigen::VectorXd::Constant(n, 1e-12 * (scale > 0 ? scale : 1.0));
-        delta_ = -A_.ldlt().solve(g_);
+        ldlt_.compute(A_);
+        delta_ = ldlt_.solve(g_);
+        delta_ = -delta_;
         // A step below the tolerance: converged. Testing its cost would only compare round-off
         // (and raising the damping on a "failed" test costs up to 30 more evaluations).
         const double step = delta_.cwiseAbs().maxCoeff();

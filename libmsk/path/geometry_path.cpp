@@ -33,9 +33,11 @@ namespace {
 // OpenSim reads a tangent point's ground location through Point::getLocationInGround, a cache
 // filled at its first read in a realization and not refreshed when a later pass of the
 // multi-wrap iteration moves the point. With `emulate` the location first read stays.
+// Where OpenSim's convention reads each tangent point in ground: the location of its first read
+// in the wrapping iteration (PathNode::p_G_read), kept in the scratch's read_at / read_valid.
 struct GroundReads {
-  std::vector<Eigen::Vector3d> at;
-  std::vector<char> valid;
+  std::vector<Eigen::Vector3d>& at;
+  std::vector<char>& valid;
   bool emulate = false;
   const Eigen::Vector3d& Read(const PathNode& n) {
     if (!emulate || n.wrap < 0) return n.p_G;
@@ -67,7 +69,8 @@ void RemoveWrap(std::vector<PathNode>& nodes, int wrap) {
 // its range it wraps mandatorily or lengthens least, repeated (with two or more wraps) until a
 // pass changes the length by under 0.5 mm, at most 8 passes.
 double WrapPath(const Model& model, const PathDescription& path, const KinematicsWorkspace& ws, const Eigen::Ref<const Eigen::VectorXd>& q,
-                std::vector<PathNode>& nodes, std::vector<WrapHint>* hints, bool local, PathConvention convention, bool undefined_as_shortest) {
+                PathScratch& scratch, std::vector<WrapHint>* hints, bool local, PathConvention convention, bool undefined_as_shortest) {
+  std::vector<PathNode>& nodes = scratch.nodes;
   nodes.clear();
   for (size_t i = 0; i < path.points.size(); ++i) {
     const PathPoint& p = path.points[i];
@@ -82,23 +85,20 @@ double WrapPath(const Model& model, const PathDescription& path, const Kinematic
   if (W == 0 || nodes.size() < 2) return Length(nodes);
   const size_t slots = static_cast<size_t>(W) * (path.points.size() + 2 * static_cast<size_t>(W));
   if (hints && hints->size() < slots) hints->resize(slots);
-  std::vector<int> order(static_cast<size_t>(W));
+  std::vector<int>& order = scratch.order;
+  order.resize(static_cast<size_t>(W));
   for (int i = 0; i < W; ++i) order[static_cast<size_t>(i)] = i;
-  std::vector<WrapStatus> result(static_cast<size_t>(W), WrapStatus::kNoWrap);
-  GroundReads reads;
-  reads.emulate = convention == PathConvention::kOpenSim;
-  reads.at.resize(2 * static_cast<size_t>(W));
-  reads.valid.assign(2 * static_cast<size_t>(W), 0);
+  std::vector<WrapStatus>& result = scratch.status;
+  result.assign(static_cast<size_t>(W), WrapStatus::kNoWrap);
+  scratch.read_at.resize(2 * static_cast<size_t>(W));
+  scratch.read_valid.assign(2 * static_cast<size_t>(W), 0);
+  GroundReads reads{scratch.read_at, scratch.read_valid, convention == PathConvention::kOpenSim};
   const int passes = W < 2 ? 1 : 8;
   // Under OpenSim's conventions a wrap is a function of its segment's two end points alone; a
   // later pass that meets a segment whose ends have not moved (bit for bit) reuses the solution
   // (most multi-wrap paths: their second pass repeats the first for every surface but one).
-  struct Solved {
-    int wrap;
-    Eigen::Vector3d a, b;
-    WrapSolution solution;
-  };
-  std::vector<Solved> solved;
+  std::vector<PathScratch::Solved>& solved = scratch.solved;
+  solved.clear();
   const bool reuse = convention != PathConvention::kShortest && W > 1;
   double last = std::numeric_limits<double>::infinity();
   const int npoints = static_cast<int>(path.points.size());
@@ -140,9 +140,9 @@ double WrapPath(const Model& model, const PathDescription& path, const Kinematic
         if (a.wrap >= 0 && b.wrap >= 0 && path.wraps[static_cast<size_t>(a.wrap)].wrap_object == path.wraps[static_cast<size_t>(b.wrap)].wrap_object)
           continue;  // the two tangent points of one surface
         WrapHint* hint = hints ? &(*hints)[static_cast<size_t>(wi) * (path.points.size() + 2 * static_cast<size_t>(W)) + static_cast<size_t>(k)] : nullptr;
-        const Solved* seen = nullptr;
+        const PathScratch::Solved* seen = nullptr;
         if (reuse)
-          for (const Solved& e : solved)
+          for (const PathScratch::Solved& e : solved)
             if (e.wrap == wi && e.a == a.p_G && e.b == b.p_G) {
               seen = &e;
               break;
@@ -212,19 +212,19 @@ double PlausibleLength(const Model& model, const PathDescription& path, const st
 }  // namespace
 
 double CalcPathLength(const Model& model, const PathDescription& path, const KinematicsWorkspace& ws, const Eigen::Ref<const Eigen::VectorXd>& q_bodies,
-                      std::vector<PathNode>& nodes, const Eigen::VectorXd* q_points, std::vector<WrapHint>* hints, bool local) {
+                      PathScratch& scratch, const Eigen::VectorXd* q_points, std::vector<WrapHint>* hints, bool local) {
   const Eigen::Ref<const Eigen::VectorXd> q = q_points ? Eigen::Ref<const Eigen::VectorXd>(*q_points) : q_bodies;
   const PathConvention c = model.path_convention;
-  double L = WrapPath(model, path, ws, q, nodes, hints, local, c, false);
+  double L = WrapPath(model, path, ws, q, scratch, hints, local, c, false);
   if (c == PathConvention::kShortest) return L;
   // OpenSim's ellipsoid rule is undefined somewhere on this path (OpenSim reports NaN): the
   // shortest wrap stands in for it there, and only there, so that the length stays finite and
   // continuous while everywhere OpenSim has a length it is OpenSim's.
-  if (!std::isfinite(L)) L = WrapPath(model, path, ws, q, nodes, hints, local, c, true);
+  if (!std::isfinite(L)) L = WrapPath(model, path, ws, q, scratch, hints, local, c, true);
   // OpenSim's rules can also run away (its ellipsoid tangent-point search, its cylinder slide:
   // TMIN at 15–98 m in the reference): a length no path could have is replaced by the shortest
   // path, a length, where OpenSim's is not one.
-  if (!(L <= PlausibleLength(model, path, nodes))) L = WrapPath(model, path, ws, q, nodes, hints, local, PathConvention::kShortest, false);
+  if (!(L <= PlausibleLength(model, path, scratch.nodes))) L = WrapPath(model, path, ws, q, scratch, hints, local, PathConvention::kShortest, false);
   return L;
 }
 

@@ -48,12 +48,12 @@ void CalcOpenSimAppliedMomentArms(const Model& model, const std::vector<const Pa
   std::vector<std::vector<Contact>> contacts(paths.size());
   for (size_t m = 0; m < paths.size(); ++m) {
     const PathDescription& path = *paths[m];
-    CalcPathLength(model, path, ws.kinematics, ws.q, ws.nodes, nullptr, &ws.hints[m], true);
-    for (size_t i = 0; i < ws.nodes.size(); ++i) {
-      const PathNode& n = ws.nodes[i];
+    CalcPathLength(model, path, ws.kinematics, ws.q, ws.path, nullptr, &ws.hints[m], true);
+    for (size_t i = 0; i < ws.path.nodes.size(); ++i) {
+      const PathNode& n = ws.path.nodes[i];
       const int b = NodeBody(model, path, n);
       const PathPoint* pt = n.point >= 0 ? &path.points[static_cast<size_t>(n.point)] : nullptr;
-      const Eigen::Vector3d u = i + 1 < ws.nodes.size() ? Eigen::Vector3d((ws.nodes[i + 1].p_G_read - n.p_G_read).normalized()) : Eigen::Vector3d::Zero();
+      const Eigen::Vector3d u = i + 1 < ws.path.nodes.size() ? Eigen::Vector3d((ws.path.nodes[i + 1].p_G_read - n.p_G_read).normalized()) : Eigen::Vector3d::Zero();
       contacts[m].push_back({b, ws.kinematics.X_GB[static_cast<size_t>(b)].inverse() * n.p_G, pt && pt->type == PathPointType::kMoving ? pt : nullptr, u});
     }
   }

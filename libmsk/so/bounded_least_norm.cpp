@@ -51,7 +51,7 @@ LeastNormReport SolveBoundedLeastNorm(const Eigen::Ref<const Eigen::MatrixXd>& A
     ws.H.setZero();
     for (Eigen::Index i = 0; i < n; ++i)
       if (ws.g[i] > l[i] && ws.g[i] < u[i]) ws.H.selfadjointView<Eigen::Lower>().rankUpdate(A.col(i));
-    ws.H = ws.H.selfadjointView<Eigen::Lower>();
+    ws.H.triangularView<Eigen::StrictlyUpper>() = ws.H.transpose();  // the lower triangle mirrored, in place
     ws.H.diagonal().array() += mu;
     ws.ldlt.compute(ws.H);
     ws.d = ws.ldlt.solve(ws.r);
@@ -85,7 +85,7 @@ LeastNormReport SolveBoundedLeastNorm(const Eigen::Ref<const Eigen::MatrixXd>& A
     ws.H.setZero();
     for (Eigen::Index i = 0; i < n; ++i)
       if (ws.g[i] > l[i] && ws.g[i] < u[i]) ws.H.selfadjointView<Eigen::Lower>().rankUpdate(A.col(i));
-    ws.H = ws.H.selfadjointView<Eigen::Lower>();
+    ws.H.triangularView<Eigen::StrictlyUpper>() = ws.H.transpose();  // the lower triangle mirrored, in place
     ws.ldlt.compute(ws.H);
     if (ws.ldlt.info() == Eigen::Success && ws.ldlt.isPositive()) {
       ws.d = ws.ldlt.solve(ws.r);

@@ -77,6 +77,10 @@ StaticOptimizer::StaticOptimizer(const Model& model, StaticOptimizationOptions o
   actuator_column_.resize(ni);
   active_.resize(nm + nx + nr);
   passive_.resize(nm + nx + nr);
+  u_ind_.resize(ni);
+  rows_.reserve(static_cast<size_t>(ni));
+  cols_.reserve(static_cast<size_t>(nm + nx + nr));
+  last_rows_.reserve(static_cast<size_t>(ni));
   last_ = Eigen::VectorXd::Zero(nm + nx + nr);
 }
 
@@ -94,11 +98,13 @@ void StaticOptimizer::Solve(const Eigen::Ref<const Eigen::VectorXd>& q, const Ei
     // with the fibre velocities its own lengthening speed gives.
     CalcPathLengths(model_, paths_, q, lengths_ws_, L_);
     CalcOpenSimAppliedMomentArms(model_, paths_, q, independent_, lengths_ws_, R_, 1e-6, &speed_arms_);
-    speed_.noalias() = -speed_arms_ * u(independent_);
+    for (Eigen::Index j = 0; j < ni; ++j) u_ind_[j] = u[independent_[static_cast<size_t>(j)]];
+    speed_.noalias() = -speed_arms_ * u_ind_;
   } else {
     CalcLengthsAndMomentArms(force_paths_, paths_, q, independent_, paths_ws_, L_, R_);
     if (model_.path_convention != force_paths_.path_convention) CalcPathLengths(model_, paths_, q, lengths_ws_, L_);
-    speed_.noalias() = -R_ * u(independent_);  // MTU lengthening speeds, dL/dt = −Σ_j r_j u_j
+    for (Eigen::Index j = 0; j < ni; ++j) u_ind_[j] = u[independent_[static_cast<size_t>(j)]];
+    speed_.noalias() = -R_ * u_ind_;  // MTU lengthening speeds, dL/dt = −Σ_j r_j u_j
   }
   for (int i = 0; i < nm; ++i) {
     const double v = speed_[i];
@@ -134,20 +140,31 @@ void StaticOptimizer::Solve(const Eigen::Ref<const Eigen::VectorXd>& q, const Ei
   tau_.noalias() = J_.transpose() * tau_id;
 
   // Rows to match, free columns, and the right-hand side without passive and fixed forces.
-  std::vector<int> rows, cols;
+  std::vector<int>& rows = rows_;
+  std::vector<int>& cols = cols_;
+  rows.clear();
+  cols.clear();
   for (Eigen::Index j = 0; j < ni; ++j)
     if (opensim || std::fabs(tau_[j]) >= options_.skip_below) rows.push_back(static_cast<int>(j));
   const bool any_fixed = fixed.size() == na;
   for (int i = 0; i < na; ++i)
     if (!any_fixed || std::isnan(fixed[i])) cols.push_back(i);
   const Eigen::Index m = static_cast<Eigen::Index>(rows.size()), n = static_cast<Eigen::Index>(cols.size());
-  Eigen::MatrixXd A(m, n);
-  Eigen::VectorXd b(m), lo(n), hi(n), x(n);
-  Eigen::VectorXd a_all = Eigen::VectorXd::Zero(na);
+  Eigen::MatrixXd& A = A_;
+  Eigen::VectorXd &b = b_, &lo = lo_, &hi = hi_, &x = x_, &a_all = a_all_;
+  A.resize(m, n);
+  b.resize(m);
+  lo.resize(n);
+  hi.resize(n);
+  x.resize(n);
+  a_all.setZero(na);
   if (any_fixed)
     for (int i = 0; i < na; ++i)
       if (!std::isnan(fixed[i])) a_all[i] = fixed[i];
-  const Eigen::VectorXd rhs = tau_ - g0_ - G_ * a_all;  // a_all holds only the fixed activations here
+  // noalias: Eigen then computes "rhs = τ − g0; rhs −= G a" in place, as it did for the
+  // constructed vector, where an aliasing assignment would go through a temporary.
+  const Eigen::VectorXd& rhs = rhs_;
+  rhs_.noalias() = tau_ - g0_ - G_ * a_all;  // a_all holds only the fixed activations here
   for (Eigen::Index r = 0; r < m; ++r) {
     b[r] = rhs[rows[static_cast<size_t>(r)]];
     for (Eigen::Index k = 0; k < n; ++k) A(r, k) = G_(rows[static_cast<size_t>(r)], cols[static_cast<size_t>(k)]);
@@ -158,7 +175,14 @@ void StaticOptimizer::Solve(const Eigen::Ref<const Eigen::VectorXd>& q, const Ei
     x[k] = last_[cols[static_cast<size_t>(k)]];
   }
 
-  out = SoFrameResult{};
+  // The result's vectors keep their storage from frame to frame.
+  out.converged = false;
+  out.iterations = 0;
+  out.residual = 0;
+  out.reserve_torque = 0;
+  out.constrained = 0;
+  out.solver = "";
+  out.message.clear();
   bool solved = false;
   if (n == 0) {  // every actuator held: nothing to optimise, only to check
     out.solver = "none";
@@ -188,8 +212,9 @@ void StaticOptimizer::Solve(const Eigen::Ref<const Eigen::VectorXd>& q, const Ei
   out.constrained = static_cast<int>(m);
   out.activation = a_all;
   out.force = a_all.cwiseProduct(active_) + passive_;
-  const Eigen::VectorXd err = G_ * a_all + g0_ - tau_;
-  for (int r : rows) out.residual = std::max(out.residual, std::fabs(err[r]));
+  Ga_.noalias() = G_ * a_all;
+  err_ = Ga_ + g0_ - tau_;
+  for (int r : rows) out.residual = std::max(out.residual, std::fabs(err_[r]));
   for (int r = nm; r < na; ++r) out.reserve_torque = std::max(out.reserve_torque, std::fabs(out.force[r]));
   if (solved) last_ = a_all;
 }

@@ -1,10 +1,8 @@
 // The per-sample robot, handle and control calls must not touch the heap (docs/style.md §2):
-// this executable counts every heap allocation of the process while they run.
+// this executable counts every heap allocation of the process while they run (support/heap_allocations.hpp).
 
-#include <atomic>
 #include <catch2/catch.hpp>
-#include <cerrno>
-#include <cstdlib>
+#include <cmath>
 #include <string>
 
 #include "phri/control/admittance.hpp"
@@ -13,47 +11,8 @@
 #include "phri/io/urdf_file.hpp"
 #include "phri/robot/endpoint_motion.hpp"
 #include "phri/robot/kinematics.hpp"
+#include "support/heap_allocations.hpp"
 #include "support/paths.hpp"
-
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-// Eigen allocates with std::malloc, not operator new, so the count must sit on malloc itself:
-// these definitions interpose glibc's for the whole process (shared libraries included) and
-// forward to glibc's own entry points.
-extern "C" {
-void* __libc_malloc(std::size_t);
-void* __libc_calloc(std::size_t, std::size_t);
-void* __libc_realloc(void*, std::size_t);
-void* __libc_memalign(std::size_t, std::size_t);
-
-void* malloc(std::size_t size) {
-  ++g_allocations;
-  return __libc_malloc(size);
-}
-void* calloc(std::size_t n, std::size_t size) {
-  ++g_allocations;
-  return __libc_calloc(n, size);
-}
-void* realloc(void* p, std::size_t size) {
-  ++g_allocations;
-  return __libc_realloc(p, size);
-}
-void* memalign(std::size_t alignment, std::size_t size) {
-  ++g_allocations;
-  return __libc_memalign(alignment, size);
-}
-void* aligned_alloc(std::size_t alignment, std::size_t size) {
-  ++g_allocations;
-  return __libc_memalign(alignment, size);
-}
-int posix_memalign(void** out, std::size_t alignment, std::size_t size) {
-  ++g_allocations;
-  *out = __libc_memalign(alignment, size);
-  return *out ? 0 : ENOMEM;
-}
-}
 
 TEST_CASE("no allocation: FK, Jacobian, DLS, RNEA, endpoint motion, hand wrench and an admittance step") {
   const phri::RobotModel m = phri::ReadUrdf(test::ProjectPath("models/sawyer/sawyer.urdf"), "base", "right_hand");
@@ -65,7 +24,7 @@ TEST_CASE("no allocation: FK, Jacobian, DLS, RNEA, endpoint motion, hand wrench 
   Eigen::VectorXd qdot(7), q_next(7);
   const phri::Vector6d F = (phri::Vector6d() << 3, -1, 2, 0.1, 0, 0).finished();
   double sink = 0;
-  const long before = g_allocations.load();
+  const long before = test::HeapAllocations();
   for (int k = 0; k < 100; ++k) {
     q[0] = 0.01 * k;
     phri::CalcRobotKinematics(m, ws, q);
@@ -79,14 +38,14 @@ TEST_CASE("no allocation: FK, Jacobian, DLS, RNEA, endpoint motion, hand wrench 
     controller.Step(q, F, qdot, q_next);
     sink += q_next[2];
   }
-  const long during = g_allocations.load() - before;
+  const long during = test::HeapAllocations() - before;
   CHECK(std::isfinite(sink));
   CHECK(during == 0);
   // The counter itself works: a heap vector (Eigen, malloc) and a std::string (operator new) are seen.
-  const long check = g_allocations.load();
+  const long check = test::HeapAllocations();
   Eigen::VectorXd heap(64);
   heap.setZero();
-  CHECK(g_allocations.load() == check + 1);
+  CHECK(test::HeapAllocations() == check + 1);
   std::string text(100, 'x');
-  CHECK(g_allocations.load() == check + 2);
+  CHECK(test::HeapAllocations() == check + 2);
 }

@@ -10,6 +10,7 @@
 /// small absolute damping keeps steps finite at kinematic singularities (MoBL-ARMS's thorax
 /// sits at a gimbal lock).
 
+#include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <string>
 #include <vector>
@@ -75,6 +76,7 @@ class MarkerIk {
   // Scratch, sized once.
   Eigen::VectorXd r_, r_trial_, q_trial_, q_step_, g_, delta_;
   Eigen::MatrixXd J_, A_, JtJ_;
+  Eigen::LDLT<Eigen::MatrixXd> ldlt_;  ///< sized once: a factorisation per damping try would allocate
 };
 
 }  // namespace msk

@@ -29,14 +29,33 @@ struct PathNode {
   Eigen::Vector3d p_G_read{0, 0, 0};
 };
 
-/// Nodes of the path at pose q after CalcBodyPoses(q) into ws. `nodes` is reused (cleared).
+/// One path evaluation's reusable buffers (per thread; PathWorkspace holds one): the nodes an
+/// evaluation returns and the wrapping passes' state, so that a warm evaluation allocates nothing.
+struct PathScratch {
+  std::vector<PathNode> nodes;  ///< the result: the active points and tangent points in path order
+  // The wrapping passes (geometry_path.cpp): the order the wraps are tried in, each one's last
+  // status, where OpenSim's convention read each tangent point in ground, and the wraps already
+  // solved for unmoved segment ends.
+  struct Solved {
+    int wrap;
+    Eigen::Vector3d a, b;
+    WrapSolution solution;
+  };
+  std::vector<int> order;
+  std::vector<WrapStatus> status;
+  std::vector<Eigen::Vector3d> read_at;
+  std::vector<char> read_valid;
+  std::vector<Solved> solved;
+};
+
+/// Nodes of the path (scratch.nodes) at pose q after CalcBodyPoses(q) into ws; returns its length.
 /// `q_points`, if given, places moving path points (and decides conditional ones) at other
 /// coordinates than the bodies — how a moment arm that treats every point as fixed to its body
 /// (OpenSim's computeMomentArm) can be reproduced for comparison.
 /// `hints` (one per wrap and segment start, resized as needed) carry search state between
 /// calls; with `local` only near the stored solutions (see WrapHint).
 double CalcPathLength(const Model& model, const PathDescription& path, const KinematicsWorkspace& ws, const Eigen::Ref<const Eigen::VectorXd>& q,
-                      std::vector<PathNode>& nodes, const Eigen::VectorXd* q_points = nullptr, std::vector<WrapHint>* hints = nullptr,
+                      PathScratch& scratch, const Eigen::VectorXd* q_points = nullptr, std::vector<WrapHint>* hints = nullptr,
                       bool local = false);
 
 /// Location of a path point in its body at q (moving points follow their functions).

@@ -20,7 +20,7 @@ namespace msk {
 struct PathWorkspace {
   explicit PathWorkspace(const Model& model) : kinematics(model) {}
   KinematicsWorkspace kinematics;
-  std::vector<PathNode> nodes;
+  PathScratch path;  ///< one path evaluation's buffers (its nodes: path.nodes)
   Eigen::VectorXd q;
   std::vector<std::vector<WrapHint>> hints;  ///< per path (by position in the list)
   std::vector<std::uint64_t> topology;        ///< per path: which points and wraps the last evaluation used

@@ -125,6 +125,12 @@ class StaticOptimizer {
   Eigen::MatrixXd J_, R_, G_, speed_arms_;
   Eigen::VectorXd L_, speed_, g0_, tau_, active_, passive_, last_, lambda_;
   std::vector<int> last_rows_;
+  // Per-frame scratch, sized once (a warm frame of the same shape allocates nothing): the
+  // independent speeds, the rows matched and columns free this frame, their subsystem A x = b
+  // with bounds and start, every actuator's activation, and G a.
+  Eigen::VectorXd u_ind_, b_, lo_, hi_, x_, a_all_, rhs_, Ga_, err_;
+  Eigen::MatrixXd A_;
+  std::vector<int> rows_, cols_;
   LeastNormWorkspace dense_ws_;
   std::unique_ptr<InteriorPointSolver> ipopt_;
 };
