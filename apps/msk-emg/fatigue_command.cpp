@@ -92,21 +92,10 @@ std::string RunFatigue(const Inputs& in) {
     }
     std::vector<std::string> mag_labels{"segment", "bin", "freq_hz"};
     for (const auto& ch : r.channels) mag_labels.push_back(ch);
-    msk::CsvTable mag;
-    mag.labels = mag_labels;
-    mag.values.resize(static_cast<Eigen::Index>(mag_rows.size()), static_cast<Eigen::Index>(mag_labels.size()));
-    for (size_t i = 0; i < mag_rows.size(); ++i)
-      for (size_t j = 0; j < mag_labels.size(); ++j) mag.values(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = mag_rows[i][j];
+    const msk::CsvTable mag = msk::CsvTableFromRows(mag_labels, mag_rows);
     out.Stage(OutputPath(in.output, r.stem, "_fft_magnitude.csv"), [t = mag](std::ostream& o) { msk::WriteCsv(o, t); });
   }
-  auto table = [](const std::vector<std::string>& labels, const std::vector<std::vector<double>>& rows) {
-    msk::CsvTable t;
-    t.labels = labels;
-    t.values.resize(static_cast<Eigen::Index>(rows.size()), static_cast<Eigen::Index>(labels.size()));
-    for (size_t i = 0; i < rows.size(); ++i)
-      for (size_t j = 0; j < labels.size(); ++j) t.values(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = rows[i][j];
-    return t;
-  };
+  auto table = msk::CsvTableFromRows;
   const msk::CsvTable welch = table({"trial", "third", "channel_index", "start_sample", "stop_sample_exclusive", "n_samples",
                                      "n_welch_segments", "welch_mean_freq_hz", "welch_peak_freq_hz", "gauss_mean_freq_hz",
                                      "gauss_peak_freq_hz", "gauss_matlablike_mean_freq_hz", "gauss_matlablike_peak_freq_hz"},

@@ -4,8 +4,6 @@
 #include <string>
 #include <vector>
 
-#include "msk/io/csv_file.hpp"
-
 namespace phri_assess {
 
 struct Inputs {
@@ -19,8 +17,5 @@ struct Inputs {
 std::string RunFitts(const Inputs& in);
 std::string RunGp(const Inputs& in);
 std::string RunLwss(const Inputs& in);
-
-/// A CSV table from rows of numbers.
-msk::CsvTable Rows(const std::vector<std::string>& labels, const std::vector<std::vector<double>>& rows);
 
 }  // namespace phri_assess

@@ -5,6 +5,7 @@
 
 #include "commands.hpp"
 #include "msk/core/error.hpp"
+#include "msk/io/csv_file.hpp"
 #include "phri/assess/fitts_law.hpp"
 
 namespace phri_assess {
@@ -17,15 +18,6 @@ int Column(const msk::CsvTable& t, const std::string& name, const std::string& f
 }
 
 }  // namespace
-
-msk::CsvTable Rows(const std::vector<std::string>& labels, const std::vector<std::vector<double>>& rows) {
-  msk::CsvTable t;
-  t.labels = labels;
-  t.values.resize(static_cast<Eigen::Index>(rows.size()), static_cast<Eigen::Index>(labels.size()));
-  for (size_t r = 0; r < rows.size(); ++r)
-    for (size_t c = 0; c < labels.size(); ++c) t.values(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c)) = rows[r][c];
-  return t;
-}
 
 std::string RunFitts(const Inputs& in) {
   const msk::CsvTable t = msk::ReadCsv(in.trials);
@@ -60,8 +52,8 @@ std::string RunFitts(const Inputs& in) {
     for (const auto& c : phri::TestFittsConditions(f, x, y))
       test_rows.push_back({double(p), c.index_of_difficulty, c.predicted, c.observed_mean, c.test.t, c.test.p, double(c.test.n)});
   }
-  msk::WriteCsv(in.output + "_fit.csv", Rows({"participant", "a", "b", "r2", "p_slope", "stderr_b", "n"}, fit_rows));
-  msk::WriteCsv(in.output + "_ttest.csv", Rows({"participant", "index_of_difficulty", "predicted", "observed_mean", "t", "p", "n"}, test_rows));
+  msk::WriteCsv(in.output + "_fit.csv", msk::CsvTableFromRows({"participant", "a", "b", "r2", "p_slope", "stderr_b", "n"}, fit_rows));
+  msk::WriteCsv(in.output + "_ttest.csv", msk::CsvTableFromRows({"participant", "index_of_difficulty", "predicted", "observed_mean", "t", "p", "n"}, test_rows));
   return std::to_string(fit_rows.size()) + " participants; wrote " + in.output + "_fit.csv and " + in.output + "_ttest.csv";
 }
 

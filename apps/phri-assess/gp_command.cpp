@@ -2,6 +2,7 @@
 
 #include "commands.hpp"
 #include "msk/core/error.hpp"
+#include "msk/io/csv_file.hpp"
 #include "phri/gauss/committee_machine.hpp"
 #include "phri/gauss/gp_regression.hpp"
 

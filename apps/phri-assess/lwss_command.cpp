@@ -2,6 +2,7 @@
 
 #include "commands.hpp"
 #include "msk/core/error.hpp"
+#include "msk/io/csv_file.hpp"
 #include "phri/assess/lwss.hpp"
 #include "phri/io/matrix_csv.hpp"
 
@@ -17,7 +18,7 @@ std::string RunLwss(const Inputs& in) {
     const phri::LwssScore s = phri::Lwss(buffer.back(), z);
     rows.push_back({double(i), s.lwss, s.rmse, s.dtw_distance, double(s.longest_run)});
   }
-  msk::WriteCsv(in.output, Rows({"path", "lwss", "rmse", "dtw_distance", "longest_run"}, rows));
+  msk::WriteCsv(in.output, msk::CsvTableFromRows({"path", "lwss", "rmse", "dtw_distance", "longest_run"}, rows));
   const double g = phri::RmseLwssBuffer(buffer, z);
   std::string verdict;
   if (in.threshold >= 0) verdict = phri::ClassifyBuffer(g, in.threshold) == phri::PathVerdict::kOutlier ? ": outlier" : ": novel";

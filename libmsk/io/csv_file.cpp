@@ -83,4 +83,17 @@ void WriteCsv(std::ostream& out, const CsvTable& t, int digits) {
   }
 }
 
+CsvTable CsvTableFromRows(const std::vector<std::string>& labels, const std::vector<std::vector<double>>& rows) {
+  CsvTable t;
+  t.labels = labels;
+  t.values.resize(static_cast<Eigen::Index>(rows.size()), static_cast<Eigen::Index>(labels.size()));
+  for (size_t i = 0; i < rows.size(); ++i) {
+    if (rows[i].size() != labels.size())
+      throw std::invalid_argument("CSV table: row " + std::to_string(i + 1) + " has " + std::to_string(rows[i].size()) + " values for " +
+                                  std::to_string(labels.size()) + " columns");
+    for (size_t j = 0; j < labels.size(); ++j) t.values(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = rows[i][j];
+  }
+  return t;
+}
+
 }  // namespace msk

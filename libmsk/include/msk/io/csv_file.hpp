@@ -19,6 +19,10 @@ struct CsvTable {
   int GetColumn(const std::string& label) const;
 };
 
+/// A table from rows of numbers, one per row, each as long as `labels` (throws
+/// std::invalid_argument naming the row otherwise).
+CsvTable CsvTableFromRows(const std::vector<std::string>& labels, const std::vector<std::vector<double>>& rows);
+
 /// What a cell may hold besides a finite number. A cell that is infinite or beyond ±1e12 is
 /// always an error (a corrupt value that would stall or overflow what reads it).
 enum class CsvMissing {
