@@ -212,9 +212,10 @@ double PlausibleLength(const Model& model, const PathDescription& path, const st
 }  // namespace
 
 double CalcPathLength(const Model& model, const PathDescription& path, const KinematicsWorkspace& ws, const Eigen::Ref<const Eigen::VectorXd>& q_bodies,
-                      PathScratch& scratch, const Eigen::VectorXd* q_points, std::vector<WrapHint>* hints, bool local) {
+                      PathScratch& scratch, PathConvention convention, const Eigen::VectorXd* q_points, std::vector<WrapHint>* hints,
+                      bool local) {
   const Eigen::Ref<const Eigen::VectorXd> q = q_points ? Eigen::Ref<const Eigen::VectorXd>(*q_points) : q_bodies;
-  const PathConvention c = model.path_convention;
+  const PathConvention c = convention;
   double L = WrapPath(model, path, ws, q, scratch, hints, local, c, false);
   if (c == PathConvention::kShortest) return L;
   // OpenSim's ellipsoid rule is undefined somewhere on this path (OpenSim reports NaN): the

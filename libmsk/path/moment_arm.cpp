@@ -28,7 +28,7 @@ void LengthsAt(const Model& model, const std::vector<const PathDescription*>& pa
   CalcBodyPoses(model, ws.kinematics, q);
   for (size_t m = 0; m < paths.size(); ++m) {
     if (!which[m]) continue;
-    out[static_cast<Eigen::Index>(m)] = CalcPathLength(model, *paths[m], ws.kinematics, q, ws.path, nullptr, &ws.hints[m], true);
+    out[static_cast<Eigen::Index>(m)] = CalcPathLength(model, *paths[m], ws.kinematics, q, ws.path, ws.convention, nullptr, &ws.hints[m], true);
     topology[m] = Topology(ws.path.nodes);
   }
 }
@@ -89,7 +89,7 @@ void CalcPathLengths(const Model& model, const std::vector<const PathDescription
   if (ws.hints.size() < paths.size()) ws.hints.resize(paths.size());
   ws.topology.resize(paths.size());
   for (size_t m = 0; m < paths.size(); ++m) {
-    out[static_cast<Eigen::Index>(m)] = CalcPathLength(model, *paths[m], ws.kinematics, ws.q, ws.path, nullptr, &ws.hints[m], local);
+    out[static_cast<Eigen::Index>(m)] = CalcPathLength(model, *paths[m], ws.kinematics, ws.q, ws.path, ws.convention, nullptr, &ws.hints[m], local);
     ws.topology[m] = Topology(ws.path.nodes);
   }
 }

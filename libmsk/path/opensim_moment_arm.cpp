@@ -48,7 +48,7 @@ void CalcOpenSimAppliedMomentArms(const Model& model, const std::vector<const Pa
   std::vector<std::vector<Contact>> contacts(paths.size());
   for (size_t m = 0; m < paths.size(); ++m) {
     const PathDescription& path = *paths[m];
-    CalcPathLength(model, path, ws.kinematics, ws.q, ws.path, nullptr, &ws.hints[m], true);
+    CalcPathLength(model, path, ws.kinematics, ws.q, ws.path, ws.convention, nullptr, &ws.hints[m], true);
     for (size_t i = 0; i < ws.path.nodes.size(); ++i) {
       const PathNode& n = ws.path.nodes[i];
       const int b = NodeBody(model, path, n);

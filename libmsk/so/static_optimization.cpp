@@ -10,13 +10,11 @@ namespace msk {
 
 StaticOptimizer::StaticOptimizer(const Model& model, StaticOptimizationOptions options)
     : model_(model),
-      force_paths_(model),
       options_(std::move(options)),
       independent_(model.IndependentCoordinates()),
       actuator_ws_(model, independent_),
-      paths_ws_(force_paths_),
+      paths_ws_(model, ForcePathConvention(model.path_convention)),
       lengths_ws_(model) {
-  force_paths_.path_convention = ForcePathConvention(model.path_convention);
   for (int m = 0; m < static_cast<int>(model.muscles.size()); ++m) {
     const Muscle& d = model.muscles[static_cast<size_t>(m)];
     if (!d.applies_force) continue;
@@ -101,8 +99,8 @@ void StaticOptimizer::Solve(const Eigen::Ref<const Eigen::VectorXd>& q, const Ei
     for (Eigen::Index j = 0; j < ni; ++j) u_ind_[j] = u[independent_[static_cast<size_t>(j)]];
     speed_.noalias() = -speed_arms_ * u_ind_;
   } else {
-    CalcLengthsAndMomentArms(force_paths_, paths_, q, independent_, paths_ws_, L_, R_);
-    if (model_.path_convention != force_paths_.path_convention) CalcPathLengths(model_, paths_, q, lengths_ws_, L_);
+    CalcLengthsAndMomentArms(model_, paths_, q, independent_, paths_ws_, L_, R_);
+    if (lengths_ws_.convention != paths_ws_.convention) CalcPathLengths(model_, paths_, q, lengths_ws_, L_);
     for (Eigen::Index j = 0; j < ni; ++j) u_ind_[j] = u[independent_[static_cast<size_t>(j)]];
     speed_.noalias() = -R_ * u_ind_;  // MTU lengthening speeds, dL/dt = −Σ_j r_j u_j
   }

@@ -40,8 +40,7 @@ constexpr const char* kStates[] = {"FiberLength", "NormalizedFiberLength", "Penn
 }  // namespace
 
 ToolRun RunMuscleAnalysisTool(MuscleAnalysisToolSettings s, const ToolCallbacks& cb) {
-  Model model = ReadOsim(s.model_file);
-  model.path_convention = Convention(s.paths);
+  const Model model = ReadOsim(s.model_file);
   const Table motion = ReadStorage(s.coordinates_file);
   Eigen::MatrixXd Q;
   try {
@@ -65,7 +64,7 @@ ToolRun RunMuscleAnalysisTool(MuscleAnalysisToolSettings s, const ToolCallbacks&
   std::vector<Eigen::MatrixXd> arms(static_cast<size_t>(nc), Eigen::MatrixXd(frames, nm));
   std::vector<Eigen::MatrixXd> states;
   if (s.activation) states.assign(6, Eigen::MatrixXd(frames, nm));
-  PathWorkspace ws(model);
+  PathWorkspace ws(model, Convention(s.paths));
   Eigen::VectorXd L(nm);
   Eigen::MatrixXd R(nm, nc);
   const auto start = std::chrono::steady_clock::now();

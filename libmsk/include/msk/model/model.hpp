@@ -111,7 +111,7 @@ struct Model {
   std::vector<OtherForce> other_forces;
   std::vector<Actuator> actuators;    ///< non-muscle actuators (CoordinateActuator, PointActuator, …)
   std::vector<std::string> warnings;  ///< ignored elements noted while reading
-  PathConvention path_convention = PathConvention::kOpenSim;  ///< how wrapped path lengths are computed
+  PathConvention path_convention = PathConvention::kOpenSim;  ///< how a PathWorkspace made for the model wraps paths, unless told otherwise
 
   int num_coordinates() const { return static_cast<int>(coordinates.size()); }
   int num_bodies() const { return static_cast<int>(bodies.size()); }

@@ -48,14 +48,15 @@ struct PathScratch {
   std::vector<Solved> solved;
 };
 
-/// Nodes of the path (scratch.nodes) at pose q after CalcBodyPoses(q) into ws; returns its length.
+/// Nodes of the path (scratch.nodes) at pose q after CalcBodyPoses(q) into ws, wrapped by
+/// `convention`'s methods; returns its length.
 /// `q_points`, if given, places moving path points (and decides conditional ones) at other
 /// coordinates than the bodies — how a moment arm that treats every point as fixed to its body
 /// (OpenSim's computeMomentArm) can be reproduced for comparison.
 /// `hints` (one per wrap and segment start, resized as needed) carry search state between
 /// calls; with `local` only near the stored solutions (see WrapHint).
 double CalcPathLength(const Model& model, const PathDescription& path, const KinematicsWorkspace& ws, const Eigen::Ref<const Eigen::VectorXd>& q,
-                      PathScratch& scratch, const Eigen::VectorXd* q_points = nullptr, std::vector<WrapHint>* hints = nullptr,
+                      PathScratch& scratch, PathConvention convention, const Eigen::VectorXd* q_points = nullptr, std::vector<WrapHint>* hints = nullptr,
                       bool local = false);
 
 /// Location of a path point in its body at q (moving points follow their functions).

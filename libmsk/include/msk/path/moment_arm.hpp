@@ -18,8 +18,11 @@ namespace msk {
 
 /// Per-thread scratch of the path computations.
 struct PathWorkspace {
-  explicit PathWorkspace(const Model& model) : kinematics(model) {}
+  /// Paths wrapped by the model's convention (Model::path_convention), or by `convention`.
+  explicit PathWorkspace(const Model& model) : PathWorkspace(model, model.path_convention) {}
+  PathWorkspace(const Model& model, PathConvention convention) : kinematics(model), convention(convention) {}
   KinematicsWorkspace kinematics;
+  PathConvention convention;
   PathScratch path;  ///< one path evaluation's buffers (its nodes: path.nodes)
   Eigen::VectorXd q;
   std::vector<std::vector<WrapHint>> hints;  ///< per path (by position in the list)

@@ -109,9 +109,6 @@ class StaticOptimizer {
 
  private:
   const Model& model_;
-  // The model with the path convention OpenSim's forces act along: moment arms come from the
-  // path OpenSim applies tension on, MTU lengths from model_ (what it reports).
-  Model force_paths_;
   StaticOptimizationOptions options_;
   std::vector<int> muscles_, independent_;
   std::vector<int> actuators_;  ///< model indices of the actuators, in actuator order after the muscles
@@ -121,6 +118,8 @@ class StaticOptimizer {
   std::vector<MuscleForceLaw> laws_;
   std::vector<const PathDescription*> paths_;
   Eigen::VectorXd lower_, upper_;
+  // Moment arms come from the path OpenSim applies tension on (ForcePathConvention), MTU lengths
+  // from the model's own convention (what it reports).
   PathWorkspace paths_ws_, lengths_ws_;
   Eigen::MatrixXd J_, R_, G_, speed_arms_;
   Eigen::VectorXd L_, speed_, g0_, tau_, active_, passive_, last_, lambda_;
