@@ -3,12 +3,14 @@
 // 1e-8), ID 0.86 ms per frame; scripts/bench_opensim.py times both tools side by side.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "msk/id/inverse_dynamics.hpp"
 #include "msk/ik/marker_ik.hpp"
 #include "msk/io/osim_file.hpp"
 #include "msk/path/moment_arm.hpp"
+#include "msk/pipeline/frame_pipeline.hpp"
 #include "msk/so/static_optimization.hpp"
 
 namespace {
@@ -115,6 +117,47 @@ void BM_StaticOptimizationFrame(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_StaticOptimizationFrame)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+// The streaming pipeline, one marker frame in: IK (warm) + derivatives + ID with a hand load +
+// lengths, moment arms and SO (dense path) with the eight FDP/EDC grip muscles held, over the
+// synthetic reach at 100 Hz. docs/architecture.md gives the budget (issue target 1 ms).
+void BM_FramePipeline(benchmark::State& state) {
+  const msk::Model model = msk::ReadOsim(kMobl);
+  std::vector<msk::IkMarkerTask> tasks;
+  for (int k = 0; k < static_cast<int>(model.markers.size()); ++k) tasks.push_back({k, 1.0});
+  msk::FramePipelineOptions o;
+  o.so.force_model = msk::SoForceModel::kIdeal;
+  for (const char* c : {"r_x", "r_y", "r_z", "t_x", "t_y", "t_z"}) o.so.reserves.push_back({model.GetCoordinate(c), 100.0});
+  msk::FramePipeline pipeline(model, tasks, o);
+  Eigen::VectorXd held = Eigen::VectorXd::Constant(pipeline.static_optimizer().num_actuators(), std::nan(""));
+  const auto& names = pipeline.actuator_names();
+  for (const char* m : {"FDPL", "FDPR", "FDPM", "FDPI", "EDCL", "EDCR", "EDCM", "EDCI"})
+    held[std::find(names.begin(), names.end(), m) - names.begin()] = 0.2;
+  msk::KinematicsWorkspace ws(model);
+  std::vector<Eigen::Matrix3Xd> frames;
+  for (int f = 0; f < 200; ++f) {
+    Eigen::Matrix3Xd p(3, model.markers.size());
+    msk::CalcBodyPoses(model, ws, Pose(model, 0.01 * f));
+    msk::CalcMarkerPositions(model, ws, p);
+    frames.push_back(p);
+  }
+  std::vector<msk::AppliedLoad> loads(1);
+  loads[0].body = model.GetBody("hand");
+  loads[0].force = Eigen::Vector3d(0, -20, 0);
+  pipeline.Reset(Pose(model, 0));
+  size_t f = 0;
+  double ipopt = 0, outputs = 0;
+  for (auto _ : state) {
+    const msk::FrameOutput& out = pipeline.Step(0.01 * static_cast<double>(f), frames[f], loads, held);
+    benchmark::DoNotOptimize(out.tau.data());
+    outputs += out.ready;
+    ipopt += out.ready && std::string(out.so.solver) == "ipopt";
+    f = (f + 1) % frames.size();
+    if (f == 0) pipeline.Reset(Pose(model, 0));
+  }
+  state.counters["ipopt_fraction"] = outputs > 0 ? ipopt / outputs : 0;  // frames the dense path could not solve
+}
+BENCHMARK(BM_FramePipeline)->Unit(benchmark::kMillisecond);
 }  // namespace
 
 BENCHMARK_MAIN();

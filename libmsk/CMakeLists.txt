@@ -10,6 +10,7 @@ layering_module(msk id DEPENDS model)
 layering_module(msk emg DEPENDS core)
 layering_module(msk so DEPENDS path muscle id)
 layering_module(msk io DEPENDS so emg ik)
+layering_module(msk pipeline DEPENDS so ik)
 layering_module(msk tool DEPENDS io)
 layering_check(msk ${CMAKE_CURRENT_SOURCE_DIR} FORBID phri)
 

@@ -10,6 +10,7 @@
 #include "msk/ik/marker_ik.hpp"
 #include "msk/io/osim_file.hpp"
 #include "msk/model/kinematics.hpp"
+#include "msk/pipeline/frame_pipeline.hpp"
 #include "msk/path/moment_arm.hpp"
 #include "msk/so/static_optimization.hpp"
 #include "support/heap_allocations.hpp"
@@ -91,6 +92,29 @@ TEST_CASE("heap allocations per warm frame on MoBL-ARMS: IK, ID, lengths and mom
     dense += r.converged && std::string(r.solver) == "dense";
   });
   CHECK(dense == 11);
+  // The streaming pipeline: all four stages and its derivative window, with a muscle held, on
+  // 15 frames of one smooth reach (the window fills on the first 4).
+  msk::FramePipelineOptions po;
+  po.so = o;
+  msk::FramePipeline pipeline(model, tasks, po);
+  std::vector<Eigen::Matrix3Xd> stream;
+  for (int k = 0; k < 15; ++k) {
+    stream.emplace_back(3, model.markers.size());
+    msk::CalcBodyPoses(model, kin, Pose(model, 0.01 * k));
+    msk::CalcMarkerPositions(model, kin, stream.back());
+  }
+  pipeline.Reset(Pose(model, 0));
+  Eigen::VectorXd held = Eigen::VectorXd::Constant(pipeline.static_optimizer().num_actuators(), std::nan(""));
+  held[0] = 0.2;
+  for (int k = 0; k < 4; ++k) pipeline.Step(0.01 * k, stream[static_cast<size_t>(k)], loads, held);
+  int dense_ready = 0;
+  const double pipeline_allocs = AllocationsPerWarmFrame([&](int k) {
+    const msk::FrameOutput& out = pipeline.Step(0.01 * (4 + k), stream[static_cast<size_t>(4 + k)], loads, held);
+    dense_ready += out.ready && out.so.converged && std::string(out.so.solver) == "dense";
+  });
+  CHECK(dense_ready == 11);
+  WARN("frame pipeline: " << pipeline_allocs << " allocations per warm frame");
+  CHECK(pipeline_allocs == 0);
   WARN("allocations per warm frame: IK " << ik_allocs << ", ID " << id_allocs << ", lengths + moment arms " << ma_allocs << ", SO " << so_allocs
                                          << " (" << r.solver << ")");
   CHECK(ik_allocs == 0);

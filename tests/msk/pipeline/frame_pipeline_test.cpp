@@ -1,0 +1,130 @@
+// The streaming pipeline on MoBL-ARMS: markers of a known motion in, and (a) q, q̇, q̈, τ and
+// activations close to the truth the motion defines, (b) exactly what the separate stages give
+// for the same inputs, (c) the grip muscles held where they were told.
+
+#include "msk/pipeline/frame_pipeline.hpp"
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <string>
+
+#include "msk/io/osim_file.hpp"
+#include "msk/model/kinematics.hpp"
+#include "support/paths.hpp"
+
+namespace {
+
+// The truth: q(t) = c + A sin(2π f t + φ) on four coordinates, the couplers applied (MoBL-ARMS'
+// shoulder and wrist coordinates follow them), and its two derivatives by central differences
+// of that (h = 1e-4 s: errors ~1e-7 rad/s², far below what is tested).
+struct Wave {
+  const char* coordinate;
+  double centre, amplitude, f, phase;
+};
+const Wave kWaves[] = {{"shoulder_elv", 0.9, 0.35, 0.7, 0.3}, {"elv_angle", 0.6, 0.4, 0.5, 0.0}, {"elbow_flexion", 1.0, 0.5, 1.1, 0.9}, {"flexion", 0.0, 0.3, 0.8, 1.8}};
+
+Eigen::VectorXd Pose(const msk::Model& m, double t) {
+  Eigen::VectorXd q = m.DefaultCoordinates();
+  for (const Wave& w : kWaves) q[m.GetCoordinate(w.coordinate)] = w.centre + w.amplitude * std::sin(2 * M_PI * w.f * t + w.phase);
+  msk::ApplyCouplers(m, q);
+  return q;
+}
+
+void Truth(const msk::Model& m, double t, Eigen::VectorXd& q, Eigen::VectorXd& qd, Eigen::VectorXd& qdd) {
+  const double h = 1e-4;
+  q = Pose(m, t);
+  const Eigen::VectorXd plus = Pose(m, t + h), minus = Pose(m, t - h);
+  qd = (plus - minus) / (2 * h);
+  qdd = (plus - 2 * q + minus) / (h * h);
+}
+
+msk::FramePipelineOptions Options(const msk::Model& model) {
+  msk::FramePipelineOptions o;
+  o.frame_period = 0.01;
+  o.so.force_model = msk::SoForceModel::kIdeal;
+  for (const char* c : {"r_x", "r_y", "r_z", "t_x", "t_y", "t_z"}) o.so.reserves.push_back({model.GetCoordinate(c), 100.0});
+  return o;
+}
+
+}  // namespace
+
+TEST_CASE("frame pipeline: markers of a known MoBL-ARMS motion give its q, q-dot, q-ddot and torques, and the grip muscles held") {
+  const msk::Model model = msk::ReadOsim(test::ProjectPath("models/mobl_arms/MOBL_ARMS_41.osim"));
+  std::vector<msk::IkMarkerTask> tasks;
+  for (int k = 0; k < static_cast<int>(model.markers.size()); ++k) tasks.push_back({k, 1.0});
+  const msk::FramePipelineOptions options = Options(model);
+  msk::FramePipeline pipeline(model, tasks, options);
+  // The separate stages, run on the same sequence, for the exact comparison.
+  msk::MarkerIk ik(model, tasks, {}, options.ik);
+  msk::InverseDynamics id(model, options.id);
+  msk::StaticOptimizer so(model, options.so);
+  Eigen::VectorXd held = Eigen::VectorXd::Constant(pipeline.static_optimizer().num_actuators(), std::nan(""));
+  std::vector<int> grip;
+  for (const char* m : {"FDPL", "FDPR", "FDPM", "FDPI", "EDCL", "EDCR", "EDCM", "EDCI"}) {
+    const auto& names = pipeline.actuator_names();
+    const int a = static_cast<int>(std::find(names.begin(), names.end(), m) - names.begin());
+    REQUIRE(a < static_cast<int>(names.size()));
+    held[a] = m[0] == 'F' ? 0.3 : 0.1;
+    grip.push_back(a);
+  }
+  Eigen::VectorXd q, qd, qdd, q_ik;
+  Truth(model, 0, q, qd, qdd);
+  pipeline.Reset(q);
+  q_ik = q;
+  msk::KinematicsWorkspace kin(model);
+  Eigen::Matrix3Xd markers(3, model.markers.size());
+  std::vector<msk::AppliedLoad> loads(1);
+  loads[0].body = model.GetBody("hand");
+  loads[0].force = Eigen::Vector3d(0, -10, 5);
+  Eigen::VectorXd tau(model.num_coordinates()), tau_truth(model.num_coordinates());
+  msk::SoFrameResult r;
+  std::vector<Eigen::VectorXd> ik_q;
+  double q_err = 0, qd_err = 0, qdd_err = 0, tau_err = 0, tau_range = 0;
+  int outputs = 0, exact = 0;
+  const int frames = 150;
+  for (int f = 0; f < frames; ++f) {
+    const double t = 0.01 * f;
+    Truth(model, t, q, qd, qdd);
+    msk::CalcBodyPoses(model, kin, q);
+    msk::CalcMarkerPositions(model, kin, markers);
+    ik.Solve(markers, q_ik);
+    ik_q.push_back(q_ik);
+    const msk::FrameOutput& out = pipeline.Step(t, markers, loads, held);
+    if (!out.ready) continue;
+    ++outputs;
+    const int centre = f - options.lag;
+    CHECK(out.time == Approx(0.01 * centre));
+    Truth(model, out.time, q, qd, qdd);
+    q_err = std::max(q_err, (out.q - q).cwiseAbs().maxCoeff());
+    qd_err = std::max(qd_err, (out.qdot - qd).cwiseAbs().maxCoeff());
+    qdd_err = std::max(qdd_err, (out.qddot - qdd).cwiseAbs().maxCoeff());
+    id.Calc(q, qd, qdd, loads, tau_truth);
+    tau_err = std::max(tau_err, (out.tau - tau_truth).cwiseAbs().maxCoeff());
+    tau_range = std::max(tau_range, tau_truth.cwiseAbs().maxCoeff());
+    // The same stages by hand, on the pipeline's own q and derivatives.
+    id.Calc(out.q, out.qdot, out.qddot, loads, tau);
+    so.Solve(out.q, out.qdot, tau, held, r);
+    exact += out.q == ik_q[static_cast<size_t>(centre)] && out.tau == tau && out.so.activation == r.activation;
+    REQUIRE(out.so.converged);
+    for (int a : grip) CHECK(out.so.activation[a] == held[a]);
+  }
+  INFO("q " << q_err << " rad, q-dot " << qd_err << " rad/s, q-ddot " << qdd_err << " rad/s2, tau " << tau_err << " of " << tau_range << " N m");
+  CHECK(outputs == frames - 2 * options.lag);
+  CHECK(exact == outputs);
+  // IK to its tolerances; the derivatives within the window's O(T²) bias on a sinusoid, which
+  // for the elbow (ω = 6.9 rad/s, |q-dot| up to 3.5 rad/s) is (ωT)² S4/(6 S2) = 0.27 % of q-dot.
+  CHECK(q_err < 1e-4);
+  CHECK(qd_err < 0.015);
+  CHECK(qdd_err < 0.2);  // |q-ddot| up to 24 rad/s²
+  CHECK(tau_err < 0.002 * tau_range);
+}
+
+TEST_CASE("frame pipeline: refuses a non-positive frame period and a zero lag") {
+  const msk::Model model = msk::ReadOsim(test::ProjectPath("models/arm26/arm26.osim"));
+  msk::FramePipelineOptions o;
+  o.frame_period = 0;
+  CHECK_THROWS_WITH(msk::FramePipeline(model, {{0, 1.0}}, o), Catch::Contains("frame period"));
+  o.frame_period = 0.01;
+  o.lag = 0;
+  CHECK_THROWS_WITH(msk::FramePipeline(model, {{0, 1.0}}, o), Catch::Contains("lag"));
+}
