@@ -119,8 +119,10 @@ void BM_StaticOptimizationFrame(benchmark::State& state) {
 BENCHMARK(BM_StaticOptimizationFrame)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 // The streaming pipeline, one marker frame in: IK (warm) + derivatives + ID with a hand load +
-// lengths, moment arms and SO (dense path) with the eight FDP/EDC grip muscles held, over the
-// synthetic reach at 100 Hz. docs/architecture.md gives the budget (issue target 1 ms).
+// lengths, moment arms and SO, over the synthetic reach at 100 Hz. Arg 0: every muscle free;
+// 1: the eight FDP/EDC grip muscles held at 0.05 (the grip override), which leaves some frames
+// without a solution inside the bounds (their wrist torques need more of those muscles): they
+// fall back to Ipopt and are reported failed (ipopt_fraction). docs/architecture.md.
 void BM_FramePipeline(benchmark::State& state) {
   const msk::Model model = msk::ReadOsim(kMobl);
   std::vector<msk::IkMarkerTask> tasks;
@@ -131,8 +133,9 @@ void BM_FramePipeline(benchmark::State& state) {
   msk::FramePipeline pipeline(model, tasks, o);
   Eigen::VectorXd held = Eigen::VectorXd::Constant(pipeline.static_optimizer().num_actuators(), std::nan(""));
   const auto& names = pipeline.actuator_names();
-  for (const char* m : {"FDPL", "FDPR", "FDPM", "FDPI", "EDCL", "EDCR", "EDCM", "EDCI"})
-    held[std::find(names.begin(), names.end(), m) - names.begin()] = 0.2;
+  if (state.range(0) == 1)
+    for (const char* m : {"FDPL", "FDPR", "FDPM", "FDPI", "EDCL", "EDCR", "EDCM", "EDCI"})
+      held[std::find(names.begin(), names.end(), m) - names.begin()] = 0.05;
   msk::KinematicsWorkspace ws(model);
   std::vector<Eigen::Matrix3Xd> frames;
   for (int f = 0; f < 200; ++f) {
@@ -157,7 +160,7 @@ void BM_FramePipeline(benchmark::State& state) {
   }
   state.counters["ipopt_fraction"] = outputs > 0 ? ipopt / outputs : 0;  // frames the dense path could not solve
 }
-BENCHMARK(BM_FramePipeline)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FramePipeline)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 }  // namespace
 
 BENCHMARK_MAIN();
