@@ -25,7 +25,6 @@ include(CMakePackageConfigHelpers)
 set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 
 find_package(Eigen3 3.3 CONFIG REQUIRED)
-find_package(Simbody 3.7 CONFIG REQUIRED)
 find_package(tinyxml2 CONFIG REQUIRED)
 find_package(urdfdom CONFIG REQUIRED)
 find_package(nlohmann_json 3 CONFIG REQUIRED)
@@ -50,8 +49,8 @@ if(MSK_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
-# Release builds define NDEBUG; Eigen's own asserts go with it. Simbody-including code gets
-# -UNDEBUG from msk::simbody (docs/build_notes.md, pitfall 1), so keep Eigen's asserts off explicitly.
+# Release builds define NDEBUG; Eigen's own asserts go with it. The tests' Simbody reference gets
+# -UNDEBUG (docs/build_notes.md, pitfall 1), so keep Eigen's asserts off explicitly.
 add_compile_definitions($<$<NOT:$<CONFIG:Debug>>:EIGEN_NO_DEBUG>)
 
 add_subdirectory(libmsk)

@@ -1,11 +1,10 @@
-// Loading MoBL-ARMS, building its Simbody system, and forward kinematics per frame.
-// OpenSim 4.6 on this machine: 56 ms to load, 31 ms to build the system
+// Loading MoBL-ARMS and forward kinematics per frame. OpenSim 4.6 on this machine: 56 ms to
+// load, and 31 ms to build its Simbody system, which libmsk does not need
 // (reference/opensim-4.6/TIMINGS.md).
 #include <benchmark/benchmark.h>
 
 #include "msk/io/osim_file.hpp"
 #include "msk/model/kinematics.hpp"
-#include "msk/model/simbody_system.hpp"
 
 namespace {
 const std::string kMobl = std::string(MSK_SOURCE_DIR) + "/models/mobl_arms/MOBL_ARMS_41.osim";
@@ -14,15 +13,6 @@ void BM_LoadMobl(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(msk::ReadOsim(kMobl));
 }
 BENCHMARK(BM_LoadMobl)->Unit(benchmark::kMillisecond);
-
-void BM_BuildSimbodySystem(benchmark::State& state) {
-  const msk::Model model = msk::ReadOsim(kMobl);
-  for (auto _ : state) {
-    msk::SimbodySystem sys(model);
-    benchmark::DoNotOptimize(&sys);
-  }
-}
-BENCHMARK(BM_BuildSimbodySystem)->Unit(benchmark::kMillisecond);
 
 void BM_MarkerKinematics(benchmark::State& state) {
   const msk::Model model = msk::ReadOsim(kMobl);

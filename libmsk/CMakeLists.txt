@@ -14,12 +14,8 @@ layering_module(msk pipeline DEPENDS so ik)
 layering_module(msk tool DEPENDS io)
 layering_check(msk ${CMAKE_CURRENT_SOURCE_DIR} FORBID phri)
 
-# Every translation unit that includes a Simbody header must be compiled without NDEBUG:
-# Debian's libSimTK was built without it and State's layout depends on it (docs/build_notes.md, pitfall 1).
-add_library(msk_simbody INTERFACE)
-target_link_libraries(msk_simbody INTERFACE SimTKsimbody SimTKmath SimTKcommon)
-target_compile_options(msk_simbody INTERFACE -UNDEBUG)
-set_target_properties(msk_simbody PROPERTIES EXPORT_NAME simbody)
+# libmsk does not use Simbody: inverse dynamics is its own Newton-Euler (docs/inverse_dynamics.md).
+# Simbody is the independent reference the tests check it against (tests/simbody_reference).
 
 file(GLOB_RECURSE MSK_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/*.cpp)
 list(FILTER MSK_SOURCES EXCLUDE REGEX "/include/")
@@ -29,10 +25,10 @@ target_include_directories(msk PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(msk PUBLIC Eigen3::Eigen msk_simbody PRIVATE tinyxml2::tinyxml2 PkgConfig::IPOPT $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>
+target_link_libraries(msk PUBLIC Eigen3::Eigen PRIVATE tinyxml2::tinyxml2 PkgConfig::IPOPT $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>
   $<BUILD_INTERFACE:msk_warnings>)
 target_compile_definitions(msk PUBLIC MSK_VERSION_STRING="${PROJECT_VERSION}")
 set_target_properties(msk PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 
 include(InstallPackage)
-install_package(msk TARGETS msk msk_simbody)
+install_package(msk TARGETS msk)

@@ -1,6 +1,16 @@
 find_package(Catch2 2 CONFIG REQUIRED)
 include(Catch)
 
+# Simbody, as OpenSim uses it: the independent implementation libmsk's kinematics and inverse
+# dynamics are checked against. Every translation unit that includes a Simbody header is
+# compiled without NDEBUG: Debian's libSimTK was built without it and State's layout depends on
+# it (docs/build_notes.md, pitfall 1).
+find_package(Simbody 3.7 CONFIG REQUIRED)
+add_library(msk_simbody_reference STATIC simbody_reference/simbody_system.cpp simbody_reference/simbody_inverse_dynamics.cpp)
+target_include_directories(msk_simbody_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(msk_simbody_reference PUBLIC msk::msk SimTKsimbody SimTKmath SimTKcommon PRIVATE msk_warnings)
+target_compile_options(msk_simbody_reference PUBLIC -UNDEBUG)
+
 add_library(msk_test_main STATIC support/main.cpp support/paths.cpp support/run_tool.cpp)
 target_include_directories(msk_test_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # White-box tests of a library's internal pieces (libmsk/path/internal/...) include them from the source tree.
@@ -48,6 +58,9 @@ foreach(dir ${MSK_TEST_MODULES})
   set(target test_${lib}_${module})
   add_executable(${target} ${sources})
   target_link_libraries(${target} PRIVATE msk_test_main msk_warnings)
+  if(lib STREQUAL "msk" AND (module STREQUAL "model" OR module STREQUAL "id"))
+    target_link_libraries(${target} PRIVATE msk_simbody_reference)  # kinematics and ID against Simbody
+  endif()
   if(module STREQUAL "realtime")
     target_sources(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support/heap_allocations.cpp)
   endif()

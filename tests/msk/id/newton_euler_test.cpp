@@ -9,7 +9,7 @@
 
 #include "msk/id/inverse_dynamics.hpp"
 #include "msk/id/newton_euler.hpp"
-#include "msk/id/simbody_inverse_dynamics.hpp"
+#include "simbody_reference/simbody_inverse_dynamics.hpp"
 #include "msk/io/osim_file.hpp"
 #include "support/paths.hpp"
 

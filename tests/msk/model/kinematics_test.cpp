@@ -8,7 +8,7 @@
 #include "msk/io/osim_file.hpp"
 #include "msk/io/storage_file.hpp"
 #include "msk/io/trc_file.hpp"
-#include "msk/model/simbody_system.hpp"
+#include "simbody_reference/simbody_system.hpp"
 #include "support/paths.hpp"
 #include "support/worst.hpp"
 

@@ -1,4 +1,4 @@
-#include "msk/model/simbody_system.hpp"
+#include "simbody_reference/simbody_system.hpp"
 
 #include <Simbody.h>
 

@@ -1,10 +1,10 @@
-#include "msk/id/simbody_inverse_dynamics.hpp"
+#include "simbody_reference/simbody_inverse_dynamics.hpp"
 
 #include <Simbody.h>
 
 #include <stdexcept>
 
-#include "msk/model/simbody_system.hpp"
+#include "simbody_reference/simbody_system.hpp"
 
 namespace msk {
 
