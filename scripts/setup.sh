@@ -25,6 +25,15 @@ if [ ${#missing[@]} -gt 0 ]; then
   "${sudo[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
 fi
 
+# MSK_VENV_PACKAGES="pkg ...": PyPI packages for the scripts and developer tools, into .venv
+# (e.g. pre-commit, with MSK_EXTRA_PACKAGES="clang-format-14 python3-venv"; README, "Developing").
+# The libraries and tools never need it.
+if [ -n "${MSK_VENV_PACKAGES:-}" ]; then
+  [ -x .venv/bin/pip ] || python3 -m venv .venv
+  read -r -a venv_packages <<< "$MSK_VENV_PACKAGES"
+  .venv/bin/pip install -q "${venv_packages[@]}"
+fi
+
 # MSK_SETUP_NO_BUILD=1: packages only (scripts/fuzz.sh builds its own tree).
 [ "${MSK_SETUP_NO_BUILD:-0}" = 1 ] && exit 0
 
