@@ -8,16 +8,14 @@ namespace msk {
 std::vector<std::string> ForcesNotApplied(const Model& model, const std::vector<std::string>& excluded, bool muscles_excluded) {
   auto is_excluded = [&](const std::string& name) { return std::find(excluded.begin(), excluded.end(), name) != excluded.end(); };
   std::vector<std::string> lines;
-  for (const char* type : {"Ligament", "PathSpring", "PointToPointSpring", "BushingForce"}) {
+  for (const PassiveForceType type :
+       {PassiveForceType::kLigament, PassiveForceType::kPathSpring, PassiveForceType::kPointToPointSpring, PassiveForceType::kBushingForce}) {
     int count = 0;
     std::string names;
-    for (const OtherForce& f : model.other_forces) {
-      const auto on = f.properties.find("appliesForce"), off = f.properties.find("isDisabled");
-      const bool applies = (on == f.properties.end() || on->second != 0) && (off == f.properties.end() || off->second == 0);
-      if (f.type == type && applies && !is_excluded(f.name)) names += (count++ ? ", " : "") + f.name;
-    }
+    for (const OtherForce& f : model.other_forces)
+      if (f.type == type && f.applies_force && !is_excluded(f.name)) names += (count++ ? ", " : "") + f.name;
     if (count > 0)
-      lines.push_back(std::to_string(count) + " " + type + " force(s) in the model are not applied (" + names +
+      lines.push_back(std::to_string(count) + " " + to_string(type) + " force(s) in the model are not applied (" + names +
                       "); they matter only where they are stretched or displaced from rest");
   }
   if (!muscles_excluded) {

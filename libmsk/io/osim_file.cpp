@@ -114,6 +114,7 @@ class OsimReader {
       }
     }
     ResolveMotionTypes();
+    LimitForcesInSi();
     model_.Finalize();
     return std::move(model_);
   }
@@ -788,6 +789,43 @@ class OsimReader {
     model_.actuators.push_back(std::move(a));
   }
 
+  // A CoordinateLimitForce as the file gives it, OpenSim's defaults where it sets none; in SI
+  // once the motion types are known (LimitForcesInSi).
+  CoordinateLimitForce LimitForce(const XMLElement* e, const OtherForce& read) {
+    CoordinateLimitForce c;
+    c.name = read.name;
+    c.source_line = read.source_line;
+    c.applies_force = read.applies_force;
+    const auto coordinate = read.text.find("coordinate");
+    if (coordinate == read.text.end()) x_.Fail(e, "CoordinateLimitForce '" + read.name + "' names no <coordinate>");
+    c.coordinate = CoordinateByPath(e, coordinate->second);
+    auto get = [&](const char* key, double fallback) {
+      const auto it = read.properties.find(key);
+      return it == read.properties.end() ? fallback : it->second;
+    };
+    c.q_upper = get("upper_limit", 0.0);
+    c.q_lower = get("lower_limit", 0.0);
+    c.k_upper = get("upper_stiffness", 1.0);
+    c.k_lower = get("lower_stiffness", 1.0);
+    c.damping = get("damping", 0.001);
+    c.transition = get("transition", 0.1);
+    return c;
+  }
+
+  // For a rotational coordinate a CoordinateLimitForce's limits, transition, stiffness and
+  // damping are per degree in the file (w = π/180); for any other (translational, coupled) SI.
+  void LimitForcesInSi() {
+    for (CoordinateLimitForce& c : model_.coordinate_limit_forces) {
+      const double w = model_.coordinates[static_cast<size_t>(c.coordinate)].motion_type == MotionType::kRotational ? M_PI / 180 : 1.0;
+      c.q_upper *= w;
+      c.q_lower *= w;
+      c.k_upper /= w;
+      c.k_lower /= w;
+      c.damping /= w;
+      c.transition *= w;
+    }
+  }
+
   void ReadForces(const XMLElement* set) {
     const XMLElement* objects = Objects(set);
     if (!objects) return;
@@ -825,11 +863,19 @@ class OsimReader {
                        "BushingForce (contact forces are skipped)");
       OtherForce f;
       f.name = name;
-      f.type = tag;
       f.source_line = e->GetLineNum();
       if (const XMLElement* gp = e->FirstChildElement("GeometryPath")) f.path = ReadPath(gp);
       ReadProperties(e, f.properties, &f.text, &f.functions, nullptr);
-      if (tag == "CoordinateLimitForce") CoordinateByPath(e, f.text["coordinate"]);  // must exist
+      const auto on = f.properties.find("appliesForce"), off = f.properties.find("isDisabled");
+      f.applies_force = (on == f.properties.end() || on->second != 0) && (off == f.properties.end() || off->second == 0);
+      if (tag == "CoordinateLimitForce") {
+        model_.coordinate_limit_forces.push_back(LimitForce(e, f));
+        continue;
+      }
+      f.type = tag == "Ligament"       ? PassiveForceType::kLigament
+               : tag == "PathSpring"   ? PassiveForceType::kPathSpring
+               : tag == "BushingForce" ? PassiveForceType::kBushingForce
+                                       : PassiveForceType::kPointToPointSpring;
       model_.other_forces.push_back(std::move(f));
     }
   }

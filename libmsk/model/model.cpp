@@ -34,6 +34,16 @@ const char* to_string(MotionType type) {
   return "?";
 }
 
+const char* to_string(PassiveForceType type) {
+  switch (type) {
+    case PassiveForceType::kLigament: return "Ligament";
+    case PassiveForceType::kPathSpring: return "PathSpring";
+    case PassiveForceType::kPointToPointSpring: return "PointToPointSpring";
+    case PassiveForceType::kBushingForce: return "BushingForce";
+  }
+  return "?";
+}
+
 const char* to_string(JointType type) {
   switch (type) {
     case JointType::kCustom: return "CustomJoint";

@@ -53,6 +53,7 @@ Exclusion ResolveExclusion(const Model& model, const std::vector<std::string>& l
     } else {
       bool known = model.FindMuscle(f) >= 0;
       for (const auto& o : model.other_forces) known = known || o.name == f;
+      for (const auto& c : model.coordinate_limit_forces) known = known || c.name == f;
       for (const auto& a : model.actuators) known = known || a.name == f;
       if (!known) throw std::invalid_argument("forces to exclude: the model has no force or force group '" + f + "' (groups: Muscles, Actuators, All)");
       x.named.push_back(f);

@@ -58,7 +58,15 @@ TEST_CASE("osim: MoBL-ARMS 4.1 reads with the inventory of models_info.md") {
   CHECK(m.markers.size() == 10);
   CHECK(m.muscles.size() == 50);
   CHECK(m.wrap_objects.size() == 87);
-  CHECK(m.other_forces.size() == 18);  // 4 ligaments, 14 coordinate limit forces
+  CHECK(m.other_forces.size() == 4);  // ligaments
+  for (const msk::OtherForce& f : m.other_forces) CHECK(f.type == msk::PassiveForceType::kLigament);
+  REQUIRE(m.coordinate_limit_forces.size() == 14);
+  // In SI: the file's limits are per degree on rotational coordinates.
+  for (const msk::CoordinateLimitForce& c : m.coordinate_limit_forces) {
+    CHECK(c.coordinate >= 0);
+    CHECK(c.q_lower <= c.q_upper);
+    CHECK(std::abs(c.q_upper) < 2 * M_PI);
+  }
   CHECK(m.IndependentCoordinates().size() == 13);
   CHECK(m.gravity.y() == Approx(-9.80665));
   const auto& hum = m.bodies[m.GetBody("humerus")];

@@ -1,28 +1,14 @@
 #pragma once
 /// @file
-/// OpenSim's CoordinateLimitForce: a spring-damper on one coordinate that engages beyond its
-/// limits. For a rotational coordinate the file's limits, transition, stiffness and damping
-/// are per degree (w = π/180), for any other (translational, *coupled*) the values are taken
-/// as SI (w = 1). With K_up(q) = step(0 → K_u, q_u, q_u + w·transition) and
-/// K_low(q) = step(K_l → 0, q_l − w·transition, q_l), step the quintic 10s³ − 15s⁴ + 6s⁵,
-///   f = −K_up (q − q_u) + K_low (q_l − q) − d (K_up/K_u + K_low/K_l) q̇,
-/// K_u = upper_stiffness/w, q_u = w·upper_limit, d = damping/w (similarly lower).
+/// The model's CoordinateLimitForces that apply force (model/coordinate_limit_force.hpp holds
+/// the force law; io/osim_file.cpp reads them).
+
+#include <vector>
 
 #include "msk/model/model.hpp"
 
 namespace msk {
 
-struct CoordinateLimitForce {
-  std::string name;
-  int coordinate = -1;
-  double q_upper = 0, q_lower = 0, k_upper = 0, k_lower = 0, damping = 0, transition = 0;  ///< SI
-
-  /// Generalized force on the coordinate at (q, q̇) of that coordinate.
-  double Force(double q, double qdot) const;
-};
-
-/// Every CoordinateLimitForce of the model that applies force; throws std::invalid_argument
-/// naming the force if its coordinate is unknown.
 std::vector<CoordinateLimitForce> CoordinateLimitForcesOf(const Model& model);
 
 }  // namespace msk

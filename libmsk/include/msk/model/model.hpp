@@ -13,6 +13,7 @@
 
 #include "msk/core/frames.hpp"
 #include "msk/model/actuator.hpp"
+#include "msk/model/coordinate_limit_force.hpp"
 #include "msk/model/function.hpp"
 #include "msk/model/muscle_description.hpp"
 
@@ -85,11 +86,17 @@ struct Marker {
   bool fixed = false;
 };
 
-/// Forces in the model that are neither muscles nor actuators (ligaments, coordinate limit
-/// forces, springs, bushings): kept with their numeric properties for the dynamics stages.
+/// The passive forces the reader keeps but the dynamics do not apply yet (ForcesNotApplied
+/// names them); CoordinateLimitForces are typed (coordinate_limit_force.hpp).
+enum class PassiveForceType { kLigament, kPathSpring, kPointToPointSpring, kBushingForce };
+const char* to_string(PassiveForceType type);  ///< OpenSim's element name
+
+/// Forces in the model that are neither muscles, actuators nor coordinate limit forces:
+/// ligaments, path and point springs, bushings, kept with their numeric properties.
 struct OtherForce {
   std::string name;
-  std::string type;
+  PassiveForceType type = PassiveForceType::kLigament;
+  bool applies_force = true;                      ///< OpenSim's appliesForce (and not isDisabled)
   std::map<std::string, double> properties;       ///< scalar numeric properties by tag
   std::map<std::string, std::string> text;        ///< other scalar properties (e.g. coordinate)
   std::map<std::string, Function> functions;      ///< function-valued properties by tag
@@ -109,6 +116,7 @@ struct Model {
   std::vector<WrapObject> wrap_objects;
   std::vector<Muscle> muscles;
   std::vector<OtherForce> other_forces;
+  std::vector<CoordinateLimitForce> coordinate_limit_forces;
   std::vector<Actuator> actuators;    ///< non-muscle actuators (CoordinateActuator, PointActuator, …)
   std::vector<std::string> warnings;  ///< ignored elements noted while reading
   PathConvention path_convention = PathConvention::kOpenSim;  ///< how a PathWorkspace made for the model wraps paths, unless told otherwise
