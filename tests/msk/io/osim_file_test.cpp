@@ -317,3 +317,26 @@ TEST_CASE("osim: a wrap quadrant is read once into axis and sign, and one OpenSi
   CHECK(e.line() > 0);
   CHECK(e.line() <= line);  // the wrap object's element, which holds the quadrant
 }
+
+TEST_CASE(
+    "osim: a CoordinateLimitForce is read in SI, per degree on a rotational coordinate, and one without its coordinate is refused at its line") {
+  const std::string force =
+      "<ForceSet><objects>\n<CoordinateLimitForce name=\"limit\"><coordinate>q</coordinate><upper_stiffness>20</upper_stiffness>"
+      "<upper_limit>90</upper_limit><lower_stiffness>10</lower_stiffness><lower_limit>-45</lower_limit><damping>0.5</damping>"
+      "<transition>2</transition></CoordinateLimitForce>\n</objects></ForceSet>\n";
+  const msk::Model m = msk::ParseOsim("mini.osim", MiniModel("/ground", kLinear, force));
+  REQUIRE(m.coordinate_limit_forces.size() == 1);
+  const msk::CoordinateLimitForce& c = m.coordinate_limit_forces[0];
+  CHECK(c.q_upper == Approx(M_PI / 2));
+  CHECK(c.q_lower == Approx(-M_PI / 4));
+  CHECK(c.k_upper == Approx(20 * 180 / M_PI));  // per degree in the file: N m/deg
+  CHECK(c.damping == Approx(0.5 * 180 / M_PI));
+  CHECK(c.transition == Approx(2 * M_PI / 180));
+  CHECK(m.other_forces.empty());
+  std::string bad = MiniModel("/ground", kLinear, force);
+  bad.replace(bad.find("<coordinate>q</coordinate>"), 26, "<coordinate>knee</coordinate>");
+  const msk::ParseError e = OsimErrorOf(bad);
+  CHECK_THAT(e.what(), Catch::Contains("no coordinate 'knee'"));
+  CHECK(e.line() ==
+        1 + static_cast<int>(std::count(bad.begin(), bad.begin() + static_cast<std::ptrdiff_t>(bad.find("<CoordinateLimitForce")), '\n')));
+}
