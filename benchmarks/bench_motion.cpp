@@ -32,13 +32,9 @@ Eigen::VectorXd Pose(const msk::Model& m, double t) {
   return q;
 }
 
-void BM_MarkerIkFrame(benchmark::State& state) {
-  const msk::Model model = msk::ReadOsim(kMobl);
-  std::vector<msk::IkMarkerTask> tasks;
-  for (int k = 0; k < static_cast<int>(model.markers.size()); ++k) tasks.push_back({k, 1.0});
-  msk::MarkerIk ik(model, tasks);
+// The model's markers along the synthetic reach: 200 frames at 100 Hz.
+std::vector<Eigen::Matrix3Xd> MarkerFrames(const msk::Model& model) {
   msk::KinematicsWorkspace ws(model);
-  // 200 frames of markers at 100 Hz, solved in order with warm starts, as msk-ik does.
   std::vector<Eigen::Matrix3Xd> frames;
   for (int f = 0; f < 200; ++f) {
     Eigen::Matrix3Xd p(3, model.markers.size());
@@ -46,6 +42,16 @@ void BM_MarkerIkFrame(benchmark::State& state) {
     msk::CalcMarkerPositions(model, ws, p);
     frames.push_back(p);
   }
+  return frames;
+}
+
+void BM_MarkerIkFrame(benchmark::State& state) {
+  const msk::Model model = msk::ReadOsim(kMobl);
+  std::vector<msk::IkMarkerTask> tasks;
+  for (int k = 0; k < static_cast<int>(model.markers.size()); ++k) tasks.push_back({k, 1.0});
+  msk::MarkerIk ik(model, tasks);
+  // 200 frames of markers at 100 Hz, solved in order with warm starts, as msk-ik does.
+  const std::vector<Eigen::Matrix3Xd> frames = MarkerFrames(model);
   Eigen::VectorXd q = Pose(model, 0);
   size_t f = 0;
   for (auto _ : state) {
@@ -136,14 +142,7 @@ void BM_FramePipeline(benchmark::State& state) {
   if (state.range(0) == 1)
     for (const char* m : {"FDPL", "FDPR", "FDPM", "FDPI", "EDCL", "EDCR", "EDCM", "EDCI"})
       held[std::find(names.begin(), names.end(), m) - names.begin()] = 0.05;
-  msk::KinematicsWorkspace ws(model);
-  std::vector<Eigen::Matrix3Xd> frames;
-  for (int f = 0; f < 200; ++f) {
-    Eigen::Matrix3Xd p(3, model.markers.size());
-    msk::CalcBodyPoses(model, ws, Pose(model, 0.01 * f));
-    msk::CalcMarkerPositions(model, ws, p);
-    frames.push_back(p);
-  }
+  const std::vector<Eigen::Matrix3Xd> frames = MarkerFrames(model);
   std::vector<msk::AppliedLoad> loads(1);
   loads[0].body = model.GetBody("hand");
   loads[0].force = Eigen::Vector3d(0, -20, 0);
