@@ -5,7 +5,7 @@ find_package(Threads REQUIRED)  # phri-mp evaluate runs its evaluations on all c
 # writing a library tool's outputs. The tools themselves are libmsk's tool/ and libtrial.
 add_library(msk_cli STATIC cli/tool.cpp cli/progress.cpp)
 target_include_directories(msk_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(msk_cli PUBLIC CLI11::CLI11 msk::msk phri::phri trial::trial nlohmann_json::nlohmann_json Threads::Threads PRIVATE msk_warnings)
+target_link_libraries(msk_cli PUBLIC CLI11::CLI11 msk::msk PRIVATE msk_warnings)
 
 # One folder per tool, each with main.cpp (and flags in their own file where they grow).
 function(msk_add_tool name)
@@ -20,6 +20,14 @@ foreach(tool ${MSK_TOOL_DIRS})
   file(GLOB tool_sources ${CMAKE_CURRENT_SOURCE_DIR}/${tool}/*.cpp)
   msk_add_tool(${tool} ${tool_sources})
 endforeach()
+
+# What each tool uses beyond libmsk and the CLI layer (cli/phri_tool.hpp for the phri ones).
+target_link_libraries(msk-emg PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(msk-trial PRIVATE trial::trial phri::phri)
+target_link_libraries(phri-assess PRIVATE phri::phri)
+target_link_libraries(phri-mp PRIVATE phri::phri trial::trial Threads::Threads)
+target_link_libraries(phri-robot PRIVATE phri::phri trial::trial)
+target_link_libraries(phri-sim PRIVATE phri::phri trial::trial)
 
 # `cmake --build build --target msk_tools`: the command-line tools alone (scripts/demo.sh), not
 # the tests and benchmarks.

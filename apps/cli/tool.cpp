@@ -9,7 +9,6 @@
 
 #include "msk/core/error.hpp"
 #include "msk/core/version.hpp"
-#include "phri/core/error.hpp"
 
 namespace cli {
 
@@ -153,13 +152,15 @@ int Tool::Run(int argc, char** argv, const std::function<int()>& body) {
   } catch (const msk::ParseError& e) {
     std::cerr << name_ << ": error: " << OneLine(e.what()) << "\n";
     return kExitBadInput;
-  } catch (const phri::ParseError& e) {
-    std::cerr << name_ << ": error: " << OneLine(e.what()) << "\n";
-    return kExitBadInput;
   } catch (const std::invalid_argument& e) {
     std::cerr << name_ << ": error: " << OneLine(e.what()) << "\n";
     return kExitBadInput;
   } catch (const std::exception& e) {
+    for (const auto& is_input_error : input_errors_)
+      if (is_input_error(e)) {
+        std::cerr << name_ << ": error: " << OneLine(e.what()) << "\n";
+        return kExitBadInput;
+      }
     std::cerr << name_ << ": internal error: " << OneLine(e.what()) << "\n";
     return kExitFailure;
   }

@@ -2,11 +2,11 @@
 // robot joint states, the handle's force-torque readings, sEMG and grip force, and the true
 // joint angles, torques, activations and hand load, listed in a manifest for msk-trial.
 
-#include "cli/tool.hpp"
+#include "cli/phri_tool.hpp"
 #include "coupled_trial.hpp"
 
 int main(int argc, char** argv) {
-  cli::Tool tool("phri-sim", "Simulate a coupled arm/robot reaching trial with known truth");
+  cli::PhriTool tool("phri-sim", "Simulate a coupled arm/robot reaching trial with known truth");
   TrialSpec s;
   tool.AddModel(s.arm_model);
   auto& app = tool.app();
