@@ -13,6 +13,7 @@ FramePipeline::FramePipeline(const Model& model, std::vector<IkMarkerTask> marke
   if (!(options_.frame_period > 0)) throw std::invalid_argument("frame pipeline: the frame period must be positive");
   if (options_.lag < 1) throw std::invalid_argument("frame pipeline: the derivative lag must be at least 1 frame");
   const size_t n = static_cast<size_t>(2 * options_.lag + 1);
+  for (int k = -options_.lag; k <= options_.lag; ++k) S2_ += k * k, S4_ += static_cast<double>(k) * k * k * k;
   const Eigen::Index nq = model.num_coordinates();
   window_q_.assign(n, Eigen::VectorXd::Zero(nq));
   window_t_.assign(n, 0.0);
@@ -47,8 +48,6 @@ const FrameOutput& FramePipeline::Step(double time, const Eigen::Ref<const Eigen
   out_.ready = filled_ == n;
   if (!out_.ready) return out_;
   // Savitzky–Golay quadratic over k = −L…L, k = L the newest (module comment).
-  double S2 = 0, S4 = 0;
-  for (int k = -L; k <= L; ++k) S2 += k * k, S4 += static_cast<double>(k) * k * k * k;
   sum_q_.setZero();
   sum_kq_.setZero();
   sum_k2q_.setZero();
@@ -63,8 +62,8 @@ const FrameOutput& FramePipeline::Step(double time, const Eigen::Ref<const Eigen
   out_.time = window_t_[centre];
   out_.ik = window_ik_[centre];
   out_.q = window_q_[centre];
-  out_.qdot = sum_kq_ / (T * S2);
-  out_.qddot = (2.0 / (T * T) / (n * S4 - S2 * S2)) * (n * sum_k2q_ - S2 * sum_q_);
+  out_.qdot = sum_kq_ / (T * S2_);
+  out_.qddot = (2.0 / (T * T) / (n * S4_ - S2_ * S2_)) * (n * sum_k2q_ - S2_ * sum_q_);
   id_.Calc(out_.q, out_.qdot, out_.qddot, loads, out_.tau);
   so_.Solve(out_.q, out_.qdot, out_.tau, held, out_.so);
   return out_;

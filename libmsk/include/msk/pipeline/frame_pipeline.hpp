@@ -14,7 +14,6 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "msk/core/status.hpp"
 #include "msk/id/inverse_dynamics.hpp"
 #include "msk/ik/marker_ik.hpp"
 #include "msk/so/static_optimization.hpp"
@@ -70,6 +69,7 @@ class FramePipeline {
   std::vector<IkFrameResult> window_ik_;
   Eigen::VectorXd q_;  ///< the IK warm start: the last solution
   Eigen::VectorXd sum_q_, sum_kq_, sum_k2q_;
+  double S2_ = 0, S4_ = 0;  ///< Σ k², Σ k⁴ over the window (module comment)
   int filled_ = 0, newest_ = -1;
   FrameOutput out_;
 };
