@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "io/internal/osim_xml.hpp"
+#include "io/internal/setup_xml.hpp"
 #include "msk/model/joint_axes.hpp"
 
 namespace msk {
@@ -45,6 +46,7 @@ bool ParseQuadrant(const std::string& q, WrapQuadrant& out) {
 struct FrameRef {
   int body = 0;
   Transform X_BF = Transform::Identity();
+  Eigen::Vector3d xyz{0, 0, 0};  ///< the file's body-fixed x-y-z angles of X_BF's rotation
 };
 
 class OsimReader {
@@ -65,6 +67,33 @@ class OsimReader {
       model = std::move(model_);
       throw;
     }
+    model = std::move(model_);
+  }
+
+  // The markers of a MarkerSet document merged into an existing model the way OpenSim's
+  // Model::updateMarkerSet does: a model marker of the same name is taken out, then the file's
+  // markers are appended in file order.
+  void UpdateMarkers(Model& model, const tinyxml2::XMLDocument& doc) {
+    const XMLElement* root = doc.RootElement();
+    if (!root || !Is(root, "OpenSimDocument")) x_.Fail(root, "not an OpenSim document: the root element must be <OpenSimDocument>");
+    const XMLElement* set = x_.RequireChild(root, "MarkerSet");
+    model_ = std::move(model);
+    for (size_t b = 0; b < model_.bodies.size(); ++b) body_index_[model_.bodies[b].name] = static_cast<int>(b);
+    std::vector<Marker> read;
+    try {
+      ReadMarkers(set, read);
+    } catch (...) {
+      model = std::move(model_);
+      throw;
+    }
+    std::vector<Marker> merged;
+    for (const Marker& m : model_.markers) {
+      bool replaced = false;
+      for (const Marker& r : read) replaced = replaced || r.name == m.name;
+      if (!replaced) merged.push_back(m);
+    }
+    merged.insert(merged.end(), read.begin(), read.end());
+    model_.markers = std::move(merged);
     model = std::move(model_);
   }
 
@@ -204,7 +233,8 @@ class OsimReader {
       const std::string quadrant = x_.TextOf(w, "quadrant", "all");
       if (!ParseQuadrant(quadrant, o.quadrant))
         x_.Fail(w, "wrap object '" + o.name + "': quadrant '" + quadrant + "' is not all, x, +x, -x, y, +y, -y, z, +z or -z");
-      o.X_BW = internal::FromXyzBodyRotation(x_.Vec3Of(w, "xyz_body_rotation", Eigen::Vector3d::Zero()),
+      o.xyz_body_rotation = x_.Vec3Of(w, "xyz_body_rotation", Eigen::Vector3d::Zero());
+      o.X_BW = internal::FromXyzBodyRotation(o.xyz_body_rotation,
                                              x_.Vec3Of(w, "translation", Eigen::Vector3d::Zero()));
       if (wrap_index_.count(o.name)) x_.Fail(w, "duplicate wrap object name '" + o.name + "'");
       wrap_index_[o.name] = static_cast<int>(model_.wrap_objects.size());
@@ -224,7 +254,8 @@ class OsimReader {
       const std::string parent = x_.TextOf(f, "socket_parent", "..");
       FrameRef r;
       r.body = parent == ".." ? owner : BodyByPath(f, parent);
-      r.X_BF = internal::FromXyzBodyRotation(x_.Vec3Of(f, "orientation", Eigen::Vector3d::Zero()), x_.Vec3Of(f, "translation", Eigen::Vector3d::Zero()));
+      r.xyz = x_.Vec3Of(f, "orientation", Eigen::Vector3d::Zero());
+      r.X_BF = internal::FromXyzBodyRotation(r.xyz, x_.Vec3Of(f, "translation", Eigen::Vector3d::Zero()));
       frames_[f->Attribute("name") ? f->Attribute("name") : ""] = r;
     }
   }
@@ -294,35 +325,13 @@ class OsimReader {
     }
   }
 
-  // Identity rotation/translation axes for the joint types that are special cases of a
-  // CustomJoint (OpenSim's definitions: Pin about z, Slider along x, Universal x then y,
-  // Gimbal and Ball body-fixed x-y-z, Free body-fixed x-y-z then translations along the parent
-  // frame's x, y, z, Planar about z then along x and y).
+  // The other joint types are CustomJoints with unit axes (model/joint_axes.hpp).
   void StandardAxes(const XMLElement* e, Joint& j) {
-    const Eigen::Vector3d ex = Eigen::Vector3d::UnitX(), ey = Eigen::Vector3d::UnitY(), ez = Eigen::Vector3d::UnitZ();
-    j.axes = {TransformAxis{ex}, TransformAxis{ey}, TransformAxis{ez}, TransformAxis{ex}, TransformAxis{ey}, TransformAxis{ez}};
-    auto use = [&](int axis, const Eigen::Vector3d& dir, size_t k) {
-      if (k >= j.coordinates.size()) x_.Fail(e, OsimXml::Describe(e) + " needs " + std::to_string(k + 1) + " coordinates");
-      j.axes[axis].axis = dir;
-      j.axes[axis].coordinate = j.coordinates[k];
-      j.axes[axis].function = Function::Linear(1.0, 0.0);
-    };
-    size_t expected = 0;
-    switch (j.type) {
-      case JointType::kWeld: break;
-      case JointType::kPin: use(0, ez, 0), j.axes[1].axis = ex, j.axes[2].axis = ey, expected = 1; break;
-      case JointType::kSlider: use(3, ex, 0), expected = 1; break;
-      case JointType::kUniversal: use(0, ex, 0), use(1, ey, 1), expected = 2; break;
-      case JointType::kGimbal:
-      case JointType::kBall: use(0, ex, 0), use(1, ey, 1), use(2, ez, 2), expected = 3; break;
-      case JointType::kFree:
-        use(0, ex, 0), use(1, ey, 1), use(2, ez, 2), use(3, ex, 3), use(4, ey, 4), use(5, ez, 5), expected = 6;
-        break;
-      case JointType::kPlanar: use(0, ez, 0), j.axes[1].axis = ex, j.axes[2].axis = ey, use(3, ex, 1), use(4, ey, 2), expected = 3; break;
-      case JointType::kCustom: break;
+    try {
+      j.axes = StandardJointAxes(j.type, j.coordinates);
+    } catch (const std::invalid_argument& err) {
+      x_.Fail(e, OsimXml::Describe(e) + ": " + err.what());
     }
-    if (j.coordinates.size() != expected)
-      x_.Fail(e, OsimXml::Describe(e) + " has " + std::to_string(j.coordinates.size()) + " coordinates; expected " + std::to_string(expected));
   }
 
   void ReadSpatialTransform(const XMLElement* joint_e, Joint& j) {
@@ -335,9 +344,9 @@ class OsimReader {
       if (!name || std::strcmp(name, kNames[k]) != 0)
         x_.Fail(a, std::string("TransformAxis ") + std::to_string(k + 1) + " must be named '" + kNames[k] + "'");
       TransformAxis axis;
-      axis.axis = x_.Vec3(x_.RequireChild(a, "axis"));
-      if (axis.axis.norm() == 0) x_.Fail(a, "TransformAxis '" + std::string(name) + "' has a zero axis");
-      axis.axis.normalize();
+      axis.file_axis = x_.Vec3(x_.RequireChild(a, "axis"));
+      if (axis.file_axis.norm() == 0) x_.Fail(a, "TransformAxis '" + std::string(name) + "' has a zero axis");
+      axis.axis = axis.file_axis.normalized();
       const std::string coord_text = x_.TextOf(a, "coordinates");
       std::istringstream words(coord_text);
       std::vector<std::string> names;
@@ -399,10 +408,11 @@ class OsimReader {
     if (v3) {
       const XMLElement* parent = x_.RequireChild(e, "parent_body");
       j.parent_body = BodyByPath(parent, x_.Text(parent));
-      j.X_PF = internal::FromXyzBodyRotation(x_.Vec3Of(e, "orientation_in_parent", Eigen::Vector3d::Zero()),
-                                             x_.Vec3Of(e, "location_in_parent", Eigen::Vector3d::Zero()));
+      j.orientation_in_parent = x_.Vec3Of(e, "orientation_in_parent", Eigen::Vector3d::Zero());
+      j.X_PF = internal::FromXyzBodyRotation(j.orientation_in_parent, x_.Vec3Of(e, "location_in_parent", Eigen::Vector3d::Zero()));
       j.child_body = child_body;
-      j.X_BM = internal::FromXyzBodyRotation(x_.Vec3Of(e, "orientation", Eigen::Vector3d::Zero()), x_.Vec3Of(e, "location", Eigen::Vector3d::Zero()));
+      j.orientation_in_child = x_.Vec3Of(e, "orientation", Eigen::Vector3d::Zero());
+      j.X_BM = internal::FromXyzBodyRotation(j.orientation_in_child, x_.Vec3Of(e, "location", Eigen::Vector3d::Zero()));
     } else {
       std::map<std::string, FrameRef> frames;
       if (const XMLElement* fs = e->FirstChildElement("frames")) {
@@ -410,8 +420,8 @@ class OsimReader {
           if (!Is(f, "PhysicalOffsetFrame")) x_.Fail(f, "unsupported frame type <" + std::string(f->Name()) + ">");
           FrameRef r;
           r.body = BodyByPath(f, x_.TextOf(f, "socket_parent"));
-          r.X_BF = internal::FromXyzBodyRotation(x_.Vec3Of(f, "orientation", Eigen::Vector3d::Zero()),
-                                                 x_.Vec3Of(f, "translation", Eigen::Vector3d::Zero()));
+          r.xyz = x_.Vec3Of(f, "orientation", Eigen::Vector3d::Zero());
+          r.X_BF = internal::FromXyzBodyRotation(r.xyz, x_.Vec3Of(f, "translation", Eigen::Vector3d::Zero()));
           frames[f->Attribute("name") ? f->Attribute("name") : ""] = r;
         }
       }
@@ -421,8 +431,10 @@ class OsimReader {
       const FrameRef cf = ResolveFrame(child, x_.Text(child), frames);
       j.parent_body = pf.body;
       j.X_PF = pf.X_BF;
+      j.orientation_in_parent = pf.xyz;
       j.child_body = cf.body;
       j.X_BM = cf.X_BF;
+      j.orientation_in_child = cf.xyz;
       if (j.child_body == 0) x_.Fail(child, "joint '" + j.name + "' has ground as its child");
     }
     if (j.type == JointType::kCustom) ReadSpatialTransform(e, j);
@@ -531,7 +543,7 @@ class OsimReader {
     }
   }
 
-  void ReadMarkers(const XMLElement* set) {
+  void ReadMarkers(const XMLElement* set, std::vector<Marker>& into) {
     const XMLElement* objects = Objects(set);
     if (!objects) return;
     for (const XMLElement* e = objects->FirstChildElement(); e; e = e->NextSiblingElement()) {
@@ -545,10 +557,12 @@ class OsimReader {
       mk.body = f.body;
       mk.location = f.X_BF * x_.Vec3Of(e, "location", Eigen::Vector3d::Zero());
       mk.fixed = x_.BoolOf(e, "fixed", false);
-      if (model_.FindMarker(mk.name) >= 0) x_.Fail(e, "duplicate marker name '" + mk.name + "'");
-      model_.markers.push_back(mk);
+      for (const Marker& other : into)
+        if (other.name == mk.name) x_.Fail(e, "duplicate marker name '" + mk.name + "'");
+      into.push_back(mk);
     }
   }
+  void ReadMarkers(const XMLElement* set) { ReadMarkers(set, model_.markers); }
 
   PathDescription ReadPath(const XMLElement* gp) {
     PathDescription path;
@@ -659,7 +673,8 @@ class OsimReader {
       }
       if (x_.IsEmpty(c)) continue;  // an optional property left unset takes its default
       const std::string t = x_.Text(c);
-      if (t == "true" || t == "false") {
+      // A flag is kept as its text where the element keeps text, so that it is written back as a flag.
+      if ((t == "true" || t == "false") && !text) {
         numbers[tag] = t == "true" ? 1.0 : 0.0;
         continue;
       }
@@ -695,7 +710,7 @@ class OsimReader {
     mu.model = model;
     mu.source_line = e->GetLineNum();
     mu.path = ReadPath(x_.RequireChild(e, "GeometryPath"));
-    ReadProperties(e, mu.properties, nullptr, &mu.functions, &mu.curves);
+    ReadProperties(e, mu.properties, &mu.text, &mu.functions, &mu.curves);
     auto take = [&](const char* key, double& out) {
       const auto it = mu.properties.find(key);
       if (it != mu.properties.end()) {
@@ -709,10 +724,8 @@ class OsimReader {
     take("pennation_angle_at_optimal", mu.pennation_angle_at_optimal);
     take("pennation_angle", mu.pennation_angle_at_optimal);  // the deprecated muscles' name for it
     take("max_contraction_velocity", mu.max_contraction_velocity);
-    double flag = mu.ignore_tendon_compliance ? 1.0 : 0.0;
-    take("ignore_tendon_compliance", flag);
-    mu.ignore_tendon_compliance = flag != 0.0;
-    mu.applies_force = AppliesForce(mu.properties);
+    mu.ignore_tendon_compliance = TakeFlag(mu.text, "ignore_tendon_compliance", mu.ignore_tendon_compliance);
+    mu.applies_force = AppliesForce(mu.text);
     // The numbers every force law divides by or scales with: physical, or the file is corrupt
     // (a force of 1e308 N makes every solver crawl; a zero length divides by zero).
     auto check = [&](double v, const char* what, double lo, double hi) {
@@ -729,12 +742,19 @@ class OsimReader {
     model_.muscles.push_back(std::move(mu));
   }
 
-  // appliesForce (4.x) or isDisabled (3.x), taken out of the property bag.
-  static bool AppliesForce(std::map<std::string, double>& properties) {
-    bool applies = true;
-    if (auto it = properties.find("appliesForce"); it != properties.end()) applies = it->second != 0.0, properties.erase(it);
-    if (auto it = properties.find("isDisabled"); it != properties.end()) applies = applies && it->second == 0.0, properties.erase(it);
-    return applies;
+  // A flag property ("true"/"false" among the text properties) taken out of them.
+  static bool TakeFlag(std::map<std::string, std::string>& text, const char* key, bool fallback) {
+    const auto it = text.find(key);
+    if (it == text.end() || (it->second != "true" && it->second != "false")) return fallback;
+    const bool v = it->second == "true";
+    text.erase(it);
+    return v;
+  }
+
+  // appliesForce (4.x) or isDisabled (3.x), taken out of the text properties.
+  static bool AppliesForce(std::map<std::string, std::string>& text) {
+    const bool on = TakeFlag(text, "appliesForce", true);
+    return !TakeFlag(text, "isDisabled", false) && on;
   }
 
   void ReadActuator(const XMLElement* e, ActuatorType type) {
@@ -866,8 +886,7 @@ class OsimReader {
       f.source_line = e->GetLineNum();
       if (const XMLElement* gp = e->FirstChildElement("GeometryPath")) f.path = ReadPath(gp);
       ReadProperties(e, f.properties, &f.text, &f.functions, nullptr);
-      const auto on = f.properties.find("appliesForce"), off = f.properties.find("isDisabled");
-      f.applies_force = (on == f.properties.end() || on->second != 0) && (off == f.properties.end() || off->second == 0);
+      f.applies_force = AppliesForce(f.text);
       if (tag == "CoordinateLimitForce") {
         model_.coordinate_limit_forces.push_back(LimitForce(e, f));
         continue;
@@ -923,6 +942,12 @@ void AppendForceSet(Model& model, const std::string& path, bool replace) {
   }
   OsimReader(path).AppendForces(work, doc);
   model = std::move(work);
+}
+
+void UpdateMarkerSet(Model& model, const std::string& path) {
+  tinyxml2::XMLDocument doc;
+  internal::LoadXml(path, "marker set file", doc);
+  OsimReader(path).UpdateMarkers(model, doc);
 }
 
 Model ParseOsim(const std::string& name, const std::string& content) {

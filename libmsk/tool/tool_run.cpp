@@ -14,7 +14,10 @@ void WriteToolOutputs(const ToolRun& run) {
   for (const ToolOutput& o : run.outputs) {
     const std::filesystem::path folder = std::filesystem::path(o.path).parent_path();
     if (!folder.empty()) std::filesystem::create_directories(folder);
-    out.Stage(o.path, [&](std::ostream& s) { WriteStorage(s, o.table); });
+    out.Stage(o.path, [&](std::ostream& s) {
+      if (!o.text.empty()) s << o.text;
+      else WriteStorage(s, o.table);
+    });
   }
   out.Commit();
 }

@@ -1,5 +1,6 @@
 #include "io/internal/osim_xml.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdlib>
 #include <cmath>
@@ -174,6 +175,16 @@ Transform FromXyzBodyRotation(const Eigen::Vector3d& a, const Eigen::Vector3d& t
                    .toRotationMatrix();
   X.translation() = translation;
   return X;
+}
+
+Eigen::Vector3d ToXyzBodyRotation(const Transform& X) {
+  // R = Rx(a)·Ry(b)·Rz(c): R02 = sin b, R12 = −sin a cos b, R22 = cos a cos b,
+  // R01 = −cos b sin c, R00 = cos b cos c.
+  const Eigen::Matrix3d R = X.linear();
+  const double b = std::asin(std::clamp(R(0, 2), -1.0, 1.0));
+  if (std::abs(R(0, 2)) < 1.0 - 1e-12) return {std::atan2(-R(1, 2), R(2, 2)), b, std::atan2(-R(0, 1), R(0, 0))};
+  // Gimbal lock (b = ±π/2): row 1 is (sin(a ± c), cos(a ± c), 0), only a ± c is defined; c = 0.
+  return {std::atan2(R(0, 2) > 0 ? R(1, 0) : -R(1, 0), R(1, 1)), b, 0.0};
 }
 
 std::string LastPathComponent(const std::string& path) {

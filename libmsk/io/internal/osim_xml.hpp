@@ -62,6 +62,9 @@ class OsimXml {
 
 /// Body-fixed x-y-z rotation (OpenSim's orientation / xyz_body_rotation) and translation.
 Transform FromXyzBodyRotation(const Eigen::Vector3d& angles, const Eigen::Vector3d& translation);
+/// The body-fixed x-y-z angles of X's rotation (the inverse of FromXyzBodyRotation; the middle
+/// angle in [−π/2, π/2]).
+Eigen::Vector3d ToXyzBodyRotation(const Transform& X);
 /// Last component of a socket path: "/jointset/elbow/elbow_flexion" -> "elbow_flexion".
 std::string LastPathComponent(const std::string& path);
 

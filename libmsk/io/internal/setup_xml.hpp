@@ -8,6 +8,7 @@
 #include <string>
 
 #include "io/internal/osim_xml.hpp"
+#include "msk/io/ik_setup_file.hpp"
 
 namespace msk::internal {
 
@@ -25,5 +26,8 @@ std::string Trim(const std::string& s);
 /// The tool's <time_range>start end</time_range>: false when absent; throws ParseError (with
 /// the line) unless it holds two numbers.
 bool ReadTimeRange(const OsimXml& x, const tinyxml2::XMLElement* tool, double& start, double& end);
+
+/// The marker and coordinate tasks of the <IKTaskSet> under `tool` (an IK tool or a MarkerPlacer).
+std::vector<IkSetupTask> ReadIkTasks(const OsimXml& x, const tinyxml2::XMLElement* tool);
 
 }  // namespace msk::internal

@@ -27,4 +27,23 @@ Model ParseOsim(const std::string& name, const std::string& content);
 /// (AnalyzeTool's replace_force_set). Throws ParseError naming the file and line.
 void AppendForceSet(Model& model, const std::string& path, bool replace = false);
 
+/// Merges an OpenSim MarkerSet document (4.x socket_parent_frame or 3.x <body>) into `model` as
+/// OpenSim's Model::updateMarkerSet does (a ScaleTool's marker_set_file): a marker of the same
+/// name is replaced, and the file's markers come after the model's others, in file order.
+/// Throws ParseError naming the file and line (an unknown body, a duplicate name, bad numbers).
+void UpdateMarkerSet(Model& model, const std::string& path);
+/// The model's markers as an OpenSim MarkerSet document (MarkerPlacer's output_marker_file).
+std::string FormatMarkerSet(const Model& model);
+
+/// The model as an OpenSim 4.x document (Version 40000) that OpenSim 4.6 loads and ReadOsim
+/// reads back to the same model: bodies, joints (their own type's element where the axes are
+/// still that type's, else a CustomJoint), coordinates, couplers, wrap objects, markers, muscles
+/// with their paths, curves and properties, actuators and passive forces. Numbers are written in
+/// their shortest exact form. A header comment names what the file does not hold: the elements
+/// the reader skipped (Model::warnings), BushingForces (whose frames are not kept) and the
+/// visual geometry.
+std::string FormatOsim(const Model& model);
+/// FormatOsim into `path`, atomically (io/atomic_file.hpp). Throws ParseError naming the path.
+void WriteOsim(const Model& model, const std::string& path);
+
 }  // namespace msk

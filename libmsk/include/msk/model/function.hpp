@@ -50,6 +50,12 @@ class Function {
   bool IsUnitSlopeLinear() const;
   const std::vector<double>& knots_x() const { return data_->x; }
   const std::vector<double>& knots_y() const { return data_->y; }
+  // What the factory was given, for writing the function back out (io/osim_writer.cpp).
+  double slope() const { return data_->slope; }          ///< kLinear
+  double intercept() const { return data_->intercept; }  ///< kLinear; kConstant: the value
+  const std::vector<double>& coefficients() const { return data_->y; }  ///< kPolynomial, highest power first
+  double scale() const { return data_->slope; }          ///< kMultiplier
+  const Function& inner() const { return *data_->inner; }  ///< kMultiplier only
 
  private:
   struct Data {

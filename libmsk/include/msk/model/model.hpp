@@ -46,7 +46,8 @@ struct Coordinate {
 /// `axis` (unit, in F) by function(q[coordinate]); coordinate -1 means the function's value
 /// at 0 (a constant axis).
 struct TransformAxis {
-  Eigen::Vector3d axis{1, 0, 0};
+  Eigen::Vector3d axis{1, 0, 0};       ///< unit (OpenSim normalises the file's axis too)
+  Eigen::Vector3d file_axis{0, 0, 0};  ///< as the file gives it, written back while it still normalises to `axis`
   int coordinate = -1;
   Function function = Function::Constant(0.0);
 };
@@ -64,6 +65,9 @@ struct Joint {
   int child_body = 0;
   Transform X_PF = Transform::Identity();  ///< parent offset frame F in the parent body
   Transform X_BM = Transform::Identity();  ///< child offset frame M in the child body
+  /// The file's body-fixed x-y-z angles of X_PF's and X_BM's rotations, kept so that a written
+  /// model holds the same numbers (io/osim_writer.cpp writes them while they still give the rotation).
+  Eigen::Vector3d orientation_in_parent{0, 0, 0}, orientation_in_child{0, 0, 0};
   std::array<TransformAxis, 6> axes;
   std::vector<int> coordinates;  ///< coordinates owned by the joint, in file order
   int source_line = 0;

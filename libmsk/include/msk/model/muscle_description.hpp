@@ -48,6 +48,7 @@ struct WrapObject {
   WrapShape shape = WrapShape::kCylinder;
   int body = 0;
   Transform X_BW = Transform::Identity();  ///< surface frame W in body B (xyz_body_rotation, translation)
+  Eigen::Vector3d xyz_body_rotation{0, 0, 0};  ///< the file's angles of X_BW's rotation (written back while they still give it)
   double radius = 0;                       ///< m (cylinder, sphere)
   double length = 0;                       ///< m (cylinder)
   Eigen::Vector3d dimensions{0, 0, 0};     ///< m, semi-axes (ellipsoid)
@@ -110,6 +111,8 @@ struct Muscle {
   /// Every other scalar property of the muscle element, by tag (e.g. fiber_damping,
   /// default_activation, activation_time_constant, FmaxTendonStrain).
   std::map<std::string, double> properties;
+  /// Scalar properties that are not numbers (flags "true"/"false", enumerations), by tag.
+  std::map<std::string, std::string> text;
   /// Curve elements (ActiveForceLengthCurve, …): their scalar properties by tag.
   std::map<std::string, std::map<std::string, double>> curves;
   /// Function-valued properties (the deprecated muscles' and RigidTendonMuscle's curves) by tag.

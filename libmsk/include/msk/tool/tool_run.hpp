@@ -28,8 +28,11 @@ struct ToolCallbacks {
 };
 
 struct ToolOutput {
+  ToolOutput(std::string path_, Table table_) : path(std::move(path_)), table(std::move(table_)) {}
+  ToolOutput(std::string path_, std::string document) : path(std::move(path_)), text(std::move(document)) {}
   std::string path;
   Table table;
+  std::string text;  ///< a document written as it is (a model, a marker or scale set) instead of `table`, when not empty
 };
 
 struct ToolRun {

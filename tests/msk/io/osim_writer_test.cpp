@@ -1,0 +1,198 @@
+// Round trip of every model the tests load: read → WriteOsim → read gives the same model (its
+// structure, parameters, kinematics and path lengths), and writing the re-read model gives the
+// same text again.
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <random>
+
+#include "msk/core/error.hpp"
+#include "msk/io/osim_file.hpp"
+#include "msk/model/kinematics.hpp"
+#include "msk/path/moment_arm.hpp"
+#include "support/paths.hpp"
+
+namespace {
+
+const char* kModels[] = {
+    "models/mobl_arms/MOBL_ARMS_41.osim",
+    "models/arm26/arm26.osim",
+    "reference/opensim-4.6/mobl/inputs/mobl41_thoraxwelded.osim",
+    "reference/opensim-models/gait10dof18musc/subject01.osim",
+    "reference/opensim-models/gait10dof18musc/osim46/subject01_with_reserves.osim",
+    "reference/opensim-models/rajagopal2016/Rajagopal2016.osim",
+};
+
+// A pose drawn inside every coordinate's range (couplers applied).
+Eigen::VectorXd RandomPose(const msk::Model& m, std::mt19937& rng) {
+  Eigen::VectorXd q = m.DefaultCoordinates();
+  for (int i = 0; i < m.num_coordinates(); ++i) {
+    const msk::Coordinate& c = m.coordinates[static_cast<size_t>(i)];
+    if (c.locked || c.coupler >= 0 || !(c.range_max > c.range_min)) continue;
+    q[i] = std::uniform_real_distribution<double>(c.range_min, c.range_max)(rng);
+  }
+  msk::ApplyCouplers(m, q);
+  return q;
+}
+
+void RequireSameDescription(const msk::Model& a, const msk::Model& b) {
+  REQUIRE(a.name == b.name);
+  REQUIRE(a.gravity == b.gravity);
+  REQUIRE(a.num_bodies() == b.num_bodies());
+  for (size_t k = 0; k < a.bodies.size(); ++k) {
+    INFO("body " << a.bodies[k].name);
+    CHECK(a.bodies[k].name == b.bodies[k].name);
+    CHECK(a.bodies[k].mass == b.bodies[k].mass);
+    CHECK(a.bodies[k].mass_center == b.bodies[k].mass_center);
+    CHECK(a.bodies[k].inertia == b.bodies[k].inertia);
+  }
+  REQUIRE(a.joints.size() == b.joints.size());
+  for (size_t k = 0; k < a.joints.size(); ++k) {
+    INFO("joint " << a.joints[k].name);
+    CHECK(a.joints[k].name == b.joints[k].name);
+    CHECK(a.joints[k].type == b.joints[k].type);
+    CHECK(a.joints[k].parent_body == b.joints[k].parent_body);
+    CHECK(a.joints[k].child_body == b.joints[k].child_body);
+    CHECK(a.joints[k].coordinates == b.joints[k].coordinates);
+  }
+  REQUIRE(a.num_coordinates() == b.num_coordinates());
+  for (size_t k = 0; k < a.coordinates.size(); ++k) {
+    const msk::Coordinate &x = a.coordinates[k], &y = b.coordinates[k];
+    INFO("coordinate " << x.name);
+    CHECK(x.name == y.name);
+    CHECK(x.motion_type == y.motion_type);
+    CHECK(x.default_value == y.default_value);
+    CHECK(x.range_min == y.range_min);
+    CHECK(x.range_max == y.range_max);
+    CHECK(x.locked == y.locked);
+    CHECK(x.clamped == y.clamped);
+    CHECK(x.coupler == y.coupler);
+  }
+  REQUIRE(a.couplers.size() == b.couplers.size());
+  REQUIRE(a.markers.size() == b.markers.size());
+  for (size_t k = 0; k < a.markers.size(); ++k) {
+    CHECK(a.markers[k].name == b.markers[k].name);
+    CHECK(a.markers[k].body == b.markers[k].body);
+    CHECK(a.markers[k].location == b.markers[k].location);
+    CHECK(a.markers[k].fixed == b.markers[k].fixed);
+  }
+  REQUIRE(a.wrap_objects.size() == b.wrap_objects.size());
+  for (size_t k = 0; k < a.wrap_objects.size(); ++k) {
+    const msk::WrapObject &x = a.wrap_objects[k], &y = b.wrap_objects[k];
+    INFO("wrap object " << x.name);
+    CHECK(x.name == y.name);
+    CHECK(x.body == y.body);
+    CHECK(x.shape == y.shape);
+    CHECK(x.quadrant.axis == y.quadrant.axis);
+    CHECK(x.quadrant.sign == y.quadrant.sign);
+    CHECK(x.active == y.active);
+    CHECK(x.radius == y.radius);
+    CHECK(x.length == y.length);
+    CHECK(x.dimensions == y.dimensions);
+    CHECK((x.X_BW.matrix() - y.X_BW.matrix()).cwiseAbs().maxCoeff() < 1e-15);
+  }
+  REQUIRE(a.muscles.size() == b.muscles.size());
+  for (size_t k = 0; k < a.muscles.size(); ++k) {
+    const msk::Muscle &x = a.muscles[k], &y = b.muscles[k];
+    INFO("muscle " << x.name);
+    CHECK(x.name == y.name);
+    CHECK(x.model == y.model);
+    CHECK(x.max_isometric_force == y.max_isometric_force);
+    CHECK(x.optimal_fiber_length == y.optimal_fiber_length);
+    CHECK(x.tendon_slack_length == y.tendon_slack_length);
+    CHECK(x.pennation_angle_at_optimal == y.pennation_angle_at_optimal);
+    CHECK(x.max_contraction_velocity == y.max_contraction_velocity);
+    CHECK(x.ignore_tendon_compliance == y.ignore_tendon_compliance);
+    CHECK(x.applies_force == y.applies_force);
+    CHECK(x.properties == y.properties);
+    CHECK(x.text == y.text);
+    CHECK(x.curves == y.curves);
+    CHECK(x.path.points.size() == y.path.points.size());
+    CHECK(x.path.wraps.size() == y.path.wraps.size());
+  }
+  REQUIRE(a.actuators.size() == b.actuators.size());
+  for (size_t k = 0; k < a.actuators.size(); ++k) {
+    const msk::Actuator &x = a.actuators[k], &y = b.actuators[k];
+    INFO("actuator " << x.name);
+    CHECK(x.name == y.name);
+    CHECK(x.type == y.type);
+    CHECK(x.optimal_force == y.optimal_force);
+    CHECK(x.min_control == y.min_control);
+    CHECK(x.max_control == y.max_control);
+    CHECK(x.coordinate == y.coordinate);
+  }
+  REQUIRE(a.coordinate_limit_forces.size() == b.coordinate_limit_forces.size());
+  for (size_t k = 0; k < a.coordinate_limit_forces.size(); ++k) {
+    const msk::CoordinateLimitForce &x = a.coordinate_limit_forces[k], &y = b.coordinate_limit_forces[k];
+    INFO("limit force " << x.name);
+    CHECK(x.coordinate == y.coordinate);
+    for (const auto& [u, v] : {std::pair{x.q_upper, y.q_upper}, {x.q_lower, y.q_lower}, {x.k_upper, y.k_upper}, {x.k_lower, y.k_lower},
+                               {x.damping, y.damping}, {x.transition, y.transition}})
+      CHECK(std::abs(u - v) <= 1e-15 * std::max(1.0, std::abs(u)));
+  }
+  REQUIRE(a.other_forces.size() == b.other_forces.size());
+  for (size_t k = 0; k < a.other_forces.size(); ++k) {
+    CHECK(a.other_forces[k].name == b.other_forces[k].name);
+    CHECK(a.other_forces[k].properties == b.other_forces[k].properties);
+    CHECK(a.other_forces[k].text == b.other_forces[k].text);
+  }
+}
+
+}  // namespace
+
+TEST_CASE("WriteOsim: read, write, read gives the same model on every model the tests load") {
+  for (const char* file : kModels) {
+    INFO(file);
+    const std::string path = test::ReferencePath(file);
+    const msk::Model a = msk::ReadOsim(path);
+    const std::string text = msk::FormatOsim(a);
+    const msk::Model b = msk::ParseOsim(path, text);
+    RequireSameDescription(a, b);
+    // Idempotent after one round: the re-read model writes the same document.
+    CHECK(msk::FormatOsim(b) == text);
+
+    // Same kinematics, markers and path lengths (OpenSim's convention) at random poses.
+    std::mt19937 rng(7);
+    msk::KinematicsWorkspace ka(a), kb(b);
+    std::vector<const msk::PathDescription*> pa, pb;
+    for (const auto& m : a.muscles) pa.push_back(&m.path);
+    for (const auto& m : b.muscles) pb.push_back(&m.path);
+    msk::PathWorkspace wa(a), wb(b);
+    Eigen::VectorXd La(static_cast<Eigen::Index>(pa.size())), Lb(static_cast<Eigen::Index>(pb.size()));
+    double worst_pose = 0, worst_marker = 0, worst_length = 0;
+    for (int trial = 0; trial < 5; ++trial) {
+      const Eigen::VectorXd q = RandomPose(a, rng);
+      msk::CalcBodyPoses(a, ka, q);
+      msk::CalcBodyPoses(b, kb, q);
+      for (size_t k = 0; k < ka.X_GB.size(); ++k) worst_pose = std::max(worst_pose, (ka.X_GB[k].matrix() - kb.X_GB[k].matrix()).cwiseAbs().maxCoeff());
+      Eigen::Matrix3Xd ma(3, a.markers.size()), mb(3, b.markers.size());
+      msk::CalcMarkerPositions(a, ka, ma);
+      msk::CalcMarkerPositions(b, kb, mb);
+      if (ma.cols() > 0) worst_marker = std::max(worst_marker, (ma - mb).cwiseAbs().maxCoeff());
+      msk::CalcPathLengths(a, pa, q, wa, La);
+      msk::CalcPathLengths(b, pb, q, wb, Lb);
+      if (La.size() > 0) worst_length = std::max(worst_length, (La - Lb).cwiseAbs().maxCoeff());
+    }
+    CHECK(worst_pose < 1e-14);
+    CHECK(worst_marker < 1e-14);
+    CHECK(worst_length < 1e-12);
+  }
+}
+
+TEST_CASE("WriteOsim: the header names what the reader skipped, and a file that cannot be written is refused whole") {
+  const std::string src = test::ReferencePath("models/mobl_arms/MOBL_ARMS_41.osim");
+  msk::Model m = msk::ReadOsim(src);
+  m.warnings.push_back("model.osim:12: <ProbeSet> ignored (not used by the analyses)");
+  const std::string text = msk::FormatOsim(m);
+  const size_t end = text.find("-->");
+  REQUIRE(end != std::string::npos);
+  CHECK(text.substr(0, end).find("<ProbeSet> ignored") != std::string::npos);
+  CHECK(text.substr(0, end).find("Visual geometry") != std::string::npos);
+
+  const std::string dir = test::ScratchDir("osim_writer");
+  const std::string out = dir + "/written.osim";
+  msk::WriteOsim(m, out);
+  CHECK(msk::ReadOsim(out).muscles.size() == m.muscles.size());
+  CHECK_THROWS_AS(msk::WriteOsim(m, dir + "/no/such/folder/x.osim"), msk::ParseError);
+  CHECK_FALSE(test::FileExists(dir + "/no/such/folder/x.osim"));
+}
