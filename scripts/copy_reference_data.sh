@@ -39,7 +39,8 @@ copy "${scipy[@]/#/scipy-emg/}"
 # OpenSim's own example models and trials (opensim-models collection) with OpenSim 4.6's results.
 copy opensim-models/README.md opensim-models/gait10_pipeline.py opensim-models/model_reference.py \
   opensim-models/gait10dof18musc opensim-models/rajagopal2016/Rajagopal2016.osim \
-  opensim-models/rajagopal2016/poses_seed7
+  opensim-models/rajagopal2016/poses_seed7 opensim-models/rajagopal2016/pipeline_walk \
+  opensim-models/rajagopal_pipeline.py
 rm -f "$dst/opensim-models/gait10dof18musc/opensim.log"
 chmod -R u+w "$dst"
 echo "copy_reference_data: tests/reference refreshed from $src" >&2

@@ -112,6 +112,18 @@ IkFrameResult MarkerIk::Solve(const Eigen::Ref<const Eigen::Matrix3Xd>& targets,
       // for these sizes (3·markers x ~10) faster than a blocked product.
       for (Eigen::Index i = 0; i < n; ++i)
         for (Eigen::Index j = 0; j <= i; ++j) JtJ_(i, j) = JtJ_(j, i) = J_.col(i).dot(J_.col(j));
+      // Projected steps: a clamped coordinate at its limit whose descent direction leaves the
+      // range takes no part in the step (it would only be clamped back, and its share of the
+      // damped solve would shorten and turn everyone else's step).
+      for (Eigen::Index j = 0; j < n; ++j) {
+        const int c = free_[static_cast<size_t>(j)];
+        const Coordinate& co = model_.coordinates[static_cast<size_t>(c)];
+        if (!co.clamped || !((q[c] <= co.range_min && g_[j] > 0) || (q[c] >= co.range_max && g_[j] < 0))) continue;
+        JtJ_.row(j).setZero();
+        JtJ_.col(j).setZero();
+        JtJ_(j, j) = 1;
+        g_[j] = 0;
+      }
       bool accepted = false;
       for (int tries = 0; tries < 30 && !accepted; ++tries) {
         A_ = JtJ_;

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <limits>
+#include <algorithm>
 #include <map>
 #include <ostream>
 #include <stdexcept>
@@ -23,14 +24,27 @@ MarkerTable ParseLines(const TextLines& lines) {
   if (lines.size() == 0) throw ParseError(lines.file(), "empty file; expected a TRC header starting with 'PathFileType'");
   MarkerTable m;
   const auto first = internal::SplitTabs(lines.line(0));
-  if (first.empty() || first[0].text != "PathFileType")
-    lines.Fail(0, 1, "not a TRC file: the first line must start with 'PathFileType'");
+  // "PathFileType" then a tab, or spaces as some writers use (OpenSim reads both).
+  const std::string_view head = first.empty() ? std::string_view() : first[0].text;
+  const bool path_file_type = head.substr(0, 12) == "PathFileType" && (head.size() == 12 || head[12] == ' ');
+  if (!path_file_type) lines.Fail(0, 1, "not a TRC file: the first line must start with 'PathFileType'");
   if (first.size() >= 4) m.source_name = std::string(first[3].text);
   if (lines.size() < kHeaderLines)
     lines.Fail(lines.size() - 1, 0, "truncated TRC header: expected 5 header lines, found " + std::to_string(lines.size()));
 
-  const auto keys = internal::SplitTabs(lines.line(1));
-  const auto values = internal::SplitTabs(lines.line(2));
+  auto keys = internal::SplitTabs(lines.line(1));
+  auto values = internal::SplitTabs(lines.line(2));
+  // Some writers pad the value line with extra tabs ("100.0\t\t100.0\t\t…", as in the
+  // opensim-models walking trials): with as many values as keys once empty cells are dropped,
+  // they pair in order.
+  auto filled = [](std::vector<internal::Token> t) {
+    t.erase(std::remove_if(t.begin(), t.end(), [](const internal::Token& x) { return x.text.empty(); }), t.end());
+    return t;
+  };
+  if (values.size() != keys.size() && filled(values).size() == filled(keys).size()) {
+    keys = filled(keys);
+    values = filled(values);
+  }
   std::map<std::string, std::pair<Token, int>> header;  // key -> (value token, index)
   for (size_t k = 0; k < keys.size(); ++k) {
     if (keys[k].text.empty()) continue;

@@ -46,15 +46,18 @@ ToolRun RunInverseKinematicsTool(InverseKinematicsToolSettings in, const ToolCal
   MarkerTable trc = ReadTrc(in.marker_file);
   trc.ConvertUnits(LengthUnit::kMetre);
 
-  // Marker weights: the setup's tasks (or every model marker at 1), then --weights.
+  // Marker weights as OpenSim's IK tool gives them (its MarkersReference): an applied task's
+  // weight, and every other marker of the model the default weight 1, a task that does not
+  // apply included; then --weights (0 leaves a marker out).
   std::map<std::string, double> weight;
   std::vector<IkCoordinateTask> coordinate_tasks;
-  bool any_marker_task = false;
   for (const auto& t : setup.tasks) {
     if (!t.is_coordinate) {
-      any_marker_task = true;
-      if (model.FindMarker(t.name) < 0) throw ParseError(in.setup_file, "IK task names marker '" + t.name + "', which the model does not have");
-      weight[t.name] = t.apply ? t.weight : 0.0;
+      if (model.FindMarker(t.name) < 0) {  // OpenSim tracks only the markers the model has
+        if (t.apply) cb.Warn(in.setup_file + ": IK task marker '" + t.name + "' is not on the model: not tracked");
+        continue;
+      }
+      if (t.apply) weight[t.name] = t.weight;
       continue;
     }
     const int c = model.FindCoordinate(t.name);
@@ -65,8 +68,7 @@ ToolRun RunInverseKinematicsTool(InverseKinematicsToolSettings in, const ToolCal
     if (t.value_type == "manual_value") value = IsStoredInDegrees(model, c) ? t.value * M_PI / 180 : t.value;
     coordinate_tasks.push_back({c, t.weight, value});
   }
-  if (!any_marker_task)
-    for (const auto& m : model.markers) weight[m.name] = 1.0;
+  for (const auto& m : model.markers) weight.emplace(m.name, 1.0);
   for (const auto& [name, w] : ParseNameValues(in.weights, "--weights")) {
     if (model.FindMarker(name) < 0) throw std::invalid_argument("--weights: the model has no marker '" + name + "'");
     if (w < 0) throw std::invalid_argument("--weights: weight of '" + name + "' must not be negative");

@@ -50,3 +50,28 @@ TEST_CASE("msk-ik: unknown marker weights, a time range outside the data and bad
   CHECK_THAT(r.err, Catch::Contains("inch.trc:3") && Catch::Contains("inch"));
   CHECK_FALSE(test::FileExists(dir + "/ik.mot"));
 }
+
+TEST_CASE("msk-ik: a marker whose task does not apply is tracked at the default weight 1, as OpenSim's MarkersReference does") {
+  // OpenSim's IK tool puts only the applied tasks into the marker weight set; every other marker
+  // the model and the file share gets the reference's default weight 1.
+  const std::string dir = test::ScratchDir("msk_ik_unapplied");
+  const std::string d = test::ReferencePath("data/arm26_tutorial");
+  std::string setup = test::ReadText(d + "/InverseKinematics/arm26_Setup_InverseKinematics.xml");
+  const auto task = setup.find("<IKMarkerTask name=\"r_humerus_epicondyle\">");
+  REQUIRE(task != std::string::npos);
+  const auto apply = setup.find("<apply> true </apply>", task);
+  REQUIRE(apply != std::string::npos);
+  setup.replace(apply, std::string("<apply> true </apply>").size(), "<apply> false </apply>");
+  test::WriteText(dir + "/setup.xml", setup);
+  const std::string base = " --model " + test::ProjectPath("models/arm26/arm26.osim") + " --markers " + d + "/arm26_elbow_flex.trc";
+  auto run = [&](const std::string& extra, const std::string& out) {
+    const auto r = test::RunTool("msk-ik", "--setup " + dir + "/setup.xml" + base + extra + " -o " + dir + "/" + out);
+    INFO(r.err);
+    REQUIRE(r.exit_code == 0);
+    return msk::ReadStorage(dir + "/" + out);
+  };
+  const msk::Table unapplied = run("", "a.mot"), one = run(" --weights r_humerus_epicondyle=1", "b.mot"), left_out = run(" --weights r_humerus_epicondyle=0", "c.mot");
+  const int c = unapplied.GetColumn("r_shoulder_elev");
+  CHECK((unapplied.values.col(c) - one.values.col(c)).cwiseAbs().maxCoeff() < 1e-9);
+  CHECK((unapplied.values.col(c) - left_out.values.col(c)).cwiseAbs().maxCoeff() > 1e-3);
+}

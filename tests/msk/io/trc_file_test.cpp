@@ -76,3 +76,20 @@ TEST_CASE("trc: malformed files name the line") {
   RequireTrcError(Trc("x100\t100\t1\t2\tmm\t100\t1\t1", "1\t0\t1\t2\t3\t4\t5\t6\n"), 3, "DataRate");
   RequireTrcError(std::string("PathFileType\t4\0\0garbage", 22), 1, "binary data");
 }
+
+TEST_CASE("trc: a first line with spaces after PathFileType and a value line padded with tabs read as OpenSim reads them") {
+  // As the opensim-models walking trials are written (static_walk_2.trc).
+  const std::string text =
+      "PathFileType  4\t(X/Y/Z) C:\\data\\static.trc\n"
+      "DataRate\tCameraRate\tNumFrames\tNumMarkers\tUnits\tOrigDataRate\tOrigDataStartFrame\tOrigNumFrames\n"
+      "  100.0\t\t  100.0\t\t    2\t\t     2\t\t mm\t  100.0\t      1\t    2\n"
+      "Frame#\tTime\tA\t\t\tB\t\t\n\t\tX1\tY1\tZ1\tX2\tY2\tZ2\n\n"
+      "1\t0.00\t1\t2\t3\t4\t5\t6\n2\t0.01\t1.5\t2\t3\t4\t5\t6.5\n";
+  const msk::MarkerTable m = msk::ParseTrc("padded.trc", text);
+  CHECK(m.data_rate == 100.0);
+  CHECK(m.num_frames() == 2);
+  CHECK(m.num_markers() == 2);
+  CHECK(m.units == msk::LengthUnit::kMillimetre);
+  CHECK(m.position(1, 1) == Eigen::Vector3d(4, 5, 6.5));
+  RequireTrcError("PathFileTypeX\t4\n" + text.substr(text.find('\n') + 1), 1, "PathFileType");
+}
