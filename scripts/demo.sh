@@ -36,9 +36,15 @@ STO
 "$bin/phri-robot" admittance --robot models/sawyer/sawyer.urdf --initial 0 -0.9 0 1.8 0 0.6 0 --forces out/push.sto \
   -o out/sawyer_joints.sto
 "$bin/phri-robot" fk --robot models/sawyer/sawyer.urdf --joints out/sawyer_joints.sto -o out/sawyer_endpoint.sto
+# The participant's arm: the thesis' 5-DoF experiment model made from MoBL-ARMS, scaled to a
+# 0.31 m humerus and a 0.27 m forearm, de Leva masses for 75 kg, unused muscles removed; then
+# written by OpenSim's rules (docs/scaling.md) and used as it is by the trials below.
+"$bin/msk-model" thesis-arm --model models/mobl_arms/MOBL_ARMS_41.osim --humerus 0.31 --forearm 0.27 --body-mass 75 \
+  -o out/participant_arm.osim
 # Intent model: pHRIP trained on 12 simulated trials, 180 mm reaches to three targets (45°,
 # 90°, 135°) by four people (Fitts intercepts 0.7-1.0 s).
-sim=("$bin/phri-sim" -q --model models/mobl_arms/MOBL_ARMS_41.osim --robot models/sawyer/sawyer.urdf --handle models/sawyer/handle.json)
+sim=("$bin/phri-sim" -q --model out/participant_arm.osim --arm-model as-given --robot models/sawyer/sawyer.urdf
+  --handle models/sawyer/handle.json)
 demos=()
 for direction in 45 90 135; do
   for a in 0.7 0.8 0.9 1.0; do
@@ -47,7 +53,7 @@ for direction in 45 90 135; do
   done
 done
 "$bin/phri-mp" train --trials "$(IFS=,; echo "${demos[*]}")" -o out/intent_model.json
-# The coupled trial: simulate the MoBL-ARMS arm holding the Sawyer handle in a 180 mm Fitts
+# The coupled trial: simulate the participant's arm holding the Sawyer handle in a 180 mm Fitts
 # reach (1 mm marker noise), then analyse it end to end, with the intent inferred from the
 # first 30 % of the reach, and print the report's checks.
 "${sim[@]}" --distance 0.18 --width 0.0375 --marker-noise 0.001 -o out/trial

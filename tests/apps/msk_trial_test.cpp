@@ -205,3 +205,26 @@ TEST_CASE("phri-mp train/infer/eval and msk-trial --intent-model: trained on tri
   CHECK(r.exit_code == 2);
   CHECK_THAT(r.err, Catch::Contains("at least 2"));
 }
+
+TEST_CASE("msk-trial: the demo trial on a participant's model from msk-model thesis-arm meets every acceptance figure") {
+  // scripts/demo.sh: the participant's arm (0.31 m humerus, 0.27 m forearm, 75 kg) used as it is.
+  const std::string dir = test::ScratchDir("msk_trial_participant");
+  auto r = test::RunTool("msk-model", "thesis-arm -m " + test::ProjectPath("models/mobl_arms/MOBL_ARMS_41.osim") +
+                                          " --humerus 0.31 --forearm 0.27 --body-mass 75 -o " + dir + "/arm.osim");
+  REQUIRE(r.exit_code == 0);
+  r = test::RunTool("phri-sim", "--model " + dir + "/arm.osim --arm-model as-given --robot " + test::ProjectPath("models/sawyer/sawyer.urdf") +
+                                    " --handle " + test::ProjectPath("models/sawyer/handle.json") + " --marker-noise 0.001 --distance 0.18 --width 0.0375 -o " +
+                                    dir + "/trial");
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  r = test::RunTool("msk-trial", "--manifest " + dir + "/trial/trial.json -o " + dir + "/out");
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  const std::string rep = test::ReadText(dir + "/out/report.md");
+  INFO(rep);
+  CHECK_THAT(rep, Catch::Contains("arm.osim"));
+  CHECK(Number(rep, "(the low-passed coordinates ID and SO use): worst ") <= 0.5);
+  CHECK(Number(rep, "ID RMS error <= 2 % of each coordinate's range: worst ") <= 2.0);
+  CHECK(Number(rep, "(active shoulder and elbow muscles): worst ") >= 0.95);
+  CHECK(rep.find("FAIL") == std::string::npos);
+}

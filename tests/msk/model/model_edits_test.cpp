@@ -29,28 +29,6 @@ TEST_CASE("edits: removing muscles and replacing mass properties") {
   CHECK(heavier.bodies[heavier.GetBody("humerus")].inertia(1, 1) == 0.002);
 }
 
-TEST_CASE("edits: scaling the arm gives the measured segment lengths and moves the markers") {
-  const msk::Model m = msk::ReadOsim(test::ProjectPath("models/mobl_arms/MOBL_ARMS_41.osim"));
-  const double h0 = msk::SegmentLength(m, "shoulder2", "elbow");
-  const double u0 = msk::SegmentLength(m, "elbow", "radioulnar");
-  const msk::Model s = msk::ScaleArm(m, 1.1 * h0, 0.9 * u0);
-  CHECK(msk::SegmentLength(s, "shoulder2", "elbow") == Approx(1.1 * h0).epsilon(1e-14));
-  CHECK(msk::SegmentLength(s, "elbow", "radioulnar") == Approx(0.9 * u0).epsilon(1e-14));
-  const int bicep = m.GetMarker("R.Bicep");
-  CHECK(s.markers[bicep].location.isApprox(1.1 * m.markers[bicep].location, 1e-14));
-  const int radius_marker = m.GetMarker("R.Radius");
-  CHECK(s.markers[radius_marker].location.isApprox(0.9 * m.markers[radius_marker].location, 1e-14));
-  // The hand moves: the elbow-to-marker geometry changed, the shoulder did not.
-  msk::KinematicsWorkspace a(m), b(s);
-  msk::CalcBodyPoses(m, a, m.DefaultCoordinates());
-  msk::CalcBodyPoses(s, b, s.DefaultCoordinates());
-  const int humerus = m.GetBody("humerus"), ulna = m.GetBody("ulna");
-  CHECK(a.X_GB[humerus].translation().isApprox(b.X_GB[humerus].translation(), 1e-14));
-  const double upper0 = (a.X_GB[ulna].translation() - a.X_GB[humerus].translation()).norm();
-  const double upper1 = (b.X_GB[ulna].translation() - b.X_GB[humerus].translation()).norm();
-  CHECK(upper1 == Approx(1.1 * upper0).epsilon(1e-12));
-}
-
 TEST_CASE("edits: MoBL-ARMS's placeholder bodies get the thesis' 1e-8 mass properties, and elv_angle's inertia drops by 2 kg m^2") {
   const msk::Model m = msk::ReadOsim(test::ProjectPath("models/mobl_arms/MOBL_ARMS_41.osim"));
   const std::vector<std::string> expected = {"thorax", "clavphant", "scapphant", "humphant", "humphant1", "proximal_row"};

@@ -30,15 +30,7 @@ std::vector<std::string> PlaceholderBodies(const Model& model, double mass_below
 /// this removes ~1 kg·m² about the shoulder's elevation axes, which otherwise dominates the
 /// shoulder torques of any accelerating arm.
 Model SetPlaceholderMassProperties(Model model, double value, double mass_below = 1e-3);
-/// Scales every length expressed in `body`'s frame by `factor`: its mass centre, the joint
-/// frames fixed on it, its markers, path points and wrap surfaces (translation and size).
-Model ScaleBody(Model model, const std::string& body, double factor);
-/// A segment's length: distance between the origin of the frame of the joint that moves it
-/// (its child frame M) and the origin of the frame of the joint it carries (parent frame F on
-/// the same body), here from the joint named `proximal_joint` to the one named `distal_joint`.
-double SegmentLength(const Model& model, const std::string& proximal_joint, const std::string& distal_joint);
-/// MoBL-ARMS arm scaling of the thesis (Appendix A): the humerus to `humerus_length` (shoulder2
-/// to elbow), the ulna to `ulna_length` (elbow to radioulnar), and the radius by the ulna's factor.
-Model ScaleArm(Model model, double humerus_length, double ulna_length);
+// Scaling (OpenSim's rules, with the muscle lengths) is msk/scale/model_scaling.hpp; the thesis'
+// arm model msk/scale/thesis_arm.hpp.
 
 }  // namespace msk

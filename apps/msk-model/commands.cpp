@@ -1,0 +1,152 @@
+// msk-model's subcommands: model edits of a study (docs/scaling.md), each from a .osim to a .osim.
+
+#include "commands.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "msk/io/coordinate_table.hpp"
+#include "msk/io/osim_file.hpp"
+#include "msk/model/model_edits.hpp"
+#include "msk/scale/model_scaling.hpp"
+#include "msk/scale/thesis_arm.hpp"
+#include "msk/tool/tool_run.hpp"
+
+namespace msk_model {
+namespace {
+
+msk::Model Read(const Inputs& in) { return msk::ReadOsim(in.model); }
+
+std::string Write(const Inputs& in, const msk::Model& m, const std::string& what) {
+  msk::RefuseOverwrite(in.output, {in.model});
+  msk::WriteOsim(m, in.output);
+  return what + "; wrote " + in.output;
+}
+
+// "name=v1[:v2…]" items: the values after '=' split at ':' (a ',' separates items on the command line).
+std::vector<std::pair<std::string, std::vector<double>>> Items(const std::vector<std::string>& items, const std::string& what) {
+  std::vector<std::pair<std::string, std::vector<double>>> out;
+  for (const std::string& s : items) {
+    const auto eq = s.find('=');
+    if (eq == std::string::npos || eq == 0) throw std::invalid_argument(what + " takes name=value items, got '" + s + "'");
+    std::vector<double> v;
+    std::stringstream values(s.substr(eq + 1));
+    for (std::string x; std::getline(values, x, ':');) {
+      size_t used = 0;
+      double d = 0;
+      try {
+        d = std::stod(x, &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (used == 0 || used != x.size() || !std::isfinite(d)) throw std::invalid_argument(what + ": '" + x + "' is not a number (in '" + s + "')");
+      v.push_back(d);
+    }
+    out.emplace_back(s.substr(0, eq), v);
+  }
+  return out;
+}
+
+const char* Unit(const msk::Model& m, int c) { return msk::IsStoredInDegrees(m, c) ? "deg" : m.coordinates[static_cast<size_t>(c)].motion_type == msk::MotionType::kTranslational ? "m" : ""; }
+double Shown(const msk::Model& m, int c, double v) { return msk::IsStoredInDegrees(m, c) ? v * 180 / M_PI : v; }
+
+}  // namespace
+
+std::string Info(const Inputs& in) {
+  const msk::Model m = Read(in);
+  std::ostringstream o;
+  o << "model " << m.name << " (" << in.model << ")\n";
+  o << m.num_bodies() - 1 << " bodies, " << m.joints.size() << " joints, " << m.num_coordinates() << " coordinates, " << m.muscles.size()
+    << " muscles, " << m.markers.size() << " markers, " << m.wrap_objects.size() << " wrap surfaces\n\ncoordinates (name, joint, motion type, range, default, state):\n";
+  for (int c = 0; c < m.num_coordinates(); ++c) {
+    const msk::Coordinate& q = m.coordinates[static_cast<size_t>(c)];
+    o << "  " << q.name << "  " << m.joints[static_cast<size_t>(q.joint)].name << "  " << msk::to_string(q.motion_type) << "  [" << Shown(m, c, q.range_min)
+      << ", " << Shown(m, c, q.range_max) << "] " << Unit(m, c) << "  default " << Shown(m, c, q.default_value) << (q.locked ? "  locked" : "")
+      << (q.clamped ? "  clamped" : "") << (q.coupler >= 0 ? "  coupled to " + m.coordinates[static_cast<size_t>(m.couplers[static_cast<size_t>(q.coupler)].independent)].name : "")
+      << "\n";
+  }
+  o << "\nbodies (name, mass kg, mass centre m):\n";
+  for (size_t b = 1; b < m.bodies.size(); ++b) o << "  " << m.bodies[b].name << "  " << m.bodies[b].mass << "  " << m.bodies[b].mass_center.transpose() << "\n";
+  o << "\nmuscles (name, model, max isometric force N, optimal fibre m, tendon slack m):\n";
+  for (const msk::Muscle& mu : m.muscles)
+    o << "  " << mu.name << "  " << msk::to_string(mu.model) << "  " << mu.max_isometric_force << "  " << mu.optimal_fiber_length << "  " << mu.tendon_slack_length << "\n";
+  o << "\nmarkers (name, body, fixed):\n";
+  for (const msk::Marker& k : m.markers) o << "  " << k.name << "  " << m.bodies[static_cast<size_t>(k.body)].name << (k.fixed ? "  fixed" : "") << "\n";
+  o << "\nskipped when reading:" << (m.warnings.empty() ? " nothing" : "") << "\n";
+  for (const std::string& w : m.warnings) o << "  " << w << "\n";
+  return o.str();
+}
+
+std::string Convert(const Inputs& in) { return Write(in, Read(in), "read " + in.model); }
+
+std::string Lock(const Inputs& in) {
+  const msk::Model m = Read(in);
+  std::map<std::string, double> values;
+  for (const auto& [name, v] : Items(in.items, "lock")) {
+    if (v.size() != 1) throw std::invalid_argument("lock: give one value per coordinate (" + name + ")");
+    const int c = m.GetCoordinate(name);
+    values[name] = msk::IsStoredInDegrees(m, c) ? v[0] * M_PI / 180 : v[0];
+  }
+  return Write(in, msk::LockCoordinates(m, values), "locked " + std::to_string(values.size()) + " coordinates");
+}
+
+std::string Scale(const Inputs& in) {
+  const msk::Model m = Read(in);
+  std::vector<msk::BodyScale> scales;
+  for (const auto& [name, v] : Items(in.items, "scale")) {
+    (void)m.GetBody(name);  // throws listing the bodies
+    if (v.size() != 1 && v.size() != 3) throw std::invalid_argument("scale: give one factor or three (sx:sy:sz) for '" + name + "'");
+    scales.push_back({name, v.size() == 1 ? Eigen::Vector3d::Constant(v[0]) : Eigen::Vector3d(v[0], v[1], v[2])});
+  }
+  msk::ScaleModelOptions o;
+  o.preserve_mass_distribution = in.preserve_mass_distribution;
+  o.final_mass = in.mass;
+  return Write(in, msk::ScaleModel(m, scales, o), "scaled " + std::to_string(scales.size()) + " bodies");
+}
+
+std::string SetMass(const Inputs& in) {
+  msk::Model m = Read(in);
+  int n = 0;
+  for (const auto& [name, v] : Items(in.items, "set-mass")) {
+    const msk::Body& b = m.bodies[static_cast<size_t>(m.GetBody(name))];
+    if (v.size() != 1 && v.size() != 4 && v.size() != 7)
+      throw std::invalid_argument("set-mass: give m, m:cx:cy:cz or m:cx:cy:cz:Ixx:Iyy:Izz for '" + name + "'");
+    const Eigen::Vector3d com = v.size() >= 4 ? Eigen::Vector3d(v[1], v[2], v[3]) : b.mass_center;
+    // Mass alone: the inertia keeps its shape, scaled with the mass.
+    const Eigen::Matrix3d I = v.size() == 7 ? Eigen::Vector3d(v[4], v[5], v[6]).asDiagonal().toDenseMatrix() : b.mass > 0 ? Eigen::Matrix3d(b.inertia * (v[0] / b.mass)) : b.inertia;
+    m = msk::SetBodyMassProperties(std::move(m), name, v[0], com, I);
+    ++n;
+  }
+  return Write(in, m, "set the mass properties of " + std::to_string(n) + " bodies");
+}
+
+std::string RemoveMuscles(const Inputs& in) {
+  const msk::Model m = Read(in);
+  if (in.items.empty() == in.keep.empty()) throw std::invalid_argument("remove-muscles: give the muscles to remove, or --keep the ones to keep");
+  std::vector<std::string> remove = in.items;
+  if (!in.keep.empty()) {
+    for (const std::string& k : in.keep) (void)m.GetMuscle(k);
+    remove.clear();
+    for (const msk::Muscle& mu : m.muscles)
+      if (std::find(in.keep.begin(), in.keep.end(), mu.name) == in.keep.end()) remove.push_back(mu.name);
+  }
+  return Write(in, msk::RemoveMuscles(m, remove), "removed " + std::to_string(remove.size()) + " muscles");
+}
+
+std::string ThesisArm(const Inputs& in) {
+  msk::ThesisArmInputs t;
+  t.humerus_length = in.humerus;
+  t.forearm_length = in.forearm;
+  t.hand_length = in.hand;
+  t.body_mass = in.body_mass;
+  t.sex = in.sex == "female" ? msk::Sex::kFemale : msk::Sex::kMale;
+  const msk::ThesisArm a = msk::MakeThesisArm(Read(in), t);
+  std::ostringstream o;
+  o << "thesis arm: humerus x" << a.humerus_factor << ", forearm x" << a.forearm_factor << ", " << a.model.muscles.size() << " muscles (removed "
+    << a.removed_muscles.size() << ")";
+  return Write(in, a.model, o.str());
+}
+
+}  // namespace msk_model
