@@ -92,6 +92,12 @@ std::string Lock(const Inputs& in) {
   return Write(in, msk::LockCoordinates(m, values), "locked " + std::to_string(values.size()) + " coordinates");
 }
 
+std::string Weld(const Inputs& in) {
+  const msk::Model m = Read(in);
+  const msk::Model w = msk::WeldJoints(m, in.items);
+  return Write(in, w, "welded " + std::to_string(in.items.size()) + " joints (" + std::to_string(m.num_coordinates() - w.num_coordinates()) + " coordinates fewer)");
+}
+
 std::string Scale(const Inputs& in) {
   const msk::Model m = Read(in);
   std::vector<msk::BodyScale> scales;

@@ -19,6 +19,7 @@ struct Inputs {
 std::string Info(const Inputs& in);
 std::string Convert(const Inputs& in);
 std::string Lock(const Inputs& in);
+std::string Weld(const Inputs& in);
 std::string Scale(const Inputs& in);
 std::string SetMass(const Inputs& in);
 std::string RemoveMuscles(const Inputs& in);

@@ -1,5 +1,5 @@
 // msk-model: the model edits a study needs (docs/scaling.md), each a subcommand from one .osim
-// to another: info, convert, lock, scale, set-mass, remove-muscles, thesis-arm.
+// to another: info, convert, lock, weld, scale, set-mass, remove-muscles, thesis-arm.
 
 #include <cstdio>
 
@@ -7,7 +7,7 @@
 #include "commands.hpp"
 
 int main(int argc, char** argv) {
-  cli::Tool tool("msk-model", "Inspect and edit OpenSim models: info, convert, lock, scale, set-mass, remove-muscles, thesis-arm");
+  cli::Tool tool("msk-model", "Inspect and edit OpenSim models: info, convert, lock, weld, scale, set-mass, remove-muscles, thesis-arm");
   auto& app = tool.app();
   app.require_subcommand(1);
   msk_model::Inputs in;
@@ -21,6 +21,8 @@ int main(int argc, char** argv) {
   CLI::App* convert = sub("convert", "Read and write back as an OpenSim 4 document", true);
   CLI::App* lock = sub("lock", "Lock coordinates at values: name=value,... (degrees for rotational coordinates)", true);
   lock->add_option("values", in.items, "name=value")->required()->delimiter(',');
+  CLI::App* weld = sub("weld", "Weld joints at the default pose: joint,... (their coordinates leave the model)", true);
+  weld->add_option("joints", in.items, "Joints to weld")->required()->delimiter(',');
   CLI::App* scale = sub("scale", "Scale bodies as OpenSim does: body=s or body=sx:sy:sz,...", true);
   scale->add_option("factors", in.items, "body=s or body=sx:sy:sz")->required()->delimiter(',');
   scale->add_flag("--preserve-mass-distribution", in.preserve_mass_distribution, "Keep the masses (else multiplied by sx*sy*sz)");
@@ -43,6 +45,7 @@ int main(int argc, char** argv) {
     }
     tool.Info(convert->parsed()    ? msk_model::Convert(in)
               : lock->parsed()     ? msk_model::Lock(in)
+              : weld->parsed()     ? msk_model::Weld(in)
               : scale->parsed()    ? msk_model::Scale(in)
               : set_mass->parsed() ? msk_model::SetMass(in)
               : remove->parsed()   ? msk_model::RemoveMuscles(in)

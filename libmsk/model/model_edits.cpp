@@ -1,6 +1,10 @@
 #include "msk/model/model_edits.hpp"
 
 #include <algorithm>
+
+#include "msk/model/joint_axes.hpp"
+#include "msk/model/kinematics.hpp"
+#include "msk/model/path_point.hpp"
 #include <stdexcept>
 
 namespace msk {
@@ -47,6 +51,91 @@ Model SetPlaceholderMassProperties(Model model, double value, double mass_below)
     b.mass = value;
     b.inertia = value * Eigen::Matrix3d::Identity();
   }
+  return model;
+}
+
+Model WeldJoints(const Model& source, const std::vector<std::string>& names) {
+  Model model = source;
+  const Eigen::VectorXd q0 = source.DefaultCoordinates();
+  std::vector<char> removed(static_cast<size_t>(source.num_coordinates()), 0);
+  for (const std::string& name : names) {
+    auto it = std::find_if(model.joints.begin(), model.joints.end(), [&](const Joint& j) { return j.name == name; });
+    if (it == model.joints.end()) {
+      std::string all;
+      for (const auto& j : model.joints) all += (all.empty() ? "" : ", ") + j.name;
+      throw std::invalid_argument("no joint '" + name + "'; joints are: " + all);
+    }
+    Joint& j = *it;
+    j.X_PF = j.X_PF * CalcJointTransform(source, static_cast<int>(it - model.joints.begin()), q0);
+    for (int c : j.coordinates) removed[static_cast<size_t>(c)] = 1;
+    j.coordinates.clear();
+    j.type = JointType::kWeld;
+    j.axes = StandardJointAxes(JointType::kWeld, {});
+  }
+  // New coordinate indices (−1: removed).
+  std::vector<int> index(removed.size(), -1);
+  std::vector<Coordinate> kept;
+  for (size_t c = 0; c < removed.size(); ++c)
+    if (!removed[c]) index[c] = static_cast<int>(kept.size()), kept.push_back(model.coordinates[c]);
+  auto map = [&](int c) { return c < 0 ? -1 : index[static_cast<size_t>(c)]; };
+  // Couplers: one whose dependent went goes; one whose independent went locks its dependent.
+  std::vector<CouplerConstraint> couplers;
+  for (const CouplerConstraint& c : model.couplers) {
+    if (removed[static_cast<size_t>(c.dependent)]) continue;
+    if (removed[static_cast<size_t>(c.independent)]) {
+      Coordinate& d = kept[static_cast<size_t>(map(c.dependent))];
+      d.default_value = q0[c.dependent];
+      d.locked = true;
+      continue;
+    }
+    CouplerConstraint k = c;
+    k.dependent = map(c.dependent);
+    k.independent = map(c.independent);
+    couplers.push_back(k);
+  }
+  for (Coordinate& c : kept) c.coupler = -1;
+  for (size_t k = 0; k < couplers.size(); ++k) kept[static_cast<size_t>(couplers[k].dependent)].coupler = static_cast<int>(k);
+  for (Joint& j : model.joints) {
+    for (int& c : j.coordinates) c = map(c);
+    for (TransformAxis& a : j.axes) a.coordinate = map(a.coordinate);
+  }
+  auto fix_path = [&](PathDescription& path) {
+    std::vector<PathPoint> points;
+    for (PathPoint p : path.points) {
+      if (p.type == PathPointType::kConditional && removed[static_cast<size_t>(p.coordinate)]) {
+        if (!PathPointActive(p, q0)) continue;
+        p.type = PathPointType::kFixed;
+        p.coordinate = -1;
+      }
+      if (p.type == PathPointType::kMoving) {
+        bool any = false;
+        for (int c : p.location_coordinates) any = any || (c >= 0 && removed[static_cast<size_t>(c)]);
+        if (any) {
+          p.location = PathPointLocation(p, q0);
+          p.type = PathPointType::kFixed;
+          p.location_coordinates = {-1, -1, -1};
+        }
+      }
+      p.coordinate = map(p.coordinate);
+      for (int& c : p.location_coordinates) c = map(c);
+      points.push_back(p);
+    }
+    path.points = std::move(points);
+  };
+  for (Muscle& m : model.muscles) fix_path(m.path);
+  for (OtherForce& f : model.other_forces) fix_path(f.path);
+  for (Actuator& a : model.actuators) fix_path(a.path);
+  model.actuators.erase(std::remove_if(model.actuators.begin(), model.actuators.end(),
+                                       [&](const Actuator& a) { return a.type == ActuatorType::kCoordinate && removed[static_cast<size_t>(a.coordinate)]; }),
+                        model.actuators.end());
+  for (Actuator& a : model.actuators) a.coordinate = map(a.coordinate);
+  model.coordinate_limit_forces.erase(std::remove_if(model.coordinate_limit_forces.begin(), model.coordinate_limit_forces.end(),
+                                                     [&](const CoordinateLimitForce& f) { return removed[static_cast<size_t>(f.coordinate)]; }),
+                                      model.coordinate_limit_forces.end());
+  for (CoordinateLimitForce& f : model.coordinate_limit_forces) f.coordinate = map(f.coordinate);
+  model.coordinates = std::move(kept);
+  model.couplers = std::move(couplers);
+  model.Finalize();
   return model;
 }
 

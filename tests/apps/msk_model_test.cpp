@@ -46,6 +46,22 @@ TEST_CASE("msk-model: lock, scale, set-mass and remove-muscles write the edited 
   CHECK(two.muscles[0].name == "TRIlong");
   CHECK(two.muscles[1].name == "BIClong");
 
+  // Weld the elbow at 90°: one coordinate fewer, the hand's markers where the locked model has them.
+  r = test::RunTool("msk-model", "weld -m " + dir + "/locked.osim r_elbow -o " + dir + "/welded.osim");
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  const msk::Model welded = msk::ReadOsim(dir + "/welded.osim");
+  CHECK(welded.num_coordinates() == locked.num_coordinates() - 1);
+  CHECK(welded.FindCoordinate("r_elbow_flex") < 0);
+  msk::KinematicsWorkspace kl(locked), kw(welded);
+  msk::CalcBodyPoses(locked, kl, locked.DefaultCoordinates());
+  msk::CalcBodyPoses(welded, kw, welded.DefaultCoordinates());
+  double worst = 0;
+  for (size_t k = 0; k < locked.markers.size(); ++k)
+    worst = std::max(worst, (kl.X_GB[static_cast<size_t>(locked.markers[k].body)] * locked.markers[k].location -
+                             kw.X_GB[static_cast<size_t>(welded.markers[k].body)] * welded.markers[k].location).norm());
+  CHECK(worst < 1e-15);
+
   r = test::RunTool("msk-model", "info -m " + m);
   CHECK(r.exit_code == 0);
   CHECK_THAT(r.out, Catch::Contains("r_elbow_flex  r_elbow  Rotational  [0, 130] deg") && Catch::Contains("TRIlong"));

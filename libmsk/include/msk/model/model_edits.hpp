@@ -30,6 +30,13 @@ std::vector<std::string> PlaceholderBodies(const Model& model, double mass_below
 /// this removes ~1 kg·m² about the shoulder's elevation axes, which otherwise dominates the
 /// shoulder torques of any accelerating arm.
 Model SetPlaceholderMassProperties(Model model, double value, double mass_below = 1e-3);
+/// Welds the named joints at the model's default pose: each becomes a WeldJoint whose parent
+/// frame carries the joint's default transform, and its coordinates leave the model. What
+/// referred to them follows their default values: a coupler they drove locks its dependent
+/// coordinate there, a conditional path point stays if it was active, a moving path point is
+/// fixed where it was; coordinate actuators and limit forces on them are removed.
+Model WeldJoints(const Model& model, const std::vector<std::string>& joints);
+
 // Scaling (OpenSim's rules, with the muscle lengths) is msk/scale/model_scaling.hpp; the thesis'
 // arm model msk/scale/thesis_arm.hpp.
 

@@ -14,6 +14,7 @@
 
 #include "msk/model/kinematics.hpp"
 #include "msk/model/model.hpp"
+#include "msk/model/path_point.hpp"
 #include "msk/path/wrap_surface.hpp"
 
 namespace msk {
@@ -59,9 +60,5 @@ double CalcPathLength(const Model& model, const PathDescription& path, const Kin
                       PathScratch& scratch, PathConvention convention, const Eigen::VectorXd* q_points = nullptr, std::vector<WrapHint>* hints = nullptr,
                       bool local = false);
 
-/// Location of a path point in its body at q (moving points follow their functions).
-Eigen::Vector3d PathPointLocation(const PathPoint& point, const Eigen::Ref<const Eigen::VectorXd>& q);
-/// Whether a path point is part of the path at q (conditional points inside their range).
-bool PathPointActive(const PathPoint& point, const Eigen::Ref<const Eigen::VectorXd>& q);
 
 }  // namespace msk
