@@ -84,8 +84,9 @@ def main():
     extra = [("thesis-arm", [tool("msk-model"), "-q", "thesis-arm", "-m", os.path.join(ROOT, MODELS[0]), "--humerus", "0.31", "--forearm", "0.27",
                              "--body-mass", "75", "-o", os.path.join(out, "thesis_arm.osim")], os.path.join(out, "thesis_arm.osim"))]
     scale = os.path.join(ROOT, "tests/reference/opensim-models/rajagopal2016/pipeline_walk/Scale/scale_setup_walk_scaleOnly.xml")
-    extra.append(("msk-scale", [tool("msk-scale"), "-q", "--setup", scale, "--results-dir", out, "-o", os.path.join(out, "rajagopal_scaled_placed.osim")],
-                  os.path.join(out, "rajagopal_scaled_placed.osim")))
+    scaled = os.path.join(out, "rajagopal_scaled.osim")
+    extra.append(("msk-scale", [tool("msk-scale"), "-q", "--setup", scale, "--results-dir", out, "--scaled-model", scaled, "-o",
+                                os.path.join(out, "rajagopal_scaled_placed.osim")], os.path.join(out, "rajagopal_scaled_placed.osim")))
     for name, cmd, path in extra:
         subprocess.run(cmd, check=True)
         try:
@@ -95,6 +96,20 @@ def main():
         except Exception as e:  # noqa: BLE001 - report and count
             bad += 1
             print(f"BAD {name}: OpenSim refuses {path}: {e}")
+    # Our ModelScaler's model against OpenSim's own scaling of the same setup, both in OpenSim.
+    theirs = os.path.join(ROOT, "tests/reference/opensim-models/rajagopal2016/pipeline_walk/osim46/subject_scaleOnly_walk.osim")
+    model = osim.Model(theirs)
+    state = model.initSystem()
+    rng = random.Random(5)
+    poses = [{c.getName(): rng.uniform(c.getRangeMin(), c.getRangeMax()) for c in model.getCoordinateSet()
+              if c.getRangeMax() - c.getRangeMin() < 20 and not c.getLocked(state)} for _ in range(5)]
+    x, y = sample(osim, theirs, poses), sample(osim, scaled, poses)
+    common = [k for k in x if k != "mass" and k in y]
+    worst = max(abs(u - v) for k in common for u, v in zip(x[k], y[k]))
+    ok = worst <= 1e-9 and abs(x["mass"] - y["mass"]) <= 1e-9
+    bad += not ok
+    print(f"{'ok ' if ok else 'BAD'} msk-scale vs OpenSim's ScaleTool (Rajagopal scaleOnly, in OpenSim): {len(common)} bodies/markers/muscle lengths over 6 poses, "
+          f"worst difference {worst:.3g} m, masses {x['mass']:.10g} / {y['mass']:.10g} kg")
     return 1 if bad else 0
 
 

@@ -11,6 +11,7 @@ int main(int argc, char** argv) {
   auto& app = tool.app();
   app.add_option("--setup", s.setup_file, "OpenSim ScaleTool setup (.xml)")->required();
   tool.AddOutput(s.output_model, "The final model (.osim): after marker placement when the setup applies it, else the scaled model", false);
+  app.add_option("--scaled-model", s.scaled_model, "The scaled model before marker placement (.osim; overrides the setup's)");
   app.add_option("--results-dir", s.results_dir, "Write the outputs the setup names into this folder instead of beside the setup");
   app.add_flag("--marker-placement-only", s.marker_placement_only, "Skip the model scaler: place the markers on the generic model as it is");
   return tool.Run(argc, argv, [&]() { return tool.Finish(msk::RunScaleTool(s, tool.callbacks())); });
