@@ -62,17 +62,6 @@ Eigen::Vector3d Angles(const Transform& X, const Eigen::Vector3d& as_read) {
 
 const char* Flag(bool b) { return b ? "true" : "false"; }
 
-const char* MuscleTag(MuscleModel m) {
-  switch (m) {
-    case MuscleModel::kMillard2012Equilibrium: return "Millard2012EquilibriumMuscle";
-    case MuscleModel::kThelen2003: return "Thelen2003Muscle";
-    case MuscleModel::kRigidTendon: return "RigidTendonMuscle";
-    case MuscleModel::kDeGrooteFregly2016: return "DeGrooteFregly2016Muscle";
-    case MuscleModel::kSchutte1993: return "Schutte1993Muscle_Deprecated";
-    case MuscleModel::kDelp1990: return "Delp1990Muscle_Deprecated";
-  }
-  return "?";
-}
 
 class OsimWriter {
  public:
@@ -371,7 +360,7 @@ class OsimWriter {
   }
 
   void WriteMuscle(const Muscle& mu) {
-    const std::string tag = MuscleTag(mu.model);
+    const std::string tag = to_string(mu.model);  // OpenSim's class names
     Open(tag + " name=\"" + Escape(mu.name) + "\"", tag);
     Leaf("appliesForce", Flag(mu.applies_force));
     WritePath(mu.path);

@@ -26,6 +26,27 @@ double Number(const std::string& report, const std::string& prefix) {
   return std::stod(report.substr(at + prefix.size()));
 }
 
+// phri-sim with `sim_args` (its output in dir/trial), then msk-trial on it (dir/out): the report.
+std::string SimulateAndAnalyse(const std::string& dir, const std::string& sim_args) {
+  auto r = test::RunTool("phri-sim", sim_args);
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  r = test::RunTool("msk-trial", "--manifest " + dir + "/trial/trial.json -o " + dir + "/out");
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  return test::ReadText(dir + "/out/report.md");
+}
+
+// The demo trial's acceptance figures, read from its report.
+void CheckAcceptance(const std::string& rep) {
+  CHECK(Number(rep, "(the low-passed coordinates ID and SO use): worst ") <= 0.5);
+  CHECK(Number(rep, "ID RMS error <= 2 % of each coordinate's range: worst ") <= 2.0);
+  CHECK(Number(rep, "(active shoulder and elbow muscles): worst ") >= 0.95);
+  CHECK(Number(rep, "hand load within 1e-6 N of the simulated one: ") <= 1e-6);
+  CHECK_THAT(rep, Catch::Contains("PASS — FDP/EDC activations equal the grip estimate"));
+  CHECK(rep.find("FAIL") == std::string::npos);
+}
+
 }  // namespace
 
 TEST_CASE("msk-trial: a noise-free simulated trial comes back exactly (IK, ID, SO), FDP/EDC at the grip estimate") {
@@ -57,24 +78,13 @@ TEST_CASE("msk-trial: the demo trial (1 mm marker noise, thesis trial model) mee
   // scripts/demo.sh's trial: 180 mm Fitts reach, 1 mm noise, seed 1, the thesis' trial model
   // (pro_sup and deviation locked, placeholder bodies at 1e-8), coordinates at 2 Hz.
   const std::string dir = test::ScratchDir("msk_trial_demo");
-  auto r = test::RunTool("phri-sim", SimArgs(dir + "/trial", 1e-3) + " --distance 0.18 --width 0.0375");
-  INFO(r.err);
-  REQUIRE(r.exit_code == 0);
-  r = test::RunTool("msk-trial", "--manifest " + dir + "/trial/trial.json -o " + dir + "/out");
-  INFO(r.err);
-  REQUIRE(r.exit_code == 0);
-  const std::string rep = test::ReadText(dir + "/out/report.md");
+  const std::string rep = SimulateAndAnalyse(dir, SimArgs(dir + "/trial", 1e-3) + " --distance 0.18 --width 0.0375");
   INFO(rep);
   CHECK_THAT(rep, Catch::Contains("pro_sup locked at 0") && Catch::Contains("set to 1e-08"));
-  CHECK(Number(rep, "(the low-passed coordinates ID and SO use): worst ") <= 0.5);
-  CHECK(Number(rep, "ID RMS error <= 2 % of each coordinate's range: worst ") <= 2.0);
-  CHECK(Number(rep, "(active shoulder and elbow muscles): worst ") >= 0.95);
-  CHECK(Number(rep, "hand load within 1e-6 N of the simulated one: ") <= 1e-6);
-  CHECK_THAT(rep, Catch::Contains("PASS — FDP/EDC activations equal the grip estimate"));
-  CHECK(rep.find("FAIL") == std::string::npos);
+  CheckAcceptance(rep);
   // Residual analysis picks a cutoff per coordinate: lower for elv_angle (0.3° of noise on a
   // small motion) than for elbow_flexion (0.02° on the largest).
-  r = test::RunTool("msk-trial", "--manifest " + dir + "/trial/trial.json --lowpass auto -o " + dir + "/auto");
+  auto r = test::RunTool("msk-trial", "--manifest " + dir + "/trial/trial.json --lowpass auto -o " + dir + "/auto");
   REQUIRE(r.exit_code == 0);
   const std::string autorep = test::ReadText(dir + "/auto/report.md");
   INFO(autorep);
@@ -212,19 +222,10 @@ TEST_CASE("msk-trial: the demo trial on a participant's model from msk-model the
   auto r = test::RunTool("msk-model", "thesis-arm -m " + test::ProjectPath("models/mobl_arms/MOBL_ARMS_41.osim") +
                                           " --humerus 0.31 --forearm 0.27 --body-mass 75 -o " + dir + "/arm.osim");
   REQUIRE(r.exit_code == 0);
-  r = test::RunTool("phri-sim", "--model " + dir + "/arm.osim --arm-model as-given --robot " + test::ProjectPath("models/sawyer/sawyer.urdf") +
-                                    " --handle " + test::ProjectPath("models/sawyer/handle.json") + " --marker-noise 0.001 --distance 0.18 --width 0.0375 -o " +
-                                    dir + "/trial");
-  INFO(r.err);
-  REQUIRE(r.exit_code == 0);
-  r = test::RunTool("msk-trial", "--manifest " + dir + "/trial/trial.json -o " + dir + "/out");
-  INFO(r.err);
-  REQUIRE(r.exit_code == 0);
-  const std::string rep = test::ReadText(dir + "/out/report.md");
+  const std::string rep =
+      SimulateAndAnalyse(dir, "--model " + dir + "/arm.osim --arm-model as-given --robot " + test::ProjectPath("models/sawyer/sawyer.urdf") + " --handle " +
+                                  test::ProjectPath("models/sawyer/handle.json") + " --marker-noise 0.001 --distance 0.18 --width 0.0375 -o " + dir + "/trial");
   INFO(rep);
   CHECK_THAT(rep, Catch::Contains("arm.osim"));
-  CHECK(Number(rep, "(the low-passed coordinates ID and SO use): worst ") <= 0.5);
-  CHECK(Number(rep, "ID RMS error <= 2 % of each coordinate's range: worst ") <= 2.0);
-  CHECK(Number(rep, "(active shoulder and elbow muscles): worst ") >= 0.95);
-  CHECK(rep.find("FAIL") == std::string::npos);
+  CheckAcceptance(rep);
 }

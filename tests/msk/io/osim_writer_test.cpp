@@ -4,12 +4,12 @@
 
 #include <catch2/catch.hpp>
 #include <cmath>
-#include <random>
 
 #include "msk/core/error.hpp"
 #include "msk/io/osim_file.hpp"
 #include "msk/model/kinematics.hpp"
 #include "msk/path/moment_arm.hpp"
+#include "support/model_comparison.hpp"
 #include "support/paths.hpp"
 
 namespace {
@@ -22,18 +22,6 @@ const char* kModels[] = {
     "reference/opensim-models/gait10dof18musc/osim46/subject01_with_reserves.osim",
     "reference/opensim-models/rajagopal2016/Rajagopal2016.osim",
 };
-
-// A pose drawn inside every coordinate's range (couplers applied).
-Eigen::VectorXd RandomPose(const msk::Model& m, std::mt19937& rng) {
-  Eigen::VectorXd q = m.DefaultCoordinates();
-  for (int i = 0; i < m.num_coordinates(); ++i) {
-    const msk::Coordinate& c = m.coordinates[static_cast<size_t>(i)];
-    if (c.locked || c.coupler >= 0 || !(c.range_max > c.range_min)) continue;
-    q[i] = std::uniform_real_distribution<double>(c.range_min, c.range_max)(rng);
-  }
-  msk::ApplyCouplers(m, q);
-  return q;
-}
 
 void RequireSameDescription(const msk::Model& a, const msk::Model& b) {
   REQUIRE(a.name == b.name);
@@ -152,27 +140,8 @@ TEST_CASE("WriteOsim: read, write, read gives the same model on every model the 
     CHECK(msk::FormatOsim(b) == text);
 
     // Same kinematics, markers and path lengths (OpenSim's convention) at random poses.
-    std::mt19937 rng(7);
-    msk::KinematicsWorkspace ka(a), kb(b);
-    std::vector<const msk::PathDescription*> pa, pb;
-    for (const auto& m : a.muscles) pa.push_back(&m.path);
-    for (const auto& m : b.muscles) pb.push_back(&m.path);
-    msk::PathWorkspace wa(a), wb(b);
-    Eigen::VectorXd La(static_cast<Eigen::Index>(pa.size())), Lb(static_cast<Eigen::Index>(pb.size()));
-    double worst_pose = 0, worst_marker = 0, worst_length = 0;
-    for (int trial = 0; trial < 5; ++trial) {
-      const Eigen::VectorXd q = RandomPose(a, rng);
-      msk::CalcBodyPoses(a, ka, q);
-      msk::CalcBodyPoses(b, kb, q);
-      for (size_t k = 0; k < ka.X_GB.size(); ++k) worst_pose = std::max(worst_pose, (ka.X_GB[k].matrix() - kb.X_GB[k].matrix()).cwiseAbs().maxCoeff());
-      Eigen::Matrix3Xd ma(3, a.markers.size()), mb(3, b.markers.size());
-      msk::CalcMarkerPositions(a, ka, ma);
-      msk::CalcMarkerPositions(b, kb, mb);
-      if (ma.cols() > 0) worst_marker = std::max(worst_marker, (ma - mb).cwiseAbs().maxCoeff());
-      msk::CalcPathLengths(a, pa, q, wa, La);
-      msk::CalcPathLengths(b, pb, q, wb, Lb);
-      if (La.size() > 0) worst_length = std::max(worst_length, (La - Lb).cwiseAbs().maxCoeff());
-    }
+    const test::ModelGaps g = test::CompareModels(a, b, 5, 7);
+    const double worst_pose = g.body, worst_marker = g.marker, worst_length = g.length;
     CHECK(worst_pose < 1e-14);
     CHECK(worst_marker < 1e-14);
     CHECK(worst_length < 1e-12);

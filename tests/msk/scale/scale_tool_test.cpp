@@ -5,14 +5,12 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <map>
-#include <random>
 #include <regex>
 
 #include "msk/io/osim_file.hpp"
 #include "msk/io/scale_setup_file.hpp"
-#include "msk/model/kinematics.hpp"
-#include "msk/path/moment_arm.hpp"
 #include "msk/tool/scale_tool.hpp"
+#include "support/model_comparison.hpp"
 #include "support/paths.hpp"
 
 namespace {
@@ -70,33 +68,8 @@ TEST_CASE("msk-scale library: the Rajagopal scaleOnly setup gives OpenSim 4.6's 
   CHECK(slack < 1e-9);
 
   // Same markers, bodies and muscle-tendon lengths on random poses.
-  std::mt19937 rng(3);
-  msk::KinematicsWorkspace kx(ours), ky(theirs);
-  std::vector<const msk::PathDescription*> px, py;
-  for (const auto& m : ours.muscles) px.push_back(&m.path);
-  for (const auto& m : theirs.muscles) py.push_back(&m.path);
-  msk::PathWorkspace wx(ours), wy(theirs);
-  Eigen::VectorXd Lx(static_cast<Eigen::Index>(px.size())), Ly(static_cast<Eigen::Index>(py.size()));
-  double marker = 0, length = 0;
-  for (int trial = 0; trial < 5; ++trial) {
-    Eigen::VectorXd q = ours.DefaultCoordinates();
-    for (int i = 0; i < ours.num_coordinates(); ++i) {
-      const msk::Coordinate& c = ours.coordinates[static_cast<size_t>(i)];
-      if (c.coupler < 0 && c.range_max > c.range_min) q[i] = std::uniform_real_distribution<double>(c.range_min, c.range_max)(rng);
-    }
-    msk::ApplyCouplers(ours, q);
-    msk::CalcBodyPoses(ours, kx, q);
-    msk::CalcBodyPoses(theirs, ky, q);
-    for (const msk::Marker& m : theirs.markers) {
-      const int k = ours.FindMarker(m.name);
-      if (k < 0) continue;
-      const msk::Marker& o = ours.markers[static_cast<size_t>(k)];
-      marker = std::max(marker, (kx.X_GB[static_cast<size_t>(o.body)] * o.location - ky.X_GB[static_cast<size_t>(m.body)] * m.location).norm());
-    }
-    msk::CalcPathLengths(ours, px, q, wx, Lx);
-    msk::CalcPathLengths(theirs, py, q, wy, Ly);
-    length = std::max(length, (Lx - Ly).cwiseAbs().maxCoeff());
-  }
+  const test::ModelGaps g = test::CompareModels(ours, theirs, 5, 3);
+  const double marker = g.marker, length = g.length;
   INFO("marker " << marker << " length " << length);
   CHECK(marker < 1e-10);
   CHECK(length < 1e-9);
