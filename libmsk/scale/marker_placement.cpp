@@ -5,6 +5,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "msk/ik/first_frame.hpp"
 #include "msk/model/kinematics.hpp"
 
 namespace msk {
@@ -62,8 +63,8 @@ MarkerPlacement PlaceMarkers(const Model& source, const MarkerSamples& trial, co
   }
   model.markers = std::move(kept);
 
-  // Weights as OpenSim's MarkersReference gives them: a task's weight, the default 1 for every
-  // other marker of the model (and now of the trial).
+  // Weights as OpenSim gives them: a task's weight (0 for one that does not apply, which the
+  // caller passes so), the reference's default 1 for a marker no task names.
   std::vector<double> weight(model.markers.size(), 1.0);
   for (const PlacementMarkerTask& t : markers) {
     const int m = model.FindMarker(t.marker);
@@ -87,24 +88,12 @@ MarkerPlacement PlaceMarkers(const Model& source, const MarkerSamples& trial, co
   const Eigen::RowVectorXd targets_row = AverageRow(trial, start, end);
   Eigen::Matrix3Xd targets = Eigen::Matrix3Xd::Constant(3, static_cast<Eigen::Index>(model.markers.size()), std::numeric_limits<double>::quiet_NaN());
   for (size_t m = 0; m < model.markers.size(); ++m) targets.col(static_cast<Eigen::Index>(m)) = targets_row.segment<3>(3 * trial.Find(model.markers[m].name)).transpose();
-  // One frame from the default pose, which can be far from the trial's (a walking trial's
-  // pelvis metres away and turned): Levenberg-Marquardt gets as many iterations as it needs.
+  // One frame from the default pose: Levenberg-Marquardt gets as many iterations as it needs.
   IkOptions ik_options = options.ik;
   ik_options.max_iterations = std::max(ik_options.max_iterations, 5000);
   out.q = model.DefaultCoordinates();
-  // Joint by joint outward from ground (each alone, everything else held), then all together:
-  // solved whole from the default pose, a participant turned or posed away from it pulls the
-  // limbs into minima at their limits (Rajagopal's arms on the walking trial's static pose).
-  for (size_t jt = 0; jt < model.joints.size(); ++jt) {
-    if (model.joints[jt].coordinates.empty()) continue;
-    IkOptions one = ik_options;
-    for (int c = 0; c < model.num_coordinates(); ++c)
-      if (model.coordinates[static_cast<size_t>(c)].joint != static_cast<int>(jt)) one.locked.push_back(c);
-    MarkerIk joint(model, ik_markers, ik_coordinates, one);
-    (void)joint.Solve(targets, out.q);
-  }
-  MarkerIk ik(model, ik_markers, ik_coordinates, ik_options);
-  out.fit = ik.Solve(targets, out.q);
+  // From the default pose, which can be far from the trial's (ik/first_frame.hpp).
+  out.fit = SolveFirstFrame(model, ik_markers, ik_coordinates, ik_options, targets, out.q);
 
   if (options.move_markers) {
     const Eigen::RowVectorXd where = AverageFrames(trial, start, end);

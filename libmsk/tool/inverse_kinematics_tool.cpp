@@ -11,6 +11,7 @@
 #include "msk/core/frame_range.hpp"
 #include "msk/ik/marker_ik.hpp"
 #include "msk/ik/marker_ik_run.hpp"
+#include "msk/ik/first_frame.hpp"
 #include "msk/io/coordinate_table.hpp"
 #include "msk/io/ik_setup_file.hpp"
 #include "msk/io/osim_file.hpp"
@@ -46,9 +47,10 @@ ToolRun RunInverseKinematicsTool(InverseKinematicsToolSettings in, const ToolCal
   MarkerTable trc = ReadTrc(in.marker_file);
   trc.ConvertUnits(LengthUnit::kMetre);
 
-  // Marker weights as OpenSim's IK tool gives them (its MarkersReference): an applied task's
-  // weight, and every other marker of the model the default weight 1, a task that does not
-  // apply included; then --weights (0 leaves a marker out).
+  // Marker weights as OpenSim's IK tool gives them: an applied task's weight, none for a task
+  // that does not apply, the reference's default weight 1 for a marker no task names; then
+  // --weights (0 leaves a marker out). On Rajagopal's walk OpenSim's marker errors cover exactly
+  // the 39 applied markers, not the 2 whose tasks do not apply.
   std::map<std::string, double> weight;
   std::vector<IkCoordinateTask> coordinate_tasks;
   for (const auto& t : setup.tasks) {
@@ -57,7 +59,7 @@ ToolRun RunInverseKinematicsTool(InverseKinematicsToolSettings in, const ToolCal
         if (t.apply) cb.Warn(in.setup_file + ": IK task marker '" + t.name + "' is not on the model: not tracked");
         continue;
       }
-      if (t.apply) weight[t.name] = t.weight;
+      weight[t.name] = t.apply ? t.weight : 0.0;
       continue;
     }
     const int c = model.FindCoordinate(t.name);
@@ -106,6 +108,13 @@ ToolRun RunInverseKinematicsTool(InverseKinematicsToolSettings in, const ToolCal
   const FrameRange range = SelectTimeRange(trc.time, in.time_range.value_or(std::vector<double>{}), in.marker_file, FrameRule::kInside);
   const int first = range.first, frames = range.size();
 
+  // The first frame starts from the default pose (ik/first_frame.hpp); the others from the one before.
+  {
+    Eigen::Matrix3Xd targets = Eigen::Matrix3Xd::Constant(3, static_cast<Eigen::Index>(model.markers.size()), std::numeric_limits<double>::quiet_NaN());
+    for (size_t m = 0; m < model.markers.size(); ++m)
+      if (trc_column[m] >= 0) targets.col(static_cast<Eigen::Index>(m)) = trc.position(first, trc_column[m]);
+    (void)SolveFirstFrame(model, tasks, coordinate_tasks, options, targets, q);
+  }
   MarkerIk ik(model, tasks, coordinate_tasks, options);
   Eigen::VectorXd time = trc.time.segment(first, frames);
   ToolRun s;

@@ -81,15 +81,15 @@ MarkerPlacement Place(const Model& model, const ScaleSetup& setup, const std::st
   std::vector<PlacementMarkerTask> markers;
   std::vector<PlacementCoordinateTask> coordinates;
   for (const IkSetupTask& t : setup.tasks) {
-    if (!t.apply) continue;
     if (!t.is_coordinate) {
       if (model.FindMarker(t.name) < 0) {
-        cb.Warn("marker task '" + t.name + "' ignored: the model has no such marker");
+        if (t.apply) cb.Warn("marker task '" + t.name + "' ignored: the model has no such marker");
         continue;
       }
-      markers.push_back({t.name, t.weight});
+      markers.push_back({t.name, t.apply ? t.weight : 0.0});  // not applied: not tracked
       continue;
     }
+    if (!t.apply) continue;
     const int c = model.FindCoordinate(t.name);
     if (c < 0) throw ParseError(setup_file, "coordinate task '" + t.name + "': the model has no such coordinate");
     if (t.value_type == "from_file") throw ParseError(setup_file, "coordinate task '" + t.name + "': value_type from_file is not supported; use manual_value");

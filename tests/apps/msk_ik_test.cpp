@@ -51,27 +51,32 @@ TEST_CASE("msk-ik: unknown marker weights, a time range outside the data and bad
   CHECK_FALSE(test::FileExists(dir + "/ik.mot"));
 }
 
-TEST_CASE("msk-ik: a marker whose task does not apply is tracked at the default weight 1, as OpenSim's MarkersReference does") {
-  // OpenSim's IK tool puts only the applied tasks into the marker weight set; every other marker
-  // the model and the file share gets the reference's default weight 1.
+TEST_CASE("msk-ik: a marker whose task does not apply is not tracked, one no task names is tracked at weight 1") {
+  // OpenSim's IK: applied tasks give their weight; a marker without any task the default 1.
   const std::string dir = test::ScratchDir("msk_ik_unapplied");
   const std::string d = test::ReferencePath("data/arm26_tutorial");
-  std::string setup = test::ReadText(d + "/InverseKinematics/arm26_Setup_InverseKinematics.xml");
+  const std::string setup = test::ReadText(d + "/InverseKinematics/arm26_Setup_InverseKinematics.xml");
   const auto task = setup.find("<IKMarkerTask name=\"r_humerus_epicondyle\">");
   REQUIRE(task != std::string::npos);
-  const auto apply = setup.find("<apply> true </apply>", task);
+  std::string unapplied = setup;
+  const auto apply = unapplied.find("<apply> true </apply>", task);
   REQUIRE(apply != std::string::npos);
-  setup.replace(apply, std::string("<apply> true </apply>").size(), "<apply> false </apply>");
-  test::WriteText(dir + "/setup.xml", setup);
+  unapplied.replace(apply, std::string("<apply> true </apply>").size(), "<apply> false </apply>");
+  test::WriteText(dir + "/unapplied.xml", unapplied);
+  std::string untasked = setup;
+  untasked.erase(task, untasked.find("</IKMarkerTask>", task) + std::string("</IKMarkerTask>").size() - task);
+  test::WriteText(dir + "/untasked.xml", untasked);
   const std::string base = " --model " + test::ProjectPath("models/arm26/arm26.osim") + " --markers " + d + "/arm26_elbow_flex.trc";
-  auto run = [&](const std::string& extra, const std::string& out) {
-    const auto r = test::RunTool("msk-ik", "--setup " + dir + "/setup.xml" + base + extra + " -o " + dir + "/" + out);
+  auto run = [&](const std::string& setup_file, const std::string& extra, const std::string& out) {
+    const auto r = test::RunTool("msk-ik", "--setup " + dir + "/" + setup_file + base + extra + " -o " + dir + "/" + out);
     INFO(r.err);
     REQUIRE(r.exit_code == 0);
     return msk::ReadStorage(dir + "/" + out);
   };
-  const msk::Table unapplied = run("", "a.mot"), one = run(" --weights r_humerus_epicondyle=1", "b.mot"), left_out = run(" --weights r_humerus_epicondyle=0", "c.mot");
-  const int c = unapplied.GetColumn("r_shoulder_elev");
-  CHECK((unapplied.values.col(c) - one.values.col(c)).cwiseAbs().maxCoeff() < 1e-9);
-  CHECK((unapplied.values.col(c) - left_out.values.col(c)).cwiseAbs().maxCoeff() > 1e-3);
+  const msk::Table off = run("unapplied.xml", "", "a.mot"), zero = run("unapplied.xml", " --weights r_humerus_epicondyle=0", "b.mot");
+  const msk::Table none = run("untasked.xml", "", "c.mot"), one = run("unapplied.xml", " --weights r_humerus_epicondyle=1", "d.mot");
+  const int c = off.GetColumn("r_shoulder_elev");
+  CHECK((off.values.col(c) - zero.values.col(c)).cwiseAbs().maxCoeff() < 1e-9);
+  CHECK((none.values.col(c) - one.values.col(c)).cwiseAbs().maxCoeff() < 1e-9);
+  CHECK((off.values.col(c) - none.values.col(c)).cwiseAbs().maxCoeff() > 1e-3);
 }

@@ -175,3 +175,54 @@ TEST_CASE("opensim-models: gait10dof18musc SO with the reserve set agrees with O
   REQUIRE(r.exit_code == 0);
   check(dir + "/b");
 }
+
+TEST_CASE("opensim-models: Rajagopal walking IK on OpenSim's scaled model fits every frame at least as well as OpenSim 4.6") {
+  // The pipeline's own IK setup on OpenSim's placed model (osim46/subject_scaled_walk.osim).
+  // OpenSim's assembler stops at its accuracy; our solves go on to the minimum, so the marker
+  // error is lower frame by frame, while the joint angles differ where the fit barely depends
+  // on them (pro_sup, docs/scaling.md).
+  const std::string dir = test::ScratchDir("osm_rajagopal_ik");
+  const std::string p = test::ReferencePath(kRaj + "/pipeline_walk");
+  const auto r = test::RunTool("msk-ik", "--setup " + p + "/IK/ik_setup_walk.xml --model " + p + "/osim46/subject_scaled_walk.osim -o " + dir + "/ik.mot");
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  const msk::Table ours = msk::ReadStorage(dir + "/ik_ik_marker_errors.sto"), theirs = msk::ReadStorage(p + "/osim46/walk_ik_marker_errors.sto");
+  REQUIRE(ours.num_frames() == theirs.num_frames());
+  const Eigen::VectorXd e = ours.values.col(ours.GetColumn("total_squared_error")), o = theirs.values.col(theirs.GetColumn("total_squared_error"));
+  INFO("mean total squared error: ours " << e.mean() << " m^2, OpenSim " << o.mean() << " m^2; worst excess " << (e - o).maxCoeff());
+  CHECK((e - o).maxCoeff() <= 1e-7);  // OpenSim prints 8 decimals
+  CHECK(e.mean() < o.mean());
+  CHECK(ours.values.col(ours.GetColumn("status")).cwiseAbs().maxCoeff() == 0);
+  // The well-determined coordinates agree closely: the legs and pelvis.
+  const msk::Table q = msk::ReadStorage(dir + "/ik.mot"), qo = msk::ReadStorage(p + "/osim46/ik_output_walk.mot");
+  double worst = 0;
+  for (const char* c : {"pelvis_tilt", "pelvis_list", "pelvis_rotation", "hip_flexion_r", "hip_adduction_r", "hip_flexion_l", "ankle_angle_r", "ankle_angle_l"})
+    worst = test::Worst(worst, (q.values.col(q.GetColumn(c)) - qo.values.col(qo.GetColumn(c))).cwiseAbs().maxCoeff());
+  INFO("worst leg/pelvis difference " << worst << " deg");
+  CHECK(worst < 2.0);
+}
+
+TEST_CASE("opensim-models: inverse dynamics on our msk-scale model of the Rajagopal walk equals OpenSim 4.6's on its own") {
+  // OpenSim's ID ran on its placed model; placement moves only markers, so the dynamics are
+  // those of the scaled model, which msk-scale makes from the same setup.
+  const std::string dir = test::ScratchDir("osm_rajagopal_id");
+  const std::string p = test::ReferencePath(kRaj + "/pipeline_walk");
+  auto r = test::RunTool("msk-scale", "--setup " + p + "/Scale/scale_setup_walk_scaleOnly.xml --results-dir " + dir + " --scaled-model " + dir +
+                                          "/scaled.osim -o " + dir + "/placed.osim");
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  r = test::RunTool("msk-id", "--setup " + p + "/ID/id_setup_walk.xml --model " + dir + "/scaled.osim --coordinates " + p +
+                                  "/osim46/ik_output_walk.mot --lowpass 6 -o " + dir + "/id.sto");
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  const msk::Table ours = msk::ReadStorage(dir + "/id.sto"), theirs = msk::ReadStorage(p + "/osim46/id_output_walk.sto");
+  REQUIRE(ours.num_frames() == theirs.num_frames());
+  double worst = 0;
+  for (int c = 0; c < theirs.num_columns(); ++c) {
+    const Eigen::VectorXd o = theirs.values.col(c);
+    const double range = o.maxCoeff() - o.minCoeff();
+    worst = test::Worst(worst, (ours.values.col(ours.GetColumn(theirs.labels[static_cast<size_t>(c)])) - o).cwiseAbs().maxCoeff() / std::max(range, 1.0));
+  }
+  INFO("worst difference " << worst << " of the range");
+  CHECK(worst < 1e-6);
+}

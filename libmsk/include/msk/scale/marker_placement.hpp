@@ -41,7 +41,7 @@ struct MarkerPlacement {
 
 /// OpenSim's procedure: the trial's rows with start ≤ t ≤ end averaged as they are (a marker
 /// missing in one of them is missing) are the IK targets, solved from the default pose with the
-/// applied tasks' weights (`markers`; every other marker weighs 1, as in OpenSim); the frames from the last at or before `start` to the first at or
+/// tasks' weights (`markers`, 0 for a task that does not apply; a marker no task names weighs 1, as in OpenSim); the frames from the last at or before `start` to the first at or
 /// after `end`, each marker averaged over the frames that have it, are where unfixed markers go.
 /// Throws std::invalid_argument when end ≤ start, no task marker is in both the model and the
 /// trial, or a task names a marker or coordinate the model lacks.
