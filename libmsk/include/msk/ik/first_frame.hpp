@@ -5,9 +5,9 @@
 /// minimum with limbs at their limits, where OpenSim's assembler, from the same pose, finds a
 /// better one. So several starts are solved to convergence and the lowest weighted cost kept:
 /// the default pose itself; the joints on ground first with the rest held; every coordinate
-/// unclamped first; each joint alone outward from ground first. Measured: Rajagopal's walking
-/// trial, frame 0, weighted cost 0.1451 from the default pose against 0.1401 kept here (OpenSim
-/// 0.1409); its static pose 1.035 against 0.3885 (OpenSim 0.4288).
+/// unclamped first; each joint alone outward from ground first. Measured on Rajagopal's walking
+/// trial, frame 0: weighted cost 0.1451 m² from the default pose alone, 0.1401 m² kept here
+/// (OpenSim 0.1409 m²); the first start alone left the left arm at its rotation limit.
 
 #include <Eigen/Core>
 #include <vector>
