@@ -25,19 +25,25 @@ Eigen::RowVectorXd AverageRow(const MarkerSamples& trial, double start, double e
 }
 
 // OpenSim's MarkerData::averageFrames: each marker's mean over the frames of MarkerFrameRange
-// that have it.
-Eigen::RowVectorXd AverageFrames(const MarkerSamples& trial, double start, double end) {
+// that have it; with a threshold > 0, a note for each marker whose range along an axis exceeds it.
+Eigen::RowVectorXd AverageFrames(const MarkerSamples& trial, double start, double end, double threshold, std::vector<std::string>& notes) {
   const auto [first, last] = MarkerFrameRange(trial.time, start, end);
   Eigen::RowVectorXd mean(trial.positions.cols());
   for (Eigen::Index m = 0; m < static_cast<Eigen::Index>(trial.names.size()); ++m) {
     Eigen::RowVector3d sum = Eigen::RowVector3d::Zero();
+    Eigen::RowVector3d lo = Eigen::RowVector3d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
     int n = 0;
     for (int f = first; f <= last; ++f) {
       const Eigen::RowVector3d p = trial.positions.block<1, 3>(f, 3 * m);
       if (p.hasNaN()) continue;
       sum += p;
+      lo = lo.cwiseMin(p);
+      hi = hi.cwiseMax(p);
       ++n;
     }
+    if (threshold > 0 && n > 0 && (hi - lo).maxCoeff() > threshold)
+      notes.push_back("marker '" + trial.names[static_cast<size_t>(m)] + "' moves " + std::to_string((hi - lo).maxCoeff() * 1e3) +
+                      " mm over the averaged frames (max_marker_movement " + std::to_string(threshold * 1e3) + " mm)");
     mean.segment<3>(3 * m) = n > 0 ? Eigen::RowVector3d(sum / n) : Eigen::RowVector3d::Constant(std::numeric_limits<double>::quiet_NaN());
   }
   return mean;
@@ -96,7 +102,7 @@ MarkerPlacement PlaceMarkers(const Model& source, const MarkerSamples& trial, co
   out.fit = SolveFirstFrame(model, ik_markers, ik_coordinates, ik_options, targets, out.q);
 
   if (options.move_markers) {
-    const Eigen::RowVectorXd where = AverageFrames(trial, start, end);
+    const Eigen::RowVectorXd where = AverageFrames(trial, start, end, options.max_marker_movement, out.notes);
     KinematicsWorkspace ws(model);
     CalcBodyPoses(model, ws, out.q);
     for (Marker& m : model.markers) {

@@ -15,8 +15,10 @@
 namespace msk {
 namespace {
 
-MarkerSamples SamplesOf(const std::string& path) {
+// The trial in metres; `metres_per_unit` gets the file's unit (max_marker_movement is in it).
+MarkerSamples SamplesOf(const std::string& path, double* metres_per_unit = nullptr) {
   MarkerTable trc = ReadTrc(path);
+  if (metres_per_unit) *metres_per_unit = MetresPer(trc.units);
   trc.ConvertUnits(LengthUnit::kMetre);
   return {trc.marker_names, trc.time, trc.positions};
 }
@@ -99,7 +101,10 @@ MarkerPlacement Place(const Model& model, const ScaleSetup& setup, const std::st
   MarkerPlacementOptions options;
   options.start = setup.place_start;
   options.end = setup.place_end;
-  MarkerPlacement p = PlaceMarkers(model, SamplesOf(setup.place_marker_file), markers, coordinates, options);
+  double metres = 1;
+  const MarkerSamples trial = SamplesOf(setup.place_marker_file, &metres);
+  options.max_marker_movement = setup.max_marker_movement * metres;  // the setup gives it in the trial's unit
+  MarkerPlacement p = PlaceMarkers(model, trial, markers, coordinates, options);
   for (const std::string& n : p.notes) cb.Warn(n);
   return p;
 }

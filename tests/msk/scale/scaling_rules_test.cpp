@@ -91,6 +91,14 @@ TEST_CASE("PlaceMarkers: recovers a known pose and moves the unfixed markers to 
   }
   CHECK(moved > 5);
   CHECK(placed < 1e-7);
+  // A marker that moves more than max_marker_movement over the averaged frames is noted.
+  CHECK(p.notes.empty());
+  msk::MarkerSamples moving = trial;
+  moving.positions(4, 4) += 0.003;  // marker 1, x, last frame: 3 mm
+  o.max_marker_movement = 0.002;
+  const msk::MarkerPlacement noted = msk::PlaceMarkers(generic, moving, tasks, {}, o);
+  REQUIRE(noted.notes.size() == 1);
+  CHECK_THAT(noted.notes[0], Catch::Contains("'" + truth.markers[1].name + "' moves 3.0"));
   // An empty time range is refused.
   o.end = 0;
   CHECK_THROWS_AS(msk::PlaceMarkers(generic, trial, tasks, {}, o), std::invalid_argument);

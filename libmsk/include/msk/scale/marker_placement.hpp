@@ -29,6 +29,7 @@ struct PlacementCoordinateTask {
 struct MarkerPlacementOptions {
   double start = 0, end = 0;  ///< s; narrowed to the trial's time span
   bool move_markers = true;
+  double max_marker_movement = -1;  ///< m; when > 0, a marker moving more (along an axis) over the averaged frames is noted
   IkOptions ik;
 };
 
