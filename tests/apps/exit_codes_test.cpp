@@ -2,6 +2,7 @@
 // error, 2 bad usage or bad input, with one `tool: error:` line on stderr and no crash.
 
 #include <catch2/catch.hpp>
+#include <filesystem>
 #include <cstdlib>
 #include <string>
 #include <vector>
@@ -85,7 +86,7 @@ TEST_CASE("exit codes: an output that would overwrite an input is refused and th
            {"msk-id", "--model " + model + " --coordinates " + ik + " -o " + ik},
            {"msk-fk", "--model " + model + " --coordinates " + ik + " -o " + model},
            {"msk-ik", "--model " + model + " --markers " + trc + " -o " + model},
-           {"msk-convert", "--coordinates " + ik + " -o " + dir + "/../exit_codes_overwrite/ik.mot"}}) {
+           {"msk-convert", "--coordinates " + ik + " -o " + dir + "/../" + std::filesystem::path(dir).filename().string() + "/ik.mot"}}) {
     const auto r = test::RunTool(tool, args);
     CheckBadInput(tool, r, "is also an input");
   }

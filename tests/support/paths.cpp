@@ -1,6 +1,7 @@
 #include "support/paths.hpp"
 
 #include <catch2/catch.hpp>
+#include <functional>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -17,7 +18,12 @@ std::string ReferencePath(const std::string& relative) {
 }
 
 std::string ScratchDir(const std::string& name) {
-  const std::filesystem::path p = std::filesystem::path(MSK_BINARY_DIR) / "test_scratch" / name;
+  // One folder per test case as well: CTest runs test cases in parallel (-j), and two that
+  // chose the same name would wipe each other's files (seen: grip_model_file, urdf_bad).
+  // The test case by a short hash of its name: the tools cut long unbroken runs in their
+  // one-line errors, which the tests compare.
+  const size_t hash = std::hash<std::string>{}(Catch::getResultCapture().getCurrentTestName());
+  const std::filesystem::path p = std::filesystem::path(MSK_BINARY_DIR) / "test_scratch" / name / std::to_string(hash % 1000000);
   std::filesystem::remove_all(p);
   std::filesystem::create_directories(p);
   return p.string();

@@ -12,7 +12,7 @@ std::string ProjectPath(const std::string& relative);
 /// Absolute path of a reference file: "reference/..." is under tests/, anything else
 /// ("data/...", "models/...") under the project root. FAILs the test if the file is absent.
 std::string ReferencePath(const std::string& relative);
-/// A fresh empty scratch folder for this test case under the build tree.
+/// A fresh empty scratch folder for this test case under the build tree (test_scratch/<name>/<test case>).
 std::string ScratchDir(const std::string& name);
 /// Reads a whole file (for comparing outputs).
 std::string ReadText(const std::string& path);
