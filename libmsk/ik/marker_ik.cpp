@@ -171,8 +171,8 @@ IkFrameResult MarkerIk::Solve(const Eigen::Ref<const Eigen::Matrix3Xd>& targets,
   } else {
     res.status = Status::kOk;
   }
-  // Marker errors of the solution (unweighted).
-  Residual(q, targets, r_);
+  // Marker errors of the solution (unweighted), and the objective there.
+  res.cost = Residual(q, targets, r_);
   for (int k : used_) {
     const int m = markers_[static_cast<size_t>(k)].marker;
     const double e = (p_.col(m) - targets.col(m)).norm();

@@ -20,7 +20,7 @@ IkTrajectory RunMarkerIk(MarkerIk& ik, int frames, const Eigen::VectorXd& q_star
   Eigen::Matrix3Xd targets = Eigen::Matrix3Xd::Constant(3, num_markers, std::nan(""));
   for (int f = 0; f < frames; ++f) {
     targets_of(f, targets);
-    const IkFrameResult r = ik.Solve(targets, q);
+    const IkFrameResult r = f == 0 && options.search_first_frame ? ik.SolveFromStarts(targets, q) : ik.Solve(targets, q);
     out.q.col(f) = q;
     out.errors.row(f) << r.total_squared_error, r.rms_error, r.max_error, r.worst_marker, r.iterations, static_cast<int>(r.status);
     if (r.status != Status::kOk) ++out.failed;

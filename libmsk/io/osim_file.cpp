@@ -55,46 +55,25 @@ class OsimReader {
 
   // Forces of a ForceSet document read against an existing model's bodies and coordinates.
   void AppendForces(Model& model, const tinyxml2::XMLDocument& doc) {
-    const XMLElement* root = doc.RootElement();
-    if (!root || !Is(root, "OpenSimDocument")) x_.Fail(root, "not an OpenSim document: the root element must be <OpenSimDocument>");
-    const XMLElement* set = x_.RequireChild(root, "ForceSet");
-    model_ = std::move(model);
-    for (size_t b = 0; b < model_.bodies.size(); ++b) body_index_[model_.bodies[b].name] = static_cast<int>(b);
-    for (size_t w = 0; w < model_.wrap_objects.size(); ++w) wrap_index_[model_.wrap_objects[w].name] = static_cast<int>(w);
-    try {
-      ReadForces(set);
-    } catch (...) {
-      model = std::move(model_);
-      throw;
-    }
-    model = std::move(model_);
+    WithModel(model, doc, "ForceSet", [&](const XMLElement* set) { ReadForces(set); });
   }
 
   // The markers of a MarkerSet document merged into an existing model the way OpenSim's
   // Model::updateMarkerSet does: a model marker of the same name is taken out, then the file's
   // markers are appended in file order.
   void UpdateMarkers(Model& model, const tinyxml2::XMLDocument& doc) {
-    const XMLElement* root = doc.RootElement();
-    if (!root || !Is(root, "OpenSimDocument")) x_.Fail(root, "not an OpenSim document: the root element must be <OpenSimDocument>");
-    const XMLElement* set = x_.RequireChild(root, "MarkerSet");
-    model_ = std::move(model);
-    for (size_t b = 0; b < model_.bodies.size(); ++b) body_index_[model_.bodies[b].name] = static_cast<int>(b);
-    std::vector<Marker> read;
-    try {
+    WithModel(model, doc, "MarkerSet", [&](const XMLElement* set) {
+      std::vector<Marker> read;
       ReadMarkers(set, read);
-    } catch (...) {
-      model = std::move(model_);
-      throw;
-    }
-    std::vector<Marker> merged;
-    for (const Marker& m : model_.markers) {
-      bool replaced = false;
-      for (const Marker& r : read) replaced = replaced || r.name == m.name;
-      if (!replaced) merged.push_back(m);
-    }
-    merged.insert(merged.end(), read.begin(), read.end());
-    model_.markers = std::move(merged);
-    model = std::move(model_);
+      std::vector<Marker> merged;
+      for (const Marker& m : model_.markers) {
+        bool replaced = false;
+        for (const Marker& r : read) replaced = replaced || r.name == m.name;
+        if (!replaced) merged.push_back(m);
+      }
+      merged.insert(merged.end(), read.begin(), read.end());
+      model_.markers = std::move(merged);
+    });
   }
 
   Model Read(const tinyxml2::XMLDocument& doc) {
@@ -150,6 +129,26 @@ class OsimReader {
 
  private:
   const XMLElement* Objects(const XMLElement* set) const { return set->FirstChildElement("objects"); }
+
+  // Reads the <set> of a document (<OpenSimDocument><set>…) against an existing model, whose
+  // bodies and wrap objects the document's elements may name. The model is handed back whether
+  // or not `read` throws (with what `read` changed: callers that need it whole work on a copy).
+  template <class F>
+  void WithModel(Model& model, const tinyxml2::XMLDocument& doc, const char* set_tag, F read) {
+    const XMLElement* root = doc.RootElement();
+    if (!root || !Is(root, "OpenSimDocument")) x_.Fail(root, "not an OpenSim document: the root element must be <OpenSimDocument>");
+    const XMLElement* set = x_.RequireChild(root, set_tag);
+    model_ = std::move(model);
+    for (size_t b = 0; b < model_.bodies.size(); ++b) body_index_[model_.bodies[b].name] = static_cast<int>(b);
+    for (size_t w = 0; w < model_.wrap_objects.size(); ++w) wrap_index_[model_.wrap_objects[w].name] = static_cast<int>(w);
+    try {
+      read(set);
+    } catch (...) {
+      model = std::move(model_);
+      throw;
+    }
+    model = std::move(model_);
+  }
 
   void ReadBodies(const XMLElement* set) {
     const XMLElement* objects = Objects(set);
@@ -925,15 +924,8 @@ Model ReadOsim(const std::string& path) {
 }
 
 void AppendForceSet(Model& model, const std::string& path, bool replace) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ParseError(path, "cannot open force set file for reading");
-  std::ostringstream s;
-  s << in.rdbuf();
-  const std::string content = s.str();
-  if (content.empty()) throw ParseError(path, "empty force set file");
   tinyxml2::XMLDocument doc;
-  doc.Parse(content.c_str(), content.size());
-  if (doc.Error()) throw ParseError(path, doc.ErrorLineNum(), 0, std::string("malformed XML: ") + doc.ErrorStr());
+  internal::LoadXml(path, "force set file", doc);
   Model work = model;
   if (replace) {
     work.muscles.clear();

@@ -5,7 +5,6 @@
 // the joints carry the only offset frames. Numbers are written in their shortest exact form,
 // so that reading the file back gives the same doubles.
 
-#include <charconv>
 #include <cmath>
 #include <sstream>
 
@@ -18,13 +17,7 @@
 namespace msk {
 namespace {
 
-std::string Num(double v) {
-  if (std::isnan(v)) return "NaN";
-  if (std::isinf(v)) return v > 0 ? "Inf" : "-Inf";
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
+std::string Num(double v) { return internal::ShortestNumber(v); }
 
 std::string Nums(const std::vector<double>& v) {
   std::string s;

@@ -2,7 +2,6 @@
 
 #include <tinyxml2.h>
 
-#include <charconv>
 #include <sstream>
 
 #include "io/internal/setup_xml.hpp"
@@ -115,11 +114,7 @@ ScaleSetup ReadScaleSetup(const std::string& path) {
 }
 
 std::string FormatScaleSet(const std::vector<BodyScale>& scales) {
-  auto num = [](double v) {
-    char buf[32];
-    const auto r = std::to_chars(buf, buf + sizeof buf, v);
-    return std::string(buf, r.ptr);
-  };
+  const auto num = internal::ShortestNumber;
   std::ostringstream o;
   o << "<?xml version=\"1.0\" encoding=\"UTF-8\" ?>\n<OpenSimDocument Version=\"40000\">\n  <ScaleSet name=\"ScaleSet\">\n    <objects>\n";
   for (const BodyScale& b : scales)

@@ -95,10 +95,12 @@ int Model::FindBody(const std::string& n) const { return FindByName(bodies, n); 
 int Model::FindCoordinate(const std::string& n) const { return FindByName(coordinates, n); }
 int Model::FindMarker(const std::string& n) const { return FindByName(markers, n); }
 int Model::FindMuscle(const std::string& n) const { return FindByName(muscles, n); }
+int Model::FindJoint(const std::string& n) const { return FindByName(joints, n); }
 int Model::GetBody(const std::string& n) const { return GetByName(bodies, n, "body"); }
 int Model::GetCoordinate(const std::string& n) const { return GetByName(coordinates, n, "coordinate"); }
 int Model::GetMarker(const std::string& n) const { return GetByName(markers, n, "marker"); }
 int Model::GetMuscle(const std::string& n) const { return GetByName(muscles, n, "muscle"); }
+int Model::GetJoint(const std::string& n) const { return GetByName(joints, n, "joint"); }
 
 std::vector<int> Model::IndependentCoordinates() const {
   std::vector<int> out;

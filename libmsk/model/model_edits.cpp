@@ -1,11 +1,11 @@
 #include "msk/model/model_edits.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 
 #include "msk/model/joint_axes.hpp"
 #include "msk/model/kinematics.hpp"
 #include "msk/model/path_point.hpp"
-#include <stdexcept>
 
 namespace msk {
 
@@ -59,14 +59,9 @@ Model WeldJoints(const Model& source, const std::vector<std::string>& names) {
   const Eigen::VectorXd q0 = source.DefaultCoordinates();
   std::vector<char> removed(static_cast<size_t>(source.num_coordinates()), 0);
   for (const std::string& name : names) {
-    auto it = std::find_if(model.joints.begin(), model.joints.end(), [&](const Joint& j) { return j.name == name; });
-    if (it == model.joints.end()) {
-      std::string all;
-      for (const auto& j : model.joints) all += (all.empty() ? "" : ", ") + j.name;
-      throw std::invalid_argument("no joint '" + name + "'; joints are: " + all);
-    }
-    Joint& j = *it;
-    j.X_PF = j.X_PF * CalcJointTransform(source, static_cast<int>(it - model.joints.begin()), q0);
+    const int k = model.GetJoint(name);
+    Joint& j = model.joints[static_cast<size_t>(k)];
+    j.X_PF = j.X_PF * CalcJointTransform(source, k, q0);
     for (int c : j.coordinates) removed[static_cast<size_t>(c)] = 1;
     j.coordinates.clear();
     j.type = JointType::kWeld;

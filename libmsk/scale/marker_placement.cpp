@@ -5,7 +5,6 @@
 #include <limits>
 #include <stdexcept>
 
-#include "msk/ik/first_frame.hpp"
 #include "msk/model/kinematics.hpp"
 
 namespace msk {
@@ -98,8 +97,9 @@ MarkerPlacement PlaceMarkers(const Model& source, const MarkerSamples& trial, co
   IkOptions ik_options = options.ik;
   ik_options.max_iterations = std::max(ik_options.max_iterations, 5000);
   out.q = model.DefaultCoordinates();
-  // From the default pose, which can be far from the trial's (ik/first_frame.hpp).
-  out.fit = SolveFirstFrame(model, ik_markers, ik_coordinates, ik_options, targets, out.q);
+  // From the default pose, which can be far from the trial's (MarkerIk::SolveFromStarts).
+  MarkerIk ik(model, ik_markers, ik_coordinates, ik_options);
+  out.fit = ik.SolveFromStarts(targets, out.q);
 
   if (options.move_markers) {
     const Eigen::RowVectorXd where = AverageFrames(trial, start, end, options.max_marker_movement, out.notes);

@@ -1,6 +1,7 @@
 #include "msk/scale/model_scaling.hpp"
 
 #include <cmath>
+#include <initializer_list>
 #include <limits>
 #include <stdexcept>
 
@@ -25,8 +26,8 @@ Function Multiply(const Function& f, double factor) {
 
 // The lengths the postscale ratio compares: muscles', then the ligaments' (other forces with a
 // path whose resting length OpenSim rescales), at the default pose, OpenSim's convention.
-Eigen::VectorXd ScaledPathLengths(const Model& model, std::vector<const PathDescription*>& paths) {
-  paths.clear();
+Eigen::VectorXd ScaledPathLengths(const Model& model) {
+  std::vector<const PathDescription*> paths;
   for (const Muscle& m : model.muscles) paths.push_back(&m.path);
   for (const OtherForce& f : model.other_forces)
     if (f.type == PassiveForceType::kLigament && !f.path.points.empty()) paths.push_back(&f.path);
@@ -77,8 +78,7 @@ Model ScaleModel(const Model& source, const std::vector<BodyScale>& scales, cons
     const int i = model.FindBody(b.segment);
     if (i > 0) s[static_cast<size_t>(i)] = b.factors;
   }
-  std::vector<const PathDescription*> paths;
-  const Eigen::VectorXd before = ScaledPathLengths(source, paths);
+  const Eigen::VectorXd before = ScaledPathLengths(source);
 
   for (int b = 1; b < model.num_bodies(); ++b) model.bodies[static_cast<size_t>(b)].mass_center = model.bodies[static_cast<size_t>(b)].mass_center.cwiseProduct(s[static_cast<size_t>(b)]);
   for (Joint& j : model.joints) {
@@ -147,22 +147,20 @@ Model ScaleModel(const Model& source, const std::vector<BodyScale>& scales, cons
   }
 
   // Muscles and ligaments follow their paths' change of length.
-  std::vector<const PathDescription*> scaled_paths;
-  const Eigen::VectorXd after = ScaledPathLengths(model, scaled_paths);
-  size_t k = 0;
-  for (Muscle& m : model.muscles) {
-    const double L0 = before[static_cast<Eigen::Index>(k)], ratio = after[static_cast<Eigen::Index>(k)] / L0;
+  const Eigen::VectorXd after = ScaledPathLengths(model);
+  Eigen::Index k = 0;
+  auto rescale = [&](std::initializer_list<double*> lengths) {  // path k's new length over its old, unless it had none
+    const double L0 = before[k], ratio = after[k] / L0;
     ++k;
-    if (!(L0 > 0)) continue;
-    m.optimal_fiber_length *= ratio;
-    m.tendon_slack_length *= ratio;
-  }
+    if (L0 > 0)
+      for (double* l : lengths) *l *= ratio;
+  };
+  for (Muscle& m : model.muscles) rescale({&m.optimal_fiber_length, &m.tendon_slack_length});
   for (OtherForce& f : model.other_forces) {
     if (f.type != PassiveForceType::kLigament || f.path.points.empty()) continue;
-    const double L0 = before[static_cast<Eigen::Index>(k)], ratio = after[static_cast<Eigen::Index>(k)] / L0;
-    ++k;
-    if (!(L0 > 0)) continue;
-    if (auto it = f.properties.find("resting_length"); it != f.properties.end()) it->second *= ratio;
+    const auto it = f.properties.find("resting_length");
+    if (it != f.properties.end()) rescale({&it->second});
+    else ++k;
   }
   return model;
 }

@@ -10,17 +10,11 @@
 namespace msk {
 namespace {
 
-const Joint& JointNamed(const Model& model, const std::string& name) {
-  for (const Joint& j : model.joints)
-    if (j.name == name) return j;
-  throw std::invalid_argument("the model has no joint '" + name + "' (the thesis arm is made from MoBL-ARMS 4.1)");
-}
-
 // A joint's centre in ground at the default pose, as the end of a segment: the origin of its
 // frame on the distal body (`child`, the segment it moves) or on the proximal body (the segment
 // that carries it). The two differ where the joint translates.
 Eigen::Vector3d JointCentre(const Model& model, const KinematicsWorkspace& ws, const std::string& name, bool child) {
-  const Joint& j = JointNamed(model, name);
+  const Joint& j = model.joints[static_cast<size_t>(model.GetJoint(name))];  // throws listing the joints
   return child ? ws.X_GB[static_cast<size_t>(j.child_body)] * j.X_BM.translation() : ws.X_GB[static_cast<size_t>(j.parent_body)] * j.X_PF.translation();
 }
 

@@ -11,7 +11,6 @@
 #include "msk/core/frame_range.hpp"
 #include "msk/ik/marker_ik.hpp"
 #include "msk/ik/marker_ik_run.hpp"
-#include "msk/ik/first_frame.hpp"
 #include "msk/io/coordinate_table.hpp"
 #include "msk/io/ik_setup_file.hpp"
 #include "msk/io/osim_file.hpp"
@@ -108,18 +107,12 @@ ToolRun RunInverseKinematicsTool(InverseKinematicsToolSettings in, const ToolCal
   const FrameRange range = SelectTimeRange(trc.time, in.time_range.value_or(std::vector<double>{}), in.marker_file, FrameRule::kInside);
   const int first = range.first, frames = range.size();
 
-  // The first frame starts from the default pose (ik/first_frame.hpp); the others from the one before.
-  {
-    Eigen::Matrix3Xd targets = Eigen::Matrix3Xd::Constant(3, static_cast<Eigen::Index>(model.markers.size()), std::numeric_limits<double>::quiet_NaN());
-    for (size_t m = 0; m < model.markers.size(); ++m)
-      if (trc_column[m] >= 0) targets.col(static_cast<Eigen::Index>(m)) = trc.position(first, trc_column[m]);
-    (void)SolveFirstFrame(model, tasks, coordinate_tasks, options, targets, q);
-  }
   MarkerIk ik(model, tasks, coordinate_tasks, options);
   Eigen::VectorXd time = trc.time.segment(first, frames);
   ToolRun s;
   const auto start = std::chrono::steady_clock::now();
   IkRunOptions run;
+  run.search_first_frame = true;  // the first frame has only the default pose to start from
   run.on_frame = [&](int f, const IkFrameResult&, const Eigen::VectorXd&) { cb.Progress(f + 1, frames); };
   const IkTrajectory sol = RunMarkerIk(
       ik, frames, q, static_cast<int>(model.markers.size()),

@@ -1,6 +1,7 @@
 #include "io/internal/osim_xml.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cerrno>
 #include <cstdlib>
 #include <cmath>
@@ -175,6 +176,14 @@ Transform FromXyzBodyRotation(const Eigen::Vector3d& a, const Eigen::Vector3d& t
                    .toRotationMatrix();
   X.translation() = translation;
   return X;
+}
+
+std::string ShortestNumber(double v) {
+  if (std::isnan(v)) return "NaN";
+  if (std::isinf(v)) return v > 0 ? "Inf" : "-Inf";
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
 }
 
 Eigen::Vector3d ToXyzBodyRotation(const Transform& X) {

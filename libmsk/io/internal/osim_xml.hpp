@@ -62,6 +62,8 @@ class OsimXml {
 
 /// Body-fixed x-y-z rotation (OpenSim's orientation / xyz_body_rotation) and translation.
 Transform FromXyzBodyRotation(const Eigen::Vector3d& angles, const Eigen::Vector3d& translation);
+/// `v` in the shortest text that reads back to the same double ("NaN", "Inf", "-Inf" as OpenSim writes them).
+std::string ShortestNumber(double v);
 /// The body-fixed x-y-z angles of X's rotation (the inverse of FromXyzBodyRotation; the middle
 /// angle in [−π/2, π/2]).
 Eigen::Vector3d ToXyzBodyRotation(const Transform& X);

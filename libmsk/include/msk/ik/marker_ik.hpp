@@ -45,6 +45,7 @@ struct IkFrameResult {
   int iterations = 0;
   int markers_used = 0;
   double total_squared_error = 0;  ///< Σ ‖x^exp − x(q)‖² over the markers used, m² (unweighted)
+  double cost = 0;                 ///< the weighted objective at the solution (markers and coordinate tasks)
   double rms_error = 0, max_error = 0;  ///< m
   int worst_marker = -1;  ///< index into Model::markers, −1 when no marker was used
 };
@@ -58,6 +59,9 @@ class MarkerIk {
   /// q: size nq, the previous solution on entry (warm start), the solution on return, with
   /// the couplers applied.
   IkFrameResult Solve(const Eigen::Ref<const Eigen::Matrix3Xd>& targets, Eigen::Ref<Eigen::VectorXd> q);
+  /// Solve for a frame with no previous solution, q holding only a guess (the default pose):
+  /// solved from several starts and the lowest cost kept (ik/marker_ik_starts.cpp). Allocates.
+  IkFrameResult SolveFromStarts(const Eigen::Ref<const Eigen::Matrix3Xd>& targets, Eigen::Ref<Eigen::VectorXd> q);
 
   const std::vector<int>& free_coordinates() const { return free_; }
 

@@ -26,6 +26,9 @@ struct IkTrajectory {
 const std::vector<std::string>& IkErrorLabels();
 
 struct IkRunOptions {
+  /// The first frame from q_start as a guess only (MarkerIk::SolveFromStarts), as when it is the
+  /// model's default pose; the later frames start from the one before either way.
+  bool search_first_frame = false;
   /// After each frame: its index and the result (progress, a check on the fit).
   std::function<void(int, const IkFrameResult&, const Eigen::VectorXd&)> on_frame;
 };

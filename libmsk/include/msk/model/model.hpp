@@ -137,10 +137,12 @@ struct Model {
   int FindCoordinate(const std::string& name) const;
   int FindMarker(const std::string& name) const;
   int FindMuscle(const std::string& name) const;
+  int FindJoint(const std::string& name) const;
   int GetBody(const std::string& name) const;
   int GetCoordinate(const std::string& name) const;
   int GetMarker(const std::string& name) const;
   int GetMuscle(const std::string& name) const;
+  int GetJoint(const std::string& name) const;
 
   /// Coordinates that are neither coupler-dependent nor locked: what IK solves for.
   std::vector<int> IndependentCoordinates() const;
