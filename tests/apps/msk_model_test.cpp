@@ -34,7 +34,8 @@ TEST_CASE("msk-model: lock, scale, set-mass and remove-muscles write the edited 
 
   r = test::RunTool("msk-model", "set-mass -m " + m + " r_humerus=2:0:-0.15:0:0.01:0.002:0.01 -o " + dir + "/mass.osim");
   REQUIRE(r.exit_code == 0);
-  const msk::Body& b = msk::ReadOsim(dir + "/mass.osim").bodies[static_cast<size_t>(h)];
+  const msk::Model with_mass = msk::ReadOsim(dir + "/mass.osim");
+  const msk::Body& b = with_mass.bodies[static_cast<size_t>(h)];
   CHECK(b.mass == 2.0);
   CHECK(b.mass_center == Eigen::Vector3d(0, -0.15, 0));
   CHECK(b.inertia.diagonal() == Eigen::Vector3d(0.01, 0.002, 0.01));
