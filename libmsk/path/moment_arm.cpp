@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "msk/model/path_point.hpp"
+
 namespace msk {
 namespace {
 
@@ -31,6 +33,59 @@ void LengthsAt(const Model& model, const std::vector<const PathDescription*>& pa
     out[static_cast<Eigen::Index>(m)] = CalcPathLength(model, *paths[m], ws.kinematics, q, ws.path, ws.convention, nullptr, &ws.hints[m], true);
     topology[m] = Topology(ws.path.nodes);
   }
+}
+
+
+// Which paths can change length with each coordinate (model constants, PathDependsOn), kept for
+// the last paths and coordinates asked for.
+void UpdateDepends(const Model& model, const std::vector<const PathDescription*>& paths, const std::vector<int>& coordinates, PathWorkspace& ws);
+
+// Central differences of the lengths of the paths flagged in ws.by_differences (their lengths
+// at q in `base`, their topologies in ws.topology), written into their rows of `out`.
+void Differences(const Model& model, const std::vector<const PathDescription*>& paths, const Eigen::Ref<const Eigen::VectorXd>& q,
+                 const std::vector<int>& coordinates, PathWorkspace& ws, const Eigen::Ref<const Eigen::VectorXd>& base,
+                 Eigen::Ref<Eigen::MatrixXd> out, double h);
+
+// dL/dq of the path whose nodes ws.path.nodes holds, into ws.dl: the header's sum over the
+// straight segments, each node's Jacobian that of its body's point (a tangent point's: the
+// wrap body's) plus a moving point's R_GB ∂f/∂q. False where two successive contacts coincide
+// (the segment has no direction); the caller differences that path.
+bool AnalyticLengthRate(const Model& model, const PathDescription& path, PathWorkspace& ws) {
+  const std::vector<PathNode>& nodes = ws.path.nodes;
+  const MotionJacobianWorkspace& jac = *ws.jacobians;
+  const Eigen::Index n = static_cast<Eigen::Index>(jac.independent.size());
+  const Eigen::Index need = static_cast<Eigen::Index>(nodes.size()) * n;
+  if (ws.node_jacobian.cols() < need) ws.node_jacobian.resize(3, need);  // grows once, to the longest path
+  for (size_t k = 0; k < nodes.size(); ++k) {
+    const PathNode& node = nodes[k];
+    auto J = ws.node_jacobian.middleCols(static_cast<Eigen::Index>(k) * n, n);
+    if (node.point < 0) {
+      const int body = model.wrap_objects[static_cast<size_t>(path.wraps[static_cast<size_t>(node.wrap)].wrap_object)].body;
+      CalcPointJacobian(jac, body, node.p_G, J);
+      continue;
+    }
+    const PathPoint& p = path.points[static_cast<size_t>(node.point)];
+    CalcPointJacobian(jac, p.body, node.p_G, J);
+    if (p.type != PathPointType::kMoving) continue;
+    // The point moves in its body: ∂p_G/∂q += R_GB (∂f_k/∂q_k) ∂q_k/∂q_ind for each component k.
+    const Eigen::Matrix3d& R = ws.kinematics.X_GB[static_cast<size_t>(p.body)].linear();
+    for (int axis = 0; axis < 3; ++axis) {
+      const int c = p.location_coordinates[static_cast<size_t>(axis)];
+      if (c < 0) continue;
+      const double slope = p.location_functions[static_cast<size_t>(axis)].Derivative(ws.q[c]);
+      J.noalias() += (slope * R.col(axis)) * jac.dq.row(c);
+    }
+  }
+  ws.dl.setZero(n);
+  for (size_t k = 0; k + 1 < nodes.size(); ++k) {
+    const Eigen::Vector3d d = nodes[k + 1].p_G - nodes[k].p_G;
+    const double length = d.norm();
+    if (!(length > 1e-12)) return false;
+    const Eigen::RowVector3d e = d.transpose() / length;
+    ws.dl.noalias() += e * ws.node_jacobian.middleCols(static_cast<Eigen::Index>(k + 1) * n, n);
+    ws.dl.noalias() -= e * ws.node_jacobian.middleCols(static_cast<Eigen::Index>(k) * n, n);
+  }
+  return true;
 }
 
 }  // namespace
@@ -103,29 +158,83 @@ void CalcMomentArms(const Model& model, const std::vector<const PathDescription*
 void CalcLengthsAndMomentArms(const Model& model, const std::vector<const PathDescription*>& paths, const Eigen::Ref<const Eigen::VectorXd>& q,
                               const std::vector<int>& coordinates, PathWorkspace& ws, Eigen::Ref<Eigen::VectorXd> base,
                               Eigen::Ref<Eigen::MatrixXd> out, double h) {
-  const Eigen::Index m = static_cast<Eigen::Index>(paths.size());
   const size_t np = paths.size();
+  UpdateDepends(model, paths, coordinates, ws);
+  if (!ws.jacobians || ws.jacobians->independent != coordinates) ws.jacobians.emplace(model, coordinates);
+  ws.q = q;
+  ApplyCouplers(model, ws.q);
+  CalcBodyPoses(model, ws.kinematics, ws.q);
+  CalcMotionJacobians(model, ws.kinematics, ws.q, *ws.jacobians);
+  if (ws.hints.size() < np) ws.hints.resize(np);
+  ws.topology.resize(np);
+  ws.by_differences.assign(np, 0);
+  bool any_differenced = false;
+  for (size_t m = 0; m < np; ++m) {
+    const Eigen::Index k = static_cast<Eigen::Index>(m);
+    base[k] = CalcPathLength(model, *paths[m], ws.kinematics, ws.q, ws.path, ws.convention, nullptr, &ws.hints[m], false);
+    ws.topology[m] = Topology(ws.path.nodes);
+    bool wraps = false;
+    for (const PathNode& node : ws.path.nodes) wraps = wraps || node.point < 0;
+    if (wraps || !AnalyticLengthRate(model, *paths[m], ws)) {
+      ws.by_differences[m] = 1;
+      any_differenced = true;
+      continue;
+    }
+    for (size_t c = 0; c < coordinates.size(); ++c)
+      out(k, static_cast<Eigen::Index>(c)) = ws.depends[c * np + m] ? -ws.dl[static_cast<Eigen::Index>(c)] : 0.0;  // r = −dL/dq
+  }
+  if (any_differenced) Differences(model, paths, q, coordinates, ws, base, out, h);
+}
+
+void CalcLengthsAndMomentArmsByDifferences(const Model& model, const std::vector<const PathDescription*>& paths,
+                                           const Eigen::Ref<const Eigen::VectorXd>& q, const std::vector<int>& coordinates, PathWorkspace& ws,
+                                           Eigen::Ref<Eigen::VectorXd> base, Eigen::Ref<Eigen::MatrixXd> out, double h) {
+  UpdateDepends(model, paths, coordinates, ws);
+  CalcPathLengths(model, paths, q, ws, base);  // a full search at the pose; the steps then search near it
+  ws.by_differences.assign(paths.size(), 1);
+  Differences(model, paths, q, coordinates, ws, base, out, h);
+}
+
+namespace {
+
+void UpdateDepends(const Model& model, const std::vector<const PathDescription*>& paths, const std::vector<int>& coordinates, PathWorkspace& ws) {
   // A path whose every point and surface moves rigidly with a coordinate (or none does) keeps
   // its length: its moment arm is exactly zero and its lengths need no evaluation.
-  if (ws.depends_paths != paths || ws.depends_coordinates != coordinates) {
-    ws.depends.assign(coordinates.size() * np, 0);
-    for (size_t c = 0; c < coordinates.size(); ++c) {
-      const std::vector<int> moves = CoordinateMovesBodies(model, coordinates[c]);
-      for (size_t k = 0; k < np; ++k) ws.depends[c * np + k] = PathDependsOn(model, *paths[k], moves);
-    }
-    ws.depends_paths = paths;
-    ws.depends_coordinates = coordinates;
+  if (ws.depends_paths == paths && ws.depends_coordinates == coordinates) return;
+  const size_t np = paths.size();
+  ws.depends.assign(coordinates.size() * np, 0);
+  for (size_t c = 0; c < coordinates.size(); ++c) {
+    const std::vector<int> moves = CoordinateMovesBodies(model, coordinates[c]);
+    for (size_t k = 0; k < np; ++k) ws.depends[c * np + k] = PathDependsOn(model, *paths[k], moves);
   }
+  ws.depends_paths = paths;
+  ws.depends_coordinates = coordinates;
+}
+
+void Differences(const Model& model, const std::vector<const PathDescription*>& paths, const Eigen::Ref<const Eigen::VectorXd>& q,
+                 const std::vector<int>& coordinates, PathWorkspace& ws, const Eigen::Ref<const Eigen::VectorXd>& base,
+                 Eigen::Ref<Eigen::MatrixXd> out, double h) {
+  const Eigen::Index m = static_cast<Eigen::Index>(paths.size());
+  const size_t np = paths.size();
   ws.plus.resize(m);
   ws.minus.resize(m);
-  CalcPathLengths(model, paths, q, ws, base);  // a full search at the pose; the steps then search near it
   ws.topology_at_q = ws.topology;
   ws.topology_plus = ws.topology;
   ws.topology_minus = ws.topology;
+  ws.step_paths.resize(np);
   const std::vector<std::uint64_t>& topo = ws.topology_at_q;
   for (size_t c = 0; c < coordinates.size(); ++c) {
     const int i = coordinates[c];
-    const char* which = ws.depends.data() + c * np;
+    // The differenced paths that can change length with this coordinate; the others' rows are
+    // exactly zero, and a coordinate none of them follows costs no evaluation.
+    bool any = false;
+    for (size_t k = 0; k < np; ++k) {
+      ws.step_paths[k] = ws.by_differences[k] && ws.depends[c * np + k];
+      any = any || ws.step_paths[k];
+      if (ws.by_differences[k] && !ws.step_paths[k]) out(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(c)) = 0.0;
+    }
+    if (!any) continue;
+    const char* which = ws.step_paths.data();
     ws.q_step = q;
     ws.q_step[i] += h;
     ApplyCouplers(model, ws.q_step);
@@ -136,10 +245,7 @@ void CalcLengthsAndMomentArms(const Model& model, const std::vector<const PathDe
     LengthsAt(model, paths, which, ws.q_step, ws, ws.minus, ws.topology_minus);
     for (Eigen::Index k = 0; k < m; ++k) {
       const size_t u = static_cast<size_t>(k);
-      if (!which[u]) {
-        out(k, static_cast<Eigen::Index>(c)) = 0.0;
-        continue;
-      }
+      if (!which[u]) continue;
       const bool same_plus = ws.topology_plus[u] == topo[u], same_minus = ws.topology_minus[u] == topo[u];
       const double dp = (ws.plus[k] - base[k]) / h, dm = (base[k] - ws.minus[k]) / h;
       double d;  // dL/dq
@@ -152,5 +258,7 @@ void CalcLengthsAndMomentArms(const Model& model, const std::vector<const PathDe
     }
   }
 }
+
+}  // namespace
 
 }  // namespace msk

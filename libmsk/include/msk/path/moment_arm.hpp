@@ -3,15 +3,28 @@
 /// Moment arms (docs/requirements.md §2, Sherman, Seth & Delp 2013 "What is a moment arm?"): the generalized
 /// force a unit tension along the path exerts on an independent coordinate once the coupler
 /// constraints have been projected out. By virtual work that is r_i = −dL/dq_i with every
-/// dependent coordinate following its coupler, which is what is computed here, by central
-/// differences (h = 1e-6 rad or m) of the path length — the definition static optimisation needs.
+/// dependent coordinate following its coupler — the definition static optimisation needs.
+///
+/// Computed analytically where the path's length is an explicit function of its contacts —
+/// a path of points with no wrap active at the pose (docs/moment_arms.md, "Analytic moment
+/// arms"): L = Σ_s |p_{s+1} − p_s| gives
+///   dL/dq = Σ_s e_sᵀ (∂p_{s+1}/∂q − ∂p_s/∂q),   e_s = (p_{s+1} − p_s)/|p_{s+1} − p_s|,
+/// with ∂p/∂q the point's motion Jacobian (model/motion_jacobian.hpp) plus, for a moving point,
+/// R_GB ∂f/∂q. A wrapped path's tangent points move with the pose, and they move its length to
+/// first order: OpenSim's placements are not shortest (its ellipsoid plane through c1, its torus
+/// search, its cylinder slide) and our shortest-path searches stop at a tolerance (measured:
+/// the frozen-contact rate misses −dL/dq by up to 4e-5 m on arm26, 5e-6 m on Rajagopal 2016).
+/// Wrapped paths therefore keep central differences (h = 1e-6 rad or m) of the path length,
+/// one-sided across a switch (below).
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "msk/model/kinematics.hpp"
 #include "msk/model/model.hpp"
+#include "msk/model/motion_jacobian.hpp"
 #include "msk/path/geometry_path.hpp"
 
 namespace msk {
@@ -34,6 +47,13 @@ struct PathWorkspace {
   std::vector<const PathDescription*> depends_paths;
   std::vector<int> depends_coordinates;
   std::vector<char> depends;  ///< coordinate-major: depends[c * paths + k]
+  // Analytic moment arms: the motion Jacobians in the last coordinates, each node's Jacobian,
+  // and which paths of the last call were left to differences.
+  std::optional<MotionJacobianWorkspace> jacobians;
+  Eigen::Matrix3Xd node_jacobian;  ///< 3 x (nodes · coordinates), node-major
+  Eigen::RowVectorXd dl;           ///< one path's dL/dq
+  std::vector<char> by_differences;
+  std::vector<char> step_paths;  ///< the differenced paths a coordinate's steps evaluate
 };
 
 /// How a coordinate moves the bodies, directly or through the couplers that derive other
@@ -58,9 +78,16 @@ void CalcMomentArms(const Model& model, const std::vector<const PathDescription*
                     const std::vector<int>& coordinates, PathWorkspace& ws, Eigen::Ref<Eigen::MatrixXd> out, double h = 1e-6);
 
 /// Both at once (the lengths at q come with the moment arms): what a frame of static
-/// optimisation or a muscle analysis needs.
+/// optimisation or a muscle analysis needs. Analytic where the file comment says, central
+/// differences of step h elsewhere; ws.by_differences tells which paths were differenced.
 void CalcLengthsAndMomentArms(const Model& model, const std::vector<const PathDescription*>& paths, const Eigen::Ref<const Eigen::VectorXd>& q,
                               const std::vector<int>& coordinates, PathWorkspace& ws, Eigen::Ref<Eigen::VectorXd> lengths,
                               Eigen::Ref<Eigen::MatrixXd> out, double h = 1e-6);
+
+/// The same by central differences for every path: the reference the analytic moment arms are
+/// tested against, and a check a user can run on a model of their own.
+void CalcLengthsAndMomentArmsByDifferences(const Model& model, const std::vector<const PathDescription*>& paths,
+                                           const Eigen::Ref<const Eigen::VectorXd>& q, const std::vector<int>& coordinates, PathWorkspace& ws,
+                                           Eigen::Ref<Eigen::VectorXd> lengths, Eigen::Ref<Eigen::MatrixXd> out, double h = 1e-6);
 
 }  // namespace msk
