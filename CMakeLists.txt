@@ -18,6 +18,9 @@ option(MSK_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(MSK_BUILD_APPS "Build the command-line tools" ON)
 option(MSK_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(MSK_FUZZ "Build the libFuzzer harnesses in fuzz/ (clang; implies ASan + UBSan)" OFF)
+# The Python package (python/: msk and phri over pybind11), when pybind11 is there; `pip install .`
+# builds it alone through scikit-build-core (pyproject.toml).
+option(MSK_BUILD_PYTHON "Build the Python bindings (python/)" ON)
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
@@ -62,6 +65,11 @@ endif()
 if(MSK_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+# Not under the sanitizers: an instrumented extension module cannot load into an uninstrumented
+# Python interpreter.
+if(MSK_BUILD_PYTHON AND NOT MSK_SANITIZE)
+  add_subdirectory(python)
 endif()
 if(MSK_FUZZ)
   add_subdirectory(fuzz)

@@ -81,6 +81,7 @@ BENCHMARK(BM_InverseDynamicsFrame)->Unit(benchmark::kMicrosecond);
 
 // All 50 MTU lengths and the 50 x 7 moment-arm matrix at one pose (OpenSim 4.6: ~105 ms per pose
 // with computeMomentArm, 3.8 ms for the lengths alone; TIMINGS.md).
+// Arg 0: as SO uses them (analytic where no wrap is active); 1: central differences throughout.
 void BM_LengthsAndMomentArmsPerPose(benchmark::State& state) {
   const msk::Model model = msk::ReadOsim(kMobl);
   std::vector<const msk::PathDescription*> paths;
@@ -93,11 +94,37 @@ void BM_LengthsAndMomentArmsPerPose(benchmark::State& state) {
   int f = 0;
   for (auto _ : state) {
     const Eigen::VectorXd q = Pose(model, 0.01 * (f++ % 200));
-    msk::CalcLengthsAndMomentArms(model, paths, q, coords, ws, L, R);
+    if (state.range(0) == 0) msk::CalcLengthsAndMomentArms(model, paths, q, coords, ws, L, R);
+    else msk::CalcLengthsAndMomentArmsByDifferences(model, paths, q, coords, ws, L, R);
     benchmark::DoNotOptimize(R.data());
   }
 }
-BENCHMARK(BM_LengthsAndMomentArmsPerPose)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_LengthsAndMomentArmsPerPose)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+// The same on gait10dof18musc (18 muscles of points, no wraps: every moment arm analytic), along
+// its walk's range of poses (a sweep through the coordinates' ranges). Arg as above.
+void BM_LengthsAndMomentArmsGait(benchmark::State& state) {
+  const msk::Model model = msk::ReadOsim(std::string(MSK_SOURCE_DIR) + "/tests/reference/opensim-models/gait10dof18musc/subject01.osim");
+  std::vector<const msk::PathDescription*> paths;
+  for (const auto& m : model.muscles) paths.push_back(&m.path);
+  const std::vector<int> coords = model.IndependentCoordinates();
+  msk::PathWorkspace ws(model);
+  Eigen::VectorXd L(static_cast<Eigen::Index>(paths.size()));
+  Eigen::MatrixXd R(static_cast<Eigen::Index>(paths.size()), static_cast<Eigen::Index>(coords.size()));
+  int f = 0;
+  for (auto _ : state) {
+    Eigen::VectorXd q = model.DefaultCoordinates();
+    const double s = 0.5 + 0.4 * std::sin(0.05 * f++);
+    for (int i = 0; i < model.num_coordinates(); ++i) {
+      const msk::Coordinate& c = model.coordinates[static_cast<size_t>(i)];
+      q[i] = std::max(c.range_min, -1.0) + s * (std::min(c.range_max, 1.0) - std::max(c.range_min, -1.0));
+    }
+    if (state.range(0) == 0) msk::CalcLengthsAndMomentArms(model, paths, q, coords, ws, L, R);
+    else msk::CalcLengthsAndMomentArmsByDifferences(model, paths, q, coords, ws, L, R);
+    benchmark::DoNotOptimize(R.data());
+  }
+}
+BENCHMARK(BM_LengthsAndMomentArmsGait)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 // One frame of static optimisation on the free-thorax model with thorax reserves: moment arms,
 // forces, coupler projection and the solve (ID excluded). Arg 0: dense fast path; 1: Ipopt only.
 void BM_StaticOptimizationFrame(benchmark::State& state) {

@@ -1,0 +1,123 @@
+// EMG processing, its statistics and the grip-strength model (thesis ch. 5) on NumPy vectors.
+
+#include <pybind11/eigen.h>
+#include <pybind11/stl.h>
+
+#include <stdexcept>
+#include <string>
+
+#include "bindings.hpp"
+#include "msk/emg/butterworth.hpp"
+#include "msk/emg/envelope.hpp"
+#include "msk/emg/grip_model.hpp"
+#include "msk/emg/linear_filter.hpp"
+#include "msk/emg/spectrum.hpp"
+#include "msk/emg/statistics.hpp"
+#include "msk/io/grip_model_file.hpp"
+
+namespace bindings {
+namespace {
+
+msk::FilterBand Band(const std::string& name) {
+  if (name == "lowpass") return msk::FilterBand::kLowPass;
+  if (name == "highpass") return msk::FilterBand::kHighPass;
+  if (name == "bandpass") return msk::FilterBand::kBandPass;
+  if (name == "bandstop") return msk::FilterBand::kBandStop;
+  throw std::invalid_argument("band must be 'lowpass', 'highpass', 'bandpass' or 'bandstop', not '" + name + "'");
+}
+
+// Samples from three equal-length vectors (participant ids, normalised FDP activation, normalised force).
+std::vector<msk::GripSample> Samples(const Eigen::VectorXi& participant, const Eigen::VectorXd& activation, const Eigen::VectorXd& force) {
+  if (participant.size() != activation.size() || activation.size() != force.size())
+    throw std::invalid_argument("participant, activation and force must have the same length");
+  std::vector<msk::GripSample> s(static_cast<size_t>(force.size()));
+  for (Eigen::Index i = 0; i < force.size(); ++i) s[static_cast<size_t>(i)] = {participant[i], activation[i], force[i]};
+  return s;
+}
+
+py::list Errors(const std::vector<msk::ParticipantError>& errors) {
+  py::list out;
+  for (const auto& e : errors) out.append(py::dict(py::arg("participant") = e.participant, py::arg("samples") = e.samples, py::arg("rmse") = e.rmse));
+  return out;
+}
+
+}  // namespace
+
+void BindEmg(py::module_& m) {
+  m.def("rectify", &msk::Rectify, py::arg("x"), "|x|");
+  m.def(
+      "linear_envelope", [](const Eigen::VectorXd& x, double fs, int order, double cutoff_hz) { return msk::LinearEnvelope(x, fs, {order, cutoff_hz}); },
+      py::arg("x"), py::arg("fs"), py::arg("order") = 4, py::arg("cutoff_hz") = 4.0,
+      "The linear envelope: a zero-phase Butterworth low-pass (order, cutoff) of the rectified signal sampled at fs Hz.");
+  m.def(
+      "butterworth",
+      [](int order, const std::string& band, double fs, double cutoff_low, double cutoff_high) {
+        const msk::TransferFunction tf = msk::DesignButterworth(order, Band(band), fs, cutoff_low, cutoff_high);
+        return py::make_tuple(tf.b, tf.a);
+      },
+      py::arg("order"), py::arg("band"), py::arg("fs"), py::arg("cutoff_low"), py::arg("cutoff_high") = 0.0,
+      "Butterworth design (b, a) as scipy.signal.butter(order, ..., fs=fs) gives it.");
+  m.def(
+      "filtfilt", [](const Eigen::VectorXd& b, const Eigen::VectorXd& a, const Eigen::VectorXd& x, int pad) { return msk::FiltFilt({b, a}, x, pad); },
+      py::arg("b"), py::arg("a"), py::arg("x"), py::arg("pad") = -1, "Zero-phase filtering with odd padding (scipy.signal.filtfilt's default).");
+  m.def(
+      "welch_psd",
+      [](const Eigen::VectorXd& x, double fs, int segment_length, int overlap) {
+        const msk::PowerSpectrum s = msk::WelchPsd(x, fs, {segment_length, overlap});
+        return py::make_tuple(s.frequency, s.density);
+      },
+      py::arg("x"), py::arg("fs"), py::arg("segment_length") = 256, py::arg("overlap") = 128, "Welch's power spectral density: (frequency Hz, density).");
+  m.def(
+      "pearson", [](const Eigen::VectorXd& x, const Eigen::VectorXd& y) { const auto c = msk::Pearson(x, y); return py::make_tuple(c.r, c.p); },
+      py::arg("x"), py::arg("y"), "Pearson's r and its two-sided p.");
+  m.def(
+      "spearman", [](const Eigen::VectorXd& x, const Eigen::VectorXd& y) { const auto c = msk::Spearman(x, y); return py::make_tuple(c.r, c.p); },
+      py::arg("x"), py::arg("y"), "Spearman's ρ and its two-sided p.");
+  m.def(
+      "one_way_anova",
+      [](const std::vector<Eigen::VectorXd>& groups) {
+        const msk::Anova a = msk::OneWayAnova(groups);
+        return py::dict(py::arg("F") = a.F, py::arg("p") = a.p, py::arg("df_between") = a.df_between, py::arg("df_within") = a.df_within);
+      },
+      py::arg("groups"), "One-way ANOVA of two or more groups.");
+
+  py::class_<msk::GripModel>(m, "GripModel", "Woods–Bigland-Ritchie two-slope grip model: normalised force from normalised FDP activation.")
+      .def(py::init([](double knee_force, double knee_activation, double slope_low, double slope_high) {
+             msk::GripModel g;
+             g.knee_force = knee_force;
+             g.knee_activation = knee_activation;
+             g.slope_low = slope_low;
+             g.slope_high = slope_high;
+             return g;
+           }),
+           py::arg("knee_force") = 0.3, py::arg("knee_activation") = 0.5, py::arg("slope_low") = 1.0, py::arg("slope_high") = 1.0)
+      .def_readwrite("knee_force", &msk::GripModel::knee_force)
+      .def_readwrite("knee_activation", &msk::GripModel::knee_activation)
+      .def_readwrite("slope_low", &msk::GripModel::slope_low)
+      .def_readwrite("slope_high", &msk::GripModel::slope_high)
+      .def("force", &msk::GripModel::Force, py::arg("activation"))
+      .def("activation", &msk::GripModel::Activation, py::arg("force"), "The inverse, clamped to [0, 1].");
+  m.def("read_grip_model", &msk::ReadGripModel, py::arg("path"), "Reads a grip model (JSON, as msk-emg fit-grip writes it).");
+  m.def(
+      "fit_grip_model",
+      [](const Eigen::VectorXi& participant, const Eigen::VectorXd& activation, const Eigen::VectorXd& force, double knee_force, double outlier_sd,
+         bool remove_outliers) {
+        msk::GripFitOptions o;
+        o.knee_force = knee_force;
+        o.outlier_sd = outlier_sd;
+        o.remove_outliers = remove_outliers;
+        const msk::GripFit fit = msk::FitGripModel(Samples(participant, activation, force), o);
+        return py::dict(py::arg("model") = fit.model, py::arg("rmse") = fit.rmse, py::arg("participants") = Errors(fit.participants),
+                        py::arg("outliers") = fit.outliers, py::arg("mean_rmse") = fit.mean_rmse, py::arg("sd_rmse") = fit.sd_rmse);
+      },
+      py::arg("participant"), py::arg("activation"), py::arg("force"), py::arg("knee_force") = 0.3, py::arg("outlier_sd") = 3.0,
+      py::arg("remove_outliers") = true, "Fits the grip model (msk-emg fit-grip) with outlier rejection of participants.");
+  m.def(
+      "grip_errors",
+      [](const msk::GripModel& g, const Eigen::VectorXi& participant, const Eigen::VectorXd& activation, const Eigen::VectorXd& force) {
+        return Errors(msk::GripErrors(g, Samples(participant, activation, force)));
+      },
+      py::arg("model"), py::arg("participant"), py::arg("activation"), py::arg("force"), "RMSE of the model per participant.");
+}
+
+}  // namespace bindings
