@@ -61,5 +61,8 @@ if(MSK_BUILD_TESTS)
     add_test(NAME python:pytest COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
     set_tests_properties(python:pytest PROPERTIES LABELS python TIMEOUT 600
       ENVIRONMENT "PYTHONPATH=${MSK_PYTHON_DIR};MSK_SOURCE_DIR=${PROJECT_SOURCE_DIR};MSK_BINARY_DIR=${PROJECT_BINARY_DIR}")
+    # The notebook-style example of docs/python.md runs as written.
+    add_test(NAME python:example COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/docs/examples/mobl_ik_id_so.py ${PROJECT_BINARY_DIR}/python_example)
+    set_tests_properties(python:example PROPERTIES LABELS python TIMEOUT 600 ENVIRONMENT "PYTHONPATH=${MSK_PYTHON_DIR}")
   endif()
 endif()

@@ -129,7 +129,7 @@ void BindModel(py::module_& m) {
   py::class_<msk::Coordinate>(m, "Coordinate", "One generalized coordinate of a model (rad or m).")
       .def_readonly("name", &msk::Coordinate::name)
       .def_property_readonly("motion_type", [](const msk::Coordinate& c) { return std::string(msk::to_string(c.motion_type)); },
-                             "'rotational', 'translational' or 'coupled'")
+                             "OpenSim's name: 'Rotational', 'Translational' or 'Coupled'")
       .def_readonly("default_value", &msk::Coordinate::default_value)
       .def_property_readonly("range", [](const msk::Coordinate& c) { return py::make_tuple(c.range_min, c.range_max); })
       .def_readonly("locked", &msk::Coordinate::locked)

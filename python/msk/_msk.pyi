@@ -1,0 +1,376 @@
+"""
+libmsk: OpenSim models, kinematics, muscle paths, IK, ID, static optimisation, EMG
+"""
+from __future__ import annotations
+import numpy
+import typing
+__all__: list[str] = ['Coordinate', 'GripModel', 'MarkerTable', 'Model', 'ParseError', 'Table', 'ToolResult', 'body_transforms', 'butterworth', 'filtfilt', 'fit_grip_model', 'grip_errors', 'lengths_and_moment_arms', 'linear_envelope', 'marker_positions', 'one_way_anova', 'pearson', 'read_grip_model', 'read_mot', 'read_sto', 'read_trc', 'rectify', 'run_id', 'run_ik', 'run_muscle_analysis', 'run_scale', 'run_so', 'spearman', 'welch_psd', 'write_sto', 'write_trc']
+class ParseError(ValueError):
+    pass
+class Table:
+    """
+    A time series as OpenSim stores it (.sto, .mot): time, named columns, header metadata.
+    """
+    def __init__(self, labels: list[str], time: numpy.ndarray, values: numpy.ndarray, name: str = '', in_degrees: bool = False) -> None:
+        """
+        A table from column labels, a time vector (frames) and values (frames × labels).
+        """
+    def __repr__(self) -> str:
+        ...
+    def column(self, label: str) -> numpy.ndarray:
+        """
+        One column's values by label (ValueError listing the labels when absent).
+        """
+    def to_pandas(self):
+        """
+        The table as a pandas DataFrame indexed by time (needs pandas).
+        """
+    @property
+    def in_degrees(self) -> bool:
+        """
+        Whether the file's angles are in degrees (no reader converts).
+        """
+    @in_degrees.setter
+    def in_degrees(self, arg0: bool) -> None:
+        ...
+    @property
+    def labels(self) -> list[str]:
+        """
+        Column labels, time excluded.
+        """
+    @labels.setter
+    def labels(self, arg0: list[str]) -> None:
+        ...
+    @property
+    def metadata(self) -> list[tuple[str, str]]:
+        """
+        key=value header lines other than nRows, nColumns and inDegrees.
+        """
+    @metadata.setter
+    def metadata(self, arg0: list[tuple[str, str]]) -> None:
+        ...
+    @property
+    def name(self) -> str:
+        """
+        The first header line (e.g. 'Coordinates').
+        """
+    @name.setter
+    def name(self, arg0: str) -> None:
+        ...
+    @property
+    def num_frames(self) -> int:
+        ...
+    @property
+    def time(self) -> numpy.ndarray:
+        """
+        Time of each frame, s (a copy).
+        """
+    @time.setter
+    def time(self, arg1: numpy.ndarray) -> None:
+        ...
+    @property
+    def values(self) -> numpy.ndarray:
+        """
+        Frames × columns (a copy).
+        """
+    @values.setter
+    def values(self, arg1: numpy.ndarray) -> None:
+        ...
+class MarkerTable:
+    """
+    Marker trajectories of a .trc file: positions in the file's unit, NaN where missing.
+    """
+    marker_names: list[str]
+    def __repr__(self) -> str:
+        ...
+    def convert_units(self, to: str) -> None:
+        """
+        Rescales the positions to 'mm', 'cm' or 'm'.
+        """
+    def marker(self, name: str) -> numpy.ndarray:
+        """
+        One marker's positions, frames × 3.
+        """
+    @property
+    def data_rate(self) -> float:
+        """
+        Hz
+        """
+    @data_rate.setter
+    def data_rate(self, arg0: float) -> None:
+        ...
+    @property
+    def num_frames(self) -> int:
+        ...
+    @property
+    def positions(self) -> numpy.ndarray:
+        """
+        Frames × (3 · markers), marker k in columns 3k..3k+2 (a copy).
+        """
+    @positions.setter
+    def positions(self, arg1: numpy.ndarray) -> None:
+        ...
+    @property
+    def time(self) -> numpy.ndarray:
+        """
+        s (a copy)
+        """
+    @time.setter
+    def time(self, arg1: numpy.ndarray) -> None:
+        ...
+    @property
+    def units(self) -> str:
+        """
+        'mm', 'cm' or 'm' (setting it relabels, see convert_units).
+        """
+    @units.setter
+    def units(self, arg1: str) -> None:
+        ...
+class Coordinate:
+    """
+    One generalized coordinate of a model (rad or m).
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def clamped(self) -> bool:
+        ...
+    @property
+    def coupled(self) -> bool:
+        """
+        Whether a coupler constraint derives it.
+        """
+    @property
+    def default_value(self) -> float:
+        ...
+    @property
+    def locked(self) -> bool:
+        ...
+    @property
+    def motion_type(self) -> str:
+        """
+        OpenSim's name: 'Rotational', 'Translational' or 'Coupled'
+        """
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def range(self) -> tuple:
+        ...
+class Model:
+    """
+    An OpenSim model (.osim), read once and not changed afterwards.
+    """
+    @staticmethod
+    def load(path: str) -> Model:
+        """
+        Reads an OpenSim 4.x (or 3.x) .osim file; msk.ParseError names the file and line of what is wrong.
+        """
+    def __repr__(self) -> str:
+        ...
+    def coordinates_from(self, table: Table) -> numpy.ndarray:
+        """
+        Poses (frames × coordinates, rad and m) from a motion Table: columns matched by name or OpenSim 4 path, degrees converted, absent coordinates at their default, couplers applied.
+        """
+    def default_coordinates(self) -> numpy.ndarray:
+        """
+        Every coordinate at its default, couplers applied (rad, m).
+        """
+    def info(self, source: str = '') -> str:
+        """
+        The report `msk-model info` prints: coordinates, bodies, muscles, markers, what the reader skipped.
+        """
+    def table_from(self, time: numpy.ndarray, poses: numpy.ndarray, in_degrees: bool = True) -> Table:
+        """
+        A motion Table (.mot layout) from time and poses (frames × coordinates).
+        """
+    def write(self, path: str) -> None:
+        """
+        Writes the model as an OpenSim 4.x document (atomically).
+        """
+    @property
+    def body_names(self) -> list[str]:
+        """
+        Ground first, then the bodies in the order body_transforms returns them.
+        """
+    @property
+    def coordinate_names(self) -> list[str]:
+        ...
+    @property
+    def coordinates(self) -> list[Coordinate]:
+        ...
+    @property
+    def independent_coordinates(self) -> list[str]:
+        """
+        Coordinates neither locked nor coupler-dependent: what IK solves and moment arms are taken about by default.
+        """
+    @property
+    def marker_names(self) -> list[str]:
+        ...
+    @property
+    def muscle_names(self) -> list[str]:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def num_coordinates(self) -> int:
+        ...
+    @property
+    def warnings(self) -> list[str]:
+        """
+        Elements the reader skipped.
+        """
+class ToolResult:
+    """
+    What a tool computed: its outputs by path, in memory, and a summary.
+    """
+    def __repr__(self) -> str:
+        ...
+    def write(self) -> None:
+        """
+        Writes every output together (all files appear, or none does), creating their folders.
+        """
+    @property
+    def failed(self) -> int:
+        """
+        Frames that did not converge or could not be solved.
+        """
+    @property
+    def failure(self) -> str:
+        ...
+    @property
+    def frames(self) -> int:
+        ...
+    @property
+    def model(self) -> Model:
+        """
+        run_scale: the final model (after marker placement when it applied); else None.
+        """
+    @property
+    def ms_per_frame(self) -> float:
+        ...
+    @property
+    def outputs(self) -> dict:
+        """
+        Output path → Table (or the document's text, for models and marker or scale sets), in the order listed.
+        """
+    @property
+    def summary(self) -> str:
+        ...
+    @property
+    def warnings(self) -> list[str]:
+        ...
+class GripModel:
+    """
+    Woods–Bigland-Ritchie two-slope grip model: normalised force from normalised FDP activation.
+    """
+    knee_activation: float
+    knee_force: float
+    slope_high: float
+    slope_low: float
+    def __init__(self, knee_force: float = 0.3, knee_activation: float = 0.5, slope_low: float = 1.0, slope_high: float = 1.0) -> None:
+        ...
+    def activation(self, force: float) -> float:
+        """
+        The inverse, clamped to [0, 1].
+        """
+    def force(self, activation: float) -> float:
+        ...
+def body_transforms(model: Model, poses: numpy.ndarray, apply_couplers: bool = True) -> numpy.ndarray:
+    """
+    Each body's pose in ground at each pose: frames × bodies × 4 × 4 homogeneous transforms (Model.body_names order, ground first).
+    """
+def butterworth(order: int, band: str, fs: float, cutoff_low: float, cutoff_high: float = 0.0) -> tuple:
+    """
+    Butterworth design (b, a) as scipy.signal.butter(order, ..., fs=fs) gives it.
+    """
+def filtfilt(b: numpy.ndarray, a: numpy.ndarray, x: numpy.ndarray, pad: int = -1) -> numpy.ndarray:
+    """
+    Zero-phase filtering with odd padding (scipy.signal.filtfilt's default).
+    """
+def fit_grip_model(participant: numpy.ndarray, activation: numpy.ndarray, force: numpy.ndarray, knee_force: float = 0.3, outlier_sd: float = 3.0, remove_outliers: bool = True) -> dict:
+    """
+    Fits the grip model (msk-emg fit-grip) with outlier rejection of participants.
+    """
+def grip_errors(model: GripModel, participant: numpy.ndarray, activation: numpy.ndarray, force: numpy.ndarray) -> list:
+    """
+    RMSE of the model per participant.
+    """
+def lengths_and_moment_arms(model: Model, poses: numpy.ndarray, coordinates: list[str] | None = None, muscles: list[str] | None = None, paths: str = 'opensim') -> tuple:
+    """
+    Muscle-tendon lengths (frames × muscles, m) and moment arms −dL/dq (frames × muscles × coordinates, m) — analytic where no wrap is active, central differences elsewhere (docs/moment_arms.md). coordinates: default the independent ones; paths: 'opensim' (the lengths OpenSim 4.6 reports), 'opensim-path' or 'shortest'. Couplers are applied to each pose first.
+    """
+def linear_envelope(x: numpy.ndarray, fs: float, order: int = 4, cutoff_hz: float = 4.0) -> numpy.ndarray:
+    """
+    The linear envelope: a zero-phase Butterworth low-pass (order, cutoff) of the rectified signal sampled at fs Hz.
+    """
+def marker_positions(model: Model, poses: numpy.ndarray, apply_couplers: bool = True) -> numpy.ndarray:
+    """
+    Model markers in ground at each pose: frames × markers × 3, m (Model.marker_names order).
+    """
+def one_way_anova(groups: list[numpy.ndarray]) -> dict:
+    """
+    One-way ANOVA of two or more groups.
+    """
+def pearson(x: numpy.ndarray, y: numpy.ndarray) -> tuple:
+    """
+    Pearson's r and its two-sided p.
+    """
+def read_grip_model(path: str) -> GripModel:
+    """
+    Reads a grip model (JSON, as msk-emg fit-grip writes it).
+    """
+def read_mot(path: str) -> Table:
+    """
+    Reads an OpenSim Motion file (.mot); the same reader as read_sto.
+    """
+def read_sto(path: str) -> Table:
+    """
+    Reads an OpenSim Storage or Motion file (.sto, .mot) into a Table.
+    """
+def read_trc(path: str) -> MarkerTable:
+    """
+    Reads a .trc marker file.
+    """
+def rectify(x: numpy.ndarray) -> numpy.ndarray:
+    """
+    |x|
+    """
+def run_id(model: str = '', coordinates: str = '', output: str = '', setup: str = '', external_loads: str = '', lowpass: float | None = None, time_range: list[float] | None = None, exclude_forces: list[str] | None = None, limit_forces: bool = True, exact_coupled_rotations: bool = False, progress: typing.Any = None) -> ToolResult:
+    """
+    msk-id: OpenSim's InverseDynamicsTool. lowpass: Hz (negative: none). Output: generalized forces (.sto).
+    """
+def run_ik(model: str = '', markers: str = '', output: str = '', setup: str = '', weights: dict[str, float] = {}, lock: dict[str, float] = {}, time_range: list[float] | None = None, max_iterations: int = 100, errors: str = '', progress: typing.Any = None) -> ToolResult:
+    """
+    msk-ik: OpenSim's InverseKinematicsTool. weights {marker: w} (0 leaves one out), lock {coordinate: value} (degrees for rotations). Outputs: the motion (.mot, degrees) and the per-frame marker errors with a status column.
+    """
+def run_muscle_analysis(model: str = '', coordinates: str = '', output: str = '', muscles: list[str] = [], activation: float | None = None, opensim_moment_arms: bool = False, paths: str = 'opensim', progress: typing.Any = None) -> ToolResult:
+    """
+    msk-ma: OpenSim's MuscleAnalysis — lengths and moment arms (and, with activation, the fibre-tendon equilibrium).
+    """
+def run_scale(setup: str, output: str = '', scaled_model: str = '', results_dir: str = '', marker_placement_only: bool = False, progress: typing.Any = None) -> ToolResult:
+    """
+    msk-scale: OpenSim's ScaleTool (GenericModelMaker, ModelScaler, MarkerPlacer) from its setup file.
+    """
+def run_so(model: str = '', coordinates: str = '', output: str = '', setup: str = '', external_loads: str = '', fix_activations: str = '', objective: str | None = None, force_model: str | None = None, exponent: float | None = None, lowpass: float | None = None, every: int | None = None, time_range: list[float] | None = None, force_set: list[str] | None = None, reserves: dict[str, float] = {}, skip_below: float = 0.1, limit_forces: bool = True, progress: typing.Any = None) -> ToolResult:
+    """
+    msk-so: OpenSim's StaticOptimization. objective 'torque' or 'opensim'; force_model 'flv' or 'ideal'; reserves {coordinate: optimal force}; fix_activations: a .sto of activations to hold. Outputs (in the folder `output`): activations, forces, status.
+    """
+def spearman(x: numpy.ndarray, y: numpy.ndarray) -> tuple:
+    """
+    Spearman's ρ and its two-sided p.
+    """
+def welch_psd(x: numpy.ndarray, fs: float, segment_length: int = 256, overlap: int = 128) -> tuple:
+    """
+    Welch's power spectral density: (frequency Hz, density).
+    """
+def write_sto(path: str, table: Table, significant_digits: int = 17) -> None:
+    """
+    Writes a Table as an OpenSim Storage file, atomically (all of it or nothing); 17 digits round-trip every double.
+    """
+def write_trc(path: str, markers: MarkerTable, significant_digits: int = 17) -> None:
+    """
+    Writes a .trc marker file atomically.
+    """
+__version__: str = '0.1.0'

@@ -1,0 +1,169 @@
+"""msk against the same references as the C++ tests, and bit for bit against the C++ tools."""
+
+import csv
+
+import numpy as np
+import pytest
+
+import msk
+from conftest import source
+
+ARM26 = source("models/arm26/arm26.osim")
+MOBL = source("models/mobl_arms/MOBL_ARMS_41.osim")
+TUTORIAL = source("data/arm26_tutorial")
+
+
+def test_model_load_info_and_coordinates():
+    m = msk.Model.load(MOBL)
+    assert m.num_coordinates == len(m.coordinate_names) == len(m.coordinates)
+    assert "elbow_flexion" in m.independent_coordinates
+    elbow = m.coordinates[m.coordinate_names.index("elbow_flexion")]
+    assert elbow.motion_type == "Rotational"
+    assert elbow.range[0] < elbow.range[1]
+    assert len(m.muscle_names) == 50
+    assert m.info(MOBL).startswith("model ")
+
+
+def test_bad_model_is_a_parse_error_with_the_file(tmp_path):
+    bad = tmp_path / "bad.osim"
+    bad.write_text("<OpenSimDocument Version='40000'><Model name='x'><BodySet><objects>\n<Body name='b'><mass>heavy</mass></Body>")
+    with pytest.raises(msk.ParseError) as e:
+        msk.Model.load(str(bad))
+    assert str(bad) in str(e.value)
+    assert isinstance(e.value, ValueError)
+
+
+def test_the_tool_error_message_is_the_cli_line(tool, tmp_path):
+    missing = str(tmp_path / "missing.trc")
+    with pytest.raises(msk.ParseError) as e:
+        msk.run_ik(model=ARM26, markers=missing, output=str(tmp_path / "ik.mot"))
+    r = tool("msk-ik", "--model", ARM26, "--markers", missing, "-o", tmp_path / "ik.mot")
+    assert r.returncode != 0
+    assert str(e.value) in r.stderr
+
+
+def test_ik_equals_opensim_and_the_cli_bit_for_bit(tool, tmp_path):
+    setup = f"{TUTORIAL}/InverseKinematics/arm26_Setup_InverseKinematics.xml"
+    out = str(tmp_path / "py" / "ik.mot")
+    calls = []
+    r = msk.run_ik(setup=setup, model=ARM26, markers=f"{TUTORIAL}/arm26_elbow_flex.trc", output=out, progress=lambda d, n: calls.append((d, n)))
+    assert r.failed == 0 and r.frames > 0
+    assert calls[-1] == (r.frames, r.frames)
+    motion = r.outputs[out]
+    ref = msk.read_mot(f"{TUTORIAL}/InverseKinematics/arm26_InverseKinematics.mot")
+    for name in ("r_shoulder_elev", "r_elbow_flex"):
+        assert np.max(np.abs(motion.column(name) - ref.column(name))) < 0.05  # degrees, as the C++ test
+    # The command line on the same input writes the same bytes as the Python run's tables.
+    assert tool("msk-ik", "--setup", setup, "--model", ARM26, "--markers", f"{TUTORIAL}/arm26_elbow_flex.trc", "-o", tmp_path / "cli" / "ik.mot").returncode == 0
+    r.write()
+    assert (tmp_path / "py" / "ik.mot").read_bytes() == (tmp_path / "cli" / "ik.mot").read_bytes()
+
+
+def test_id_and_so_write_what_the_cli_writes(tool, tmp_path):
+    motion = f"{TUTORIAL}/InverseKinematics/arm26_InverseKinematics.mot"
+    r = msk.run_id(model=ARM26, coordinates=motion, lowpass=6, output=str(tmp_path / "py" / "id.sto"))
+    r.write()
+    assert tool("msk-id", "--model", ARM26, "--coordinates", motion, "--lowpass", 6, "-o", tmp_path / "cli" / "id.sto").returncode == 0
+    assert (tmp_path / "py" / "id.sto").read_bytes() == (tmp_path / "cli" / "id.sto").read_bytes()
+    so = msk.run_so(model=ARM26, coordinates=motion, lowpass=6, objective="opensim", output=str(tmp_path / "py_so"))
+    assert so.failed == 0
+    so.write()
+    assert tool("msk-so", "--model", ARM26, "--coordinates", motion, "--lowpass", 6, "--objective", "opensim", "-o", tmp_path / "cli_so").returncode == 0
+    py_files = sorted(p.name for p in (tmp_path / "py_so").iterdir())
+    assert py_files == sorted(p.name for p in (tmp_path / "cli_so").iterdir())
+    for name in py_files:
+        assert (tmp_path / "py_so" / name).read_bytes() == (tmp_path / "cli_so" / name).read_bytes(), name
+
+
+def _opensim_moment_arms():
+    rows = list(csv.reader(open(source("tests/reference/opensim-4.6/mobl/moment_arms_seed1.csv"))))
+    return rows[0], rows[1:]
+
+
+def test_lengths_and_moment_arms_against_opensim_on_mobl():
+    """OpenSim 4.6's lengths and −dL/dq (moment_arms_seed1.csv) on its 200 random poses."""
+    m = msk.Model.load(MOBL)
+    header, rows = _opensim_moment_arms()
+    coords = header[1:8]
+    muscles = m.muscle_names
+    poses = {}
+    for row in rows:
+        poses.setdefault(int(row[0]), [float(x) for x in row[1:8]])
+    q = np.tile(m.default_coordinates(), (len(poses), 1))
+    index = [m.coordinate_names.index(c) for c in coords]
+    order = sorted(poses)
+    for k, p in enumerate(order):
+        q[k, index] = poses[p]
+    L, R = msk.lengths_and_moment_arms(m, q, coordinates=coords)
+    assert L.shape == (len(order), len(muscles)) and R.shape == (len(order), len(muscles), 7)
+    length_ok = arm_ok = samples = 0
+    where = {p: k for k, p in enumerate(order)}
+    for row in rows:
+        k, j = where[int(row[0])], muscles.index(row[8])
+        if row[9] == "nan":
+            continue
+        samples += 1
+        length_ok += abs(L[k, j] - float(row[9])) < 1e-6
+        fdma = np.array([float(x) for x in row[17:24]])
+        arm_ok += np.all(np.abs(R[k, j] - fdma) < 1e-4)
+    # The C++ test's figures (tests/msk/path/moment_arm_test.cpp): nearly every sample agrees.
+    assert length_ok > 0.97 * samples
+    assert arm_ok > 0.95 * samples
+
+
+def test_moment_arms_equal_the_muscle_analysis_tool_bit_for_bit(tmp_path):
+    m = msk.Model.load(MOBL)
+    motion = source("tests/reference/opensim-4.6/mobl/synthetic_motion.mot")
+    q = m.coordinates_from(msk.read_mot(motion))
+    L, R = msk.lengths_and_moment_arms(m, q)
+    r = msk.run_muscle_analysis(model=MOBL, coordinates=motion, output=str(tmp_path))
+    tables = {path.rsplit("_MuscleAnalysis_", 1)[1][:-4]: t for path, t in r.outputs.items()}
+    assert np.array_equal(tables["Length"].values, L)
+    for c, name in enumerate(m.independent_coordinates):
+        assert np.array_equal(tables["MomentArm_" + name].values, R[:, :, c])
+
+
+def test_marker_positions_equal_msk_fk(tool, tmp_path):
+    motion = f"{TUTORIAL}/InverseKinematics/arm26_InverseKinematics.mot"
+    m = msk.Model.load(ARM26)
+    q = m.coordinates_from(msk.read_mot(motion))
+    p = msk.marker_positions(m, q)
+    assert tool("msk-fk", "--model", ARM26, "--coordinates", motion, "-o", tmp_path / "fk.trc").returncode == 0
+    trc = msk.read_trc(str(tmp_path / "fk.trc"))
+    trc.convert_units("m")
+    for k, name in enumerate(m.marker_names):
+        assert np.max(np.abs(trc.marker(name) - p[:, k, :])) < 1e-12
+    X = msk.body_transforms(m, q)
+    assert X.shape == (q.shape[0], len(m.body_names), 4, 4)
+    assert np.allclose(X[:, 0], np.eye(4))  # ground
+
+
+def test_tables_round_trip_exactly(tmp_path):
+    t = msk.Table(["a", "b"], np.array([0.0, 0.1, 0.2]), np.random.default_rng(1).normal(size=(3, 2)), name="x")
+    msk.write_sto(str(tmp_path / "t.sto"), t)
+    back = msk.read_sto(str(tmp_path / "t.sto"))
+    assert back.labels == ["a", "b"]
+    assert np.array_equal(back.values, t.values) and np.array_equal(back.time, t.time)
+    with pytest.raises(ValueError):
+        msk.Table(["a"], np.zeros(3), np.zeros((3, 2)))
+
+
+def test_envelope_against_scipy():
+    """The same reference and tolerance as tests/msk/emg/scipy_reference_test.cpp: 1e-9 of the range."""
+    signal = np.loadtxt(source("tests/reference/scipy-emg/signal_trial1.csv"), delimiter=",", skiprows=1)
+    ref = np.loadtxt(source("tests/reference/scipy-emg/envelope_trial1.csv"), delimiter=",", skiprows=1)
+    for c in range(1, 4):
+        env = msk.linear_envelope(signal[:, c], 1000.0)
+        assert np.max(np.abs(env - ref[:, c])) < 1e-9 * np.ptp(ref[:, c])
+
+
+def test_grip_model_round_trip():
+    """Samples drawn from a known two-slope model are fitted back to it."""
+    truth = msk.GripModel(knee_force=0.3, knee_activation=0.4, slope_low=0.75, slope_high=1.4)
+    rng = np.random.default_rng(3)
+    a = rng.uniform(0.05, 0.95, 400)
+    f = np.array([truth.force(x) for x in a])
+    fit = msk.fit_grip_model(np.repeat(np.arange(8), 50).astype(np.int32), a, f)
+    g = fit["model"]
+    assert abs(g.knee_activation - 0.4) < 1e-6 and abs(g.slope_low - 0.75) < 1e-6 and abs(g.slope_high - 1.4) < 1e-6
+    assert fit["rmse"] < 1e-9
