@@ -9,6 +9,7 @@
 #include "io/internal/setup_xml.hpp"
 #include "msk/core/error.hpp"
 #include "msk/io/atomic_file.hpp"
+#include "msk/io/storage_file.hpp"
 
 namespace msk {
 
@@ -86,6 +87,12 @@ void WriteExternalLoads(std::ostream& o, const ExternalLoads& loads) {
     tag("\t\t", "datafile", loads.datafile);
     o << "\t</ExternalLoads>\n</OpenSimDocument>\n";
   }
+}
+
+ExternalLoadSet ReadExternalLoadSet(const Model& model, const std::string& setup_path) {
+  const ExternalLoads spec = ReadExternalLoads(setup_path);
+  const std::string data = ResolveExternalLoadsData(setup_path, spec);
+  return ExternalLoadSet(model, spec, ReadStorage(data), data);
 }
 
 }  // namespace msk

@@ -22,11 +22,7 @@ MotionInputs ReadMotionInputs(const msk::Model& model, const std::string& coords
   } catch (const std::invalid_argument& e) {
     throw msk::ParseError(coords_path, e.what());
   }
-  if (!loads_path.empty()) {
-    const msk::ExternalLoads spec = msk::ReadExternalLoads(loads_path);
-    const std::string data = msk::ResolveExternalLoadsData(loads_path, spec);
-    in.loads = msk::ExternalLoadSet(model, spec, msk::ReadStorage(data), data);
-  }
+  if (!loads_path.empty()) in.loads = msk::ReadExternalLoadSet(model, loads_path);
   return in;
 }
 

@@ -4,7 +4,7 @@ libmsk: OpenSim models, kinematics, muscle paths, IK, ID, static optimisation, E
 from __future__ import annotations
 import numpy
 import typing
-__all__: list[str] = ['Coordinate', 'GripModel', 'MarkerTable', 'Model', 'ParseError', 'Table', 'ToolResult', 'body_transforms', 'butterworth', 'filtfilt', 'fit_grip_model', 'grip_errors', 'lengths_and_moment_arms', 'linear_envelope', 'marker_positions', 'one_way_anova', 'pearson', 'read_grip_model', 'read_mot', 'read_sto', 'read_trc', 'rectify', 'run_id', 'run_ik', 'run_muscle_analysis', 'run_scale', 'run_so', 'spearman', 'welch_psd', 'write_sto', 'write_trc']
+__all__: list[str] = ['Coordinate', 'GripModel', 'MarkerTable', 'Model', 'ParseError', 'Table', 'ToolResult', 'body_transforms', 'butterworth', 'filtfilt', 'fit_grip_model', 'grip_errors', 'inverse_dynamics', 'inverse_kinematics', 'lengths_and_moment_arms', 'linear_envelope', 'marker_positions', 'one_way_anova', 'pearson', 'read_grip_model', 'read_mot', 'read_sto', 'read_trc', 'rectify', 'run_id', 'run_ik', 'run_muscle_analysis', 'run_scale', 'run_so', 'spearman', 'welch_psd', 'write_sto', 'write_trc']
 class ParseError(ValueError):
     pass
 class Table:
@@ -296,6 +296,14 @@ def fit_grip_model(participant: numpy.ndarray, activation: numpy.ndarray, force:
 def grip_errors(model: GripModel, participant: numpy.ndarray, activation: numpy.ndarray, force: numpy.ndarray) -> list:
     """
     RMSE of the model per participant.
+    """
+def inverse_dynamics(model: Model, time: numpy.ndarray, poses: numpy.ndarray, lowpass: float = -1.0, external_loads: str = '', limit_forces: bool = True, progress: typing.Any = None) -> numpy.ndarray:
+    """
+    Generalized forces (frames × coordinates) along poses (frames × coordinates, rad/m) at `time`: coordinates smoothed and differentiated as OpenSim's InverseDynamicsTool does (lowpass Hz, negative: none), external_loads an OpenSim ExternalLoads file, the model's coordinate limit forces included unless limit_forces is False.
+    """
+def inverse_kinematics(model: Model, markers: MarkerTable, weights: dict[str, float] = {}, q_start: numpy.ndarray | None = None, max_iterations: int = 100, progress: typing.Any = None) -> dict:
+    """
+    Marker IK on a MarkerTable in memory: every model marker the table has, weight 1 unless `weights` says (0 leaves one out); each frame warm-started from the last, the first searched from several starts unless q_start is given. Returns a dict: time, q (frames × coordinates, rad/m), errors (frames × error_labels, with a status column), failed.
     """
 def lengths_and_moment_arms(model: Model, poses: numpy.ndarray, coordinates: list[str] | None = None, muscles: list[str] | None = None, paths: str = 'opensim') -> tuple:
     """

@@ -15,6 +15,7 @@ void BindTables(py::module_& m);
 void BindModel(py::module_& m);
 void BindTools(py::module_& m);
 void BindEmg(py::module_& m);
+void BindMotion(py::module_& m);
 
 /// A Python callable as a std::function that long C++ calls may invoke with the GIL released:
 /// each call takes the GIL, and the callable is held by a shared_ptr whose copies (std::function

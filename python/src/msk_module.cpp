@@ -14,4 +14,5 @@ PYBIND11_MODULE(_msk, m) {
   bindings::BindModel(m);
   bindings::BindTools(m);
   bindings::BindEmg(m);
+  bindings::BindMotion(m);
 }

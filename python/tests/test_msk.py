@@ -167,3 +167,29 @@ def test_grip_model_round_trip():
     g = fit["model"]
     assert abs(g.knee_activation - 0.4) < 1e-6 and abs(g.slope_low - 0.75) < 1e-6 and abs(g.slope_high - 1.4) < 1e-6
     assert fit["rmse"] < 1e-9
+
+
+def test_inverse_kinematics_in_memory_equals_the_ik_tool(tmp_path):
+    m = msk.Model.load(ARM26)
+    trc = f"{TUTORIAL}/arm26_elbow_flex.trc"
+    calls = []
+    r = msk.inverse_kinematics(m, msk.read_trc(trc), progress=lambda d, n: calls.append(d))
+    assert r["failed"] == 0 and r["q"].shape == (len(r["time"]), m.num_coordinates)
+    assert calls[-1] == len(r["time"])
+    tool = msk.run_ik(model=ARM26, markers=trc, output=str(tmp_path / "ik.mot"))
+    q_tool = m.coordinates_from(tool.outputs[str(tmp_path / "ik.mot")])
+    assert np.max(np.abs(r["q"] - q_tool)) < 1e-12  # the tool's .mot holds degrees: one conversion apart
+    errors = next(t for p, t in tool.outputs.items() if p.endswith("_ik_marker_errors.sto"))
+    assert errors.labels == r["error_labels"]
+    assert np.array_equal(errors.values, r["errors"])
+    with pytest.raises(ValueError, match="no marker"):
+        msk.inverse_kinematics(m, msk.read_trc(trc), weights={"nope": 1.0})
+
+
+def test_inverse_dynamics_in_memory_equals_the_id_tool(tmp_path):
+    m = msk.Model.load(ARM26)
+    motion = f"{TUTORIAL}/InverseKinematics/arm26_InverseKinematics.mot"
+    table = msk.read_mot(motion)
+    tau = msk.inverse_dynamics(m, table.time, m.coordinates_from(table), lowpass=6)
+    tool = msk.run_id(model=ARM26, coordinates=motion, lowpass=6, output=str(tmp_path / "id.sto"))
+    assert np.array_equal(tool.outputs[str(tmp_path / "id.sto")].values, tau)

@@ -9,6 +9,8 @@
 #include <vector>
 
 #include "msk/id/external_load_spec.hpp"
+#include "msk/id/external_loads.hpp"
+#include "msk/model/model.hpp"
 
 namespace msk {
 
@@ -19,6 +21,10 @@ ExternalLoads ParseExternalLoads(const std::string& name, const std::string& con
 
 /// The data file's path: `loads.datafile` resolved against the folder of `setup_path`.
 std::string ResolveExternalLoadsData(const std::string& setup_path, const ExternalLoads& loads);
+
+/// The loads of a setup file placed on `model`: the setup, its data file (resolved as above) and
+/// their match to the model's bodies — what a tool's --external-loads reads.
+ExternalLoadSet ReadExternalLoadSet(const Model& model, const std::string& setup_path);
 
 /// Writes the setup file (OpenSim 4 layout, Version 40000) atomically.
 void WriteExternalLoads(const std::string& path, const ExternalLoads& loads);
