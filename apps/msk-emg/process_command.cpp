@@ -16,12 +16,13 @@
 namespace msk_emg {
 namespace {
 
+// The library's message names the flag: "--band must be …".
 msk::FilterBand Band(const std::string& b) {
-  if (b == "low") return msk::FilterBand::kLowPass;
-  if (b == "high") return msk::FilterBand::kHighPass;
-  if (b == "bandpass") return msk::FilterBand::kBandPass;
-  if (b == "bandstop") return msk::FilterBand::kBandStop;
-  throw std::invalid_argument("--band must be low, high, bandpass or bandstop, not '" + b + "'");
+  try {
+    return msk::ParseFilterBand(b);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("--") + e.what());
+  }
 }
 
 void Stage(msk::StagedOutputs& out, const std::string& path, const msk::CsvTable& t) {

@@ -72,6 +72,14 @@ void RequireEdge(double f, double fs, const char* which) {
 
 }  // namespace
 
+FilterBand ParseFilterBand(const std::string& b) {
+  if (b == "low" || b == "lowpass") return FilterBand::kLowPass;
+  if (b == "high" || b == "highpass") return FilterBand::kHighPass;
+  if (b == "bandpass") return FilterBand::kBandPass;
+  if (b == "bandstop") return FilterBand::kBandStop;
+  throw std::invalid_argument("band must be low, high, bandpass or bandstop, not '" + b + "'");
+}
+
 TransferFunction DesignButterworth(int order, FilterBand band, double fs, double lo, double hi) {
   if (order < 1) throw std::invalid_argument("Butterworth: order must be at least 1, got " + std::to_string(order));
   if (!(fs > 0)) throw std::invalid_argument("Butterworth: sampling rate must be positive");

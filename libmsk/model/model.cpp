@@ -137,4 +137,11 @@ void Model::Finalize() {
     throw std::invalid_argument("coordinate couplers form a cycle; every dependent coordinate must follow from independent ones");
 }
 
+PathConvention ParsePathConvention(const std::string& name) {
+  if (name == "opensim") return PathConvention::kOpenSim;
+  if (name == "opensim-path") return PathConvention::kOpenSimPath;
+  if (name == "shortest") return PathConvention::kShortest;
+  throw std::invalid_argument("paths '" + name + "': use opensim, opensim-path or shortest");
+}
+
 }  // namespace msk

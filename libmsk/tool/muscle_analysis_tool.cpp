@@ -16,13 +16,6 @@
 namespace msk {
 namespace {
 
-PathConvention Convention(const std::string& name) {
-  if (name == "opensim") return PathConvention::kOpenSim;
-  if (name == "opensim-path") return PathConvention::kOpenSimPath;
-  if (name == "shortest") return PathConvention::kShortest;
-  throw std::invalid_argument("paths '" + name + "': use opensim, opensim-path or shortest");
-}
-
 std::vector<int> SelectMuscles(const Model& model, const std::vector<std::string>& names) {
   std::vector<int> sel;
   if (names.empty())
@@ -64,7 +57,7 @@ ToolRun RunMuscleAnalysisTool(MuscleAnalysisToolSettings s, const ToolCallbacks&
   std::vector<Eigen::MatrixXd> arms(static_cast<size_t>(nc), Eigen::MatrixXd(frames, nm));
   std::vector<Eigen::MatrixXd> states;
   if (s.activation) states.assign(6, Eigen::MatrixXd(frames, nm));
-  PathWorkspace ws(model, Convention(s.paths));
+  PathWorkspace ws(model, ParsePathConvention(s.paths));
   Eigen::VectorXd L(nm);
   Eigen::MatrixXd R(nm, nc);
   const auto start = std::chrono::steady_clock::now();

@@ -18,14 +18,6 @@
 namespace bindings {
 namespace {
 
-msk::FilterBand Band(const std::string& name) {
-  if (name == "lowpass") return msk::FilterBand::kLowPass;
-  if (name == "highpass") return msk::FilterBand::kHighPass;
-  if (name == "bandpass") return msk::FilterBand::kBandPass;
-  if (name == "bandstop") return msk::FilterBand::kBandStop;
-  throw std::invalid_argument("band must be 'lowpass', 'highpass', 'bandpass' or 'bandstop', not '" + name + "'");
-}
-
 // Samples from three equal-length vectors (participant ids, normalised FDP activation, normalised force).
 std::vector<msk::GripSample> Samples(const Eigen::VectorXi& participant, const Eigen::VectorXd& activation, const Eigen::VectorXd& force) {
   if (participant.size() != activation.size() || activation.size() != force.size())
@@ -52,7 +44,7 @@ void BindEmg(py::module_& m) {
   m.def(
       "butterworth",
       [](int order, const std::string& band, double fs, double cutoff_low, double cutoff_high) {
-        const msk::TransferFunction tf = msk::DesignButterworth(order, Band(band), fs, cutoff_low, cutoff_high);
+        const msk::TransferFunction tf = msk::DesignButterworth(order, msk::ParseFilterBand(band), fs, cutoff_low, cutoff_high);
         return py::make_tuple(tf.b, tf.a);
       },
       py::arg("order"), py::arg("band"), py::arg("fs"), py::arg("cutoff_low"), py::arg("cutoff_high") = 0.0,

@@ -45,11 +45,12 @@ std::vector<int> CoordinateList(const msk::Model& model, const std::optional<std
   return out;
 }
 
-msk::PathConvention Convention(const std::string& name) {
-  if (name == "opensim") return msk::PathConvention::kOpenSim;
-  if (name == "opensim-path") return msk::PathConvention::kOpenSimPath;
-  if (name == "shortest") return msk::PathConvention::kShortest;
-  throw std::invalid_argument("paths must be 'opensim', 'opensim-path' or 'shortest', not '" + name + "'");
+// The names of a model's elements, in the model's order.
+template <typename Element>
+std::vector<std::string> Names(const std::vector<Element>& elements) {
+  std::vector<std::string> n;
+  for (const Element& e : elements) n.push_back(e.name);
+  return n;
 }
 
 py::array_t<double> MarkerPositions(const msk::Model& model, const Array& q_in, bool apply_couplers) {
@@ -108,7 +109,7 @@ py::tuple LengthsAndMomentArms(const msk::Model& model, const Array& q_in, const
   double* R = arms.mutable_data();
   {
     py::gil_scoped_release release;
-    msk::PathWorkspace ws(model, Convention(paths_convention));
+    msk::PathWorkspace ws(model, msk::ParsePathConvention(paths_convention));
     Eigen::VectorXd l(np);
     Eigen::MatrixXd r(np, nc);
     for (Eigen::Index f = 0; f < frames; ++f) {
@@ -150,11 +151,7 @@ void BindModel(py::module_& m) {
       .def_property_readonly("num_coordinates", &msk::Model::num_coordinates)
       .def_property_readonly("coordinates", [](const msk::Model& model) { return model.coordinates; })
       .def_property_readonly("coordinate_names",
-                             [](const msk::Model& model) {
-                               std::vector<std::string> n;
-                               for (const auto& c : model.coordinates) n.push_back(c.name);
-                               return n;
-                             })
+                             [](const msk::Model& model) { return Names(model.coordinates); })
       .def_property_readonly("independent_coordinates",
                              [](const msk::Model& model) {
                                std::vector<std::string> n;
@@ -163,24 +160,12 @@ void BindModel(py::module_& m) {
                              },
                              "Coordinates neither locked nor coupler-dependent: what IK solves and moment arms are taken about by default.")
       .def_property_readonly("body_names",
-                             [](const msk::Model& model) {
-                               std::vector<std::string> n;
-                               for (const auto& b : model.bodies) n.push_back(b.name);
-                               return n;
-                             },
+                             [](const msk::Model& model) { return Names(model.bodies); },
                              "Ground first, then the bodies in the order body_transforms returns them.")
       .def_property_readonly("muscle_names",
-                             [](const msk::Model& model) {
-                               std::vector<std::string> n;
-                               for (const auto& mu : model.muscles) n.push_back(mu.name);
-                               return n;
-                             })
+                             [](const msk::Model& model) { return Names(model.muscles); })
       .def_property_readonly("marker_names",
-                             [](const msk::Model& model) {
-                               std::vector<std::string> n;
-                               for (const auto& k : model.markers) n.push_back(k.name);
-                               return n;
-                             })
+                             [](const msk::Model& model) { return Names(model.markers); })
       .def("default_coordinates", &msk::Model::DefaultCoordinates, "Every coordinate at its default, couplers applied (rad, m).")
       .def(
           "coordinates_from",

@@ -14,6 +14,7 @@
 /// of (2f_s' − z_k) and (2f_s' − p_k). The polynomial coefficients come from the roots.
 
 #include <Eigen/Core>
+#include <string>
 
 namespace msk {
 
@@ -23,6 +24,9 @@ struct TransferFunction {
 };
 
 enum class FilterBand { kLowPass, kHighPass, kBandPass, kBandStop };
+/// "low"/"lowpass", "high"/"highpass", "bandpass" or "bandstop"; throws std::invalid_argument
+/// naming them for anything else.
+FilterBand ParseFilterBand(const std::string& name);
 
 /// Butterworth design of `order` ≥ 1 for sampling rate fs (Hz). Low/high-pass take
 /// cutoff_low only; band-pass/-stop take the band [cutoff_low, cutoff_high]. Throws

@@ -34,6 +34,9 @@ const char* to_string(WrapShape shape);
 enum class PathConvention { kOpenSim, kOpenSimPath, kShortest };
 /// The convention of the path the muscle forces act along: a reported OpenSim length's own path.
 inline PathConvention ForcePathConvention(PathConvention c) { return c == PathConvention::kOpenSim ? PathConvention::kOpenSimPath : c; }
+/// "opensim", "opensim-path" or "shortest" (msk-ma --paths, Python's paths=); throws
+/// std::invalid_argument naming the three for anything else.
+PathConvention ParsePathConvention(const std::string& name);
 
 /// The side of a surface a path may wrap over (OpenSim's quadrant "+y", "-x", …): the axis
 /// (0, 1, 2) and its sign (±1), or unconstrained ("all": axis −1, sign 0). Parsed once, by
