@@ -1,9 +1,10 @@
 """
-libphri: the robot, its handle, movement primitives, intent inference and assessment
+libphri: the robot, movement primitives and intent inference (pHRIP), assessment
 """
 from __future__ import annotations
 import numpy
-__all__: list[str] = ['ParseError', 'Robot', 'damped_least_squares', 'fit_fitts_law', 'index_of_difficulty']
+import typing
+__all__: list[str] = ['Dmp', 'DmpParameters', 'GaussianProcess', 'ParseError', 'Phrip', 'Robot', 'SeKernel', 'damped_least_squares', 'fit_fitts_law', 'fit_gaussian_process', 'index_of_difficulty', 'learn_dmp', 'lwss', 'rmse_lwss_buffer', 'rollout_dmp']
 class ParseError(ValueError):
     pass
 class Robot:
@@ -41,6 +42,92 @@ class Robot:
     @property
     def num_joints(self) -> int:
         ...
+class DmpParameters:
+    """
+    DMP settings (thesis eq 2.17–2.24); tau and D default to LaiTau(samples) and K/4.
+    """
+    D: float | None
+    K: float
+    alpha: float
+    num_basis: int
+    rate: float
+    tau: float | None
+    width: float
+    def __init__(self, alpha: float = 0.8, num_basis: int = 30, width: float = 0.55, rate: float = 100.0, tau: float | None = None, K: float = 80.0, D: float | None = None) -> None:
+        ...
+class Dmp:
+    """
+    A learned DMP: its tau, K, D and weights (basis functions × DoF).
+    """
+    @property
+    def D(self) -> float:
+        ...
+    @property
+    def K(self) -> float:
+        ...
+    @property
+    def forcing(self) -> numpy.ndarray:
+        """
+        The forcing term learning fitted (samples × DoF).
+        """
+    @property
+    def tau(self) -> float:
+        ...
+    @property
+    def weights(self) -> numpy.ndarray:
+        ...
+class Phrip:
+    """
+    Interaction Primitives and pHRIP over demonstrations of (positions, forces) on one clock.
+    """
+    def __init__(self, demonstrations: list[tuple[numpy.ndarray, numpy.ndarray]], dmp: DmpParameters = ..., learner: str = 'least-squares', force_samples: int = 100, ridge: float = 1e-06, rollout_samples: int = 0) -> None:
+        """
+        demonstrations: a list of (positions samples × DoF, forces samples × force DoF) pairs.
+        """
+    def infer(self, positions: numpy.ndarray, forces: numpy.ndarray, reference: numpy.ndarray, observation: str = 'force', noise_variance: float = 1.0, trajectory_variance: float = -1.0, goal: numpy.ndarray | None = None) -> dict:
+        """
+        From the first samples of a new interaction (positions, forces on one clock) and a reference for the phase: the posterior mean θ, the phase, and the trajectory it generates (continuing at continuation_start). observation: 'force', 'trajectory' or 'force+trajectory'.
+        """
+    def trajectory(self, theta: numpy.ndarray, start: numpy.ndarray) -> numpy.ndarray:
+        """
+        The DMP rollout of θ from `start`.
+        """
+    @property
+    def num_dof(self) -> int:
+        ...
+    @property
+    def num_force_dof(self) -> int:
+        ...
+    @property
+    def prior_mean(self) -> numpy.ndarray:
+        """
+        μ_θ of the demonstrations (eq 4.4).
+        """
+class SeKernel:
+    """
+    Squared-exponential kernel: σ_f² exp(−|a − b|² / 2ℓ²), with noise σ_n².
+    """
+    length_scale: float
+    noise_variance: float
+    signal_variance: float
+    def __init__(self, signal_variance: float = 1.0, length_scale: float = 1.0, noise_variance: float = 0.1) -> None:
+        ...
+class GaussianProcess:
+    """
+    GP regression with an SE kernel (X: samples × inputs, y: samples).
+    """
+    def __init__(self, X: numpy.ndarray, y: numpy.ndarray, kernel: SeKernel) -> None:
+        ...
+    def predict(self, Xs: numpy.ndarray) -> tuple:
+        """
+        Mean and latent variance at the rows of Xs (add the kernel's noise variance for y).
+        """
+    @property
+    def kernel(self) -> SeKernel:
+        ...
+    @property
+    def log_marginal_likelihood(self) -> float:
+        ...
 def damped_least_squares(jacobian: numpy.ndarray, xdot: numpy.ndarray, damping: float = 0.1) -> numpy.ndarray:
     """
     q̇ = Jᵀ (J Jᵀ + λ² I)⁻¹ ẋ for a 6-D endpoint twist (linear first, then angular, in the world).
@@ -49,7 +136,27 @@ def fit_fitts_law(index_of_difficulty: numpy.ndarray, movement_time: numpy.ndarr
     """
     Least-squares MT = a + b·ID, with r², the slope's p and standard error.
     """
+def fit_gaussian_process(X: numpy.ndarray, y: numpy.ndarray, start: SeKernel = ..., restarts: int = 5) -> GaussianProcess:
+    """
+    Hyper-parameters by maximum marginal likelihood (projected BFGS from `start` and `restarts` seeded starts).
+    """
 def index_of_difficulty(distance: float, width: float) -> float:
     """
     Fitts' index of difficulty, bits.
+    """
+def learn_dmp(positions: numpy.ndarray, parameters: DmpParameters = ..., learner: str = 'lai') -> Dmp:
+    """
+    Learns a DMP from a demonstration (samples × DoF): the reference code's per-basis ratio ('lai') or least squares.
+    """
+def lwss(path: numpy.ndarray, model: numpy.ndarray) -> dict:
+    """
+    LWSS of a path (samples × DoF) against a model path, with its RMSE and DTW distance (phri-assess lwss).
+    """
+def rmse_lwss_buffer(buffer: list[numpy.ndarray], model: numpy.ndarray) -> float:
+    """
+    The buffer score g(W, c) of several paths against one model.
+    """
+def rollout_dmp(dmp: Dmp, num_samples: int, observation: numpy.ndarray, goal: numpy.ndarray, tau: float | None = None, K: float | None = None, D: float | None = None) -> dict:
+    """
+    num_samples from an observed prefix (at least 2 samples × DoF) towards goal.
     """

@@ -53,3 +53,59 @@ def test_fitts_law_recovers_a_and_b():
     fit = phri.fit_fitts_law(ids, 0.4 + 0.15 * ids)
     assert abs(fit["a"] - 0.4) < 1e-12 and abs(fit["b"] - 0.15) < 1e-12 and abs(fit["r2"] - 1) < 1e-12
     assert phri.index_of_difficulty(0.18, 0.0375) == pytest.approx(np.log2(2 * 0.18 / 0.0375))
+
+
+def _lai(name):
+    return np.loadtxt(source("tests/reference/lai-dmp/" + name), delimiter=",", ndmin=2)
+
+
+def test_dmp_learning_and_rollout_equal_the_authors_code():
+    """tests/reference/lai-dmp case a_example_p5, the tolerance of tests/phri/mp/dmp_test.cpp."""
+    demo = _lai("learn_pos.csv")
+    dmp = phri.learn_dmp(demo)  # the reference case's settings are the defaults
+    rel = lambda a, b: np.max(np.abs(a - b) / np.maximum(np.abs(b), 1.0))
+    assert rel(dmp.weights, _lai("cases/a_example_p5/weights.csv")) < 1e-9
+    obs, ref = _lai("cases/a_example_p5/obs_pos.csv"), _lai("cases/a_example_p5/ref_pos.csv")
+    r = phri.rollout_dmp(dmp, ref.shape[0], obs, ref[-1])
+    assert rel(r["position"], _lai("cases/a_example_p5/gen_pos.csv")) < 1e-9
+    assert rel(r["velocity"], _lai("cases/a_example_p5/gen_vel.csv")) < 1e-9
+
+
+def _reach(goal, n, rng, noise=0.5):
+    """Minimum-jerk reach from the origin and the handle force m a + b v + bias + noise (as the C++ test)."""
+    s = np.linspace(0, 1, n)[:, None]
+    T = (n - 1) / 100.0
+    pos = (10 * s**3 - 15 * s**4 + 6 * s**5) * goal
+    vel = (30 * s**2 - 60 * s**3 + 30 * s**4) / T * goal
+    acc = (60 * s - 180 * s**2 + 120 * s**3) / T**2 * goal
+    return pos, 3 * acc + 10 * vel + 0.3 + noise * rng.normal(size=(n, 2))
+
+
+def test_phrip_force_only_inference_tells_two_targets_apart():
+    rng = np.random.default_rng(5)
+    A, B = np.array([0.25, 0.10]), np.array([0.10, 0.25])
+    demos = [_reach((A if j % 2 else B) + 0.01 * rng.normal(size=2), 200, rng) for j in range(30)]
+    model = phri.Phrip(demos, dmp=phri.DmpParameters(num_basis=20), force_samples=100)
+    assert model.prior_mean.shape == (2 * 100 + 2 * 20 + 2,)
+    prior_goal = model.prior_mean[-2:]
+    positions, forces = _reach(A, 200, rng)
+    reference, _ = _reach(0.5 * (A + B), 200, rng)
+    r = model.infer(positions[:60], forces[:60], reference, observation="force", noise_variance=1.0)
+    goal = r["theta"][-2:]
+    assert np.linalg.norm(goal - A) < 0.5 * np.linalg.norm(prior_goal - A)
+    assert 0 < r["phase"] <= 1 and r["trajectory"].shape[1] == 2
+    with pytest.raises(ValueError, match="observation"):
+        model.infer(positions[:60], forces[:60], reference, observation="telepathy")
+
+
+def test_lwss_of_a_path_against_itself_and_a_gp_recovers_a_function():
+    path = np.column_stack([np.linspace(0, 1, 50), np.sin(np.linspace(0, 3, 50))])
+    same = phri.lwss(path, path)
+    assert same["rmse"] == 0 and same["dtw_distance"] == 0
+    line = np.column_stack([np.linspace(0, 1, 50), np.zeros(50)])
+    shifted = phri.lwss(line + [0, 0.05], line)  # aligned sample for sample, 5 cm apart
+    assert shifted["rmse"] == pytest.approx(0.05, abs=1e-12)
+    X = np.linspace(0, 6, 40)[:, None]
+    gp = phri.fit_gaussian_process(X, np.sin(X[:, 0]), phri.SeKernel(1.0, 1.0, 1e-4))
+    mean, var = gp.predict(np.array([[1.3], [4.1]]))
+    assert np.max(np.abs(mean - np.sin([1.3, 4.1]))) < 1e-3 and np.all(var >= 0)

@@ -1,0 +1,14 @@
+#pragma once
+// The registration functions of each part of phri._phri.
+
+#include <pybind11/pybind11.h>
+
+namespace bindings {
+
+namespace py = pybind11;
+
+void BindRobot(py::module_& m);
+void BindMotionPrimitives(py::module_& m);
+void BindAssess(py::module_& m);
+
+}  // namespace bindings
