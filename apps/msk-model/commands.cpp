@@ -106,14 +106,8 @@ std::string SetMass(const Inputs& in) {
 std::string RemoveMuscles(const Inputs& in) {
   const msk::Model m = Read(in);
   if (in.items.empty() == in.keep.empty()) throw std::invalid_argument("remove-muscles: give the muscles to remove, or --keep the ones to keep");
-  std::vector<std::string> remove = in.items;
-  if (!in.keep.empty()) {
-    for (const std::string& k : in.keep) (void)m.GetMuscle(k);
-    remove.clear();
-    for (const msk::Muscle& mu : m.muscles)
-      if (std::find(in.keep.begin(), in.keep.end(), mu.name) == in.keep.end()) remove.push_back(mu.name);
-  }
-  return Write(in, msk::RemoveMuscles(m, remove), "removed " + std::to_string(remove.size()) + " muscles");
+  const msk::Model edited = in.keep.empty() ? msk::RemoveMuscles(m, in.items) : msk::KeepMuscles(m, in.keep);
+  return Write(in, edited, "removed " + std::to_string(m.muscles.size() - edited.muscles.size()) + " muscles");
 }
 
 std::string ThesisArm(const Inputs& in) {

@@ -25,6 +25,14 @@ Model RemoveMuscles(Model model, const std::vector<std::string>& names) {
   return model;
 }
 
+Model KeepMuscles(Model model, const std::vector<std::string>& names) {
+  for (const auto& n : names) (void)model.GetMuscle(n);  // throws listing the muscles
+  model.muscles.erase(std::remove_if(model.muscles.begin(), model.muscles.end(),
+                                     [&](const Muscle& mu) { return std::find(names.begin(), names.end(), mu.name) == names.end(); }),
+                      model.muscles.end());
+  return model;
+}
+
 Model SetBodyMassProperties(Model model, const std::string& body, double mass, const Eigen::Vector3d& mass_center,
                             const Eigen::Matrix3d& inertia) {
   if (!(mass >= 0)) throw std::invalid_argument("mass of body '" + body + "' must not be negative");

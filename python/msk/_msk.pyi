@@ -4,7 +4,7 @@ libmsk: OpenSim models, kinematics, muscle paths, IK, ID, static optimisation, E
 from __future__ import annotations
 import numpy
 import typing
-__all__: list[str] = ['Coordinate', 'GripModel', 'MarkerTable', 'Model', 'ParseError', 'Table', 'ToolResult', 'body_transforms', 'butterworth', 'filtfilt', 'fit_grip_model', 'grip_errors', 'inverse_dynamics', 'inverse_kinematics', 'lengths_and_moment_arms', 'linear_envelope', 'marker_positions', 'one_way_anova', 'pearson', 'read_grip_model', 'read_mot', 'read_sto', 'read_trc', 'rectify', 'run_id', 'run_ik', 'run_muscle_analysis', 'run_scale', 'run_so', 'spearman', 'welch_psd', 'write_sto', 'write_trc']
+__all__: list[str] = ['Coordinate', 'GripModel', 'MarkerTable', 'Model', 'ParseError', 'Table', 'ToolResult', 'body_transforms', 'butterworth', 'filtfilt', 'fit_grip_model', 'grip_errors', 'inverse_dynamics', 'inverse_kinematics', 'lengths_and_moment_arms', 'linear_envelope', 'marker_positions', 'one_way_anova', 'pearson', 'read_grip_model', 'read_mot', 'read_sto', 'read_trc', 'rectify', 'run_id', 'run_ik', 'run_muscle_analysis', 'run_scale', 'run_so', 'spearman', 'thesis_arm', 'welch_psd', 'write_sto', 'write_trc']
 class ParseError(ValueError):
     pass
 class Table:
@@ -180,9 +180,29 @@ class Model:
         """
         The report `msk-model info` prints: coordinates, bodies, muscles, markers, what the reader skipped.
         """
+    def lock(self, values: dict[str, float]) -> Model:
+        """
+        A copy with each named coordinate locked at its value (rad or m): it leaves IK and SO.
+        """
+    def remove_muscles(self, remove: list[str] | None = None, keep: list[str] | None = None) -> Model:
+        """
+        A copy without the named muscles (or with only those in keep).
+        """
+    def scale(self, factors: dict[str, typing.Any], preserve_mass_distribution: bool = False, mass: float = -1.0) -> Model:
+        """
+        A copy scaled by OpenSim's rules (docs/scaling.md): factors {body: s or (sx, sy, sz)}; mass > 0 rescales the total mass to it.
+        """
+    def set_mass(self, body: str, mass: float, mass_center: numpy.ndarray, inertia: numpy.ndarray) -> Model:
+        """
+        A copy with one body's mass (kg), mass centre (m, in the body) and inertia about it (3 × 3, kg m²) replaced.
+        """
     def table_from(self, time: numpy.ndarray, poses: numpy.ndarray, in_degrees: bool = True) -> Table:
         """
         A motion Table (.mot layout) from time and poses (frames × coordinates).
+        """
+    def weld(self, joints: list[str]) -> Model:
+        """
+        A copy with the named joints welded at their coordinates' defaults (their coordinates removed).
         """
     def write(self, path: str) -> None:
         """
@@ -368,6 +388,10 @@ def run_so(model: str = '', coordinates: str = '', output: str = '', setup: str 
 def spearman(x: numpy.ndarray, y: numpy.ndarray) -> tuple:
     """
     Spearman's ρ and its two-sided p.
+    """
+def thesis_arm(mobl: Model, humerus: float, forearm: float, body_mass: float, hand: float = 0.08, sex: str = 'male') -> Model:
+    """
+    msk-model thesis-arm: the thesis' 5-DoF experiment arm from MoBL-ARMS, scaled to the segment lengths (m), de Leva masses for the body mass (kg), unused muscles removed (docs/scaling.md §4).
     """
 def welch_psd(x: numpy.ndarray, fs: float, segment_length: int = 256, overlap: int = 128) -> tuple:
     """

@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "bindings.hpp"
+#include "msk_bindings.hpp"
 #include "msk/emg/butterworth.hpp"
 #include "msk/emg/envelope.hpp"
 #include "msk/emg/grip_model.hpp"

@@ -11,7 +11,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "bindings.hpp"
+#include "msk_bindings.hpp"
 #include "msk/io/coordinate_table.hpp"
 #include "msk/io/model_summary.hpp"
 #include "msk/io/osim_file.hpp"

@@ -2,7 +2,7 @@
 // libraries' one-line messages: msk.ParseError (a ValueError) carries "file:line:column: what",
 // std::invalid_argument arrives as ValueError, and numerical failure stays per-frame data.
 
-#include "bindings.hpp"
+#include "msk_bindings.hpp"
 #include "msk/core/error.hpp"
 #include "msk/core/version.hpp"
 
@@ -15,4 +15,5 @@ PYBIND11_MODULE(_msk, m) {
   bindings::BindTools(m);
   bindings::BindEmg(m);
   bindings::BindMotion(m);
+  bindings::BindEdits(m);  // methods of Model: after BindModel
 }

@@ -11,7 +11,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "bindings.hpp"
+#include "msk_bindings.hpp"
 #include "msk/core/frame_range.hpp"
 #include "msk/id/coordinate_smoothing.hpp"
 #include "msk/id/external_loads.hpp"

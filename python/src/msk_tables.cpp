@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "bindings.hpp"
+#include "msk_bindings.hpp"
 #include "msk/core/table.hpp"
 #include "msk/io/storage_file.hpp"
 #include "msk/io/trc_file.hpp"

@@ -12,7 +12,7 @@
 #include <optional>
 #include <string>
 
-#include "bindings.hpp"
+#include "msk_bindings.hpp"
 #include "msk/tool/inverse_dynamics_tool.hpp"
 #include "msk/tool/inverse_kinematics_tool.hpp"
 #include "msk/tool/muscle_analysis_tool.hpp"

@@ -3,6 +3,9 @@
 
 #include <pybind11/pybind11.h>
 
+#include "array_arguments.hpp"
+#include "gil_callback.hpp"
+
 namespace bindings {
 
 namespace py = pybind11;

@@ -80,9 +80,10 @@ void BindRobot(py::module_& m) {
           py::arg("q"), py::arg("v"), py::arg("a"), "Joint torques by recursive Newton–Euler, gravity included.");
   m.def(
       "damped_least_squares",
-      [](const Eigen::Matrix<double, 6, Eigen::Dynamic>& J, const Eigen::Matrix<double, 6, 1>& xdot, double damping) {
+      [](const Eigen::MatrixXd& J_in, const Eigen::VectorXd& xdot, double damping) {
+        const Eigen::Matrix<double, 6, Eigen::Dynamic> J = Shaped(J_in, 6, -1, "jacobian");
         Eigen::VectorXd qdot(J.cols());
-        phri::CalcDampedLeastSquares(J, xdot, damping, qdot);
+        phri::CalcDampedLeastSquares(J, phri::Vector6d(Sized(xdot, 6, "xdot")), damping, qdot);
         return qdot;
       },
       py::arg("jacobian"), py::arg("xdot"), py::arg("damping") = 0.1, "q̇ = Jᵀ (J Jᵀ + λ² I)⁻¹ ẋ for a 6-D endpoint twist (linear first, then angular, in the world).");

@@ -193,3 +193,37 @@ def test_inverse_dynamics_in_memory_equals_the_id_tool(tmp_path):
     tau = msk.inverse_dynamics(m, table.time, m.coordinates_from(table), lowpass=6)
     tool = msk.run_id(model=ARM26, coordinates=motion, lowpass=6, output=str(tmp_path / "id.sto"))
     assert np.array_equal(tool.outputs[str(tmp_path / "id.sto")].values, tau)
+
+
+def test_model_edits_return_edited_copies(tmp_path):
+    m = msk.Model.load(ARM26)
+    locked = m.lock({"r_elbow_flex": np.pi / 2})
+    elbow = locked.coordinates[locked.coordinate_names.index("r_elbow_flex")]
+    assert elbow.locked and elbow.default_value == np.pi / 2
+    assert not m.coordinates[m.coordinate_names.index("r_elbow_flex")].locked  # the original is unchanged
+    assert locked.weld(["r_elbow"]).num_coordinates == m.num_coordinates - 1
+    assert m.remove_muscles(keep=["BIClong", "TRIlong"]).muscle_names == ["TRIlong", "BIClong"]
+    assert len(m.remove_muscles(["BIClong"]).muscle_names) == len(m.muscle_names) - 1
+    scaled = m.scale({"r_humerus": 1.1}, preserve_mass_distribution=True)
+    scaled.write(str(tmp_path / "scaled.osim"))
+    assert msk.Model.load(str(tmp_path / "scaled.osim")).muscle_names == m.muscle_names
+    heavy = m.set_mass("r_humerus", 2.0, [0, -0.15, 0], np.diag([0.01, 0.002, 0.01]))
+    assert "r_humerus" in heavy.info()
+    arm = msk.thesis_arm(msk.Model.load(MOBL), humerus=0.31, forearm=0.27, body_mass=75)
+    assert len(arm.independent_coordinates) == 5
+
+
+def test_wrong_shapes_are_value_errors_naming_the_expected_shape():
+    m = msk.Model.load(ARM26)
+    with pytest.raises(ValueError, match="2 coordinates"):
+        msk.lengths_and_moment_arms(m, np.zeros((4, 3)))
+    with pytest.raises(ValueError, match="1-D .* or 2-D"):
+        msk.marker_positions(m, np.zeros((2, 2, 2)))
+    with pytest.raises(ValueError, match="3 x 3"):
+        m.set_mass("r_humerus", 2.0, [0, 0, 0], np.eye(2))
+    with pytest.raises(ValueError, match="3 entries"):
+        m.set_mass("r_humerus", 2.0, [0, 0], np.eye(3))
+    with pytest.raises(ValueError, match="one factor or three"):
+        m.scale({"r_humerus": [1.0, 2.0]})
+    with pytest.raises(ValueError):
+        m.scale({"no_such_body": 1.0})

@@ -109,3 +109,11 @@ def test_lwss_of_a_path_against_itself_and_a_gp_recovers_a_function():
     gp = phri.fit_gaussian_process(X, np.sin(X[:, 0]), phri.SeKernel(1.0, 1.0, 1e-4))
     mean, var = gp.predict(np.array([[1.3], [4.1]]))
     assert np.max(np.abs(mean - np.sin([1.3, 4.1]))) < 1e-3 and np.all(var >= 0)
+
+
+def test_damped_least_squares_shapes_are_value_errors(robot):
+    J = robot.jacobian(np.zeros(7))
+    with pytest.raises(ValueError, match="6 x N"):
+        phri.damped_least_squares(J[:5], np.zeros(6))
+    with pytest.raises(ValueError, match="6 entries"):
+        phri.damped_least_squares(J, np.zeros(5))

@@ -17,6 +17,8 @@ namespace msk {
 Model LockCoordinates(Model model, const std::map<std::string, double>& values);
 /// Removes the named muscles.
 Model RemoveMuscles(Model model, const std::vector<std::string>& names);
+/// Keeps only the named muscles (each must exist), in the model's order.
+Model KeepMuscles(Model model, const std::vector<std::string>& names);
 /// Replaces a body's mass (kg), mass centre (m, in B) and inertia about the mass centre (kg·m², in B).
 Model SetBodyMassProperties(Model model, const std::string& body, double mass, const Eigen::Vector3d& mass_center,
                             const Eigen::Matrix3d& inertia);

@@ -1,6 +1,5 @@
 #pragma once
-// What the extension modules share: the registration functions of each part of msk._msk, and
-// how a Python callable is called back from C++ that runs with the GIL released.
+// Python callbacks from C++ running with the GIL released, for both extension modules.
 
 #include <pybind11/pybind11.h>
 
@@ -10,12 +9,6 @@
 namespace bindings {
 
 namespace py = pybind11;
-
-void BindTables(py::module_& m);
-void BindModel(py::module_& m);
-void BindTools(py::module_& m);
-void BindEmg(py::module_& m);
-void BindMotion(py::module_& m);
 
 /// A Python callable as a std::function that long C++ calls may invoke with the GIL released:
 /// each call takes the GIL, and the callable is held by a shared_ptr whose copies (std::function
