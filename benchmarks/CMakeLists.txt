@@ -7,3 +7,8 @@ foreach(name bench_model bench_robot bench_motion bench_assess bench_phrip)
   add_test(NAME "benchmark: ${name}" COMMAND ${name} --benchmark_min_time=0.2)
   set_tests_properties("benchmark: ${name}" PROPERTIES LABELS "benchmark" TIMEOUT 1800)
 endforeach()
+# The Python package's calling overhead against bench_motion and msk-ma (python/, issue 25).
+if(TARGET _msk AND MSK_BUILD_APPS)
+  add_test(NAME "benchmark: python calling overhead" COMMAND ${MSK_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/bench_python.py --build ${PROJECT_BINARY_DIR})
+  set_tests_properties("benchmark: python calling overhead" PROPERTIES LABELS "benchmark" TIMEOUT 1800 ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python")
+endif()

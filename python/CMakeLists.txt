@@ -20,6 +20,7 @@ endif()
 
 # NO_EXTRAS: no link-time optimisation (its serial link doubled the build of the two modules).
 set(MSK_PYTHON_DIR ${PROJECT_BINARY_DIR}/python)
+set(MSK_PYTHON_EXECUTABLE ${Python_EXECUTABLE} CACHE INTERNAL "the interpreter the modules were built for (benchmarks/)")
 
 pybind11_add_module(_msk NO_EXTRAS src/msk_module.cpp src/msk_tables.cpp src/msk_model.cpp src/msk_tools.cpp src/msk_emg.cpp src/msk_motion.cpp src/msk_edits.cpp)
 target_link_libraries(_msk PRIVATE msk::msk msk_warnings)

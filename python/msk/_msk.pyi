@@ -4,7 +4,7 @@ libmsk: OpenSim models, kinematics, muscle paths, IK, ID, static optimisation, E
 from __future__ import annotations
 import numpy
 import typing
-__all__: list[str] = ['Coordinate', 'GripModel', 'MarkerTable', 'Model', 'ParseError', 'Table', 'ToolResult', 'body_transforms', 'butterworth', 'filtfilt', 'fit_grip_model', 'grip_errors', 'inverse_dynamics', 'inverse_kinematics', 'lengths_and_moment_arms', 'linear_envelope', 'marker_positions', 'one_way_anova', 'pearson', 'read_grip_model', 'read_mot', 'read_sto', 'read_trc', 'rectify', 'run_id', 'run_ik', 'run_muscle_analysis', 'run_scale', 'run_so', 'spearman', 'thesis_arm', 'welch_psd', 'write_sto', 'write_trc']
+__all__: list[str] = ['Coordinate', 'GripModel', 'MarkerTable', 'Model', 'MuscleGeometry', 'ParseError', 'Table', 'ToolResult', 'body_transforms', 'butterworth', 'filtfilt', 'fit_grip_model', 'grip_errors', 'inverse_dynamics', 'inverse_kinematics', 'lengths_and_moment_arms', 'linear_envelope', 'marker_positions', 'one_way_anova', 'pearson', 'read_grip_model', 'read_mot', 'read_sto', 'read_trc', 'rectify', 'run_id', 'run_ik', 'run_muscle_analysis', 'run_scale', 'run_so', 'spearman', 'thesis_arm', 'welch_psd', 'write_sto', 'write_trc']
 class ParseError(ValueError):
     pass
 class Table:
@@ -240,6 +240,16 @@ class Model:
     def warnings(self) -> list[str]:
         """
         Elements the reader skipped.
+        """
+class MuscleGeometry:
+    """
+    Lengths and moment arms of chosen muscles about chosen coordinates, keeping its workspace between calls (what a loop over single poses wants; lengths_and_moment_arms makes one per call).
+    """
+    def __init__(self, model: Model, coordinates: list[str] | None = None, muscles: list[str] | None = None, paths: str = 'opensim') -> None:
+        ...
+    def lengths_and_moment_arms(self, poses: numpy.ndarray) -> tuple:
+        """
+        As msk.lengths_and_moment_arms, for this object's muscles and coordinates.
         """
 class ToolResult:
     """

@@ -94,35 +94,50 @@ py::array_t<double> BodyTransforms(const msk::Model& model, const Array& q_in, b
   return out;
 }
 
-py::tuple LengthsAndMomentArms(const msk::Model& model, const Array& q_in, const std::optional<std::vector<std::string>>& coordinates,
-                               const std::optional<std::vector<std::string>>& muscles, const std::string& paths_convention) {
-  Eigen::MatrixXd q = Poses(model, q_in);
-  const std::vector<int> coords = CoordinateList(model, coordinates);
-  std::vector<const msk::PathDescription*> paths;
-  if (muscles)
-    for (const std::string& n : *muscles) paths.push_back(&model.muscles[static_cast<size_t>(model.GetMuscle(n))].path);
-  else
-    for (const msk::Muscle& mu : model.muscles) paths.push_back(&mu.path);
-  const Eigen::Index frames = q.cols(), np = static_cast<Eigen::Index>(paths.size()), nc = static_cast<Eigen::Index>(coords.size());
-  py::array_t<double> lengths({frames, np}), arms({frames, np, nc});
-  double* L = lengths.mutable_data();
-  double* R = arms.mutable_data();
-  {
-    py::gil_scoped_release release;
-    msk::PathWorkspace ws(model, msk::ParsePathConvention(paths_convention));
-    Eigen::VectorXd l(np);
-    Eigen::MatrixXd r(np, nc);
-    for (Eigen::Index f = 0; f < frames; ++f) {
-      msk::ApplyCouplers(model, q.col(f));
-      msk::CalcLengthsAndMomentArms(model, paths, q.col(f), coords, ws, l, r);
-      for (Eigen::Index k = 0; k < np; ++k) {
-        L[f * np + k] = l[k];
-        for (Eigen::Index c = 0; c < nc; ++c) R[(f * np + k) * nc + c] = r(k, c);
+// The muscles' paths about chosen coordinates with the workspace the evaluations share: warm
+// search hints and sized buffers from one call to the next, as the C++ benchmark keeps them.
+// Holds the model (shared) so that the paths it points into stay alive.
+class MuscleGeometry {
+ public:
+  MuscleGeometry(std::shared_ptr<msk::Model> model, const std::optional<std::vector<std::string>>& coordinates,
+                 const std::optional<std::vector<std::string>>& muscles, const std::string& paths_convention)
+      : model_(std::move(model)), coords_(CoordinateList(*model_, coordinates)), ws_(*model_, msk::ParsePathConvention(paths_convention)) {
+    if (muscles)
+      for (const std::string& n : *muscles) paths_.push_back(&model_->muscles[static_cast<size_t>(model_->GetMuscle(n))].path);
+    else
+      for (const msk::Muscle& mu : model_->muscles) paths_.push_back(&mu.path);
+    l_.resize(static_cast<Eigen::Index>(paths_.size()));
+    r_.resize(static_cast<Eigen::Index>(paths_.size()), static_cast<Eigen::Index>(coords_.size()));
+  }
+
+  py::tuple Calc(const Array& q_in) {
+    Eigen::MatrixXd q = Poses(*model_, q_in);
+    const Eigen::Index frames = q.cols(), np = l_.size(), nc = r_.cols();
+    py::array_t<double> lengths({frames, np}), arms({frames, np, nc});
+    double* L = lengths.mutable_data();
+    double* R = arms.mutable_data();
+    {
+      py::gil_scoped_release release;
+      for (Eigen::Index f = 0; f < frames; ++f) {
+        msk::ApplyCouplers(*model_, q.col(f));
+        msk::CalcLengthsAndMomentArms(*model_, paths_, q.col(f), coords_, ws_, l_, r_);
+        for (Eigen::Index k = 0; k < np; ++k) {
+          L[f * np + k] = l_[k];
+          for (Eigen::Index c = 0; c < nc; ++c) R[(f * np + k) * nc + c] = r_(k, c);
+        }
       }
     }
+    return py::make_tuple(lengths, arms);
   }
-  return py::make_tuple(lengths, arms);
-}
+
+ private:
+  std::shared_ptr<msk::Model> model_;
+  std::vector<int> coords_;
+  std::vector<const msk::PathDescription*> paths_;
+  msk::PathWorkspace ws_;
+  Eigen::VectorXd l_;
+  Eigen::MatrixXd r_;
+};
 
 }  // namespace
 
@@ -188,8 +203,18 @@ void BindModel(py::module_& m) {
         "Model markers in ground at each pose: frames × markers × 3, m (Model.marker_names order).");
   m.def("body_transforms", &BodyTransforms, py::arg("model"), py::arg("poses"), py::arg("apply_couplers") = true,
         "Each body's pose in ground at each pose: frames × bodies × 4 × 4 homogeneous transforms (Model.body_names order, ground first).");
-  m.def("lengths_and_moment_arms", &LengthsAndMomentArms, py::arg("model"), py::arg("poses"), py::arg("coordinates") = py::none(),
-        py::arg("muscles") = py::none(), py::arg("paths") = "opensim",
+  py::class_<MuscleGeometry>(m, "MuscleGeometry",
+                             "Lengths and moment arms of chosen muscles about chosen coordinates, keeping its workspace between calls "
+                             "(what a loop over single poses wants; lengths_and_moment_arms makes one per call).")
+      .def(py::init<std::shared_ptr<msk::Model>, const std::optional<std::vector<std::string>>&, const std::optional<std::vector<std::string>>&,
+                    const std::string&>(),
+           py::arg("model"), py::arg("coordinates") = py::none(), py::arg("muscles") = py::none(), py::arg("paths") = "opensim")
+      .def("lengths_and_moment_arms", &MuscleGeometry::Calc, py::arg("poses"), "As msk.lengths_and_moment_arms, for this object's muscles and coordinates.");
+  m.def(
+      "lengths_and_moment_arms",
+      [](std::shared_ptr<msk::Model> model, const Array& q, const std::optional<std::vector<std::string>>& coordinates,
+         const std::optional<std::vector<std::string>>& muscles, const std::string& paths) { return MuscleGeometry(std::move(model), coordinates, muscles, paths).Calc(q); },
+      py::arg("model"), py::arg("poses"), py::arg("coordinates") = py::none(), py::arg("muscles") = py::none(), py::arg("paths") = "opensim",
         "Muscle-tendon lengths (frames × muscles, m) and moment arms −dL/dq (frames × muscles × coordinates, m) — analytic where no wrap is "
         "active, central differences elsewhere (docs/moment_arms.md). coordinates: default the independent ones; paths: 'opensim' (the "
         "lengths OpenSim 4.6 reports), 'opensim-path' or 'shortest'. Couplers are applied to each pose first.");

@@ -227,3 +227,13 @@ def test_wrong_shapes_are_value_errors_naming_the_expected_shape():
         m.scale({"r_humerus": [1.0, 2.0]})
     with pytest.raises(ValueError):
         m.scale({"no_such_body": 1.0})
+
+
+def test_muscle_geometry_keeps_its_workspace_and_gives_the_same_numbers():
+    m = msk.Model.load(MOBL)
+    q = m.coordinates_from(msk.read_mot(source("tests/reference/opensim-4.6/mobl/synthetic_motion.mot")))
+    geometry = msk.MuscleGeometry(m, muscles=["BIClong", "DELT1"])
+    L, R = msk.lengths_and_moment_arms(m, q[:20], muscles=["BIClong", "DELT1"])
+    for k in range(20):
+        l, r = geometry.lengths_and_moment_arms(q[k])
+        assert np.array_equal(l[0], L[k]) and np.array_equal(r[0], R[k])
