@@ -22,8 +22,9 @@ endif()
 set(MSK_PYTHON_DIR ${PROJECT_BINARY_DIR}/python)
 set(MSK_PYTHON_EXECUTABLE ${Python_EXECUTABLE} CACHE INTERNAL "the interpreter the modules were built for (benchmarks/)")
 
-pybind11_add_module(_msk NO_EXTRAS src/msk_module.cpp src/msk_tables.cpp src/msk_model.cpp src/msk_tools.cpp src/msk_emg.cpp src/msk_motion.cpp src/msk_edits.cpp)
-target_link_libraries(_msk PRIVATE msk::msk msk_warnings)
+pybind11_add_module(_msk NO_EXTRAS src/msk_module.cpp src/msk_tables.cpp src/msk_model.cpp src/msk_tools.cpp src/msk_emg.cpp src/msk_motion.cpp src/msk_edits.cpp src/msk_trial.cpp)
+# trial::trial for run_trial (msk-trial); it brings libphri along.
+target_link_libraries(_msk PRIVATE msk::msk trial::trial msk_warnings)
 pybind11_add_module(_phri NO_EXTRAS src/phri_module.cpp src/phri_robot.cpp src/phri_mp.cpp src/phri_assess.cpp)
 target_link_libraries(_phri PRIVATE phri::phri msk_warnings)
 target_include_directories(_msk PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

@@ -4,7 +4,7 @@ libmsk: OpenSim models, kinematics, muscle paths, IK, ID, static optimisation, E
 from __future__ import annotations
 import numpy
 import typing
-__all__: list[str] = ['Coordinate', 'GripModel', 'MarkerTable', 'Model', 'MuscleGeometry', 'ParseError', 'Table', 'ToolResult', 'body_transforms', 'butterworth', 'filtfilt', 'fit_grip_model', 'grip_errors', 'inverse_dynamics', 'inverse_kinematics', 'lengths_and_moment_arms', 'linear_envelope', 'marker_positions', 'one_way_anova', 'pearson', 'read_grip_model', 'read_mot', 'read_sto', 'read_trc', 'rectify', 'run_id', 'run_ik', 'run_muscle_analysis', 'run_scale', 'run_so', 'spearman', 'thesis_arm', 'welch_psd', 'write_sto', 'write_trc']
+__all__: list[str] = ['Coordinate', 'GripModel', 'MarkerTable', 'Model', 'MuscleGeometry', 'ParseError', 'Table', 'ToolResult', 'TrialAnalysis', 'body_transforms', 'butterworth', 'filtfilt', 'fit_grip_model', 'grip_errors', 'inverse_dynamics', 'inverse_kinematics', 'lengths_and_moment_arms', 'linear_envelope', 'marker_positions', 'one_way_anova', 'pearson', 'read_grip_model', 'read_mot', 'read_sto', 'read_trc', 'rectify', 'run_id', 'run_ik', 'run_muscle_analysis', 'run_scale', 'run_so', 'run_trial', 'spearman', 'thesis_arm', 'welch_psd', 'write_sto', 'write_trc']
 class ParseError(ValueError):
     pass
 class Table:
@@ -307,6 +307,59 @@ class GripModel:
         """
     def force(self, activation: float) -> float:
         ...
+class TrialAnalysis:
+    """
+    What msk-trial computes for one trial: its tables, the report and its checks.
+    """
+    def write(self, folder: str) -> str:
+        """
+        Writes what msk-trial writes into `folder` (all files or none); returns the report's path.
+        """
+    @property
+    def activations(self) -> Table:
+        """
+        static optimisation
+        """
+    @property
+    def checks(self) -> list[tuple[bool, str]]:
+        """
+        (passed, what) per acceptance check
+        """
+    @property
+    def coordinates(self) -> Table:
+        """
+        IK, degrees
+        """
+    @property
+    def emg_envelopes(self) -> Table:
+        """
+        empty without EMG
+        """
+    @property
+    def generalized_forces(self) -> Table:
+        ...
+    @property
+    def hand_body(self) -> str:
+        ...
+    @property
+    def hand_load(self) -> Table:
+        ...
+    @property
+    def ik_failed(self) -> int:
+        ...
+    @property
+    def intent(self) -> Table:
+        """
+        empty without an intent model
+        """
+    @property
+    def report(self) -> str:
+        """
+        Markdown
+        """
+    @property
+    def so_failed(self) -> int:
+        ...
 def body_transforms(model: Model, poses: numpy.ndarray, apply_couplers: bool = True) -> numpy.ndarray:
     """
     Each body's pose in ground at each pose: frames × bodies × 4 × 4 homogeneous transforms (Model.body_names order, ground first).
@@ -394,6 +447,10 @@ def run_scale(setup: str, output: str = '', scaled_model: str = '', results_dir:
 def run_so(model: str = '', coordinates: str = '', output: str = '', setup: str = '', external_loads: str = '', fix_activations: str = '', objective: str | None = None, force_model: str | None = None, exponent: float | None = None, lowpass: float | None = None, every: int | None = None, time_range: list[float] | None = None, force_set: list[str] | None = None, reserves: dict[str, float] = {}, skip_below: float = 0.1, limit_forces: bool = True, progress: typing.Any = None) -> ToolResult:
     """
     msk-so: OpenSim's StaticOptimization. objective 'torque' or 'opensim'; force_model 'flv' or 'ideal'; reserves {coordinate: optimal force}; fix_activations: a .sto of activations to hold. Outputs (in the folder `output`): activations, forces, status.
+    """
+def run_trial(manifest: str, lowpass: str = '2', free_thorax: bool = False, handle_constraint: bool = True, handle_weight: float = 100.0, intent_model: str = '', intent_method: str = 'force', intent_fraction: float = 0.3) -> TrialAnalysis:
+    """
+    msk-trial: robot FK → handle → hand load, IK with the handle constraint, ID, SO with the grip override, EMG, intent (docs/coupled_trial.md).
     """
 def spearman(x: numpy.ndarray, y: numpy.ndarray) -> tuple:
     """

@@ -4,7 +4,7 @@ libphri: the robot, movement primitives and intent inference (pHRIP), assessment
 from __future__ import annotations
 import numpy
 import typing
-__all__: list[str] = ['Dmp', 'DmpParameters', 'GaussianProcess', 'ParseError', 'Phrip', 'Robot', 'SeKernel', 'damped_least_squares', 'fit_fitts_law', 'fit_gaussian_process', 'index_of_difficulty', 'learn_dmp', 'lwss', 'rmse_lwss_buffer', 'rollout_dmp']
+__all__: list[str] = ['Dmp', 'DmpParameters', 'GaussianProcess', 'ParseError', 'Phrip', 'Robot', 'SeKernel', 'damped_least_squares', 'fit_fitts_law', 'fit_gaussian_process', 'index_of_difficulty', 'learn_dmp', 'lwss', 'rmse_lwss_buffer', 'rollout_dmp', 'simulate_admittance']
 class ParseError(ValueError):
     pass
 class Robot:
@@ -159,4 +159,8 @@ def rmse_lwss_buffer(buffer: list[numpy.ndarray], model: numpy.ndarray) -> float
 def rollout_dmp(dmp: Dmp, num_samples: int, observation: numpy.ndarray, goal: numpy.ndarray, tau: float | None = None, K: float | None = None, D: float | None = None) -> dict:
     """
     num_samples from an observed prefix (at least 2 samples × DoF) towards goal.
+    """
+def simulate_admittance(robot: Robot, q0: numpy.ndarray, wrenches: numpy.ndarray, gain: numpy.ndarray | None = None, damping: float = 0.1, dt: float = 0.01, velocity_fraction: float = 1.0) -> numpy.ndarray:
+    """
+    phri-robot admittance: the joints (steps + 1 × joints) under admittance control from q0, one wrench (fx, fy, fz, tx, ty, tz in the world) per control step; gain: the diagonal of K_a (default 0.025 m/(N s) on forces, 0 on torques).
     """

@@ -16,5 +16,6 @@ void BindTools(py::module_& m);
 void BindEmg(py::module_& m);
 void BindMotion(py::module_& m);
 void BindEdits(py::module_& m);
+void BindTrial(py::module_& m);
 
 }  // namespace bindings

@@ -16,4 +16,5 @@ PYBIND11_MODULE(_msk, m) {
   bindings::BindEmg(m);
   bindings::BindMotion(m);
   bindings::BindEdits(m);  // methods of Model: after BindModel
+  bindings::BindTrial(m);
 }

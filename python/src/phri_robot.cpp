@@ -5,9 +5,11 @@
 #include <pybind11/stl.h>
 
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
+#include "phri/control/admittance.hpp"
 #include "phri/io/urdf_file.hpp"
 #include "phri/robot/kinematics.hpp"
 #include "phri/robot/robot_model.hpp"
@@ -78,6 +80,22 @@ void BindRobot(py::module_& m) {
             return Eigen::VectorXd(phri::CalcInverseDynamics(r.model, r.ws, q, v, a));
           },
           py::arg("q"), py::arg("v"), py::arg("a"), "Joint torques by recursive Newton–Euler, gravity included.");
+  m.def(
+      "simulate_admittance",
+      [](Robot& r, const Eigen::VectorXd& q0, const Eigen::MatrixXd& wrenches, const std::optional<Eigen::VectorXd>& gain, double damping, double dt,
+         double velocity_fraction) {
+        r.Check(q0, "q0");
+        phri::AdmittanceParameters p;
+        if (gain) p.gain = Sized(*gain, 6, "gain").asDiagonal();
+        p.lambda = damping;
+        p.dt = dt;
+        p.velocity_fraction = velocity_fraction;
+        return phri::SimulateAdmittance(r.model, p, q0, Shaped(wrenches, -1, 6, "wrenches"));
+      },
+      py::arg("robot"), py::arg("q0"), py::arg("wrenches"), py::arg("gain") = py::none(), py::arg("damping") = 0.1, py::arg("dt") = 0.01,
+      py::arg("velocity_fraction") = 1.0,
+      "phri-robot admittance: the joints (steps + 1 × joints) under admittance control from q0, one wrench (fx, fy, fz, tx, ty, tz in "
+      "the world) per control step; gain: the diagonal of K_a (default 0.025 m/(N s) on forces, 0 on torques).");
   m.def(
       "damped_least_squares",
       [](const Eigen::MatrixXd& J_in, const Eigen::VectorXd& xdot, double damping) {

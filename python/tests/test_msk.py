@@ -237,3 +237,18 @@ def test_muscle_geometry_keeps_its_workspace_and_gives_the_same_numbers():
     for k in range(20):
         l, r = geometry.lengths_and_moment_arms(q[k])
         assert np.array_equal(l[0], L[k]) and np.array_equal(r[0], R[k])
+
+
+def test_run_trial_writes_what_msk_trial_writes(tool, tmp_path):
+    sim = tool("phri-sim", "--model", MOBL, "--robot", source("models/sawyer/sawyer.urdf"), "--handle", source("models/sawyer/handle.json"),
+               "--marker-noise", 0.001, "-o", tmp_path / "trial")
+    assert sim.returncode == 0, sim.stderr
+    manifest = tmp_path / "trial" / "trial.json"
+    a = msk.run_trial(str(manifest))
+    assert a.ik_failed == 0 and a.so_failed == 0
+    assert all(passed for passed, _ in a.checks), a.checks
+    assert a.activations.num_frames == a.coordinates.num_frames > 0
+    a.write(str(tmp_path / "py"))
+    assert tool("msk-trial", "--manifest", manifest, "-o", tmp_path / "cli").returncode == 0
+    for f in ("ik.mot", "id.sto", "StaticOptimization_activation.sto"):
+        assert (tmp_path / "py" / f).read_bytes() == (tmp_path / "cli" / f).read_bytes(), f

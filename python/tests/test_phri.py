@@ -117,3 +117,19 @@ def test_damped_least_squares_shapes_are_value_errors(robot):
         phri.damped_least_squares(J[:5], np.zeros(6))
     with pytest.raises(ValueError, match="6 entries"):
         phri.damped_least_squares(J, np.zeros(5))
+
+
+def test_admittance_steps_are_the_damped_least_squares_of_the_gain_times_the_push(robot):
+    """A constant push at K_a = 0.025 m/(N s): each 10 ms step is q_{k+1} − q_k = dt J*(q_k) K_a F (eq 3.1–3.2)."""
+    q0 = np.array([0, -0.9, 0, 1.8, 0, 0.6, 0])
+    wrenches = np.tile([4.0, -2.0, 0, 0, 0, 0], (50, 1))
+    q = phri.simulate_admittance(robot, q0, wrenches)
+    assert q.shape == (51, 7) and np.array_equal(q[0], q0)
+    xdot = 0.025 * wrenches[0] * [1, 1, 1, 0, 0, 0]
+    for k in range(50):
+        step = 0.01 * phri.damped_least_squares(robot.jacobian(q[k]), xdot, 0.1)
+        assert np.max(np.abs(q[k + 1] - q[k] - step)) < 1e-12
+    moved = robot.endpoint_pose(q[-1])[:3, 3] - robot.endpoint_pose(q0)[:3, 3]
+    assert np.dot(moved, xdot[:3]) > 0.8 * np.dot(xdot[:3], xdot[:3]) * 0.5  # along the push, short of it by the damping only
+    with pytest.raises(ValueError, match="N x 6"):
+        phri.simulate_admittance(robot, q0, np.zeros((50, 3)))
