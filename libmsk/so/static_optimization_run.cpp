@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "msk/id/inverse_dynamics_run.hpp"
+
 namespace msk {
 
 const std::vector<std::string>& SoStatusLabels() {
@@ -33,6 +35,21 @@ SoTrajectory RunStaticOptimization(StaticOptimizer& so, const SmoothedCoordinate
     if (options.on_frame) options.on_frame(f, k, r);
   }
   return out;
+}
+
+SoTrajectory RunMotionStaticOptimization(const Model& model, const SmoothedCoordinates& motion, const ExternalLoadSet& loads,
+                                         const std::vector<int>& frames, const StaticOptimizationOptions& options,
+                                         const InverseDynamicsOptions& id_options, const Table* held, const std::string& held_name,
+                                         const std::function<void(int, int, const SoFrameResult&)>& on_frame, std::vector<std::string>* actuators) {
+  StaticOptimizer so(model, options);
+  const HeldActivations fixed = held ? HeldActivations(*held, so.actuator_names(), held_name) : HeldActivations();
+  if (actuators) *actuators = so.actuator_names();
+  InverseDynamics id(model, id_options);
+  const Eigen::MatrixXd tau = RunInverseDynamics(id, motion, loads, frames);  // the solved frames only
+  SoRunOptions run;
+  run.held = &fixed;
+  run.on_frame = on_frame;
+  return RunStaticOptimization(so, motion, tau, frames, run);
 }
 
 }  // namespace msk

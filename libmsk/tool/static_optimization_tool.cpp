@@ -86,10 +86,7 @@ ToolRun RunStaticOptimizationTool(StaticOptimizationToolSettings s, const ToolCa
   options.exponent = exponent;
   options.skip_below = s.skip_below;
   options.reserves = Reserves(model, s.reserves);
-  StaticOptimizer so(model, options);
-  const HeldActivations fixed = s.fixed_activations_file.empty()
-                                    ? HeldActivations()
-                                    : HeldActivations(ReadStorage(s.fixed_activations_file), so.actuator_names(), s.fixed_activations_file);
+  const Table fixed = s.fixed_activations_file.empty() ? Table() : ReadStorage(s.fixed_activations_file);
 
   const FrameRange range = SelectTimeRange(sm.t, s.time_range.value_or(std::vector<double>{}), s.coordinates_file, FrameRule::kAnalysis);
   const std::vector<int> frames = FrameIndices(range, s.every.value_or(1));
@@ -97,12 +94,8 @@ ToolRun RunStaticOptimizationTool(StaticOptimizationToolSettings s, const ToolCa
   run.frames = static_cast<int>(frames.size());
   InverseDynamicsOptions id_options;
   id_options.coordinate_limit_forces = s.coordinate_limit_forces;
-  InverseDynamics id(model, id_options);
   const auto t0 = std::chrono::steady_clock::now();
-  const Eigen::MatrixXd tau = RunInverseDynamics(id, sm, in.loads, frames);  // the solved frames only
-  SoRunOptions options_run;
-  options_run.held = &fixed;
-  options_run.on_frame = [&](int f, int k, const SoFrameResult& r) {
+  const auto on_frame = [&](int f, int k, const SoFrameResult& r) {
     if (!r.converged) {
       char line[512];
       std::snprintf(line, sizeof line, "frame %d (t = %.6g s) not solved: %s; constraint residual %.3g N m", k + 1, sm.t[k],
@@ -111,7 +104,9 @@ ToolRun RunStaticOptimizationTool(StaticOptimizationToolSettings s, const ToolCa
     }
     cb.Progress(f + 1, run.frames);
   };
-  SoTrajectory sol = RunStaticOptimization(so, sm, tau, frames, options_run);
+  std::vector<std::string> actuators;
+  SoTrajectory sol = RunMotionStaticOptimization(model, sm, in.loads, frames, options, id_options, s.fixed_activations_file.empty() ? nullptr : &fixed,
+                                                 s.fixed_activations_file, on_frame, &actuators);
   const double solve_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   run.failed = sol.failed;
   run.ms_per_frame = solve_ms / std::max(run.frames, 1);
@@ -120,7 +115,7 @@ ToolRun RunStaticOptimizationTool(StaticOptimizationToolSettings s, const ToolCa
   act.name = "Static Optimization";
   force.name = "Static Optimization Forces";
   status.name = "Static Optimization Status";
-  act.labels = force.labels = so.actuator_names();
+  act.labels = force.labels = actuators;
   status.labels = SoStatusLabels();
   act.comments = {"Activations from msk-so (objective " + objective + ", force model " + force_model + ", exponent " + std::to_string(exponent) + ")."};
   force.comments = {"Muscle forces along the path (N) and reserve generalized forces, from msk-so."};

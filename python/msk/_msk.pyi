@@ -4,7 +4,7 @@ libmsk: OpenSim models, kinematics, muscle paths, IK, ID, static optimisation, E
 from __future__ import annotations
 import numpy
 import typing
-__all__: list[str] = ['Coordinate', 'GripModel', 'MarkerTable', 'Model', 'MuscleGeometry', 'ParseError', 'Table', 'ToolResult', 'TrialAnalysis', 'body_transforms', 'butterworth', 'filtfilt', 'fit_grip_model', 'grip_errors', 'inverse_dynamics', 'inverse_kinematics', 'lengths_and_moment_arms', 'linear_envelope', 'marker_positions', 'one_way_anova', 'pearson', 'read_grip_model', 'read_mot', 'read_sto', 'read_trc', 'rectify', 'run_id', 'run_ik', 'run_muscle_analysis', 'run_scale', 'run_so', 'run_trial', 'spearman', 'thesis_arm', 'welch_psd', 'write_sto', 'write_trc']
+__all__: list[str] = ['Coordinate', 'GripModel', 'MarkerTable', 'Model', 'MuscleGeometry', 'ParseError', 'Table', 'ToolResult', 'TrialAnalysis', 'body_transforms', 'butterworth', 'filtfilt', 'fit_grip_model', 'grip_errors', 'inverse_dynamics', 'inverse_kinematics', 'lengths_and_moment_arms', 'linear_envelope', 'marker_positions', 'one_way_anova', 'pearson', 'read_grip_model', 'read_mot', 'read_sto', 'read_trc', 'rectify', 'run_id', 'run_ik', 'run_muscle_analysis', 'run_scale', 'run_so', 'run_trial', 'spearman', 'static_optimization', 'thesis_arm', 'welch_psd', 'write_sto', 'write_trc']
 class ParseError(ValueError):
     pass
 class Table:
@@ -455,6 +455,10 @@ def run_trial(manifest: str, lowpass: str = '2', free_thorax: bool = False, hand
 def spearman(x: numpy.ndarray, y: numpy.ndarray) -> tuple:
     """
     Spearman's ρ and its two-sided p.
+    """
+def static_optimization(model: Model, time: numpy.ndarray, poses: numpy.ndarray, lowpass: float = -1.0, external_loads: str = '', objective: str = 'torque', force_model: str = 'flv', exponent: float = 2.0, reserves: dict[str, float] = {}, fixed_activations: Table | None = None, skip_below: float = 0.1, limit_forces: bool = True, progress: typing.Any = None) -> dict:
+    """
+    Inverse dynamics, then static optimisation, along poses (frames × coordinates, rad/m) at `time`, as msk-so: objective 'torque' or 'opensim', force_model 'flv' or 'ideal', reserves {coordinate: optimal force}, fixed_activations a Table of actuator columns to hold (the grip override). Returns a dict: time, activation and force (frames × actuators), status (frames × status_labels), actuators, failed (frames not solved, each reported in its status row).
     """
 def thesis_arm(mobl: Model, humerus: float, forearm: float, body_mass: float, hand: float = 0.08, sex: str = 'male') -> Model:
     """

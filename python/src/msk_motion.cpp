@@ -21,6 +21,7 @@
 #include "msk/ik/marker_ik_run.hpp"
 #include "msk/io/external_loads_file.hpp"
 #include "msk/io/trc_file.hpp"
+#include "msk/so/static_optimization_run.hpp"
 
 namespace bindings {
 namespace {
@@ -82,9 +83,52 @@ Eigen::MatrixXd InverseDynamics(const msk::Model& model, const Eigen::VectorXd& 
   return msk::RunInverseDynamics(id, smoothed, loads, msk::FrameIndices({0, frames - 1}), run);
 }
 
+py::dict StaticOptimization(const msk::Model& model, const Eigen::VectorXd& time, const Eigen::MatrixXd& q, double lowpass,
+                            const std::string& external_loads, const std::string& objective, const std::string& force_model, double exponent,
+                            const std::map<std::string, double>& reserves, const std::optional<msk::Table>& fixed_activations, double skip_below,
+                            bool limit_forces, const py::object& progress) {
+  if (q.cols() != model.num_coordinates() || q.rows() != time.size())
+    throw std::invalid_argument("poses must be frames (" + std::to_string(time.size()) + ") x coordinates (" + std::to_string(model.num_coordinates()) + ")");
+  if (objective != "torque" && objective != "opensim") throw std::invalid_argument("objective must be 'torque' or 'opensim', not '" + objective + "'");
+  if (force_model != "flv" && force_model != "ideal") throw std::invalid_argument("force_model must be 'flv' or 'ideal', not '" + force_model + "'");
+  msk::StaticOptimizationOptions o;
+  o.objective = objective == "opensim" ? msk::SoObjective::kOpenSim : msk::SoObjective::kTorque;
+  o.force_model = force_model == "ideal" ? msk::SoForceModel::kIdeal : msk::SoForceModel::kForceLengthVelocity;
+  o.exponent = exponent;
+  o.skip_below = skip_below;
+  for (const auto& [name, force] : reserves) o.reserves.push_back({model.GetCoordinate(name), force});
+  msk::InverseDynamicsOptions id;
+  id.coordinate_limit_forces = limit_forces;
+  // OpenSim's StaticOptimization differentiates a spline of the speeds (as msk-so does for it).
+  const msk::SmoothedCoordinates smoothed =
+      msk::SmoothCoordinates(time, q, lowpass, objective == "opensim" ? msk::AccelerationSource::kSpeedSpline : msk::AccelerationSource::kCoordinateSpline);
+  const msk::ExternalLoadSet loads = external_loads.empty() ? msk::ExternalLoadSet() : msk::ReadExternalLoadSet(model, external_loads);
+  const int frames = static_cast<int>(smoothed.t.size());
+  const auto report = CallWithGil<int, int>(progress);
+  std::vector<std::string> actuators;
+  msk::SoTrajectory r;
+  {
+    py::gil_scoped_release release;
+    r = msk::RunMotionStaticOptimization(model, smoothed, loads, msk::FrameIndices({0, frames - 1}), o, id, fixed_activations ? &*fixed_activations : nullptr,
+                                         "fixed_activations", report ? [&](int f, int, const msk::SoFrameResult&) { report(f + 1, frames); }
+                                                                     : std::function<void(int, int, const msk::SoFrameResult&)>(),
+                                         &actuators);
+  }
+  return py::dict(py::arg("time") = r.time, py::arg("activation") = r.activation, py::arg("force") = r.force, py::arg("status") = r.status,
+                  py::arg("status_labels") = msk::SoStatusLabels(), py::arg("actuators") = actuators, py::arg("failed") = r.failed);
+}
+
 }  // namespace
 
 void BindMotion(py::module_& m) {
+  m.def("static_optimization", &StaticOptimization, py::arg("model"), py::arg("time"), py::arg("poses"), py::arg("lowpass") = -1.0,
+        py::arg("external_loads") = "", py::arg("objective") = "torque", py::arg("force_model") = "flv", py::arg("exponent") = 2.0,
+        py::arg("reserves") = std::map<std::string, double>{}, py::arg("fixed_activations") = py::none(), py::arg("skip_below") = 0.1,
+        py::arg("limit_forces") = true, py::arg("progress") = py::none(),
+        "Inverse dynamics, then static optimisation, along poses (frames × coordinates, rad/m) at `time`, as msk-so: objective 'torque' "
+        "or 'opensim', force_model 'flv' or 'ideal', reserves {coordinate: optimal force}, fixed_activations a Table of actuator columns "
+        "to hold (the grip override). Returns a dict: time, activation and force (frames × actuators), status (frames × status_labels), "
+        "actuators, failed (frames not solved, each reported in its status row).");
   m.def("inverse_kinematics", &InverseKinematics, py::arg("model"), py::arg("markers"), py::arg("weights") = std::map<std::string, double>{},
         py::arg("q_start") = py::none(), py::arg("max_iterations") = 100, py::arg("progress") = py::none(),
         "Marker IK on a MarkerTable in memory: every model marker the table has, weight 1 unless `weights` says (0 leaves one out); "

@@ -252,3 +252,20 @@ def test_run_trial_writes_what_msk_trial_writes(tool, tmp_path):
     assert tool("msk-trial", "--manifest", manifest, "-o", tmp_path / "cli").returncode == 0
     for f in ("ik.mot", "id.sto", "StaticOptimization_activation.sto"):
         assert (tmp_path / "py" / f).read_bytes() == (tmp_path / "cli" / f).read_bytes(), f
+
+
+def test_static_optimization_in_memory_equals_the_so_tool(tmp_path):
+    m = msk.Model.load(ARM26)
+    motion = f"{TUTORIAL}/InverseKinematics/arm26_InverseKinematics.mot"
+    table = msk.read_mot(motion)
+    held = msk.Table(["BIClong"], table.time[[0, -1]], np.array([[0.05], [0.05]]))
+    msk.write_sto(str(tmp_path / "held.sto"), held)
+    r = msk.static_optimization(m, table.time, m.coordinates_from(table), lowpass=6, objective="opensim", fixed_activations=held)
+    tool = msk.run_so(model=ARM26, coordinates=motion, lowpass=6, objective="opensim", fix_activations=str(tmp_path / "held.sto"), output=str(tmp_path))
+    act = next(t for p, t in tool.outputs.items() if p.endswith("_activation.sto"))
+    assert r["failed"] == tool.failed == 0
+    assert r["actuators"] == act.labels
+    assert np.array_equal(r["activation"], act.values)
+    assert np.all(r["activation"][:, r["actuators"].index("BIClong")] == 0.05)
+    with pytest.raises(ValueError, match="objective"):
+        msk.static_optimization(m, table.time, m.coordinates_from(table), objective="fastest")

@@ -10,7 +10,10 @@
 #include <string>
 #include <vector>
 
+#include "msk/core/table.hpp"
 #include "msk/id/coordinate_smoothing.hpp"
+#include "msk/id/external_loads.hpp"
+#include "msk/id/inverse_dynamics.hpp"
 #include "msk/so/held_activations.hpp"
 #include "msk/so/static_optimization.hpp"
 
@@ -38,5 +41,15 @@ struct SoRunOptions {
 /// forces `tau` (one row per entry of `frames`).
 SoTrajectory RunStaticOptimization(StaticOptimizer& so, const SmoothedCoordinates& coordinates, const Eigen::Ref<const Eigen::MatrixXd>& tau,
                                    const std::vector<int>& frames, const SoRunOptions& options = {});
+
+/// Inverse dynamics, then static optimisation, over `frames` of a smoothed motion with its loads:
+/// what msk-so runs once its inputs are read, and Python's msk.static_optimization. `held`, if
+/// given, holds activations by actuator name (HeldActivations; `held_name` names it in errors).
+/// `actuators`, if given, receives the columns of the result (StaticOptimizer::actuator_names).
+SoTrajectory RunMotionStaticOptimization(const Model& model, const SmoothedCoordinates& motion, const ExternalLoadSet& loads,
+                                         const std::vector<int>& frames, const StaticOptimizationOptions& options,
+                                         const InverseDynamicsOptions& id_options, const Table* held, const std::string& held_name,
+                                         const std::function<void(int, int, const SoFrameResult&)>& on_frame = {},
+                                         std::vector<std::string>* actuators = nullptr);
 
 }  // namespace msk
