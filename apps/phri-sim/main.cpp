@@ -3,11 +3,11 @@
 // joint angles, torques, activations and hand load, listed in a manifest for msk-trial.
 
 #include "cli/phri_tool.hpp"
-#include "coupled_trial.hpp"
+#include "trial/simulation.hpp"
 
 int main(int argc, char** argv) {
   cli::PhriTool tool("phri-sim", "Simulate a coupled arm/robot reaching trial with known truth");
-  TrialSpec s;
+  trial::TrialSpec s;
   tool.AddModel(s.arm_model);
   auto& app = tool.app();
   app.add_option("--robot", s.robot_model, "Robot URDF (base .. right_hand)")->required()->check(CLI::ExistingFile);
@@ -32,7 +32,7 @@ int main(int argc, char** argv) {
   tool.AddOutput(s.output, "Output folder (trial.json and the data files)");
   return tool.Run(argc, argv, [&]() {
     if (arm_model == "as-given") s.arm_edits = trial::TrialArmEdits{};
-    tool.Info(SimulateTrial(s));
+    tool.Info(trial::SimulateTrial(s));
     return cli::kExitOk;
   });
 }

@@ -4,7 +4,7 @@ libmsk: OpenSim models, kinematics, muscle paths, IK, ID, static optimisation, E
 from __future__ import annotations
 import numpy
 import typing
-__all__: list[str] = ['Coordinate', 'GripModel', 'MarkerTable', 'Model', 'MuscleGeometry', 'ParseError', 'Table', 'ToolResult', 'TrialAnalysis', 'body_transforms', 'butterworth', 'filtfilt', 'fit_grip_model', 'grip_errors', 'inverse_dynamics', 'inverse_kinematics', 'lengths_and_moment_arms', 'linear_envelope', 'marker_positions', 'one_way_anova', 'pearson', 'read_grip_model', 'read_mot', 'read_sto', 'read_trc', 'rectify', 'run_id', 'run_ik', 'run_muscle_analysis', 'run_scale', 'run_so', 'run_trial', 'spearman', 'static_optimization', 'thesis_arm', 'welch_psd', 'write_sto', 'write_trc']
+__all__: list[str] = ['Coordinate', 'GripModel', 'MarkerTable', 'Model', 'MuscleGeometry', 'ParseError', 'Table', 'ToolResult', 'TrialAnalysis', 'body_transforms', 'butterworth', 'filtfilt', 'fit_grip_model', 'grip_errors', 'inverse_dynamics', 'inverse_kinematics', 'lengths_and_moment_arms', 'linear_envelope', 'marker_positions', 'one_way_anova', 'pearson', 'read_grip_model', 'read_mot', 'read_sto', 'read_trc', 'rectify', 'run_id', 'run_ik', 'run_muscle_analysis', 'run_scale', 'run_so', 'run_trial', 'simulate_trial', 'spearman', 'static_optimization', 'thesis_arm', 'welch_psd', 'write_sto', 'write_trc']
 class ParseError(ValueError):
     pass
 class Table:
@@ -451,6 +451,10 @@ def run_so(model: str = '', coordinates: str = '', output: str = '', setup: str 
 def run_trial(manifest: str, lowpass: str = '2', free_thorax: bool = False, handle_constraint: bool = True, handle_weight: float = 100.0, intent_model: str = '', intent_method: str = 'force', intent_fraction: float = 0.3) -> TrialAnalysis:
     """
     msk-trial: robot FK → handle → hand load, IK with the handle constraint, ID, SO with the grip override, EMG, intent (docs/coupled_trial.md).
+    """
+def simulate_trial(model: str, robot: str, handle: str, output: str, distance: float = 0.18, width: float = 0.0375, direction: float = 90.0, marker_noise: float = 0.001, grip: float = 0.33, admittance_gain: float = 0.04, fitts_a: float = 0.894, fitts_b: float = 0.155, home: list[float] = [0.0, -0.9, 0.0, 1.8, 0.0, 0.6, 0.0], seed: int = 1, firm_grip: bool = False, arm_model: str = 'thesis') -> str:
+    """
+    phri-sim: simulates a coupled arm/robot Fitts reach with known truth and writes it (trial.json and its data files) into `output`; returns the one-line summary.
     """
 def spearman(x: numpy.ndarray, y: numpy.ndarray) -> tuple:
     """

@@ -1,16 +1,53 @@
-// msk-trial for Python: a coupled human-arm/robot trial analysed end to end from its manifest
-// (trial::AnalyseTrial), the tables in memory, written on request as the tool writes them.
+// The coupled human-arm/robot trial for Python: phri-sim's simulation with known truth
+// (trial::SimulateTrial, written to a folder with its manifest) and msk-trial's analysis from a
+// manifest (trial::AnalyseTrial), the tables in memory, written on request as the tool writes them.
 
 #include <pybind11/stl.h>
 
+#include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "msk_bindings.hpp"
 #include "trial/analysis.hpp"
+#include "trial/simulation.hpp"
 
 namespace bindings {
 
 void BindTrial(py::module_& m) {
+  const trial::TrialSpec kSpec;  // phri-sim's defaults are the library's
+  m.def(
+      "simulate_trial",
+      [](const std::string& model, const std::string& robot, const std::string& handle, const std::string& output, double distance, double width,
+         double direction, double marker_noise, double grip, double admittance_gain, double fitts_a, double fitts_b, const std::vector<double>& home,
+         unsigned seed, bool firm_grip, const std::string& arm_model) {
+        if (arm_model != "thesis" && arm_model != "as-given") throw std::invalid_argument("arm_model must be 'thesis' or 'as-given', not '" + arm_model + "'");
+        trial::TrialSpec s;
+        s.arm_model = model;
+        s.robot_model = robot;
+        s.handle = handle;
+        s.output = output;
+        s.distance = distance;
+        s.width = width;
+        s.direction = direction;
+        s.marker_noise = marker_noise;
+        s.grip_level = grip;
+        s.admittance_gain = admittance_gain;
+        s.fitts_a = fitts_a;
+        s.fitts_b = fitts_b;
+        s.home = home;
+        s.seed = seed;
+        s.firm_grip = firm_grip;
+        if (arm_model == "as-given") s.arm_edits = trial::TrialArmEdits{};
+        py::gil_scoped_release release;
+        return trial::SimulateTrial(s);
+      },
+      py::arg("model"), py::arg("robot"), py::arg("handle"), py::arg("output"), py::arg("distance") = kSpec.distance, py::arg("width") = kSpec.width,
+      py::arg("direction") = kSpec.direction, py::arg("marker_noise") = kSpec.marker_noise, py::arg("grip") = kSpec.grip_level,
+      py::arg("admittance_gain") = kSpec.admittance_gain, py::arg("fitts_a") = kSpec.fitts_a, py::arg("fitts_b") = kSpec.fitts_b, py::arg("home") = kSpec.home,
+      py::arg("seed") = kSpec.seed, py::arg("firm_grip") = kSpec.firm_grip, py::arg("arm_model") = "thesis",
+      "phri-sim: simulates a coupled arm/robot Fitts reach with known truth and writes it (trial.json and its data files) into `output`; "
+      "returns the one-line summary.");
   py::class_<trial::TrialAnalysis>(m, "TrialAnalysis", "What msk-trial computes for one trial: its tables, the report and its checks.")
       .def_readonly("hand_body", &trial::TrialAnalysis::hand_body)
       .def_readonly("hand_load", &trial::TrialAnalysis::hand_load)

@@ -239,10 +239,14 @@ def test_muscle_geometry_keeps_its_workspace_and_gives_the_same_numbers():
         assert np.array_equal(l[0], L[k]) and np.array_equal(r[0], R[k])
 
 
-def test_run_trial_writes_what_msk_trial_writes(tool, tmp_path):
-    sim = tool("phri-sim", "--model", MOBL, "--robot", source("models/sawyer/sawyer.urdf"), "--handle", source("models/sawyer/handle.json"),
-               "--marker-noise", 0.001, "-o", tmp_path / "trial")
+def test_simulate_trial_and_run_trial_write_what_phri_sim_and_msk_trial_write(tool, tmp_path):
+    robot, handle = source("models/sawyer/sawyer.urdf"), source("models/sawyer/handle.json")
+    summary = msk.simulate_trial(MOBL, robot, handle, str(tmp_path / "trial"), marker_noise=0.001)
+    assert "trial" in summary
+    sim = tool("phri-sim", "--model", MOBL, "--robot", robot, "--handle", handle, "--marker-noise", 0.001, "-o", tmp_path / "cli_trial")
     assert sim.returncode == 0, sim.stderr
+    for f in ("markers.trc", "robot_joints.sto", "wrench.sto"):  # the simulation is phri-sim's, to the byte
+        assert (tmp_path / "trial" / f).read_bytes() == (tmp_path / "cli_trial" / f).read_bytes(), f
     manifest = tmp_path / "trial" / "trial.json"
     a = msk.run_trial(str(manifest))
     assert a.ik_failed == 0 and a.so_failed == 0

@@ -1,4 +1,4 @@
-#include "coupled_trial.hpp"
+#include "trial/simulation.hpp"
 
 #include <cmath>
 #include <filesystem>
@@ -35,6 +35,7 @@
 #include "phri/robot/endpoint_motion.hpp"
 #include "phri/robot/kinematics.hpp"
 
+namespace trial {
 namespace {
 
 constexpr double kRest = 0.25;  // s of stillness before and after the reach
@@ -324,3 +325,5 @@ std::string SimulateTrial(const TrialSpec& s) {
       << 1e3 * worst_hand << " mm; truth SO unsolved on " << unsolved << " frames; wrote " << out_path("trial.json");
   return msg.str();
 }
+
+}  // namespace trial

@@ -1,12 +1,14 @@
 #pragma once
-// A simulated coupled trial (issue 11): the MoBL-ARMS right arm holds the Sawyer handle and
-// reaches to a Fitts target under admittance control. Everything a lab would record is
-// generated from one intended endpoint path, together with the truth.
+// A simulated coupled trial (docs/coupled_trial.md): the MoBL-ARMS right arm holds the Sawyer
+// handle and reaches to a Fitts target under admittance control. Everything a lab would record
+// is generated from one intended endpoint path, together with the truth. phri-sim's and Python's.
 
 #include <string>
 #include <vector>
 
 #include "trial/arm_model.hpp"
+
+namespace trial {
 
 struct TrialSpec {
   std::string arm_model, robot_model, handle;  ///< .osim, .urdf, handle .json
@@ -33,3 +35,5 @@ struct TrialSpec {
 
 /// Runs the simulation and writes the trial; returns a one-line summary. Throws on bad inputs.
 std::string SimulateTrial(const TrialSpec& spec);
+
+}  // namespace trial
