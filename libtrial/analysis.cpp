@@ -11,6 +11,7 @@
 #include "trial/placement.hpp"
 #include "trial/arm_model.hpp"
 #include "trial/intent.hpp"
+#include "trial/intent_training.hpp"
 #include "trial/interaction.hpp"
 #include "trial/manifest.hpp"
 #include "msk/core/error.hpp"
@@ -318,9 +319,7 @@ TrialAnalysis AnalyseTrial(const std::string& manifest_path, const TrialAnalysis
   if (!intent_model.empty()) {
     const phri::PhripModelFile model = phri::ReadPhripModel(intent_model);
     const trial::TrialInteraction inter = trial::ReadTrialInteraction(man);
-    const auto what = intent_method == "force" ? phri::PhripObservation::kForceOnly
-                      : intent_method == "trajectory" ? phri::PhripObservation::kTrajectoryOnly
-                                                      : phri::PhripObservation::kForceAndTrajectory;
+    const auto what = ParseIntentMethod(intent_method);
     const trial::TrialIntent r = trial::InferTrialIntent(phri::Phrip(model.demonstrations, model.options), model, inter, intent_fraction, what);
     intent.name = "pHRIP intent";
     intent.labels = {"x", "y"};

@@ -7,50 +7,11 @@
 #include <sstream>
 
 #include "trial/intent.hpp"
+#include "trial/intent_training.hpp"
 #include "trial/interaction.hpp"
 #include "trial/manifest.hpp"
 #include "msk/io/atomic_file.hpp"
 #include "msk/io/storage_file.hpp"
-
-namespace {
-
-phri::PhripObservation Observation(const std::string& method) {
-  if (method == "force") return phri::PhripObservation::kForceOnly;
-  if (method == "trajectory") return phri::PhripObservation::kTrajectoryOnly;
-  return phri::PhripObservation::kForceAndTrajectory;
-}
-
-// The candidate σ² with the lowest mean continuation RMSE when each fold's demonstrations are
-// inferred, at `fraction` observed, by a model of the others (fold f: every k-th from f).
-double CrossValidatedVariance(const phri::PhripModelFile& all, int folds, double fraction, phri::PhripObservation what,
-                              const std::vector<double>& candidates) {
-  double best = candidates.front(), best_rmse = std::numeric_limits<double>::infinity();
-  for (const double v : candidates) {
-    double sum = 0;
-    int count = 0;
-    for (int f = 0; f < folds; ++f) {
-      phri::PhripModelFile train = all;
-      train.demonstrations.clear();
-      std::vector<const phri::PhripDemonstration*> held;
-      for (size_t k = 0; k < all.demonstrations.size(); ++k)
-        (static_cast<int>(k % static_cast<size_t>(folds)) == f ? held.push_back(&all.demonstrations[k]) : train.demonstrations.push_back(all.demonstrations[k]));
-      train.reference = phri::PhaseReference(train.demonstrations);
-      const phri::Phrip model(train.demonstrations, train.options);
-      (what == phri::PhripObservation::kForceOnly ? train.force_variance : train.trajectory_variance) = v;
-      for (const phri::PhripDemonstration* d : held) {
-        trial::TrialInteraction t;
-        t.position = d->positions;
-        t.force = d->forces;
-        sum += trial::InferTrialIntent(model, train, t, fraction, what).rmse;
-        ++count;
-      }
-    }
-    if (sum / count < best_rmse) best_rmse = sum / count, best = v;
-  }
-  return best;
-}
-
-}  // namespace
 
 void AddTrainOptions(CLI::App& sub, TrainArgs& a) {
   sub.add_option("--trials", a.trials, "Demonstrations: trial manifests (robot_joints.sto 100 Hz + wrench.sto 125 Hz each), at least 2")
@@ -72,37 +33,25 @@ void AddTrainOptions(CLI::App& sub, TrainArgs& a) {
 
 int RunTrain(const cli::Tool& tool, const TrainArgs& a) {
   if (a.trials.size() < 2) throw std::invalid_argument("--trials needs at least 2 trial manifests");
-  phri::PhripModelFile m;
-  m.options.dmp.num_basis = a.basis;
-  m.options.force_samples = a.force_samples;
-  m.options.ridge = a.ridge;
-  m.force_variance = a.force_variance;
-  m.trajectory_variance = a.trajectory_variance;
-  m.position_labels = {"x", "y"};
-  m.force_labels = {"fx", "fy"};
-  for (const std::string& path : a.trials) {
-    const trial::TrialManifest man = trial::ReadTrialManifest(path);
-    m.options.dmp.rate = man.robot_rate;
-    m.demonstrations.push_back(trial::Demonstration(trial::ReadTrialInteraction(man)));
-    m.demonstration_names.push_back(path);
-  }
-  m.reference = phri::PhaseReference(m.demonstrations);
-  const phri::Phrip check(m.demonstrations, m.options);  // fails here, not at inference, on bad demonstrations
+  trial::IntentTrainingOptions o;
+  o.basis = a.basis;
+  o.force_samples = a.force_samples;
+  o.ridge = a.ridge;
+  o.force_variance = a.force_variance;
+  o.trajectory_variance = a.trajectory_variance;
+  o.cv_folds = a.cv_folds;
+  o.cv_fraction = a.cv_fraction;
+  const phri::PhripModelFile m = trial::TrainIntentModel(a.trials, o);
   std::string chosen;
   if (a.cv_folds > 0) {
-    if (m.demonstrations.size() < 2 * static_cast<size_t>(a.cv_folds))
-      throw std::invalid_argument(std::to_string(a.cv_folds) + "-fold cross-validation needs at least " + std::to_string(2 * a.cv_folds) +
-                                  " demonstrations, got " + std::to_string(m.demonstrations.size()) + " (--cv-folds 0 uses the variances given)");
-    m.force_variance = CrossValidatedVariance(m, a.cv_folds, a.cv_fraction, phri::PhripObservation::kForceOnly, {0.01, 0.03, 0.1, 0.3, 1, 3, 10});
-    m.trajectory_variance =
-        CrossValidatedVariance(m, a.cv_folds, a.cv_fraction, phri::PhripObservation::kTrajectoryOnly, {1e-9, 1e-8, 1e-7, 1e-6, 1e-5, 1e-4});
     std::ostringstream c;
     c << "; σ² by " << a.cv_folds << "-fold cross-validation: forces " << m.force_variance << " N², positions " << m.trajectory_variance << " m²";
     chosen = c.str();
   }
   msk::WriteFileAtomically(a.output, [&](std::ostream& o) { phri::WritePhripModel(o, m); });
-  tool.Info("trained pHRIP on " + std::to_string(m.demonstrations.size()) + " demonstrations (θ of " + std::to_string(check.prior().mean.size()) +
-            " parameters)" + chosen + "; wrote " + a.output);
+  const int parameters = static_cast<int>(phri::Phrip(m.demonstrations, m.options).prior().mean.size());
+  tool.Info("trained pHRIP on " + std::to_string(m.demonstrations.size()) + " demonstrations (θ of " + std::to_string(parameters) + " parameters)" + chosen +
+            "; wrote " + a.output);
   return cli::kExitOk;
 }
 
@@ -123,7 +72,7 @@ int RunInfer(const cli::Tool& tool, const InferArgs& a) {
   const phri::PhripModelFile model = phri::ReadPhripModel(a.model);
   const phri::Phrip built(model.demonstrations, model.options);
   const trial::TrialInteraction trial = trial::ReadTrialInteraction(trial::ReadTrialManifest(a.trial));
-  const trial::TrialIntent r = trial::InferTrialIntent(built, model, trial, a.fraction, Observation(a.method));
+  const trial::TrialIntent r = trial::InferTrialIntent(built, model, trial, a.fraction, trial::ParseIntentMethod(a.method));
   msk::Table t;
   t.name = "pHRIP intent";
   t.labels = {"x", "y"};

@@ -4,7 +4,7 @@ libmsk: OpenSim models, kinematics, muscle paths, IK, ID, static optimisation, E
 from __future__ import annotations
 import numpy
 import typing
-__all__: list[str] = ['Coordinate', 'GripModel', 'MarkerTable', 'Model', 'MuscleGeometry', 'ParseError', 'Table', 'ToolResult', 'TrialAnalysis', 'body_transforms', 'butterworth', 'filtfilt', 'fit_grip_model', 'grip_errors', 'inverse_dynamics', 'inverse_kinematics', 'lengths_and_moment_arms', 'linear_envelope', 'marker_positions', 'one_way_anova', 'pearson', 'read_grip_model', 'read_mot', 'read_sto', 'read_trc', 'rectify', 'run_id', 'run_ik', 'run_muscle_analysis', 'run_scale', 'run_so', 'run_trial', 'simulate_trial', 'spearman', 'static_optimization', 'thesis_arm', 'welch_psd', 'write_sto', 'write_trc']
+__all__: list[str] = ['Coordinate', 'GripModel', 'MarkerTable', 'Model', 'MuscleGeometry', 'ParseError', 'Table', 'ToolResult', 'TrialAnalysis', 'body_transforms', 'butterworth', 'filtfilt', 'fit_grip_model', 'grip_errors', 'infer_trial_intent', 'inverse_dynamics', 'inverse_kinematics', 'lengths_and_moment_arms', 'linear_envelope', 'marker_positions', 'one_way_anova', 'pearson', 'read_grip_model', 'read_mot', 'read_sto', 'read_trc', 'rectify', 'run_id', 'run_ik', 'run_muscle_analysis', 'run_scale', 'run_so', 'run_trial', 'simulate_trial', 'spearman', 'static_optimization', 'thesis_arm', 'train_intent_model', 'welch_psd', 'write_sto', 'write_trc']
 class ParseError(ValueError):
     pass
 class Table:
@@ -380,6 +380,10 @@ def grip_errors(model: GripModel, participant: numpy.ndarray, activation: numpy.
     """
     RMSE of the model per participant.
     """
+def infer_trial_intent(model: str, trial: str, fraction: float = 0.3, method: str = 'force') -> dict:
+    """
+    phri-mp infer: the model sees the first `fraction` of the trial's movement and generates the rest (robot world x, y); scored against the trial's own continuation (m) unless all of it was observed. method: force, trajectory or force-trajectory.
+    """
 def inverse_dynamics(model: Model, time: numpy.ndarray, poses: numpy.ndarray, lowpass: float = -1.0, external_loads: str = '', limit_forces: bool = True, progress: typing.Any = None) -> numpy.ndarray:
     """
     Generalized forces (frames × coordinates) along poses (frames × coordinates, rad/m) at `time`: coordinates smoothed and differentiated as OpenSim's InverseDynamicsTool does (lowpass Hz, negative: none), external_loads an OpenSim ExternalLoads file, the model's coordinate limit forces included unless limit_forces is False.
@@ -467,6 +471,10 @@ def static_optimization(model: Model, time: numpy.ndarray, poses: numpy.ndarray,
 def thesis_arm(mobl: Model, humerus: float, forearm: float, body_mass: float, hand: float = 0.08, sex: str = 'male') -> Model:
     """
     msk-model thesis-arm: the thesis' 5-DoF experiment arm from MoBL-ARMS, scaled to the segment lengths (m), de Leva masses for the body mass (kg), unused muscles removed (docs/scaling.md §4).
+    """
+def train_intent_model(trials: list[str], output: str, basis: int = 20, force_samples: int = 100, ridge: float = 1e-06, force_variance: float = 1.0, trajectory_variance: float = 1e-06, cv_folds: int = 3, cv_fraction: float = 0.3) -> dict:
+    """
+    phri-mp train: pHRIP over trial manifests (each trial's robot log one demonstration), the variances by cv_folds-fold cross-validation unless cv_folds is 0; writes the model file (.json) atomically.
     """
 def welch_psd(x: numpy.ndarray, fs: float, segment_length: int = 256, overlap: int = 128) -> tuple:
     """

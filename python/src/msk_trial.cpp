@@ -2,6 +2,7 @@
 // (trial::SimulateTrial, written to a folder with its manifest) and msk-trial's analysis from a
 // manifest (trial::AnalyseTrial), the tables in memory, written on request as the tool writes them.
 
+#include <pybind11/eigen.h>
 #include <pybind11/stl.h>
 
 #include <stdexcept>
@@ -10,12 +11,63 @@
 
 #include "msk_bindings.hpp"
 #include "trial/analysis.hpp"
+#include "trial/intent.hpp"
+#include "trial/intent_training.hpp"
+#include "trial/interaction.hpp"
+#include "trial/manifest.hpp"
 #include "trial/simulation.hpp"
+#include "msk/io/atomic_file.hpp"
+#include "phri/io/phrip_model_file.hpp"
 
 namespace bindings {
 
 void BindTrial(py::module_& m) {
   const trial::TrialSpec kSpec;  // phri-sim's defaults are the library's
+  const trial::IntentTrainingOptions kTraining;  // and phri-mp train's
+  m.def(
+      "train_intent_model",
+      [](const std::vector<std::string>& trials, const std::string& output, int basis, int force_samples, double ridge, double force_variance,
+         double trajectory_variance, int cv_folds, double cv_fraction) {
+        trial::IntentTrainingOptions o;
+        o.basis = basis;
+        o.force_samples = force_samples;
+        o.ridge = ridge;
+        o.force_variance = force_variance;
+        o.trajectory_variance = trajectory_variance;
+        o.cv_folds = cv_folds;
+        o.cv_fraction = cv_fraction;
+        phri::PhripModelFile model;
+        {
+          py::gil_scoped_release release;
+          model = trial::TrainIntentModel(trials, o);
+          msk::WriteFileAtomically(output, [&](std::ostream& out) { phri::WritePhripModel(out, model); });
+        }
+        return py::dict(py::arg("demonstrations") = model.demonstrations.size(), py::arg("force_variance") = model.force_variance,
+                        py::arg("trajectory_variance") = model.trajectory_variance, py::arg("output") = output);
+      },
+      py::arg("trials"), py::arg("output"), py::arg("basis") = kTraining.basis, py::arg("force_samples") = kTraining.force_samples,
+      py::arg("ridge") = kTraining.ridge, py::arg("force_variance") = kTraining.force_variance, py::arg("trajectory_variance") = kTraining.trajectory_variance,
+      py::arg("cv_folds") = kTraining.cv_folds, py::arg("cv_fraction") = kTraining.cv_fraction,
+      "phri-mp train: pHRIP over trial manifests (each trial's robot log one demonstration), the variances by cv_folds-fold "
+      "cross-validation unless cv_folds is 0; writes the model file (.json) atomically.");
+  m.def(
+      "infer_trial_intent",
+      [](const std::string& model_file, const std::string& manifest, double fraction, const std::string& method) {
+        const phri::PhripModelFile model = phri::ReadPhripModel(model_file);
+        const trial::TrialInteraction interaction = trial::ReadTrialInteraction(trial::ReadTrialManifest(manifest));
+        trial::TrialIntent r;
+        {
+          py::gil_scoped_release release;
+          const phri::Phrip built(model.demonstrations, model.options);
+          r = trial::InferTrialIntent(built, model, interaction, fraction, trial::ParseIntentMethod(method));
+        }
+        return py::dict(py::arg("trajectory") = r.trajectory, py::arg("observed") = r.observed, py::arg("phase") = r.phase, py::arg("from") = r.from,
+                        py::arg("scored") = r.scored, py::arg("rmse") = r.rmse, py::arg("dtw") = r.dtw, py::arg("endpoint_error") = r.endpoint_error,
+                        py::arg("prior_rmse") = r.prior_rmse, py::arg("prior_dtw") = r.prior_dtw);
+      },
+      py::arg("model"), py::arg("trial"), py::arg("fraction") = 0.3, py::arg("method") = "force",
+      "phri-mp infer: the model sees the first `fraction` of the trial's movement and generates the rest (robot world x, y); scored "
+      "against the trial's own continuation (m) unless all of it was observed. method: force, trajectory or force-trajectory.");
   m.def(
       "simulate_trial",
       [](const std::string& model, const std::string& robot, const std::string& handle, const std::string& output, double distance, double width,

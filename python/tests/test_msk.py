@@ -273,3 +273,22 @@ def test_static_optimization_in_memory_equals_the_so_tool(tmp_path):
     assert np.all(r["activation"][:, r["actuators"].index("BIClong")] == 0.05)
     with pytest.raises(ValueError, match="objective"):
         msk.static_optimization(m, table.time, m.coordinates_from(table), objective="fastest")
+
+
+def test_intent_model_training_and_inference_equal_phri_mp(tool, tmp_path):
+    robot, handle = source("models/sawyer/sawyer.urdf"), source("models/sawyer/handle.json")
+    trials = []
+    for k, direction in enumerate((45, 45, 135, 135)):
+        out = tmp_path / f"d{k}"
+        msk.simulate_trial(MOBL, robot, handle, str(out), direction=direction, seed=k + 2, arm_model="as-given")
+        trials.append(str(out / "trial.json"))
+    info = msk.train_intent_model(trials, str(tmp_path / "py_model.json"), cv_folds=0)
+    assert info["demonstrations"] == 4
+    assert tool("phri-mp", "train", "--trials", ",".join(trials), "--cv-folds", 0, "-o", tmp_path / "cli_model.json").returncode == 0
+    assert (tmp_path / "py_model.json").read_bytes() == (tmp_path / "cli_model.json").read_bytes()
+    r = msk.infer_trial_intent(str(tmp_path / "py_model.json"), trials[0], fraction=0.3)
+    assert r["scored"] and r["trajectory"].shape[1] == 2 and 0 < r["phase"] <= 1
+    assert tool("phri-mp", "infer", "--model", tmp_path / "cli_model.json", "--trial", trials[0], "-o", tmp_path / "intent.sto").returncode == 0
+    assert np.array_equal(msk.read_sto(str(tmp_path / "intent.sto")).values, r["trajectory"])
+    with pytest.raises(ValueError, match="intent method"):
+        msk.infer_trial_intent(str(tmp_path / "py_model.json"), trials[0], method="mind-reading")
