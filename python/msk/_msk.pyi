@@ -4,7 +4,7 @@ libmsk: OpenSim models, kinematics, muscle paths, IK, ID, static optimisation, E
 from __future__ import annotations
 import numpy
 import typing
-__all__: list[str] = ['Coordinate', 'GripModel', 'MarkerTable', 'Model', 'MuscleGeometry', 'ParseError', 'Table', 'ToolResult', 'TrialAnalysis', 'body_transforms', 'butterworth', 'filtfilt', 'fit_grip_model', 'grip_errors', 'infer_trial_intent', 'inverse_dynamics', 'inverse_kinematics', 'lengths_and_moment_arms', 'linear_envelope', 'marker_positions', 'one_way_anova', 'pearson', 'read_grip_model', 'read_mot', 'read_sto', 'read_trc', 'rectify', 'run_id', 'run_ik', 'run_muscle_analysis', 'run_scale', 'run_so', 'run_trial', 'simulate_trial', 'spearman', 'static_optimization', 'thesis_arm', 'train_intent_model', 'welch_psd', 'write_sto', 'write_trc']
+__all__: list[str] = ['Coordinate', 'GripModel', 'MarkerTable', 'Model', 'MuscleGeometry', 'ParseError', 'Table', 'ToolResult', 'TrialAnalysis', 'body_transforms', 'butterworth', 'filtfilt', 'fit_grip_model', 'gaussian_smooth', 'grip_errors', 'infer_trial_intent', 'intensity_range', 'inverse_dynamics', 'inverse_kinematics', 'lengths_and_moment_arms', 'linear_envelope', 'marker_positions', 'mean_frequency', 'one_way_anova', 'peak_frequency', 'pearson', 'read_grip_model', 'read_mot', 'read_sto', 'read_trc', 'real_dft', 'real_dft_frequencies', 'rectify', 'run_id', 'run_ik', 'run_muscle_analysis', 'run_scale', 'run_so', 'run_trial', 'simulate_trial', 'sliding_rms', 'spearman', 'split_evenly', 'static_optimization', 'thesis_arm', 'train_intent_model', 'trim_ends', 'welch_psd', 'windowed_gaussian_smooth', 'write_sto', 'write_trc']
 class ParseError(ValueError):
     pass
 class Table:
@@ -376,6 +376,10 @@ def fit_grip_model(participant: numpy.ndarray, activation: numpy.ndarray, force:
     """
     Fits the grip model (msk-emg fit-grip) with outlier rejection of participants.
     """
+def gaussian_smooth(x: numpy.ndarray, sigma: float, truncate: float = 4.0) -> numpy.ndarray:
+    """
+    scipy.ndimage.gaussian_filter1d's smoothing (sigma in samples, reflected ends).
+    """
 def grip_errors(model: GripModel, participant: numpy.ndarray, activation: numpy.ndarray, force: numpy.ndarray) -> list:
     """
     RMSE of the model per participant.
@@ -383,6 +387,10 @@ def grip_errors(model: GripModel, participant: numpy.ndarray, activation: numpy.
 def infer_trial_intent(model: str, trial: str, fraction: float = 0.3, method: str = 'force') -> dict:
     """
     phri-mp infer: the model sees the first `fraction` of the trial's movement and generates the rest (robot world x, y); scored against the trial's own continuation (m) unless all of it was observed. method: force, trajectory or force-trajectory.
+    """
+def intensity_range(trials: list[tuple[numpy.ndarray, numpy.ndarray, numpy.ndarray]], rest_from: float = 0.5, rest_to: float = 3.0) -> tuple:
+    """
+    msk-emg process's range normalisation: (min, max) over a participant's trials, each (window start s, window end s, RMS); the minimum from the relaxed hold [rest_from, rest_to], the maximum over everything. Normalise as (x − min)/(max − min).
     """
 def inverse_dynamics(model: Model, time: numpy.ndarray, poses: numpy.ndarray, lowpass: float = -1.0, external_loads: str = '', limit_forces: bool = True, progress: typing.Any = None) -> numpy.ndarray:
     """
@@ -404,9 +412,17 @@ def marker_positions(model: Model, poses: numpy.ndarray, apply_couplers: bool = 
     """
     Model markers in ground at each pose: frames × markers × 3, m (Model.marker_names order).
     """
+def mean_frequency(f: numpy.ndarray, S: numpy.ndarray) -> float:
+    """
+    Σ f S / Σ S of a spectrum.
+    """
 def one_way_anova(groups: list[numpy.ndarray]) -> dict:
     """
     One-way ANOVA of two or more groups.
+    """
+def peak_frequency(f: numpy.ndarray, S: numpy.ndarray) -> float:
+    """
+    The frequency of a spectrum's maximum.
     """
 def pearson(x: numpy.ndarray, y: numpy.ndarray) -> tuple:
     """
@@ -427,6 +443,14 @@ def read_sto(path: str) -> Table:
 def read_trc(path: str) -> MarkerTable:
     """
     Reads a .trc marker file.
+    """
+def real_dft(x: numpy.ndarray) -> numpy.ndarray:
+    """
+    The DFT of a real signal, bins 0…n/2 (numpy.fft.rfft's).
+    """
+def real_dft_frequencies(n: int, fs: float) -> numpy.ndarray:
+    """
+    Their frequencies, Hz (numpy.fft.rfftfreq's).
     """
 def rectify(x: numpy.ndarray) -> numpy.ndarray:
     """
@@ -460,9 +484,17 @@ def simulate_trial(model: str, robot: str, handle: str, output: str, distance: f
     """
     phri-sim: simulates a coupled arm/robot Fitts reach with known truth and writes it (trial.json and its data files) into `output`; returns the one-line summary.
     """
+def sliding_rms(x: numpy.ndarray, window: int, hop: int) -> tuple:
+    """
+    (first sample of each window, its RMS) over windows of `window` samples every `hop`.
+    """
 def spearman(x: numpy.ndarray, y: numpy.ndarray) -> tuple:
     """
     Spearman's ρ and its two-sided p.
+    """
+def split_evenly(n: int, parts: int) -> tuple:
+    """
+    msk-emg fatigue's parts of a trial: (start, length) of `parts` near-equal runs of n samples.
     """
 def static_optimization(model: Model, time: numpy.ndarray, poses: numpy.ndarray, lowpass: float = -1.0, external_loads: str = '', objective: str = 'torque', force_model: str = 'flv', exponent: float = 2.0, reserves: dict[str, float] = {}, fixed_activations: Table | None = None, skip_below: float = 0.1, limit_forces: bool = True, progress: typing.Any = None) -> dict:
     """
@@ -476,9 +508,17 @@ def train_intent_model(trials: list[str], output: str, basis: int = 20, force_sa
     """
     phri-mp train: pHRIP over trial manifests (each trial's robot log one demonstration), the variances by cv_folds-fold cross-validation unless cv_folds is 0; writes the model file (.json) atomically.
     """
+def trim_ends(num_samples: int, fs: float, seconds: float) -> tuple:
+    """
+    (first, count): the samples left after dropping `seconds` at both ends.
+    """
 def welch_psd(x: numpy.ndarray, fs: float, segment_length: int = 256, overlap: int = 128) -> tuple:
     """
     Welch's power spectral density: (frequency Hz, density).
+    """
+def windowed_gaussian_smooth(x: numpy.ndarray, window: int) -> numpy.ndarray:
+    """
+    MATLAB smoothdata(…, 'gaussian', window)'s.
     """
 def write_sto(path: str, table: Table, significant_digits: int = 17) -> None:
     """

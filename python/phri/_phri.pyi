@@ -4,7 +4,7 @@ libphri: the robot, movement primitives and intent inference (pHRIP), assessment
 from __future__ import annotations
 import numpy
 import typing
-__all__: list[str] = ['Dmp', 'DmpParameters', 'GaussianProcess', 'ParseError', 'Phrip', 'Robot', 'SeKernel', 'damped_least_squares', 'fit_fitts_law', 'fit_gaussian_process', 'index_of_difficulty', 'learn_dmp', 'lwss', 'rmse_lwss_buffer', 'rollout_dmp', 'simulate_admittance']
+__all__: list[str] = ['Dmp', 'DmpParameters', 'GaussianProcess', 'ParseError', 'Phrip', 'Robot', 'SeKernel', 'damped_least_squares', 'fit_fitts_law', 'fit_gaussian_process', 'hand_load', 'index_of_difficulty', 'learn_dmp', 'lwss', 'rmse_lwss_buffer', 'rollout_dmp', 'simulate_admittance']
 class ParseError(ValueError):
     pass
 class Robot:
@@ -139,6 +139,10 @@ def fit_fitts_law(index_of_difficulty: numpy.ndarray, movement_time: numpy.ndarr
 def fit_gaussian_process(X: numpy.ndarray, y: numpy.ndarray, start: SeKernel = ..., restarts: int = 5) -> GaussianProcess:
     """
     Hyper-parameters by maximum marginal likelihood (projected BFGS from `start` and `restarts` seeded starts).
+    """
+def hand_load(robot: Robot, handle: str, robot_time: numpy.ndarray, joints: numpy.ndarray, wrench_time: numpy.ndarray, readings: numpy.ndarray, segment: bool = False) -> dict:
+    """
+    phri-robot hand-load: the load on the hand (force, point of application, torque about it; world frame) at each robot sample, from the robot's joints (samples × joints) and the F/T readings (samples × 6, sensor frame) on their own clock, through the handle's dynamics (a handle .json). segment: keep only the movement (2.5 cm/s rule).
     """
 def index_of_difficulty(distance: float, width: float) -> float:
     """

@@ -1,5 +1,6 @@
 // EMG processing, its statistics and the grip-strength model (thesis ch. 5) on NumPy vectors.
 
+#include <pybind11/complex.h>
 #include <pybind11/eigen.h>
 #include <pybind11/stl.h>
 
@@ -9,6 +10,8 @@
 #include "msk_bindings.hpp"
 #include "msk/emg/butterworth.hpp"
 #include "msk/emg/envelope.hpp"
+#include "msk/emg/fft.hpp"
+#include "msk/emg/normalisation.hpp"
 #include "msk/emg/grip_model.hpp"
 #include "msk/emg/linear_filter.hpp"
 #include "msk/emg/spectrum.hpp"
@@ -41,6 +44,45 @@ void BindEmg(py::module_& m) {
       "linear_envelope", [](const Eigen::VectorXd& x, double fs, int order, double cutoff_hz) { return msk::LinearEnvelope(x, fs, {order, cutoff_hz}); },
       py::arg("x"), py::arg("fs"), py::arg("order") = 4, py::arg("cutoff_hz") = 4.0,
       "The linear envelope: a zero-phase Butterworth low-pass (order, cutoff) of the rectified signal sampled at fs Hz.");
+  m.def(
+      "trim_ends",
+      [](int num_samples, double fs, double seconds) {
+        const msk::SampleRange r = msk::TrimEnds(num_samples, fs, seconds);
+        return py::make_tuple(r.first, r.count);
+      },
+      py::arg("num_samples"), py::arg("fs"), py::arg("seconds"), "(first, count): the samples left after dropping `seconds` at both ends.");
+  m.def(
+      "sliding_rms",
+      [](const Eigen::VectorXd& x, int window, int hop) {
+        const msk::RmsWindows r = msk::SlidingRms(x, window, hop);
+        return py::make_tuple(r.start, r.rms);
+      },
+      py::arg("x"), py::arg("window"), py::arg("hop"), "(first sample of each window, its RMS) over windows of `window` samples every `hop`.");
+  m.def(
+      "intensity_range",
+      [](const std::vector<std::tuple<Eigen::VectorXd, Eigen::VectorXd, Eigen::VectorXd>>& trials, double rest_from, double rest_to) {
+        std::vector<msk::RmsTrace> traces;
+        for (const auto& [start, end, rms] : trials) traces.push_back({start, end, rms});
+        const msk::IntensityRange r = msk::IntensityRangeOf(traces, rest_from, rest_to);
+        return py::make_tuple(r.min, r.max);
+      },
+      py::arg("trials"), py::arg("rest_from") = 0.5, py::arg("rest_to") = 3.0,
+      "msk-emg process's range normalisation: (min, max) over a participant's trials, each (window start s, window end s, RMS); "
+      "the minimum from the relaxed hold [rest_from, rest_to], the maximum over everything. Normalise as (x − min)/(max − min).");
+  m.def("real_dft", &msk::RealDft, py::arg("x"), "The DFT of a real signal, bins 0…n/2 (numpy.fft.rfft's).");
+  m.def("real_dft_frequencies", &msk::RealDftFrequencies, py::arg("n"), py::arg("fs"), "Their frequencies, Hz (numpy.fft.rfftfreq's).");
+  m.def("gaussian_smooth", &msk::GaussianSmooth, py::arg("x"), py::arg("sigma"), py::arg("truncate") = 4.0,
+        "scipy.ndimage.gaussian_filter1d's smoothing (sigma in samples, reflected ends).");
+  m.def("windowed_gaussian_smooth", &msk::WindowedGaussianSmooth, py::arg("x"), py::arg("window"), "MATLAB smoothdata(…, 'gaussian', window)'s.");
+  m.def("mean_frequency", &msk::MeanFrequency, py::arg("f"), py::arg("S"), "Σ f S / Σ S of a spectrum.");
+  m.def("peak_frequency", &msk::PeakFrequency, py::arg("f"), py::arg("S"), "The frequency of a spectrum's maximum.");
+  m.def(
+      "split_evenly",
+      [](int n, int parts) {
+        const msk::Split s = msk::SplitEvenly(n, parts);
+        return py::make_tuple(s.start, s.length);
+      },
+      py::arg("n"), py::arg("parts"), "msk-emg fatigue's parts of a trial: (start, length) of `parts` near-equal runs of n samples.");
   m.def(
       "butterworth",
       [](int order, const std::string& band, double fs, double cutoff_low, double cutoff_high) {

@@ -10,6 +10,8 @@
 #include <string>
 
 #include "phri/control/admittance.hpp"
+#include "phri/handle/hand_load_trajectory.hpp"
+#include "phri/io/handle_file.hpp"
 #include "phri/io/urdf_file.hpp"
 #include "phri/robot/kinematics.hpp"
 #include "phri/robot/robot_model.hpp"
@@ -80,6 +82,22 @@ void BindRobot(py::module_& m) {
             return Eigen::VectorXd(phri::CalcInverseDynamics(r.model, r.ws, q, v, a));
           },
           py::arg("q"), py::arg("v"), py::arg("a"), "Joint torques by recursive Newton–Euler, gravity included.");
+  m.def(
+      "hand_load",
+      [](Robot& r, const std::string& handle, const Eigen::VectorXd& robot_time, const Eigen::MatrixXd& joints, const Eigen::VectorXd& wrench_time,
+         const Eigen::MatrixXd& readings, bool segment) {
+        const phri::HandleDescription h = phri::ReadHandle(handle);
+        phri::HandLoadOptions o;
+        o.segment = segment;
+        const phri::HandLoadTrajectory t = phri::CalcHandLoadTrajectory(r.model, h, robot_time, Shaped(joints, robot_time.size(), r.model.num_joints(), "joints"),
+                                                                      wrench_time, Shaped(readings, wrench_time.size(), 6, "readings"), o);
+        return py::dict(py::arg("time") = t.time, py::arg("force") = t.force, py::arg("point") = t.point, py::arg("torque") = t.torque,
+                        py::arg("endpoint") = t.endpoint, py::arg("endpoint_speed") = t.endpoint_speed, py::arg("first_sample") = t.first_sample);
+      },
+      py::arg("robot"), py::arg("handle"), py::arg("robot_time"), py::arg("joints"), py::arg("wrench_time"), py::arg("readings"), py::arg("segment") = false,
+      "phri-robot hand-load: the load on the hand (force, point of application, torque about it; world frame) at each robot sample, "
+      "from the robot's joints (samples × joints) and the F/T readings (samples × 6, sensor frame) on their own clock, through the "
+      "handle's dynamics (a handle .json). segment: keep only the movement (2.5 cm/s rule).");
   m.def(
       "simulate_admittance",
       [](Robot& r, const Eigen::VectorXd& q0, const Eigen::MatrixXd& wrenches, const std::optional<Eigen::VectorXd>& gain, double damping, double dt,

@@ -292,3 +292,25 @@ def test_intent_model_training_and_inference_equal_phri_mp(tool, tmp_path):
     assert np.array_equal(msk.read_sto(str(tmp_path / "intent.sto")).values, r["trajectory"])
     with pytest.raises(ValueError, match="intent method"):
         msk.infer_trial_intent(str(tmp_path / "py_model.json"), trials[0], method="mind-reading")
+
+
+def test_emg_steps_against_scipy():
+    """Trimming, sliding RMS and the spectrum features: the references of tests/msk/emg/scipy_reference_test.cpp."""
+    signal = np.loadtxt(source("tests/reference/scipy-emg/signal_trial1.csv"), delimiter=",", skiprows=1)
+    rms_ref = np.loadtxt(source("tests/reference/scipy-emg/rms_trial1.csv"), delimiter=",", skiprows=1)
+    trimmed_ref = np.loadtxt(source("tests/reference/scipy-emg/envelope_trimmed_trial1.csv"), delimiter=",", skiprows=1)
+    first, count = msk.trim_ends(signal.shape[0], 1000.0, 0.5)
+    assert (first, count) == (500, 7000)
+    env = msk.linear_envelope(signal[:, 1], 1000.0)
+    assert np.max(np.abs(env[first:first + count] - trimmed_ref[:, 2])) < 1e-9 * np.ptp(env)
+    start, rms = msk.sliding_rms(signal[:, 1], 250, 50)
+    assert len(rms) == 156 and start[-1] == 7750
+    assert np.max(np.abs(rms - rms_ref[:, 6]) / np.abs(rms_ref[:, 6])) < 1e-12
+    f, S = msk.welch_psd(signal[:, 1], 1000.0)
+    assert msk.peak_frequency(f, S) == f[np.argmax(S)]
+    assert msk.mean_frequency(f, S) == pytest.approx(np.sum(f * S) / np.sum(S), rel=1e-12)
+    X = msk.real_dft(signal[:, 1])
+    assert np.allclose(X, np.fft.rfft(signal[:, 1]), rtol=0, atol=1e-9 * np.max(np.abs(X)))
+    assert np.allclose(msk.real_dft_frequencies(8000, 1000.0), np.fft.rfftfreq(8000, 1 / 1000.0))
+    low, high = msk.intensity_range([(start / 1000.0, (start + 250) / 1000.0, rms)])
+    assert low == pytest.approx(np.min(rms[(start / 1000.0 >= 0.5) & ((start + 250) / 1000.0 <= 3.0)])) and high == np.max(rms)

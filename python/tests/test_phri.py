@@ -133,3 +133,23 @@ def test_admittance_steps_are_the_damped_least_squares_of_the_gain_times_the_pus
     assert np.dot(moved, xdot[:3]) > 0.8 * np.dot(xdot[:3], xdot[:3]) * 0.5  # along the push, short of it by the damping only
     with pytest.raises(ValueError, match="N x 6"):
         phri.simulate_admittance(robot, q0, np.zeros((50, 3)))
+
+
+def test_hand_load_equals_phri_robot_hand_load(robot, tool, tmp_path):
+    import msk
+
+    handle = source("models/sawyer/handle.json")
+    msk.simulate_trial(source("models/mobl_arms/MOBL_ARMS_41.osim"), source("models/sawyer/sawyer.urdf"), handle, str(tmp_path / "trial"))
+    joints, wrench = msk.read_sto(str(tmp_path / "trial/robot_joints.sto")), msk.read_sto(str(tmp_path / "trial/wrench.sto"))
+    q = np.column_stack([joints.column(n) for n in robot.joint_names])
+    readings = np.column_stack([wrench.column(c) for c in ("fx", "fy", "fz", "tx", "ty", "tz")])
+    load = phri.hand_load(robot, handle, joints.time, q, wrench.time, readings)
+    r = tool("phri-robot", "hand-load", "--robot", source("models/sawyer/sawyer.urdf"), "--handle", handle, "--joints", tmp_path / "trial/robot_joints.sto",
+             "--wrench", tmp_path / "trial/wrench.sto", "-o", tmp_path / "load.xml")
+    assert r.returncode == 0, r.stderr
+    data = msk.read_sto(str(next(p for p in tmp_path.iterdir() if p.suffix in (".mot", ".sto"))))
+    assert np.array_equal(data.time, load["time"])
+    columns = [c for c in data.labels if c.endswith(("_vx", "_vy", "_vz"))]
+    assert np.array_equal(np.column_stack([data.column(c) for c in columns]), load["force"])
+    with pytest.raises(ValueError, match="readings must be"):
+        phri.hand_load(robot, handle, joints.time, q, wrench.time, readings[:, :3])
