@@ -36,10 +36,10 @@ class Table:
     @property
     def labels(self) -> list[str]:
         """
-        Column labels, time excluded.
+        Column labels, time excluded (as many as the columns; a Table of another shape is a new Table).
         """
     @labels.setter
-    def labels(self, arg0: list[str]) -> None:
+    def labels(self, arg1: list[str]) -> None:
         ...
     @property
     def metadata(self) -> list[tuple[str, str]]:

@@ -29,6 +29,13 @@ msk::Table MakeTable(std::vector<std::string> labels, const Eigen::VectorXd& tim
   return t;
 }
 
+// A setter may rename or replace values, not change a table's shape (its readers and writers
+// index one by the other): a ValueError naming both sizes otherwise.
+void Same(size_t n, Eigen::Index expected, const char* what, const char* of) {
+  if (static_cast<Eigen::Index>(n) != expected)
+    throw std::invalid_argument(std::string(what) + " has " + std::to_string(n) + " entries; the table has " + std::to_string(expected) + " " + of);
+}
+
 }  // namespace
 
 void BindTables(py::module_& m) {
@@ -36,14 +43,25 @@ void BindTables(py::module_& m) {
       .def(py::init(&MakeTable), py::arg("labels"), py::arg("time"), py::arg("values"), py::arg("name") = "", py::arg("in_degrees") = false,
            "A table from column labels, a time vector (frames) and values (frames × labels).")
       .def_readwrite("name", &msk::Table::name, "The first header line (e.g. 'Coordinates').")
-      .def_readwrite("labels", &msk::Table::labels, "Column labels, time excluded.")
+      .def_property(
+          "labels", [](const msk::Table& t) { return t.labels; },
+          [](msk::Table& t, const std::vector<std::string>& v) {
+            Same(v.size(), t.values.cols(), "labels", "columns of values");
+            t.labels = v;
+          },
+          "Column labels, time excluded (as many as the columns; a Table of another shape is a new Table).")
       .def_readwrite("in_degrees", &msk::Table::in_degrees, "Whether the file's angles are in degrees (no reader converts).")
       .def_readwrite("metadata", &msk::Table::metadata, "key=value header lines other than nRows, nColumns and inDegrees.")
       .def_property(
-          "time", [](const msk::Table& t) { return Eigen::VectorXd(t.time); }, [](msk::Table& t, const Eigen::VectorXd& v) { t.time = v; },
+          "time", [](const msk::Table& t) { return Eigen::VectorXd(t.time); },
+          [](msk::Table& t, const Eigen::VectorXd& v) {
+            Same(v.size(), t.values.rows(), "time", "rows of values");
+            t.time = v;
+          },
           "Time of each frame, s (a copy).")
       .def_property(
-          "values", [](const msk::Table& t) { return Eigen::MatrixXd(t.values); }, [](msk::Table& t, const Eigen::MatrixXd& v) { t.values = v; },
+          "values", [](const msk::Table& t) { return Eigen::MatrixXd(t.values); },
+          [](msk::Table& t, const Eigen::MatrixXd& v) { t.values = Shaped(v, t.time.size(), static_cast<Eigen::Index>(t.labels.size()), "values"); },
           "Frames × columns (a copy).")
       .def_property_readonly("num_frames", &msk::Table::num_frames)
       .def("column", [](const msk::Table& t, const std::string& label) { return Eigen::VectorXd(t.values.col(t.GetColumn(label))); },
@@ -60,14 +78,26 @@ void BindTables(py::module_& m) {
       "Writes a Table as an OpenSim Storage file, atomically (all of it or nothing); 17 digits round-trip every double.");
 
   py::class_<msk::MarkerTable>(m, "MarkerTable", "Marker trajectories of a .trc file: positions in the file's unit, NaN where missing.")
-      .def_readwrite("marker_names", &msk::MarkerTable::marker_names)
+      .def_property(
+          "marker_names", [](const msk::MarkerTable& t) { return t.marker_names; },
+          [](msk::MarkerTable& t, const std::vector<std::string>& v) {
+            Same(3 * v.size(), t.positions.cols(), "marker_names (three columns each)", "columns of positions");
+            t.marker_names = v;
+          })
       .def_readwrite("data_rate", &msk::MarkerTable::data_rate, "Hz")
       .def_property(
-          "time", [](const msk::MarkerTable& t) { return Eigen::VectorXd(t.time); }, [](msk::MarkerTable& t, const Eigen::VectorXd& v) { t.time = v; },
+          "time", [](const msk::MarkerTable& t) { return Eigen::VectorXd(t.time); },
+          [](msk::MarkerTable& t, const Eigen::VectorXd& v) {
+            Same(v.size(), t.positions.rows(), "time", "rows of positions");
+            t.time = v;
+          },
           "s (a copy)")
       .def_property(
           "positions", [](const msk::MarkerTable& t) { return Eigen::MatrixXd(t.positions); },
-          [](msk::MarkerTable& t, const Eigen::MatrixXd& v) { t.positions = v; }, "Frames × (3 · markers), marker k in columns 3k..3k+2 (a copy).")
+          [](msk::MarkerTable& t, const Eigen::MatrixXd& v) {
+            t.positions = Shaped(v, t.time.size(), 3 * static_cast<Eigen::Index>(t.marker_names.size()), "positions");
+          },
+          "Frames × (3 · markers), marker k in columns 3k..3k+2 (a copy).")
       .def_property(
           "units", [](const msk::MarkerTable& t) { return std::string(msk::to_string(t.units)); },
           [](msk::MarkerTable& t, const std::string& u) { t.units = msk::ParseLengthUnit(u); }, "'mm', 'cm' or 'm' (setting it relabels, see convert_units).")

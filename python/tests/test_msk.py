@@ -314,3 +314,18 @@ def test_emg_steps_against_scipy():
     assert np.allclose(msk.real_dft_frequencies(8000, 1000.0), np.fft.rfftfreq(8000, 1 / 1000.0))
     low, high = msk.intensity_range([(start / 1000.0, (start + 250) / 1000.0, rms)])
     assert low == pytest.approx(np.min(rms[(start / 1000.0 >= 0.5) & ((start + 250) / 1000.0 <= 3.0)])) and high == np.max(rms)
+
+
+def test_a_table_keeps_its_shape():
+    t = msk.Table(["a", "b"], np.array([0.0, 0.1, 0.2]), np.zeros((3, 2)))
+    t.values = np.ones((3, 2))
+    assert np.array_equal(t.values, np.ones((3, 2)))
+    with pytest.raises(ValueError, match="3 x 2"):
+        t.values = np.ones((2, 2))
+    with pytest.raises(ValueError, match="time"):
+        t.time = np.zeros(4)
+    with pytest.raises(ValueError, match="labels"):
+        t.labels = ["a"]
+    markers = msk.read_trc(f"{TUTORIAL}/arm26_elbow_flex.trc")
+    with pytest.raises(ValueError, match="positions"):
+        markers.positions = np.zeros((2, 2))
