@@ -4,7 +4,7 @@ libphri: the robot, movement primitives and intent inference (pHRIP), assessment
 from __future__ import annotations
 import numpy
 import typing
-__all__: list[str] = ['Dmp', 'DmpParameters', 'GaussianProcess', 'ParseError', 'Phrip', 'Robot', 'SeKernel', 'damped_least_squares', 'fit_fitts_law', 'fit_gaussian_process', 'hand_load', 'index_of_difficulty', 'learn_dmp', 'lwss', 'rmse_lwss_buffer', 'rollout_dmp', 'simulate_admittance']
+__all__: list[str] = ['Dmp', 'DmpParameters', 'GaussianProcess', 'ParseError', 'Phrip', 'Robot', 'SeKernel', 'damped_least_squares', 'evaluate_intent', 'fit_fitts_law', 'fit_gaussian_process', 'hand_load', 'index_of_difficulty', 'learn_dmp', 'lwss', 'rmse_lwss_buffer', 'rollout_dmp', 'simulate_admittance']
 class ParseError(ValueError):
     pass
 class Robot:
@@ -131,6 +131,10 @@ class GaussianProcess:
 def damped_least_squares(jacobian: numpy.ndarray, xdot: numpy.ndarray, damping: float = 0.1) -> numpy.ndarray:
     """
     q̇ = Jᵀ (J Jᵀ + λ² I)⁻¹ ẋ for a 6-D endpoint twist (linear first, then angular, in the world).
+    """
+def evaluate_intent(task: str = 'two-targets', fractions: list[float] = [0.1, 0.2, 0.3, 0.5], train_per_label: int = 45, test_per_label: int = 14, seed: int = 1, cv_folds: int = 3, thesis_protocol: bool = True) -> list:
+    """
+    phri-mp evaluate (docs/intent_evaluation.md): IP, pHRIP (force) and pHRIP (force + trajectory) against the prior mean on generated trials of a task ('two-targets' or 'obstacle'), each method's σ² cross-validated; one dict per method and observed fraction with the per-test-trial continuation RMSE and DTW (m). Deterministic for a seed.
     """
 def fit_fitts_law(index_of_difficulty: numpy.ndarray, movement_time: numpy.ndarray) -> dict:
     """

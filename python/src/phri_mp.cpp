@@ -4,11 +4,13 @@
 #include <pybind11/eigen.h>
 #include <pybind11/stl.h>
 
+#include <cstdint>
 #include <optional>
 #include <stdexcept>
 #include <string>
 
 #include "phri/mp/dmp.hpp"
+#include "phri/mp/intent_evaluation.hpp"
 #include "phri/mp/phrip.hpp"
 #include "phri_bindings.hpp"
 
@@ -28,9 +30,45 @@ phri::PhripObservation Observation(const std::string& name) {
   throw std::invalid_argument("observation must be 'force', 'trajectory' or 'force+trajectory', not '" + name + "'");
 }
 
+py::list EvaluateIntentCells(const std::string& task, const std::vector<double>& fractions, int train_per_label, int test_per_label, std::uint64_t seed,
+                             int cv_folds, bool thesis_protocol) {
+  if (task != "two-targets" && task != "obstacle") throw std::invalid_argument("task must be 'two-targets' or 'obstacle', not '" + task + "'");
+  phri::IntentEvaluationOptions o;
+  o.observed_fractions = fractions;
+  o.train_per_label = train_per_label;
+  o.test_per_label = test_per_label;
+  o.seed = seed;
+  o.cv_folds = cv_folds;
+  o.thesis_protocol = thesis_protocol;
+  phri::IntentEvaluation e;
+  {
+    py::gil_scoped_release release;
+    e = phri::EvaluateIntent(task == "two-targets" ? phri::IntentTask::kTwoTargets : phri::IntentTask::kObstacle, o);
+  }
+  py::list cells;
+  for (const phri::IntentCell& c : e.cells) {
+    Eigen::VectorXd rmse(static_cast<Eigen::Index>(c.trials.size())), dtw(rmse.size());
+    std::vector<bool> clear;
+    for (size_t k = 0; k < c.trials.size(); ++k) {
+      rmse[static_cast<Eigen::Index>(k)] = c.trials[k].rmse;
+      dtw[static_cast<Eigen::Index>(k)] = c.trials[k].dtw;
+      clear.push_back(c.trials[k].correct_clear);
+    }
+    cells.append(py::dict(py::arg("method") = std::string(phri::to_string(c.method)), py::arg("fraction") = c.fraction,
+                          py::arg("force_variance") = c.force_variance, py::arg("position_variance") = c.position_variance,
+                          py::arg("cv_curve") = c.cv_curve, py::arg("rmse") = rmse, py::arg("dtw") = dtw, py::arg("correct_clear") = clear));
+  }
+  return cells;
+}
+
 }  // namespace
 
 void BindMotionPrimitives(py::module_& m) {
+  m.def("evaluate_intent", &EvaluateIntentCells, py::arg("task") = "two-targets", py::arg("fractions") = std::vector<double>{0.1, 0.2, 0.3, 0.5},
+        py::arg("train_per_label") = 45, py::arg("test_per_label") = 14, py::arg("seed") = 1, py::arg("cv_folds") = 3, py::arg("thesis_protocol") = true,
+        "phri-mp evaluate (docs/intent_evaluation.md): IP, pHRIP (force) and pHRIP (force + trajectory) against the prior mean on "
+        "generated trials of a task ('two-targets' or 'obstacle'), each method's σ² cross-validated; one dict per method and observed "
+        "fraction with the per-test-trial continuation RMSE and DTW (m). Deterministic for a seed.");
   py::class_<phri::DmpParameters>(m, "DmpParameters", "DMP settings (thesis eq 2.17–2.24); tau and D default to LaiTau(samples) and K/4.")
       .def(py::init([](double alpha, int num_basis, double width, double rate, std::optional<double> tau, double K, std::optional<double> D) {
              return phri::DmpParameters{alpha, num_basis, width, rate, tau, K, D};

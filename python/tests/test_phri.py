@@ -153,3 +153,15 @@ def test_hand_load_equals_phri_robot_hand_load(robot, tool, tmp_path):
     assert np.array_equal(np.column_stack([data.column(c) for c in columns]), load["force"])
     with pytest.raises(ValueError, match="readings must be"):
         phri.hand_load(robot, handle, joints.time, q, wrench.time, readings[:, :3])
+
+
+def test_intent_evaluation_is_deterministic_and_pairs_the_methods():
+    a = phri.evaluate_intent(fractions=[0.3], train_per_label=8, test_per_label=3, seed=4, cv_folds=2, thesis_protocol=False)
+    b = phri.evaluate_intent(fractions=[0.3], train_per_label=8, test_per_label=3, seed=4, cv_folds=2, thesis_protocol=False)
+    methods = [c["method"] for c in a]
+    assert len(set(methods)) == len(methods) >= 4  # the prior mean, IP and both pHRIPs at one fraction
+    for x, y in zip(a, b):
+        assert x["method"] == y["method"] and np.array_equal(x["rmse"], y["rmse"])
+        assert x["rmse"].shape == (6,) and np.all(np.isfinite(x["rmse"])) and np.all(x["rmse"] > 0)
+    with pytest.raises(ValueError, match="task"):
+        phri.evaluate_intent(task="juggling")
