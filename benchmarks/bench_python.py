@@ -69,10 +69,10 @@ def main():
     build = pathlib.Path(a.build)
     model = msk.Model.load(MOBL)
     _, q200 = poses(model, 200)
-    t, q1000 = poses(model, 1000)
+    _, q1000 = poses(model, 1000)  # the reach's 200 poses five times over
     tmp = pathlib.Path(tempfile.mkdtemp())
     motion = str(tmp / "poses.mot")
-    msk.write_sto(motion, model.table_from(t * 0 + np.arange(1000) * 0.01, q1000))
+    msk.write_sto(motion, model.table_from(np.arange(1000) * 0.01, q1000))
     geometry = msk.MuscleGeometry(model, coordinates=COORDS)
     single, per_call, batch = [], [], []
     for r in range(a.repetitions):

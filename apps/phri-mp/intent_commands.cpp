@@ -17,35 +17,27 @@ void AddTrainOptions(CLI::App& sub, TrainArgs& a) {
   sub.add_option("--trials", a.trials, "Demonstrations: trial manifests (robot_joints.sto 100 Hz + wrench.sto 125 Hz each), at least 2")
       ->required()
       ->delimiter(',');
-  sub.add_option("--basis", a.basis, "DMP basis functions per DoF")->check(CLI::Range(2, 200))->capture_default_str();
-  sub.add_option("--force-samples", a.force_samples, "z: samples per force DoF in θ")->check(CLI::Range(2, 2000))->capture_default_str();
-  sub.add_option("--ridge", a.ridge, "Added to Σ_θ's diagonal")->check(CLI::PositiveNumber)->capture_default_str();
-  sub.add_option("--force-variance", a.force_variance, "Observation noise σ² of the forces, N²")->check(CLI::PositiveNumber)->capture_default_str();
-  sub.add_option("--trajectory-variance", a.trajectory_variance, "Observation noise σ² of the positions, m²")
+  sub.add_option("--basis", a.options.basis, "DMP basis functions per DoF")->check(CLI::Range(2, 200))->capture_default_str();
+  sub.add_option("--force-samples", a.options.force_samples, "z: samples per force DoF in θ")->check(CLI::Range(2, 2000))->capture_default_str();
+  sub.add_option("--ridge", a.options.ridge, "Added to Σ_θ's diagonal")->check(CLI::PositiveNumber)->capture_default_str();
+  sub.add_option("--force-variance", a.options.force_variance, "Observation noise σ² of the forces, N²")->check(CLI::PositiveNumber)->capture_default_str();
+  sub.add_option("--trajectory-variance", a.options.trajectory_variance, "Observation noise σ² of the positions, m²")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  sub.add_option("--cv-folds", a.cv_folds, "Choose both variances by k-fold cross-validation over the demonstrations (0: use the values given)")
+  sub.add_option("--cv-folds", a.options.cv_folds, "Choose both variances by k-fold cross-validation over the demonstrations (0: use the values given)")
       ->check(CLI::Range(0, 20))
       ->capture_default_str();
-  sub.add_option("--cv-fraction", a.cv_fraction, "Observed fraction the cross-validation scores")->check(CLI::Range(0.05, 0.95))->capture_default_str();
+  sub.add_option("--cv-fraction", a.options.cv_fraction, "Observed fraction the cross-validation scores")->check(CLI::Range(0.05, 0.95))->capture_default_str();
   sub.add_option("-o,--output", a.output, "Model file (.json)")->required();
 }
 
 int RunTrain(const cli::Tool& tool, const TrainArgs& a) {
   if (a.trials.size() < 2) throw std::invalid_argument("--trials needs at least 2 trial manifests");
-  trial::IntentTrainingOptions o;
-  o.basis = a.basis;
-  o.force_samples = a.force_samples;
-  o.ridge = a.ridge;
-  o.force_variance = a.force_variance;
-  o.trajectory_variance = a.trajectory_variance;
-  o.cv_folds = a.cv_folds;
-  o.cv_fraction = a.cv_fraction;
-  const phri::PhripModelFile m = trial::TrainIntentModel(a.trials, o);
+  const phri::PhripModelFile m = trial::TrainIntentModel(a.trials, a.options);
   std::string chosen;
-  if (a.cv_folds > 0) {
+  if (a.options.cv_folds > 0) {
     std::ostringstream c;
-    c << "; σ² by " << a.cv_folds << "-fold cross-validation: forces " << m.force_variance << " N², positions " << m.trajectory_variance << " m²";
+    c << "; σ² by " << a.options.cv_folds << "-fold cross-validation: forces " << m.force_variance << " N², positions " << m.trajectory_variance << " m²";
     chosen = c.str();
   }
   msk::WriteFileAtomically(a.output, [&](std::ostream& o) { phri::WritePhripModel(o, m); });

@@ -8,13 +8,11 @@
 #include <vector>
 
 #include "cli/tool.hpp"
+#include "trial/intent_training.hpp"
 
 struct TrainArgs {
   std::vector<std::string> trials;
-  int basis = 20, force_samples = 100;
-  double ridge = 1e-6, force_variance = 1, trajectory_variance = 1e-6;
-  int cv_folds = 3;          ///< 0: use the variances given
-  double cv_fraction = 0.3;  ///< observed fraction the cross-validation scores
+  trial::IntentTrainingOptions options;  ///< the flags bind to its fields (its defaults are the flags')
   std::string output;
 };
 
