@@ -37,8 +37,9 @@ if(MSK_SANITIZE)
   set(MSK_TEST_TIMEOUT 1200)
 endif()
 
-# One test executable per library module folder: tests/<lib>/<module>/*_test.cpp.
-file(GLOB MSK_TEST_MODULES LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/msk/* ${CMAKE_CURRENT_SOURCE_DIR}/phri/*)
+# One test executable per library module folder: tests/<lib>/<module>/*_test.cpp (lib: msk, phri, trial).
+file(GLOB MSK_TEST_MODULES LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/msk/* ${CMAKE_CURRENT_SOURCE_DIR}/phri/*
+  ${CMAKE_CURRENT_SOURCE_DIR}/trial/*)
 foreach(dir ${MSK_TEST_MODULES})
   if(NOT IS_DIRECTORY ${dir})
     continue()
@@ -60,6 +61,9 @@ foreach(dir ${MSK_TEST_MODULES})
   target_link_libraries(${target} PRIVATE msk_test_main msk_warnings)
   if(lib STREQUAL "msk" AND (module STREQUAL "model" OR module STREQUAL "id"))
     target_link_libraries(${target} PRIVATE msk_simbody_reference)  # kinematics and ID against Simbody
+  endif()
+  if(lib STREQUAL "trial")
+    target_link_libraries(${target} PRIVATE trial::trial)  # libtrial: the simulated sessions and trials
   endif()
   if(module STREQUAL "realtime")
     target_sources(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support/heap_allocations.cpp)

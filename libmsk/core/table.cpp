@@ -28,8 +28,9 @@ void Table::SetMetadata(const std::string& key, const std::string& value) {
 
 double Table::ValueAt(int column, double t) const {
   const Eigen::Index n = time.size();
-  Eigen::Index k = 0;  // the last frame at or before t (or the first)
-  while (k + 1 < n && time[k + 1] <= t) ++k;
+  // The last frame at or before t (or the first), by bisection: time does not decrease.
+  const double* first = time.data();
+  Eigen::Index k = std::max<Eigen::Index>(0, std::upper_bound(first, first + n, t) - first - 1);
   if (k + 1 >= n || !(time[k + 1] > time[k])) return values(k, column);
   const double w = std::clamp((t - time[k]) / (time[k + 1] - time[k]), 0.0, 1.0);
   return values(k, column) + w * (values(k + 1, column) - values(k, column));

@@ -14,10 +14,17 @@ int SmallestFactor(int n) {
   return n;
 }
 
-Complex Twiddle(long long k, long long n) { return std::polar(1.0, -2.0 * M_PI * static_cast<double>(k % n) / static_cast<double>(n)); }
+// W_N^j = exp(−2πi j/N) for j < N, each computed directly (no recurrence, so the error stays
+// at round-off); a sub-transform of length n uses W_n^q = W_N^{(q mod n)·N/n}. One sine and
+// cosine per point instead of one per term of every sum.
+struct Twiddles {
+  std::vector<Complex> w;
+  long long N = 1;
+  Complex operator()(long long q, long long n) const { return w[static_cast<size_t>((q % n) * (N / n))]; }
+};
 
-// out[k·stride_out] for k < n from in[j·stride_in], recursively.
-void Transform(const Complex* in, int n, int stride, Complex* out) {
+// out[k] for k < n from in[j·stride], recursively.
+void Transform(const Complex* in, int n, int stride, Complex* out, const Twiddles& W) {
   if (n == 1) {
     out[0] = in[0];
     return;
@@ -26,7 +33,7 @@ void Transform(const Complex* in, int n, int stride, Complex* out) {
   if (p == n) {  // prime: direct sum
     for (int k = 0; k < n; ++k) {
       Complex s = 0;
-      for (int j = 0; j < n; ++j) s += in[static_cast<long long>(j) * stride] * Twiddle(static_cast<long long>(j) * k, n);
+      for (int j = 0; j < n; ++j) s += in[static_cast<long long>(j) * stride] * W(static_cast<long long>(j) * k, n);
       out[k] = s;
     }
     return;
@@ -34,10 +41,10 @@ void Transform(const Complex* in, int n, int stride, Complex* out) {
   const int m = n / p;
   // Sub-transforms of the p decimated sequences, stored one after another.
   std::vector<Complex> sub(static_cast<size_t>(n));
-  for (int r = 0; r < p; ++r) Transform(in + static_cast<long long>(r) * stride, m, stride * p, sub.data() + static_cast<size_t>(r) * m);
+  for (int r = 0; r < p; ++r) Transform(in + static_cast<long long>(r) * stride, m, stride * p, sub.data() + static_cast<size_t>(r) * m, W);
   for (int k = 0; k < n; ++k) {
     Complex s = 0;
-    for (int r = 0; r < p; ++r) s += Twiddle(static_cast<long long>(r) * k, n) * sub[static_cast<size_t>(r) * m + k % m];
+    for (int r = 0; r < p; ++r) s += W(static_cast<long long>(r) * k, n) * sub[static_cast<size_t>(r) * m + k % m];
     out[k] = s;
   }
 }
@@ -47,7 +54,13 @@ void Transform(const Complex* in, int n, int stride, Complex* out) {
 ComplexVector Dft(const Eigen::Ref<const ComplexVector>& x) {
   const ComplexVector in = x;  // contiguous
   ComplexVector out(in.size());
-  if (in.size() > 0) Transform(in.data(), static_cast<int>(in.size()), 1, out.data());
+  if (in.size() > 0) {
+    Twiddles W;
+    W.N = in.size();
+    W.w.resize(static_cast<size_t>(W.N));
+    for (long long j = 0; j < W.N; ++j) W.w[static_cast<size_t>(j)] = std::polar(1.0, -2.0 * M_PI * static_cast<double>(j) / static_cast<double>(W.N));
+    Transform(in.data(), static_cast<int>(in.size()), 1, out.data(), W);
+  }
   return out;
 }
 

@@ -27,17 +27,20 @@ struct KneeFit {
 };
 
 // For a fixed knee E_k: F − F_k = s_low·min(E − E_k, 0) + s_high·max(E − E_k, 0), two
-// uncoupled one-parameter least-squares problems (the regressors never overlap).
-KneeFit FitAtKnee(const std::vector<const GripSample*>& s, double knee, double Fk) {
+// uncoupled one-parameter (weighted) least-squares problems (the regressors never overlap).
+// `w` empty: every sample weighs 1.
+KneeFit FitAtKnee(const std::vector<const GripSample*>& s, const std::vector<double>& w, double knee, double Fk) {
   double ll = 0, lf = 0, hh = 0, hf = 0;
-  for (const GripSample* x : s) {
+  for (size_t i = 0; i < s.size(); ++i) {
+    const GripSample* x = s[i];
+    const double wi = w.empty() ? 1.0 : w[i];
     const double d = x->activation - knee, f = x->force - Fk;
     if (d <= 0) {
-      ll += d * d;
-      lf += d * f;
+      ll += wi * d * d;
+      lf += wi * d * f;
     } else {
-      hh += d * d;
-      hf += d * f;
+      hh += wi * d * d;
+      hf += wi * d * f;
     }
   }
   KneeFit k;
@@ -45,14 +48,14 @@ KneeFit FitAtKnee(const std::vector<const GripSample*>& s, double knee, double F
   k.model.knee_activation = knee;
   k.model.slope_low = ll > 0 ? lf / ll : 0;
   k.model.slope_high = hh > 0 ? hf / hh : 0;
-  for (const GripSample* x : s) {
-    const double r = x->force - k.model.Force(x->activation);
-    k.sse += r * r;
+  for (size_t i = 0; i < s.size(); ++i) {
+    const double r = s[i]->force - k.model.Force(s[i]->activation);
+    k.sse += (w.empty() ? 1.0 : w[i]) * r * r;
   }
   return k;
 }
 
-GripModel FitOnce(const std::vector<const GripSample*>& s, double Fk) {
+GripModel FitOnce(const std::vector<const GripSample*>& s, double Fk, const std::vector<double>& w = {}) {
   if (s.size() < 4) throw std::invalid_argument("grip model: needs at least 4 samples, got " + std::to_string(s.size()));
   double lo = s[0]->activation, hi = lo;
   for (const GripSample* x : s) {
@@ -65,7 +68,7 @@ GripModel FitOnce(const std::vector<const GripSample*>& s, double Fk) {
   double best_knee = lo, best_sse = INFINITY;
   for (int i = 0; i <= grid; ++i) {
     const double k = lo + (hi - lo) * i / grid;
-    const double e = FitAtKnee(s, k, Fk).sse;
+    const double e = FitAtKnee(s, w, k, Fk).sse;
     if (e < best_sse) {
       best_sse = e;
       best_knee = k;
@@ -75,24 +78,72 @@ GripModel FitOnce(const std::vector<const GripSample*>& s, double Fk) {
   double a = std::max(lo, best_knee - h), b = std::min(hi, best_knee + h);
   const double g = (std::sqrt(5.0) - 1) / 2;
   double c = b - g * (b - a), d = a + g * (b - a);
-  double fc = FitAtKnee(s, c, Fk).sse, fd = FitAtKnee(s, d, Fk).sse;
+  double fc = FitAtKnee(s, w, c, Fk).sse, fd = FitAtKnee(s, w, d, Fk).sse;
   for (int it = 0; it < 200 && b - a > 1e-13; ++it) {
     if (fc < fd) {
       b = d;
       d = c;
       fd = fc;
       c = b - g * (b - a);
-      fc = FitAtKnee(s, c, Fk).sse;
+      fc = FitAtKnee(s, w, c, Fk).sse;
     } else {
       a = c;
       c = d;
       fc = fd;
       d = a + g * (b - a);
-      fd = FitAtKnee(s, d, Fk).sse;
+      fd = FitAtKnee(s, w, d, Fk).sse;
     }
   }
-  const KneeFit refined = FitAtKnee(s, 0.5 * (a + b), Fk);
-  return refined.sse <= best_sse ? refined.model : FitAtKnee(s, best_knee, Fk).model;
+  const KneeFit refined = FitAtKnee(s, w, 0.5 * (a + b), Fk);
+  return refined.sse <= best_sse ? refined.model : FitAtKnee(s, w, best_knee, Fk).model;
+}
+
+double Median(std::vector<double> v) {
+  const size_t n = v.size();
+  if (n == 0) return 0;
+  std::nth_element(v.begin(), v.begin() + static_cast<long>(n / 2), v.end());
+  const double upper = v[n / 2];
+  if (n % 2) return upper;
+  return 0.5 * (upper + *std::max_element(v.begin(), v.begin() + static_cast<long>(n / 2)));
+}
+
+// A fit that a minority of outlying samples cannot pull: at each knee of a grid over the
+// activations, the slopes by iteratively reweighted least squares with Tukey's biweight
+// (c = 4.685 robust SDs, the SD from the residuals' MAD), and the knee whose fit has the
+// smallest median absolute residual (Rousseeuw's least median of squares as the criterion, so
+// that a coherent cluster of outliers cannot bend the knee towards itself).
+GripModel RobustFit(const std::vector<const GripSample*>& s, double Fk) {
+  double lo = s[0]->activation, hi = lo;
+  for (const GripSample* x : s) {
+    lo = std::min(lo, x->activation);
+    hi = std::max(hi, x->activation);
+  }
+  std::vector<double> w(s.size()), r(s.size());
+  GripModel best;
+  double best_median = INFINITY;
+  const int grid = 100;
+  for (int g = 1; g < grid; ++g) {
+    const double knee = lo + (hi - lo) * g / grid;
+    std::fill(w.begin(), w.end(), 1.0);
+    GripModel m = FitAtKnee(s, w, knee, Fk).model;
+    for (int it = 0; it < 10; ++it) {
+      for (size_t i = 0; i < s.size(); ++i) r[i] = std::abs(s[i]->force - m.Force(s[i]->activation));
+      const double scale = 1.4826 * Median(r);
+      if (!(scale > 0)) break;
+      for (size_t i = 0; i < s.size(); ++i) {
+        const double u = r[i] / (4.685 * scale);
+        w[i] = u < 1 ? (1 - u * u) * (1 - u * u) : 0;
+      }
+      m = FitAtKnee(s, w, knee, Fk).model;
+    }
+    for (size_t i = 0; i < s.size(); ++i) r[i] = std::abs(s[i]->force - m.Force(s[i]->activation));
+    const double med = Median(r);
+    if (med < best_median) {
+      best_median = med;
+      best = m;
+    }
+  }
+  return best;
 }
 
 void MeanSd(const std::vector<double>& v, double& mean, double& sd) {
@@ -107,15 +158,20 @@ void MeanSd(const std::vector<double>& v, double& mean, double& sd) {
 }  // namespace
 
 std::vector<ParticipantError> GripErrors(const GripModel& model, const std::vector<GripSample>& samples) {
-  std::map<int, std::pair<int, double>> acc;
+  struct Sums {
+    int n = 0;
+    double residual = 0, force = 0;
+  };
+  std::map<int, Sums> acc;
   for (const GripSample& s : samples) {
     const double r = s.force - model.Force(s.activation);
-    auto& a = acc[s.participant];
-    a.first += 1;
-    a.second += r * r;
+    Sums& a = acc[s.participant];
+    a.n += 1;
+    a.residual += r * r;
+    a.force += s.force * s.force;
   }
   std::vector<ParticipantError> out;
-  for (const auto& [p, a] : acc) out.push_back({p, a.first, std::sqrt(a.second / a.first)});
+  for (const auto& [p, a] : acc) out.push_back({p, a.n, std::sqrt(a.residual / a.n), std::sqrt(a.force / a.n)});
   return out;
 }
 
@@ -123,33 +179,53 @@ GripFit FitGripModel(const std::vector<GripSample>& samples, const GripFitOption
   GripFit fit;
   std::vector<int> excluded;
   auto kept = [&](int p) { return std::find(excluded.begin(), excluded.end(), p) == excluded.end(); };
-  for (;;) {
+  auto fit_kept = [&]() {
     std::vector<const GripSample*> use;
     for (const GripSample& s : samples)
       if (kept(s.participant)) use.push_back(&s);
     fit.model = FitOnce(use, o.knee_force);
     fit.participants = GripErrors(fit.model, samples);
-    if (!o.remove_outliers) break;
-    // The worst participant whose error is far above the other kept participants'.
-    int worst = -1;
-    double worst_z = 0;
-    for (const ParticipantError& e : fit.participants) {
-      if (!kept(e.participant)) continue;
-      std::vector<double> others;
-      for (const ParticipantError& q : fit.participants)
-        if (q.participant != e.participant && kept(q.participant)) others.push_back(q.rmse);
-      if (others.size() < 2) continue;
-      double mean, sd;
-      MeanSd(others, mean, sd);
-      if (e.rmse - mean <= 1e-9) continue;  // differences at round-off are no outliers
-      const double z = sd > 0 ? (e.rmse - mean) / sd : (e.rmse > mean ? INFINITY : 0);
-      if (z > o.outlier_sd && z > worst_z) {
-        worst_z = z;
-        worst = e.participant;
+  };
+  auto error = [&](const ParticipantError& e) { return o.log_errors ? std::log(std::max(e.rmse, 1e-300)) : e.rmse; };
+  fit_kept();
+  const size_t groups = fit.participants.size();
+  if (o.remove_outliers && groups >= 4) {
+    // A robust start: two outliers pull the least-squares fit and inflate the spread each is
+    // judged against, hiding each other. So first a fit that outlying samples cannot pull
+    // (RobustFit), and the groups far from it (error above the median by outlier_sd scaled
+    // MADs) as the first outliers; then the rule, for every group on the model refitted
+    // without the current outliers, until the outlier set repeats.
+    std::vector<const GripSample*> all;
+    for (const GripSample& s : samples) all.push_back(&s);
+    const GripModel robust = RobustFit(all, o.knee_force);
+    const std::vector<ParticipantError> start = GripErrors(robust, samples);
+    // Screened on plain RMSE: against the robust fit the weakest trials fit far better than the
+    // strongest, so log RMSE would spread the clean groups over a wide range.
+    std::vector<double> e;
+    for (const ParticipantError& g : start) e.push_back(g.rmse);
+    const double med = Median(e);
+    std::vector<double> dev;
+    for (double x : e) dev.push_back(std::abs(x - med));
+    const double mad = 1.4826 * Median(dev);
+    for (const ParticipantError& g : start)
+      if (mad > 0 && g.rmse > med + o.outlier_sd * mad) excluded.push_back(g.participant);
+    if (!excluded.empty()) fit_kept();
+    for (size_t it = 0; it <= groups; ++it) {
+      std::vector<int> flagged;
+      for (const ParticipantError& g : fit.participants) {
+        std::vector<double> others;  // the non-outliers but this group
+        for (const ParticipantError& q : fit.participants)
+          if (q.participant != g.participant && kept(q.participant)) others.push_back(error(q));
+        if (others.size() < 2) continue;
+        double mean, sd;
+        MeanSd(others, mean, sd);
+        if (error(g) - mean > o.outlier_sd * sd + 1e-9) flagged.push_back(g.participant);
       }
+      std::sort(flagged.begin(), flagged.end());
+      if (flagged == excluded) break;
+      excluded = flagged;
+      fit_kept();
     }
-    if (worst < 0) break;
-    excluded.push_back(worst);
   }
   fit.outliers = excluded;
   std::vector<double> rmses;

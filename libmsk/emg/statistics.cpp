@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <stdexcept>
 #include <string>
@@ -70,6 +71,14 @@ Anova OneWayAnova(const std::vector<Eigen::VectorXd>& groups) {
   a.df_between = static_cast<int>(groups.size()) - 1;
   a.df_within = static_cast<int>(n) - static_cast<int>(groups.size());
   if (a.df_within < 1) throw std::invalid_argument("ANOVA: needs more observations than groups");
+  // As SciPy's f_oneway: no variance within the groups gives F = ∞, p = 0 when their means
+  // differ and F = p = NaN when every value is the same (also for NaN input).
+  if (!(ss_within > 0) || !std::isfinite(ss_between)) {
+    const bool differ = ss_within == 0 && ss_between > 0 && std::isfinite(ss_between);
+    a.F = differ ? std::numeric_limits<double>::infinity() : std::numeric_limits<double>::quiet_NaN();
+    a.p = differ ? 0 : std::numeric_limits<double>::quiet_NaN();
+    return a;
+  }
   a.F = (ss_between / a.df_between) / (ss_within / a.df_within);
   a.p = FSurvival(a.F, a.df_between, a.df_within);
   return a;

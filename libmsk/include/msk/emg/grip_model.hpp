@@ -36,6 +36,7 @@ struct ParticipantError {
   int participant = 0;
   int samples = 0;
   double rmse = 0;
+  double force_rms = 0;  ///< RMS of the group's forces, the scale of its relative error
 };
 
 struct GripFit {
@@ -50,14 +51,22 @@ struct GripFitOptions {
   double knee_force = 0.3;
   double outlier_sd = 3;  ///< a participant is left out when RMSE > mean + outlier_sd · sd of the others
   bool remove_outliers = true;
+  /// Apply the rule to log RMSE: within one participant the RMSE of a trial grows with its level
+  /// (the RMS windows scatter in proportion to the signal, times the slope), so trial errors
+  /// spread multiplicatively. On 40 simulated sessions (tests/trial/grip_session) the clean
+  /// trials reached z = 3.4 on RMSE but 2.4 on log RMSE, the planted outliers at least 4.0.
+  bool log_errors = false;
 };
 
 /// Least squares over (E_k, s_low, s_high): for a fixed knee the model is linear in the slopes,
 /// so the knee is found by a profile search (a fine grid over the observed activations, then a
-/// golden-section refinement) with the slopes solved in closed form at each knee. Outliers are
-/// removed one at a time — the worst participant whose RMSE exceeds the others' mean by
-/// outlier_sd standard deviations — and the model refitted, until none is left. Throws
-/// std::invalid_argument with too few samples or no spread in activation.
+/// golden-section refinement) with the slopes solved in closed form at each knee. Outliers (thesis
+/// §5.4.2): a participant — or any group: msk-emg session groups by trial — whose RMSE on the model
+/// fitted without the outliers exceeds the other non-outliers' mean by outlier_sd standard
+/// deviations. Two outliers pull the fit and each other's yardstick, so the search starts from
+/// the groups far from a robust fit (Tukey-biweight IRLS) and then applies the rule to every
+/// group until the outlier set repeats. Throws std::invalid_argument with too few samples
+/// or no spread in activation.
 GripFit FitGripModel(const std::vector<GripSample>& samples, const GripFitOptions& options = {});
 
 /// RMSE of the model per participant (e.g. on the exercise trials for validation).

@@ -27,7 +27,8 @@ struct Anova {
   int df_between = 0, df_within = 0;
 };
 
-/// One-way ANOVA of k ≥ 2 groups: F = (SS_between/(k − 1)) / (SS_within/(N − k)).
+/// One-way ANOVA of k ≥ 2 groups: F = (SS_between/(k − 1)) / (SS_within/(N − k)). With no
+/// variance within the groups (SciPy's f_oneway): F = ∞, p = 0 if the means differ, else NaN.
 Anova OneWayAnova(const std::vector<Eigen::VectorXd>& groups);
 
 }  // namespace msk
