@@ -16,7 +16,9 @@
 #include "trial/manifest.hpp"
 #include "msk/core/error.hpp"
 #include "msk/emg/envelope.hpp"
+#include "msk/emg/grip_activation.hpp"
 #include "msk/emg/grip_model.hpp"
+#include "msk/io/grip_session_file.hpp"
 #include "msk/id/coordinate_smoothing.hpp"
 #include "msk/id/inverse_dynamics.hpp"
 #include "msk/id/inverse_dynamics_run.hpp"
@@ -242,12 +244,12 @@ TrialAnalysis AnalyseTrial(const std::string& manifest_path, const TrialAnalysis
     checks.push_back({worst <= 2, "ID RMS error <= 2 % of each coordinate's range: worst " + Fmt("%.1f", worst) + " %"});
   }
 
-  // 4. EMG envelopes and the grip estimate.
-  const msk::GripModel grip{man.grip_knee_force, man.grip_knee_activation, man.grip_slope_low, man.grip_slope_high};
-  double grip_activation = std::nan("");
-  msk::Table emg_env;
+  // 4. EMG envelopes, and the FDP/EDC activation from the participant's calibration session:
+  //    the trial's own range-normalised FDP (the thesis' choice, §5.3.6) or the grip force
+  //    through the participant's grip model; frame by frame.
+  msk::Table emg_env, emg;
   if (!man.emg.empty()) {
-    const msk::Table emg = msk::ReadStorage(man.Path(man.emg));
+    emg = msk::ReadStorage(man.Path(man.emg));
     emg_env.name = "emg_envelopes";
     emg_env.labels = emg.labels;
     emg_env.time = emg.time;
@@ -257,11 +259,39 @@ TrialAnalysis AnalyseTrial(const std::string& manifest_path, const TrialAnalysis
       emg_env.values.col(c) = env / std::max(env.maxCoeff(), 1e-12);
     }
   }
-  if (!man.grip.empty()) {
-    const msk::Table g = msk::ReadStorage(man.Path(man.grip));
-    grip_activation = grip.Activation(g.values.col(0).mean() / man.grip_mvc);
-    report << "\n## Grip\n\nMean grip force " << Fmt("%.1f", g.values.col(0).mean()) << " N of " << man.grip_mvc << " N MVC: FDP/EDC activation "
-           << Fmt("%.3f", grip_activation) << " (the grip model's inverse).\n";
+  const std::string calibration_file = !options.grip_calibration.empty() ? options.grip_calibration : man.grip_calibration.empty() ? "" : man.Path(man.grip_calibration);
+  msk::Table held_table;  // per marker frame, the FDP/EDC activation held
+  if (!calibration_file.empty()) {
+    const msk::GripCalibrationFile cal = msk::ReadGripCalibration(calibration_file);
+    msk::Table source;  // the activation at the source's own samples
+    std::string how;
+    if (options.grip_source == "force") {
+      if (man.grip.empty()) throw msk::ParseError(manifest_path, "--grip-source force needs the trial's grip force (files.grip)");
+      source = msk::ReadStorage(man.Path(man.grip));
+      if (source.num_columns() < 1) throw msk::ParseError(man.Path(man.grip), "has no grip-force column");
+      source.values = msk::GripActivationFromForce(source.values.col(0), cal.force, cal.model);
+      source.labels = {"activation"};
+      how = "the grip force (" + man.grip + ") range-normalised with the session's force range and turned into activation by the participant's grip model";
+    } else {
+      if (man.emg.empty()) throw msk::ParseError(manifest_path, "the FDP/EDC activation from sEMG needs the trial's sEMG (files.emg)");
+      const int col = emg.FindColumn(cal.fdp_channel);
+      if (col < 0) throw msk::ParseError(man.Path(man.emg), "has no channel '" + cal.fdp_channel + "' (the calibration's FDP channel)");
+      source.time = emg.time;
+      source.labels = {"activation"};
+      source.values = msk::GripActivationFromEmg(emg.values.col(col), man.emg_rate, cal.fdp, cal.options);
+      how = "the trial's " + cal.fdp_channel + " sEMG (0.25 s RMS) range-normalised with the session's range (thesis §5.3.6)";
+    }
+    held_table.name = "grip activation";
+    held_table.labels = kGripMuscles;
+    held_table.time = trc.time;
+    held_table.values.resize(trc.num_frames(), static_cast<Eigen::Index>(kGripMuscles.size()));
+    for (int f = 0; f < trc.num_frames(); ++f) held_table.values.row(f).setConstant(source.ValueAt(0, trc.time[f]));
+    report << "\n## Grip\n\nFDP/EDC activation per frame from " << how << "; calibration " << calibration_file << " (participant "
+           << (cal.participant.empty() ? "unnamed" : cal.participant) << "). Mean " << Fmt("%.3f", held_table.values.col(0).mean()) << ", range "
+           << Fmt("%.3f", held_table.values.col(0).minCoeff()) << "–" << Fmt("%.3f", held_table.values.col(0).maxCoeff()) << ".\n";
+  } else {
+    report << "\n## Grip\n\nNo grip calibration (--grip-calibration or the manifest's grip_calibration): FDP/EDC are solved by SO like the "
+              "other muscles.\n";
   }
 
   // 5. Static optimisation with the forearm muscles held at the grip estimate.
@@ -269,9 +299,8 @@ TrialAnalysis AnalyseTrial(const std::string& manifest_path, const TrialAnalysis
   so_options.force_model = msk::SoForceModel::kIdeal;
   for (const int c : ind) so_options.reserves.push_back({c, 1.0});
   msk::StaticOptimizer so(arm, so_options);
-  const msk::HeldActivations held = std::isnan(grip_activation)
-                                        ? msk::HeldActivations()
-                                        : msk::HeldActivations::Constant(so.actuator_names(), kGripMuscles, grip_activation);
+  const msk::HeldActivations held =
+      held_table.num_frames() == 0 ? msk::HeldActivations() : msk::HeldActivations(held_table, so.actuator_names(), calibration_file);
   msk::SoRunOptions so_run;
   so_run.held = &held;
   const msk::SoTrajectory sol = msk::RunStaticOptimization(so, sm, TAU, all_frames, so_run);
@@ -281,14 +310,29 @@ TrialAnalysis AnalyseTrial(const std::string& manifest_path, const TrialAnalysis
   act.labels = so.actuator_names();
   act.time = trc.time;
   act.values = sol.activation;
-  report << "\n## Static optimisation\n\nThesis formulation, ideal muscles, FDP/EDC held; " << so_failed << " frames not solved.\n";
-  if (!std::isnan(grip_activation)) {
-    bool equal = true;
-    for (const std::string& m : kGripMuscles) equal = equal && (act.values.col(act.GetColumn(m)).array() == grip_activation).all();
-    checks.push_back({equal, "FDP/EDC activations equal the grip estimate"});
-  }
+  report << "\n## Static optimisation\n\nThesis formulation, ideal muscles, " << (held.empty() ? "nothing held" : "FDP/EDC held") << "; "
+         << so_failed << " frames not solved.\n";
   if (man.truth.count("activation")) {
     const msk::Table truth = msk::ReadStorage(man.Path(man.truth.at("activation")));
+    if (!held.empty()) {
+      // The activation held against the simulator's true FDP/EDC drive, frame by frame.
+      double ss = 0;
+      int count = 0;
+      for (const std::string& m : kGripMuscles) {
+        const int b = truth.FindColumn(m);
+        if (b < 0) continue;
+        for (int f = 0; f < trc.num_frames(); ++f, ++count) ss += std::pow(held_table.values(f, 0) - truth.ValueAt(b, trc.time[f]), 2);
+      }
+      const int fdp = truth.FindColumn(kGripMuscles[0]);
+      if (count > 0 && fdp >= 0) {
+        Eigen::VectorXd y(trc.num_frames());
+        for (int f = 0; f < trc.num_frames(); ++f) y[f] = truth.ValueAt(fdp, trc.time[f]);
+        const double rmse = std::sqrt(ss / count), rho = Correlation(held_table.values.col(0), y);
+        report << "\nFDP/EDC activation held against the simulator's true drive: RMS error " << Fmt("%.4f", rmse) << ", correlation "
+               << Fmt("%.3f", rho) << " (truth mean " << Fmt("%.3f", y.mean()) << ").\n";
+        checks.push_back({rmse <= 0.05, "FDP/EDC activation within 0.05 RMS of the truth: " + Fmt("%.4f", rmse) + ", correlation " + Fmt("%.3f", rho)});
+      }
+    }
     report << "\n| muscle | correlation with the truth | mean activation (ours / truth) |\n|---|---|---|\n";
     double worst = 1;
     for (const char* m : {"DELT1", "DELT2", "DELT3", "SUPSP", "INFSP", "SUBSC", "PECM1", "TRIlong", "TRIlat", "BIClong", "BICshort", "BRA"}) {

@@ -6,7 +6,6 @@
 #include <nlohmann/json.hpp>
 
 #include "msk/core/error.hpp"
-#include "msk/io/grip_model_file.hpp"
 
 namespace trial {
 
@@ -74,15 +73,10 @@ TrialManifest ReadTrialManifest(const std::string& path) {
     rate(m.robot_rate, "robot");
     rate(m.wrench_rate, "wrench");
     rate(m.emg_rate, "emg");
-    if (j.contains("grip_model")) {
-      const auto& g = j.at("grip_model");
-      m.grip_mvc = g.value("mvc_N", m.grip_mvc);
-      m.grip_knee_force = g.value("knee_force", m.grip_knee_force);
-      m.grip_knee_activation = g.value("knee_activation", m.grip_knee_activation);
-      m.grip_slope_low = g.value("slope_low", m.grip_slope_low);
-      m.grip_slope_high = g.value("slope_high", m.grip_slope_high);
-      msk::CheckGripModel({m.grip_knee_force, m.grip_knee_activation, m.grip_slope_low, m.grip_slope_high}, path, "grip_model.");
-      if (!(m.grip_mvc > 0 && m.grip_mvc <= 1e5)) throw msk::ParseError(path, "\"grip_model.mvc_N\" must be in (0, 1e5] N");
+    // The participant's grip calibration (msk-emg session's grip_model.json), if the trial names it.
+    if (j.contains("grip_calibration")) {
+      if (!j.at("grip_calibration").is_string()) throw msk::ParseError(path, "\"grip_calibration\" must be a file name");
+      m.grip_calibration = j.at("grip_calibration").get<std::string>();
     }
     if (j.contains("arm_edits")) {
       const auto& e = j.at("arm_edits");
@@ -113,11 +107,7 @@ void WriteTrialManifest(std::ostream& out, const TrialManifest& m) {
   j["robot_in_ground"] = m.robot_in_ground;
   j["hand_body"] = m.hand_body;
   if (m.has_hand_in_sensor) j["hand_in_sensor"] = m.hand_in_sensor;
-  j["grip_model"] = {{"mvc_N", m.grip_mvc},
-                     {"knee_force", m.grip_knee_force},
-                     {"knee_activation", m.grip_knee_activation},
-                     {"slope_low", m.grip_slope_low},
-                     {"slope_high", m.grip_slope_high}};
+  if (!m.grip_calibration.empty()) j["grip_calibration"] = m.grip_calibration;
   nlohmann::json locked = nlohmann::json::object();
   for (const auto& [k, v] : m.locked) locked[k] = v;
   j["arm_edits"] = {{"locked", locked}, {"placeholder_mass_properties", m.placeholder_mass_properties}};

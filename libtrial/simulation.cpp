@@ -5,6 +5,7 @@
 #include <random>
 #include <sstream>
 
+#include "trial/grip_session_simulation.hpp"
 #include "trial/hand_grip.hpp"
 #include "trial/hand_load_files.hpp"
 #include "trial/arm_model.hpp"
@@ -203,9 +204,23 @@ std::string SimulateTrial(const TrialSpec& s) {
   }
   const msk::Table load_table = trial::HandLoadTable(tm, lf, lp, lt);
   // 8. Truth: inverse dynamics and static optimisation (thesis formulation, ideal muscles,
-  //    the forearm flexors and extensors held at the grip activation) on the true motion.
-  const msk::GripModel grip;  // the default two-element relation
-  const double a_grip = std::clamp(s.grip_level, 0.0, 1.0);
+  //    the forearm flexors and extensors held at the participant's grip drive) on the true
+  //    motion. The drive that holds the instructed grip through the participant's own grip
+  //    relation, tightened while the arm moves (+10 % at the reach's peak speed) and wavering
+  //    (±5 % at 0.6 Hz); FDP and EDC co-contract at it (thesis §5.3.6).
+  const GripParticipant participant = s.participant.empty() ? GripParticipant{} : ReadGripParticipant(s.participant);
+  const double drive = participant.grip.Activation(std::clamp(s.grip_level, 0.0, 1.0));
+  const double waver_phase = 2 * M_PI * std::uniform_real_distribution<double>(0, 1)(rng);
+  auto grip_drive = [&](double t) {
+    const double tau = std::clamp((t - kRest) / T, 0.0, 1.0), bump = std::sin(M_PI * tau) * std::sin(M_PI * tau);
+    return std::clamp(drive * (1 + 0.1 * bump + 0.05 * std::sin(2 * M_PI * 0.6 * t + waver_phase)), 0.0, 1.0);
+  };
+  msk::Table held_table;
+  held_table.name = "truth grip drive";
+  held_table.labels = trial::kGripMuscles;
+  held_table.time = tm;
+  held_table.values.resize(nf, static_cast<Eigen::Index>(trial::kGripMuscles.size()));
+  for (int f = 0; f < nf; ++f) held_table.values.row(f).setConstant(grip_drive(tm[f]));
   msk::ExternalLoads spec;
   spec.name = "hand_load";
   spec.forces.push_back({"hand_load", "hand", "ground", "ground", "hand_force_v", "hand_force_p", "hand_torque_", "", false});
@@ -218,7 +233,7 @@ std::string SimulateTrial(const TrialSpec& s) {
   // small wrist torque can be out of the others' reach; the reserves take it at a high cost.
   for (const int c : arm.IndependentCoordinates()) so_options.reserves.push_back({c, 1.0});
   msk::StaticOptimizer so(arm, so_options);
-  const msk::HeldActivations held = msk::HeldActivations::Constant(so.actuator_names(), trial::kGripMuscles, a_grip);
+  const msk::HeldActivations held(held_table, so.actuator_names(), "the simulated grip drive");
   msk::Table tid, tact;
   tid.name = "Inverse Dynamics";
   tact.name = "Static Optimization";
@@ -233,7 +248,9 @@ std::string SimulateTrial(const TrialSpec& s) {
   const int unsolved = sol.failed;
   tact.values = sol.activation;
   // 9. sEMG at 1 kHz: band-limited (20–450 Hz) noise scaled by activation, plus a baseline;
-  //    FDP and EDC co-contract at the grip level. And the grip force.
+  //    FDP and EDC on the participant's electrodes (trial/grip_session_simulation.hpp), so that
+  //    the calibration session's ranges apply. And the grip force from the participant's
+  //    relation.
   const msk::TransferFunction band = msk::DesignButterworth(4, msk::FilterBand::kBandPass, 1000, 20, 450);
   const std::vector<std::pair<std::string, std::string>> channels = {{"FDP", "FDPM"}, {"EDC", "EDCM"}, {"BIC", "BIClong"}, {"TRI", "TRIlong"},
                                                                      {"DELT1", "DELT1"}, {"DELT2", "DELT2"}, {"DELT3", "DELT3"}};
@@ -241,8 +258,15 @@ std::string SimulateTrial(const TrialSpec& s) {
   emg.name = "emg";
   emg.time = Eigen::VectorXd::LinSpaced(n, 0, (n - 1) * dt);
   emg.values.resize(n, static_cast<Eigen::Index>(channels.size()));
+  Eigen::VectorXd drive_1k(n);
+  for (int k = 0; k < n; ++k) drive_1k[k] = grip_drive(k * dt);
   for (size_t c = 0; c < channels.size(); ++c) {
     emg.labels.push_back(channels[c].first);
+    if (c < 2) {  // FDP, EDC
+      const Eigen::VectorXd a = c == 0 ? drive_1k : Eigen::VectorXd((drive_1k * participant.edc_ratio).cwiseMin(1.0));
+      emg.values.col(static_cast<Eigen::Index>(c)) = SimulateEmgChannel(participant, static_cast<int>(c), a, 1000, 1.0, rng);
+      continue;
+    }
     const int col = tact.FindColumn(channels[c].second);
     Eigen::VectorXd white(n);
     for (int k = 0; k < n; ++k) white[k] = N01(rng);
@@ -258,8 +282,7 @@ std::string SimulateTrial(const TrialSpec& s) {
   grip_table.labels = {"grip_force"};
   grip_table.time = tm;
   grip_table.values.resize(nf, 1);
-  const double mvc = 400;
-  for (int f = 0; f < nf; ++f) grip_table.values(f, 0) = mvc * grip.Force(a_grip) * (1 + 0.005 * N01(rng));
+  for (int f = 0; f < nf; ++f) grip_table.values(f, 0) = std::max(0.0, participant.mvc * participant.grip.Force(grip_drive(tm[f]))) + N01(rng);  // ±1 N
   // 10. Robot clock and the sensor clock.
   msk::Table joints, wrench;
   joints.name = "robot_joints";
@@ -298,14 +321,9 @@ std::string SimulateTrial(const TrialSpec& s) {
   man.has_hand_in_sensor = s.firm_grip;
   man.locked = s.arm_edits.locked;
   man.placeholder_mass_properties = s.arm_edits.placeholder_mass_properties;
-  man.grip_mvc = mvc;
-  man.grip_knee_force = grip.knee_force;
-  man.grip_knee_activation = grip.knee_activation;
-  man.grip_slope_low = grip.slope_low;
-  man.grip_slope_high = grip.slope_high;
   man.truth = {{"coordinates", "truth_coordinates.mot"}, {"inverse_dynamics", "truth_id.sto"}, {"activation", "truth_activation.sto"},
                {"hand_load", "truth_hand_load_ExternalLoads.xml"}};
-  man.truth_values = {{"grip_activation", a_grip}, {"marker_noise_m", s.marker_noise}, {"distance_m", s.distance}, {"width_m", s.width},
+  man.truth_values = {{"grip_activation", drive}, {"marker_noise_m", s.marker_noise}, {"distance_m", s.distance}, {"width_m", s.width},
                       {"duration_s", T}, {"admittance_gain", s.admittance_gain}};
   const msk::Table truth_q = msk::TableFromCoordinates(arm, tm, Q, true);
   msk::StagedOutputs out;

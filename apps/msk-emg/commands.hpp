@@ -25,6 +25,9 @@ struct Inputs {
   std::vector<double> force_range;
   double knee_force = 0.3, outlier_sd = 3;
   std::vector<std::string> muscles{"FDPL", "FDPR", "FDPM", "FDPI", "EDCL", "EDCR", "EDCM", "EDCI"};
+  // session / cohort
+  std::string manifest, range_top = "hold";
+  std::vector<std::string> sessions;
 };
 
 std::string RunButter(const Inputs& in);
@@ -33,5 +36,8 @@ std::string RunFatigue(const Inputs& in);
 std::string RunStats(const Inputs& in);
 std::string RunFitGrip(const Inputs& in);
 std::string RunApplyGrip(const Inputs& in);
+/// Returns the exit code (1 when trials were left out for a problem, the rest calibrated); `summary` is set.
+int RunSession(const Inputs& in, std::string& summary);
+std::string RunCohort(const Inputs& in);
 
 }  // namespace msk_emg

@@ -62,8 +62,35 @@ int main(int argc, char** argv) {
   apply->add_option("--muscles", in.muscles, "Muscles that receive the activation")->delimiter(',')->capture_default_str();
   apply->add_option("-o,--output", in.output, "Activation .sto")->required();
 
+  CLI::App* session = app.add_subcommand("session", "A grip calibration session end to end: envelopes, normalisation, the grip model with outlier "
+                                                    "trials, validation, FDP-vs-EDC statistics and fatigue (thesis §5.3.4–5.5.1)");
+  session->add_option("--manifest", in.manifest, "session.json (phri-sim grip-session writes one; docs/grip_study.md)")->required();
+  session->add_option("--outlier-sd", in.outlier_sd, "Outlier trials: log RMSE above the others' mean by this many SDs")->capture_default_str();
+  session->add_option("--range-top", in.range_top,
+                      "Top of the normalisation range: hold (the strongest trial's hold median) or loudest (the loudest window, as the thesis; "
+                      "biased high)")
+      ->check(CLI::IsMember({"hold", "loudest"}))
+      ->capture_default_str();
+  session->add_option("-o,--output", in.output, "Output folder (grip_model.json, tables, report.md)")->required();
+
+  CLI::App* cohort = app.add_subcommand("cohort", "Pool participants' calibrations (msk-emg session folders): cohort grip model with outlier "
+                                                  "participants, exercise RMSE, FDP-vs-EDC ANOVA, Table 5.4, fatigue ANOVA");
+  cohort->add_option("--sessions", in.sessions, "Folders msk-emg session wrote, one per participant")->required()->expected(1, 10000);
+  cohort->add_option("--outlier-sd", in.outlier_sd, "Outlier participants: RMSE above the others' mean by this many SDs")->capture_default_str();
+  cohort->add_option("-o,--output", in.output, "Output folder (cohort.json, cohort_statistics.csv, cohort_report.md)")->required();
+
   return tool.Run(argc, argv, [&]() {
     std::string summary;
+    if (session->parsed()) {
+      const int code = msk_emg::RunSession(in, summary);
+      if (code == 0) tool.Info(summary);
+      else tool.Warn(summary);
+      return code == 0 ? cli::kExitOk : cli::kExitFailure;
+    }
+    if (cohort->parsed()) {
+      tool.Info(msk_emg::RunCohort(in));
+      return cli::kExitOk;
+    }
     if (butter->parsed()) summary = msk_emg::RunButter(in);
     else if (process->parsed()) summary = msk_emg::RunProcess(in);
     else if (fatigue->parsed()) summary = msk_emg::RunFatigue(in);

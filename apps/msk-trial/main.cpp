@@ -1,7 +1,7 @@
 // msk-trial: the coupled human-arm/robot trial end to end (trial::AnalyseTrial): robot FK → handle pose →
 // the load on the hand from the force-torque readings → IK from the markers → ID with that
-// load → EMG envelopes → grip estimate → static optimisation with the forearm muscles held at
-// the grip estimate → pHRIP intent when a model is given → a report (Markdown), with every
+// load → EMG envelopes → FDP/EDC activation per frame from the participant's grip calibration →
+// static optimisation with them held → pHRIP intent when a model is given → a report (Markdown), with every
 // stage checked against the truth when the manifest carries one (a simulated trial from phri-sim).
 
 #include <cstdio>
@@ -33,6 +33,13 @@ int main(int argc, char** argv) {
   app.add_flag("!--no-handle-constraint", o.handle_constraint,
                "Do not pull the hand's Handle marker onto the grip point the robot reports (on by default when the model has that marker)");
   app.add_option("--handle-weight", o.handle_weight, "Weight of the handle constraint relative to a marker")->capture_default_str();
+  app.add_option("--grip-calibration", o.grip_calibration,
+                 "The participant's grip calibration (grip_model.json from msk-emg session): its ranges and grip model set FDP/EDC per frame "
+                 "(default: the manifest's grip_calibration; neither: SO solves them)")
+      ->check(CLI::ExistingFile);
+  app.add_option("--grip-source", o.grip_source, "emg: the trial's own range-normalised FDP (thesis §5.3.6); force: the grip force through the grip model")
+      ->check(CLI::IsMember({"emg", "force"}))
+      ->capture_default_str();
   app.add_option("--intent-model", o.intent_model, "pHRIP model (.json from phri-mp train): infer the reach's continuation from its first part");
   app.add_option("--intent-fraction", o.intent_fraction, "Fraction of the movement the intent model observes")
       ->check(CLI::Range(0.05, 0.95))

@@ -209,21 +209,45 @@ GripCalibration CalibrateGrip(const GripSession& s, const GripCalibrationOptions
     if (edc_ok[k]) traces[1].push_back(windows[k].channel[1]);
     force_traces.push_back({windows[k].channel[0].start, windows[k].channel[0].end, windows[k].force});
   }
-  auto range = [&](const std::vector<RmsTrace>& tr, const std::string& what) {
+  // The trial each trace came from (for its cue and hold).
+  std::vector<size_t> owner[2];
+  for (size_t k = 0; k < nt; ++k)
+    if (cal.trials[k].problem.empty()) {
+      owner[0].push_back(k);
+      if (edc_ok[k]) owner[1].push_back(k);
+    }
+  auto range = [&](const std::vector<RmsTrace>& tr, const std::vector<size_t>& from, const std::string& what) {
+    IntensityRange r;
     try {
-      return IntensityRangeOf(tr, s.rest_from, s.rest_to);
+      r = IntensityRangeOf(tr, s.rest_from, s.rest_to);
     } catch (const std::invalid_argument& e) {
       throw std::invalid_argument(s.file + ": " + what + ": " + e.what());
     }
+    if (o.range_top == RangeTop::kStrongestHold) {
+      double top = -std::numeric_limits<double>::infinity();
+      for (size_t i = 0; i < tr.size(); ++i) {
+        const GripTrial& t = s.trials[from[i]];
+        std::vector<double> plateau;
+        for (Eigen::Index w = 0; w < tr[i].rms.size(); ++w) {
+          const double mid = 0.5 * (tr[i].start[w] + tr[i].end[w]);
+          if (mid >= t.cue + o.plateau_delay && mid <= t.cue + t.hold) plateau.push_back(tr[i].rms[w]);
+        }
+        if (!plateau.empty()) top = std::max(top, Median(plateau));
+      }
+      if (!std::isfinite(top)) throw std::invalid_argument(s.file + ": " + what + ": no trial has RMS windows in its hold's plateau");
+      r.max = top;
+      if (!(r.max > r.min)) throw std::invalid_argument(s.file + ": " + what + ": the strongest hold is no louder than the rest (flat signal?)");
+    }
+    return r;
   };
   if (traces[0].empty()) throw std::invalid_argument(s.file + ": no trial can be used (each is listed with its reason in the report)");
-  cal.fdp = range(traces[0], s.fdp_channel);
-  cal.force = range(force_traces, "grip force");
+  cal.fdp = range(traces[0], owner[0], s.fdp_channel);
+  cal.force = range(force_traces, owner[0], "grip force");
   if (traces[1].empty()) {
     cal.edc = {kNaN, kNaN};
     cal.warnings.push_back("no trial has a usable " + s.edc_channel + " channel");
   } else {
-    cal.edc = range(traces[1], s.edc_channel);
+    cal.edc = range(traces[1], owner[1], s.edc_channel);
   }
   // 4. Per trial: the normalised pairs in the squeeze (cue to the end of the hold), the peaks,
   //    and whether the grip reached the instructed level.

@@ -1,12 +1,14 @@
 #include "msk/io/grip_session_file.hpp"
 
 #include <cmath>
+#include <limits>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "msk/core/error.hpp"
+#include "msk/emg/grip_cohort.hpp"
 #include "msk/io/csv_file.hpp"
 #include "msk/io/grip_model_file.hpp"
 #include "msk/io/storage_file.hpp"
@@ -272,12 +274,27 @@ void StageGripCalibration(StagedOutputs& out, const std::string& folder, const G
   j["fit"]["outlier_trials"] = json::array();
   for (int k : c.fit.outliers) j["fit"]["outlier_trials"].push_back(c.trials[static_cast<size_t>(k)].name);
   if (std::isfinite(c.validation_rmse)) j["validation"] = {{"mean_trial_rmse", c.validation_rmse}, {"sd_trial_rmse", std::isfinite(c.validation_sd) ? c.validation_sd : 0.0}};
+  // Per trial, what a cohort pools (msk-emg cohort reads it back): NaN (not computed) as null.
+  auto number = [](double v) { return std::isfinite(v) ? json(v) : json(nullptr); };
   j["trials"] = json::array();
   for (const auto& t : c.trials) {
-    json e = {{"name", t.name}, {"kind", ToString(t.kind)}, {"level", t.level}, {"used", t.used}, {"outlier", t.outlier}};
+    json e = {{"name", t.name},
+              {"kind", ToString(t.kind)},
+              {"level", t.level},
+              {"used", t.used},
+              {"outlier", t.outlier},
+              {"samples", t.samples},
+              {"peak_fdp", number(t.peak_fdp)},
+              {"peak_edc", number(t.peak_edc)},
+              {"peak_force", number(t.peak_force)},
+              {"peak_force_N", number(t.peak_force_newton)},
+              {"rmse", number(t.rmse)},
+              {"fft_peak_hz", {number(t.fft_peak_hz[0]), number(t.fft_peak_hz[1])}},
+              {"welch_peak_hz", {number(t.welch_peak_hz[0]), number(t.welch_peak_hz[1])}}};
     if (!t.problem.empty()) e["problem"] = t.problem;
     j["trials"].push_back(e);
   }
+  j["fatigue_trials"] = {{"first", c.fatigue_first}, {"last", c.fatigue_last}};
   out.Stage(path("grip_model.json"), [j](std::ostream& f) { f << j.dump(2) << "\n"; });
 
   std::vector<std::vector<double>> trials, samples, fatigue, spectra, stats;
@@ -323,6 +340,138 @@ void StageGripCalibration(StagedOutputs& out, const std::string& folder, const G
   // 1 EDC), 3 Pearson, 4 Spearman (which: 3a + b, a < b, 0 EDC, 1 FDP, 2 force).
   stage("statistics.csv", {"test", "which", "statistic", "p", "df_between", "df_within"}, stats);
   out.Stage(path("report.md"), [r = GripCalibrationReport(s, c)](std::ostream& f) { f << r; });
+}
+
+GripCalibration ReadGripCalibrationFolder(const std::string& folder) {
+  const std::string model_path = (fs::path(folder) / "grip_model.json").string();
+  const GripCalibrationFile file = ReadGripCalibration(model_path);
+  const json j = ReadJson(model_path);
+  GripCalibration c;
+  c.participant = file.participant.empty() ? fs::path(folder).filename().string() : file.participant;
+  c.fit.model = file.model;
+  c.fdp = file.fdp;
+  c.edc = file.edc;
+  c.force = file.force;
+  if (!j.contains("trials") || !j.at("trials").is_array()) throw ParseError(model_path, "\"trials\" must be an array");
+  auto number = [](const json& v) { return v.is_number() ? v.get<double>() : std::numeric_limits<double>::quiet_NaN(); };
+  for (const json& t : j.at("trials")) {
+    GripTrialResult r;
+    try {
+      r.name = t.at("name").get<std::string>();
+      r.kind = t.at("kind").get<std::string>() == "exercise" ? GripTrialKind::kExercise : GripTrialKind::kIsometric;
+      r.level = t.at("level").get<double>();
+      r.used = t.at("used").get<bool>();
+      r.outlier = t.at("outlier").get<bool>();
+      r.problem = t.value("problem", "");
+      r.samples = t.at("samples").get<int>();
+      r.peak_fdp = number(t.at("peak_fdp"));
+      r.peak_edc = number(t.at("peak_edc"));
+      r.peak_force = number(t.at("peak_force"));
+      r.peak_force_newton = number(t.at("peak_force_N"));
+      r.rmse = number(t.at("rmse"));
+      for (size_t ch = 0; ch < 2; ++ch) {
+        r.fft_peak_hz[ch] = number(t.at("fft_peak_hz").at(ch));
+        r.welch_peak_hz[ch] = number(t.at("welch_peak_hz").at(ch));
+      }
+    } catch (const json::exception& e) {
+      throw ParseError(model_path, std::string("\"trials\": ") + e.what());
+    }
+    c.trials.push_back(r);
+  }
+  const size_t n = c.trials.size();
+  try {
+    for (const char* group : {"first", "last"})
+      for (const json& k : j.at("fatigue_trials").at(group)) {
+        const int index = k.get<int>();
+        if (index < 0 || static_cast<size_t>(index) >= n) throw ParseError(model_path, std::string("\"fatigue_trials.") + group + "\" names trial " + std::to_string(index) + " of " + std::to_string(n));
+        (group[0] == 'f' ? c.fatigue_first : c.fatigue_last).push_back(index);
+      }
+  } catch (const json::exception& e) {
+    throw ParseError(model_path, std::string("\"fatigue_trials\": ") + e.what());
+  }
+  const std::string samples_path = (fs::path(folder) / "samples.csv").string();
+  const CsvTable t = ReadCsv(samples_path);
+  for (const char* col : {"trial", "fdp", "force"})
+    if (t.FindColumn(col) < 0) throw ParseError(samples_path, 1, 0, std::string("no column '") + col + "'");
+  for (Eigen::Index r = 0; r < t.values.rows(); ++r) {
+    const double v = t.values(r, t.FindColumn("trial"));
+    if (!(v >= 0 && v < static_cast<double>(n) && v == std::floor(v)))
+      throw ParseError(samples_path, static_cast<int>(r) + 2, t.FindColumn("trial") + 1, "trial " + std::to_string(v) + " is not one of grip_model.json's " + std::to_string(n) + " trials");
+    const size_t k = static_cast<size_t>(v);
+    const GripSample x{static_cast<int>(k), t.values(r, t.FindColumn("fdp")), t.values(r, t.FindColumn("force"))};
+    (c.trials[k].kind == GripTrialKind::kIsometric ? c.isometric : c.exercise).push_back(x);
+  }
+  for (size_t k = 0; k < n; ++k)
+    if (c.trials[k].outlier) c.fit.outliers.push_back(static_cast<int>(k));
+  return c;
+}
+
+void StageGripCohort(StagedOutputs& out, const std::string& folder, const GripCohort& c) {
+  auto path = [&](const char* name) { return (fs::path(folder) / name).string(); };
+  json j;
+  j["model"] = "Woods & Bigland-Ritchie two-element, fitted over the cohort's range-normalised isometric pairs";
+  j["participants"] = c.participants;
+  j["knee_force"] = c.fit.model.knee_force;
+  j["knee_activation"] = c.fit.model.knee_activation;
+  j["slope_low"] = c.fit.model.slope_low;
+  j["slope_high"] = c.fit.model.slope_high;
+  j["fit"] = {{"mean_participant_rmse", c.fit.mean_rmse}, {"sd_participant_rmse", c.fit.sd_rmse}};
+  j["fit"]["outlier_participants"] = json::array();
+  for (int k : c.fit.outliers) j["fit"]["outlier_participants"].push_back(c.participants[static_cast<size_t>(k)]);
+  j["validation"] = {{"mean_participant_rmse", std::isfinite(c.validation_rmse) ? c.validation_rmse : 0.0},
+                     {"sd_participant_rmse", std::isfinite(c.validation_sd) ? c.validation_sd : 0.0}};
+  out.Stage(path("cohort.json"), [j](std::ostream& f) { f << j.dump(2) << "\n"; });
+  std::vector<std::vector<double>> stats;
+  stats.push_back({0, 0, c.peaks.fdp_vs_edc.F, c.peaks.fdp_vs_edc.p, double(c.peaks.fdp_vs_edc.df_between), double(c.peaks.fdp_vs_edc.df_within)});
+  for (int ch = 0; ch < 2; ++ch) {
+    stats.push_back({1, double(ch), c.fatigue.fft[ch].F, c.fatigue.fft[ch].p, double(c.fatigue.fft[ch].df_between), double(c.fatigue.fft[ch].df_within)});
+    stats.push_back({2, double(ch), c.fatigue.welch[ch].F, c.fatigue.welch[ch].p, double(c.fatigue.welch[ch].df_between), double(c.fatigue.welch[ch].df_within)});
+  }
+  for (int a = 0; a < 3; ++a)
+    for (int b = a + 1; b < 3; ++b) {
+      stats.push_back({3, double(3 * a + b), c.peaks.pearson[a][b].r, c.peaks.pearson[a][b].p, 0, 0});
+      stats.push_back({4, double(3 * a + b), c.peaks.spearman[a][b].r, c.peaks.spearman[a][b].p, 0, 0});
+    }
+  out.Stage(path("cohort_statistics.csv"), [t = CsvTableFromRows({"test", "which", "statistic", "p", "df_between", "df_within"}, stats)](
+                                               std::ostream& f) { WriteCsv(f, t); });
+  std::ostringstream r;
+  r << "# Grip cohort: " << c.participants.size() << " participants (thesis §5.4–5.5.1)\n\n"
+    << "## Grip model over the cohort (§5.4.2)\n\nE_k = " << Fmt(c.fit.model.knee_activation) << ", s_low = " << Fmt(c.fit.model.slope_low)
+    << ", s_high = " << Fmt(c.fit.model.slope_high) << "; per-participant RMSE " << Fmt(c.fit.mean_rmse) << " ± " << Fmt(c.fit.sd_rmse)
+    << " (thesis μ = 0.1512, σ = 0.1207)";
+  if (!c.fit.outliers.empty()) {
+    r << "; outlier participants:";
+    for (int k : c.fit.outliers) r << " " << c.participants[static_cast<size_t>(k)];
+  }
+  r << ".\n\nExercise trials: per-participant RMSE " << Fmt(c.validation_rmse) << " ± " << Fmt(c.validation_sd)
+    << " (thesis μ = 0.2035, σ = 0.1207).\n\n| participant | fit RMSE | exercise RMSE |\n|---|---|---|\n";
+  for (size_t k = 0; k < c.participants.size(); ++k) {
+    double fit_rmse = NAN, val = NAN;
+    for (const auto& e : c.fit.participants)
+      if (e.participant == static_cast<int>(k)) fit_rmse = e.rmse;
+    for (const auto& e : c.validation)
+      if (e.participant == static_cast<int>(k)) val = e.rmse;
+    r << "| " << c.participants[k] << " | " << Fmt(fit_rmse) << " | " << Fmt(val) << " |\n";
+  }
+  r << "\n## FDP and EDC (§5.4.1)\n\nF(" << c.peaks.fdp_vs_edc.df_between << ", " << c.peaks.fdp_vs_edc.df_within << ") = " << Fmt(c.peaks.fdp_vs_edc.F)
+    << ", p = " << Fmt(c.peaks.fdp_vs_edc.p) << " (thesis F(1, 54) = 1.0570, p = 0.3085).\n\n| | EDC | FDP | grip force |\n|---|---|---|---|\n";
+  const char* names[3] = {"EDC", "FDP", "grip force"};
+  for (int a = 0; a < 3; ++a) {
+    r << "| " << names[a];
+    for (int b = 0; b < 3; ++b) r << " | " << (a == b ? "" : Fmt(a < b ? c.peaks.pearson[a][b].r : c.peaks.spearman[a][b].r));
+    r << " |\n";
+  }
+  r << "\nPearson above the diagonal, Spearman below (thesis Table 5.4: Pearson EDC–FDP 0.5961, EDC–force 0.7280, FDP–force 0.7675).\n\n"
+    << "## Fatigue (§5.5.1)\n\nFirst against last two 100 % trials of every participant (" << c.fatigue_first << " against " << c.fatigue_last
+    << " trials), peak frequency of the first third:\n\n| channel | method | F | p |\n|---|---|---|---|\n";
+  for (int ch = 0; ch < 2; ++ch)
+    for (int m = 0; m < 2; ++m) {
+      const Anova& a = (m == 0 ? c.fatigue.fft : c.fatigue.welch)[ch];
+      r << "| " << (ch == 0 ? "FDP" : "EDC") << " | " << (m == 0 ? "FFT" : "Welch, Gaussian-smoothed") << " | F(" << a.df_between << ", " << a.df_within
+        << ") = " << Fmt(a.F) << " | " << Fmt(a.p) << " |\n";
+    }
+  r << "\nThesis: FFT F(1, 38) = 0.9943, p = 0.3250; Welch F(1, 38) < 0.001, p = 0.9823.\n";
+  out.Stage(path("cohort_report.md"), [text = r.str()](std::ostream& f) { f << text; });
 }
 
 }  // namespace msk

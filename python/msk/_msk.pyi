@@ -4,7 +4,7 @@ libmsk: OpenSim models, kinematics, muscle paths, IK, ID, static optimisation, E
 from __future__ import annotations
 import numpy
 import typing
-__all__: list[str] = ['Coordinate', 'GripModel', 'MarkerTable', 'Model', 'MuscleGeometry', 'ParseError', 'Table', 'ToolResult', 'TrialAnalysis', 'body_transforms', 'butterworth', 'filtfilt', 'fit_grip_model', 'gaussian_smooth', 'grip_errors', 'infer_trial_intent', 'intensity_range', 'inverse_dynamics', 'inverse_kinematics', 'lengths_and_moment_arms', 'linear_envelope', 'marker_positions', 'mean_frequency', 'one_way_anova', 'peak_frequency', 'pearson', 'read_grip_model', 'read_mot', 'read_sto', 'read_trc', 'real_dft', 'real_dft_frequencies', 'rectify', 'run_id', 'run_ik', 'run_muscle_analysis', 'run_scale', 'run_so', 'run_trial', 'simulate_trial', 'sliding_rms', 'spearman', 'split_evenly', 'static_optimization', 'thesis_arm', 'train_intent_model', 'trim_ends', 'welch_psd', 'windowed_gaussian_smooth', 'write_sto', 'write_trc']
+__all__: list[str] = ['Coordinate', 'GripModel', 'MarkerTable', 'Model', 'MuscleGeometry', 'ParseError', 'Table', 'ToolResult', 'TrialAnalysis', 'body_transforms', 'butterworth', 'calibrate_grip', 'filtfilt', 'fit_grip_model', 'gaussian_smooth', 'grip_errors', 'infer_trial_intent', 'intensity_range', 'inverse_dynamics', 'inverse_kinematics', 'lengths_and_moment_arms', 'linear_envelope', 'marker_positions', 'mean_frequency', 'one_way_anova', 'peak_frequency', 'pearson', 'pool_grip_calibrations', 'read_grip_model', 'read_mot', 'read_sto', 'read_trc', 'real_dft', 'real_dft_frequencies', 'rectify', 'run_id', 'run_ik', 'run_muscle_analysis', 'run_scale', 'run_so', 'run_trial', 'simulate_grip_session', 'simulate_trial', 'sliding_rms', 'spearman', 'split_evenly', 'static_optimization', 'thesis_arm', 'train_intent_model', 'trim_ends', 'welch_psd', 'windowed_gaussian_smooth', 'write_sto', 'write_trc']
 class ParseError(ValueError):
     pass
 class Table:
@@ -368,6 +368,10 @@ def butterworth(order: int, band: str, fs: float, cutoff_low: float, cutoff_high
     """
     Butterworth design (b, a) as scipy.signal.butter(order, ..., fs=fs) gives it.
     """
+def calibrate_grip(manifest: str, output: str = '', outlier_sd: float = 3.0, range_top: str = 'hold') -> dict:
+    """
+    msk-emg session: a grip calibration session (session.json) end to end; writes what the tool writes into `output` when given. Trials that cannot be used are listed with their problem, not raised.
+    """
 def filtfilt(b: numpy.ndarray, a: numpy.ndarray, x: numpy.ndarray, pad: int = -1) -> numpy.ndarray:
     """
     Zero-phase filtering with odd padding (scipy.signal.filtfilt's default).
@@ -428,6 +432,10 @@ def pearson(x: numpy.ndarray, y: numpy.ndarray) -> tuple:
     """
     Pearson's r and its two-sided p.
     """
+def pool_grip_calibrations(sessions: list[str], output: str = '', outlier_sd: float = 3.0) -> dict:
+    """
+    msk-emg cohort: the participants' calibrations (folders calibrate_grip wrote) pooled: cohort grip model, exercise RMSE, FDP-vs-EDC ANOVA, Table 5.4 and the fatigue ANOVA; writes what the tool writes into `output` when given.
+    """
 def read_grip_model(path: str) -> GripModel:
     """
     Reads a grip model (JSON, as msk-emg fit-grip writes it).
@@ -476,13 +484,17 @@ def run_so(model: str = '', coordinates: str = '', output: str = '', setup: str 
     """
     msk-so: OpenSim's StaticOptimization. objective 'torque' or 'opensim'; force_model 'flv' or 'ideal'; reserves {coordinate: optimal force}; fix_activations: a .sto of activations to hold. Outputs (in the folder `output`): activations, forces, status.
     """
-def run_trial(manifest: str, lowpass: str = '2', free_thorax: bool = False, handle_constraint: bool = True, handle_weight: float = 100.0, intent_model: str = '', intent_method: str = 'force', intent_fraction: float = 0.3) -> TrialAnalysis:
+def run_trial(manifest: str, lowpass: str = '2', free_thorax: bool = False, handle_constraint: bool = True, handle_weight: float = 100.0, intent_model: str = '', intent_method: str = 'force', intent_fraction: float = 0.3, grip_calibration: str = '', grip_source: str = 'emg') -> TrialAnalysis:
     """
-    msk-trial: robot FK → handle → hand load, IK with the handle constraint, ID, SO with the grip override, EMG, intent (docs/coupled_trial.md).
+    msk-trial: robot FK → handle → hand load, IK with the handle constraint, ID, FDP/EDC per frame from the participant's grip calibration (grip_model.json from calibrate_grip; grip_source emg or force), SO with them held, EMG, intent (docs/coupled_trial.md).
     """
-def simulate_trial(model: str, robot: str, handle: str, output: str, distance: float = 0.18, width: float = 0.0375, direction: float = 90.0, marker_noise: float = 0.001, grip: float = 0.33, admittance_gain: float = 0.04, fitts_a: float = 0.894, fitts_b: float = 0.155, home: list[float] = [0.0, -0.9, 0.0, 1.8, 0.0, 0.6, 0.0], seed: int = 1, firm_grip: bool = False, arm_model: str = 'thesis') -> str:
+def simulate_grip_session(output: str, participant: str = 'P01', seed: int = 1, fatigue: float = 0.0, outliers: int = 0, duration: float = 9.0, cue: float = 3.0, hold: float = 5.0) -> int:
     """
-    phri-sim: simulates a coupled arm/robot Fitts reach with known truth and writes it (trial.json and its data files) into `output`; returns the one-line summary.
+    phri-sim grip-session: a grip calibration session with known truth (12 isometric, 6 exercise trials) written to `output` (session.json, the trials' sEMG and grip force, truth.json); returns the number of trials.
+    """
+def simulate_trial(model: str, robot: str, handle: str, output: str, distance: float = 0.18, width: float = 0.0375, direction: float = 90.0, marker_noise: float = 0.001, grip: float = 0.33, admittance_gain: float = 0.04, fitts_a: float = 0.894, fitts_b: float = 0.155, home: list[float] = [0.0, -0.9, 0.0, 1.8, 0.0, 0.6, 0.0], seed: int = 1, firm_grip: bool = False, arm_model: str = 'thesis', participant: str = '') -> str:
+    """
+    phri-sim: simulates a coupled arm/robot Fitts reach with known truth and writes it (trial.json and its data files) into `output`; participant: a truth.json from simulate_grip_session (the FDP/EDC sEMG and grip force on that participant). Returns the one-line summary.
     """
 def sliding_rms(x: numpy.ndarray, window: int, hop: int) -> tuple:
     """

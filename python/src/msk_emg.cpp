@@ -4,9 +4,12 @@
 #include <pybind11/eigen.h>
 #include <pybind11/stl.h>
 
+#include <filesystem>
 #include <stdexcept>
 #include <string>
 
+#include "msk/emg/grip_cohort.hpp"
+#include "msk/io/grip_session_file.hpp"
 #include "msk_bindings.hpp"
 #include "msk/emg/butterworth.hpp"
 #include "msk/emg/envelope.hpp"
@@ -152,6 +155,68 @@ void BindEmg(py::module_& m) {
         return Errors(msk::GripErrors(g, Samples(participant, activation, force)));
       },
       py::arg("model"), py::arg("participant"), py::arg("activation"), py::arg("force"), "RMSE of the model per participant.");
+  m.def(
+      "calibrate_grip",
+      [](const std::string& manifest, const std::string& output, double outlier_sd, const std::string& range_top) {
+        if (range_top != "hold" && range_top != "loudest") throw std::invalid_argument("range_top must be 'hold' or 'loudest', not '" + range_top + "'");
+        msk::GripCalibrationOptions o;
+        o.fit.outlier_sd = outlier_sd;
+        o.range_top = range_top == "loudest" ? msk::RangeTop::kLoudestWindow : msk::RangeTop::kStrongestHold;
+        msk::GripSession session;
+        msk::GripCalibration c;
+        {
+          py::gil_scoped_release release;
+          session = msk::ReadGripSession(manifest);
+          c = msk::CalibrateGrip(session, o);
+          if (!output.empty()) {
+            std::filesystem::create_directories(output);
+            msk::StagedOutputs out;
+            msk::StageGripCalibration(out, output, session, c, o);
+            out.Commit();
+          }
+        }
+        py::list trials;
+        for (const auto& t : c.trials)
+          trials.append(py::dict(py::arg("name") = t.name, py::arg("kind") = msk::ToString(t.kind), py::arg("level") = t.level, py::arg("used") = t.used,
+                                 py::arg("outlier") = t.outlier, py::arg("problem") = t.problem, py::arg("rmse") = t.rmse, py::arg("peak_fdp") = t.peak_fdp,
+                                 py::arg("peak_force_N") = t.peak_force_newton));
+        auto range = [](const msk::IntensityRange& r) { return py::make_tuple(r.min, r.max); };
+        return py::dict(py::arg("participant") = c.participant, py::arg("model") = c.fit.model, py::arg("fdp_range") = range(c.fdp),
+                        py::arg("edc_range") = range(c.edc), py::arg("force_range") = range(c.force), py::arg("trials") = trials,
+                        py::arg("outliers") = c.fit.outliers, py::arg("fit_rmse") = c.fit.mean_rmse, py::arg("validation_rmse") = c.validation_rmse,
+                        py::arg("validation_sd") = c.validation_sd, py::arg("fdp_vs_edc_p") = c.peaks.fdp_vs_edc.p,
+                        py::arg("fatigue_welch_p") = py::make_tuple(c.fatigue.welch[0].p, c.fatigue.welch[1].p),
+                        py::arg("fatigue_fft_p") = py::make_tuple(c.fatigue.fft[0].p, c.fatigue.fft[1].p), py::arg("warnings") = c.warnings);
+      },
+      py::arg("manifest"), py::arg("output") = "", py::arg("outlier_sd") = 3.0, py::arg("range_top") = "hold",
+      "msk-emg session: a grip calibration session (session.json) end to end; writes what the tool writes into `output` when given. "
+      "Trials that cannot be used are listed with their problem, not raised.");
+  m.def(
+      "pool_grip_calibrations",
+      [](const std::vector<std::string>& sessions, const std::string& output, double outlier_sd) {
+        msk::GripCohort c;
+        {
+          py::gil_scoped_release release;
+          std::vector<msk::GripCalibration> members;
+          for (const std::string& dir : sessions) members.push_back(msk::ReadGripCalibrationFolder(dir));
+          msk::GripFitOptions fit;
+          fit.outlier_sd = outlier_sd;
+          c = msk::PoolGripCalibrations(members, fit);
+          if (!output.empty()) {
+            std::filesystem::create_directories(output);
+            msk::StagedOutputs out;
+            msk::StageGripCohort(out, output, c);
+            out.Commit();
+          }
+        }
+        return py::dict(py::arg("participants") = c.participants, py::arg("model") = c.fit.model, py::arg("outliers") = c.fit.outliers,
+                        py::arg("validation_rmse") = c.validation_rmse, py::arg("validation_sd") = c.validation_sd,
+                        py::arg("fdp_vs_edc_p") = c.peaks.fdp_vs_edc.p, py::arg("fatigue_welch_p") = py::make_tuple(c.fatigue.welch[0].p, c.fatigue.welch[1].p),
+                        py::arg("fatigue_df_within") = c.fatigue.welch[0].df_within);
+      },
+      py::arg("sessions"), py::arg("output") = "", py::arg("outlier_sd") = 3.0,
+      "msk-emg cohort: the participants' calibrations (folders calibrate_grip wrote) pooled: cohort grip model, exercise RMSE, "
+      "FDP-vs-EDC ANOVA, Table 5.4 and the fatigue ANOVA; writes what the tool writes into `output` when given.");
 }
 
 }  // namespace bindings

@@ -11,6 +11,7 @@
 
 #include "msk_bindings.hpp"
 #include "trial/analysis.hpp"
+#include "trial/grip_session_simulation.hpp"
 #include "trial/intent.hpp"
 #include "trial/intent_training.hpp"
 #include "trial/interaction.hpp"
@@ -72,7 +73,7 @@ void BindTrial(py::module_& m) {
       "simulate_trial",
       [](const std::string& model, const std::string& robot, const std::string& handle, const std::string& output, double distance, double width,
          double direction, double marker_noise, double grip, double admittance_gain, double fitts_a, double fitts_b, const std::vector<double>& home,
-         unsigned seed, bool firm_grip, const std::string& arm_model) {
+         unsigned seed, bool firm_grip, const std::string& arm_model, const std::string& participant) {
         if (arm_model != "thesis" && arm_model != "as-given") throw std::invalid_argument("arm_model must be 'thesis' or 'as-given', not '" + arm_model + "'");
         trial::TrialSpec s;
         s.arm_model = model;
@@ -90,6 +91,7 @@ void BindTrial(py::module_& m) {
         s.home = home;
         s.seed = seed;
         s.firm_grip = firm_grip;
+        s.participant = participant;
         if (arm_model == "as-given") s.arm_edits = trial::TrialArmEdits{};
         py::gil_scoped_release release;
         return trial::SimulateTrial(s);
@@ -97,9 +99,9 @@ void BindTrial(py::module_& m) {
       py::arg("model"), py::arg("robot"), py::arg("handle"), py::arg("output"), py::arg("distance") = kSpec.distance, py::arg("width") = kSpec.width,
       py::arg("direction") = kSpec.direction, py::arg("marker_noise") = kSpec.marker_noise, py::arg("grip") = kSpec.grip_level,
       py::arg("admittance_gain") = kSpec.admittance_gain, py::arg("fitts_a") = kSpec.fitts_a, py::arg("fitts_b") = kSpec.fitts_b, py::arg("home") = kSpec.home,
-      py::arg("seed") = kSpec.seed, py::arg("firm_grip") = kSpec.firm_grip, py::arg("arm_model") = "thesis",
+      py::arg("seed") = kSpec.seed, py::arg("firm_grip") = kSpec.firm_grip, py::arg("arm_model") = "thesis", py::arg("participant") = "",
       "phri-sim: simulates a coupled arm/robot Fitts reach with known truth and writes it (trial.json and its data files) into `output`; "
-      "returns the one-line summary.");
+      "participant: a truth.json from simulate_grip_session (the FDP/EDC sEMG and grip force on that participant). Returns the one-line summary.");
   py::class_<trial::TrialAnalysis>(m, "TrialAnalysis", "What msk-trial computes for one trial: its tables, the report and its checks.")
       .def_readonly("hand_body", &trial::TrialAnalysis::hand_body)
       .def_readonly("hand_load", &trial::TrialAnalysis::hand_load)
@@ -116,8 +118,12 @@ void BindTrial(py::module_& m) {
   m.def(
       "run_trial",
       [](const std::string& manifest, const std::string& lowpass, bool free_thorax, bool handle_constraint, double handle_weight,
-         const std::string& intent_model, const std::string& intent_method, double intent_fraction) {
+         const std::string& intent_model, const std::string& intent_method, double intent_fraction, const std::string& grip_calibration,
+         const std::string& grip_source) {
+        if (grip_source != "emg" && grip_source != "force") throw std::invalid_argument("grip_source must be 'emg' or 'force', not '" + grip_source + "'");
         trial::TrialAnalysisOptions o;
+        o.grip_calibration = grip_calibration;
+        o.grip_source = grip_source;
         o.lowpass = lowpass;
         o.free_thorax = free_thorax;
         o.handle_constraint = handle_constraint;
@@ -129,8 +135,34 @@ void BindTrial(py::module_& m) {
         return trial::AnalyseTrial(manifest, o);
       },
       py::arg("manifest"), py::arg("lowpass") = "2", py::arg("free_thorax") = false, py::arg("handle_constraint") = true, py::arg("handle_weight") = 100.0,
-      py::arg("intent_model") = "", py::arg("intent_method") = "force", py::arg("intent_fraction") = 0.3,
-      "msk-trial: robot FK → handle → hand load, IK with the handle constraint, ID, SO with the grip override, EMG, intent (docs/coupled_trial.md).");
+      py::arg("intent_model") = "", py::arg("intent_method") = "force", py::arg("intent_fraction") = 0.3, py::arg("grip_calibration") = "",
+      py::arg("grip_source") = "emg",
+      "msk-trial: robot FK → handle → hand load, IK with the handle constraint, ID, FDP/EDC per frame from the participant's grip "
+      "calibration (grip_model.json from calibrate_grip; grip_source emg or force), SO with them held, EMG, intent (docs/coupled_trial.md).");
+  const trial::GripSessionSpec kSession;
+  m.def(
+      "simulate_grip_session",
+      [](const std::string& output, const std::string& participant, unsigned seed, double fatigue, int outliers, double duration, double cue, double hold) {
+        if (!(outliers >= 0 && outliers <= 8)) throw std::invalid_argument("outliers must be in [0, 8]");
+        if (!(fatigue >= 0 && fatigue <= 0.5)) throw std::invalid_argument("fatigue must be in [0, 0.5]");
+        if (cue + hold > duration - 0.5) throw std::invalid_argument("cue + hold must end at least 0.5 s before duration");
+        trial::GripSessionSpec g;
+        g.participant = participant;
+        g.seed = seed;
+        g.fatigue = fatigue;
+        g.outliers = outliers;
+        g.duration = duration;
+        g.cue = cue;
+        g.hold = hold;
+        py::gil_scoped_release release;
+        const trial::SimulatedGripSession sim = trial::SimulateGripSession(g);
+        trial::WriteGripSession(sim, output);
+        return static_cast<int>(sim.session.trials.size());
+      },
+      py::arg("output"), py::arg("participant") = kSession.participant, py::arg("seed") = kSession.seed, py::arg("fatigue") = kSession.fatigue,
+      py::arg("outliers") = kSession.outliers, py::arg("duration") = kSession.duration, py::arg("cue") = kSession.cue, py::arg("hold") = kSession.hold,
+      "phri-sim grip-session: a grip calibration session with known truth (12 isometric, 6 exercise trials) written to `output` "
+      "(session.json, the trials' sEMG and grip force, truth.json); returns the number of trials.");
 }
 
 }  // namespace bindings

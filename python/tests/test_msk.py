@@ -1,5 +1,6 @@
 """msk against the same references as the C++ tests, and bit for bit against the C++ tools."""
 
+import json
 import csv
 
 import numpy as np
@@ -239,21 +240,48 @@ def test_muscle_geometry_keeps_its_workspace_and_gives_the_same_numbers():
         assert np.array_equal(l[0], L[k]) and np.array_equal(r[0], R[k])
 
 
+def test_grip_session_and_calibration_write_what_phri_sim_and_msk_emg_write(tool, tmp_path):
+    assert msk.simulate_grip_session(str(tmp_path / "s"), participant="P3", seed=3, outliers=1) == 18
+    assert tool("phri-sim", "grip-session", "--participant", "P3", "--seed", 3, "--outliers", 1, "-o", tmp_path / "cli_s").returncode == 0
+    for f in ("session.json", "isometric01_emg.sto", "exercise18_grip.sto", "truth.json"):
+        assert (tmp_path / "s" / f).read_bytes() == (tmp_path / "cli_s" / f).read_bytes(), f
+    c = msk.calibrate_grip(str(tmp_path / "s" / "session.json"), output=str(tmp_path / "cal"))
+    truth = json.loads((tmp_path / "s" / "truth.json").read_text())
+    assert [c["trials"][k]["name"] for k in c["outliers"]] == truth["outlier_trials"]
+    assert abs(c["model"].knee_activation - truth["participant"]["knee_activation"]) < 0.05
+    assert tool("msk-emg", "session", "--manifest", tmp_path / "s" / "session.json", "-o", tmp_path / "cli_cal").returncode == 0
+    for f in ("grip_model.json", "samples.csv", "report.md"):
+        assert (tmp_path / "cal" / f).read_bytes() == (tmp_path / "cli_cal" / f).read_bytes(), f
+    pooled = msk.pool_grip_calibrations([str(tmp_path / "cal"), str(tmp_path / "cli_cal")])
+    assert pooled["participants"] == ["P3", "P3"] and pooled["fatigue_df_within"] == 6
+    with pytest.raises(ValueError, match="range_top"):
+        msk.calibrate_grip(str(tmp_path / "s" / "session.json"), range_top="max")
+    with pytest.raises(msk.ParseError, match="session.json"):
+        (tmp_path / "bad").mkdir()
+        (tmp_path / "bad" / "session.json").write_text('{"trials": []}')
+        msk.calibrate_grip(str(tmp_path / "bad" / "session.json"))
+
+
 def test_simulate_trial_and_run_trial_write_what_phri_sim_and_msk_trial_write(tool, tmp_path):
     robot, handle = source("models/sawyer/sawyer.urdf"), source("models/sawyer/handle.json")
-    summary = msk.simulate_trial(MOBL, robot, handle, str(tmp_path / "trial"), marker_noise=0.001)
+    msk.simulate_grip_session(str(tmp_path / "session"), seed=5)
+    msk.calibrate_grip(str(tmp_path / "session" / "session.json"), output=str(tmp_path / "calibration"))
+    participant, calibration = str(tmp_path / "session" / "truth.json"), str(tmp_path / "calibration" / "grip_model.json")
+    summary = msk.simulate_trial(MOBL, robot, handle, str(tmp_path / "trial"), marker_noise=0.001, participant=participant)
     assert "trial" in summary
-    sim = tool("phri-sim", "--model", MOBL, "--robot", robot, "--handle", handle, "--marker-noise", 0.001, "-o", tmp_path / "cli_trial")
+    sim = tool("phri-sim", "--model", MOBL, "--robot", robot, "--handle", handle, "--marker-noise", 0.001, "--participant", participant,
+               "-o", tmp_path / "cli_trial")
     assert sim.returncode == 0, sim.stderr
-    for f in ("markers.trc", "robot_joints.sto", "wrench.sto"):  # the simulation is phri-sim's, to the byte
+    for f in ("markers.trc", "robot_joints.sto", "wrench.sto", "emg.sto"):  # the simulation is phri-sim's, to the byte
         assert (tmp_path / "trial" / f).read_bytes() == (tmp_path / "cli_trial" / f).read_bytes(), f
     manifest = tmp_path / "trial" / "trial.json"
-    a = msk.run_trial(str(manifest))
+    a = msk.run_trial(str(manifest), grip_calibration=calibration)
     assert a.ik_failed == 0 and a.so_failed == 0
     assert all(passed for passed, _ in a.checks), a.checks
+    assert any("FDP/EDC activation within 0.05 RMS" in what for _, what in a.checks)
     assert a.activations.num_frames == a.coordinates.num_frames > 0
     a.write(str(tmp_path / "py"))
-    assert tool("msk-trial", "--manifest", manifest, "-o", tmp_path / "cli").returncode == 0
+    assert tool("msk-trial", "--manifest", manifest, "--grip-calibration", calibration, "-o", tmp_path / "cli").returncode == 0
     for f in ("ik.mot", "id.sto", "StaticOptimization_activation.sto"):
         assert (tmp_path / "py" / f).read_bytes() == (tmp_path / "cli" / f).read_bytes(), f
 

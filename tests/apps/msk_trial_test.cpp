@@ -26,12 +26,30 @@ double Number(const std::string& report, const std::string& prefix) {
   return std::stod(report.substr(at + prefix.size()));
 }
 
-// phri-sim with `sim_args` (its output in dir/trial), then msk-trial on it (dir/out): the report.
-std::string SimulateAndAnalyse(const std::string& dir, const std::string& sim_args) {
-  auto r = test::RunTool("phri-sim", sim_args);
+// The participant's grip calibration session (phri-sim grip-session in dir/session, msk-emg
+// session in dir/calibration): the phri-sim flag that generates the trial's sEMG for that
+// participant and the msk-trial flag that calibrates it.
+struct Participant {
+  std::string sim_flag, trial_flag;
+};
+Participant Calibrate(const std::string& dir, int seed = 1) {
+  auto r = test::RunTool("phri-sim", "grip-session --seed " + std::to_string(seed) + " -o " + dir + "/session");
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
-  r = test::RunTool("msk-trial", "--manifest " + dir + "/trial/trial.json -o " + dir + "/out");
+  r = test::RunTool("msk-emg", "session --manifest " + dir + "/session/session.json -o " + dir + "/calibration");
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  return {" --participant " + dir + "/session/truth.json", " --grip-calibration " + dir + "/calibration/grip_model.json"};
+}
+
+// phri-sim with `sim_args` (its output in dir/trial) for a calibrated participant, then msk-trial
+// on it (dir/out): the report.
+std::string SimulateAndAnalyse(const std::string& dir, const std::string& sim_args) {
+  const Participant p = Calibrate(dir);
+  auto r = test::RunTool("phri-sim", sim_args + p.sim_flag);
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  r = test::RunTool("msk-trial", "--manifest " + dir + "/trial/trial.json -o " + dir + "/out" + p.trial_flag);
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
   return test::ReadText(dir + "/out/report.md");
@@ -43,15 +61,16 @@ void CheckAcceptance(const std::string& rep) {
   CHECK(Number(rep, "ID RMS error <= 2 % of each coordinate's range: worst ") <= 2.0);
   CHECK(Number(rep, "(active shoulder and elbow muscles): worst ") >= 0.95);
   CHECK(Number(rep, "hand load within 1e-6 N of the simulated one: ") <= 1e-6);
-  CHECK_THAT(rep, Catch::Contains("PASS — FDP/EDC activations equal the grip estimate"));
+  CHECK(Number(rep, "FDP/EDC activation within 0.05 RMS of the truth: ") <= 0.05);
   CHECK(rep.find("FAIL") == std::string::npos);
 }
 
 }  // namespace
 
-TEST_CASE("msk-trial: a noise-free simulated trial comes back exactly (IK, ID, SO), FDP/EDC at the grip estimate") {
+TEST_CASE("msk-trial: a noise-free simulated trial comes back exactly (IK, ID, SO), FDP/EDC from the grip force through the calibrated grip model") {
   const std::string dir = test::ScratchDir("msk_trial_exact");
-  auto r = test::RunTool("phri-sim", SimArgs(dir + "/trial", 0));
+  const Participant p = Calibrate(dir, 4);
+  auto r = test::RunTool("phri-sim", SimArgs(dir + "/trial", 0) + p.sim_flag);
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
   for (const char* f : {"trial.json", "markers.trc", "robot_joints.sto", "wrench.sto", "emg.sto", "grip.sto", "truth_coordinates.mot", "truth_id.sto",
@@ -59,15 +78,21 @@ TEST_CASE("msk-trial: a noise-free simulated trial comes back exactly (IK, ID, S
     CHECK(test::FileExists(dir + "/trial/" + f));
   // The simulated hand sits within 0.05 mm of the grip point, so the exact round trip uses the
   // markers alone.
-  r = test::RunTool("msk-trial", "--manifest " + dir + "/trial/trial.json --lowpass -1 --no-handle-constraint -o " + dir + "/out");
+  r = test::RunTool("msk-trial", "--manifest " + dir + "/trial/trial.json --lowpass -1 --no-handle-constraint --grip-source force -o " + dir + "/out" +
+                                    p.trial_flag);
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
   const std::string rep = test::ReadText(dir + "/out/report.md");
   INFO(rep);
   CHECK(Number(rep, "(the low-passed coordinates ID and SO use): worst ") < 1e-3);
   CHECK(Number(rep, "ID RMS error <= 2 % of each coordinate's range: worst ") < 0.1);
-  CHECK(Number(rep, "(active shoulder and elbow muscles): worst ") > 0.999);
-  CHECK_THAT(rep, Catch::Contains("PASS — FDP/EDC activations equal the grip estimate"));
+  // FDP and EDC are held at the estimate, not at the truth, and they cross the elbow and the
+  // wrist: the other muscles make up the difference (0.999 when they were held at the truth).
+  CHECK(Number(rep, "(active shoulder and elbow muscles): worst ") >= 0.995);
+  // The grip force (±1 N) through the model fitted on the participant's session: the fit's
+  // error, not the sEMG's scatter (0.030 on this participant at 33 % grip).
+  CHECK(Number(rep, "FDP/EDC activation within 0.05 RMS of the truth: ") < 0.05);
+  CHECK(Number(rep, "correlation ") > 0.99);
   // The hand load from the readings, at the samples both clocks share.
   CHECK(Number(rep, "hand load within 1e-6 N of the simulated one: ") < 1e-6);
   for (const char* f : {"hand_load_ExternalLoads.xml", "hand_load.mot", "ik.mot", "id.sto", "StaticOptimization_activation.sto", "emg_envelopes.sto"})

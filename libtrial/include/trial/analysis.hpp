@@ -2,8 +2,8 @@
 /// @file
 /// A coupled human-arm/robot trial analysed end to end (docs/requirements.md §11): robot FK →
 /// handle pose → the load on the hand from the force-torque readings → IK from the markers (the
-/// hand pulled onto the handle) → ID with that load → EMG envelopes → grip estimate → static
-/// optimisation with the forearm muscles held at the grip estimate → pHRIP intent when a model
+/// hand pulled onto the handle) → ID with that load → EMG envelopes → FDP/EDC activation per
+/// frame from the participant's calibration → static optimisation with them held → pHRIP intent when a model
 /// is given → a Markdown report, every stage checked against the truth a simulated trial
 /// (phri-sim) carries. msk-trial is its command line.
 
@@ -25,6 +25,10 @@ struct TrialAnalysisOptions {
   bool free_thorax = false;        ///< else the thorax is held at its default pose
   bool handle_constraint = true;   ///< pull the hand onto the grip point the robot reports
   double handle_weight = 100;      ///< of that constraint, relative to a marker
+  /// The participant's grip calibration (msk-emg session's grip_model.json); empty: the
+  /// manifest's grip_calibration, and without either FDP/EDC are not held.
+  std::string grip_calibration;
+  std::string grip_source = "emg";  ///< emg (the trial's FDP, thesis §5.3.6) or force (the grip force through the grip model)
   std::string intent_model;        ///< pHRIP model file; none: no intent
   std::string intent_method = "force";  ///< force, trajectory or force-trajectory
   double intent_fraction = 0.3;    ///< of the movement observed

@@ -1,6 +1,6 @@
 #pragma once
 // The manifest of a coupled human-arm/robot trial (JSON): which files hold what, at which
-// rates, how the robot is placed relative to the person, the grip model, and the truth a
+// rates, how the robot is placed relative to the person, the grip calibration, and the truth a
 // simulated trial knows. phri-sim writes it; msk-trial reads it. Paths are relative to the
 // manifest's folder.
 
@@ -20,8 +20,10 @@ struct TrialManifest {
   /// The hand's pose in the handle's sensor frame (a firm grip), x y z roll pitch yaw; optional.
   std::array<double, 6> hand_in_sensor{0, 0, 0, 0, 0, 0};
   bool has_hand_in_sensor = false;
-  double grip_mvc = 400;  ///< N, the grip force at full activation
-  double grip_knee_force = 0.3, grip_knee_activation = 0.5, grip_slope_low = 1, grip_slope_high = 1;  ///< msk::GripModel
+  /// The participant's grip calibration, msk-emg session's grip_model.json (optional; msk-trial
+  /// --grip-calibration gives or overrides it): the normalisation ranges and the grip model that
+  /// turn the trial's FDP sEMG or grip force into the FDP/EDC activation.
+  std::string grip_calibration;
   /// The edits that turn the .osim into the model the trial was recorded with (see
   /// trial/arm_model.hpp): coordinates locked (rad) besides the thorax, and the mass
   /// properties given to placeholder bodies (kg and kg·m²; negative: as in the file).

@@ -22,6 +22,10 @@ struct TrialSpec {
   /// thesis Table 4.1 (a 0.26–1.41 s, b 0.02–0.55 s/bit).
   double fitts_a = 0.894, fitts_b = 0.155;
   unsigned seed = 1;
+  /// The participant's truth.json from phri-sim grip-session: the FDP/EDC sEMG is generated on
+  /// that participant's electrodes and the grip force through that participant's grip relation
+  /// (empty: a nominal participant, trial::GripParticipant's defaults).
+  std::string participant;
   /// A firm grip: the hand keeps its pose in the handle's frame (and the manifest says which,
   /// for msk-trial's handle-pose constraint); otherwise only the hand's Handle marker follows
   /// the grip point and the forearm and wrist stay near neutral.

@@ -33,7 +33,7 @@ double CurveError(const trial::GripParticipant& p, const msk::GripCalibration& c
 }  // namespace
 
 TEST_CASE("grip session: on 10 simulated participants the fit recovers each one's grip relation and flags exactly the planted outlier trials") {
-  double worst_knee = 0, worst_curve = 0, worst_raw_knee = 0, mean_validation = 0;
+  double worst_knee = 0, worst_curve = 0, worst_raw_knee = 0, mean_validation = 0, loudest_knee_ratio = 0;
   int planted = 0;
   for (unsigned seed = 1; seed <= 10; ++seed) {
     trial::GripSessionSpec spec;
@@ -52,22 +52,30 @@ TEST_CASE("grip session: on 10 simulated participants the fit recovers each one'
     const double knee = std::abs(c.fit.model.knee_activation - MappedActivation(p, c, p.grip.knee_activation));
     worst_knee = std::max(worst_knee, knee);
     worst_raw_knee = std::max(worst_raw_knee, std::abs(c.fit.model.knee_activation - p.grip.knee_activation));
+    // The thesis' top of the range, the loudest window, is an extreme value: it shrinks every
+    // normalised activation, the knee with them.
+    msk::GripCalibrationOptions loudest;
+    loudest.range_top = msk::RangeTop::kLoudestWindow;
+    loudest_knee_ratio += msk::CalibrateGrip(sim.session, loudest).fit.model.knee_activation / p.grip.knee_activation / 10;
     worst_curve = std::max(worst_curve, CurveError(p, c));
     mean_validation += c.validation_rmse / 10;
-    // The force range is the participant's MVC (the 100 % trials reach it) within the
-    // dynamometer's ±1 N and the wobble of the hold.
-    CHECK(c.force.max == Approx(p.mvc).epsilon(0.01));
+    // The top of the force range is the participant's MVC: the 100 % trials reach it, less the
+    // ±3 % wobble of the hold that the drive's ceiling clips.
+    CHECK(c.force.max == Approx(p.mvc).epsilon(0.03));
   }
   INFO("worst knee error " << worst_knee << " (against the raw drive: " << worst_raw_knee << "), worst curve error " << worst_curve
-                           << ", mean exercise RMSE " << mean_validation << " (thesis 0.2035)");
+                           << ", mean exercise RMSE " << mean_validation << " (thesis 0.2035), loudest-window knee ratio " << loudest_knee_ratio);
   CHECK(planted == 9);
-  // Bounds: the 0.25 s RMS windows of 4-pole 40–150 Hz noise scatter by ~7 % (2BT ≈ 90
-  // independent samples), and the session maximum is the loudest window, ~20 % above the
-  // full drive's RMS, so the normalised activation is the drive × ~0.8; mapped through the
-  // measured range, the knee is within 0.03 and the curve within 0.03 RMS of force.
+  // Bounds: the 0.25 s RMS windows of 4-pole 40–150 Hz noise scatter by ~10 %, which the
+  // fit averages over ~1300 window pairs; what is left is the piecewise-linear fit of a
+  // relation the RMS makes slightly curved (√((g a)² + n²)) and the top of the range (the
+  // strongest hold's median). Mapped through the measured range, the knee is within 0.03 and
+  // the curve within 0.03 RMS of force; against the raw drive, the knee within 0.05.
   CHECK(worst_knee < 0.03);
   CHECK(worst_curve < 0.03);
-  CHECK(worst_raw_knee > worst_knee);  // the normalisation's bias is real and stated, not hidden
+  CHECK(worst_raw_knee < 0.05);
+  INFO("loudest-window range: fitted knee / true knee " << loudest_knee_ratio);
+  CHECK(loudest_knee_ratio < 0.9);
   CHECK(mean_validation > 0.01);
   CHECK(mean_validation < 0.1);
 }

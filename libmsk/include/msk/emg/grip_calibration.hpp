@@ -56,7 +56,22 @@ inline GripFitOptions TrialFitOptions() {
   return o;
 }
 
+/// What the top of a range is (§5.3.4 takes "the maximum RMS value across all trials").
+enum class RangeTop {
+  /// The loudest 0.25 s window of any trial, as the thesis does. An extreme value: the windows
+  /// scatter by ~10 % (tests/trial/grip_session), so on simulated sessions the loudest lies
+  /// ~20 % above the RMS of the full drive and every normalised activation comes out ~0.8 × the
+  /// truth.
+  kLoudestWindow,
+  /// The strongest trial's plateau: the largest over the trials of the median window in the
+  /// hold's plateau (from `plateau_delay` after the cue to the end of the hold). The same
+  /// "maximum over the session" without the extreme-value bias. Default.
+  kStrongestHold,
+};
+
 struct GripCalibrationOptions {
+  RangeTop range_top = RangeTop::kStrongestHold;
+  double plateau_delay = 1.5;      ///< s after the cue: the reaction and the ramp are over (§5.5.1 saw a ramp)
   EnvelopeSettings envelope;       ///< 4th order, 4 Hz (§5.3.4)
   double trim = 0.5;               ///< s dropped at both ends of the envelope (§5.3.4)
   double rms_window = 0.25, rms_hop = 0.05;  ///< s (§5.3.4)

@@ -45,4 +45,11 @@ void StageGripCalibration(StagedOutputs& out, const std::string& folder, const G
 /// The one-page Markdown report of a calibration.
 std::string GripCalibrationReport(const GripSession& session, const GripCalibration& cal);
 
+/// A calibration back from the folder StageGripCalibration wrote (grip_model.json and
+/// samples.csv): enough to pool it into a cohort. Throws ParseError naming the file.
+GripCalibration ReadGripCalibrationFolder(const std::string& folder);
+
+/// Stages the cohort's cohort.json, cohort_statistics.csv and cohort_report.md into `folder`.
+void StageGripCohort(StagedOutputs& out, const std::string& folder, const struct GripCohort& cohort);
+
 }  // namespace msk
