@@ -2,8 +2,9 @@
 # Sets up (packages + build), then runs the analysis pipelines on the bundled models and data,
 # writing into out/: arm26 markers -> IK -> ID -> muscle lengths/moment arms -> static
 # optimisation (OpenSim's tutorial, 6 Hz filter); the Sawyer arm pushed under admittance
-# control -> its endpoint path; a simulated coupled arm/robot trial analysed end to end
-# (msk-trial), with the reach's intent inferred by pHRIP trained on 12 simulated trials. The IP
+# control -> its endpoint path; a participant's grip calibration session (msk-emg session); a
+# simulated coupled arm/robot trial analysed end to end (msk-trial) with FDP/EDC from that
+# calibration, and the reach's intent inferred by pHRIP trained on 12 simulated trials. The IP
 # vs pHRIP comparison is `build/apps/phri-mp evaluate -o DIR` (about 1 min; docs/intent_evaluation.md).
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -53,16 +54,27 @@ for direction in 45 90 135; do
   done
 done
 "$bin/phri-mp" train --trials "$(IFS=,; echo "${demos[*]}")" -o out/intent_model.json
+# The participant's grip calibration session (thesis §5.3): 12 isometric and 6 exercise trials
+# of raw FDP/EDC sEMG and grip force, calibrated into the grip model and the normalisation
+# ranges the trial's FDP/EDC activation comes from (docs/grip_study.md).
+"$bin/phri-sim" -q grip-session --participant P01 --seed 1 -o out/grip_session
+"$bin/msk-emg" session --manifest out/grip_session/session.json -o out/grip_calibration
 # The coupled trial: simulate the participant's arm holding the Sawyer handle in a 180 mm Fitts
-# reach (1 mm marker noise), then analyse it end to end, with the intent inferred from the
-# first 30 % of the reach, and print the report's checks.
-"${sim[@]}" --distance 0.18 --width 0.0375 --marker-noise 0.001 -o out/trial
-"$bin/msk-trial" --manifest out/trial/trial.json --intent-model out/intent_model.json -o out/trial_analysis
+# reach (1 mm marker noise, the sEMG on this participant's electrodes), then analyse it end to
+# end — FDP/EDC per frame from the trial's own FDP through the calibration, the intent inferred
+# from the first 30 % of the reach — and print the report's checks.
+"${sim[@]}" --distance 0.18 --width 0.0375 --marker-noise 0.001 --participant out/grip_session/truth.json -o out/trial
+"$bin/msk-trial" --manifest out/trial/trial.json --intent-model out/intent_model.json --grip-calibration out/grip_calibration/grip_model.json \
+  -o out/trial_analysis
 sed -n '/^## Intent/,/^## Checks/p' out/trial_analysis/report.md | sed '$d'
 sed -n '/^## Checks/,$p' out/trial_analysis/report.md
 # Plots into the report when matplotlib is there (Python is never needed by the tools).
 # The Debian python3 has it after set-up; a python3 earlier on PATH (pyenv, conda) may not.
 for py in python3 /usr/bin/python3; do
-  if "$py" -c "import matplotlib" 2>/dev/null; then "$py" scripts/plot_trial.py out/trial out/trial_analysis; break; fi
+  if "$py" -c "import matplotlib" 2>/dev/null; then
+    "$py" scripts/plot_trial.py out/trial out/trial_analysis
+    "$py" scripts/plot_grip_session.py out/grip_session out/grip_calibration
+    break
+  fi
 done
 echo "demo: outputs in out/: $(ls out | tr '\n' ' ')"

@@ -214,7 +214,7 @@ std::string GripCalibrationReport(const GripSession& s, const GripCalibration& c
     r << ".\n";
   }
   r << "Validation on the exercise trials: RMSE " << Fmt(c.validation_rmse) << " ± " << Fmt(c.validation_sd)
-    << " (thesis, cohort: μ = 0.2035, σ = 0.1207).\n\n![grip model](grip_model.png)\n\n"
+    << " (thesis, cohort: μ = 0.2035, σ = 0.1207).\n\n"
     << "## Trials\n\n| trial | kind | level | used | samples | peak FDP | peak force (N) | RMSE | why not used |\n|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& t : c.trials)
     r << "| " << t.name << " | " << ToString(t.kind) << " | " << Fmt(100 * t.level, 3) << " % | " << (t.used ? (t.outlier ? "outlier" : "yes") : "no")
@@ -246,7 +246,7 @@ std::string GripCalibrationReport(const GripSession& s, const GripCalibration& c
         << ", " << a.df_within << ") = " << Fmt(a.F) << " | " << Fmt(a.p) << " |\n";
     }
   r << "\nOne participant's two against two trials leave F(1, 2), which detects only large shifts; `msk-emg cohort` pools the "
-       "participants as the thesis did (F(1, 38) for ten).\n\n![PSD per third](psd_thirds.png)\n\n![instructed and measured grip](grip_levels.png)\n";
+       "participants as the thesis did (F(1, 38) for ten).\n";
   if (!c.warnings.empty()) {
     r << "\n## Warnings\n\n";
     for (const auto& w : c.warnings) r << "- " << w << "\n";

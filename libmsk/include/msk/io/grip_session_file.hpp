@@ -38,7 +38,7 @@ struct GripCalibrationFile {
 GripCalibrationFile ReadGripCalibration(const std::string& path, bool require_ranges = true);
 
 /// Stages into `folder`: grip_model.json, trials.csv, samples.csv, fatigue.csv, spectra.csv,
-/// statistics.csv and report.md (the report links the plots scripts/plot_grip_session.py adds).
+/// statistics.csv and report.md (scripts/plot_grip_session.py adds plots and links them).
 void StageGripCalibration(StagedOutputs& out, const std::string& folder, const GripSession& session, const GripCalibration& cal,
                           const GripCalibrationOptions& options);
 
