@@ -85,6 +85,53 @@ std::string Fmt(double v, int digits = 4) {
 
 json RangeJson(const IntensityRange& r) { return {{"min", r.min}, {"max", r.max}}; }
 
+void PutModel(json& j, const GripModel& m) {
+  j["knee_force"] = m.knee_force;
+  j["knee_activation"] = m.knee_activation;
+  j["slope_low"] = m.slope_low;
+  j["slope_high"] = m.slope_high;
+}
+
+// statistics.csv's rows. test: 0 FDP-vs-EDC ANOVA, 1 fatigue FFT ANOVA, 2 fatigue Welch ANOVA
+// (which: channel 0 FDP, 1 EDC), 3 Pearson, 4 Spearman (which: 3a + b, a < b; 0 EDC, 1 FDP,
+// 2 force).
+CsvTable StatisticsTable(const GripPeakStatistics& peaks, const GripFatigueTest& fatigue) {
+  std::vector<std::vector<double>> rows;
+  auto anova = [&](double test, double which, const Anova& a) { rows.push_back({test, which, a.F, a.p, double(a.df_between), double(a.df_within)}); };
+  anova(0, 0, peaks.fdp_vs_edc);
+  for (int ch = 0; ch < 2; ++ch) {
+    anova(1, ch, fatigue.fft[ch]);
+    anova(2, ch, fatigue.welch[ch]);
+  }
+  for (int a = 0; a < 3; ++a)
+    for (int b = a + 1; b < 3; ++b) {
+      rows.push_back({3, double(3 * a + b), peaks.pearson[a][b].r, peaks.pearson[a][b].p, 0, 0});
+      rows.push_back({4, double(3 * a + b), peaks.spearman[a][b].r, peaks.spearman[a][b].p, 0, 0});
+    }
+  return CsvTableFromRows({"test", "which", "statistic", "p", "df_between", "df_within"}, rows);
+}
+
+// Table 5.4's layout: Pearson above the diagonal, Spearman below.
+void CorrelationTable(std::ostream& r, const GripPeakStatistics& peaks) {
+  r << "| | EDC | FDP | grip force |\n|---|---|---|---|\n";
+  const char* names[3] = {"EDC", "FDP", "grip force"};
+  for (int a = 0; a < 3; ++a) {
+    r << "| " << names[a];
+    for (int b = 0; b < 3; ++b) r << " | " << (a == b ? "" : Fmt(a < b ? peaks.pearson[a][b].r : peaks.spearman[a][b].r));
+    r << " |\n";
+  }
+}
+
+void FatigueTable(std::ostream& r, const GripFatigueTest& fatigue, const std::string& fdp, const std::string& edc) {
+  r << "| channel | method | F | p |\n|---|---|---|---|\n";
+  for (int ch = 0; ch < 2; ++ch)
+    for (int m = 0; m < 2; ++m) {
+      const Anova& a = (m == 0 ? fatigue.fft : fatigue.welch)[ch];
+      r << "| " << (ch == 0 ? fdp : edc) << " | " << (m == 0 ? "FFT" : "Welch, Gaussian-smoothed") << " | F(" << a.df_between << ", " << a.df_within
+        << ") = " << Fmt(a.F) << " | " << Fmt(a.p) << " |\n";
+    }
+}
+
 IntensityRange ReadRange(const json& j, const std::string& key, const std::string& file) {
   if (!j.contains(key) || !j.at(key).is_object()) throw ParseError(file, "\"normalisation." + key + "\" is missing");
   const json& r = j.at(key);
@@ -222,14 +269,8 @@ std::string GripCalibrationReport(const GripSession& s, const GripCalibration& c
       << Fmt(t.rmse) << " | " << t.problem << " |\n";
   r << "\n## FDP and EDC (§5.4.1)\n\n100 % isometric trials' peaks: F(" << c.peaks.fdp_vs_edc.df_between << ", " << c.peaks.fdp_vs_edc.df_within
     << ") = " << Fmt(c.peaks.fdp_vs_edc.F) << ", p = " << Fmt(c.peaks.fdp_vs_edc.p) << " (thesis, cohort: F(1, 54) = 1.0570, p = 0.3085).\n\n"
-    << "Correlations of the isometric trials' peaks (Pearson above the diagonal, Spearman below; Table 5.4):\n\n"
-    << "| | EDC | FDP | grip force |\n|---|---|---|---|\n";
-  const char* names[3] = {"EDC", "FDP", "grip force"};
-  for (int a = 0; a < 3; ++a) {
-    r << "| " << names[a];
-    for (int b = 0; b < 3; ++b) r << " | " << (a == b ? "" : Fmt(a < b ? c.peaks.pearson[a][b].r : c.peaks.spearman[a][b].r));
-    r << " |\n";
-  }
+    << "Correlations of the isometric trials' peaks (Pearson above the diagonal, Spearman below; Table 5.4):\n\n";
+  CorrelationTable(r, c.peaks);
   r << "\n## Fatigue (§5.5.1)\n\nPeak frequency of the first third (from 0.5 s after the cue) of the first and last two 100 % trials";
   if (!c.fatigue_first.empty()) {
     r << " (";
@@ -238,13 +279,8 @@ std::string GripCalibrationReport(const GripSession& s, const GripCalibration& c
     for (int k : c.fatigue_last) r << " " << c.trials[static_cast<size_t>(k)].name;
     r << ")";
   }
-  r << ":\n\n| channel | method | F | p |\n|---|---|---|---|\n";
-  for (int ch = 0; ch < 2; ++ch)
-    for (int m = 0; m < 2; ++m) {
-      const Anova& a = (m == 0 ? c.fatigue.fft : c.fatigue.welch)[ch];
-      r << "| " << (ch == 0 ? s.fdp_channel : s.edc_channel) << " | " << (m == 0 ? "FFT" : "Welch, Gaussian-smoothed") << " | F(" << a.df_between
-        << ", " << a.df_within << ") = " << Fmt(a.F) << " | " << Fmt(a.p) << " |\n";
-    }
+  r << ":\n\n";
+  FatigueTable(r, c.fatigue, s.fdp_channel, s.edc_channel);
   r << "\nOne participant's two against two trials leave F(1, 2), which detects only large shifts; `msk-emg cohort` pools the "
        "participants as the thesis did (F(1, 38) for ten).\n";
   if (!c.warnings.empty()) {
@@ -260,10 +296,7 @@ void StageGripCalibration(StagedOutputs& out, const std::string& folder, const G
   json j;
   j["model"] = "Woods & Bigland-Ritchie two-element, piecewise linear force(activation), range-normalised";
   j["participant"] = s.participant;
-  j["knee_force"] = c.fit.model.knee_force;
-  j["knee_activation"] = c.fit.model.knee_activation;
-  j["slope_low"] = c.fit.model.slope_low;
-  j["slope_high"] = c.fit.model.slope_high;
+  PutModel(j, c.fit.model);
   json norm = {{"fdp_channel", s.fdp_channel}, {"edc_channel", s.edc_channel}, {"fdp", RangeJson(c.fdp)}, {"force_N", RangeJson(c.force)},
                {"envelope_order", o.envelope.order}, {"envelope_cutoff_hz", o.envelope.cutoff_hz}, {"trim_s", o.trim},
                {"rms_window_s", o.rms_window}, {"rms_hop_s", o.rms_hop}, {"rest_window_s", {s.rest_from, s.rest_to}}};
@@ -297,7 +330,7 @@ void StageGripCalibration(StagedOutputs& out, const std::string& folder, const G
   j["fatigue_trials"] = {{"first", c.fatigue_first}, {"last", c.fatigue_last}};
   out.Stage(path("grip_model.json"), [j](std::ostream& f) { f << j.dump(2) << "\n"; });
 
-  std::vector<std::vector<double>> trials, samples, fatigue, spectra, stats;
+  std::vector<std::vector<double>> trials, samples, fatigue, spectra;
   for (size_t k = 0; k < c.trials.size(); ++k) {
     const auto& t = c.trials[k];
     trials.push_back({double(k), t.kind == GripTrialKind::kIsometric ? 0.0 : 1.0, t.level, t.used ? 1.0 : 0.0, t.outlier ? 1.0 : 0.0,
@@ -316,17 +349,6 @@ void StageGripCalibration(StagedOutputs& out, const std::string& folder, const G
     }
   for (const GripPartSpectrum& p : c.spectra)
     for (Eigen::Index b = 0; b < p.frequency.size(); ++b) spectra.push_back({double(p.trial), double(p.part), p.frequency[b], p.fdp[b], p.edc[b]});
-  stats.push_back({0, 0, c.peaks.fdp_vs_edc.F, c.peaks.fdp_vs_edc.p, double(c.peaks.fdp_vs_edc.df_between), double(c.peaks.fdp_vs_edc.df_within)});
-  for (int ch = 0; ch < 2; ++ch) {
-    stats.push_back({1, double(ch), c.fatigue.fft[ch].F, c.fatigue.fft[ch].p, double(c.fatigue.fft[ch].df_between), double(c.fatigue.fft[ch].df_within)});
-    stats.push_back(
-        {2, double(ch), c.fatigue.welch[ch].F, c.fatigue.welch[ch].p, double(c.fatigue.welch[ch].df_between), double(c.fatigue.welch[ch].df_within)});
-  }
-  for (int a = 0; a < 3; ++a)
-    for (int b = a + 1; b < 3; ++b) {
-      stats.push_back({3, double(3 * a + b), c.peaks.pearson[a][b].r, c.peaks.pearson[a][b].p, 0, 0});
-      stats.push_back({4, double(3 * a + b), c.peaks.spearman[a][b].r, c.peaks.spearman[a][b].p, 0, 0});
-    }
   auto stage = [&](const char* name, const std::vector<std::string>& labels, const std::vector<std::vector<double>>& rows) {
     out.Stage(path(name), [t = CsvTableFromRows(labels, rows)](std::ostream& f) { WriteCsv(f, t); });
   };
@@ -336,9 +358,7 @@ void StageGripCalibration(StagedOutputs& out, const std::string& folder, const G
   stage("samples.csv", {"trial", "kind", "level", "outlier", "fdp", "force"}, samples);
   stage("fatigue.csv", {"group", "trial", "fft_peak_fdp_hz", "welch_peak_fdp_hz", "fft_peak_edc_hz", "welch_peak_edc_hz"}, fatigue);
   stage("spectra.csv", {"trial", "part", "freq_hz", "fdp_psd", "edc_psd"}, spectra);
-  // test: 0 FDP-vs-EDC ANOVA, 1 fatigue FFT ANOVA, 2 fatigue Welch ANOVA (which: channel 0 FDP,
-  // 1 EDC), 3 Pearson, 4 Spearman (which: 3a + b, a < b, 0 EDC, 1 FDP, 2 force).
-  stage("statistics.csv", {"test", "which", "statistic", "p", "df_between", "df_within"}, stats);
+  out.Stage(path("statistics.csv"), [t = StatisticsTable(c.peaks, c.fatigue)](std::ostream& f) { WriteCsv(f, t); });
   out.Stage(path("report.md"), [r = GripCalibrationReport(s, c)](std::ostream& f) { f << r; });
 }
 
@@ -411,29 +431,14 @@ void StageGripCohort(StagedOutputs& out, const std::string& folder, const GripCo
   json j;
   j["model"] = "Woods & Bigland-Ritchie two-element, fitted over the cohort's range-normalised isometric pairs";
   j["participants"] = c.participants;
-  j["knee_force"] = c.fit.model.knee_force;
-  j["knee_activation"] = c.fit.model.knee_activation;
-  j["slope_low"] = c.fit.model.slope_low;
-  j["slope_high"] = c.fit.model.slope_high;
+  PutModel(j, c.fit.model);
   j["fit"] = {{"mean_participant_rmse", c.fit.mean_rmse}, {"sd_participant_rmse", c.fit.sd_rmse}};
   j["fit"]["outlier_participants"] = json::array();
   for (int k : c.fit.outliers) j["fit"]["outlier_participants"].push_back(c.participants[static_cast<size_t>(k)]);
   j["validation"] = {{"mean_participant_rmse", std::isfinite(c.validation_rmse) ? c.validation_rmse : 0.0},
                      {"sd_participant_rmse", std::isfinite(c.validation_sd) ? c.validation_sd : 0.0}};
   out.Stage(path("cohort.json"), [j](std::ostream& f) { f << j.dump(2) << "\n"; });
-  std::vector<std::vector<double>> stats;
-  stats.push_back({0, 0, c.peaks.fdp_vs_edc.F, c.peaks.fdp_vs_edc.p, double(c.peaks.fdp_vs_edc.df_between), double(c.peaks.fdp_vs_edc.df_within)});
-  for (int ch = 0; ch < 2; ++ch) {
-    stats.push_back({1, double(ch), c.fatigue.fft[ch].F, c.fatigue.fft[ch].p, double(c.fatigue.fft[ch].df_between), double(c.fatigue.fft[ch].df_within)});
-    stats.push_back({2, double(ch), c.fatigue.welch[ch].F, c.fatigue.welch[ch].p, double(c.fatigue.welch[ch].df_between), double(c.fatigue.welch[ch].df_within)});
-  }
-  for (int a = 0; a < 3; ++a)
-    for (int b = a + 1; b < 3; ++b) {
-      stats.push_back({3, double(3 * a + b), c.peaks.pearson[a][b].r, c.peaks.pearson[a][b].p, 0, 0});
-      stats.push_back({4, double(3 * a + b), c.peaks.spearman[a][b].r, c.peaks.spearman[a][b].p, 0, 0});
-    }
-  out.Stage(path("cohort_statistics.csv"), [t = CsvTableFromRows({"test", "which", "statistic", "p", "df_between", "df_within"}, stats)](
-                                               std::ostream& f) { WriteCsv(f, t); });
+  out.Stage(path("cohort_statistics.csv"), [t = StatisticsTable(c.peaks, c.fatigue)](std::ostream& f) { WriteCsv(f, t); });
   std::ostringstream r;
   r << "# Grip cohort: " << c.participants.size() << " participants (thesis §5.4–5.5.1)\n\n"
     << "## Grip model over the cohort (§5.4.2)\n\nE_k = " << Fmt(c.fit.model.knee_activation) << ", s_low = " << Fmt(c.fit.model.slope_low)
@@ -454,22 +459,12 @@ void StageGripCohort(StagedOutputs& out, const std::string& folder, const GripCo
     r << "| " << c.participants[k] << " | " << Fmt(fit_rmse) << " | " << Fmt(val) << " |\n";
   }
   r << "\n## FDP and EDC (§5.4.1)\n\nF(" << c.peaks.fdp_vs_edc.df_between << ", " << c.peaks.fdp_vs_edc.df_within << ") = " << Fmt(c.peaks.fdp_vs_edc.F)
-    << ", p = " << Fmt(c.peaks.fdp_vs_edc.p) << " (thesis F(1, 54) = 1.0570, p = 0.3085).\n\n| | EDC | FDP | grip force |\n|---|---|---|---|\n";
-  const char* names[3] = {"EDC", "FDP", "grip force"};
-  for (int a = 0; a < 3; ++a) {
-    r << "| " << names[a];
-    for (int b = 0; b < 3; ++b) r << " | " << (a == b ? "" : Fmt(a < b ? c.peaks.pearson[a][b].r : c.peaks.spearman[a][b].r));
-    r << " |\n";
-  }
+    << ", p = " << Fmt(c.peaks.fdp_vs_edc.p) << " (thesis F(1, 54) = 1.0570, p = 0.3085).\n\n";
+  CorrelationTable(r, c.peaks);
   r << "\nPearson above the diagonal, Spearman below (thesis Table 5.4: Pearson EDC–FDP 0.5961, EDC–force 0.7280, FDP–force 0.7675).\n\n"
     << "## Fatigue (§5.5.1)\n\nFirst against last two 100 % trials of every participant (" << c.fatigue_first << " against " << c.fatigue_last
-    << " trials), peak frequency of the first third:\n\n| channel | method | F | p |\n|---|---|---|---|\n";
-  for (int ch = 0; ch < 2; ++ch)
-    for (int m = 0; m < 2; ++m) {
-      const Anova& a = (m == 0 ? c.fatigue.fft : c.fatigue.welch)[ch];
-      r << "| " << (ch == 0 ? "FDP" : "EDC") << " | " << (m == 0 ? "FFT" : "Welch, Gaussian-smoothed") << " | F(" << a.df_between << ", " << a.df_within
-        << ") = " << Fmt(a.F) << " | " << Fmt(a.p) << " |\n";
-    }
+    << " trials), peak frequency of the first third:\n\n";
+  FatigueTable(r, c.fatigue, "FDP", "EDC");
   r << "\nThesis: FFT F(1, 38) = 0.9943, p = 0.3250; Welch F(1, 38) < 0.001, p = 0.9823.\n";
   out.Stage(path("cohort_report.md"), [text = r.str()](std::ostream& f) { f << text; });
 }
