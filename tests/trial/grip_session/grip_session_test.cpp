@@ -33,7 +33,7 @@ double CurveError(const trial::GripParticipant& p, const msk::GripCalibration& c
 }  // namespace
 
 TEST_CASE("grip session: on 10 simulated participants the fit recovers each one's grip relation and flags exactly the planted outlier trials") {
-  double worst_knee = 0, worst_curve = 0, worst_raw_knee = 0, mean_validation = 0, loudest_knee_ratio = 0;
+  double worst_knee = 0, worst_curve = 0, worst_raw_knee = 0, worst_slope = 0, mean_validation = 0, loudest_knee_ratio = 0;
   int planted = 0;
   for (unsigned seed = 1; seed <= 10; ++seed) {
     trial::GripSessionSpec spec;
@@ -58,12 +58,17 @@ TEST_CASE("grip session: on 10 simulated participants the fit recovers each one'
     loudest.range_top = msk::RangeTop::kLoudestWindow;
     loudest_knee_ratio += msk::CalibrateGrip(sim.session, loudest).fit.model.knee_activation / p.grip.knee_activation / 10;
     worst_curve = std::max(worst_curve, CurveError(p, c));
+    // The slopes in normalised units: force per unit of normalised activation, E = (g a − min)/(max − min)
+    // so dF/dE = s (max − min)/g.
+    const double per_unit = (c.fdp.max - c.fdp.min) / p.gain[0];
+    worst_slope = std::max({worst_slope, std::abs(c.fit.model.slope_low / (p.grip.slope_low * per_unit) - 1),
+                            std::abs(c.fit.model.slope_high / (p.grip.slope_high * per_unit) - 1)});
     mean_validation += c.validation_rmse / 10;
     // The top of the force range is the participant's MVC: the 100 % trials reach it, less the
     // ±3 % wobble of the hold that the drive's ceiling clips.
     CHECK(c.force.max == Approx(p.mvc).epsilon(0.03));
   }
-  INFO("worst knee error " << worst_knee << " (against the raw drive: " << worst_raw_knee << "), worst curve error " << worst_curve
+  INFO("worst knee error " << worst_knee << " (against the raw drive: " << worst_raw_knee << "), worst slope error " << worst_slope << ", worst curve error " << worst_curve
                            << ", mean exercise RMSE " << mean_validation << " (thesis 0.2035), loudest-window knee ratio " << loudest_knee_ratio);
   CHECK(planted == 9);
   // Bounds: the 0.25 s RMS windows of 4-pole 40–150 Hz noise scatter by ~10 %, which the
@@ -74,6 +79,9 @@ TEST_CASE("grip session: on 10 simulated participants the fit recovers each one'
   CHECK(worst_knee < 0.03);
   CHECK(worst_curve < 0.03);
   CHECK(worst_raw_knee < 0.05);
+  // The slopes trade off against the knee (a knee 0.02 off moves both): each within 20 %
+  // (0.17 measured), while the curve they make stays within 0.03 of force.
+  CHECK(worst_slope < 0.2);
   INFO("loudest-window range: fitted knee / true knee " << loudest_knee_ratio);
   CHECK(loudest_knee_ratio < 0.9);
   CHECK(mean_validation > 0.01);
