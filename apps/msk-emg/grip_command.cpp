@@ -15,7 +15,6 @@
 #include "msk/io/csv_file.hpp"
 #include "msk/io/grip_model_file.hpp"
 #include "msk/io/storage_file.hpp"
-#include "recording.hpp"
 
 namespace msk_emg {
 
@@ -71,28 +70,6 @@ std::string RunFitGrip(const Inputs& in) {
   return "knee at activation " + std::to_string(fit.model.knee_activation) + ", slopes " + std::to_string(fit.model.slope_low) + " / " +
          std::to_string(fit.model.slope_high) + "; fit RMSE " + std::to_string(fit.mean_rmse) + " ± " + std::to_string(fit.sd_rmse) +
          (outliers.empty() ? "; no outliers" : "; outlier participants:" + outliers) + validation;
-}
-
-std::string RunApplyGrip(const Inputs& in) {
-  const msk::GripModel m = msk::ReadGripModel(in.model);
-  if (in.force_range.size() != 2 || !(std::isfinite(in.force_range[0]) && std::isfinite(in.force_range[1])) ||
-      !(in.force_range[1] > in.force_range[0]))
-    throw std::invalid_argument("--force-range takes the participant's minimum and maximum grip force (N), max > min");
-  const Recording r = ReadRecording(in.force, in.channels.empty() ? std::vector<std::string>{} : in.channels);
-  if (r.channels.size() != 1)
-    throw msk::ParseError(in.force, "needs exactly one grip-force column besides time (choose it with --channels)");
-  msk::Table out;
-  out.name = "grip_activation";
-  out.labels = in.muscles;
-  out.time = r.time;
-  out.values.resize(r.time.size(), static_cast<Eigen::Index>(in.muscles.size()));
-  for (Eigen::Index k = 0; k < r.time.size(); ++k) {
-    const double force = (r.values(k, 0) - in.force_range[0]) / (in.force_range[1] - in.force_range[0]);  // range-normalised
-    out.values.row(k).setConstant(m.Activation(force));  // FDP and EDC co-contract (thesis §5.3.6)
-  }
-  msk::WriteStorage(in.output, out);
-  return std::to_string(r.time.size()) + " samples, activation " + std::to_string(out.values.col(0).minCoeff()) + " to " +
-         std::to_string(out.values.col(0).maxCoeff()) + " for " + std::to_string(in.muscles.size()) + " muscles";
 }
 
 }  // namespace msk_emg

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "trial/intent.hpp"
+#include "trial/intent_model_evaluation.hpp"
 #include "trial/intent_training.hpp"
 #include "trial/interaction.hpp"
 #include "trial/manifest.hpp"
@@ -94,55 +95,8 @@ void AddEvalOptions(CLI::App& sub, EvalArgs& a) {
 }
 
 int RunEval(const cli::Tool& tool, const EvalArgs& a) {
-  const phri::PhripModelFile model = phri::ReadPhripModel(a.model);
-  const phri::Phrip built(model.demonstrations, model.options);  // once, for every trial and method
-  std::vector<trial::TrialInteraction> trials;
-  for (const auto& path : a.trials) trials.push_back(trial::ReadTrialInteraction(trial::ReadTrialManifest(path)));
-  struct Method {
-    const char* name;
-    phri::PhripObservation what;
-  };
-  const Method methods[] = {{"IP (trajectory)", phri::PhripObservation::kTrajectoryOnly},
-                            {"pHRIP (force)", phri::PhripObservation::kForceOnly},
-                            {"pHRIP (force + trajectory)", phri::PhripObservation::kForceAndTrajectory}};
-  std::ostringstream csv, md;
-  csv << "trial,fraction,method,rmse_m,dtw_m,endpoint_error_m\n";
-  md << "# pHRIP on " << trials.size() << " test trials\n\nModel `" << a.model << "` (" << model.demonstrations.size()
-     << " demonstrations). Continuation RMSE and DTW distance (mm), mean ± std over the trials.\n\n| method | observed | RMSE (mm) | DTW (mm) |\n|---|---|---|---|\n";
-  auto stats = [](const std::vector<double>& v) {
-    double m = 0, s = 0;
-    for (double x : v) m += x / static_cast<double>(v.size());
-    for (double x : v) s += (x - m) * (x - m) / std::max<double>(1.0, static_cast<double>(v.size()) - 1);
-    char b[64];
-    std::snprintf(b, sizeof b, "%.1f ± %.1f", 1e3 * m, 1e3 * std::sqrt(s));
-    return std::string(b);
-  };
-  for (const double f : a.fractions) {
-    std::vector<double> prior_rmse, prior_dtw;
-    for (size_t k = 0; k < trials.size(); ++k) {
-      const trial::TrialIntent r = trial::InferTrialIntent(built, model, trials[k], f, phri::PhripObservation::kForceOnly);
-      prior_rmse.push_back(r.prior_rmse);
-      prior_dtw.push_back(r.prior_dtw);
-      csv << a.trials[k] << "," << f << ",prior mean," << r.prior_rmse << "," << r.prior_dtw << ",\n";
-    }
-    md << "| prior mean | " << 100 * f << " % | " << stats(prior_rmse) << " | " << stats(prior_dtw) << " |\n";
-    for (const Method& m : methods) {
-      std::vector<double> rmse, dtw;
-      for (size_t k = 0; k < trials.size(); ++k) {
-        const trial::TrialIntent r = trial::InferTrialIntent(built, model, trials[k], f, m.what);
-        rmse.push_back(r.rmse);
-        dtw.push_back(r.dtw);
-        csv << a.trials[k] << "," << f << "," << m.name << "," << r.rmse << "," << r.dtw << "," << r.endpoint_error << "\n";
-      }
-      md << "| " << m.name << " | " << 100 * f << " % | " << stats(rmse) << " | " << stats(dtw) << " |\n";
-    }
-  }
-  std::filesystem::create_directories(a.output);
-  msk::StagedOutputs out;
-  const std::string c = csv.str(), t = md.str();
-  out.Stage((std::filesystem::path(a.output) / "intent_eval_trials.csv").string(), [&](std::ostream& o) { o << c; });
-  out.Stage((std::filesystem::path(a.output) / "intent_eval.md").string(), [&](std::ostream& o) { o << t; });
-  out.Commit();
-  tool.Info("evaluated " + std::to_string(trials.size()) + " trials x " + std::to_string(a.fractions.size()) + " fractions; wrote " + a.output);
+  const trial::IntentModelEvaluation e = trial::EvaluateIntentModel(a.model, a.trials, a.fractions);
+  trial::WriteIntentModelEvaluation(e, a.output);
+  tool.Info("evaluated " + std::to_string(e.trials) + " trials x " + std::to_string(a.fractions.size()) + " fractions; wrote " + a.output);
   return cli::kExitOk;
 }

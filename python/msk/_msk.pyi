@@ -4,7 +4,7 @@ libmsk: OpenSim models, kinematics, muscle paths, IK, ID, static optimisation, E
 from __future__ import annotations
 import numpy
 import typing
-__all__: list[str] = ['Coordinate', 'GripModel', 'MarkerTable', 'Model', 'MuscleGeometry', 'ParseError', 'Table', 'ToolResult', 'TrialAnalysis', 'body_transforms', 'butterworth', 'calibrate_grip', 'filtfilt', 'fit_grip_model', 'gaussian_smooth', 'grip_errors', 'infer_trial_intent', 'intensity_range', 'inverse_dynamics', 'inverse_kinematics', 'lengths_and_moment_arms', 'linear_envelope', 'marker_positions', 'mean_frequency', 'one_way_anova', 'peak_frequency', 'pearson', 'pool_grip_calibrations', 'read_grip_model', 'read_mot', 'read_sto', 'read_trc', 'real_dft', 'real_dft_frequencies', 'rectify', 'run_id', 'run_ik', 'run_muscle_analysis', 'run_scale', 'run_so', 'run_trial', 'simulate_grip_session', 'simulate_trial', 'sliding_rms', 'spearman', 'split_evenly', 'static_optimization', 'thesis_arm', 'train_intent_model', 'trim_ends', 'welch_psd', 'windowed_gaussian_smooth', 'write_sto', 'write_trc']
+__all__: list[str] = ['Coordinate', 'GripModel', 'MarkerTable', 'Model', 'MuscleGeometry', 'ParseError', 'Table', 'ToolResult', 'TrialAnalysis', 'body_transforms', 'butterworth', 'calibrate_grip', 'evaluate_intent_model', 'filtfilt', 'fit_grip_model', 'gaussian_smooth', 'grip_errors', 'infer_trial_intent', 'intensity_range', 'inverse_dynamics', 'inverse_kinematics', 'lengths_and_moment_arms', 'linear_envelope', 'marker_positions', 'mean_frequency', 'one_way_anova', 'peak_frequency', 'pearson', 'pool_grip_calibrations', 'read_grip_model', 'read_mot', 'read_sto', 'read_trc', 'real_dft', 'real_dft_frequencies', 'rectify', 'run_apply_grip', 'run_emg_fatigue', 'run_emg_process', 'run_id', 'run_ik', 'run_muscle_analysis', 'run_scale', 'run_so', 'run_trial', 'simulate_grip_session', 'simulate_trial', 'sliding_rms', 'spearman', 'split_evenly', 'static_optimization', 'thesis_arm', 'train_intent_model', 'trim_ends', 'welch_psd', 'windowed_gaussian_smooth', 'write_sto', 'write_trc']
 class ParseError(ValueError):
     pass
 class Table:
@@ -372,6 +372,10 @@ def calibrate_grip(manifest: str, output: str = '', outlier_sd: float = 3.0, ran
     """
     msk-emg session: a grip calibration session (session.json) end to end; writes what the tool writes into `output` when given. Trials that cannot be used are listed with their problem, not raised.
     """
+def evaluate_intent_model(model: str, trials: list[str], fractions: list[float] = [0.1, 0.2, 0.3, 0.5], output: str = '') -> dict:
+    """
+    phri-mp eval: a pHRIP model over test trials (manifests), RMSE and DTW per method and observed fraction; the CSV and Markdown phri-mp eval writes, written into `output` when given.
+    """
 def filtfilt(b: numpy.ndarray, a: numpy.ndarray, x: numpy.ndarray, pad: int = -1) -> numpy.ndarray:
     """
     Zero-phase filtering with odd padding (scipy.signal.filtfilt's default).
@@ -463,6 +467,18 @@ def real_dft_frequencies(n: int, fs: float) -> numpy.ndarray:
 def rectify(x: numpy.ndarray) -> numpy.ndarray:
     """
     |x|
+    """
+def run_apply_grip(model: str, force: str, force_range: list[float], output: str, channels: list[str] = [], muscles: list[str] = ['FDPL', 'FDPR', 'FDPM', 'FDPI', 'EDCL', 'EDCR', 'EDCM', 'EDCI']) -> ToolResult:
+    """
+    msk-emg apply-grip: a grip-force trace through the grip model into the FDP/EDC activation table (msk-so --fix-activations).
+    """
+def run_emg_fatigue(emg: list[str], output: str, channels: list[str] = [], segment: int = 256, overlap: int = 128, parts: int = 3, smooth_sigma: float = 8.0, smooth_window: int = 40) -> ToolResult:
+    """
+    msk-emg fatigue: Welch PSD and FFT per part of each recording, mean and peak frequencies, first-vs-last ANOVA; CSV documents in memory.
+    """
+def run_emg_process(emg: list[str], output: str, channels: list[str] = [], order: int = 4, cutoff: float = 4.0, trim: float = 0.5, rms_window: float = 0.25, rms_hop: float = 0.05, rest_from: float = 0.5, rest_to: float = 3.0) -> ToolResult:
+    """
+    msk-emg process: per recording the rectified signal, envelope (full and trimmed), sliding RMS, and the range normalisation over them; the CSV documents in memory (ToolResult.outputs), written by .write().
     """
 def run_id(model: str = '', coordinates: str = '', output: str = '', setup: str = '', external_loads: str = '', lowpass: float | None = None, time_range: list[float] | None = None, exclude_forces: list[str] | None = None, limit_forces: bool = True, exact_coupled_rotations: bool = False, progress: typing.Any = None) -> ToolResult:
     """

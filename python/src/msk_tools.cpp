@@ -17,6 +17,7 @@
 #include "msk/tool/inverse_kinematics_tool.hpp"
 #include "msk/tool/muscle_analysis_tool.hpp"
 #include "msk/tool/scale_tool.hpp"
+#include "msk/tool/emg_tools.hpp"
 #include "msk/tool/static_optimization_tool.hpp"
 #include "msk/tool/tool_run.hpp"
 
@@ -194,6 +195,67 @@ void BindTools(py::module_& m) {
       },
       py::arg("setup"), py::arg("output") = "", py::arg("scaled_model") = "", py::arg("results_dir") = "", py::arg("marker_placement_only") = false,
       py::arg("progress") = py::none(), "msk-scale: OpenSim's ScaleTool (GenericModelMaker, ModelScaler, MarkerPlacer) from its setup file.");
+
+  const msk::EmgProcessOptions kProcess;
+  m.def(
+      "run_emg_process",
+      [](std::vector<std::string> emg, std::string output, std::vector<std::string> channels, int order, double cutoff, double trim, double rms_window,
+         double rms_hop, double rest_from, double rest_to) {
+        msk::EmgProcessOptions o;
+        o.emg = std::move(emg);
+        o.output = std::move(output);
+        o.channels = std::move(channels);
+        o.order = order;
+        o.cutoff = cutoff;
+        o.trim = trim;
+        o.rms_window = rms_window;
+        o.rms_hop = rms_hop;
+        o.rest_from = rest_from;
+        o.rest_to = rest_to;
+        return RunTool(py::none(), [&](const msk::ToolCallbacks&, ToolResult& r) { r.run = msk::RunEmgProcess(o); });
+      },
+      py::arg("emg"), py::arg("output"), py::arg("channels") = std::vector<std::string>{}, py::arg("order") = kProcess.order,
+      py::arg("cutoff") = kProcess.cutoff, py::arg("trim") = kProcess.trim, py::arg("rms_window") = kProcess.rms_window, py::arg("rms_hop") = kProcess.rms_hop,
+      py::arg("rest_from") = kProcess.rest_from, py::arg("rest_to") = kProcess.rest_to,
+      "msk-emg process: per recording the rectified signal, envelope (full and trimmed), sliding RMS, and the range normalisation "
+      "over them; the CSV documents in memory (ToolResult.outputs), written by .write().");
+  const msk::EmgFatigueOptions kFatigue;
+  m.def(
+      "run_emg_fatigue",
+      [](std::vector<std::string> emg, std::string output, std::vector<std::string> channels, int segment, int overlap, int parts, double smooth_sigma,
+         int smooth_window) {
+        msk::EmgFatigueOptions o;
+        o.emg = std::move(emg);
+        o.output = std::move(output);
+        o.channels = std::move(channels);
+        o.segment = segment;
+        o.overlap = overlap;
+        o.parts = parts;
+        o.smooth_sigma = smooth_sigma;
+        o.smooth_window = smooth_window;
+        return RunTool(py::none(), [&](const msk::ToolCallbacks&, ToolResult& r) { r.run = msk::RunEmgFatigue(o); });
+      },
+      py::arg("emg"), py::arg("output"), py::arg("channels") = std::vector<std::string>{}, py::arg("segment") = kFatigue.segment,
+      py::arg("overlap") = kFatigue.overlap, py::arg("parts") = kFatigue.parts, py::arg("smooth_sigma") = kFatigue.smooth_sigma,
+      py::arg("smooth_window") = kFatigue.smooth_window,
+      "msk-emg fatigue: Welch PSD and FFT per part of each recording, mean and peak frequencies, first-vs-last ANOVA; CSV documents in memory.");
+  const msk::GripApplyOptions kApply;
+  m.def(
+      "run_apply_grip",
+      [](std::string model, std::string force, std::vector<double> force_range, std::string output, std::vector<std::string> channels,
+         std::vector<std::string> muscles) {
+        msk::GripApplyOptions o;
+        o.model = std::move(model);
+        o.force = std::move(force);
+        o.force_range = std::move(force_range);
+        o.output = std::move(output);
+        o.channels = std::move(channels);
+        o.muscles = std::move(muscles);
+        return RunTool(py::none(), [&](const msk::ToolCallbacks&, ToolResult& r) { r.run = msk::RunGripApply(o); });
+      },
+      py::arg("model"), py::arg("force"), py::arg("force_range"), py::arg("output"), py::arg("channels") = std::vector<std::string>{},
+      py::arg("muscles") = kApply.muscles,
+      "msk-emg apply-grip: a grip-force trace through the grip model into the FDP/EDC activation table (msk-so --fix-activations).");
 }
 
 }  // namespace bindings

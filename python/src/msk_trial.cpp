@@ -13,6 +13,7 @@
 #include "trial/analysis.hpp"
 #include "trial/grip_session_simulation.hpp"
 #include "trial/intent.hpp"
+#include "trial/intent_model_evaluation.hpp"
 #include "trial/intent_training.hpp"
 #include "trial/interaction.hpp"
 #include "trial/manifest.hpp"
@@ -163,6 +164,20 @@ void BindTrial(py::module_& m) {
       py::arg("outliers") = kSession.outliers, py::arg("duration") = kSession.duration, py::arg("cue") = kSession.cue, py::arg("hold") = kSession.hold,
       "phri-sim grip-session: a grip calibration session with known truth (12 isometric, 6 exercise trials) written to `output` "
       "(session.json, the trials' sEMG and grip force, truth.json); returns the number of trials.");
+  m.def(
+      "evaluate_intent_model",
+      [](const std::string& model, const std::vector<std::string>& trials, const std::vector<double>& fractions, const std::string& output) {
+        for (double f : fractions)
+          if (!(f >= 0.05 && f <= 0.95)) throw std::invalid_argument("fractions must lie in [0.05, 0.95]");
+        py::gil_scoped_release release;
+        const trial::IntentModelEvaluation e = trial::EvaluateIntentModel(model, trials, fractions);
+        if (!output.empty()) trial::WriteIntentModelEvaluation(e, output);
+        py::gil_scoped_acquire acquire;
+        return py::dict(py::arg("trials_csv") = e.trials_csv, py::arg("summary_md") = e.summary_md, py::arg("trials") = e.trials);
+      },
+      py::arg("model"), py::arg("trials"), py::arg("fractions") = std::vector<double>{0.1, 0.2, 0.3, 0.5}, py::arg("output") = "",
+      "phri-mp eval: a pHRIP model over test trials (manifests), RMSE and DTW per method and observed fraction; the CSV and Markdown "
+      "phri-mp eval writes, written into `output` when given.");
 }
 
 }  // namespace bindings

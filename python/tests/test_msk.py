@@ -320,6 +320,13 @@ def test_intent_model_training_and_inference_equal_phri_mp(tool, tmp_path):
     assert np.array_equal(msk.read_sto(str(tmp_path / "intent.sto")).values, r["trajectory"])
     with pytest.raises(ValueError, match="intent method"):
         msk.infer_trial_intent(str(tmp_path / "py_model.json"), trials[0], method="mind-reading")
+    # phri-mp eval: the same two files, to the byte.
+    e = msk.evaluate_intent_model(str(tmp_path / "cli_model.json"), trials[2:], fractions=[0.3], output=str(tmp_path / "py_eval"))
+    assert e["trials"] == 2 and "| pHRIP (force) | 30 % | " in e["summary_md"]
+    assert tool("phri-mp", "eval", "--model", tmp_path / "cli_model.json", "--trials", ",".join(trials[2:]), "--fractions", 0.3,
+                "-o", tmp_path / "cli_eval").returncode == 0
+    for f in ("intent_eval_trials.csv", "intent_eval.md"):
+        assert (tmp_path / "py_eval" / f).read_bytes() == (tmp_path / "cli_eval" / f).read_bytes(), f
 
 
 def test_emg_steps_against_scipy():
@@ -357,3 +364,35 @@ def test_a_table_keeps_its_shape():
     markers = msk.read_trc(f"{TUTORIAL}/arm26_elbow_flex.trc")
     with pytest.raises(ValueError, match="positions"):
         markers.positions = np.zeros((2, 2))
+
+
+def test_emg_file_commands_write_what_msk_emg_writes(tool, tmp_path):
+    """msk-emg process, fatigue and apply-grip as whole commands: the same files, to the byte."""
+    trials = [source(f"tests/reference/scipy-emg/signal_trial{k}.csv") for k in (1, 2, 3)]
+    for name, run in (("process", msk.run_emg_process), ("fatigue", msk.run_emg_fatigue)):
+        r = run(trials, str(tmp_path / f"py_{name}"))
+        assert len(r.outputs) > 3 and all(isinstance(text, str) for text in r.outputs.values())
+        r.write()
+        assert tool("msk-emg", name, "--emg", *trials, "-o", tmp_path / f"cli_{name}").returncode == 0
+        for path in r.outputs:
+            rel = path.split(f"py_{name}/", 1)[1]
+            assert (tmp_path / f"py_{name}" / rel).read_bytes() == (tmp_path / f"cli_{name}" / rel).read_bytes(), rel
+    model = tmp_path / "grip.json"
+    model.write_text('{"knee_force": 0.3, "knee_activation": 0.42, "slope_low": 0.7, "slope_high": 1.2}')
+    force = tmp_path / "force.sto"
+    msk.write_sto(str(force), msk.Table(["grip_force"], np.linspace(0, 1, 11), np.linspace(10, 400, 11).reshape(11, 1)))
+    r = msk.run_apply_grip(str(model), str(force), [0.0, 400.0], str(tmp_path / "py_act.sto"))
+    r.write()
+    assert tool("msk-emg", "apply-grip", "--model", model, "--force", force, "--force-range", 0, 400, "-o", tmp_path / "cli_act.sto").returncode == 0
+    assert (tmp_path / "py_act.sto").read_bytes() == (tmp_path / "cli_act.sto").read_bytes()
+    with pytest.raises(msk.ParseError, match="no_such.csv"):
+        msk.run_emg_process([str(tmp_path / "no_such.csv")], str(tmp_path / "none"))
+
+
+def test_a_table_as_a_pandas_dataframe_indexed_by_time():
+    import pandas  # scripts/setup.sh installs python3-pandas: this test runs, it is never skipped
+
+    t = msk.read_mot(f"{TUTORIAL}/InverseKinematics/arm26_InverseKinematics.mot")
+    df = t.to_pandas()
+    assert isinstance(df, pandas.DataFrame) and df.index.name == "time"
+    assert list(df.columns) == t.labels and np.array_equal(df.index.to_numpy(), t.time) and np.array_equal(df.to_numpy(), t.values)

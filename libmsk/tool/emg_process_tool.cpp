@@ -1,56 +1,39 @@
-// msk-emg butter | process: filter design, and per trial the rectified signal, linear
-// envelope (full and trimmed), sliding RMS, and across a participant's trials the
-// range normalisation.
+// msk-emg process (msk/tool/emg_tools.hpp).
 
 #include <cmath>
 #include <filesystem>
 
-#include "commands.hpp"
+#include "msk/tool/emg_tools.hpp"
 #include "msk/core/error.hpp"
-#include "msk/emg/butterworth.hpp"
 #include "msk/emg/envelope.hpp"
 #include "msk/emg/normalisation.hpp"
-#include "msk/io/atomic_file.hpp"
-#include "recording.hpp"
+#include <sstream>
+#include "msk/io/emg_recording_file.hpp"
 
-namespace msk_emg {
+namespace msk {
 namespace {
 
-// The library's message names the flag: "--band must be …".
-msk::FilterBand Band(const std::string& b) {
-  try {
-    return msk::ParseFilterBand(b);
-  } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument(std::string("--") + e.what());
-  }
-}
-
-void Stage(msk::StagedOutputs& out, const std::string& path, const msk::CsvTable& t) {
-  out.Stage(path, [&](std::ostream& o) { msk::WriteCsv(o, t); });
+void Stage(ToolRun& run, const std::string& path, const CsvTable& t) {
+  std::ostringstream o;
+  WriteCsv(o, t);
+  run.outputs.emplace_back(path, o.str());
 }
 
 }  // namespace
 
-std::string RunButter(const Inputs& in) {
-  const msk::TransferFunction tf = msk::DesignButterworth(in.order, Band(in.band), in.fs, in.cutoff, in.cutoff_high);
-  msk::WriteCsv(in.output, Columns({"index", "b", "a"}, {Eigen::VectorXd::LinSpaced(tf.a.size(), 0, tf.a.size() - 1), tf.b, tf.a}));
-  return "order " + std::to_string(in.order) + " " + in.band + "-pass: " + std::to_string(tf.a.size()) + " coefficients";
-}
-
-std::string RunProcess(const Inputs& in) {
-  std::filesystem::create_directories(in.output);
-  msk::StagedOutputs out;
-  std::vector<Recording> recs;
-  for (const std::string& f : in.emg) recs.push_back(ReadRecording(f, in.channels));
+ToolRun RunEmgProcess(const EmgProcessOptions& in) {
+  ToolRun out;
+  std::vector<EmgRecording> recs;
+  for (const std::string& f : in.emg) recs.push_back(ReadEmgRecording(f, in.channels));
   const std::vector<std::string>& channels = recs.front().channels;
-  std::vector<std::vector<msk::RmsTrace>> traces(channels.size());
-  msk::EnvelopeSettings env;
+  std::vector<std::vector<RmsTrace>> traces(channels.size());
+  EnvelopeSettings env;
   env.order = in.order;
   env.cutoff_hz = in.cutoff;
-  for (const Recording& r : recs) {
-    if (r.channels != channels) throw msk::ParseError(r.file, "has other channels than " + recs.front().file);
+  for (const EmgRecording& r : recs) {
+    if (r.channels != channels) throw ParseError(r.file, "has other channels than " + recs.front().file);
     const int n = static_cast<int>(r.time.size());
-    const msk::SampleRange keep = msk::TrimEnds(n, r.fs, in.trim);
+    const SampleRange keep = TrimEnds(n, r.fs, in.trim);
     const int window = static_cast<int>(std::lround(in.rms_window * r.fs)), hop = static_cast<int>(std::lround(in.rms_hop * r.fs));
     std::vector<std::string> labels{"t"};
     std::vector<Eigen::VectorXd> rect{r.time}, envelope{r.time};
@@ -61,14 +44,14 @@ std::string RunProcess(const Inputs& in) {
     for (size_t c = 0; c < channels.size(); ++c) {
       const Eigen::VectorXd x = r.values.col(static_cast<Eigen::Index>(c));
       labels.push_back(channels[c]);
-      rect.push_back(msk::Rectify(x));
+      rect.push_back(Rectify(x));
       try {
-        envelope.push_back(msk::LinearEnvelope(x, r.fs, env));
+        envelope.push_back(LinearEnvelope(x, r.fs, env));
       } catch (const std::invalid_argument& e) {
-        throw msk::ParseError(r.file, std::string("channel ") + channels[c] + ": " + e.what());
+        throw ParseError(r.file, std::string("channel ") + channels[c] + ": " + e.what());
       }
       trimmed.push_back(envelope.back().segment(keep.first, keep.count));
-      const msk::RmsWindows w = msk::SlidingRms(x, window, hop);
+      const RmsWindows w = SlidingRms(x, window, hop);
       if (rms_cols.empty()) {
         const Eigen::VectorXd start = w.start.cast<double>();
         rms_cols = {Eigen::VectorXd::LinSpaced(w.rms.size(), 0, static_cast<double>(w.rms.size() - 1)), start,
@@ -82,15 +65,15 @@ std::string RunProcess(const Inputs& in) {
     }
     std::vector<std::string> trimmed_labels{"sample"};
     trimmed_labels.insert(trimmed_labels.end(), labels.begin(), labels.end());
-    Stage(out, OutputPath(in.output, r.stem, "_rectified.csv"), Columns(labels, rect));
-    Stage(out, OutputPath(in.output, r.stem, "_envelope.csv"), Columns(labels, envelope));
-    Stage(out, OutputPath(in.output, r.stem, "_envelope_trimmed.csv"), Columns(trimmed_labels, trimmed));
-    Stage(out, OutputPath(in.output, r.stem, "_rms.csv"), Columns(rms_labels, rms_cols));
+    Stage(out, StemPath(in.output, r.stem, "_rectified.csv"), CsvColumns(labels, rect));
+    Stage(out, StemPath(in.output, r.stem, "_envelope.csv"), CsvColumns(labels, envelope));
+    Stage(out, StemPath(in.output, r.stem, "_envelope_trimmed.csv"), CsvColumns(trimmed_labels, trimmed));
+    Stage(out, StemPath(in.output, r.stem, "_rms.csv"), CsvColumns(rms_labels, rms_cols));
   }
   // Range normalisation over this participant's trials (thesis §5.3.4).
   Eigen::VectorXd lo(channels.size()), hi(channels.size());
   for (size_t c = 0; c < channels.size(); ++c) {
-    const msk::IntensityRange range = msk::IntensityRangeOf(traces[c], in.rest_from, in.rest_to);
+    const IntensityRange range = IntensityRangeOf(traces[c], in.rest_from, in.rest_to);
     lo[static_cast<Eigen::Index>(c)] = range.min;
     hi[static_cast<Eigen::Index>(c)] = range.max;
   }
@@ -102,16 +85,16 @@ std::string RunProcess(const Inputs& in) {
       const auto i = static_cast<Eigen::Index>(c);
       cols.push_back(((traces[c][k].rms.array() - lo[i]) / (hi[i] - lo[i])).matrix());
     }
-    Stage(out, OutputPath(in.output, recs[k].stem, "_rms_normalised.csv"), Columns(labels, cols));
+    Stage(out, StemPath(in.output, recs[k].stem, "_rms_normalised.csv"), CsvColumns(labels, cols));
   }
-  msk::CsvTable ranges = Columns({"channel_index", "rest_min_rms", "max_rms"},
+  CsvTable ranges = CsvColumns({"channel_index", "rest_min_rms", "max_rms"},
                                  {Eigen::VectorXd::LinSpaced(lo.size(), 0, static_cast<double>(lo.size() - 1)), lo, hi});
   Stage(out, (std::filesystem::path(in.output) / "normalisation_ranges.csv").string(), ranges);
-  out.Commit();
   std::string names;
   for (size_t c = 0; c < channels.size(); ++c) names += (c ? ", " : "") + std::to_string(c) + "=" + channels[c];
-  return std::to_string(recs.size()) + " trial(s) at " + std::to_string(recs.front().fs) + " Hz, channels " + names + ": " +
-         std::to_string(out.paths().size()) + " files in " + in.output;
+  out.summary = std::to_string(recs.size()) + " trial(s) at " + std::to_string(recs.front().fs) + " Hz, channels " + names + ": " +
+                std::to_string(out.outputs.size()) + " files in " + in.output;
+  return out;
 }
 
-}  // namespace msk_emg
+}  // namespace msk

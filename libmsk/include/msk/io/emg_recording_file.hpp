@@ -1,7 +1,8 @@
 #pragma once
-// sEMG recordings as msk-emg reads them: a time column (`time` or `t`) and one column per
-// channel, from CSV or .sto/.mot; the sampling rate comes from the time column, which must be
-// uniform.
+/// @file
+/// sEMG recordings as msk-emg reads them: a time column (`time` or `t`) and one column per
+/// channel, from CSV or .sto/.mot; the sampling rate comes from the time column, which must be
+/// uniform.
 
 #include <Eigen/Core>
 #include <string>
@@ -9,9 +10,9 @@
 
 #include "msk/io/csv_file.hpp"
 
-namespace msk_emg {
+namespace msk {
 
-struct Recording {
+struct EmgRecording {
   std::string file, stem;  // stem: file name without folder and extension, for output names
   Eigen::VectorXd time;
   double fs = 0;
@@ -21,12 +22,12 @@ struct Recording {
 
 /// `channels` empty: every column but time. Throws msk::ParseError naming the file (and row)
 /// for a missing time column or channel, non-increasing or non-uniform time.
-Recording ReadRecording(const std::string& path, const std::vector<std::string>& channels);
+EmgRecording ReadEmgRecording(const std::string& path, const std::vector<std::string>& channels);
 
 /// A numeric table from named columns of equal length.
-msk::CsvTable Columns(const std::vector<std::string>& labels, const std::vector<Eigen::VectorXd>& columns);
+CsvTable CsvColumns(const std::vector<std::string>& labels, const std::vector<Eigen::VectorXd>& columns);
 
 /// "<dir>/<stem><suffix>".
-std::string OutputPath(const std::string& dir, const std::string& stem, const std::string& suffix);
+std::string StemPath(const std::string& dir, const std::string& stem, const std::string& suffix);
 
-}  // namespace msk_emg
+}  // namespace msk
