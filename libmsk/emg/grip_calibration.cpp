@@ -121,19 +121,6 @@ GripFatigueTest FatigueTest(const std::vector<const GripTrialResult*>& first, co
 
 const char* ToString(GripTrialKind kind) { return kind == GripTrialKind::kIsometric ? "isometric" : "exercise"; }
 
-GripWindows NormalisedWindows(const Table& emg, const Table& grip, int fdp_column, int edc_column, const IntensityRange& fdp,
-                              const IntensityRange& edc, const IntensityRange& force, const GripCalibrationOptions& options) {
-  const int col[2] = {fdp_column, edc_column};
-  const Windows w = TrialWindows(emg, grip, col, options);
-  GripWindows out;
-  const RmsTrace& t = w.channel[0];
-  out.t = ((t.start + t.end) / 2).array() + emg.time[0];
-  out.fdp = (w.channel[0].rms.array() - fdp.min) / (fdp.max - fdp.min);
-  out.edc = (w.channel[1].rms.array() - edc.min) / (edc.max - edc.min);
-  out.force = (w.force.array() - force.min) / (force.max - force.min);
-  return out;
-}
-
 GripCalibration CalibrateGrip(const GripSession& s, const GripCalibrationOptions& o) {
   GripCalibration cal;
   cal.participant = s.participant;

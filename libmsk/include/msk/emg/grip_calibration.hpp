@@ -150,15 +150,6 @@ struct GripCalibration {
 /// no usable isometric trial, or a range that is empty for FDP or the force.
 GripCalibration CalibrateGrip(const GripSession& session, const GripCalibrationOptions& options = {});
 
-/// The trial's normalised FDP, EDC and grip force window by window: t at each window's centre.
-/// What CalibrateGrip pairs; for plots and for the trial analysis, which normalises a new
-/// trial's FDP with the session's range.
-struct GripWindows {
-  Eigen::VectorXd t, fdp, edc, force;
-};
-GripWindows NormalisedWindows(const Table& emg, const Table& grip, int fdp_column, int edc_column, const IntensityRange& fdp,
-                              const IntensityRange& edc, const IntensityRange& force, const GripCalibrationOptions& options);
-
 const char* ToString(GripTrialKind kind);
 
 }  // namespace msk
