@@ -24,7 +24,7 @@ endforeach()
 # What each tool uses beyond libmsk and the CLI layer (cli/phri_tool.hpp for the phri ones).
 target_link_libraries(msk-emg PRIVATE nlohmann_json::nlohmann_json)
 target_link_libraries(msk-trial PRIVATE trial::trial phri::phri)
-target_link_libraries(phri-assess PRIVATE phri::phri)
+target_link_libraries(phri-assess PRIVATE phri::phri trial::trial)
 target_link_libraries(phri-mp PRIVATE phri::phri trial::trial Threads::Threads)
 target_link_libraries(phri-robot PRIVATE phri::phri trial::trial)
 target_link_libraries(phri-sim PRIVATE phri::phri trial::trial)

@@ -73,6 +73,15 @@ TrialManifest ReadTrialManifest(const std::string& path) {
     rate(m.robot_rate, "robot");
     rate(m.wrench_rate, "wrench");
     rate(m.emg_rate, "emg");
+    if (j.contains("conditions")) {
+      const auto& c = j.at("conditions");
+      if (!c.is_object()) throw msk::ParseError(path, "\"conditions\" must be an object {participant, distance_m, width_m}");
+      m.participant = c.value("participant", "");
+      m.distance = c.value("distance_m", -1.0);
+      m.width = c.value("width_m", -1.0);
+      for (const auto& [key, v] : {std::pair{"distance_m", m.distance}, {"width_m", m.width}})
+        if (c.contains(key) && !(v > 0 && v <= 10)) throw msk::ParseError(path, std::string("\"conditions.") + key + "\" must be in (0, 10] m");
+    }
     // The participant's grip calibration (msk-emg session's grip_model.json), if the trial names it.
     if (j.contains("grip_calibration")) {
       if (!j.at("grip_calibration").is_string()) throw msk::ParseError(path, "\"grip_calibration\" must be a file name");
@@ -108,6 +117,11 @@ void WriteTrialManifest(std::ostream& out, const TrialManifest& m) {
   j["hand_body"] = m.hand_body;
   if (m.has_hand_in_sensor) j["hand_in_sensor"] = m.hand_in_sensor;
   if (!m.grip_calibration.empty()) j["grip_calibration"] = m.grip_calibration;
+  nlohmann::json conditions = nlohmann::json::object();
+  if (!m.participant.empty()) conditions["participant"] = m.participant;
+  if (m.distance > 0) conditions["distance_m"] = m.distance;
+  if (m.width > 0) conditions["width_m"] = m.width;
+  if (!conditions.empty()) j["conditions"] = conditions;
   nlohmann::json locked = nlohmann::json::object();
   for (const auto& [k, v] : m.locked) locked[k] = v;
   j["arm_edits"] = {{"locked", locked}, {"placeholder_mass_properties", m.placeholder_mass_properties}};

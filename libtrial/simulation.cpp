@@ -42,8 +42,21 @@ namespace {
 constexpr double kRest = 0.25;  // s of stillness before and after the reach
 constexpr double kHandTolerance = 1e-3;  // m: how far the simulated hand may be from the grip point
 
-// Movement time by Fitts' law, MT = a + b·ID with ID = log2(2D/W) (seed eq 2.1).
+// The reach's duration by Fitts' law, T = a + b·ID with ID = log2(2D/W) (seed eq 2.1).
 double FittsDuration(const TrialSpec& s) { return s.fitts_a + s.fitts_b * std::log2(2 * s.distance / s.width); }
+
+// What the thesis' timing of a movement (§4.5: from when the hand first moves faster than
+// 2.5 cm/s to when it last does) measures of a minimum-jerk reach of duration T over D: with
+// speed (D/T)·30τ²(1 − τ)², the crossings are at τ_c and 1 − τ_c where 30τ_c²(1 − τ_c)² =
+// v_th T/D, so the span is T (1 − 2τ_c) — about 0.75 T for the thesis' reaches. The manifest's
+// truth carries it, as movement_time_s, for phri-assess fitts --manifests to be checked against.
+constexpr double kStartSpeed = 0.025;  // m/s
+double MinimumJerkSpan(double T, double D) {
+  const double c = kStartSpeed * T / (30 * D);  // τ²(1 − τ)² at the crossing
+  if (c >= 1.0 / 16) return 0;                  // never faster than the threshold (the peak, τ = ½: 1/16)
+  const double tau = 0.5 - std::sqrt(0.25 - std::sqrt(c));  // τ(1 − τ) = √c, the root below ½
+  return T * (1 - 2 * tau);
+}
 
 }  // namespace
 
@@ -319,12 +332,15 @@ std::string SimulateTrial(const TrialSpec& s) {
   const Eigen::Vector3d hrpy = X_S_hand.linear().eulerAngles(2, 1, 0).reverse();
   man.hand_in_sensor = {X_S_hand.translation().x(), X_S_hand.translation().y(), X_S_hand.translation().z(), hrpy[0], hrpy[1], hrpy[2]};
   man.has_hand_in_sensor = s.firm_grip;
+  man.participant = !s.participant_id.empty() ? s.participant_id : participant.id;
+  man.distance = s.distance;
+  man.width = s.width;
   man.locked = s.arm_edits.locked;
   man.placeholder_mass_properties = s.arm_edits.placeholder_mass_properties;
   man.truth = {{"coordinates", "truth_coordinates.mot"}, {"inverse_dynamics", "truth_id.sto"}, {"activation", "truth_activation.sto"},
                {"hand_load", "truth_hand_load_ExternalLoads.xml"}};
   man.truth_values = {{"grip_activation", drive}, {"marker_noise_m", s.marker_noise}, {"distance_m", s.distance}, {"width_m", s.width},
-                      {"duration_s", T}, {"admittance_gain", s.admittance_gain}};
+                      {"duration_s", T}, {"movement_time_s", MinimumJerkSpan(T, s.distance)}, {"admittance_gain", s.admittance_gain}};
   const msk::Table truth_q = msk::TableFromCoordinates(arm, tm, Q, true);
   msk::StagedOutputs out;
   out.Stage(out_path("markers.trc"), [&](std::ostream& o) { msk::WriteTrc(o, trc); });

@@ -8,7 +8,7 @@ namespace phri_assess {
 
 struct Inputs {
   std::string trials, output, train, predict, model;
-  std::vector<std::string> paths;
+  std::vector<std::string> paths, manifests;
   int members = 1, restarts = 5;
   double threshold = -1;
 };

@@ -1,12 +1,17 @@
-// phri-assess fitts: per-participant Fitts' law fits (thesis Table 4.1) and per-I_d t-tests (Table 4.2).
+// phri-assess fitts: per-participant Fitts' law fits (thesis Table 4.1) and per-I_d t-tests (Table 4.2),
+// from a table of movements or from the trials' manifests (trial/fitts_trials.hpp).
 
+#include <algorithm>
 #include <cmath>
 #include <map>
+#include <sstream>
 
 #include "commands.hpp"
 #include "msk/core/error.hpp"
+#include "msk/io/atomic_file.hpp"
 #include "msk/io/csv_file.hpp"
 #include "phri/assess/fitts_law.hpp"
+#include "trial/fitts_trials.hpp"
 
 namespace phri_assess {
 namespace {
@@ -17,29 +22,64 @@ int Column(const msk::CsvTable& t, const std::string& name, const std::string& f
   return c;
 }
 
+// --manifests: the same table as --trials, made from the trials themselves; participants are
+// numbered in the order they first appear, and <prefix>_participants.md says who is who.
+struct Movements {
+  msk::CsvTable table;
+  std::string participants;  ///< Markdown: number → name
+};
+
+Movements TableFromManifests(const Inputs& in) {
+  std::vector<std::string> names;
+  std::vector<std::vector<double>> rows;
+  for (const std::string& path : in.manifests) {
+    const trial::FittsTrial t = trial::ReadFittsTrial(path);
+    const auto at = std::find(names.begin(), names.end(), t.participant);
+    if (at == names.end()) names.push_back(t.participant);
+    const double id = static_cast<double>(std::find(names.begin(), names.end(), t.participant) - names.begin()) + 1;
+    rows.push_back({id, t.distance, t.width, t.start, t.end, t.movement_time()});
+  }
+  const msk::CsvTable table = msk::CsvTableFromRows({"participant", "D", "W", "start_time", "end_time", "movement_time"}, rows);
+  std::ostringstream md;
+  md << "| participant | name | trials |\n|---|---|---|\n";
+  for (size_t k = 0; k < names.size(); ++k) {
+    int n = 0;
+    for (const auto& r : rows) n += r[0] == static_cast<double>(k + 1);
+    md << "| " << k + 1 << " | " << names[k] << " | " << n << " |\n";
+  }
+  return {table, md.str()};
+}
+
 }  // namespace
 
 std::string RunFitts(const Inputs& in) {
-  const msk::CsvTable t = msk::ReadCsv(in.trials);
-  const int cp = Column(t, "participant", in.trials), cd = Column(t, "D", in.trials), cw = Column(t, "W", in.trials);
+  const Movements from_manifests = in.manifests.empty() ? Movements{} : TableFromManifests(in);
+  const std::string trials_file = in.manifests.empty() ? in.trials : in.output + "_movements.csv";
+  // A row's error names the CSV line it came from, or the manifest it was made from.
+  auto row_error = [&](Eigen::Index r, const std::string& what) {
+    return in.manifests.empty() ? msk::ParseError(in.trials, static_cast<int>(r) + 2, 0, what)
+                                : msk::ParseError(in.manifests[static_cast<size_t>(r)], what);
+  };
+  const msk::CsvTable t = in.manifests.empty() ? msk::ReadCsv(in.trials) : from_manifests.table;
+  const int cp = Column(t, "participant", trials_file), cd = Column(t, "D", trials_file), cw = Column(t, "W", trials_file);
   const int cmt = t.FindColumn("movement_time");
   int cs = -1, ce = -1;
   if (cmt < 0) {
-    cs = Column(t, "start_time", in.trials);
-    ce = Column(t, "end_time", in.trials);
+    cs = Column(t, "start_time", trials_file);
+    ce = Column(t, "end_time", trials_file);
   }
   std::map<int, std::pair<std::vector<double>, std::vector<double>>> by;
   for (Eigen::Index r = 0; r < t.values.rows(); ++r) {
     const double mt = cmt >= 0 ? t.values(r, cmt) : t.values(r, ce) - t.values(r, cs);
-    if (!(mt > 0)) throw msk::ParseError(in.trials, static_cast<int>(r) + 2, 0, "movement time must be positive");
+    if (!(mt > 0)) throw row_error(r, "movement time must be positive");
     const double participant = t.values(r, cp);
     if (!(participant == std::floor(participant) && std::abs(participant) <= 1e9))
-      throw msk::ParseError(in.trials, static_cast<int>(r) + 2, 0, "participant must be an integer id");
+      throw row_error(r, "participant must be an integer id");
     auto& v = by[static_cast<int>(participant)];
     try {
       v.first.push_back(phri::IndexOfDifficulty(t.values(r, cd), t.values(r, cw)));
     } catch (const std::invalid_argument& e) {
-      throw msk::ParseError(in.trials, static_cast<int>(r) + 2, 0, e.what());
+      throw row_error(r, e.what());
     }
     v.second.push_back(mt);
   }
@@ -52,8 +92,17 @@ std::string RunFitts(const Inputs& in) {
     for (const auto& c : phri::TestFittsConditions(f, x, y))
       test_rows.push_back({double(p), c.index_of_difficulty, c.predicted, c.observed_mean, c.test.t, c.test.p, double(c.test.n)});
   }
-  msk::WriteCsv(in.output + "_fit.csv", msk::CsvTableFromRows({"participant", "a", "b", "r2", "p_slope", "stderr_b", "n"}, fit_rows));
-  msk::WriteCsv(in.output + "_ttest.csv", msk::CsvTableFromRows({"participant", "index_of_difficulty", "predicted", "observed_mean", "t", "p", "n"}, test_rows));
+  // All the files or none.
+  msk::StagedOutputs out;
+  const msk::CsvTable fit = msk::CsvTableFromRows({"participant", "a", "b", "r2", "p_slope", "stderr_b", "n"}, fit_rows);
+  const msk::CsvTable test = msk::CsvTableFromRows({"participant", "index_of_difficulty", "predicted", "observed_mean", "t", "p", "n"}, test_rows);
+  out.Stage(in.output + "_fit.csv", [&](std::ostream& o) { msk::WriteCsv(o, fit); });
+  out.Stage(in.output + "_ttest.csv", [&](std::ostream& o) { msk::WriteCsv(o, test); });
+  if (!in.manifests.empty()) {
+    out.Stage(in.output + "_movements.csv", [&](std::ostream& o) { msk::WriteCsv(o, from_manifests.table); });
+    out.Stage(in.output + "_participants.md", [&](std::ostream& o) { o << from_manifests.participants; });
+  }
+  out.Commit();
   return std::to_string(fit_rows.size()) + " participants; wrote " + in.output + "_fit.csv and " + in.output + "_ttest.csv";
 }
 

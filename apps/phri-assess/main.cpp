@@ -10,8 +10,16 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   phri_assess::Inputs in;
   CLI::App* fitts = app.add_subcommand("fitts", "Per-participant Fitts' law fit and per-I_d t-tests");
-  fitts->add_option("--trials", in.trials, "CSV: participant, D, W, and movement_time or start_time and end_time (s)")->required();
-  fitts->add_option("-o,--output", in.output, "Output prefix: <prefix>_fit.csv and <prefix>_ttest.csv")->required();
+  auto* fitts_csv = fitts->add_option("--trials", in.trials, "CSV: participant, D, W, and movement_time or start_time and end_time (s)");
+  auto* fitts_manifests = fitts->add_option("--manifests", in.manifests,
+                                            "Trial manifests (phri-sim's, or a lab's with \"conditions\"): participant, D and W from the "
+                                            "conditions, the movement time from the robot log (grip point faster than 2.5 cm/s)")
+                              ->delimiter(',');
+  fitts_csv->excludes(fitts_manifests);
+  fitts->require_option(1, 2);  // one of the two inputs (with -o)
+  fitts->add_option("-o,--output", in.output,
+                    "Output prefix: <prefix>_fit.csv and <prefix>_ttest.csv (with --manifests also <prefix>_movements.csv and <prefix>_participants.md)")
+      ->required();
   CLI::App* gp = app.add_subcommand("gp", "Fit a GP (SE + white noise, hyper-parameters by maximum likelihood) and predict");
   gp->add_option("--train", in.train, "CSV: x1..xd, y (last column the output)")->required();
   gp->add_option("--predict", in.predict, "CSV: x1..xd at which to predict")->required();

@@ -32,6 +32,7 @@ int main(int argc, char** argv) {
                  "A participant's truth.json from phri-sim grip-session: the trial's FDP/EDC sEMG on that participant's electrodes and "
                  "grip relation (default: a nominal participant)")
       ->check(CLI::ExistingFile);
+  app.add_option("--participant-id", s.participant_id, "Who the manifest's conditions name (default: the --participant's id, else P01)");
   app.add_flag("--firm-grip", s.firm_grip, "The hand keeps its pose in the handle's frame (the manifest records it for msk-trial); needs --arm-model as-given, whose forearm can turn");
   std::string arm_model = "thesis";
   app.add_option("--arm-model", arm_model,

@@ -4,7 +4,7 @@ libmsk: OpenSim models, kinematics, muscle paths, IK, ID, static optimisation, E
 from __future__ import annotations
 import numpy
 import typing
-__all__: list[str] = ['Coordinate', 'GripModel', 'MarkerTable', 'Model', 'MuscleGeometry', 'ParseError', 'Table', 'ToolResult', 'TrialAnalysis', 'body_transforms', 'butterworth', 'calibrate_grip', 'evaluate_intent_model', 'filtfilt', 'fit_grip_model', 'gaussian_smooth', 'grip_errors', 'infer_trial_intent', 'intensity_range', 'inverse_dynamics', 'inverse_kinematics', 'lengths_and_moment_arms', 'linear_envelope', 'marker_positions', 'mean_frequency', 'one_way_anova', 'peak_frequency', 'pearson', 'pool_grip_calibrations', 'read_grip_model', 'read_mot', 'read_sto', 'read_trc', 'real_dft', 'real_dft_frequencies', 'rectify', 'run_apply_grip', 'run_emg_fatigue', 'run_emg_process', 'run_id', 'run_ik', 'run_muscle_analysis', 'run_scale', 'run_so', 'run_trial', 'simulate_grip_session', 'simulate_trial', 'sliding_rms', 'spearman', 'split_evenly', 'static_optimization', 'thesis_arm', 'train_intent_model', 'trim_ends', 'welch_psd', 'windowed_gaussian_smooth', 'write_sto', 'write_trc']
+__all__: list[str] = ['Coordinate', 'GripModel', 'MarkerTable', 'Model', 'MuscleGeometry', 'ParseError', 'Table', 'ToolResult', 'TrialAnalysis', 'body_transforms', 'butterworth', 'calibrate_grip', 'evaluate_intent_model', 'filtfilt', 'fit_grip_model', 'gaussian_smooth', 'grip_errors', 'infer_trial_intent', 'intensity_range', 'inverse_dynamics', 'inverse_kinematics', 'lengths_and_moment_arms', 'linear_envelope', 'marker_positions', 'mean_frequency', 'one_way_anova', 'peak_frequency', 'pearson', 'pool_grip_calibrations', 'read_fitts_trial', 'read_grip_model', 'read_mot', 'read_sto', 'read_trc', 'real_dft', 'real_dft_frequencies', 'rectify', 'run_apply_grip', 'run_emg_fatigue', 'run_emg_process', 'run_id', 'run_ik', 'run_muscle_analysis', 'run_scale', 'run_so', 'run_trial', 'simulate_grip_session', 'simulate_trial', 'sliding_rms', 'spearman', 'split_evenly', 'static_optimization', 'thesis_arm', 'train_intent_model', 'trim_ends', 'welch_psd', 'windowed_gaussian_smooth', 'write_sto', 'write_trc']
 class ParseError(ValueError):
     pass
 class Table:
@@ -439,6 +439,10 @@ def pearson(x: numpy.ndarray, y: numpy.ndarray) -> tuple:
 def pool_grip_calibrations(sessions: list[str], output: str = '', outlier_sd: float = 3.0) -> dict:
     """
     msk-emg cohort: the participants' calibrations (folders calibrate_grip wrote) pooled: cohort grip model, exercise RMSE, FDP-vs-EDC ANOVA, Table 5.4 and the fatigue ANOVA; writes what the tool writes into `output` when given.
+    """
+def read_fitts_trial(manifest: str) -> dict:
+    """
+    phri-assess fitts --manifests, one trial: the participant, D and W (m) from the manifest's conditions, and the movement (robot clock, the grip point faster than 2.5 cm/s); fit them with phri.fit_fitts_law.
     """
 def read_grip_model(path: str) -> GripModel:
     """

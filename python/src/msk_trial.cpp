@@ -11,6 +11,7 @@
 
 #include "msk_bindings.hpp"
 #include "trial/analysis.hpp"
+#include "trial/fitts_trials.hpp"
 #include "trial/grip_session_simulation.hpp"
 #include "trial/intent.hpp"
 #include "trial/intent_model_evaluation.hpp"
@@ -178,6 +179,16 @@ void BindTrial(py::module_& m) {
       py::arg("model"), py::arg("trials"), py::arg("fractions") = std::vector<double>{0.1, 0.2, 0.3, 0.5}, py::arg("output") = "",
       "phri-mp eval: a pHRIP model over test trials (manifests), RMSE and DTW per method and observed fraction; the CSV and Markdown "
       "phri-mp eval writes, written into `output` when given.");
+  m.def(
+      "read_fitts_trial",
+      [](const std::string& manifest) {
+        const trial::FittsTrial t = trial::ReadFittsTrial(manifest);
+        return py::dict(py::arg("participant") = t.participant, py::arg("distance") = t.distance, py::arg("width") = t.width,
+                        py::arg("start") = t.start, py::arg("end") = t.end, py::arg("movement_time") = t.movement_time());
+      },
+      py::arg("manifest"),
+      "phri-assess fitts --manifests, one trial: the participant, D and W (m) from the manifest's conditions, and the movement "
+      "(robot clock, the grip point faster than 2.5 cm/s); fit them with phri.fit_fitts_law.");
 }
 
 }  // namespace bindings

@@ -275,6 +275,10 @@ def test_simulate_trial_and_run_trial_write_what_phri_sim_and_msk_trial_write(to
     for f in ("markers.trc", "robot_joints.sto", "wrench.sto", "emg.sto"):  # the simulation is phri-sim's, to the byte
         assert (tmp_path / "trial" / f).read_bytes() == (tmp_path / "cli_trial" / f).read_bytes(), f
     manifest = tmp_path / "trial" / "trial.json"
+    t = msk.read_fitts_trial(str(manifest))  # phri-assess fitts --manifests' row
+    truth = json.loads(manifest.read_text())["truth"]
+    assert t["participant"] == "P01" and t["distance"] == 0.18 and abs(t["movement_time"] - truth["movement_time_s"]) < 0.021
+    assert tool("phri-assess", "fitts", "--manifests", f"{manifest},{manifest},{manifest}", "-o", tmp_path / "fitts").returncode != 0  # one D: no fit
     a = msk.run_trial(str(manifest), grip_calibration=calibration)
     assert a.ik_failed == 0 and a.so_failed == 0
     assert all(passed for passed, _ in a.checks), a.checks

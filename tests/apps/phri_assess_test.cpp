@@ -56,3 +56,68 @@ TEST_CASE("phri-assess lwss: a model path, an identical, a locally changed and a
   CHECK(t.values(1, l) > 5 * t.values(0, l));  // a 20-sample detour of 100: a run of 8
   CHECK(t.values(2, e) > 2 * t.values(1, e));
 }
+
+TEST_CASE("phri-assess fitts --manifests: movement times from simulated trials' robot logs (2.5 cm/s rule) give the fit of the times the generator knows") {
+  // Two participants: P09 over the thesis' 3 × 3 distances and widths (a 0.6 s, b 0.3 s/bit),
+  // P10 over three of them (a 1.0 s, b 0.1 s/bit).
+  const std::string dir = test::ScratchDir("phri_assess_manifests");
+  const std::string models = "--model " + test::ProjectPath("models/mobl_arms/MOBL_ARMS_41.osim") + " --arm-model as-given --robot " +
+                             test::ProjectPath("models/sawyer/sawyer.urdf") + " --handle " + test::ProjectPath("models/sawyer/handle.json");
+  std::string manifests;
+  std::vector<std::string> paths;
+  int k = 0;
+  for (const char* d : {"0.12", "0.18", "0.24"})
+    for (const char* w : {"0.01875", "0.0375", "0.05625"})
+      for (const char* who : {"P09", "P10"}) {
+        if (std::string(who) == "P10" && std::string(w) != "0.0375") continue;
+        const std::string out = dir + "/t" + std::to_string(++k);
+        const std::string fitts = std::string(who) == "P09" ? " --fitts-a 0.6 --fitts-b 0.3" : " --fitts-a 1.0 --fitts-b 0.1";
+        auto r = test::RunTool("phri-sim", models + " --distance " + d + " --width " + w + " --direction 45 --marker-noise 0 --seed " + std::to_string(k) +
+                                               fitts + " --participant-id " + who + " -o " + out);
+        INFO(r.err);
+        REQUIRE(r.exit_code == 0);
+        manifests += (manifests.empty() ? "" : ",") + out + "/trial.json";
+        paths.push_back(out + "/trial.json");
+      }
+  auto r = test::RunTool("phri-assess", "fitts --manifests " + manifests + " -o " + dir + "/fitts");
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  const msk::CsvTable moves = msk::ReadCsv(dir + "/fitts_movements.csv");
+  REQUIRE(moves.values.rows() == 12);
+  // Each movement time is the generator's (the minimum-jerk span above 2.5 cm/s) to within a
+  // sample of the 100 Hz robot log at either end.
+  std::vector<double> truth;
+  for (size_t i = 0; i < paths.size(); ++i) {
+    const std::string json = test::ReadText(paths[i]);
+    const size_t at = json.find("\"movement_time_s\": ");
+    REQUIRE(at != std::string::npos);
+    truth.push_back(std::stod(json.substr(at + 19)));
+    CHECK(moves.values(static_cast<Eigen::Index>(i), moves.GetColumn("movement_time")) == Approx(truth.back()).margin(0.021));
+  }
+  const msk::CsvTable fit = msk::ReadCsv(dir + "/fitts_fit.csv");
+  REQUIRE(fit.values.rows() == 2);
+  CHECK_THAT(test::ReadText(dir + "/fitts_participants.md"), Catch::Contains("| 1 | P09 | 9 |") && Catch::Contains("| 2 | P10 | 3 |"));
+  // P09's fit against the least-squares line through the true movement times: the same within
+  // the 10 ms the log's sampling allows.
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  int n = 0;
+  for (Eigen::Index i = 0; i < moves.values.rows(); ++i) {
+    if (moves.values(i, 0) != 1) continue;
+    const double x = std::log2(2 * moves.values(i, 1) / moves.values(i, 2)), y = truth[static_cast<size_t>(i)];
+    sx += x, sy += y, sxx += x * x, sxy += x * y, ++n;
+  }
+  const double b = (n * sxy - sx * sy) / (n * sxx - sx * sx), a = (sy - b * sx) / n;
+  INFO("true-time fit a " << a << " b " << b << "; ours a " << fit.values(0, 1) << " b " << fit.values(0, 2));
+  CHECK(fit.values(0, 1) == Approx(a).margin(0.02));
+  CHECK(fit.values(0, 2) == Approx(b).margin(0.01));
+  // The span is ~0.75 of the Fitts duration the generator was given (the minimum-jerk tails are slower than 2.5 cm/s).
+  CHECK(b == Approx(0.75 * 0.3).margin(0.03));
+  // A manifest without conditions: named, exit 2, nothing written.
+  std::string text = test::ReadText(paths[0]);
+  text.replace(text.find("\"conditions\""), 12, "\"conditionz\"");
+  test::WriteText(dir + "/bare.json", text);
+  r = test::RunTool("phri-assess", "fitts --manifests " + dir + "/bare.json," + paths[1] + " -o " + dir + "/bare");
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Catch::Contains("bare.json") && Catch::Contains("conditions"));
+  CHECK_FALSE(test::FileExists(dir + "/bare_fit.csv"));
+}

@@ -29,6 +29,10 @@ struct TrialManifest {
   /// properties given to placeholder bodies (kg and kg·m²; negative: as in the file).
   std::map<std::string, double> locked;
   double placeholder_mass_properties = -1;
+  /// The trial's conditions as the experimenter set them (not truth): who, and the Fitts target
+  /// (distance and width, m; negative: not given). phri-assess fitts --manifests reads them.
+  std::string participant;
+  double distance = -1, width = -1;
   std::map<std::string, std::string> truth;  ///< "coordinates", "inverse_dynamics", "activation", "hand_load" → file
   std::map<std::string, double> truth_values;  ///< e.g. "grip_activation", "marker_noise_m"
   std::string directory;  ///< folder of the manifest (set on reading)

@@ -19,13 +19,17 @@ struct TrialSpec {
   double grip_level = 0.33;     ///< fraction of MVC held during the trial (33/66/100 %)
   double admittance_gain = 0.04;  ///< (m/s)/N: the hand pushes ẋ / K_a
   /// Fitts' law MT = a + b·log2(2D/W) (seed eq 2.1): the mean of the ten participants' fits in
-  /// thesis Table 4.1 (a 0.26–1.41 s, b 0.02–0.55 s/bit).
+  /// thesis Table 4.1 (a 0.26–1.41 s, b 0.02–0.55 s/bit). It sets the minimum-jerk reach's whole
+  /// duration; timed as the thesis times a movement (between the crossings of 2.5 cm/s, §4.5)
+  /// the reach lasts ~0.75 of it, which the manifest's truth gives as movement_time_s.
   double fitts_a = 0.894, fitts_b = 0.155;
   unsigned seed = 1;
   /// The participant's truth.json from phri-sim grip-session: the FDP/EDC sEMG is generated on
   /// that participant's electrodes and the grip force through that participant's grip relation
   /// (empty: a nominal participant, trial::GripParticipant's defaults).
   std::string participant;
+  /// Who the manifest's conditions name (empty: the participant's id, "P01" for the nominal one).
+  std::string participant_id;
   /// A firm grip: the hand keeps its pose in the handle's frame (and the manifest says which,
   /// for msk-trial's handle-pose constraint); otherwise only the hand's Handle marker follows
   /// the grip point and the forearm and wrist stay near neutral.
