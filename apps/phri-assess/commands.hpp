@@ -11,6 +11,7 @@ struct Inputs {
   std::vector<std::string> paths, manifests;
   int members = 1, restarts = 5;
   double threshold = -1;
+  bool raw = false;  ///< lwss: no z-normalisation
 };
 
 /// Each returns a one-line summary for the log.

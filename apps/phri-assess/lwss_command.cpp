@@ -12,14 +12,16 @@ std::string RunLwss(const Inputs& in) {
   const Eigen::MatrixXd z = phri::ReadMatrixCsv(in.model);
   std::vector<std::vector<double>> rows;
   std::vector<Eigen::MatrixXd> buffer;
+  phri::LwssOptions options;
+  options.z_normalise = !in.raw;
   for (size_t i = 0; i < in.paths.size(); ++i) {
     buffer.push_back(phri::ReadMatrixCsv(in.paths[i]));
-    if (buffer.back().cols() != z.cols()) throw msk::ParseError(in.paths[i], "has another number of columns than the in.model " + in.model);
-    const phri::LwssScore s = phri::Lwss(buffer.back(), z);
+    if (buffer.back().cols() != z.cols()) throw msk::ParseError(in.paths[i], "has another number of columns than the model " + in.model);
+    const phri::LwssScore s = phri::Lwss(buffer.back(), z, options);
     rows.push_back({double(i), s.lwss, s.rmse, s.dtw_distance, double(s.longest_run)});
   }
   msk::WriteCsv(in.output, msk::CsvTableFromRows({"path", "lwss", "rmse", "dtw_distance", "longest_run"}, rows));
-  const double g = phri::RmseLwssBuffer(buffer, z);
+  const double g = phri::RmseLwssBuffer(buffer, z, options);
   std::string verdict;
   if (in.threshold >= 0) verdict = phri::ClassifyBuffer(g, in.threshold) == phri::PathVerdict::kOutlier ? ": outlier" : ": novel";
   return "g(W) = " + std::to_string(g) + " over " + std::to_string(in.paths.size()) + " paths" + verdict;

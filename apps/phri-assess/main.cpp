@@ -30,6 +30,7 @@ int main(int argc, char** argv) {
   lwss->add_option("--model", in.model, "Model path (headerless CSV, samples x DoF)")->required();
   lwss->add_option("--paths", in.paths, "Test paths (headerless CSV each)")->required()->expected(1, 10000);
   lwss->add_option("--threshold", in.threshold, "Outlier/novel threshold on g (reported when given)");
+  lwss->add_flag("--raw", in.raw, "Score the raw coordinates (default: each path z-normalised per dimension, thesis Appendix C)");
   lwss->add_option("-o,--output", in.output, "CSV: path, lwss, rmse, dtw_distance, longest_run")->required();
   return tool.Run(argc, argv, [&]() {
     tool.Info(fitts->parsed() ? phri_assess::RunFitts(in) : gp->parsed() ? phri_assess::RunGp(in) : phri_assess::RunLwss(in));

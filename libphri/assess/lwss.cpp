@@ -7,7 +7,8 @@
 
 namespace phri {
 
-LwssScore Lwss(const Eigen::Ref<const Eigen::MatrixXd>& w, const Eigen::Ref<const Eigen::MatrixXd>& z) {
+LwssScore Lwss(const Eigen::Ref<const Eigen::MatrixXd>& w_in, const Eigen::Ref<const Eigen::MatrixXd>& z_in, const LwssOptions& o) {
+  const Eigen::MatrixXd w = o.z_normalise ? ZNormalise(w_in) : Eigen::MatrixXd(w_in), z = o.z_normalise ? ZNormalise(z_in) : Eigen::MatrixXd(z_in);
   const DtwResult d = Dtw(w, z);
   LwssScore s;
   s.dtw_distance = d.distance;
@@ -29,10 +30,10 @@ LwssScore Lwss(const Eigen::Ref<const Eigen::MatrixXd>& w, const Eigen::Ref<cons
   return s;
 }
 
-double RmseLwssBuffer(const std::vector<Eigen::MatrixXd>& buffer, const Eigen::Ref<const Eigen::MatrixXd>& model) {
+double RmseLwssBuffer(const std::vector<Eigen::MatrixXd>& buffer, const Eigen::Ref<const Eigen::MatrixXd>& model, const LwssOptions& o) {
   double g = 0;
   for (const Eigen::MatrixXd& w : buffer) {
-    const LwssScore s = Lwss(w, model);
+    const LwssScore s = Lwss(w, model, o);
     g += s.rmse * s.lwss;
   }
   return g;

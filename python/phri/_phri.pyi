@@ -156,11 +156,11 @@ def learn_dmp(positions: numpy.ndarray, parameters: DmpParameters = ..., learner
     """
     Learns a DMP from a demonstration (samples × DoF): the reference code's per-basis ratio ('lai') or least squares.
     """
-def lwss(path: numpy.ndarray, model: numpy.ndarray) -> dict:
+def lwss(path: numpy.ndarray, model: numpy.ndarray, z_normalise: bool = True) -> dict:
     """
-    LWSS of a path (samples × DoF) against a model path, with its RMSE and DTW distance (phri-assess lwss).
+    LWSS of a path (samples × DoF) against a model path, with its RMSE and DTW distance (phri-assess lwss; z_normalise=False: --raw).
     """
-def rmse_lwss_buffer(buffer: list[numpy.ndarray], model: numpy.ndarray) -> float:
+def rmse_lwss_buffer(buffer: list[numpy.ndarray], model: numpy.ndarray, z_normalise: bool = True) -> float:
     """
     The buffer score g(W, c) of several paths against one model.
     """

@@ -22,12 +22,22 @@ void BindAssess(py::module_& m) {
       py::arg("index_of_difficulty"), py::arg("movement_time"), "Least-squares MT = a + b·ID, with r², the slope's p and standard error.");
   m.def(
       "lwss",
-      [](const Eigen::MatrixXd& w, const Eigen::MatrixXd& z) {
-        const phri::LwssScore s = phri::Lwss(w, z);
+      [](const Eigen::MatrixXd& w, const Eigen::MatrixXd& z, bool z_normalise) {
+        phri::LwssOptions o;
+        o.z_normalise = z_normalise;
+        const phri::LwssScore s = phri::Lwss(w, z, o);
         return py::dict(py::arg("lwss") = s.lwss, py::arg("rmse") = s.rmse, py::arg("dtw_distance") = s.dtw_distance, py::arg("longest_run") = s.longest_run);
       },
-      py::arg("path"), py::arg("model"), "LWSS of a path (samples × DoF) against a model path, with its RMSE and DTW distance (phri-assess lwss).");
-  m.def("rmse_lwss_buffer", &phri::RmseLwssBuffer, py::arg("buffer"), py::arg("model"), "The buffer score g(W, c) of several paths against one model.");
+      py::arg("path"), py::arg("model"), py::arg("z_normalise") = true,
+      "LWSS of a path (samples × DoF) against a model path, with its RMSE and DTW distance (phri-assess lwss; z_normalise=False: --raw).");
+  m.def(
+      "rmse_lwss_buffer",
+      [](const std::vector<Eigen::MatrixXd>& buffer, const Eigen::MatrixXd& model, bool z_normalise) {
+        phri::LwssOptions o;
+        o.z_normalise = z_normalise;
+        return phri::RmseLwssBuffer(buffer, model, o);
+      },
+      py::arg("buffer"), py::arg("model"), py::arg("z_normalise") = true, "The buffer score g(W, c) of several paths against one model.");
 
   py::class_<phri::SeKernel>(m, "SeKernel", "Squared-exponential kernel: σ_f² exp(−|a − b|² / 2ℓ²), with noise σ_n².")
       .def(py::init([](double s, double l, double n) { return phri::SeKernel{s, l, n}; }), py::arg("signal_variance") = 1.0, py::arg("length_scale") = 1.0,

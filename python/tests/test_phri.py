@@ -103,8 +103,9 @@ def test_lwss_of_a_path_against_itself_and_a_gp_recovers_a_function():
     same = phri.lwss(path, path)
     assert same["rmse"] == 0 and same["dtw_distance"] == 0
     line = np.column_stack([np.linspace(0, 1, 50), np.zeros(50)])
-    shifted = phri.lwss(line + [0, 0.05], line)  # aligned sample for sample, 5 cm apart
+    shifted = phri.lwss(line + [0, 0.05], line, z_normalise=False)  # aligned sample for sample, 5 cm apart
     assert shifted["rmse"] == pytest.approx(0.05, abs=1e-12)
+    assert phri.lwss(line + [0, 0.05], line)["rmse"] == pytest.approx(0, abs=1e-12)  # z-normalised (the default): the same shape
     X = np.linspace(0, 6, 40)[:, None]
     gp = phri.fit_gaussian_process(X, np.sin(X[:, 0]), phri.SeKernel(1.0, 1.0, 1e-4))
     mean, var = gp.predict(np.array([[1.3], [4.1]]))

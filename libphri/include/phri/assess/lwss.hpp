@@ -6,7 +6,10 @@
 ///   LWSS(w, z) = n·L_max / (m·max(n, m)),
 /// about 1/n for identical paths; and over a buffer W of A test paths against the model z_c,
 ///   g(W, c) = Σ_a RMSE(w_a, z_c)·LWSS(w_a, z_c),
-/// with RMSE taken along the warping path.
+/// with RMSE taken along the warping path. By default both paths are first z-normalised per
+/// dimension (each its own mean and standard deviation), as the multi-dimensional DTW it rests
+/// on recommends and Appendix C found decisive: the scores become size-invariant (a path drawn
+/// larger or offset scores as its shape does).
 
 #include <Eigen/Core>
 #include <vector>
@@ -18,10 +21,14 @@ struct LwssScore {
   int longest_run = 0;
 };
 
-LwssScore Lwss(const Eigen::Ref<const Eigen::MatrixXd>& w, const Eigen::Ref<const Eigen::MatrixXd>& z);
+struct LwssOptions {
+  bool z_normalise = true;  ///< phri::ZNormalise (align/dtw.hpp) each path first; false: the raw coordinates (RMSE in the paths' units)
+};
+
+LwssScore Lwss(const Eigen::Ref<const Eigen::MatrixXd>& w, const Eigen::Ref<const Eigen::MatrixXd>& z, const LwssOptions& options = {});
 
 /// g(W, c) for the buffered paths against one model.
-double RmseLwssBuffer(const std::vector<Eigen::MatrixXd>& buffer, const Eigen::Ref<const Eigen::MatrixXd>& model);
+double RmseLwssBuffer(const std::vector<Eigen::MatrixXd>& buffer, const Eigen::Ref<const Eigen::MatrixXd>& model, const LwssOptions& options = {});
 
 enum class PathVerdict { kOutlier, kNovel };
 /// Below the threshold the buffered input is an outlier (a local change), above it novel.
