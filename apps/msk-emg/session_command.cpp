@@ -40,7 +40,7 @@ int RunSession(const Inputs& in, std::string& summary) {
             ", slopes " + Num(cal.fit.model.slope_low) + " / " + Num(cal.fit.model.slope_high) + (outliers.empty() ? "; no outlier trial" : "; outlier trials:" + outliers) +
             "; exercise RMSE " + Num(cal.validation_rmse) + " (thesis 0.2035); wrote " + std::to_string(out.paths().size()) + " files in " + in.output;
   if (problems.empty()) return 0;
-  summary += "\nleft out: " + problems;
+  summary += "; left out: " + problems;
   return 1;
 }
 
