@@ -15,7 +15,7 @@ if [ -z "$venv" ]; then
   trap 'rm -rf "$(dirname "$venv")"' EXIT
 fi
 python3 -m venv "$venv"
-"$venv/bin/pip" install -q . pytest
+"$venv/bin/pip" install -q . pytest pandas  # pandas: Table.to_pandas is tested too
 cd "$(mktemp -d)"  # not the source tree: `import msk` must find the installed package
 "$venv/bin/python" -c "import msk, phri; print('installed', msk.__file__, phri.__file__)"
 MSK_SOURCE_DIR="$here" MSK_BINARY_DIR="$here/build" "$venv/bin/python" -m pytest -q -p no:cacheprovider "$here/python/tests"
