@@ -35,8 +35,8 @@ Movements TableFromManifests(const Inputs& in) {
   for (const std::string& path : in.manifests) {
     const trial::FittsTrial t = trial::ReadFittsTrial(path);
     const auto at = std::find(names.begin(), names.end(), t.participant);
+    const double id = static_cast<double>(at - names.begin()) + 1;  // 1-based; a new name goes at the end
     if (at == names.end()) names.push_back(t.participant);
-    const double id = static_cast<double>(std::find(names.begin(), names.end(), t.participant) - names.begin()) + 1;
     rows.push_back({id, t.distance, t.width, t.start, t.end, t.movement_time()});
   }
   const msk::CsvTable table = msk::CsvTableFromRows({"participant", "D", "W", "start_time", "end_time", "movement_time"}, rows);

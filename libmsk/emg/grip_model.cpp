@@ -1,5 +1,7 @@
 #include "msk/emg/grip_model.hpp"
 
+#include "msk/emg/statistics.hpp"
+
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
@@ -98,14 +100,6 @@ GripModel FitOnce(const std::vector<const GripSample*>& s, double Fk, const std:
   return refined.sse <= best_sse ? refined.model : FitAtKnee(s, w, best_knee, Fk).model;
 }
 
-double Median(std::vector<double> v) {
-  const size_t n = v.size();
-  if (n == 0) return 0;
-  std::nth_element(v.begin(), v.begin() + static_cast<long>(n / 2), v.end());
-  const double upper = v[n / 2];
-  if (n % 2) return upper;
-  return 0.5 * (upper + *std::max_element(v.begin(), v.begin() + static_cast<long>(n / 2)));
-}
 
 // A fit that a minority of outlying samples cannot pull: at each knee of a grid over the
 // activations, the slopes by iteratively reweighted least squares with Tukey's biweight

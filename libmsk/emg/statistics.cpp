@@ -51,6 +51,15 @@ Correlation Spearman(const Eigen::Ref<const Eigen::VectorXd>& x, const Eigen::Re
   return Pearson(Ranks(x), Ranks(y));
 }
 
+double Median(std::vector<double> v) {
+  const size_t n = v.size();
+  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  std::nth_element(v.begin(), v.begin() + static_cast<long>(n / 2), v.end());
+  const double upper = v[n / 2];
+  if (n % 2) return upper;
+  return 0.5 * (upper + *std::max_element(v.begin(), v.begin() + static_cast<long>(n / 2)));
+}
+
 Anova OneWayAnova(const std::vector<Eigen::VectorXd>& groups) {
   if (groups.size() < 2) throw std::invalid_argument("ANOVA: needs at least 2 groups");
   double total = 0;

@@ -8,6 +8,9 @@
 
 namespace msk {
 
+/// The middle value (the mean of the two middle ones for an even count); NaN when empty.
+double Median(std::vector<double> values);
+
 struct Correlation {
   double r = 0;  ///< Pearson r or Spearman ρ
   double p = 1;  ///< two-sided, from t = r √((n − 2)/(1 − r²)) with n − 2 degrees of freedom
