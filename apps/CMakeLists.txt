@@ -28,6 +28,7 @@ target_link_libraries(phri-assess PRIVATE phri::phri trial::trial)
 target_link_libraries(phri-mp PRIVATE phri::phri trial::trial Threads::Threads)
 target_link_libraries(phri-robot PRIVATE phri::phri trial::trial)
 target_link_libraries(phri-sim PRIVATE phri::phri trial::trial)
+target_link_libraries(msk-view PRIVATE view::view phri::phri)
 
 # `cmake --build build --target msk_tools`: the command-line tools alone (scripts/demo.sh), not
 # the tests and benchmarks.

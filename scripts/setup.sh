@@ -9,7 +9,10 @@ cd "$here"
 packages=(build-essential cmake ninja-build pkg-config git
   libsimbody-dev libeigen3-dev coinor-libipopt-dev liburdfdom-dev libassimp-dev
   libcli11-dev catch2 libtinyxml2-dev nlohmann-json3-dev libbenchmark-dev
+  zlib1g-dev libjs-three chromium fonts-dejavu-core
   pybind11-dev python3-dev python3-numpy python3-pytest python3-pandas python3-venv)
+# zlib reads OpenSim's compressed .vtp meshes; libjs-three is the three.js msk-view's page inlines;
+# Chromium (headless) is the browser the viewer's test draws that page in.
 # pybind11 and Python's headers build the Python package (python/); NumPy and pytest run its tests,
 # and pandas the test of its optional DataFrames (Table.to_pandas).
 # Callers may ask for more (demo.sh: python3-matplotlib for the report's plots).

@@ -37,9 +37,9 @@ if(MSK_SANITIZE)
   set(MSK_TEST_TIMEOUT 1200)
 endif()
 
-# One test executable per library module folder: tests/<lib>/<module>/*_test.cpp (lib: msk, phri, trial).
+# One test executable per library module folder: tests/<lib>/<module>/*_test.cpp (lib: msk, phri, trial, view).
 file(GLOB MSK_TEST_MODULES LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/msk/* ${CMAKE_CURRENT_SOURCE_DIR}/phri/*
-  ${CMAKE_CURRENT_SOURCE_DIR}/trial/*)
+  ${CMAKE_CURRENT_SOURCE_DIR}/trial/* ${CMAKE_CURRENT_SOURCE_DIR}/view/*)
 foreach(dir ${MSK_TEST_MODULES})
   if(NOT IS_DIRECTORY ${dir})
     continue()
@@ -65,6 +65,9 @@ foreach(dir ${MSK_TEST_MODULES})
   if(lib STREQUAL "trial")
     target_link_libraries(${target} PRIVATE trial::trial)  # libtrial: the simulated sessions and trials
   endif()
+  if(lib STREQUAL "view")
+    target_link_libraries(${target} PRIVATE view::view trial::trial assimp::assimp)  # the .glb read back with assimp's importer
+  endif()
   if(module STREQUAL "realtime")
     target_sources(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support/heap_allocations.cpp)
   endif()
@@ -74,7 +77,7 @@ endforeach()
 if(MSK_BUILD_APPS)
   file(GLOB app_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/apps/*_test.cpp)
   add_executable(test_apps ${app_tests})
-  target_link_libraries(test_apps PRIVATE msk_test_main msk_warnings)
+  target_link_libraries(test_apps PRIVATE msk_test_main msk_warnings assimp::assimp)  # msk-view's .glb read back
   get_property(tools GLOBAL PROPERTY MSK_TOOLS)
   add_dependencies(test_apps ${tools})
   catch_discover_tests(test_apps TEST_PREFIX "apps: " PROPERTIES LABELS "apps" TIMEOUT ${MSK_TEST_TIMEOUT})

@@ -910,7 +910,13 @@ class OsimReader {
 Model ParseDocument(const std::string& name, const tinyxml2::XMLDocument& doc) {
   if (doc.Error())
     throw ParseError(name, doc.ErrorLineNum(), 0, std::string("malformed XML: ") + doc.ErrorStr());
-  return OsimReader(name).Read(doc);
+  Model model = OsimReader(name).Read(doc);
+  try {
+    model.geometry = internal::ReadModelGeometry(name, doc, model);
+  } catch (const ParseError& e) {
+    model.warnings.push_back(std::string(e.what()) + " (the model's geometry is left out)");
+  }
+  return model;
 }
 
 }  // namespace

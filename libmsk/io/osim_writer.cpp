@@ -67,6 +67,7 @@ class OsimWriter {
     Open("Model name=\"" + Escape(m_.name) + "\"", "Model");
     Leaf("gravity", Vec(m_.gravity));
     Open("Ground name=\"ground\"", "Ground");
+    Geometry(0);
     WrapObjects(0);
     Close();
     Set("BodySet", "bodyset", [&] {
@@ -238,7 +239,56 @@ class OsimWriter {
     Leaf("mass_center", Vec(body.mass_center));
     const Eigen::Matrix3d& I = body.inertia;
     Leaf("inertia", Nums({I(0, 0), I(1, 1), I(2, 2), I(0, 1), I(0, 2), I(1, 2)}));
+    Geometry(b);
     WrapObjects(b);
+    Close();
+  }
+
+  // The body's geometry: on the body itself where it sits at the body's frame, else on a
+  // PhysicalOffsetFrame of its own among the body's components.
+  void Geometry(int b) {
+    std::vector<const AttachedGeometry*> direct, offset;
+    for (const AttachedGeometry& g : m_.geometry) {
+      if (g.body != b) continue;
+      (g.X_BG.isApprox(Transform::Identity(), 1e-15) ? direct : offset).push_back(&g);
+    }
+    if (!direct.empty()) {
+      Open("attached_geometry", "attached_geometry");
+      for (const AttachedGeometry* g : direct) GeometryElement(*g);
+      Close();
+    }
+    if (offset.empty()) return;
+    Open("components", "components");
+    for (const AttachedGeometry* g : offset) {
+      Open("PhysicalOffsetFrame name=\"" + Escape(g->name + "_frame") + "\"", "PhysicalOffsetFrame");
+      Leaf("socket_parent", "..");
+      Leaf("translation", Vec(g->X_BG.translation()));
+      Leaf("orientation", Vec(internal::ToXyzBodyRotation(g->X_BG)));
+      Open("attached_geometry", "attached_geometry");
+      GeometryElement(*g);
+      Close();
+      Close();
+    }
+    Close();
+  }
+
+  void GeometryElement(const AttachedGeometry& g) {
+    static const char* kTag[] = {"Mesh", "Sphere", "Cylinder", "Brick", "Ellipsoid"};
+    const std::string tag = kTag[static_cast<int>(g.shape)];
+    Open(tag + " name=\"" + Escape(g.name) + "\"", tag);
+    Leaf("socket_frame", "..");
+    Leaf("scale_factors", Vec(g.scale));
+    Open("Appearance", "Appearance");
+    Leaf("opacity", Num(g.rgba[3]));
+    Leaf("color", Vec(g.rgba.head<3>()));
+    Close();
+    switch (g.shape) {
+      case GeometryShape::kMesh: Leaf("mesh_file", Escape(g.mesh_file)); break;
+      case GeometryShape::kSphere: Leaf("radius", Num(g.dimensions.x())); break;
+      case GeometryShape::kCylinder: Leaf("radius", Num(g.dimensions.x())), Leaf("half_height", Num(g.dimensions.y())); break;
+      case GeometryShape::kBrick: Leaf("half_lengths", Vec(g.dimensions)); break;
+      case GeometryShape::kEllipsoid: Leaf("radii", Vec(g.dimensions)); break;
+    }
     Close();
   }
 

@@ -81,6 +81,12 @@ Model ScaleModel(const Model& source, const std::vector<BodyScale>& scales, cons
   const Eigen::VectorXd before = ScaledPathLengths(source);
 
   for (int b = 1; b < model.num_bodies(); ++b) model.bodies[static_cast<size_t>(b)].mass_center = model.bodies[static_cast<size_t>(b)].mass_center.cwiseProduct(s[static_cast<size_t>(b)]);
+  // Geometry grows with its body, as OpenSim's scaling does to attached geometry and offset frames.
+  for (AttachedGeometry& g : model.geometry) {
+    const Eigen::Vector3d& sb = s[static_cast<size_t>(g.body)];
+    g.scale = g.scale.cwiseProduct(sb);
+    g.X_BG.translation() = g.X_BG.translation().cwiseProduct(sb);
+  }
   for (Joint& j : model.joints) {
     const Eigen::Vector3d& sp = s[static_cast<size_t>(j.parent_body)];
     j.X_PF.translation() = j.X_PF.translation().cwiseProduct(sp);

@@ -11,6 +11,7 @@
 #include "msk/core/error.hpp"
 #include "msk/core/frames.hpp"
 #include "msk/model/function.hpp"
+#include "msk/model/model.hpp"
 
 namespace msk::internal {
 
@@ -67,6 +68,8 @@ std::string ShortestNumber(double v);
 /// The body-fixed x-y-z angles of X's rotation (the inverse of FromXyzBodyRotation; the middle
 /// angle in [−π/2, π/2]).
 Eigen::Vector3d ToXyzBodyRotation(const Transform& X);
+/// The attached geometry of a parsed model document (model_geometry_file.cpp).
+std::vector<AttachedGeometry> ReadModelGeometry(const std::string& file, const tinyxml2::XMLDocument& doc, const Model& model);
 /// Last component of a socket path: "/jointset/elbow/elbow_flexion" -> "elbow_flexion".
 std::string LastPathComponent(const std::string& path);
 

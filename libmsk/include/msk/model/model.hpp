@@ -13,6 +13,7 @@
 
 #include "msk/core/frames.hpp"
 #include "msk/model/actuator.hpp"
+#include "msk/model/attached_geometry.hpp"
 #include "msk/model/coordinate_limit_force.hpp"
 #include "msk/model/function.hpp"
 #include "msk/model/muscle_description.hpp"
@@ -122,6 +123,7 @@ struct Model {
   std::vector<OtherForce> other_forces;
   std::vector<CoordinateLimitForce> coordinate_limit_forces;
   std::vector<Actuator> actuators;    ///< non-muscle actuators (CoordinateActuator, PointActuator, …)
+  std::vector<AttachedGeometry> geometry;  ///< what the model shows (bones); not used by the analyses
   std::vector<std::string> warnings;  ///< ignored elements noted while reading
   PathConvention path_convention = PathConvention::kOpenSim;  ///< how a PathWorkspace made for the model wraps paths, unless told otherwise
 

@@ -1,0 +1,51 @@
+#include "view/scene.hpp"
+
+#include <stdexcept>
+
+namespace view {
+
+Material MakeMaterial(std::string name, const Eigen::Vector4f& rgba, float metallic, float roughness) {
+  Material m;
+  m.name = std::move(name);
+  m.rgba = rgba;
+  m.metallic = metallic;
+  m.roughness = roughness;
+  return m;
+}
+
+Node MakeNode(std::string name, int parent, int mesh) {
+  Node n;
+  n.name = std::move(name);
+  n.parent = parent;
+  n.mesh = mesh;
+  return n;
+}
+
+int Scene::AddMaterial(Material m) {
+  materials.push_back(std::move(m));
+  return static_cast<int>(materials.size()) - 1;
+}
+
+int Scene::AddMesh(Mesh m) {
+  meshes.push_back(std::move(m));
+  return static_cast<int>(meshes.size()) - 1;
+}
+
+int Scene::AddNode(Node n) {
+  if (n.parent >= static_cast<int>(nodes.size())) throw std::invalid_argument("view::Scene: node '" + n.name + "' added before its parent");
+  nodes.push_back(std::move(n));
+  return static_cast<int>(nodes.size()) - 1;
+}
+
+Track& Scene::TrackOf(int node, TrackPath path) {
+  for (Track& t : tracks)
+    if (t.node == node && t.path == path) return t;
+  Track t;
+  t.node = node;
+  t.path = path;
+  t.values.reserve(times.size() * (path == TrackPath::kRotation ? 4 : 3));
+  tracks.push_back(std::move(t));
+  return tracks.back();
+}
+
+}  // namespace view
