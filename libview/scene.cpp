@@ -38,8 +38,13 @@ int Scene::AddNode(Node n) {
 }
 
 Track& Scene::TrackOf(int node, TrackPath path) {
-  for (Track& t : tracks)
-    if (t.node == node && t.path == path) return t;
+  const auto key = std::make_pair(node, static_cast<int>(path));
+  if (const auto it = track_index_.find(key); it != track_index_.end() && it->second < tracks.size() && tracks[it->second].node == node &&
+                                              tracks[it->second].path == path)
+    return tracks[it->second];
+  for (std::size_t i = 0; i < tracks.size(); ++i)  // tracks added or reordered by hand
+    if (tracks[i].node == node && tracks[i].path == path) return tracks[track_index_[key] = i];
+  track_index_[key] = tracks.size();
   Track t;
   t.node = node;
   t.path = path;

@@ -114,15 +114,15 @@ constexpr const char* kPlayer = R"JS(
       mixer.clipAction(clip).play();
     }
     setTime(0);
-    // Aim at the person (the arm's bones) from in front, to the right and above; fall back on
-    // the whole scene. OpenSim's ground: x forward, y up, z to the right.
+    // Aim between the person (the arm's bones) and the whole scene, from in front, to the right
+    // and above. OpenSim's ground: x forward, y up, z to the right.
     var box = new THREE.Box3().setFromObject(gltf.scene), size = box.getSize(new THREE.Vector3());
     var arm = gltf.scene.getObjectByName('arm'), focus = arm ? new THREE.Box3().setFromObject(arm) : box;
-    var centre = focus.getCenter(new THREE.Vector3());
+    var centre = focus.getCenter(new THREE.Vector3()).lerp(box.getCenter(new THREE.Vector3()), 0.4);
     var reach = Math.max(size.x, size.y, size.z);
     var dir = new THREE.Vector3(1.0, 0.45, 0.9).normalize();
     if (params.has('view')) { var v = params.get('view').split(',').map(Number); if (v.length === 3) dir.set(v[0], v[1], v[2]).normalize(); }
-    camera.position.copy(centre).addScaledVector(dir, 1.5 * reach);
+    camera.position.copy(centre).addScaledVector(dir, 1.7 * reach);
     controls.target.copy(centre);
     camera.near = reach / 100; camera.far = reach * 20; camera.updateProjectionMatrix();
     if (params.has('t')) setTime(duration * parseFloat(params.get('t')));

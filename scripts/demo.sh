@@ -68,6 +68,14 @@ done
   -o out/trial_analysis
 sed -n '/^## Intent/,/^## Checks/p' out/trial_analysis/report.md | sed '$d'
 sed -n '/^## Checks/,$p' out/trial_analysis/report.md
+# See the trial: one animated glTF (bones, muscles coloured by SO's activations, markers, the
+# hand's load, the robot and its handle) and a page that plays it in any browser, offline
+# (docs/viewer.md); with Chromium there (scripts/setup.sh installs it), a still at mid-reach.
+"$bin/msk-view" --trial out/trial/trial.json --analysis out/trial_analysis -o out/trial_view/trial.glb \
+  --html out/trial_view/viewer.html 2>&1 | grep -v "warning: " || true
+if [ -x /usr/bin/chromium ]; then
+  scripts/screenshot_viewer.sh out/trial_view/viewer.html out/trial_view/mid_reach.png 0.5
+fi
 # Plots into the report when matplotlib is there (Python is never needed by the tools).
 # The Debian python3 has it after set-up; a python3 earlier on PATH (pyenv, conda) may not.
 for py in python3 /usr/bin/python3; do

@@ -2,6 +2,7 @@
 // page that plays it in any browser (libview; docs/viewer.md).
 
 #include <chrono>
+#include <filesystem>
 #include <stdexcept>
 
 #include "cli/phri_tool.hpp"
@@ -61,6 +62,8 @@ int main(int argc, char** argv) {
     }
     cli::RefuseOverwrite(output, {in.model, in.coordinates, in.activations, in.markers, in.robot, in.robot_joints});
     cli::RefuseOverwrite(html, {in.model, in.coordinates, output});
+    for (const std::string& f : {output, html})  // the folders of the outputs, as the other tools make theirs
+      if (!f.empty() && std::filesystem::path(f).has_parent_path()) std::filesystem::create_directories(std::filesystem::path(f).parent_path());
     const auto start = std::chrono::steady_clock::now();
     const view::ExportReport r = view::ExportTrial(in, output);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

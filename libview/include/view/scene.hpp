@@ -10,6 +10,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -66,7 +67,11 @@ struct Scene {
   int AddMesh(Mesh m);
   int AddNode(Node n);
   /// The track of `node` and `path`, created empty (values reserved for every frame) on first use.
+  /// A reference stays valid only until the next track is created.
   Track& TrackOf(int node, TrackPath path);
+
+ private:
+  std::map<std::pair<int, int>, std::size_t> track_index_;  ///< (node, path) → index into tracks
 };
 
 }  // namespace view

@@ -192,3 +192,17 @@ TEST_CASE("view: OpenSim's walking models export with every bone") {
     CHECK(s.times.size() > 10);
   }
 }
+
+TEST_CASE("view: a 2 s MoBL-ARMS trial at 100 Hz with the robot stays under 20 MB") {
+  view::ExportInputs in;
+  in.model = test::ReferencePath("models/mobl_arms/MOBL_ARMS_41.osim");
+  in.coordinates = test::ReferencePath("reference/opensim-4.6/mobl/synthetic_motion.mot");
+  in.markers = test::ReferencePath("reference/opensim-4.6/mobl/synthetic_markers.trc");
+  in.robot = test::ReferencePath("models/sawyer/sawyer.urdf");
+  in.handle = test::ReferencePath("models/sawyer/handle.json");
+  const view::ExportReport r = view::ExportTrial(in, test::ScratchDir("view_size") + "/mobl.glb");
+  CHECK(r.frames == 201);
+  CHECK(r.duration == Approx(2.0));
+  CHECK(r.glb.bytes < 20u * 1000 * 1000);
+  CHECK(r.notes.meshes_missing == 30);  // MoBL-ARMS' thorax, shoulder and hand meshes are not in the collection
+}
