@@ -180,6 +180,36 @@ TEST_CASE("view: OpenSim's walking models export with every bone") {
     for (const view::Material& m : s.materials) coloured += !m.activation.empty();
     CHECK(coloured == 18);
   }
+  SECTION("gait10dof18musc: the experimental markers sit where OpenSim's IK errors put them") {
+    const std::string dir = "reference/opensim-models/gait10dof18musc/";
+    view::ExportInputs in;
+    in.model = test::ReferencePath(dir + "subject01.osim");
+    in.coordinates = test::ReferencePath(dir + "osim46/subject01_walk_IK.mot");
+    in.markers = test::ReferencePath(dir + "ExperimentalData/subject01_walk.trc");
+    view::SceneNotes notes;
+    const view::Scene s = view::BuildTrialScene(in, notes);
+    const msk::Model model = msk::ReadOsim(in.model);
+    const Eigen::MatrixXd q = msk::CoordinatesFromTable(model, msk::ReadStorage(in.coordinates));
+    const msk::Table errors = msk::ReadStorage(test::ReferencePath(dir + "osim46/subject01_walk_ik_marker_errors.sto"));
+    REQUIRE(errors.num_frames() == static_cast<int>(s.times.size()));
+    msk::KinematicsWorkspace ws(model);
+    Eigen::Matrix3Xd p(3, model.markers.size());
+    double worst = 0;
+    for (std::size_t f = 0; f < s.times.size(); ++f) {
+      msk::CalcBodyPoses(model, ws, q.col(static_cast<Eigen::Index>(f)));
+      msk::CalcMarkerPositions(model, ws, p);
+      double largest = 0;  // OpenSim's marker_error_max: the largest model-to-experimental distance
+      for (std::size_t k = 0; k < model.markers.size(); ++k) {
+        const int node = Node(s, "experimental:" + model.markers[k].name);
+        if (node < 0) continue;
+        Eigen::Vector3d at;
+        SegmentEnd(s, node, f, &at);
+        largest = std::max(largest, (at - p.col(static_cast<Eigen::Index>(k))).norm());
+      }
+      worst = std::max(worst, std::abs(largest - errors.values(static_cast<Eigen::Index>(f), errors.GetColumn("marker_error_max"))));
+    }
+    CHECK(worst < 2e-5);  // m: float32 positions of ~1 m and OpenSim's 8 printed digits
+  }
   SECTION("Rajagopal 2016, scaled, walking") {
     view::ExportInputs in;
     in.model = test::ReferencePath("reference/opensim-models/rajagopal2016/pipeline_walk/osim46/subject_scaled_walk.osim");
