@@ -77,7 +77,7 @@ TrialAnalysis AnalyseTrial(const std::string& manifest_path, const TrialAnalysis
   edits.placeholder_mass_properties = man.placeholder_mass_properties;
   const msk::Model arm = [&] {
     try {
-      return trial::TrialArmModel(man.Path(man.arm_model), edits);
+      return trial::TrialArmModel(options.arm_model.empty() ? man.Path(man.arm_model) : options.arm_model, edits);
     } catch (const std::invalid_argument& e) {  // a locked coordinate the model does not have
       throw msk::ParseError(manifest_path, std::string("arm_edits: ") + e.what());
     }
@@ -85,7 +85,7 @@ TrialAnalysis AnalyseTrial(const std::string& manifest_path, const TrialAnalysis
   const phri::RobotModel robot = phri::ReadUrdf(man.Path(man.robot_model), man.base_link, man.tip_link);
   const phri::HandleDescription handle = phri::ReadHandle(man.Path(man.handle));
   std::ostringstream report;
-  report << "# Trial report\n\nManifest: `" << manifest_path << "`.\n\nArm model: `" << man.arm_model << "`"
+  report << "# Trial report\n\nManifest: `" << manifest_path << "`.\n\nArm model: `" << (options.arm_model.empty() ? man.arm_model : options.arm_model) << "`"
          << (edits.hold_thorax ? ", thorax held" : ", thorax free");
   for (const auto& [c, v] : man.locked) report << ", " << c << " locked at " << v;
   if (man.placeholder_mass_properties >= 0)

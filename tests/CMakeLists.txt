@@ -95,3 +95,13 @@ add_test(NAME "install: consumer project builds against the installed packages"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
 set_tests_properties("install: consumer project builds against the installed packages" PROPERTIES LABELS "install" TIMEOUT 600)
 endif()
+
+# The study workflow (workflow/Snakefile through scripts/study.sh) on a generated two-participant
+# study: Snakemake from .venv-workflow (scripts/setup.sh), the Release tools of this build. Not
+# under the sanitizers (the workflow runs the tools, not their instrumented copies' checks).
+if(MSK_BUILD_APPS AND NOT MSK_SANITIZE)
+  add_test(NAME "workflow: a generated study, interrupted and resumed, with a corrupt trial isolated"
+    COMMAND ${PROJECT_SOURCE_DIR}/.venv-workflow/bin/python -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/workflow)
+  set_tests_properties("workflow: a generated study, interrupted and resumed, with a corrupt trial isolated" PROPERTIES
+    LABELS "workflow" TIMEOUT 900 ENVIRONMENT "MSK_BUILD_DIR=${PROJECT_BINARY_DIR}")
+endif()

@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   trial::TrialAnalysisOptions o;  // its defaults are the flags' (the 2 Hz cutoff: docs/coupled_trial.md)
   auto& app = tool.app();
   app.add_option("--manifest", manifest_path, "Trial manifest (.json, e.g. from phri-sim)")->required();
+  tool.AddModel(o.arm_model, false)->description("The participant's arm model (.osim) instead of the manifest's (its edits still apply)");
   tool.AddOutput(output, "Output folder: report.md, hand load, ik.mot, id.sto, activations");
   app.add_option("--lowpass", o.lowpass,
                  "Low-pass cutoff for the coordinates before ID and SO: Hz (negative: none), or auto (per coordinate, Winter's residual analysis)")

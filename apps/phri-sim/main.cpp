@@ -5,8 +5,10 @@
 // msk-emg session, and the participant the trial's sEMG is then generated for.
 
 #include "cli/phri_tool.hpp"
+#include "cli/progress.hpp"
 #include "trial/grip_session_simulation.hpp"
 #include "trial/simulation.hpp"
+#include "trial/study_simulation.hpp"
 
 int main(int argc, char** argv) {
   cli::PhriTool tool("phri-sim", "Simulate a coupled arm/robot reaching trial with known truth");
@@ -59,7 +61,35 @@ int main(int argc, char** argv) {
   grip->add_option("--hold", g.hold, "Seconds of squeeze from the cue")->check(CLI::Range(1.0, 30.0))->capture_default_str();
   grip->add_option("-o,--output", session_output, "Output folder")->required();
 
+  trial::StudySpec st;
+  CLI::App* study = app.add_subcommand("study", "A whole synthetic study with per-participant truth: arm models, grip sessions, Fitts reaches over "
+                                                "3 x 3 distances and widths, two-target intent reaches, and study.yaml for workflow/Snakefile");
+  study->add_option("--participants", st.participants, "How many participants")->check(CLI::Range(1, 99))->capture_default_str();
+  study->add_option("--seed", st.seed, "Random seed (every participant's truth and every trial's noise)")->capture_default_str();
+  study->add_option("--repetitions", st.repetitions, "Fitts reaches per distance and width")->check(CLI::Range(1, 20))->capture_default_str();
+  study->add_option("--distances", st.distances, "Fitts distances, m")->delimiter(',')->check(CLI::Range(0.01, 0.5))->capture_default_str();
+  study->add_option("--fitts-direction", st.fitts_direction, "Direction of the Fitts reaches, deg from the robot's +x")->capture_default_str();
+  study->add_option("--widths", st.widths, "Fitts widths, m")->delimiter(',')->check(CLI::Range(0.001, 0.2))->capture_default_str();
+  study->add_option("--intent-reaches", st.intent_reaches, "Reaches per intent target (the last of each is the test reach)")
+      ->check(CLI::Range(2, 50))
+      ->capture_default_str();
+  study->add_option("--marker-noise", st.marker_noise, "Marker noise, m")->check(CLI::Range(0.0, 0.05))->capture_default_str();
+  study->add_option("--mobl", st.mobl_model, "MoBL-ARMS 4.1 (.osim) the participants' arms are made from")->required()->check(CLI::ExistingFile);
+  study->add_option("--robot", st.robot_model, "Robot URDF")->required()->check(CLI::ExistingFile);
+  study->add_option("--handle", st.handle, "Handle description (.json)")->required()->check(CLI::ExistingFile);
+  study->add_option("-o,--output", st.output, "Study folder (study.yaml and one folder per participant)")->required();
+
   return tool.Run(argc, argv, [&]() {
+    if (study->parsed()) {
+      const long trials = static_cast<long>(st.participants) *
+                          static_cast<long>(st.distances.size() * st.widths.size() * static_cast<std::size_t>(st.repetitions) +
+                                            st.intent_directions.size() * static_cast<std::size_t>(st.intent_reaches));
+      cli::Progress progress(tool.show_progress(), "phri-sim study", trials);
+      const std::string summary = trial::SimulateStudy(st, [&](int done, int) { progress.Update(done); });
+      progress.Finish();
+      tool.Info(summary);
+      return cli::kExitOk;
+    }
     if (grip->parsed()) {
       if (g.cue + g.hold > g.duration - 0.5) throw std::invalid_argument("--cue + --hold must end at least 0.5 s before --duration");
       const trial::SimulatedGripSession sim = trial::SimulateGripSession(g);

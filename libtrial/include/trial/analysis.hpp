@@ -22,6 +22,9 @@ struct TrialAnalysisOptions {
   /// lives below it. Per-coordinate cutoffs lose because a coordinate's torque also carries the
   /// others' accelerations (the mass matrix couples them), so one noisy coordinate spoils all.
   std::string lowpass = "2";
+  /// The participant's own model (.osim, e.g. from msk-model thesis-arm) instead of the one the
+  /// manifest names; the manifest's edits (thorax, locks, placeholder masses) still apply.
+  std::string arm_model;
   bool free_thorax = false;        ///< else the thorax is held at its default pose
   bool handle_constraint = true;   ///< pull the hand onto the grip point the robot reports
   double handle_weight = 100;      ///< of that constraint, relative to a marker
