@@ -1,4 +1,7 @@
 #include <catch2/catch.hpp>
+#include <cmath>
+#include <random>
+#include <sstream>
 
 #include "msk/io/csv_file.hpp"
 #include "phri/io/matrix_csv.hpp"
@@ -120,4 +123,79 @@ TEST_CASE("phri-assess fitts --manifests: movement times from simulated trials' 
   CHECK(r.exit_code == 2);
   CHECK_THAT(r.err, Catch::Contains("bare.json") && Catch::Contains("conditions"));
   CHECK_FALSE(test::FileExists(dir + "/bare_fit.csv"));
+}
+
+namespace {
+
+// Three Gaussian blobs of `n` points each (σ 0.5), labelled 0, 1, 2.
+void Blobs(std::mt19937& rng, int n, std::ostream& features, std::ostream* labels_column, std::vector<int>& truth) {
+  std::normal_distribution<double> g(0.0, 0.5);
+  const double centres[3][2] = {{0, 0}, {2, 2}, {0, 3}};
+  for (int c = 0; c < 3; ++c)
+    for (int i = 0; i < n; ++i) {
+      features << centres[c][0] + g(rng) << ',' << centres[c][1] + g(rng);
+      if (labels_column) features << ',' << c;
+      features << '\n';
+      truth.push_back(c);
+    }
+}
+
+}  // namespace
+
+TEST_CASE("phri-assess gpc: three classes told apart, probabilities that sum to one") {
+  const std::string dir = test::ScratchDir("assess_gpc");
+  std::mt19937 rng(4);
+  std::ostringstream train, test;
+  std::vector<int> train_labels, truth;
+  train << "x1,x2,class\n";
+  Blobs(rng, 30, train, &train, train_labels);
+  test << "x1,x2\n";
+  Blobs(rng, 50, test, nullptr, truth);
+  test::WriteText(dir + "/train.csv", train.str());
+  test::WriteText(dir + "/test.csv", test.str());
+  for (const std::string method : {"ovr", "softmax"}) {
+    const auto r = test::RunTool("phri-assess", "gpc --train " + dir + "/train.csv --predict " + dir + "/test.csv --method " + method + " -o " + dir +
+                                                    "/" + method + ".csv");
+    INFO(r.err);
+    REQUIRE(r.exit_code == 0);
+    const msk::CsvTable out = msk::ReadCsv(dir + "/" + method + ".csv");
+    REQUIRE(out.values.rows() == 150);
+    REQUIRE(out.labels == std::vector<std::string>{"x1", "x2", "p0", "p1", "p2", "class"});
+    int right = 0;
+    for (Eigen::Index i = 0; i < out.values.rows(); ++i) {
+      CHECK(out.values.row(i).segment(2, 3).sum() == Approx(1.0).margin(1e-9));
+      right += static_cast<int>(out.values(i, 5)) == truth[static_cast<std::size_t>(i)];
+    }
+    CHECK(right >= 140);  // blobs 2.8–3 σ apart: a few points sit across the boundary
+  }
+  test::WriteText(dir + "/bad.csv", "x1,x2,class\n0,0,0\n1,1,0.5\n");
+  const auto bad = test::RunTool("phri-assess", "gpc --train " + dir + "/bad.csv --predict " + dir + "/test.csv -o " + dir + "/bad_out.csv");
+  CHECK(bad.exit_code == 2);
+  CHECK_THAT(bad.err, Catch::Contains("bad.csv:3") && Catch::Contains("not an integer"));
+  CHECK(!test::FileExists(dir + "/bad_out.csv"));
+}
+
+TEST_CASE("phri-assess gp --members K --online: the committee predicts as the full GP without fitting it") {
+  const std::string dir = test::ScratchDir("assess_bcm");
+  std::mt19937 rng(2);
+  std::uniform_real_distribution<double> u(0.0, 10.0);
+  std::normal_distribution<double> noise(0.0, 0.1);
+  std::ostringstream train, test;
+  train << "x,y\n";
+  for (int i = 0; i < 600; ++i) {
+    const double x = u(rng);
+    train << x << ',' << std::sin(x) + noise(rng) << '\n';
+  }
+  test << "x\n";
+  for (int i = 0; i < 50; ++i) test << 0.5 + 9.0 * i / 49 << '\n';
+  test::WriteText(dir + "/train.csv", train.str());
+  test::WriteText(dir + "/test.csv", test.str());
+  const auto r = test::RunTool("phri-assess", "gp --train " + dir + "/train.csv --predict " + dir + "/test.csv --members 6 --online -o " + dir + "/bcm.csv");
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK_THAT(r.err, Catch::Contains("maximum likelihood on 100 of 600 rows") && Catch::Contains("committee of 6, added online"));
+  const msk::CsvTable out = msk::ReadCsv(dir + "/bcm.csv");
+  double sq = 0;
+  for (Eigen::Index i = 0; i < out.values.rows(); ++i) sq += std::pow(out.values(i, 1) - std::sin(out.values(i, 0)), 2);
+  CHECK(std::sqrt(sq / static_cast<double>(out.values.rows())) < 0.03);  // noise σ 0.1 over 600 points: the mean is close to sin
 }
