@@ -16,5 +16,5 @@ t1=$(date +%s.%N)
 "$here/scripts/study.sh" "$dir/study" --cores "$cores" --quiet rules >/dev/null 2>"$dir/study.log" || { tail -20 "$dir/study.log" >&2; exit 1; }
 t2=$(date +%s.%N)
 trials=$(tail -n +2 "$dir/study/results/cohort/trials.csv" | wc -l)
-printf 'study benchmark: generate %.1f s; workflow %.1f s on %s cores (%s trials, 10 participants); report %s\n' \
-  "$(echo "$t1 - $t0" | bc)" "$(echo "$t2 - $t1" | bc)" "$cores" "$trials" "$dir/study/results/report/index.md"
+awk -v a="$t0" -v b="$t1" -v c="$t2" -v n="$cores" -v t="$trials" -v r="$dir/study/results/report/index.md" \
+  'BEGIN { printf "study benchmark: generate %.1f s; workflow %.1f s on %s cores (%s trials, 10 participants); report %s\n", b - a, c - b, n, t, r }'

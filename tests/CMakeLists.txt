@@ -101,7 +101,17 @@ endif()
 # under the sanitizers (the workflow runs the tools, not their instrumented copies' checks).
 if(MSK_BUILD_APPS AND NOT MSK_SANITIZE)
   add_test(NAME "workflow: a generated study, interrupted and resumed, with a corrupt trial isolated"
-    COMMAND ${PROJECT_SOURCE_DIR}/.venv-workflow/bin/python -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/workflow)
+    COMMAND ${PROJECT_SOURCE_DIR}/.venv-workflow/bin/python -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/workflow/test_study_workflow.py)
   set_tests_properties("workflow: a generated study, interrupted and resumed, with a corrupt trial isolated" PROPERTIES
     LABELS "workflow" TIMEOUT 900 ENVIRONMENT "MSK_BUILD_DIR=${PROJECT_BINARY_DIR}")
+  # The study benchmark: a 10-participant study's workflow time (not a timed test; label benchmark).
+  add_test(NAME "benchmark: study workflow, 10 participants on 2 cores" COMMAND ${PROJECT_SOURCE_DIR}/scripts/study_benchmark.sh 2)
+  set_tests_properties("benchmark: study workflow, 10 participants on 2 cores" PROPERTIES LABELS "benchmark" TIMEOUT 3600
+    ENVIRONMENT "MSK_BIN=${PROJECT_BINARY_DIR}/apps")
+  # On a SLURM that scripts/slurm_local.sh started (scripts/test.sh does when it can, and leaves
+  # the label out, saying why, when it cannot).
+  add_test(NAME "workflow: the same study through SLURM (sbatch, sacct) gives the local run's cohort tables"
+    COMMAND ${PROJECT_SOURCE_DIR}/.venv-workflow/bin/python -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/workflow/test_slurm_workflow.py)
+  set_tests_properties("workflow: the same study through SLURM (sbatch, sacct) gives the local run's cohort tables" PROPERTIES
+    LABELS "slurm" TIMEOUT 1200 ENVIRONMENT "MSK_BUILD_DIR=${PROJECT_BINARY_DIR}")
 endif()

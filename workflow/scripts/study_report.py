@@ -192,7 +192,7 @@ def main():
                           [[m["D"], m["W"], m["start_time"], m["end_time"], m["movement_time"]] for m in mv]))
         page.append(f"## Grip calibration\n\n`{os.path.join(a.results, person, 'grip', 'report.md')}`\n")
         page.append("## Trials\n")
-        page.append(table(["trial", "ok", "seconds", "error"], [[s["kind"] + "/" + s["trial"], s["ok"], s["seconds"], s["error"]] for s in status if s["participant"] == person]))
+        page.append(table(["trial", "ok", "error"], [[s["kind"] + "/" + s["trial"], s["ok"], s["error"]] for s in status if s["participant"] == person]))
         page.append("## Intent\n")
         page.append(table(["method", "observed fraction", "RMSE (m)", "trials"], intent_summary(person)))
         write(os.path.join(a.output, f"{person}.md"), "\n".join(page))

@@ -1,6 +1,7 @@
 """Gathers every trial's outcome (status.json) and summarises SO's activations per participant.
 
-trials.csv: participant, kind, trial, ok, seconds, error.
+trials.csv: participant, kind, trial, ok, error (the seconds each took stay in status.json, so
+that the table is the same wherever the jobs ran).
 so_summary.csv: per participant and muscle, over the participant's trials that ran, the mean
 and the largest of each trial's peak activation (msk-trial's StaticOptimization_activation.sto).
 """
@@ -31,8 +32,7 @@ def main():
         rel = os.path.relpath(s, a.results).split(os.sep)  # P01/trials/fitts/NAME/status.json
         person, kind, name = rel[0], rel[2], rel[3]
         st = json.load(open(s))
-        status_rows.append({"participant": person, "kind": kind, "trial": name, "ok": "yes" if st["ok"] else "no",
-                            "seconds": st["seconds"], "error": st["error"]})
+        status_rows.append({"participant": person, "kind": kind, "trial": name, "ok": "yes" if st["ok"] else "no", "error": st["error"]})
         sto = os.path.join(os.path.dirname(s), "StaticOptimization_activation.sto")
         if st["ok"] and os.path.exists(sto):
             labels, rows = read_sto(sto)
@@ -41,7 +41,7 @@ def main():
                     continue
                 peaks.setdefault((person, label), []).append(max(r[k] for r in rows))
     os.makedirs(os.path.dirname(os.path.abspath(a.out_status)), exist_ok=True)
-    for path, rows, fields in ((a.out_status, status_rows, ["participant", "kind", "trial", "ok", "seconds", "error"]),):
+    for path, rows, fields in ((a.out_status, status_rows, ["participant", "kind", "trial", "ok", "error"]),):
         with open(path + ".tmp", "w", newline="") as f:
             w = csv.DictWriter(f, fieldnames=fields)
             w.writeheader()

@@ -6,6 +6,8 @@
 executor: slurm
 jobs: 50
 latency-wait: 30
+slurm-init-seconds-before-status-checks: 10
+seconds-between-status-checks: 10
 default-resources:
   mem_mb: 500
   runtime: 10
