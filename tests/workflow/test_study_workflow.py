@@ -65,6 +65,12 @@ def test_interrupted_then_resumed_makes_only_what_was_missing(study):
     for f in ("report/index.md", "report/P01.md", "report/P02.md", "cohort/fitts_fit.csv", "cohort/fitts_ttest.csv", "cohort/grip/cohort.json",
               "cohort/so_summary.csv", "P01/intent/eval/intent_eval_trials.csv", "status/all_trials_ok"):
         assert os.path.exists(os.path.join(results, f)), f
+    # The same outputs as a run that was never interrupted.
+    whole = os.path.join(study, "results_whole")
+    subprocess.run([STUDY_SH, study, "--results", whole, "--cores", "2"], env=study_env(), check=True, capture_output=True)
+    for f in ("cohort/fitts_fit.csv", "cohort/fitts_ttest.csv", "cohort/fitts_movements.csv", "cohort/so_summary.csv", "cohort/trials.csv",
+              "cohort/grip/cohort_statistics.csv", "P02/trials/fitts/D240_W01875_r1/StaticOptimization_activation.sto"):
+        assert open(os.path.join(results, f), "rb").read() == open(os.path.join(whole, f), "rb").read(), f
     # Each participant's Fitts a, b against the line through the generator's true movement times.
     report = open(os.path.join(results, "report", "index.md")).read()
     for line in report.splitlines():
@@ -73,7 +79,7 @@ def test_interrupted_then_resumed_makes_only_what_was_missing(study):
             assert abs(float(delta[0])) < 0.03 and abs(float(delta[1])) < 0.01, line
 
 
-def test_grip_tables_are_the_single_tools_byte_for_byte(study, tmp_path):
+def test_grip_and_so_tables_are_the_single_tools_byte_for_byte(study, tmp_path):
     results = os.path.join(study, "results")
     assert os.path.exists(os.path.join(results, "P01", "grip", "grip_model.json")), "run after the workflow test"
     mine = str(tmp_path / "grip")
@@ -82,6 +88,13 @@ def test_grip_tables_are_the_single_tools_byte_for_byte(study, tmp_path):
     for name in sorted(os.listdir(mine)):
         if name.endswith(".csv") or name == "grip_model.json":
             assert open(os.path.join(mine, name), "rb").read() == open(os.path.join(results, "P01", "grip", name), "rb").read(), name
+    # One trial by hand, as the workflow runs it: its SO activations and ID are the workflow's.
+    trial = str(tmp_path / "trial")
+    subprocess.run([os.path.join(BIN, "msk-trial"), "-q", "--manifest", os.path.join(study, "P01", "fitts", "D180_W03750_r1", "trial.json"), "--model",
+                    os.path.join(results, "P01", "arm.osim"), "--grip-calibration", os.path.join(results, "P01", "grip", "grip_model.json"), "-o", trial],
+                   check=True)
+    for name in ("StaticOptimization_activation.sto", "id.sto", "ik.mot"):
+        assert open(os.path.join(trial, name), "rb").read() == open(os.path.join(results, "P01", "trials", "fitts", "D180_W03750_r1", name), "rb").read(), name
 
 
 def test_a_corrupt_trial_fails_the_run_and_nothing_else(study, tmp_path):
