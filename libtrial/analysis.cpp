@@ -364,13 +364,9 @@ TrialAnalysis AnalyseTrial(const std::string& manifest_path, const TrialAnalysis
     const phri::PhripModelFile model = phri::ReadPhripModel(intent_model);
     const trial::TrialInteraction inter = trial::ReadTrialInteraction(man);
     const auto what = ParseIntentMethod(intent_method);
-    const trial::TrialIntent r = trial::InferTrialIntent(phri::Phrip(model.demonstrations, model.options), model, inter, intent_fraction, what);
-    intent.name = "pHRIP intent";
-    intent.labels = {"x", "y"};
-    const double step = 1 / model.options.dmp.rate;
-    intent.time = Eigen::VectorXd::LinSpaced(r.trajectory.rows(), inter.time[0], inter.time[0] + step * static_cast<double>(r.trajectory.rows() - 1));
-    intent.values = r.trajectory;
-    intent.comments.push_back("the handle's grip point in the robot's world, m; observed " + std::to_string(r.observed) + " movement samples");
+    const trial::TrialIntent r =
+        trial::InferTrialIntent(phri::Phrip(model.demonstrations, model.options), model, inter, intent_fraction, what, options.intent_samples);
+    intent = trial::TrialIntentTable(r, inter.time[0], model.options.dmp.rate, static_cast<int>(inter.time.size()));
     report << "\n## Intent\n\n`" << intent_model << "` (" << model.demonstrations.size() << " demonstrations), method " << intent_method << ": "
            << r.observed << " of " << inter.time.size() << " movement samples observed (" << Fmt("%.0f", 100 * intent_fraction)
            << " %), estimated phase " << Fmt("%.2f", r.phase) << ".\n\n| | continuation RMSE (mm) |\n|---|---|\n| inferred | "

@@ -86,6 +86,12 @@ def main(trial, out):
     if os.path.exists(intent_path):
         intent = read_sto(intent_path)
         ax.plot(intent["x"], intent["y"], "r--", label="inferred intent")
+        if "x_lower" in intent:  # msk-trial --intent-samples: the posterior's 95 % band, drawn as
+            # the polygon through the lower band one way and the upper band back (per-axis bands:
+            # a box at each sample, whose outline this traces)
+            xs = list(intent["x_lower"]) + list(intent["x_upper"])[::-1]
+            ys = list(intent["y_lower"]) + list(intent["y_upper"])[::-1]
+            ax.fill(xs, ys, color="r", alpha=0.15, lw=0, label="95 % band (posterior samples)")
     ax.set_xlabel("x (m, robot world)")
     ax.set_ylabel("y (m)")
     ax.set_title("hand path", fontsize=9)

@@ -45,6 +45,9 @@ int main(int argc, char** argv) {
   app.add_option("--intent-fraction", o.intent_fraction, "Fraction of the movement the intent model observes")
       ->check(CLI::Range(0.05, 0.95))
       ->capture_default_str();
+  app.add_option("--intent-samples", o.intent_samples, "Posterior samples of the intent: their mean and 95 % band in intent.sto (and the hand-path plot)")
+      ->check(CLI::Range(0, 100000))
+      ->capture_default_str();
   app.add_option("--intent-method", o.intent_method, "force (pHRIP), trajectory (IP) or force-trajectory")
       ->check(CLI::IsMember({"force", "trajectory", "force-trajectory"}))
       ->capture_default_str();

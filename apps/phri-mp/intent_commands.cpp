@@ -57,7 +57,11 @@ void AddInferOptions(CLI::App& sub, InferArgs& a) {
   sub.add_option("--method", a.method, "force (pHRIP), trajectory (IP) or force-trajectory (pHRIP with both)")
       ->check(CLI::IsMember({"force", "trajectory", "force-trajectory"}))
       ->capture_default_str();
-  sub.add_option("-o,--output", a.output, "Generated trajectory (.sto: time, x, y in the robot's world)")->required();
+  sub.add_option("--samples", a.samples, "Also draw this many trajectories from the posterior: their mean and 95 % band in the output")
+      ->check(CLI::Range(0, 100000))
+      ->capture_default_str();
+  sub.add_option("--seed", a.seed, "Seed of the posterior samples")->capture_default_str();
+  sub.add_option("-o,--output", a.output, "Generated trajectory (.sto: time, x, y in the robot's world; with --samples also x_mean … y_upper)")->required();
 }
 
 int RunInfer(const cli::Tool& tool, const InferArgs& a) {
@@ -65,16 +69,8 @@ int RunInfer(const cli::Tool& tool, const InferArgs& a) {
   const phri::PhripModelFile model = phri::ReadPhripModel(a.model);
   const phri::Phrip built(model.demonstrations, model.options);
   const trial::TrialInteraction trial = trial::ReadTrialInteraction(trial::ReadTrialManifest(a.trial));
-  const trial::TrialIntent r = trial::InferTrialIntent(built, model, trial, a.fraction, trial::ParseIntentMethod(a.method));
-  msk::Table t;
-  t.name = "pHRIP intent";
-  t.labels = {"x", "y"};
-  const double dt = 1 / model.options.dmp.rate;
-  t.time = Eigen::VectorXd::LinSpaced(r.trajectory.rows(), trial.time[0], trial.time[0] + dt * static_cast<double>(r.trajectory.rows() - 1));
-  t.values = r.trajectory;
-  std::ostringstream c;
-  c << "observed " << r.observed << " of " << trial.time.size() << " movement samples; phase " << r.phase << "; continuation from sample " << r.from;
-  t.comments.push_back(c.str());
+  const trial::TrialIntent r = trial::InferTrialIntent(built, model, trial, a.fraction, trial::ParseIntentMethod(a.method), a.samples, a.seed);
+  const msk::Table t = trial::TrialIntentTable(r, trial.time[0], model.options.dmp.rate, static_cast<int>(trial.time.size()));
   msk::WriteFileAtomically(a.output, [&](std::ostream& o) { msk::WriteStorage(o, t); });
   std::ostringstream msg;
   if (r.scored)

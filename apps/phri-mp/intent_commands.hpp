@@ -1,4 +1,5 @@
 #pragma once
+#include <cstdint>
 // phri-mp train: coupled trials (each a manifest whose robot_joints.sto and wrench.sto are the
 // demonstration) → a pHRIP model file. phri-mp infer: a model and the first part of a trial →
 // the generated trajectory (.sto) and its score against the trial's own continuation. phri-mp
@@ -19,6 +20,8 @@ struct TrainArgs {
 struct InferArgs {
   std::string model, trial, method = "force", output;
   double fraction = 0.3;
+  int samples = 0;          ///< posterior samples for the band (0: the mean only)
+  std::uint64_t seed = 1;
 };
 
 struct EvalArgs {

@@ -298,4 +298,45 @@ IntentEvaluation EvaluateIntent(IntentTask task, const IntentEvaluationOptions& 
   return out;
 }
 
+BandCoverage MeasureBandCoverage(const Phrip& model, const Eigen::Ref<const Eigen::MatrixXd>& reference, const std::vector<IntentTrial>& trials,
+                                 PhripObservation what, double variance, double trajectory_variance, double fraction, int samples, std::uint64_t seed,
+                                 double level) {
+  BandCoverage c;
+  double inside = 0, width = 0;
+  for (std::size_t k = 0; k < trials.size(); ++k) {
+    const IntentTrial& t = trials[k];
+    const int v = std::clamp(static_cast<int>(std::lround(fraction * static_cast<double>(t.positions.rows()))), 3, static_cast<int>(t.positions.rows()) - 2);
+    Eigen::MatrixXd cov;
+    const PhripInference inf = model.Infer(t.positions.topRows(v), t.forces.topRows(v), reference, what, variance, trajectory_variance, nullptr, &cov);
+    const TrajectoryBand band = BandOf(model.SampleTrajectories(inf, cov, t.positions.topRows(v), samples, seed + k), level);
+    const int from = inf.ContinuationStart();
+    const Eigen::Index rest = band.lower.rows() - from;
+    const Eigen::MatrixXd lo = ResampleRows(band.lower.bottomRows(rest), 50), hi = ResampleRows(band.upper.bottomRows(rest), 50);
+    const Eigen::MatrixXd truth = ResampleRows(t.truth.bottomRows(t.truth.rows() - v), 50);
+    for (Eigen::Index i = 0; i < 50; ++i)
+      for (Eigen::Index d = 0; d < truth.cols(); ++d) {
+        inside += truth(i, d) >= lo(i, d) && truth(i, d) <= hi(i, d);
+        width += hi(i, d) - lo(i, d);
+        ++c.points;
+      }
+  }
+  c.coverage = c.points ? inside / c.points : 0;
+  c.width = c.points ? width / c.points : 0;
+  return c;
+}
+
+double CalibrateBandVariance(const Phrip& model, const Eigen::Ref<const Eigen::MatrixXd>& reference, const std::vector<IntentTrial>& calibration,
+                             PhripObservation what, const std::vector<double>& grid, double variance, double fraction, int samples, std::uint64_t seed,
+                             double level) {
+  if (grid.empty()) throw std::invalid_argument("CalibrateBandVariance: an empty grid");
+  double best = grid[0], best_gap = INFINITY, best_width = INFINITY;
+  for (double g : grid) {
+    const bool both = what == PhripObservation::kForceAndTrajectory;
+    const BandCoverage c = MeasureBandCoverage(model, reference, calibration, what, both ? variance : g, both ? g : -1, fraction, samples, seed, level);
+    const double gap = std::abs(c.coverage - level);
+    if (gap < best_gap - 1e-12 || (std::abs(gap - best_gap) <= 1e-12 && c.width < best_width)) best = g, best_gap = gap, best_width = c.width;
+  }
+  return best;
+}
+
 }  // namespace phri

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <random>
 #include <stdexcept>
 #include <string>
 
@@ -97,7 +98,7 @@ Eigen::MatrixXd Phrip::Trajectory(const Eigen::Ref<const Eigen::VectorXd>& theta
 
 PhripInference Phrip::Infer(const Eigen::Ref<const Eigen::MatrixXd>& pos, const Eigen::Ref<const Eigen::MatrixXd>& forces,
                             const Eigen::Ref<const Eigen::MatrixXd>& reference, PhripObservation what, double noise_variance,
-                            double trajectory_variance, const Eigen::VectorXd* goal) const {
+                            double trajectory_variance, const Eigen::VectorXd* goal, Eigen::MatrixXd* covariance) const {
   if (pos.cols() != n_ || reference.cols() != n_) throw std::invalid_argument("pHRIP: positions and reference need " + std::to_string(n_) + " columns");
   const bool use_force = what != PhripObservation::kTrajectoryOnly, use_traj = what != PhripObservation::kForceOnly;
   if (use_force && (forces.cols() != d_ || forces.rows() != pos.rows()))
@@ -159,6 +160,13 @@ PhripInference Phrip::Infer(const Eigen::Ref<const Eigen::MatrixXd>& pos, const 
       out.theta = prior_.mean + U_ * (US.transpose() * y);
       for (Eigen::Index a = 0; a < k; ++a) out.theta[idx[static_cast<size_t>(a)]] += options_.ridge * y[a];
     }
+    if (covariance) {  // Σ − Σ_{:,S} A⁻¹ Σ_{S,:}, A = diag(noise) + Σ_SS (dense: p is a few hundred)
+      Eigen::MatrixXd SO(p, k), A(k, k);
+      for (Eigen::Index a = 0; a < k; ++a) SO.col(a) = prior_.covariance.col(idx[static_cast<size_t>(a)]);
+      for (Eigen::Index a = 0; a < k; ++a) A.row(a) = SO.row(idx[static_cast<size_t>(a)]);
+      A.diagonal() += noise;
+      *covariance = prior_.covariance - SO * Eigen::LLT<Eigen::MatrixXd>(A).solve(SO.transpose());
+    }
   } else {
     // General linear observations: force selections and trajectory rows of the rollout map.
     const Eigen::Index rows = (use_force ? v * d_ : 0) + v * n_;
@@ -182,23 +190,89 @@ PhripInference Phrip::Infer(const Eigen::Ref<const Eigen::MatrixXd>& pos, const 
         H(row, d_ * z + n_ * M_ + kk) = w * B_[static_cast<size_t>(kk)](s, M_);
         chi[row] = w * (pos(x, kk) - S_(s, kk) * y0[kk]);
       }
-    out.theta = ConditionLinear(prior_, H, chi, noise_variance);
+    out.theta = ConditionLinear(prior_, H, chi, noise_variance, covariance);
   }
   if (goal) {
     if (goal->size() != n_) throw std::invalid_argument("pHRIP: the goal needs " + std::to_string(n_) + " entries");
     out.theta.tail(n_) = *goal;
+    if (covariance) {  // a goal given is known: no spread
+      covariance->bottomRows(n_).setZero();
+      covariance->rightCols(n_).setZero();
+    }
   }
-  // The robot continues from its last position at the estimated phase: a rollout from the
-  // observed start, with its first samples replaced by the observation warped onto the phase.
-  const int k_star = std::clamp(static_cast<int>(std::lround(out.phase * N_)), 2, N_);
-  const NaturalCubicSpline prefix(Eigen::VectorXd::LinSpaced(v, 0, 1), pos);
+  out.trajectory = Continue(out.theta, pos, out.phase);
+  return out;
+}
+
+// The robot continues from its last position at the estimated phase: a rollout from the
+// observed start, with its first samples replaced by the observation warped onto the phase.
+Eigen::MatrixXd Phrip::Continue(const Eigen::Ref<const Eigen::VectorXd>& theta, const Eigen::Ref<const Eigen::MatrixXd>& pos, double phase) const {
+  const int k_star = std::clamp(static_cast<int>(std::lround(phase * N_)), 2, N_);
+  const NaturalCubicSpline prefix(Eigen::VectorXd::LinSpaced(pos.rows(), 0, 1), pos);
   Eigen::MatrixXd obs = prefix.Sample(Eigen::VectorXd::LinSpaced(k_star, 0, 1));
   DmpRolloutOptions o;
   o.tau = template_.tau;
   o.K = template_.K;
   o.D = template_.D;
-  out.trajectory = RolloutDmp(Template(out.theta), N_, obs, out.theta.tail(n_), o).position;
+  return RolloutDmp(Template(theta), N_, obs, theta.tail(n_), o).position;
+}
+
+std::vector<Eigen::MatrixXd> Phrip::SampleTrajectories(const PhripInference& inference, const Eigen::Ref<const Eigen::MatrixXd>& covariance,
+                                                       const Eigen::Ref<const Eigen::MatrixXd>& positions, int samples, std::uint64_t seed) const {
+  const Eigen::Index p = inference.theta.size();
+  if (covariance.rows() != p || covariance.cols() != p) throw std::invalid_argument("pHRIP: the covariance must be " + std::to_string(p) + " x " + std::to_string(p));
+  if (samples < 1) throw std::invalid_argument("pHRIP: at least one sample");
+  // One factorisation for every draw: L Lᵀ = Σ (+ jitter for a semi-definite Σ, as a fixed goal makes it).
+  Eigen::MatrixXd S = covariance;
+  double jitter = 1e-12 * std::max(1.0, S.diagonal().maxCoeff());
+  Eigen::LLT<Eigen::MatrixXd> llt(S);
+  while (llt.info() != Eigen::Success && jitter < 1) {
+    S.diagonal().array() += jitter;
+    llt.compute(S);
+    jitter *= 10;
+  }
+  if (llt.info() != Eigen::Success) throw std::runtime_error("pHRIP: the posterior covariance is not positive semi-definite");
+  const Eigen::MatrixXd L = llt.matrixL();
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> n01(0.0, 1.0);
+  std::vector<Eigen::MatrixXd> out;
+  out.reserve(static_cast<std::size_t>(samples));
+  Eigen::VectorXd z(p);
+  for (int s = 0; s < samples; ++s) {
+    for (Eigen::Index i = 0; i < p; ++i) z[i] = n01(rng);
+    out.push_back(Continue(inference.theta + L * z, positions, inference.phase));
+  }
   return out;
+}
+
+TrajectoryBand BandOf(const std::vector<Eigen::MatrixXd>& trajectories, double level) {
+  if (trajectories.empty()) throw std::invalid_argument("BandOf: no trajectories");
+  if (!(level > 0 && level < 1)) throw std::invalid_argument("BandOf: the level must lie in (0, 1)");
+  const Eigen::Index r = trajectories[0].rows(), c = trajectories[0].cols();
+  for (const auto& t : trajectories)
+    if (t.rows() != r || t.cols() != c) throw std::invalid_argument("BandOf: trajectories of different sizes");
+  TrajectoryBand b;
+  b.mean = Eigen::MatrixXd::Zero(r, c);
+  b.lower.resize(r, c);
+  b.upper.resize(r, c);
+  std::vector<double> v(trajectories.size());
+  auto quantile = [&](double q) {  // v sorted
+    const double at = q * static_cast<double>(v.size() - 1);
+    const std::size_t lo = static_cast<std::size_t>(std::floor(at));
+    const std::size_t hi = std::min(lo + 1, v.size() - 1);
+    return v[lo] + (at - static_cast<double>(lo)) * (v[hi] - v[lo]);
+  };
+  for (Eigen::Index i = 0; i < r; ++i)
+    for (Eigen::Index j = 0; j < c; ++j) {
+      for (std::size_t k = 0; k < v.size(); ++k) v[k] = trajectories[k](i, j);
+      std::sort(v.begin(), v.end());
+      double sum = 0;
+      for (double x : v) sum += x;
+      b.mean(i, j) = sum / static_cast<double>(v.size());
+      b.lower(i, j) = quantile((1 - level) / 2);
+      b.upper(i, j) = quantile((1 + level) / 2);
+    }
+  return b;
 }
 
 }  // namespace phri

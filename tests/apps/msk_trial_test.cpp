@@ -211,6 +211,28 @@ TEST_CASE("phri-mp train/infer/eval and msk-trial --intent-model: trained on tri
   const msk::Table intent = msk::ReadStorage(dir + "/intent.sto");
   CHECK(intent.labels == std::vector<std::string>{"x", "y"});
   CHECK(intent.num_frames() > 50);
+  // --samples: the posterior's samples, their mean next to the inferred one and a band round it
+  // that holds the observed start and opens along the continuation.
+  r = test::RunTool("phri-mp", "infer --model " + dir + "/model.json --trial " + dir + "/test/trial.json --fraction 0.3 --samples 300 -o " + dir +
+                                   "/intent_band.sto");
+  REQUIRE(r.exit_code == 0);
+  const msk::Table band = msk::ReadStorage(dir + "/intent_band.sto");
+  REQUIRE(band.labels == std::vector<std::string>{"x", "y", "x_mean", "y_mean", "x_lower", "y_lower", "x_upper", "y_upper"});
+  REQUIRE(band.num_frames() == intent.num_frames());
+  CHECK((band.values.leftCols(2) - intent.values).cwiseAbs().maxCoeff() == 0);  // the same mean inference
+  const Eigen::Index last = band.num_frames() - 1;
+  double worst_mean = 0;
+  for (Eigen::Index f = 0; f <= last; ++f)
+    for (int d = 0; d < 2; ++d) {
+      CHECK(band.values(f, 4 + d) <= band.values(f, 6 + d));
+      worst_mean = std::max(worst_mean, std::abs(band.values(f, 2 + d) - band.values(f, d)));
+    }
+  CHECK(worst_mean < 5e-3);  // 300 samples' mean against the posterior mean's rollout, m
+  CHECK(band.values(0, 6) - band.values(0, 4) < 1e-9);                  // the observed start is known
+  CHECK(band.values(last, 6) - band.values(last, 4) > 1e-3);            // the end is not
+  r = test::RunTool("msk-trial", "--manifest " + dir + "/test/trial.json --intent-model " + dir + "/model.json --intent-samples 50 -o " + dir + "/out_band");
+  REQUIRE(r.exit_code == 0);
+  CHECK(msk::ReadStorage(dir + "/out_band/intent.sto").num_columns() == 8);
   // eval over test trials: a row per trial, fraction and method (prior, IP, pHRIP-F, pHRIP-FT).
   r = test::RunTool("phri-mp", "eval --model " + dir + "/model.json --trials " + dir + "/test/trial.json --fractions 0.2,0.3 -o " + dir + "/eval");
   INFO(r.err);

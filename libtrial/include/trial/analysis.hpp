@@ -35,6 +35,7 @@ struct TrialAnalysisOptions {
   std::string intent_model;        ///< pHRIP model file; none: no intent
   std::string intent_method = "force";  ///< force, trajectory or force-trajectory
   double intent_fraction = 0.3;    ///< of the movement observed
+  int intent_samples = 0;          ///< posterior samples: their mean and 95 % band in intent.sto (0: the mean only)
 };
 
 struct TrialAnalysis {

@@ -5,6 +5,9 @@
 // against the trial's own, both resampled to 50 points.
 
 #include <Eigen/Core>
+#include <cstdint>
+
+#include "msk/core/table.hpp"
 
 #include "trial/interaction.hpp"
 #include "phri/io/phrip_model_file.hpp"
@@ -22,12 +25,21 @@ struct TrialIntent {
   double endpoint_error = 0;   ///< m, generated end against the trial's end
   double prior_rmse = 0;       ///< m, the same score for the prior mean (nothing observed conditions it)
   double prior_dtw = 0;
+  /// With samples > 0: that many trajectories drawn from p(θ | observation), their mean and
+  /// central 95 % band per sample (phri::BandOf), the size of `trajectory`.
+  int samples = 0;
+  Eigen::MatrixXd sample_mean, lower, upper;
 };
 
 /// `what`: force only (pHRIP), trajectory only (IP) or both; fraction of the movement observed,
 /// in (0, 1]. 1: the trial is itself a partial observation, all of it observed and nothing scored.
 /// `model` is built once from `file` (phri::Phrip(file.demonstrations, file.options)) and reused.
 TrialIntent InferTrialIntent(const phri::Phrip& model, const phri::PhripModelFile& file, const TrialInteraction& trial, double fraction,
-                             phri::PhripObservation what);
+                             phri::PhripObservation what, int samples = 0, std::uint64_t seed = 1);
+
+/// The intent as a table on the robot's clock from `start_time` (intent.sto): x, y of the
+/// inferred (posterior mean) trajectory, and with samples the samples' mean and 95 % band
+/// (x_mean, y_mean, x_lower, y_lower, x_upper, y_upper).
+msk::Table TrialIntentTable(const TrialIntent& intent, double start_time, double rate, int movement_samples);
 
 }  // namespace trial

@@ -99,6 +99,26 @@ IntentEvaluation EvaluateIntent(IntentTask task, const IntentEvaluationOptions& 
 Eigen::MatrixXd RobotJointPath(const RobotModel& robot, const Eigen::VectorXd& home, const Eigen::MatrixXd& path);
 Eigen::MatrixXd RobotEndpointPath(const RobotModel& robot, const Eigen::VectorXd& home, const Eigen::MatrixXd& joints);
 
+/// How often the central `level` band of `samples` trajectories drawn from p(θ | observation)
+/// (Phrip::SampleTrajectories, BandOf) holds a trial's true continuation: both the band and the
+/// true path after the observed `fraction` resampled to 50 points as the scores are; coverage is
+/// the share of (point, DoF) pairs inside, width the band's mean width (m).
+struct BandCoverage {
+  double coverage = 0, width = 0;
+  int points = 0;
+};
+BandCoverage MeasureBandCoverage(const Phrip& model, const Eigen::Ref<const Eigen::MatrixXd>& reference, const std::vector<IntentTrial>& trials,
+                                 PhripObservation what, double variance, double trajectory_variance, double fraction, int samples, std::uint64_t seed,
+                                 double level = 0.95);
+
+/// The calibrated variance: of `grid` (σ² of the forces, or with kForceAndTrajectory of the
+/// positions, the forces' held at `variance`), the one whose band coverage on `calibration`
+/// trials is nearest `level` (ties: the narrower band). σ² chosen for the mean's accuracy
+/// makes bands too narrow (on two targets at 30 %: 85 % coverage at σ² = 1 N²).
+double CalibrateBandVariance(const Phrip& model, const Eigen::Ref<const Eigen::MatrixXd>& reference, const std::vector<IntentTrial>& calibration,
+                             PhripObservation what, const std::vector<double>& grid, double variance, double fraction, int samples, std::uint64_t seed,
+                             double level = 0.95);
+
 /// Scores one inferred trajectory against a trial (exposed for tests): `generated` is the full
 /// rollout, `from` the first generated sample of the continuation, `observed` the number of
 /// observed samples of the trial.

@@ -16,6 +16,7 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <vector>
 
 #include "phri/gauss/gaussian.hpp"
@@ -69,15 +70,25 @@ class Phrip {
   /// trajectory is observed; with both, `trajectory_variance` (m²) is the positions' (negative:
   /// the same value). `goal` (size n), if given, replaces the inferred goal before the rollout
   /// (the thesis' protocol, in which a reference trial to the same target supplies it).
+  /// `covariance`, if given, receives the posterior covariance of θ, Σ_θ|obs = Σ − Σ Hᵀ (H Σ Hᵀ + R)⁻¹ H Σ
+  /// (the rows and columns of a goal that `goal` fixes are zero).
   PhripInference Infer(const Eigen::Ref<const Eigen::MatrixXd>& positions, const Eigen::Ref<const Eigen::MatrixXd>& forces,
                        const Eigen::Ref<const Eigen::MatrixXd>& reference, PhripObservation what, double noise_variance,
-                       double trajectory_variance = -1, const Eigen::VectorXd* goal = nullptr) const;
+                       double trajectory_variance = -1, const Eigen::VectorXd* goal = nullptr, Eigen::MatrixXd* covariance = nullptr) const;
+
+  /// `samples` trajectories from p(θ | observation): θ drawn from N(inference.theta, covariance)
+  /// (seeded), each rolled out as Infer rolls out the mean — from the same observed positions
+  /// at the same estimated phase.
+  std::vector<Eigen::MatrixXd> SampleTrajectories(const PhripInference& inference, const Eigen::Ref<const Eigen::MatrixXd>& covariance,
+                                                  const Eigen::Ref<const Eigen::MatrixXd>& positions, int samples, std::uint64_t seed) const;
 
   /// The trajectory of parameters θ from `start` (n): a DMP rollout of rollout_samples.
   Eigen::MatrixXd Trajectory(const Eigen::Ref<const Eigen::VectorXd>& theta, const Eigen::Ref<const Eigen::VectorXd>& start) const;
 
  private:
   DmpLearned Template(const Eigen::Ref<const Eigen::VectorXd>& theta) const;
+  // The rollout of θ continuing the observed positions from the estimated phase.
+  Eigen::MatrixXd Continue(const Eigen::Ref<const Eigen::VectorXd>& theta, const Eigen::Ref<const Eigen::MatrixXd>& positions, double phase) const;
   PhripOptions options_;
   int n_ = 0, d_ = 0, M_ = 0, N_ = 0;
   DmpLearned template_;  // basis, tau, K, D of the rollouts
@@ -87,5 +98,13 @@ class Phrip {
   std::vector<Eigen::MatrixXd> B_;
   Eigen::MatrixXd S_;
 };
+
+/// Per sample time and DoF over sampled trajectories (all the same size): their mean and the
+/// central `level` band, between the (1 − level)/2 and (1 + level)/2 quantiles (linear
+/// interpolation between order statistics).
+struct TrajectoryBand {
+  Eigen::MatrixXd mean, lower, upper;
+};
+TrajectoryBand BandOf(const std::vector<Eigen::MatrixXd>& trajectories, double level = 0.95);
 
 }  // namespace phri
