@@ -47,13 +47,13 @@ def test_interrupted_then_resumed_makes_only_what_was_missing(study):
     run = subprocess.Popen([STUDY_SH, study, "--cores", "1"], env=study_env(), stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True,
                            start_new_session=True)
     deadline = time.time() + 300
-    while len(statuses(results)) < 8 and time.time() < deadline and run.poll() is None:
+    while len(statuses(results)) < 13 and time.time() < deadline and run.poll() is None:  # half of the 26 trials
         time.sleep(0.2)
     assert run.poll() is None, "the workflow ended before it could be interrupted: " + run.stderr.read()[-2000:]
     os.killpg(run.pid, signal.SIGINT)  # as Ctrl-C does
     run.wait(timeout=120)
     done = statuses(results)
-    assert 8 <= len(done) < 26
+    assert 13 <= len(done) < 26
     again = subprocess.run([STUDY_SH, study, "--cores", "2"], env=study_env(), capture_output=True, text=True)
     assert again.returncode == 0, again.stderr[-3000:]
     after = statuses(results)
