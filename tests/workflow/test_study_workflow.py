@@ -50,10 +50,14 @@ def test_interrupted_then_resumed_makes_only_what_was_missing(study):
     while len(statuses(results)) < 13 and time.time() < deadline and run.poll() is None:  # half of the 26 trials
         time.sleep(0.2)
     assert run.poll() is None, "the workflow ended before it could be interrupted: " + run.stderr.read()[-2000:]
+    interrupted = time.time_ns()
     os.killpg(run.pid, signal.SIGINT)  # as Ctrl-C does
     run.wait(timeout=120)
-    done = statuses(results)
-    assert 13 <= len(done) < 26
+    # What was complete: outputs made well before the interrupt (one written in the instant of the
+    # interrupt may not be registered as complete, and is rightly made again).
+    made = statuses(results)
+    done = {p: m for p, m in made.items() if m < interrupted - 2_000_000_000}
+    assert 13 <= len(made) < 26 and len(done) >= 8
     again = subprocess.run([STUDY_SH, study, "--cores", "2"], env=study_env(), capture_output=True, text=True)
     assert again.returncode == 0, again.stderr[-3000:]
     after = statuses(results)
