@@ -45,6 +45,8 @@ prefixed fuzz_setup 1 data/arm26_tutorial/InverseKinematics/arm26_Setup_InverseK
 prefixed fuzz_setup 2 data/arm26_tutorial/InverseDynamics/arm26_Setup_InverseDynamics.xml $R/opensim-models/gait10dof18musc/ID/walk_Setup_ID.xml
 prefixed fuzz_setup 3 $R/opensim-4.6/arm26/SO_physiological/arm26_Setup_StaticOptimization_used.xml $R/opensim-models/gait10dof18musc/osim46/walk_Setup_SO.xml
 corpus fuzz_urdf models/sawyer/sawyer.urdf
+corpus fuzz_vtp models/geometry/r_patella.vtp models/geometry/pisiform_lvs.vtp tests/fixtures/vtp/patella_binary_zlib.vtp tests/fixtures/vtp/patella_appended_raw.vtp \
+  tests/fixtures/vtp/patella_appended_base64_zlib.vtp tests/fixtures/vtp/patella_strips.vtp tests/fixtures/vtp/patella_binary_zlib_uint64.vtp
 rm -rf "$B/corpus/fuzz_json"
 prefixed fuzz_json 0 models/sawyer/handle.json
 prefixed fuzz_json 1 fuzz/seeds/phrip_model.json
@@ -52,7 +54,7 @@ prefixed fuzz_json 2 fuzz/seeds/grip_model.json
 prefixed fuzz_json 3 fuzz/seeds/trial_manifest.json
 
 harnesses=("$@")
-[ ${#harnesses[@]} -gt 0 ] || harnesses=(fuzz_trc fuzz_storage fuzz_csv fuzz_osim fuzz_setup fuzz_urdf fuzz_json)
+[ ${#harnesses[@]} -gt 0 ] || harnesses=(fuzz_trc fuzz_storage fuzz_csv fuzz_osim fuzz_setup fuzz_urdf fuzz_json fuzz_vtp)
 failed=0
 printf '%-14s %12s %8s %10s  %s\n' harness executions cov exec/s outcome
 for h in "${harnesses[@]}"; do

@@ -76,6 +76,8 @@ std::vector<std::uint8_t> Unpack(const Layout& L, const XMLElement* e, const std
     const std::uint64_t csize = HeaderWord(L, b, (3 + k) * hb);
     const std::uint64_t usize = (k + 1 == blocks && last != 0) ? last : block_size;
     need(at + csize);
+    // zlib expands at most ~1032:1: a block that claims more is corrupt (and not allocated).
+    if (usize > 1032 * csize + 64) Fail(L, e, "zlib block " + std::to_string(k + 1) + " claims " + std::to_string(usize) + " bytes from " + std::to_string(csize));
     const std::size_t start = out.size();
     out.resize(start + usize);
     uLongf got = static_cast<uLongf>(usize);
@@ -209,7 +211,10 @@ void ReadCells(const Layout& L, const XMLElement* cells, bool strips, std::size_
 TriangleMesh ReadVtpFile(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ParseError(path, "cannot open mesh file");
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return ParseVtp(path, std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>()));
+}
+
+TriangleMesh ParseVtp(const std::string& path, std::string text) {
   Layout L;
   L.file = path;
   // A raw appended section is not XML: cut it off before parsing and keep its bytes.

@@ -23,6 +23,8 @@ struct TriangleMesh {
 /// Reads a .vtp file; throws msk::ParseError naming the file, the line of the offending
 /// element and what is wrong (unknown format, truncated or corrupt data, indices out of range).
 TriangleMesh ReadVtpFile(const std::string& path);
+/// The same from the file's bytes; `name` is what errors call the file.
+TriangleMesh ParseVtp(const std::string& name, std::string content);
 
 /// Per-vertex normals as the area-weighted mean of the adjacent triangles' normals.
 void ComputeVertexNormals(TriangleMesh& mesh);
