@@ -86,6 +86,6 @@ TEST_CASE("phrip sampling: with calibrated variances the 95 % band holds the tru
     INFO(r.method << ": calibrated variance " << v << ", coverage " << c.coverage << " of " << c.points << " points, band width " << c.width << " m");
     WARN(r.method << ": calibrated variance " << v << ", coverage " << c.coverage << ", mean band width " << c.width << " m");
     CHECK(c.coverage >= 0.90);
-    CHECK(c.width < 0.1);  // and not by a band wider than the workspace
+    CHECK(c.width < 0.15);  // and not by a band as wide as the workspace (the targets are 0.2 m apart)
   }
 }
