@@ -187,11 +187,13 @@ void ReadCells(const Layout& L, const XMLElement* cells, bool strips, std::size_
   const std::vector<double> c = ReadArray(L, conn), o = ReadArray(L, offs);
   std::size_t begin = 0;
   for (double end_d : o) {
+    // Range checks in double before any cast (a value outside size_t's range is not castable).
+    if (!(end_d >= static_cast<double>(begin) && end_d <= static_cast<double>(c.size())))
+      Fail(L, offs, "cell offset " + std::to_string(end_d) + " out of order or beyond the connectivity");
     const std::size_t end = static_cast<std::size_t>(end_d);
-    if (end_d < 0 || end < begin || end > c.size()) Fail(L, offs, "cell offset " + std::to_string(end_d) + " out of order or beyond the connectivity");
     for (std::size_t k = begin; k < end; ++k)
-      if (c[k] < 0 || static_cast<std::size_t>(c[k]) >= num_points)
-        Fail(L, conn, "point index " + std::to_string(static_cast<long long>(c[k])) + " is outside the piece's " + std::to_string(num_points) + " points");
+      if (!(c[k] >= 0 && c[k] < static_cast<double>(num_points)))
+        Fail(L, conn, "point index " + std::to_string(c[k]) + " is outside the piece's " + std::to_string(num_points) + " points");
     auto idx = [&](std::size_t k) { return base + static_cast<std::uint32_t>(c[k]); };
     for (std::size_t k = begin + 2; k < end; ++k) {
       if (strips) {  // strip triangle i = (v_i, v_i+1, v_i+2) with every other one flipped
@@ -259,6 +261,8 @@ TriangleMesh ParseVtp(const std::string& path, std::string text) {
       const std::vector<double> p = ReadArray(L, pa);
       if (p.size() != static_cast<std::size_t>(np) * 3)
         Fail(L, pa, "Points hold " + std::to_string(p.size()) + " values for " + std::to_string(np) + " points (3 each)");
+      for (double x : p)
+        if (!(std::abs(x) <= 1e30)) Fail(L, pa, "point coordinate " + std::to_string(x) + " is beyond any mesh's size (|x| <= 1e30)");
       for (std::int64_t i = 0; i < np; ++i)
         mesh.positions.emplace_back(static_cast<float>(p[3 * i]), static_cast<float>(p[3 * i + 1]), static_cast<float>(p[3 * i + 2]));
     }
@@ -271,6 +275,8 @@ TriangleMesh ParseVtp(const std::string& path, std::string text) {
     if (na) {
       const std::vector<double> n = ReadArray(L, na);
       if (n.size() != static_cast<std::size_t>(np) * 3) Fail(L, na, "Normals hold " + std::to_string(n.size()) + " values for " + std::to_string(np) + " points");
+      for (double x : n)
+        if (!(std::abs(x) <= 1e30)) Fail(L, na, "normal component " + std::to_string(x) + " is not a direction's (|x| <= 1e30)");
       for (std::int64_t i = 0; i < np; ++i) {
         Eigen::Vector3f v(static_cast<float>(n[3 * i]), static_cast<float>(n[3 * i + 1]), static_cast<float>(n[3 * i + 2]));
         mesh.normals.push_back(v.norm() > 0 ? v.normalized() : v);
