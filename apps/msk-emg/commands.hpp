@@ -4,27 +4,27 @@
 #include <string>
 #include <vector>
 
+#include "msk/tool/emg_tools.hpp"
+
 namespace msk_emg {
 
 struct Inputs {
-  std::vector<std::string> emg, channels;
+  // The file-to-file commands' flags bind straight to libmsk's tool options (their defaults are
+  // the flags' defaults).
+  msk::EmgProcessOptions process;
+  msk::EmgFatigueOptions fatigue;
+  msk::GripApplyOptions apply;
   std::string output;
-  // butter / process
+  // butter
   int order = 4;
   std::string band = "low";
   double cutoff = 4, cutoff_high = 0, fs = 1000;
-  double trim = 0.5, rms_window = 0.25, rms_hop = 0.05, rest_from = 0.5, rest_to = 3.0;
-  // fatigue
-  int segment = 256, overlap = 128, parts = 3, smooth_window = 40;
-  double smooth_sigma = 8;
   // stats
   std::string input;
   std::vector<std::string> anova, correlate;
-  // grip
-  std::string samples, model, force;
-  std::vector<double> force_range;
+  // fit-grip
+  std::string samples;
   double knee_force = 0.3, outlier_sd = 3;
-  std::vector<std::string> muscles{"FDPL", "FDPR", "FDPM", "FDPI", "EDCL", "EDCR", "EDCM", "EDCI"};
   // session / cohort
   std::string manifest, range_top = "hold";
   std::vector<std::string> sessions;

@@ -30,51 +30,17 @@ std::string RunButter(const Inputs& in) {
   return "order " + std::to_string(in.order) + " " + in.band + "-pass: " + std::to_string(tf.a.size()) + " coefficients";
 }
 
-// The file-to-file commands are libmsk's tools (msk/tool/emg_tools.hpp): the flags fill
-// their options, the outputs are written together.
-std::string RunProcess(const Inputs& in) {
-  msk::EmgProcessOptions o;
-  o.emg = in.emg;
-  o.channels = in.channels;
-  o.output = in.output;
-  o.order = in.order;
-  o.cutoff = in.cutoff;
-  o.trim = in.trim;
-  o.rms_window = in.rms_window;
-  o.rms_hop = in.rms_hop;
-  o.rest_from = in.rest_from;
-  o.rest_to = in.rest_to;
-  const msk::ToolRun run = msk::RunEmgProcess(o);
+// The file-to-file commands are libmsk's tools (msk/tool/emg_tools.hpp): the flags filled
+// their options (main.cpp), the outputs are written together.
+namespace {
+std::string Finish(const msk::ToolRun& run) {
   msk::WriteToolOutputs(run);
   return run.summary;
 }
+}  // namespace
 
-std::string RunFatigue(const Inputs& in) {
-  msk::EmgFatigueOptions o;
-  o.emg = in.emg;
-  o.channels = in.channels;
-  o.output = in.output;
-  o.segment = in.segment;
-  o.overlap = in.overlap;
-  o.parts = in.parts;
-  o.smooth_window = in.smooth_window;
-  o.smooth_sigma = in.smooth_sigma;
-  const msk::ToolRun run = msk::RunEmgFatigue(o);
-  msk::WriteToolOutputs(run);
-  return run.summary;
-}
-
-std::string RunApplyGrip(const Inputs& in) {
-  msk::GripApplyOptions o;
-  o.model = in.model;
-  o.force = in.force;
-  o.output = in.output;
-  o.channels = in.channels;
-  o.force_range = in.force_range;
-  o.muscles = in.muscles;
-  const msk::ToolRun run = msk::RunGripApply(o);
-  msk::WriteToolOutputs(run);
-  return run.summary;
-}
+std::string RunProcess(const Inputs& in) { return Finish(msk::RunEmgProcess(in.process)); }
+std::string RunFatigue(const Inputs& in) { return Finish(msk::RunEmgFatigue(in.fatigue)); }
+std::string RunApplyGrip(const Inputs& in) { return Finish(msk::RunGripApply(in.apply)); }
 
 }  // namespace msk_emg

@@ -8,11 +8,11 @@ int main(int argc, char** argv) {
   msk_emg::Inputs in;
   auto& app = tool.app();
   app.require_subcommand(1);
-  auto add_emg = [&](CLI::App* s) {
-    s->add_option("--emg", in.emg, "Raw sEMG (CSV with a t or time column, or .sto/.mot); several files are one participant's trials")
+  auto add_emg = [&](CLI::App* s, std::vector<std::string>& emg, std::vector<std::string>& channels) {
+    s->add_option("--emg", emg, "Raw sEMG (CSV with a t or time column, or .sto/.mot); several files are one participant's trials")
         ->required()
         ->expected(1, 1000);
-    s->add_option("--channels", in.channels, "Channels to use (default: all)")->delimiter(',');
+    s->add_option("--channels", channels, "Channels to use (default: all)")->delimiter(',');
   };
   CLI::App* butter = app.add_subcommand("butter", "Butterworth filter coefficients (CSV: index, b, a)");
   butter->add_option("--order", in.order, "Filter order")->capture_default_str();
@@ -23,24 +23,26 @@ int main(int argc, char** argv) {
   butter->add_option("-o,--output", in.output, "Output CSV")->required();
 
   CLI::App* process = app.add_subcommand("process", "Rectify, envelope (zero-phase low-pass), trim, sliding RMS and range normalisation");
-  add_emg(process);
-  process->add_option("--order", in.order, "Envelope low-pass order")->capture_default_str();
-  process->add_option("--lowpass", in.cutoff, "Envelope low-pass cutoff, Hz")->capture_default_str();
-  process->add_option("--trim", in.trim, "Seconds dropped at each end of the trimmed envelope")->capture_default_str();
-  process->add_option("--rms-window", in.rms_window, "RMS window, s")->capture_default_str();
-  process->add_option("--rms-hop", in.rms_hop, "RMS window spacing, s")->capture_default_str();
-  process->add_option("--rest", in.rest_from, "Start of the relaxed hold used for the minimum, s")->capture_default_str();
-  process->add_option("--rest-end", in.rest_to, "End of the relaxed hold, s")->capture_default_str();
-  process->add_option("-o,--output", in.output, "Output folder")->required();
+  msk::EmgProcessOptions& po = in.process;
+  add_emg(process, po.emg, po.channels);
+  process->add_option("--order", po.order, "Envelope low-pass order")->capture_default_str();
+  process->add_option("--lowpass", po.cutoff, "Envelope low-pass cutoff, Hz")->capture_default_str();
+  process->add_option("--trim", po.trim, "Seconds dropped at each end of the trimmed envelope")->capture_default_str();
+  process->add_option("--rms-window", po.rms_window, "RMS window, s")->capture_default_str();
+  process->add_option("--rms-hop", po.rms_hop, "RMS window spacing, s")->capture_default_str();
+  process->add_option("--rest", po.rest_from, "Start of the relaxed hold used for the minimum, s")->capture_default_str();
+  process->add_option("--rest-end", po.rest_to, "End of the relaxed hold, s")->capture_default_str();
+  process->add_option("-o,--output", po.output, "Output folder")->required();
 
   CLI::App* fatigue = app.add_subcommand("fatigue", "Welch PSD and FFT per part of each trial, mean/peak frequency, ANOVA first vs last");
-  add_emg(fatigue);
-  fatigue->add_option("--segment", in.segment, "Welch segment length, samples")->capture_default_str();
-  fatigue->add_option("--overlap", in.overlap, "Welch overlap, samples")->capture_default_str();
-  fatigue->add_option("--parts", in.parts, "Parts per trial")->capture_default_str();
-  fatigue->add_option("--smooth-sigma", in.smooth_sigma, "Gaussian smoothing sigma, bins")->capture_default_str();
-  fatigue->add_option("--smooth-window", in.smooth_window, "MATLAB-style Gaussian window, bins")->capture_default_str();
-  fatigue->add_option("-o,--output", in.output, "Output folder")->required();
+  msk::EmgFatigueOptions& fo = in.fatigue;
+  add_emg(fatigue, fo.emg, fo.channels);
+  fatigue->add_option("--segment", fo.segment, "Welch segment length, samples")->capture_default_str();
+  fatigue->add_option("--overlap", fo.overlap, "Welch overlap, samples")->capture_default_str();
+  fatigue->add_option("--parts", fo.parts, "Parts per trial")->capture_default_str();
+  fatigue->add_option("--smooth-sigma", fo.smooth_sigma, "Gaussian smoothing sigma, bins")->capture_default_str();
+  fatigue->add_option("--smooth-window", fo.smooth_window, "MATLAB-style Gaussian window, bins")->capture_default_str();
+  fatigue->add_option("-o,--output", fo.output, "Output folder")->required();
 
   CLI::App* stats = app.add_subcommand("stats", "One-way ANOVA and Pearson/Spearman correlations over CSV columns");
   stats->add_option("--input", in.input, "Numeric CSV")->required();
@@ -55,12 +57,13 @@ int main(int argc, char** argv) {
   fit->add_option("-o,--output", in.output, "Grip model (.json)")->required();
 
   CLI::App* apply = app.add_subcommand("apply-grip", "Grip force trace -> FDP/EDC activation .sto for msk-so --fix-activations");
-  apply->add_option("--model", in.model, "Grip model from fit-grip (.json)")->required();
-  apply->add_option("--force", in.force, "Grip force (CSV or .sto: time + one force column, N)")->required();
-  apply->add_option("--channels", in.channels, "The force column, if the file has several")->delimiter(',');
-  apply->add_option("--force-range", in.force_range, "The participant's min and max grip force, N")->expected(2)->required();
-  apply->add_option("--muscles", in.muscles, "Muscles that receive the activation")->delimiter(',')->capture_default_str();
-  apply->add_option("-o,--output", in.output, "Activation .sto")->required();
+  msk::GripApplyOptions& ao = in.apply;
+  apply->add_option("--model", ao.model, "Grip model from fit-grip (.json)")->required();
+  apply->add_option("--force", ao.force, "Grip force (CSV or .sto: time + one force column, N)")->required();
+  apply->add_option("--channels", ao.channels, "The force column, if the file has several")->delimiter(',');
+  apply->add_option("--force-range", ao.force_range, "The participant's min and max grip force, N")->expected(2)->required();
+  apply->add_option("--muscles", ao.muscles, "Muscles that receive the activation")->delimiter(',')->capture_default_str();
+  apply->add_option("-o,--output", ao.output, "Activation .sto")->required();
 
   CLI::App* session = app.add_subcommand("session", "A grip calibration session end to end: envelopes, normalisation, the grip model with outlier "
                                                     "trials, validation, FDP-vs-EDC statistics and fatigue (thesis §5.3.4–5.5.1)");
