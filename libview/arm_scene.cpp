@@ -105,8 +105,8 @@ void AddArm(Scene& scene, const ArmMotion& arm, const SceneOptions& options, Sce
   if (static_cast<std::size_t>(arm.q.rows()) != frames || arm.q.cols() != model.num_coordinates())
     throw std::invalid_argument("view::AddArm: q must be frames × coordinates");
   const int root = scene.AddNode(MakeNode("arm", -1, -1));
-  // Bodies, each moved by its pose in ground.
-  msk::KinematicsWorkspace kin(model);
+  // Bodies, each moved by its pose in ground; in the same pass over the frames (one
+  // CalcBodyPoses each) every muscle's wrapped path, drawn below once the longest is known.
   std::vector<int> body_node(static_cast<std::size_t>(model.num_bodies()));
   for (int b = 0; b < model.num_bodies(); ++b) {
     Node n;
@@ -114,11 +114,18 @@ void AddArm(Scene& scene, const ArmMotion& arm, const SceneOptions& options, Sce
     n.parent = root;
     body_node[static_cast<std::size_t>(b)] = scene.AddNode(n);
   }
+  msk::PathWorkspace ws(model);
+  std::vector<std::vector<std::vector<Eigen::Vector3d>>> lines(model.muscles.size(), std::vector<std::vector<Eigen::Vector3d>>(frames));
   for (std::size_t f = 0; f < frames; ++f) {
-    msk::CalcBodyPoses(model, kin, arm.q.row(static_cast<Eigen::Index>(f)).transpose());
+    const Eigen::VectorXd q = arm.q.row(static_cast<Eigen::Index>(f)).transpose();
+    msk::CalcBodyPoses(model, ws.kinematics, q);
     for (int b = 1; b < model.num_bodies(); ++b) {
-      const msk::Transform& X = kin.X_GB[static_cast<std::size_t>(b)];
+      const msk::Transform& X = ws.kinematics.X_GB[static_cast<std::size_t>(b)];
       PutPose(scene, body_node[static_cast<std::size_t>(b)], X.translation(), Eigen::Quaterniond(X.linear()), Eigen::Vector3d::Ones());
+    }
+    for (std::size_t m = 0; m < model.muscles.size(); ++m) {
+      msk::CalcPathLength(model, model.muscles[m].path, ws.kinematics, q, ws.path, ws.convention);
+      Polyline(model, model.muscles[m].path, ws.path, ws.kinematics, options.wrap_arc_points, lines[m][f]);
     }
   }
   // Geometry: the model's meshes where found, else one stand-in per body — a stick from the
@@ -231,21 +238,10 @@ void AddArm(Scene& scene, const ArmMotion& arm, const SceneOptions& options, Sce
       scene.AddNode(n);
     }
   }
-  // Muscles: the wrapped path at every frame, then as many segments as the longest polyline.
+  // Muscles: as many segments as the longest polyline of each.
   if (model.muscles.empty()) return;
   Mesh tube = UnitCylinder(8);
   const int muscles_root = scene.AddNode(MakeNode("muscles", root, -1));
-  msk::PathWorkspace ws(model);
-  std::vector<msk::WrapHint> hints;
-  std::vector<std::vector<std::vector<Eigen::Vector3d>>> lines(model.muscles.size(), std::vector<std::vector<Eigen::Vector3d>>(frames));
-  for (std::size_t f = 0; f < frames; ++f) {
-    const Eigen::VectorXd q = arm.q.row(static_cast<Eigen::Index>(f)).transpose();
-    msk::CalcBodyPoses(model, ws.kinematics, q);
-    for (std::size_t m = 0; m < model.muscles.size(); ++m) {
-      msk::CalcPathLength(model, model.muscles[m].path, ws.kinematics, q, ws.path, ws.convention);
-      Polyline(model, model.muscles[m].path, ws.path, ws.kinematics, options.wrap_arc_points, lines[m][f]);
-    }
-  }
   for (std::size_t m = 0; m < model.muscles.size(); ++m) {
     Material mat;
     mat.name = "muscle:" + model.muscles[m].name;

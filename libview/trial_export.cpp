@@ -123,10 +123,10 @@ Scene BuildTrialScene(const ExportInputs& in, SceneNotes& notes) {
     msk::MarkerTable trc = msk::ReadTrc(Require(in.markers, "markers"));
     trc.ConvertUnits(msk::LengthUnit::kMetre);
     std::vector<Eigen::Matrix3Xd> p(frames, Eigen::Matrix3Xd(3, trc.num_markers()));
+    Eigen::Index k = 0;  // the scene's times increase: the frame before t only moves forward
     for (std::size_t f = 0; f < frames; ++f) {
       const double t = t0 + scene.times[f];
       // Linear interpolation between the two frames around t; a marker missing in either is missing.
-      Eigen::Index k = 0;
       while (k + 1 < trc.time.size() && trc.time[k + 1] <= t) ++k;
       const Eigen::Index k1 = std::min<Eigen::Index>(k + 1, trc.time.size() - 1);
       const double w = k1 == k || t <= trc.time[k] ? 0.0 : std::min(1.0, (t - trc.time[k]) / (trc.time[k1] - trc.time[k]));

@@ -1,6 +1,7 @@
 // phri-assess gpc: Gaussian process classification (Laplace, one-vs-rest; thesis §2.2.4.4).
 
 #include <cmath>
+#include <vector>
 
 #include "commands.hpp"
 #include "msk/core/error.hpp"
@@ -21,11 +22,14 @@ phri::ClassifierKernel ChooseKernel(const Eigen::MatrixXd& X, const Eigen::Vecto
   const double spread = std::max(1e-9, (X.colwise().maxCoeff() - X.colwise().minCoeff()).norm());
   phri::ClassifierKernel best;
   lml = -INFINITY;
-  for (double s : {0.1, 1.0, 10.0, 100.0})
-    for (int j = 0; j <= 8; ++j) {
-      const double l = spread / 30 * std::pow(90.0, j / 8.0);
-      if (in.signal_variance > 0) s = in.signal_variance;
-      const phri::ClassifierKernel k{s, in.length_scale > 0 ? in.length_scale : l};
+  // A value given is the grid's only one along its axis.
+  const std::vector<double> signals = in.signal_variance > 0 ? std::vector<double>{in.signal_variance} : std::vector<double>{0.1, 1.0, 10.0, 100.0};
+  std::vector<double> lengths;
+  for (int j = 0; j <= 8; ++j) lengths.push_back(spread / 30 * std::pow(90.0, j / 8.0));
+  if (in.length_scale > 0) lengths = {in.length_scale};
+  for (double s : signals)
+    for (double l : lengths) {
+      const phri::ClassifierKernel k{s, l};
       double sum = 0;
       for (int c = 0; c < classes; ++c) {
         const Eigen::VectorXi y = (labels.array() == c).cast<int>();

@@ -234,13 +234,6 @@ std::vector<AttachedGeometry> ReadModelGeometry(const std::string& osim_path, co
 }
 }  // namespace internal
 
-std::vector<AttachedGeometry> ReadModelGeometry(const std::string& osim_path, const Model& model) {
-  tinyxml2::XMLDocument doc;
-  if (doc.LoadFile(osim_path.c_str()) != tinyxml2::XML_SUCCESS)
-    throw ParseError(osim_path, doc.ErrorLineNum(), 0, std::string("cannot read the model: ") + doc.ErrorStr());
-  return internal::ReadModelGeometry(osim_path, doc, model);
-}
-
 std::string FindMeshFile(const std::string& mesh_file, const std::string& osim_path, const std::vector<std::string>& search_dirs) {
   std::error_code ec;
   const fs::path name(mesh_file);

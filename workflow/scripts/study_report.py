@@ -1,13 +1,13 @@
 """The study report: one Markdown page for the cohort (index.md) and one per participant, with
-PNG figures, from the tables the tools wrote. Nothing here recomputes what a tool computes; the
-one computation of its own is the check against a generated study's truth (truth.json and the
-trials' truth movement times), which a lab's study does not have and then is left out.
+PNG figures, from the tables the tools wrote. Nothing here recomputes what a tool computes: the
+check against a generated study's truth sets phri-assess's fit of the true movement times
+(rule fitts_truth) beside its fit of the recorded ones; a lab's study has no truth and the
+column is left empty.
 
     study_report.py --study STUDY --results RESULTS -o RESULTS/report
 """
 import argparse
 import csv
-import json
 import math
 import os
 
@@ -27,15 +27,6 @@ def rows(path):
         return []
     with open(path, newline="") as f:
         return list(csv.DictReader(f))
-
-
-def fit_line(x, y):
-    """Least squares y = a + b x: the check against truth only (phri-assess fits the data)."""
-    n = len(x)
-    mx, my = sum(x) / n, sum(y) / n
-    sxx = sum((v - mx) ** 2 for v in x)
-    b = sum((u - mx) * (v - my) for u, v in zip(x, y)) / sxx
-    return my - b * mx, b
 
 
 def table(header, body):
@@ -73,22 +64,11 @@ def main():
     so = rows(os.path.join(cohort, "so_summary.csv"))
     failed = [r for r in status if r["ok"] != "yes"]
 
-    # Check against a generated study's truth: the Fitts line through the trials' true movement
-    # times (the generator's minimum-jerk reach timed by the same 2.5 cm/s rule).
-    truth_fit = {}
-    for person in people:
-        tfile = os.path.join(a.study, person, "truth.json")
-        if not os.path.exists(tfile):
-            continue
-        xs, ys = [], []
-        for t in next(q for q in study["participants"] if q["id"] == person)["trials"]["fitts"]:
-            m = json.load(open(os.path.join(a.study, t)))
-            c, truth = m.get("conditions", {}), m.get("truth", {})
-            if "movement_time_s" in truth:
-                xs.append(math.log2(2 * c["distance_m"] / c["width_m"]))
-                ys.append(truth["movement_time_s"])
-        if len(set(xs)) >= 2:
-            truth_fit[person] = fit_line(xs, ys)
+    # A generated study's truth: phri-assess's fit of the trials' true movement times (the
+    # generator's minimum-jerk reach timed by the same 2.5 cm/s rule), participants numbered in
+    # study.yaml's order.
+    truth_fit = {people[int(r["participant"]) - 1]: (float(r["a"]), float(r["b"]))
+                 for r in rows(os.path.join(cohort, "truth", "fitts_truth_fit.csv"))}
 
     figures = {}
     if plt is not None and movements:
