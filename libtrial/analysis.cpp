@@ -70,6 +70,9 @@ TrialAnalysis AnalyseTrial(const std::string& manifest_path, const TrialAnalysis
   const std::string& intent_method = options.intent_method;
   const auto start = std::chrono::steady_clock::now();
   const trial::TrialManifest man = trial::ReadTrialManifest(manifest_path);
+  if (options.arm_model.empty() && man.arm_model.empty())
+    throw msk::ParseError(manifest_path, "the manifest names no arm model (\"models.arm\"): a robot-only recording; give --model");
+  if (man.markers.empty()) throw msk::ParseError(manifest_path, "the manifest names no marker file (\"files.markers\"): a robot-only recording");
   // The model the trial was recorded with: the manifest's edits on the .osim.
   trial::TrialArmEdits edits;
   edits.hold_thorax = !free_thorax;

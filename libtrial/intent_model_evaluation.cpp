@@ -12,6 +12,16 @@
 #include "phri/io/phrip_model_file.hpp"
 
 namespace trial {
+namespace {
+
+// A score as computed (17 significant digits).
+std::string Exact(double x) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.17g", x);
+  return b;
+}
+
+}  // namespace
 
 IntentModelEvaluation EvaluateIntentModel(const std::string& model_path, const std::vector<std::string>& trial_paths,
                                           const std::vector<double>& fractions) {
@@ -44,7 +54,7 @@ IntentModelEvaluation EvaluateIntentModel(const std::string& model_path, const s
       const TrialIntent r = InferTrialIntent(built, model, trials[k], f, phri::PhripObservation::kForceOnly);
       prior_rmse.push_back(r.prior_rmse);
       prior_dtw.push_back(r.prior_dtw);
-      csv << trial_paths[k] << "," << f << ",prior mean," << r.prior_rmse << "," << r.prior_dtw << ",\n";
+      csv << trial_paths[k] << "," << f << ",prior mean," << Exact(r.prior_rmse) << "," << Exact(r.prior_dtw) << ",\n";
     }
     md << "| prior mean | " << 100 * f << " % | " << stats(prior_rmse) << " | " << stats(prior_dtw) << " |\n";
     for (const Method& m : methods) {
@@ -53,7 +63,7 @@ IntentModelEvaluation EvaluateIntentModel(const std::string& model_path, const s
         const TrialIntent r = InferTrialIntent(built, model, trials[k], f, m.what);
         rmse.push_back(r.rmse);
         dtw.push_back(r.dtw);
-        csv << trial_paths[k] << "," << f << "," << m.name << "," << r.rmse << "," << r.dtw << "," << r.endpoint_error << "\n";
+        csv << trial_paths[k] << "," << f << "," << m.name << "," << Exact(r.rmse) << "," << Exact(r.dtw) << "," << Exact(r.endpoint_error) << "\n";
       }
       md << "| " << m.name << " | " << 100 * f << " % | " << stats(rmse) << " | " << stats(dtw) << " |\n";
     }

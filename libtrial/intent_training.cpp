@@ -13,8 +13,8 @@ namespace {
 
 // The candidate σ² with the lowest mean continuation RMSE when each fold's demonstrations are
 // inferred, at `fraction` observed, by a model of the others (fold f: every k-th from f).
-double CrossValidatedVariance(const phri::PhripModelFile& all, int folds, double fraction, phri::PhripObservation what,
-                              const std::vector<double>& candidates) {
+double CrossValidatedVariance(const phri::PhripModelFile& all, const std::vector<TrialInteraction>& trials, int folds, double fraction,
+                              phri::PhripObservation what, const std::vector<double>& candidates) {
   double best = candidates.front(), best_rmse = std::numeric_limits<double>::infinity();
   for (const double v : candidates) {
     double sum = 0;
@@ -22,17 +22,14 @@ double CrossValidatedVariance(const phri::PhripModelFile& all, int folds, double
     for (int f = 0; f < folds; ++f) {
       phri::PhripModelFile train = all;
       train.demonstrations.clear();
-      std::vector<const phri::PhripDemonstration*> held;
+      std::vector<const TrialInteraction*> held;
       for (size_t k = 0; k < all.demonstrations.size(); ++k)
-        (static_cast<int>(k % static_cast<size_t>(folds)) == f ? held.push_back(&all.demonstrations[k]) : train.demonstrations.push_back(all.demonstrations[k]));
+        (static_cast<int>(k % static_cast<size_t>(folds)) == f ? held.push_back(&trials[k]) : train.demonstrations.push_back(all.demonstrations[k]));
       train.reference = phri::PhaseReference(train.demonstrations);
       const phri::Phrip model(train.demonstrations, train.options);
       (what == phri::PhripObservation::kForceOnly ? train.force_variance : train.trajectory_variance) = v;
-      for (const phri::PhripDemonstration* d : held) {
-        TrialInteraction t;
-        t.position = d->positions;
-        t.force = d->forces;
-        sum += InferTrialIntent(model, train, t, fraction, what).rmse;
+      for (const TrialInteraction* t : held) {
+        sum += InferTrialIntent(model, train, *t, fraction, what).rmse;
         ++count;
       }
     }
@@ -58,23 +55,27 @@ phri::PhripModelFile TrainIntentModel(const std::vector<std::string>& manifests,
   m.options.ridge = o.ridge;
   m.force_variance = o.force_variance;
   m.trajectory_variance = o.trajectory_variance;
-  m.position_labels = {"x", "y"};
-  m.force_labels = {"fx", "fy"};
+  std::vector<TrialInteraction> trials;
   for (const std::string& path : manifests) {
     const TrialManifest man = ReadTrialManifest(path);
     m.options.dmp.rate = man.robot_rate;
-    m.demonstrations.push_back(Demonstration(ReadTrialInteraction(man)));
+    trials.push_back(ReadTrialInteraction(man));
+    if (o.space.joints && trials.back().robot->num_joints() != trials.front().robot->num_joints())
+      throw std::invalid_argument(path + ": a joint-space model needs one robot; this trial's has " + std::to_string(trials.back().robot->num_joints()) +
+                                  " joints, the first's " + std::to_string(trials.front().robot->num_joints()));
+    m.demonstrations.push_back(Demonstration(trials.back(), o.space));
     m.demonstration_names.push_back(path);
   }
+  SpaceLabels(o.space, *trials.front().robot, m.position_labels, m.force_labels);
   m.reference = phri::PhaseReference(m.demonstrations);
   const phri::Phrip check(m.demonstrations, m.options);  // fails here, not at inference, on bad demonstrations
   if (o.cv_folds > 0) {
     if (m.demonstrations.size() < 2 * static_cast<size_t>(o.cv_folds))
       throw std::invalid_argument(std::to_string(o.cv_folds) + "-fold cross-validation needs at least " + std::to_string(2 * o.cv_folds) +
                                   " demonstrations, got " + std::to_string(m.demonstrations.size()) + " (0 folds uses the variances given)");
-    m.force_variance = CrossValidatedVariance(m, o.cv_folds, o.cv_fraction, phri::PhripObservation::kForceOnly, {0.01, 0.03, 0.1, 0.3, 1, 3, 10});
+    m.force_variance = CrossValidatedVariance(m, trials, o.cv_folds, o.cv_fraction, phri::PhripObservation::kForceOnly, {0.01, 0.03, 0.1, 0.3, 1, 3, 10});
     m.trajectory_variance =
-        CrossValidatedVariance(m, o.cv_folds, o.cv_fraction, phri::PhripObservation::kTrajectoryOnly, {1e-9, 1e-8, 1e-7, 1e-6, 1e-5, 1e-4});
+        CrossValidatedVariance(m, trials, o.cv_folds, o.cv_fraction, phri::PhripObservation::kTrajectoryOnly, {1e-9, 1e-8, 1e-7, 1e-6, 1e-5, 1e-4});
   }
   return m;
 }

@@ -31,13 +31,13 @@ TrialManifest ReadTrialManifest(const std::string& path) {
   };
   try {
     const auto& models = need(j, "", "models");
-    m.arm_model = need(models, "models", "arm").get<std::string>();
+    m.arm_model = models.value("arm", "");
     m.robot_model = need(models, "models", "robot").get<std::string>();
     m.handle = need(models, "models", "handle").get<std::string>();
     m.base_link = models.value("base_link", m.base_link);
     m.tip_link = models.value("tip_link", m.tip_link);
     const auto& files = need(j, "", "files");
-    m.markers = need(files, "files", "markers").get<std::string>();
+    m.markers = files.value("markers", "");
     m.robot_joints = need(files, "files", "robot_joints").get<std::string>();
     m.wrench = need(files, "files", "wrench").get<std::string>();
     m.emg = files.value("emg", "");
@@ -96,6 +96,16 @@ TrialManifest ReadTrialManifest(const std::string& path) {
         }
       m.placeholder_mass_properties = e.value("placeholder_mass_properties", m.placeholder_mass_properties);
     }
+    if (j.contains("movement")) {
+      const auto& mv = j.at("movement");
+      if (!mv.is_object() || !mv.contains("start_s") || !mv.contains("end_s"))
+        throw msk::ParseError(path, "\"movement\" must be {\"start_s\": t0, \"end_s\": t1} on the robot clock");
+      m.movement_start = mv.at("start_s").get<double>();
+      m.movement_end = mv.at("end_s").get<double>();
+      if (!(m.movement_end > m.movement_start) || !(std::abs(m.movement_start) <= 1e9) || !(std::abs(m.movement_end) <= 1e9))
+        throw msk::ParseError(path, "\"movement\" needs finite times with end_s after start_s");
+      m.has_movement = true;
+    }
     if (j.contains("truth")) {
       for (const auto& [k, v] : j.at("truth").items()) {
         if (v.is_string()) m.truth[k] = v.get<std::string>();
@@ -116,6 +126,7 @@ void WriteTrialManifest(std::ostream& out, const TrialManifest& m) {
   j["robot_in_ground"] = m.robot_in_ground;
   j["hand_body"] = m.hand_body;
   if (m.has_hand_in_sensor) j["hand_in_sensor"] = m.hand_in_sensor;
+  if (m.has_movement) j["movement"] = {{"start_s", m.movement_start}, {"end_s", m.movement_end}};
   if (!m.grip_calibration.empty()) j["grip_calibration"] = m.grip_calibration;
   nlohmann::json conditions = nlohmann::json::object();
   if (!m.participant.empty()) conditions["participant"] = m.participant;

@@ -3,6 +3,7 @@
 // line up; the scene's clock starts at the motion's first time (kept in the scene's extras).
 #include "view/trial_export.hpp"
 
+#include <stdexcept>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -54,6 +55,7 @@ std::vector<std::string> DefaultGeometryDirs() {
 
 ExportInputs InputsFromTrial(const std::string& manifest, const std::string& analysis_dir) {
   const trial::TrialManifest m = trial::ReadTrialManifest(manifest);
+  if (m.arm_model.empty()) throw std::invalid_argument(manifest + ": the manifest names no arm model (\"models.arm\"): a robot-only recording");
   ExportInputs in;
   in.model = m.Path(m.arm_model);
   const fs::path a(analysis_dir);

@@ -14,6 +14,7 @@
 #include "phri/assess/wilcoxon.hpp"
 #include "phri/io/urdf_file.hpp"
 #include "phri/mp/intent_evaluation.hpp"
+#include "trial/interaction_recording.hpp"
 
 namespace {
 
@@ -34,6 +35,13 @@ struct Run {
   std::uint64_t seed;
   phri::IntentEvaluation eval;
 };
+
+// A score as it was computed (17 significant digits), for comparisons with the file pipeline.
+std::string Exact(double x) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.17g", x);
+  return b;
+}
 
 double Mean(const std::vector<double>& x) {
   double s = 0;
@@ -60,8 +68,38 @@ void AddEvaluateOptions(CLI::App& sub, EvaluateArgs& a) {
   sub.add_option("--test", a.test, "Test trials per label (default: the protocol's)");
   sub.add_option("--robot", a.robot, "Robot URDF (base .. right_hand): adds pHRIP-q, inferred in joint space and scored through FK");
   sub.add_option("--home", a.home, "Robot home joint angles for pHRIP-q, rad")->expected(1, 20)->delimiter(',');
+  sub.add_option("--write-trials", a.write_trials,
+                 "With --robot: also write pHRIP-q's generated trials as trial files (FOLDER/<task>_<setting>_seed<k>/{train,test}/NNN/trial.json, "
+                 "the robot's joints and wrench with the true grip point), for phri-mp train/infer/eval");
   sub.add_option("-o,--output", a.output, "Output folder: intent_trials.csv, intent_cv.csv, intent_summary.md")->required();
 }
+
+namespace {
+
+// pHRIP-q's trials of one run as robot recordings: the measured joint angles, the planar forces
+// (z = 0) and the true planar path about the home endpoint, on the robot's clock.
+void WriteJointTrials(const std::string& folder, const std::string& robot, const phri::IntentEvaluation& e, double rate) {
+  for (const auto& [part, trials] : {std::pair<const char*, const std::vector<phri::IntentTrial>*>{"train", &e.joint_train}, {"test", &e.joint_test}})
+    for (size_t k = 0; k < trials->size(); ++k) {
+      const phri::IntentTrial& t = (*trials)[k];
+      trial::InteractionRecording r;
+      r.robot_model = robot;
+      r.rate = rate;
+      const Eigen::Index n = t.positions.rows();
+      r.time = Eigen::VectorXd::LinSpaced(n, 0, static_cast<double>(n - 1)) / rate;
+      r.joints = t.positions;
+      r.force = Eigen::MatrixXd::Zero(n, 3);
+      r.force.leftCols(2) = t.forces;
+      r.truth = Eigen::MatrixXd::Zero(n, 3);
+      r.truth.leftCols(2) = t.truth;
+      r.truth.rowwise() += e.joint_origin.transpose();
+      char name[32];
+      std::snprintf(name, sizeof name, "%03zu", k);
+      trial::WriteInteractionRecording((std::filesystem::path(folder) / part / name).string(), r);
+    }
+}
+
+}  // namespace
 
 int RunEvaluate(const cli::Tool& tool, const EvaluateArgs& a) {
   std::vector<Run> runs;
@@ -122,15 +160,22 @@ int RunEvaluate(const cli::Tool& tool, const EvaluateArgs& a) {
   if (!a.robot.empty()) methods.push_back(phri::IntentMethod::kPhripJointForce);
   methods.push_back(phri::IntentMethod::kIpThesisProtocol);  // labelled: a same-target trial gives phase reference and goal
   methods.push_back(phri::IntentMethod::kPhripForceThesisProtocol);
+  if (!a.write_trials.empty()) {
+    if (a.robot.empty()) throw std::invalid_argument("--write-trials writes pHRIP-q's trials: give --robot");
+    for (const Run& r : runs)
+      WriteJointTrials((std::filesystem::path(a.write_trials) / (r.task + "_" + r.setting + "_seed" + std::to_string(r.seed))).string(), a.robot, r.eval,
+                       Setting(r.setting, a.noisy_position).rate);
+  }
   std::ostringstream trials, cvs, md;
-  trials << "task,setting,seed,method,fraction,trial,label,rmse_m,dtw_m,correct_clear,end_error_x_m,end_error_y_m\n";
+  trials << "task,setting,seed,method,fraction,trial,label,rmse_m,dtw_m,correct_clear,end_error_x_m,end_error_y_m,force_variance,position_variance\n";
   cvs << "task,setting,seed,method,fraction,variance,cv_rmse_m\n";
   for (const Run& r : runs)
     for (const phri::IntentCell& c : r.eval.cells) {
       for (size_t k = 0; k < c.trials.size(); ++k)
         trials << r.task << ',' << r.setting << ',' << r.seed << ',' << phri::to_string(c.method) << ',' << c.fraction << ',' << k << ','
-               << c.trials[k].label << ',' << c.trials[k].rmse << ',' << c.trials[k].dtw << ',' << (c.trials[k].correct_clear ? 1 : 0) << ','
-               << c.trials[k].endpoint_error.x() << ',' << c.trials[k].endpoint_error.y() << '\n';
+               << c.trials[k].label << ',' << Exact(c.trials[k].rmse) << ',' << Exact(c.trials[k].dtw) << ',' << (c.trials[k].correct_clear ? 1 : 0) << ','
+               << Exact(c.trials[k].endpoint_error.x()) << ',' << Exact(c.trials[k].endpoint_error.y()) << ',' << c.force_variance << ',' << c.position_variance
+               << '\n';
       for (const auto& [v, e] : c.cv_curve)
         cvs << r.task << ',' << r.setting << ',' << r.seed << ',' << phri::to_string(c.method) << ',' << c.fraction << ',' << v << ',' << e << '\n';
     }

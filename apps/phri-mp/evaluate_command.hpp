@@ -17,6 +17,7 @@ struct EvaluateArgs {
   int train = -1, test = -1;  ///< per label; -1: the protocol's (45/14 two targets, 15/10 obstacle)
   std::string robot;          ///< URDF for pHRIP-q (joint space); empty: left out
   std::vector<double> home{0, -0.9, 0, 1.8, 0, 0.6, 0};
+  std::string write_trials;   ///< folder: pHRIP-q's trials as trial files (with --robot)
 };
 
 void AddEvaluateOptions(CLI::App& sub, EvaluateArgs& a);

@@ -29,12 +29,19 @@ void AddTrainOptions(CLI::App& sub, TrainArgs& a) {
       ->check(CLI::Range(0, 20))
       ->capture_default_str();
   sub.add_option("--cv-fraction", a.options.cv_fraction, "Observed fraction the cross-validation scores")->check(CLI::Range(0.05, 0.95))->capture_default_str();
+  sub.add_option("--space", a.space,
+                 "What the model learns: cartesian (the grip point x, y, z and force fx, fy, fz), planar (x, y and fx, fy), joints (pHRIP-q: "
+                 "the robot's joint angles and the 3-D force, scored through forward kinematics) or joints-planar (joints, fx, fy, scored in x, y)")
+      ->check(CLI::IsMember({"cartesian", "planar", "joints", "joints-planar"}))
+      ->capture_default_str();
   sub.add_option("-o,--output", a.output, "Model file (.json)")->required();
 }
 
 int RunTrain(const cli::Tool& tool, const TrainArgs& a) {
   if (a.trials.size() < 2) throw std::invalid_argument("--trials needs at least 2 trial manifests");
-  const phri::PhripModelFile m = trial::TrainIntentModel(a.trials, a.options);
+  trial::IntentTrainingOptions options = a.options;
+  options.space = trial::ParseIntentSpace(a.space);
+  const phri::PhripModelFile m = trial::TrainIntentModel(a.trials, options);
   std::string chosen;
   if (a.options.cv_folds > 0) {
     std::ostringstream c;
@@ -43,7 +50,7 @@ int RunTrain(const cli::Tool& tool, const TrainArgs& a) {
   }
   msk::WriteFileAtomically(a.output, [&](std::ostream& o) { phri::WritePhripModel(o, m); });
   const int parameters = static_cast<int>(phri::Phrip(m.demonstrations, m.options).prior().mean.size());
-  tool.Info("trained pHRIP on " + std::to_string(m.demonstrations.size()) + " demonstrations (θ of " + std::to_string(parameters) + " parameters)" + chosen +
+  tool.Info("trained pHRIP (" + a.space + ") on " + std::to_string(m.demonstrations.size()) + " demonstrations (θ of " + std::to_string(parameters) + " parameters)" + chosen +
             "; wrote " + a.output);
   return cli::kExitOk;
 }
@@ -61,7 +68,10 @@ void AddInferOptions(CLI::App& sub, InferArgs& a) {
       ->check(CLI::Range(0, 100000))
       ->capture_default_str();
   sub.add_option("--seed", a.seed, "Seed of the posterior samples")->capture_default_str();
-  sub.add_option("-o,--output", a.output, "Generated trajectory (.sto: time, x, y in the robot's world; with --samples also x_mean … y_upper)")->required();
+  sub.add_option("-o,--output", a.output,
+                 "Generated trajectory (.sto: time, [joint angles of a joint-space model,] the grip point x, y[, z] in the robot's world; with --samples "
+                 "also x_mean … z_upper)")
+      ->required();
 }
 
 int RunInfer(const cli::Tool& tool, const InferArgs& a) {

@@ -14,6 +14,7 @@
 struct TrainArgs {
   std::vector<std::string> trials;
   trial::IntentTrainingOptions options;  ///< the flags bind to its fields (its defaults are the flags')
+  std::string space = "cartesian";       ///< → options.space
   std::string output;
 };
 

@@ -76,7 +76,7 @@ Eigen::MatrixXd RobotJointPath(const RobotModel& robot, const Eigen::VectorXd& h
   Eigen::Matrix<double, 6, Eigen::Dynamic> J(6, robot.num_joints());
   Eigen::MatrixXd out(path.rows(), robot.num_joints());
   for (Eigen::Index k = 0; k < path.rows(); ++k) {
-    const Eigen::Vector3d target = origin + Eigen::Vector3d(path(k, 0), path(k, 1), 0);
+    const Eigen::Vector3d target = origin + Eigen::Vector3d(path(k, 0), path(k, 1), path.cols() > 2 ? path(k, 2) : 0.0);
     for (int it = 0; it < 50; ++it) {  // to 1e-9 m and 1e-9 rad
       CalcRobotKinematics(robot, ws, q);
       Vector6d twist;
@@ -134,11 +134,12 @@ IntentScore ScoreContinuation(IntentTask task, const IntentTrial& t, const Eigen
 ErrorEllipse EndpointErrorEllipse(const std::vector<IntentScore>& trials) {
   ErrorEllipse e;
   if (trials.empty()) return e;
-  for (const IntentScore& t : trials) e.mean += t.endpoint_error;
+  // The horizontal plane's error (the first two scored DoF).
+  for (const IntentScore& t : trials) e.mean += t.endpoint_error.head<2>();
   e.mean /= static_cast<double>(trials.size());
   if (trials.size() < 2) return e;
   Eigen::Matrix2d C = Eigen::Matrix2d::Zero();
-  for (const IntentScore& t : trials) C += (t.endpoint_error - e.mean) * (t.endpoint_error - e.mean).transpose();
+  for (const IntentScore& t : trials) C += (t.endpoint_error.head<2>() - e.mean) * (t.endpoint_error.head<2>() - e.mean).transpose();
   C /= static_cast<double>(trials.size() - 1);
   // Closed-form eigen-decomposition of the symmetric 2x2 covariance.
   const double m = 0.5 * (C(0, 0) + C(1, 1)), h = 0.5 * (C(0, 0) - C(1, 1)), r = std::hypot(h, C(0, 1));
@@ -195,7 +196,7 @@ IntentEvaluation EvaluateIntent(IntentTask task, const IntentEvaluationOptions& 
   // pHRIP-q: the same trials as the robot's joint trajectories, measured with joint noise.
   std::unique_ptr<Phrip> joint_model;
   std::vector<IntentTrial> joint_train, joint_test;
-  Eigen::MatrixXd joint_reference;
+  Eigen::MatrixXd grip_reference;
   const bool with_joints = o.robot != nullptr;
   if (with_joints) {
     std::mt19937_64 jrng(o.seed + 1000);
@@ -214,19 +215,27 @@ IntentEvaluation EvaluateIntent(IntentTask task, const IntentEvaluationOptions& 
     std::vector<PhripDemonstration> demos;
     for (const IntentTrial& t : joint_train) demos.push_back({t.positions, t.forces});
     joint_model = std::make_unique<Phrip>(demos, po);
-    const int n = static_cast<int>(Reference(train).rows());
-    joint_reference = Eigen::MatrixXd::Zero(n, o.robot->num_joints());
-    for (const IntentTrial& t : joint_train) joint_reference += ResampleRows(t.positions, n);
-    joint_reference /= static_cast<double>(joint_train.size());
+    // The phase of pHRIP-q: the grip point its measured joint angles give, aligned to the
+    // training trials' mean grip path (aligning the joint angles themselves lets the joints that
+    // separate the targets outweigh those that carry the reach: docs/intent_evaluation.md).
+    std::vector<PhripDemonstration> grip_demos;
+    for (const IntentTrial& t : joint_train) grip_demos.push_back({RobotEndpointPath(*o.robot, o.robot_home, t.positions), t.forces});
+    grip_reference = PhaseReference(grip_demos);
   }
   auto infer_joint = [&](const IntentTrial& t, double fraction, double fvar) {
     const int v = Observed(t, fraction);
-    const PhripInference inf =
-        joint_model->Infer(t.positions.topRows(v), t.forces.topRows(v), joint_reference, PhripObservation::kForceOnly, fvar);
+    const std::vector<int> phase = OpenEndAlignment(RobotEndpointPath(*o.robot, o.robot_home, t.positions.topRows(v)), grip_reference);
+    const PhripInference inf = joint_model->InferAtPhase(t.positions.topRows(v), t.forces.topRows(v), phase, static_cast<int>(grip_reference.rows()),
+                                                         PhripObservation::kForceOnly, fvar);
     return ScoreContinuation(task, t, RobotEndpointPath(*o.robot, o.robot_home, inf.trajectory), inf.ContinuationStart(), v);
   };
   IntentEvaluation out;
   out.task = task;
+  if (with_joints) {
+    RobotWorkspace ws(*o.robot);
+    CalcRobotKinematics(*o.robot, ws, o.robot_home);
+    out.joint_origin = ws.X_WE.translation();
+  }
   for (const double fraction : o.observed_fractions) {
     // σ² of IP (positions) and of pHRIP (forces) by cross-validation.
     auto choose = [&](IntentMethod m, const std::vector<double>& grid, bool force, IntentCell& cell) {
@@ -295,6 +304,8 @@ IntentEvaluation EvaluateIntent(IntentTask task, const IntentEvaluationOptions& 
       out.cells.push_back(std::move(pq));
     }
   }
+  out.joint_train = std::move(joint_train);
+  out.joint_test = std::move(joint_test);
   return out;
 }
 

@@ -100,12 +100,23 @@ PhripInference Phrip::Infer(const Eigen::Ref<const Eigen::MatrixXd>& pos, const 
                             const Eigen::Ref<const Eigen::MatrixXd>& reference, PhripObservation what, double noise_variance,
                             double trajectory_variance, const Eigen::VectorXd* goal, Eigen::MatrixXd* covariance) const {
   if (pos.cols() != n_ || reference.cols() != n_) throw std::invalid_argument("pHRIP: positions and reference need " + std::to_string(n_) + " columns");
+  // eq 4.7
+  return InferAtPhase(pos, forces, OpenEndAlignment(pos, reference), static_cast<int>(reference.rows()), what, noise_variance, trajectory_variance, goal,
+                      covariance);
+}
+
+PhripInference Phrip::InferAtPhase(const Eigen::Ref<const Eigen::MatrixXd>& pos, const Eigen::Ref<const Eigen::MatrixXd>& forces,
+                                   const std::vector<int>& phase_index, int reference_rows, PhripObservation what, double noise_variance,
+                                   double trajectory_variance, const Eigen::VectorXd* goal, Eigen::MatrixXd* covariance) const {
+  if (pos.cols() != n_) throw std::invalid_argument("pHRIP: positions need " + std::to_string(n_) + " columns");
   const bool use_force = what != PhripObservation::kTrajectoryOnly, use_traj = what != PhripObservation::kForceOnly;
   if (use_force && (forces.cols() != d_ || forces.rows() != pos.rows()))
     throw std::invalid_argument("pHRIP: forces need " + std::to_string(d_) + " columns and a row per observed position");
+  if (static_cast<Eigen::Index>(phase_index.size()) != pos.rows() || reference_rows < 1)
+    throw std::invalid_argument("pHRIP: a phase index per observed sample and a reference of at least one row are needed");
   PhripInference out;
-  out.phase_index = OpenEndAlignment(pos, reference);  // eq 4.7
-  const double r = static_cast<double>(reference.rows());
+  out.phase_index = phase_index;
+  const double r = static_cast<double>(reference_rows);
   const Eigen::Index v = pos.rows();
   const int z = options_.force_samples, p = static_cast<int>(prior_.mean.size());
   auto rho = [&](Eigen::Index x) { return (out.phase_index[static_cast<size_t>(x)] + 1) / r; };

@@ -394,7 +394,7 @@ def grip_errors(model: GripModel, participant: numpy.ndarray, activation: numpy.
     """
 def infer_trial_intent(model: str, trial: str, fraction: float = 0.3, method: str = 'force') -> dict:
     """
-    phri-mp infer: the model sees the first `fraction` of the trial's movement and generates the rest (robot world x, y); scored against the trial's own continuation (m) unless all of it was observed. method: force, trajectory or force-trajectory.
+    phri-mp infer: the model sees the first `fraction` of the trial's movement and generates the rest: `trajectory` in the model's positions (grip point, or joint angles for a joint-space model), `path` its grip point in the robot's world; scored against the trial's own continuation (m) unless all of it was observed. method: force, trajectory or force-trajectory.
     """
 def intensity_range(trials: list[tuple[numpy.ndarray, numpy.ndarray, numpy.ndarray]], rest_from: float = 0.5, rest_to: float = 3.0) -> tuple:
     """
@@ -536,9 +536,9 @@ def thesis_arm(mobl: Model, humerus: float, forearm: float, body_mass: float, ha
     """
     msk-model thesis-arm: the thesis' 5-DoF experiment arm from MoBL-ARMS, scaled to the segment lengths (m), de Leva masses for the body mass (kg), unused muscles removed (docs/scaling.md §4).
     """
-def train_intent_model(trials: list[str], output: str, basis: int = 20, force_samples: int = 100, ridge: float = 1e-06, force_variance: float = 1.0, trajectory_variance: float = 1e-06, cv_folds: int = 3, cv_fraction: float = 0.3) -> dict:
+def train_intent_model(trials: list[str], output: str, basis: int = 20, force_samples: int = 100, ridge: float = 1e-06, force_variance: float = 1.0, trajectory_variance: float = 1e-06, cv_folds: int = 3, cv_fraction: float = 0.3, space: str = 'cartesian') -> dict:
     """
-    phri-mp train: pHRIP over trial manifests (each trial's robot log one demonstration), the variances by cv_folds-fold cross-validation unless cv_folds is 0; writes the model file (.json) atomically.
+    phri-mp train: pHRIP over trial manifests (each trial's robot log one demonstration), the variances by cv_folds-fold cross-validation unless cv_folds is 0; writes the model file (.json) atomically. space: cartesian (grip point and force in 3-D), planar, joints (pHRIP-q) or joints-planar.
     """
 def trim_ends(num_samples: int, fs: float, seconds: float) -> tuple:
     """

@@ -30,8 +30,9 @@ void BindTrial(py::module_& m) {
   m.def(
       "train_intent_model",
       [](const std::vector<std::string>& trials, const std::string& output, int basis, int force_samples, double ridge, double force_variance,
-         double trajectory_variance, int cv_folds, double cv_fraction) {
+         double trajectory_variance, int cv_folds, double cv_fraction, const std::string& space) {
         trial::IntentTrainingOptions o;
+        o.space = trial::ParseIntentSpace(space);
         o.basis = basis;
         o.force_samples = force_samples;
         o.ridge = ridge;
@@ -50,9 +51,10 @@ void BindTrial(py::module_& m) {
       },
       py::arg("trials"), py::arg("output"), py::arg("basis") = kTraining.basis, py::arg("force_samples") = kTraining.force_samples,
       py::arg("ridge") = kTraining.ridge, py::arg("force_variance") = kTraining.force_variance, py::arg("trajectory_variance") = kTraining.trajectory_variance,
-      py::arg("cv_folds") = kTraining.cv_folds, py::arg("cv_fraction") = kTraining.cv_fraction,
+      py::arg("cv_folds") = kTraining.cv_folds, py::arg("cv_fraction") = kTraining.cv_fraction, py::arg("space") = "cartesian",
       "phri-mp train: pHRIP over trial manifests (each trial's robot log one demonstration), the variances by cv_folds-fold "
-      "cross-validation unless cv_folds is 0; writes the model file (.json) atomically.");
+      "cross-validation unless cv_folds is 0; writes the model file (.json) atomically. space: cartesian (grip point and force in 3-D), "
+      "planar, joints (pHRIP-q) or joints-planar.");
   m.def(
       "infer_trial_intent",
       [](const std::string& model_file, const std::string& manifest, double fraction, const std::string& method) {
@@ -64,13 +66,14 @@ void BindTrial(py::module_& m) {
           const phri::Phrip built(model.demonstrations, model.options);
           r = trial::InferTrialIntent(built, model, interaction, fraction, trial::ParseIntentMethod(method));
         }
-        return py::dict(py::arg("trajectory") = r.trajectory, py::arg("observed") = r.observed, py::arg("phase") = r.phase, py::arg("from") = r.from,
+        return py::dict(py::arg("trajectory") = r.trajectory, py::arg("path") = r.path, py::arg("observed") = r.observed, py::arg("phase") = r.phase, py::arg("from") = r.from,
                         py::arg("scored") = r.scored, py::arg("rmse") = r.rmse, py::arg("dtw") = r.dtw, py::arg("endpoint_error") = r.endpoint_error,
                         py::arg("prior_rmse") = r.prior_rmse, py::arg("prior_dtw") = r.prior_dtw);
       },
       py::arg("model"), py::arg("trial"), py::arg("fraction") = 0.3, py::arg("method") = "force",
-      "phri-mp infer: the model sees the first `fraction` of the trial's movement and generates the rest (robot world x, y); scored "
-      "against the trial's own continuation (m) unless all of it was observed. method: force, trajectory or force-trajectory.");
+      "phri-mp infer: the model sees the first `fraction` of the trial's movement and generates the rest: `trajectory` in the model's "
+      "positions (grip point, or joint angles for a joint-space model), `path` its grip point in the robot's world; scored against the "
+      "trial's own continuation (m) unless all of it was observed. method: force, trajectory or force-trajectory.");
   m.def(
       "simulate_trial",
       [](const std::string& model, const std::string& robot, const std::string& handle, const std::string& output, double distance, double width,

@@ -319,11 +319,18 @@ def test_intent_model_training_and_inference_equal_phri_mp(tool, tmp_path):
     assert tool("phri-mp", "train", "--trials", ",".join(trials), "--cv-folds", 0, "-o", tmp_path / "cli_model.json").returncode == 0
     assert (tmp_path / "py_model.json").read_bytes() == (tmp_path / "cli_model.json").read_bytes()
     r = msk.infer_trial_intent(str(tmp_path / "py_model.json"), trials[0], fraction=0.3)
-    assert r["scored"] and r["trajectory"].shape[1] == 2 and 0 < r["phase"] <= 1
+    assert r["scored"] and r["trajectory"].shape[1] == 3 and 0 < r["phase"] <= 1  # the grip point in 3-D by default
+    assert np.array_equal(r["path"], r["trajectory"])
     assert tool("phri-mp", "infer", "--model", tmp_path / "cli_model.json", "--trial", trials[0], "-o", tmp_path / "intent.sto").returncode == 0
     assert np.array_equal(msk.read_sto(str(tmp_path / "intent.sto")).values, r["trajectory"])
     with pytest.raises(ValueError, match="intent method"):
         msk.infer_trial_intent(str(tmp_path / "py_model.json"), trials[0], method="mind-reading")
+    # pHRIP-q: the joint angles, and their grip point through the robot's forward kinematics.
+    msk.train_intent_model(trials, str(tmp_path / "q_model.json"), cv_folds=0, space="joints")
+    q = msk.infer_trial_intent(str(tmp_path / "q_model.json"), trials[0], fraction=0.3)
+    assert q["trajectory"].shape[1] == 7 and q["path"].shape[1] == 3 and q["rmse"] < 0.05
+    with pytest.raises(ValueError, match="intent space"):
+        msk.train_intent_model(trials, str(tmp_path / "x.json"), cv_folds=0, space="polar")
     # phri-mp eval: the same two files, to the byte.
     e = msk.evaluate_intent_model(str(tmp_path / "cli_model.json"), trials[2:], fractions=[0.3], output=str(tmp_path / "py_eval"))
     assert e["trials"] == 2 and "| pHRIP (force) | 30 % | " in e["summary_md"]

@@ -209,7 +209,7 @@ TEST_CASE("phri-mp train/infer/eval and msk-trial --intent-model: trained on tri
   CHECK(prior > 50);
   CHECK(rmse < 15);
   const msk::Table intent = msk::ReadStorage(dir + "/intent.sto");
-  CHECK(intent.labels == std::vector<std::string>{"x", "y"});
+  CHECK(intent.labels == std::vector<std::string>{"x", "y", "z"});  // the grip point in 3-D by default
   CHECK(intent.num_frames() > 50);
   // --samples: the posterior's samples, their mean next to the inferred one and a band round it
   // that holds the observed start and opens along the continuation.
@@ -217,22 +217,39 @@ TEST_CASE("phri-mp train/infer/eval and msk-trial --intent-model: trained on tri
                                    "/intent_band.sto");
   REQUIRE(r.exit_code == 0);
   const msk::Table band = msk::ReadStorage(dir + "/intent_band.sto");
-  REQUIRE(band.labels == std::vector<std::string>{"x", "y", "x_mean", "y_mean", "x_lower", "y_lower", "x_upper", "y_upper"});
+  REQUIRE(band.labels == std::vector<std::string>{"x", "y", "z", "x_mean", "y_mean", "z_mean", "x_lower", "y_lower", "z_lower", "x_upper", "y_upper",
+                                                  "z_upper"});
   REQUIRE(band.num_frames() == intent.num_frames());
-  CHECK((band.values.leftCols(2) - intent.values).cwiseAbs().maxCoeff() == 0);  // the same mean inference
+  CHECK((band.values.leftCols(3) - intent.values).cwiseAbs().maxCoeff() == 0);  // the same mean inference
   const Eigen::Index last = band.num_frames() - 1;
   double worst_mean = 0;
   for (Eigen::Index f = 0; f <= last; ++f)
-    for (int d = 0; d < 2; ++d) {
-      CHECK(band.values(f, 4 + d) <= band.values(f, 6 + d));
-      worst_mean = std::max(worst_mean, std::abs(band.values(f, 2 + d) - band.values(f, d)));
+    for (int d = 0; d < 3; ++d) {
+      CHECK(band.values(f, 6 + d) <= band.values(f, 9 + d));
+      worst_mean = std::max(worst_mean, std::abs(band.values(f, 3 + d) - band.values(f, d)));
     }
   CHECK(worst_mean < 5e-3);  // 300 samples' mean against the posterior mean's rollout, m
-  CHECK(band.values(0, 6) - band.values(0, 4) < 1e-9);                  // the observed start is known
-  CHECK(band.values(last, 6) - band.values(last, 4) > 1e-3);            // the end is not
+  CHECK(band.values(0, 9) - band.values(0, 6) < 1e-9);        // the observed start is known
+  CHECK(band.values(last, 9) - band.values(last, 6) > 1e-3);  // the end is not
   r = test::RunTool("msk-trial", "--manifest " + dir + "/test/trial.json --intent-model " + dir + "/model.json --intent-samples 50 -o " + dir + "/out_band");
   REQUIRE(r.exit_code == 0);
-  CHECK(msk::ReadStorage(dir + "/out_band/intent.sto").num_columns() == 8);
+  CHECK(msk::ReadStorage(dir + "/out_band/intent.sto").num_columns() == 12);
+  // The same trials in the robot's plane, and in its joint space (pHRIP-q, scored through FK):
+  // both tell the target too.
+  for (const char* space : {"planar", "joints"}) {
+    INFO(space);
+    const std::string model = dir + "/model_" + space + ".json";
+    r = test::RunTool("phri-mp", "train --space " + std::string(space) + " --trials " + trials + " -o " + model);
+    INFO(r.err);
+    REQUIRE(r.exit_code == 0);
+    r = test::RunTool("phri-mp", "infer --model " + model + " --trial " + dir + "/test/trial.json --fraction 0.3 -o " + dir + "/intent_" + space + ".sto");
+    INFO(r.err);
+    REQUIRE(r.exit_code == 0);
+    CHECK(Number(r.err, "continuation RMSE ") < 15);
+    const msk::Table t = msk::ReadStorage(dir + "/intent_" + space + ".sto");
+    if (std::string(space) == "planar") CHECK(t.labels == std::vector<std::string>{"x", "y"});
+    else CHECK(t.labels == std::vector<std::string>{"right_j0", "right_j1", "right_j2", "right_j3", "right_j4", "right_j5", "right_j6", "x", "y", "z"});
+  }
   // eval over test trials: a row per trial, fraction and method (prior, IP, pHRIP-F, pHRIP-FT).
   r = test::RunTool("phri-mp", "eval --model " + dir + "/model.json --trials " + dir + "/test/trial.json --fractions 0.2,0.3 -o " + dir + "/eval");
   INFO(r.err);

@@ -9,6 +9,7 @@
 
 #include "phri/io/phrip_model_file.hpp"
 #include "phri/mp/phrip.hpp"
+#include "trial/interaction.hpp"
 
 namespace trial {
 
@@ -20,6 +21,7 @@ struct IntentTrainingOptions {
   double trajectory_variance = 1e-6;  ///< σ² of the positions, m² (likewise)
   int cv_folds = 3;                  ///< 0: keep the variances given
   double cv_fraction = 0.3;          ///< observed fraction the cross-validation scores
+  IntentSpace space;                 ///< the grip point in 3-D (default), planar, or the robot's joints
 };
 
 /// The model file (demonstrations, options, phase reference, variances) from at least two trial

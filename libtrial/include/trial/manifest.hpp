@@ -11,9 +11,9 @@
 namespace trial {
 
 struct TrialManifest {
-  std::string arm_model, robot_model, handle;      ///< .osim, .urdf, handle .json
+  std::string arm_model, robot_model, handle;      ///< .osim (optional: a robot-only recording has none), .urdf, handle .json
   std::string base_link = "base", tip_link = "right_hand";
-  std::string markers, robot_joints, wrench, emg, grip;  ///< data files
+  std::string markers, robot_joints, wrench, emg, grip;  ///< data files (markers optional, as the arm)
   double marker_rate = 125, robot_rate = 100, wrench_rate = 125, emg_rate = 1000;
   std::array<double, 6> robot_in_ground{0, 0, 0, 0, 0, 0};  ///< x y z (m), roll pitch yaw (rad): robot world in the arm's ground
   std::string hand_body = "hand";
@@ -33,7 +33,11 @@ struct TrialManifest {
   /// (distance and width, m; negative: not given). phri-assess fitts --manifests reads them.
   std::string participant;
   double distance = -1, width = -1;
-  std::map<std::string, std::string> truth;  ///< "coordinates", "inverse_dynamics", "activation", "hand_load" → file
+  /// The movement's window on the robot clock (s), when the recording marks it (e.g. from an
+  /// event); otherwise the movement is where the endpoint moves faster than 2.5 cm/s.
+  bool has_movement = false;
+  double movement_start = 0, movement_end = 0;
+  std::map<std::string, std::string> truth;  ///< "coordinates", "inverse_dynamics", "activation", "hand_load", "grip_point" → file
   std::map<std::string, double> truth_values;  ///< e.g. "grip_activation", "marker_noise_m"
   std::string directory;  ///< folder of the manifest (set on reading)
 

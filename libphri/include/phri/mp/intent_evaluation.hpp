@@ -64,7 +64,7 @@ struct IntentScore {
   double dtw = 0;           ///< m (sum of point distances along the warping path)
   bool correct_clear = false;  ///< obstacle task: true side and clear of the obstacle
   int label = 0;
-  Eigen::Vector2d endpoint_error{0, 0};  ///< generated end − true end, m
+  Eigen::VectorXd endpoint_error = Eigen::VectorXd::Zero(2);  ///< generated end − true end, m (in the scored DoF)
 };
 
 /// The endpoint error ellipse of a set of trials: mean error and the semi-axes (m) and
@@ -87,15 +87,22 @@ struct IntentCell {
 struct IntentEvaluation {
   IntentTask task = IntentTask::kTwoTargets;
   std::vector<IntentCell> cells;  ///< every method x fraction
+  /// With a robot: pHRIP-q's trials as it saw them (positions = measured joint angles, forces,
+  /// label, truth = the planar path relative to the home endpoint), training then test, and
+  /// the home endpoint in the robot's world — what `phri-mp evaluate --write-trials` writes as
+  /// trial files.
+  std::vector<IntentTrial> joint_train, joint_test;
+  Eigen::Vector3d joint_origin{0, 0, 0};
   const IntentCell& Cell(IntentMethod m, double fraction) const;
 };
 
 /// Runs the whole protocol for one task and generator setting. Deterministic for a seed.
 IntentEvaluation EvaluateIntent(IntentTask task, const IntentEvaluationOptions& options);
 
-/// The robot's joint trajectory whose endpoint follows a planar path (metres, added to the
-/// endpoint position at `home` in the world x-y plane, orientation held), by damped least
-/// squares from sample to sample; and the planar endpoint path of a joint trajectory.
+/// The robot's joint trajectory whose endpoint follows a path (metres, added to the endpoint
+/// position at `home`: x, y in the world's horizontal plane, and z if the path has a third
+/// column; orientation held), by damped least squares from sample to sample; and the planar
+/// endpoint path of a joint trajectory.
 Eigen::MatrixXd RobotJointPath(const RobotModel& robot, const Eigen::VectorXd& home, const Eigen::MatrixXd& path);
 Eigen::MatrixXd RobotEndpointPath(const RobotModel& robot, const Eigen::VectorXd& home, const Eigen::MatrixXd& joints);
 

@@ -76,6 +76,13 @@ class Phrip {
                        const Eigen::Ref<const Eigen::MatrixXd>& reference, PhripObservation what, double noise_variance,
                        double trajectory_variance = -1, const Eigen::VectorXd* goal = nullptr, Eigen::MatrixXd* covariance = nullptr) const;
 
+  /// Infer with the phase alignment already made: `phase_index` gives each observed sample's
+  /// row in a phase reference of `reference_rows` rows (eq 4.7, e.g. aligned in another space
+  /// than the positions': pHRIP-q aligns the grip point its joint angles put the handle at).
+  PhripInference InferAtPhase(const Eigen::Ref<const Eigen::MatrixXd>& positions, const Eigen::Ref<const Eigen::MatrixXd>& forces,
+                              const std::vector<int>& phase_index, int reference_rows, PhripObservation what, double noise_variance,
+                              double trajectory_variance = -1, const Eigen::VectorXd* goal = nullptr, Eigen::MatrixXd* covariance = nullptr) const;
+
   /// `samples` trajectories from p(θ | observation): θ drawn from N(inference.theta, covariance)
   /// (seeded), each rolled out as Infer rolls out the mean — from the same observed positions
   /// at the same estimated phase.
