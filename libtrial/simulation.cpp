@@ -68,18 +68,20 @@ std::string SimulateTrial(const TrialSpec& s) {
   std::mt19937_64 rng(s.seed);
   std::normal_distribution<double> N01(0, 1);
 
-  // 1. The intended path of the hand (the grip point), minimum jerk in the horizontal plane.
+  // 1. The intended path of the hand (the grip point), minimum jerk along a straight reach:
+  //    `direction` in the horizontal plane, `elevation` above it.
   const double T = FittsDuration(s), total = kRest + T + kRest, dt = 1e-3;
   const int n = static_cast<int>(std::lround(total / dt)) + 1;
-  const double phi = s.direction * M_PI / 180;
-  Eigen::MatrixXd planar(n, 2);
+  const double phi = s.direction * M_PI / 180, el = s.elevation * M_PI / 180;
+  const Eigen::Vector3d reach(std::cos(el) * std::cos(phi), std::cos(el) * std::sin(phi), std::sin(el));
+  Eigen::MatrixXd path(n, 3);
   for (int k = 0; k < n; ++k) {
     const double tau = std::clamp((k * dt - kRest) / T, 0.0, 1.0), sm = tau * tau * tau * (10 - 15 * tau + 6 * tau * tau);
-    planar.row(k) << s.distance * sm * std::cos(phi), s.distance * sm * std::sin(phi);
+    path.row(k) = s.distance * sm * reach.transpose();
   }
   // 2. The robot follows it (orientation held), at 1 kHz; speeds and accelerations by differences.
   const Eigen::VectorXd home = Eigen::Map<const Eigen::VectorXd>(s.home.data(), static_cast<Eigen::Index>(s.home.size()));
-  const Eigen::MatrixXd q = phri::RobotJointPath(robot, home, planar);
+  const Eigen::MatrixXd q = phri::RobotJointPath(robot, home, path);
   // The robot reports its joints at 100 Hz; between samples (and for speeds and accelerations)
   // its motion is the natural cubic spline through them — the same reconstruction msk-trial
   // and phri-robot hand-load make, so that the simulated readings and the recovered hand load

@@ -23,6 +23,9 @@ int main(int argc, char** argv) {
   app.add_option("--distance", s.distance, "Fitts distance, m (thesis: 0.12, 0.18, 0.24)")->check(CLI::Range(0.01, 0.5))->capture_default_str();
   app.add_option("--width", s.width, "Fitts target width, m (0.01875, 0.0375, 0.05625)")->check(CLI::Range(0.001, 0.2))->capture_default_str();
   app.add_option("--direction", s.direction, "Reach direction in the horizontal plane, deg from the robot's +x")->capture_default_str();
+  app.add_option("--elevation", s.elevation, "Reach angle above the horizontal plane, deg (the distance is along the reach)")
+      ->check(CLI::Range(-60.0, 60.0))
+      ->capture_default_str();
   app.add_option("--marker-noise", s.marker_noise, "Marker noise, m (standard deviation per coordinate)")->check(CLI::Range(0.0, 0.05))->capture_default_str();
   app.add_option("--grip", s.grip_level, "Grip level held, fraction of MVC (0.33, 0.66, 1)")->check(CLI::Range(0.0, 1.0))->capture_default_str();
   app.add_option("--admittance-gain", s.admittance_gain, "Admittance gain K_a, (m/s)/N")->check(CLI::PositiveNumber)->capture_default_str();

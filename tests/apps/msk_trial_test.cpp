@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <cmath>
+#include <map>
 #include <regex>
 
 #include "msk/io/storage_file.hpp"
@@ -292,4 +293,44 @@ TEST_CASE("msk-trial: the demo trial on a participant's model from msk-model the
   INFO(rep);
   CHECK_THAT(rep, Catch::Contains("arm.osim"));
   CheckAcceptance(rep);
+}
+
+TEST_CASE("phri-mp in 3-D: reaches whose targets differ only in height are told apart at 30 % observed, where the planar model cannot") {
+  const std::string dir = test::ScratchDir("trial_intent_height");
+  // Demonstrations: 180 mm reaches straight ahead (90°), 20° up and 20° down (the targets 123 mm
+  // apart in height, the same in the plane), three people each.
+  std::string trials;
+  for (const char* elevation : {"20", "-20"})
+    for (const char* a : {"0.7", "0.9", "1.1"}) {
+      const std::string out = dir + "/demo_" + elevation + "_" + a;
+      const auto r = test::RunTool("phri-sim", SimArgs(out, 1e-3) + " --direction 90 --elevation " + elevation + " --fitts-a " + a);
+      INFO(r.err);
+      REQUIRE(r.exit_code == 0);
+      trials += (trials.empty() ? "" : ",") + out + "/trial.json";
+    }
+  for (const char* elevation : {"20", "-20"}) {
+    const auto r = test::RunTool("phri-sim", SimArgs(dir + "/test_" + elevation, 1e-3) + " --direction 90 --elevation " + elevation + " --fitts-a 0.8 --seed 9");
+    REQUIRE(r.exit_code == 0);
+  }
+  std::map<std::string, Eigen::RowVectorXd> end;  // "<space> <elevation>" → last generated grip point
+  for (const char* space : {"cartesian", "planar"}) {
+    const std::string model = dir + "/model_" + space + ".json";
+    auto r = test::RunTool("phri-mp", "train --space " + std::string(space) + " --trials " + trials + " -o " + model);
+    INFO(r.err);
+    REQUIRE(r.exit_code == 0);
+    for (const char* elevation : {"20", "-20"}) {
+      const std::string out = dir + "/intent_" + space + "_" + elevation + ".sto";
+      r = test::RunTool("phri-mp", "infer --model " + model + " --trial " + dir + "/test_" + elevation + "/trial.json --fraction 0.3 -o " + out);
+      INFO(r.err);
+      REQUIRE(r.exit_code == 0);
+      if (std::string(space) == "cartesian") CHECK(Number(r.err, "endpoint ") < 10);  // mm, in 3-D
+      const msk::Table t = msk::ReadStorage(out);
+      end[std::string(space) + " " + elevation] = t.values.row(t.num_frames() - 1);
+    }
+  }
+  const double height = end["cartesian 20"](2) - end["cartesian -20"](2);
+  const double planar_gap = (end["planar 20"] - end["planar -20"]).norm();
+  INFO("3-D: the inferred ends " << 1e3 * height << " mm apart in height (targets 123 mm); planar: " << 1e3 * planar_gap << " mm apart");
+  CHECK(height > 0.1);
+  CHECK(planar_gap < 1e-3);  // the same forces and path in the plane: the same inference for both
 }

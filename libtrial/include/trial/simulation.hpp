@@ -15,6 +15,7 @@ struct TrialSpec {
   double distance = 0.18;       ///< m, Fitts distance (thesis §4.1.1: 0.12, 0.18, 0.24)
   double width = 0.0375;        ///< m, Fitts width (0.01875, 0.0375, 0.05625)
   double direction = 90;        ///< deg, reach direction in the horizontal plane from the robot's +x
+  double elevation = 0;         ///< deg, the reach's angle above the horizontal plane (the distance is along the reach)
   double marker_noise = 1e-3;   ///< m, standard deviation per marker coordinate
   double grip_level = 0.33;     ///< fraction of MVC held during the trial (33/66/100 %)
   double admittance_gain = 0.04;  ///< (m/s)/N: the hand pushes ẋ / K_a
