@@ -4,11 +4,10 @@
 // `phri-sim grip-session`: a participant's grip calibration session (thesis §5.3.1–5.3.3) for
 // msk-emg session, and the participant the trial's sEMG is then generated for.
 
+#include "blocks_command.hpp"
+#include "sim_commands.hpp"
 #include "cli/phri_tool.hpp"
-#include "cli/progress.hpp"
-#include "trial/grip_session_simulation.hpp"
 #include "trial/simulation.hpp"
-#include "trial/study_simulation.hpp"
 
 int main(int argc, char** argv) {
   cli::PhriTool tool("phri-sim", "Simulate a coupled arm/robot reaching trial with known truth");
@@ -47,60 +46,17 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   tool.AddOutput(s.output, "Output folder (trial.json and the data files)", false);
 
-  trial::GripSessionSpec g;
-  std::string session_output;
-  CLI::App* grip = app.add_subcommand("grip-session", "A grip calibration session with known truth: 12 isometric and 6 exercise trials of raw FDP/EDC sEMG "
-                                                      "and grip force, session.json for msk-emg session, truth.json");
-  grip->add_option("--participant", g.participant, "Participant id")->capture_default_str();
-  grip->add_option("--seed", g.seed, "Random seed (the participant's truth is drawn from it)")->capture_default_str();
-  grip->add_option("--fatigue", g.fatigue, "Drop of the sEMG spectrum from the first to the last trial (0.1: 10 %)")
-      ->check(CLI::Range(0.0, 0.5))
-      ->capture_default_str();
-  grip->add_option("--outliers", g.outliers, "66/100 % isometric trials whose FDP electrode slips (planted outliers, at most 8)")
-      ->check(CLI::Range(0, 8))
-      ->capture_default_str();
-  grip->add_option("--duration", g.duration, "Seconds per trial")->check(CLI::Range(6.0, 60.0))->capture_default_str();
-  grip->add_option("--cue", g.cue, "Visual cue, s into the trial (the relaxed hold before it gives the rest level)")->check(CLI::Range(1.0, 20.0))->capture_default_str();
-  grip->add_option("--hold", g.hold, "Seconds of squeeze from the cue")->check(CLI::Range(1.0, 30.0))->capture_default_str();
-  grip->add_option("-o,--output", session_output, "Output folder")->required();
-
-  trial::StudySpec st;
-  CLI::App* study = app.add_subcommand("study", "A whole synthetic study with per-participant truth: arm models, grip sessions, Fitts reaches over "
-                                                "3 x 3 distances and widths, two-target intent reaches, and study.yaml for workflow/Snakefile");
-  study->add_option("--participants", st.participants, "How many participants")->check(CLI::Range(1, 99))->capture_default_str();
-  study->add_option("--seed", st.seed, "Random seed (every participant's truth and every trial's noise)")->capture_default_str();
-  study->add_option("--repetitions", st.repetitions, "Fitts reaches per distance and width")->check(CLI::Range(1, 20))->capture_default_str();
-  study->add_option("--distances", st.distances, "Fitts distances, m")->delimiter(',')->check(CLI::Range(0.01, 0.5))->capture_default_str();
-  study->add_option("--fitts-direction", st.fitts_direction, "Direction of the Fitts reaches, deg from the robot's +x")->capture_default_str();
-  study->add_option("--widths", st.widths, "Fitts widths, m")->delimiter(',')->check(CLI::Range(0.001, 0.2))->capture_default_str();
-  study->add_option("--intent-reaches", st.intent_reaches, "Reaches per intent target (the last of each is the test reach)")
-      ->check(CLI::Range(2, 50))
-      ->capture_default_str();
-  study->add_option("--marker-noise", st.marker_noise, "Marker noise, m")->check(CLI::Range(0.0, 0.05))->capture_default_str();
-  study->add_option("--mobl", st.mobl_model, "MoBL-ARMS 4.1 (.osim) the participants' arms are made from")->required()->check(CLI::ExistingFile);
-  study->add_option("--robot", st.robot_model, "Robot URDF")->required()->check(CLI::ExistingFile);
-  study->add_option("--handle", st.handle, "Handle description (.json)")->required()->check(CLI::ExistingFile);
-  study->add_option("-o,--output", st.output, "Study folder (study.yaml and one folder per participant)")->required();
+  GripSessionArgs grip_args;
+  CLI::App* grip = AddGripSessionCommand(app, grip_args);
+  trial::StudySpec study_spec;
+  CLI::App* study = AddStudyCommand(app, study_spec);
+  BlocksArgs blocks_args;
+  CLI::App* blocks = AddBlocksCommand(app, blocks_args);
 
   return tool.Run(argc, argv, [&]() {
-    if (study->parsed()) {
-      const long trials = static_cast<long>(st.participants) *
-                          static_cast<long>(st.distances.size() * st.widths.size() * static_cast<std::size_t>(st.repetitions) +
-                                            st.intent_directions.size() * static_cast<std::size_t>(st.intent_reaches));
-      cli::Progress progress(tool.show_progress(), "phri-sim study", trials);
-      const std::string summary = trial::SimulateStudy(st, [&](int done, int) { progress.Update(done); });
-      progress.Finish();
-      tool.Info(summary);
-      return cli::kExitOk;
-    }
-    if (grip->parsed()) {
-      if (g.cue + g.hold > g.duration - 0.5) throw std::invalid_argument("--cue + --hold must end at least 0.5 s before --duration");
-      const trial::SimulatedGripSession sim = trial::SimulateGripSession(g);
-      trial::WriteGripSession(sim, session_output);
-      tool.Info(std::to_string(sim.session.trials.size()) + " trials of participant " + g.participant + " (" +
-                std::to_string(sim.outlier_trials.size()) + " planted outliers) in " + session_output + "/session.json");
-      return cli::kExitOk;
-    }
+    if (blocks->parsed()) return static_cast<cli::ExitCode>(RunBlocks(tool, blocks_args));
+    if (study->parsed()) return static_cast<cli::ExitCode>(RunStudy(tool, study_spec));
+    if (grip->parsed()) return static_cast<cli::ExitCode>(RunGripSession(tool, grip_args));
     for (const auto& [value, flag] : {std::pair{&s.arm_model, "--model"}, {&s.robot_model, "--robot"}, {&s.handle, "--handle"}, {&s.output, "--output"}})
       if (value->empty()) throw std::invalid_argument(std::string(flag) + " is required (or run a subcommand: grip-session)");
     if (arm_model == "as-given") s.arm_edits = trial::TrialArmEdits{};

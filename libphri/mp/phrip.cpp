@@ -218,14 +218,21 @@ PhripInference Phrip::InferAtPhase(const Eigen::Ref<const Eigen::MatrixXd>& pos,
 // The robot continues from its last position at the estimated phase: a rollout from the
 // observed start, with its first samples replaced by the observation warped onto the phase.
 Eigen::MatrixXd Phrip::Continue(const Eigen::Ref<const Eigen::VectorXd>& theta, const Eigen::Ref<const Eigen::MatrixXd>& pos, double phase) const {
-  const int k_star = std::clamp(static_cast<int>(std::lround(phase * N_)), 2, N_);
+  return ContinueOver(theta, pos, static_cast<int>(std::lround(phase * N_)), N_, template_.tau);
+}
+
+Eigen::MatrixXd Phrip::ContinueOver(const Eigen::Ref<const Eigen::VectorXd>& theta, const Eigen::Ref<const Eigen::MatrixXd>& pos, int start, int samples,
+                                    double tau) const {
+  if (samples < 3 || !(tau > 0)) throw std::invalid_argument("pHRIP: a rollout needs at least 3 samples and τ > 0");
+  if (pos.rows() < 2 || pos.cols() != n_) throw std::invalid_argument("pHRIP: the observation needs at least 2 rows of " + std::to_string(n_) + " positions");
+  const int k_star = std::clamp(start, 2, samples);
   const NaturalCubicSpline prefix(Eigen::VectorXd::LinSpaced(pos.rows(), 0, 1), pos);
   Eigen::MatrixXd obs = prefix.Sample(Eigen::VectorXd::LinSpaced(k_star, 0, 1));
   DmpRolloutOptions o;
-  o.tau = template_.tau;
+  o.tau = tau;
   o.K = template_.K;
   o.D = template_.D;
-  return RolloutDmp(Template(theta), N_, obs, theta.tail(n_), o).position;
+  return RolloutDmp(Template(theta), samples, obs, theta.tail(n_), o).position;
 }
 
 std::vector<Eigen::MatrixXd> Phrip::SampleTrajectories(const PhripInference& inference, const Eigen::Ref<const Eigen::MatrixXd>& covariance,

@@ -16,6 +16,7 @@
 ///   (0.15, 0), above or below it by a bow of 7 ± 0.5 cm.
 
 #include <Eigen/Core>
+#include <functional>
 #include <random>
 #include <vector>
 
@@ -45,6 +46,18 @@ struct Obstacle {
   Eigen::Vector2d centre{0.15, 0.0};
   double radius = 0.03;
 };
+
+/// The handle's grip point, velocity and acceleration at a time (m, m/s, m/s²), in the plane.
+struct HandleMotion {
+  Eigen::Vector2d p, v, a;
+};
+
+/// What the robot records of a planar handle motion lasting `duration` (s): the sensor's
+/// forces through the handle's physics at its rate, resampled onto the robot's clock, the
+/// measured positions, the truth; the movement only (robot speed above 2.5 cm/s). The noise
+/// comes from `normal` (N(0, 1)) on `rng`: the caller's, whose cached draw is part of the stream.
+IntentTrial RecordHandleMotion(const std::function<HandleMotion(double)>& motion, double duration, const HandlePhysics& physics, std::mt19937_64& rng,
+                               std::normal_distribution<double>& normal);
 
 /// `count` trials of one label, drawn with `rng`.
 std::vector<IntentTrial> GenerateIntentTrials(IntentTask task, int label, int count, const HandlePhysics& physics, std::mt19937_64& rng);

@@ -89,6 +89,15 @@ class Phrip {
   std::vector<Eigen::MatrixXd> SampleTrajectories(const PhripInference& inference, const Eigen::Ref<const Eigen::MatrixXd>& covariance,
                                                   const Eigen::Ref<const Eigen::MatrixXd>& positions, int samples, std::uint64_t seed) const;
 
+  /// The continuation of θ over a rollout of its own length and τ (the phase rate): the observed
+  /// positions (≥ 2 rows) warped onto its first `start` samples (clamped to [2, samples]), the
+  /// rest generated towards θ's goal. Infer's trajectory is ContinueOver(θ, positions,
+  /// phase·rollout_samples, rollout_samples, the template's τ).
+  Eigen::MatrixXd ContinueOver(const Eigen::Ref<const Eigen::VectorXd>& theta, const Eigen::Ref<const Eigen::MatrixXd>& positions, int start, int samples,
+                               double tau) const;
+  int rollout_samples() const { return N_; }
+  double rollout_tau() const { return template_.tau; }
+
   /// The trajectory of parameters θ from `start` (n): a DMP rollout of rollout_samples.
   Eigen::MatrixXd Trajectory(const Eigen::Ref<const Eigen::VectorXd>& theta, const Eigen::Ref<const Eigen::VectorXd>& start) const;
 

@@ -1,0 +1,167 @@
+#include "phri/mp/block_task_evaluation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <stdexcept>
+
+#include "phri/align/dtw.hpp"
+#include "phri/mp/intent_evaluation.hpp"
+#include "phri/mp/phase_reference.hpp"
+#include "phri/robot/kinematics.hpp"
+
+namespace phri {
+
+const char* to_string(TauRule r) { return r == TauRule::kReferenceLength ? "eq4.13_reference_length" : "observed_phase"; }
+
+TrackedPath TrackPlanarPath(const RobotModel& robot, const Eigen::VectorXd& q0, const Eigen::Vector3d& origin, const Eigen::Matrix3d& R0,
+                            const Eigen::Ref<const Eigen::MatrixXd>& path, double rate) {
+  RobotWorkspace ws(robot);
+  const int n = robot.num_joints();
+  Eigen::VectorXd q = q0, dq(n);
+  Eigen::Matrix<double, 6, Eigen::Dynamic> J(6, n);
+  TrackedPath out;
+  out.path.resize(path.rows(), 2);
+  const double dt = 1 / rate;
+  for (Eigen::Index k = 0; k < path.rows(); ++k) {
+    const Eigen::Vector3d target = origin + Eigen::Vector3d(path(k, 0), path(k, 1), 0);
+    CalcRobotKinematics(robot, ws, q);
+    Vector6d twist;
+    twist.head<3>() = target - ws.X_WE.translation();
+    const Eigen::AngleAxisd err(R0 * ws.X_WE.linear().transpose());
+    twist.tail<3>() = err.angle() * err.axis();
+    // One damped-least-squares step per tick (thesis eq 3.2), the joint speeds and positions
+    // clamped to the URDF's limits.
+    CalcEndpointJacobian(robot, ws, J);
+    CalcDampedLeastSquares(J, twist, 0.05, dq);
+    for (int j = 0; j < n; ++j) {
+      const RobotJoint& jt = robot.joints[static_cast<size_t>(j)];
+      if (jt.velocity_limit > 0 && std::abs(dq[j]) > jt.velocity_limit * dt) {
+        dq[j] = std::copysign(jt.velocity_limit * dt, dq[j]);
+        out.at_limit = true;
+      }
+      double next = q[j] + dq[j];
+      if (jt.upper > jt.lower && (next < jt.lower || next > jt.upper)) {
+        next = std::clamp(next, jt.lower, jt.upper);
+        out.at_limit = true;
+      }
+      q[j] = next;
+    }
+    CalcRobotKinematics(robot, ws, q);
+    const Eigen::Vector3d p = ws.X_WE.translation() - origin;
+    out.path.row(k) = p.head<2>().transpose();
+    out.worst_error = std::max(out.worst_error, (p.head<2>() - path.row(k).transpose()).norm());
+  }
+  out.q = q;
+  return out;
+}
+
+BlockTaskEvaluation EvaluateBlockTask(const BlockTaskOptions& o) {
+  BlockTaskEvaluation out;
+  out.configurations = BlockConfigurations();
+  const int nc = static_cast<int>(out.configurations.size());
+  std::mt19937_64 rng(o.seed);
+  std::normal_distribution<double> N01(0, 1);
+  std::uniform_real_distribution<double> U(0, 1);
+  std::vector<IntentTrial> train, test;
+  for (int c = 0; c < nc; ++c)
+    for (int k = 0; k < o.train_per_configuration; ++k) train.push_back(GenerateBlockTrial(out.configurations, c, o.physics, rng, N01));
+  for (int k = 0; k < o.test_per_configuration; ++k)
+    for (int c = 0; c < nc; ++c) test.push_back(GenerateBlockTrial(out.configurations, c, o.physics, rng, N01));
+  std::vector<double> release(test.size());
+  for (double& r : release) r = o.release_min + (o.release_max - o.release_min) * U(rng);
+  std::vector<PhripDemonstration> demos;
+  for (const IntentTrial& t : train) {
+    demos.push_back({t.positions, t.forces});
+    out.demonstration_lengths.push_back(static_cast<int>(t.positions.rows()));
+  }
+  // The phase reference of a trial: the first demonstration of its configuration (the thesis'
+  // protocol for known setups, §4.8: a mean over four differently shaped paths aligns nothing).
+  std::vector<int> reference_of(static_cast<size_t>(nc), -1);
+  for (size_t j = 0; j < train.size(); ++j)
+    if (reference_of[static_cast<size_t>(train[j].label)] < 0) reference_of[static_cast<size_t>(train[j].label)] = static_cast<int>(j);
+  PhripOptions ours = o.phrip;
+  ours.dmp.rate = o.physics.rate;
+  const Phrip our_model(demos, ours);
+  // eq 4.13: one τ from the reference trajectory's length for every demonstration and the rollout.
+  std::vector<std::unique_ptr<Phrip>> thesis_models;
+  for (int c = 0; c < nc; ++c) {
+    PhripOptions thesis = ours;
+    const int gamma = static_cast<int>(train[static_cast<size_t>(reference_of[static_cast<size_t>(c)])].positions.rows());
+    thesis.dmp.tau = LaiTau(gamma);
+    thesis.rollout_samples = gamma;
+    thesis_models.push_back(std::make_unique<Phrip>(demos, thesis));
+    out.reference_lengths.push_back(gamma);
+  }
+
+  // The robot: the person's reach up to the release moved it (admittance, tracked exactly).
+  Eigen::Vector3d origin(0, 0, 0);
+  Eigen::Matrix3d R0 = Eigen::Matrix3d::Identity();
+  if (o.robot) {
+    if (o.robot_home.size() != o.robot->num_joints())
+      throw std::invalid_argument("block task: the robot home needs " + std::to_string(o.robot->num_joints()) + " joint angles");
+    RobotWorkspace ws(*o.robot);
+    CalcRobotKinematics(*o.robot, ws, o.robot_home);
+    origin = ws.X_WE.translation();
+    R0 = ws.X_WE.linear();
+  }
+  for (size_t i = 0; i < test.size(); ++i) {
+    const IntentTrial& t = test[i];
+    const BlockConfiguration& c = out.configurations[static_cast<size_t>(t.label)];
+    const int N = static_cast<int>(t.positions.rows());
+    const int v = std::clamp(static_cast<int>(std::lround(release[i] * o.physics.rate)), 3, N - 2);
+    const Eigen::MatrixXd pos = t.positions.topRows(v), frc = t.forces.topRows(v);
+    Eigen::VectorXd q_release;
+    if (o.robot) q_release = RobotJointPath(*o.robot, o.robot_home, t.truth.topRows(v)).bottomRows(1).transpose();
+    for (const TauRule rule : {TauRule::kReferenceLength, TauRule::kObservedPhase}) {
+      const Phrip& model = rule == TauRule::kReferenceLength ? *thesis_models[static_cast<size_t>(t.label)] : our_model;
+      const Eigen::MatrixXd& reference = train[static_cast<size_t>(reference_of[static_cast<size_t>(t.label)])].positions;
+      // The thesis' protocol for known setups: the reference trial supplies the goal too.
+      const Eigen::VectorXd goal = reference.bottomRows(1).transpose();
+      const PhripInference inf = model.Infer(pos, frc, reference, PhripObservation::kForceOnly, o.force_variance, -1, o.reference_goal ? &goal : nullptr);
+      BlockTrialResult r;
+      r.trial = static_cast<int>(i);
+      r.configuration = t.label;
+      r.rule = rule;
+      r.release = release[i];
+      r.observed = v;
+      r.phase = inf.phase;
+      // The rollout ends at its nominal length, `settle` seconds later if asked (measured: run 1 s
+      // past it, every continuation drifts off, both rules 0/36: the last basis functions' forcing
+      // outlives the phase they were learned on).
+      const int settle = static_cast<int>(std::lround(o.settle * o.physics.rate));
+      int from = 0;
+      if (rule == TauRule::kReferenceLength) {
+        r.samples = model.rollout_samples();
+        r.tau = model.rollout_tau();
+        from = std::clamp(static_cast<int>(std::lround(inf.phase * r.samples)), 2, r.samples - 1);
+      } else {
+        // N̂ = v / ρ: the observation at its own pace, the rest at the pace it implies.
+        r.samples = std::max(v + 2, static_cast<int>(std::lround(v / std::max(inf.phase, 1e-3))));
+        r.tau = LaiTau(r.samples);
+        from = v;
+      }
+      r.path = model.ContinueOver(inf.theta, pos, from, r.samples + settle, r.tau);
+      const Eigen::MatrixXd continuation = r.path.bottomRows(r.path.rows() - from);
+      if (o.robot) {
+        const TrackedPath tracked = TrackPlanarPath(*o.robot, q_release, origin, R0, continuation, o.physics.rate);
+        r.executed = tracked.path;
+        r.tracking_error = tracked.worst_error;
+        r.at_limit = tracked.at_limit;
+      } else {
+        r.executed = continuation;
+      }
+      r.end = r.executed.bottomRows(1).transpose();
+      r.in_zone = (r.end - c.zone).norm() <= c.zone_radius;
+      r.collision = TouchesBlock(c, r.executed);
+      r.success = r.in_zone && !r.collision;
+      const IntentScore s = ScoreContinuation(IntentTask::kTwoTargets, t, r.path, from, v);
+      r.rmse = s.rmse;
+      r.dtw = s.dtw;
+      out.trials.push_back(std::move(r));
+    }
+  }
+  return out;
+}
+
+}  // namespace phri
