@@ -34,7 +34,7 @@ int RunBlocks(const cli::Tool& tool, const BlocksArgs& a) {
   csv << "seed,trial,configuration,rule,release_s,observed,phase,samples,tau,end_x_m,end_y_m,in_zone,collision,success,rmse_m,dtw_m,tracking_error_m,"
          "at_limit\n";
   struct Tally {
-    int n = 0, success = 0, zone = 0, collision = 0;
+    int n = 0, success = 0, zone = 0, collision = 0, diverged = 0;
     std::vector<double> rmse_ok, dtw_ok, rmse_bad, dtw_bad;
   };
   Tally tally[2];
@@ -65,6 +65,11 @@ int RunBlocks(const cli::Tool& tool, const BlocksArgs& a) {
       t.success += r.success;
       t.zone += r.in_zone;
       t.collision += r.collision;
+      // A generated path that leaves the workspace (1 m) is counted, not averaged into the scores.
+      if (!(r.path.cwiseAbs().maxCoeff() <= 1) || !std::isfinite(r.rmse)) {
+        ++t.diverged;
+        continue;
+      }
       (r.success ? t.rmse_ok : t.rmse_bad).push_back(r.rmse);
       (r.success ? t.dtw_ok : t.dtw_bad).push_back(r.dtw);
     }
@@ -85,15 +90,17 @@ int RunBlocks(const cli::Tool& tool, const BlocksArgs& a) {
      << " samples; the reference trajectories, one per configuration, " << reference[0] << ", " << reference[1] << ", " << reference[2] << ", "
      << reference[3] << "), pHRIP force only, σ² = " << a.force_variance << " N². "
      << (a.robot.empty() ? "The generated continuation is scored as it is." : "The robot tracks each continuation; its executed path is scored.")
-     << "\n\n| τ rule | success | in end zone | touched a block | RMSE (mm), successful | DTW (m), successful | RMSE (mm), unsuccessful | DTW (m), unsuccessful |\n"
-     << "|---|---|---|---|---|---|---|---|\n";
+     << "\n\n| τ rule | success | in end zone | touched a block | left the workspace | RMSE (mm), successful | DTW (m), successful | RMSE (mm), "
+        "unsuccessful | DTW (m), unsuccessful |\n"
+     << "|---|---|---|---|---|---|---|---|---|\n";
   for (int k = 0; k < 2; ++k) {
     const Tally& t = tally[k];
     md << "| " << (k == 0 ? "eq 4.13 (reference length)" : "observed phase (ours)") << " | " << t.success << "/" << t.n << " | " << t.zone << "/" << t.n
-       << " | " << t.collision << "/" << t.n << " | " << stats(t.rmse_ok, 1e3) << " | " << stats(t.dtw_ok, 1) << " | " << stats(t.rmse_bad, 1e3) << " | "
+       << " | " << t.collision << "/" << t.n << " | " << t.diverged << "/" << t.n << " | " << stats(t.rmse_ok, 1e3) << " | " << stats(t.dtw_ok, 1) << " | " << stats(t.rmse_bad, 1e3) << " | "
        << stats(t.dtw_bad, 1) << " |\n";
   }
-  md << "\nThe thesis (Table 4.5): 7 of 12 successful with eq 4.13, every failure at the end of its trajectory.\n";
+  md << "\nRMSE and DTW: the continuation against the true one (50 resampled points; DTW distance), over the trials that stayed in the "
+        "workspace. The thesis (Table 4.5): 7 of 12 successful with eq 4.13, every failure at the end of its trajectory.\n";
   std::filesystem::create_directories(a.output);
   msk::StagedOutputs out;
   const std::string c = csv.str(), m = md.str();
