@@ -17,6 +17,9 @@ CLI::App* AddBlocksCommand(CLI::App& app, BlocksArgs& a) {
   sub->add_option("--train", a.train, "Demonstrations per configuration")->check(CLI::Range(2, 100))->capture_default_str();
   sub->add_option("--test", a.test, "Test trials per configuration")->check(CLI::Range(1, 100))->capture_default_str();
   sub->add_option("--force-variance", a.force_variance, "σ² of the forces, N²")->check(CLI::PositiveNumber)->capture_default_str();
+  sub->add_option("--pace-spread", a.pace_spread, "The test trials' pace: durations (0.8 s + L / 0.3 m/s)·U(1 - s, 1 + s)")
+      ->check(CLI::Range(0.0, 0.6))
+      ->capture_default_str();
   sub->add_flag("--infer-goal", a.infer_goal, "Infer the goal too (default: the reference trial supplies it, as in the thesis' protocol)");
   sub->add_option("--learner", a.learner, "DMP weight learner: least-squares, or lai-ratio (the thesis author's code)")
       ->check(CLI::IsMember({"least-squares", "lai-ratio"}))
@@ -47,6 +50,7 @@ int RunBlocks(const cli::Tool& tool, const BlocksArgs& a) {
     o.test_per_configuration = a.test;
     o.force_variance = a.force_variance;
     o.reference_goal = !a.infer_goal;
+    o.test_pace_spread = a.pace_spread;
     o.phrip.learner = a.learner == "lai-ratio" ? phri::DmpLearner::kLaiRatio : phri::DmpLearner::kLeastSquares;
     if (!a.robot.empty()) {
       o.robot = &robot;

@@ -13,6 +13,7 @@ struct BlocksArgs {
   int train = 10, test = 3;  ///< per configuration
   double force_variance = 1;
   bool infer_goal = false;
+  double pace_spread = 0.1;
   std::string learner = "least-squares";
   std::string robot;
   std::vector<double> home{0, -0.9, 0, 1.8, 0, 0.6, 0};

@@ -36,7 +36,7 @@ std::vector<BlockConfiguration> BlockConfigurations() {
 }
 
 IntentTrial GenerateBlockTrial(const std::vector<BlockConfiguration>& configurations, int label, const HandlePhysics& ph, std::mt19937_64& rng,
-                               std::normal_distribution<double>& N01) {
+                               std::normal_distribution<double>& N01, double pace_spread) {
   const BlockConfiguration& c = configurations.at(static_cast<size_t>(label));
   std::uniform_real_distribution<double> U(0, 1);
   std::vector<Eigen::Vector2d> points{Eigen::Vector2d(0.003 * N01(rng), 0.003 * N01(rng))};
@@ -53,7 +53,7 @@ IntentTrial GenerateBlockTrial(const std::vector<BlockConfiguration>& configurat
   }
   u /= length;
   const NaturalCubicSpline path(u, y);
-  const double duration = (0.8 + length / 0.3) * (0.9 + 0.2 * U(rng));
+  const double duration = (0.8 + length / 0.3) * (1 - pace_spread + 2 * pace_spread * U(rng));
   // p(t) = P(u(t)), u minimum jerk in t/T; velocity and acceleration by the chain rule.
   auto motion = [&](double time) {
     const double tau = std::clamp(time / duration, 0.0, 1.0), T = duration;

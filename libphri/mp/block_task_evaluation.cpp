@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <memory>
 #include <stdexcept>
 
 #include "phri/align/dtw.hpp"
@@ -67,7 +66,7 @@ BlockTaskEvaluation EvaluateBlockTask(const BlockTaskOptions& o) {
   for (int c = 0; c < nc; ++c)
     for (int k = 0; k < o.train_per_configuration; ++k) train.push_back(GenerateBlockTrial(out.configurations, c, o.physics, rng, N01));
   for (int k = 0; k < o.test_per_configuration; ++k)
-    for (int c = 0; c < nc; ++c) test.push_back(GenerateBlockTrial(out.configurations, c, o.physics, rng, N01));
+    for (int c = 0; c < nc; ++c) test.push_back(GenerateBlockTrial(out.configurations, c, o.physics, rng, N01, o.test_pace_spread));
   std::vector<double> release(test.size());
   for (double& r : release) r = o.release_min + (o.release_max - o.release_min) * U(rng);
   std::vector<PhripDemonstration> demos;
@@ -80,21 +79,12 @@ BlockTaskEvaluation EvaluateBlockTask(const BlockTaskOptions& o) {
   std::vector<int> reference_of(static_cast<size_t>(nc), -1);
   for (size_t j = 0; j < train.size(); ++j)
     if (reference_of[static_cast<size_t>(train[j].label)] < 0) reference_of[static_cast<size_t>(train[j].label)] = static_cast<int>(j);
-  PhripOptions ours = o.phrip;
-  ours.dmp.rate = o.physics.rate;
-  const Phrip our_model(demos, ours);
-  // eq 4.13: one τ from the reference trajectory's length for every demonstration and the rollout.
-  std::vector<std::unique_ptr<Phrip>> thesis_models;
-  for (int c = 0; c < nc; ++c) {
-    PhripOptions thesis = ours;
-    const int gamma = static_cast<int>(train[static_cast<size_t>(reference_of[static_cast<size_t>(c)])].positions.rows());
-    thesis.dmp.tau = LaiTau(gamma);
-    thesis.rollout_samples = gamma;
-    thesis_models.push_back(std::make_unique<Phrip>(demos, thesis));
-    out.reference_lengths.push_back(gamma);
-  }
+  PhripOptions options = o.phrip;
+  options.dmp.rate = o.physics.rate;
+  const Phrip model(demos, options);
+  for (int c = 0; c < nc; ++c)
+    out.reference_lengths.push_back(static_cast<int>(train[static_cast<size_t>(reference_of[static_cast<size_t>(c)])].positions.rows()));
 
-  // The robot: the person's reach up to the release moved it (admittance, tracked exactly).
   Eigen::Vector3d origin(0, 0, 0);
   Eigen::Matrix3d R0 = Eigen::Matrix3d::Identity();
   if (o.robot) {
@@ -114,7 +104,6 @@ BlockTaskEvaluation EvaluateBlockTask(const BlockTaskOptions& o) {
     Eigen::VectorXd q_release;
     if (o.robot) q_release = RobotJointPath(*o.robot, o.robot_home, t.truth.topRows(v)).bottomRows(1).transpose();
     for (const TauRule rule : {TauRule::kReferenceLength, TauRule::kObservedPhase}) {
-      const Phrip& model = rule == TauRule::kReferenceLength ? *thesis_models[static_cast<size_t>(t.label)] : our_model;
       const Eigen::MatrixXd& reference = train[static_cast<size_t>(reference_of[static_cast<size_t>(t.label)])].positions;
       // The thesis' protocol for known setups: the reference trial supplies the goal too.
       const Eigen::VectorXd goal = reference.bottomRows(1).transpose();
@@ -126,21 +115,17 @@ BlockTaskEvaluation EvaluateBlockTask(const BlockTaskOptions& o) {
       r.release = release[i];
       r.observed = v;
       r.phase = inf.phase;
-      // The rollout ends at its nominal length, `settle` seconds later if asked (measured: run 1 s
-      // past it, every continuation drifts off, both rules 0/36: the last basis functions' forcing
-      // outlives the phase they were learned on).
+      // Both rules run the same horizon from the release: the observation at its own pace, the
+      // movement's whole length N̂ = v / ρ (the person took v samples to reach the phase ρ).
+      // They differ in τ only: eq 4.13 takes it from the reference trajectory's length γ, ours
+      // from N̂. With τ(γ) for a movement of N̂ samples the phase ends at (1 − ατ(γ)Δt)^N̂ instead
+      // of the ~0.44 every demonstration was learned to (LaiTau keeps that end fixed): past the
+      // last basis function when N̂ > γ, so the forcing term dies and the end is pulled to
+      // g − x(g − y0), short of the goal; short of it when N̂ < γ, so the shape is not finished.
+      r.samples = std::max(v + 2, static_cast<int>(std::lround(v / std::max(inf.phase, 1e-3))));
+      r.tau = rule == TauRule::kReferenceLength ? LaiTau(static_cast<int>(reference.rows())) : LaiTau(r.samples);
       const int settle = static_cast<int>(std::lround(o.settle * o.physics.rate));
-      int from = 0;
-      if (rule == TauRule::kReferenceLength) {
-        r.samples = model.rollout_samples();
-        r.tau = model.rollout_tau();
-        from = std::clamp(static_cast<int>(std::lround(inf.phase * r.samples)), 2, r.samples - 1);
-      } else {
-        // N̂ = v / ρ: the observation at its own pace, the rest at the pace it implies.
-        r.samples = std::max(v + 2, static_cast<int>(std::lround(v / std::max(inf.phase, 1e-3))));
-        r.tau = LaiTau(r.samples);
-        from = v;
-      }
+      const int from = v;
       r.path = model.ContinueOver(inf.theta, pos, from, r.samples + settle, r.tau);
       const Eigen::MatrixXd continuation = r.path.bottomRows(r.path.rows() - from);
       if (o.robot) {

@@ -78,32 +78,48 @@ TEST_CASE("block task: the robot's DLS tracking at 100 Hz follows a smooth plana
   CHECK(std::abs(bound.q[0]) <= 0.01 + 1e-15);
 }
 
-TEST_CASE("block task, seeds 1-3: the observed-phase τ reaches the zones where eq 4.13's τ from the reference length fails") {
-  Rates thesis, ours, thesis_ratio, ours_ratio;
-  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
-    phri::BlockTaskOptions o;
-    o.seed = seed;
-    const phri::BlockTaskEvaluation e = phri::EvaluateBlockTask(o);
-    REQUIRE(e.trials.size() == 24);  // 12 releases x 2 rules
-    for (const phri::BlockTrialResult& t : e.trials) {
-      CHECK(t.release >= 0.5);
-      CHECK(t.release <= 1.0);
+TEST_CASE("block task, seeds 1-3: the observed-phase τ carries more continuations to their zones than eq 4.13's τ from the reference length") {
+  // Same model, same horizon N̂ = v / ρ, same goal: only τ differs. At the demonstrations' own
+  // pace spread (±10 %) the reference is a fair guess of the movement's length; at ±30 % it is not.
+  struct Run {
+    double spread;
+    phri::DmpLearner learner;
+    Rates thesis, ours;
+    double worst_thesis = 0, worst_ours = 0;  // m, the farthest miss of the zone centre
+  };
+  std::vector<Run> runs{{0.1, phri::DmpLearner::kLeastSquares, {}, {}}, {0.3, phri::DmpLearner::kLeastSquares, {}, {}},
+                        {0.3, phri::DmpLearner::kLaiRatio, {}, {}}};
+  for (Run& run : runs)
+    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+      phri::BlockTaskOptions o;
+      o.seed = seed;
+      o.test_pace_spread = run.spread;
+      o.phrip.learner = run.learner;
+      const phri::BlockTaskEvaluation e = phri::EvaluateBlockTask(o);
+      REQUIRE(e.trials.size() == 24);  // 12 releases x 2 rules
+      for (const phri::BlockTrialResult& t : e.trials) {
+        CHECK(t.release >= 0.5);
+        CHECK(t.release <= 1.0);
+        const double miss = (t.end - e.configurations[static_cast<size_t>(t.configuration)].zone).norm();
+        double& worst = t.rule == phri::TauRule::kReferenceLength ? run.worst_thesis : run.worst_ours;
+        worst = std::max(worst, miss);
+      }
+      run.thesis = Tally(e, phri::TauRule::kReferenceLength, run.thesis);
+      run.ours = Tally(e, phri::TauRule::kObservedPhase, run.ours);
     }
-    thesis = Tally(e, phri::TauRule::kReferenceLength, thesis);
-    ours = Tally(e, phri::TauRule::kObservedPhase, ours);
-    // The thesis author's weight learner (a per-basis ratio) keeps the weights of basis functions
-    // a phase never reaches small, which hides most of eq 4.13's mismatch.
-    o.phrip.learner = phri::DmpLearner::kLaiRatio;
-    const phri::BlockTaskEvaluation r = phri::EvaluateBlockTask(o);
-    thesis_ratio = Tally(r, phri::TauRule::kReferenceLength, thesis_ratio);
-    ours_ratio = Tally(r, phri::TauRule::kObservedPhase, ours_ratio);
+  for (const Run& run : runs)
+    WARN("spread " << run.spread << (run.learner == phri::DmpLearner::kLaiRatio ? " (ratio learner)" : "") << ": eq 4.13 " << run.thesis.success << "/36, worst miss "
+                   << 1e3 * run.worst_thesis << " mm; observed phase " << run.ours.success << "/36, worst miss " << 1e3 * run.worst_ours << " mm");
+  // ±10 %: measured 29 and 30 of 36.
+  CHECK(runs[0].ours.success >= 27);
+  CHECK(runs[0].ours.success >= runs[0].thesis.success);
+  // ±30 %: measured 14 and 26 (least squares), 14 and 26 (the thesis author's ratio learner):
+  // with τ(γ) the phase overshoots or falls short of where the weights were learned, the end
+  // veers (misses to 117 mm against 61 mm).
+  for (size_t k : {size_t{1}, size_t{2}}) {
+    CHECK(runs[k].ours.success >= 22);
+    CHECK(runs[k].ours.success >= runs[k].thesis.success + 8);
+    CHECK(runs[k].worst_ours < runs[k].worst_thesis);
   }
-  INFO("least squares: eq 4.13 " << thesis.success << "/" << thesis.n << " (" << thesis.collision << " collisions), observed phase " << ours.success << "/"
-                                 << ours.n << " (" << ours.collision << "); ratio learner: eq 4.13 " << thesis_ratio.success << ", observed phase "
-                                 << ours_ratio.success);
-  CHECK(ours.n == 36);
-  CHECK(ours.success >= 27);  // measured 30 of 36
-  CHECK(ours.collision <= 2);
-  CHECK(thesis.success <= 12);  // measured 6: every demonstration learned on the reference's τ
-  CHECK(ours_ratio.success >= thesis_ratio.success);
+  CHECK(runs[1].ours.collision <= 2);
 }

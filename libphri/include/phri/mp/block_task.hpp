@@ -10,7 +10,8 @@
 /// A path runs through the start, one or two via points that keep it clear of the blocks and
 /// the end zone's centre (each via point and the end drawn about its nominal place), as a
 /// natural cubic spline in the chord-length parameter u, timed u(t) by minimum jerk over a
-/// duration that grows with the path's length: T = 0.8 s + L / 0.3 m/s, ±10 %.
+/// duration that grows with the path's length: T = (0.8 s + L / 0.3 m/s)·U(1 − s, 1 + s), the
+/// pace spread s 0.1 unless given.
 
 #include <Eigen/Core>
 #include <random>
@@ -40,7 +41,7 @@ std::vector<BlockConfiguration> BlockConfigurations();
 
 /// One recorded trial to configuration `label` (its index in `configurations`).
 IntentTrial GenerateBlockTrial(const std::vector<BlockConfiguration>& configurations, int label, const HandlePhysics& physics, std::mt19937_64& rng,
-                               std::normal_distribution<double>& normal);
+                               std::normal_distribution<double>& normal, double pace_spread = 0.1);
 
 /// Whether any of `path`'s rows from `from` on lies inside one of the configuration's blocks.
 bool TouchesBlock(const BlockConfiguration& configuration, const Eigen::Ref<const Eigen::MatrixXd>& path, int from = 0);

@@ -1,18 +1,14 @@
 #pragma once
 /// @file
 /// The §4.8 application, evaluated (docs/intent_evaluation.md, "The block task"): one pHRIP
-/// model of all four configurations' demonstrations; each test trial is released after
-/// 0.5–1.0 s, pHRIP (force only) infers the rest, and the robot carries it out. Two rules for
-/// τ, the DMP's time scale, side by side on the same trials:
-/// Each test trial's phase reference is its configuration's first demonstration (the thesis'
-/// protocol for its known setups); the goal is inferred.
-/// - kReferenceLength (thesis eq 4.13): τ = LaiTau(γ) with γ the reference trajectory's length,
-///   for learning every demonstration's weights and for the rollout, which lasts γ samples;
-/// - kObservedPhase (ours): each demonstration learned on its own time scale (τ_j from its own
-///   length), and the continuation timed by the observation: the person took v samples to reach
-///   the phase ρ that open-end DTW gives, so the movement lasts N̂ = v / ρ samples; the rollout
-///   is N̂ long with τ = LaiTau(N̂), the observation kept at its own pace. Nothing about the
-///   reference's length enters: a slow or a long movement keeps its forcing term to its end.
+/// model of all four configurations' demonstrations (each learned on its own time scale); each
+/// test trial is released after 0.5–1.0 s, its configuration's first demonstration is the phase
+/// reference and (by default) supplies the goal, pHRIP (force only) infers the rest, and the
+/// robot carries it out over the movement's length as the observation implies, N̂ = v / ρ (v
+/// samples observed, ρ the open-end DTW phase). Two rules for τ, the DMP's time scale, side by
+/// side on the same trials, the same model and the same horizon:
+/// - kReferenceLength (thesis eq 4.13): τ = LaiTau(γ), γ the reference trajectory's length;
+/// - kObservedPhase (ours): τ = LaiTau(N̂), the phase then ending where every demonstration's did.
 /// A trial succeeds when the executed path ends in its configuration's end zone without
 /// touching a block. With a robot the continuation is tracked by the robot's own controller
 /// (damped least squares on the endpoint position with the orientation held, at 100 Hz,
@@ -37,8 +33,11 @@ struct BlockTaskOptions {
   int test_per_configuration = 3;    ///< thesis: 12 test trials
   std::uint64_t seed = 1;
   double release_min = 0.5, release_max = 1.0;  ///< s after the movement's start
+  /// The test trials' pace: each lasts (0.8 s + L / 0.3 m/s)·U(1 − s, 1 + s) (the demonstrations
+  /// keep 0.1). A person rarely keeps the pace of the one reference trial.
+  double test_pace_spread = 0.1;
   double force_variance = 1;                    ///< σ² of the forces, N²
-  double settle = 0;                            ///< s the DMP runs past its nominal length (0: it stops there; past it the forcing term of the last basis functions drifts)
+  double settle = 0;                            ///< s the DMP runs past N̂ (0: it stops there; past it the last basis functions' forcing drifts)
   bool reference_goal = true;                   ///< the reference trial supplies the goal (the thesis' protocol); false: inferred
   PhripOptions phrip;                           ///< defaults: the thesis' §4.8 DMP (30 basis functions, K 80, α 0.8)
   /// The hand-over: with a robot, the executed path is the robot's endpoint tracking the
@@ -53,7 +52,7 @@ struct BlockTrialResult {
   double release = 0;         ///< s
   int observed = 0;           ///< samples observed
   double phase = 0;           ///< ρ at the release
-  int samples = 0;            ///< rollout length
+  int samples = 0;            ///< N̂, the rollout's length (both rules)
   double tau = 0;
   Eigen::MatrixXd path;       ///< the generated trajectory (plane, m, about the start)
   Eigen::MatrixXd executed;   ///< the robot's endpoint path after the release (with a robot), else = path's continuation
