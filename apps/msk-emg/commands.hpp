@@ -1,9 +1,10 @@
 #pragma once
-// The subcommands of msk-emg, one function each; main.cpp holds the flags.
+// The subcommands of msk-emg, one function each; flags.cpp holds their flags.
 
 #include <string>
 #include <vector>
 
+#include "cli/tool.hpp"
 #include "msk/tool/emg_tools.hpp"
 
 namespace msk_emg {
@@ -29,6 +30,13 @@ struct Inputs {
   std::string manifest, range_top = "hold";
   std::vector<std::string> sessions;
 };
+
+/// The subcommands, their flags bound to `in`.
+struct Commands {
+  CLI::App *butter = nullptr, *process = nullptr, *fatigue = nullptr, *stats = nullptr, *fit = nullptr, *apply = nullptr, *session = nullptr,
+           *cohort = nullptr;
+};
+Commands AddCommands(CLI::App& app, Inputs& in);
 
 std::string RunButter(const Inputs& in);
 std::string RunProcess(const Inputs& in);
