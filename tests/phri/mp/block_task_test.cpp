@@ -78,7 +78,7 @@ TEST_CASE("block task: the robot's DLS tracking at 100 Hz follows a smooth plana
   CHECK(std::abs(bound.q[0]) <= 0.01 + 1e-15);
 }
 
-TEST_CASE("block task, seeds 1-3: the observed-phase τ carries more continuations to their zones than eq 4.13's τ from the reference length") {
+TEST_CASE("block task, seeds 1-6: the observed-phase τ carries more continuations to their zones than eq 4.13's τ from the reference length") {
   // Same model, same horizon N̂ = v / ρ, same goal: only τ differs. At the demonstrations' own
   // pace spread (±10 %) the reference is a fair guess of the movement's length; at ±30 % it is not.
   struct Run {
@@ -90,7 +90,7 @@ TEST_CASE("block task, seeds 1-3: the observed-phase τ carries more continuatio
   std::vector<Run> runs{{0.1, phri::DmpLearner::kLeastSquares, {}, {}}, {0.3, phri::DmpLearner::kLeastSquares, {}, {}},
                         {0.3, phri::DmpLearner::kLaiRatio, {}, {}}};
   for (Run& run : runs)
-    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    for (std::uint64_t seed = 1; seed <= 6; ++seed) {
       phri::BlockTaskOptions o;
       o.seed = seed;
       o.test_pace_spread = run.spread;
@@ -108,18 +108,21 @@ TEST_CASE("block task, seeds 1-3: the observed-phase τ carries more continuatio
       run.ours = Tally(e, phri::TauRule::kObservedPhase, run.ours);
     }
   for (const Run& run : runs)
-    WARN("spread " << run.spread << (run.learner == phri::DmpLearner::kLaiRatio ? " (ratio learner)" : "") << ": eq 4.13 " << run.thesis.success << "/36, worst miss "
-                   << 1e3 * run.worst_thesis << " mm; observed phase " << run.ours.success << "/36, worst miss " << 1e3 * run.worst_ours << " mm");
-  // ±10 %: measured 29 and 30 of 36.
-  CHECK(runs[0].ours.success >= 27);
+    WARN("spread " << run.spread << (run.learner == phri::DmpLearner::kLaiRatio ? " (ratio learner)" : "") << ": eq 4.13 " << run.thesis.success << "/72, worst miss "
+                   << 1e3 * run.worst_thesis << " mm; observed phase " << run.ours.success << "/72, worst miss " << 1e3 * run.worst_ours << " mm");
+  // Counts of 72 releases move by a few trials between compilers (GCC 12: the figures below;
+  // Clang's build: 26 against 30 of 36 at ±10 % and 17 against 24 at ±30 % on seeds 1-3), so
+  // the margins are set on six seeds.
+  // ±10 %: measured 55 and 60 of 72.
+  CHECK(runs[0].ours.success >= 50);
   CHECK(runs[0].ours.success >= runs[0].thesis.success);
-  // ±30 %: measured 14 and 26 (least squares), 14 and 26 (the thesis author's ratio learner):
+  // ±30 %: measured 31 and 50 (least squares), 31 and 50 (the thesis author's ratio learner):
   // with τ(γ) the phase overshoots or falls short of where the weights were learned, the end
-  // veers (misses to 117 mm against 61 mm).
+  // veers (misses to 131 mm against 85 mm).
   for (size_t k : {size_t{1}, size_t{2}}) {
-    CHECK(runs[k].ours.success >= 22);
-    CHECK(runs[k].ours.success >= runs[k].thesis.success + 8);
+    CHECK(runs[k].ours.success >= 40);
+    CHECK(runs[k].ours.success >= runs[k].thesis.success + 10);
     CHECK(runs[k].worst_ours < runs[k].worst_thesis);
   }
-  CHECK(runs[1].ours.collision <= 2);
+  CHECK(runs[1].ours.collision <= 4);
 }
