@@ -314,3 +314,48 @@ int RunEvaluate(const cli::Tool& tool, const EvaluateArgs& a) {
   tool.Info(std::to_string(passed) + "/" + std::to_string(criteria.size()) + " pass criteria hold; wrote " + a.output + "/intent_summary.md");
   return cli::kExitOk;
 }
+
+void AddCoverageOptions(CLI::App& sub, CoverageArgs& a) {
+  phri::CoverageOptions& o = a.options;
+  sub.add_option("--task", a.task, "two-targets or obstacle")->check(CLI::IsMember({"two-targets", "obstacle"}))->capture_default_str();
+  sub.add_option("--seed", o.seed, "Seed of the generated trials")->capture_default_str();
+  sub.add_option("--train", o.train_per_label, "Demonstrations per label")->check(CLI::Range(2, 1000))->capture_default_str();
+  sub.add_option("--calibration", o.calibration_per_label, "Calibration trials per label (each method's σ² by coverage)")->check(CLI::Range(1, 1000))->capture_default_str();
+  sub.add_option("--test", o.test_per_label, "Test trials per label (the coverage measured)")->check(CLI::Range(1, 10000))->capture_default_str();
+  sub.add_option("--fraction", o.fraction, "Observed fraction")->check(CLI::Range(0.05, 0.95))->capture_default_str();
+  sub.add_option("--samples", o.samples, "Posterior samples per trial")->check(CLI::Range(10, 100000))->capture_default_str();
+  sub.add_option("-o,--output", a.output, "Output folder: intent_coverage.csv and intent_coverage.md")->required();
+}
+
+int RunCoverage(const cli::Tool& tool, const CoverageArgs& a) {
+  phri::CoverageOptions o = a.options;
+  o.task = a.task == "obstacle" ? phri::IntentTask::kObstacle : phri::IntentTask::kTwoTargets;
+  const std::vector<phri::CoverageRow> rows = phri::EvaluateBandCoverage(o);
+  std::ostringstream csv, md;
+  csv << "method,force_variance,position_variance,coverage,points,band_width_m\n";
+  md << "# Coverage of pHRIP's 95 % posterior band (" << a.task << ", seed " << o.seed << ")\n\n" << 2 * o.train_per_label << " demonstrations; σ² by coverage on "
+     << 2 * o.calibration_per_label << " calibration trials; measured on " << 2 * o.test_per_label << " test trials at " << 100 * o.fraction << " % observed, "
+     << o.samples << " posterior samples each.\n\n| method | σ² forces (N²) | σ² positions (m²) | coverage | points | mean band width (mm) |\n|---|---|---|---|---|---|\n";
+  for (const phri::CoverageRow& r : rows) {
+    csv << phri::to_string(r.method) << ',' << r.force_variance << ',' << r.position_variance << ',' << Exact(r.coverage.coverage) << ',' << r.coverage.points
+        << ',' << Exact(r.coverage.width) << '\n';
+    char b[200];
+    std::snprintf(b, sizeof b, "| %s | %g | %g | %.3f | %d | %.0f |\n", phri::to_string(r.method), r.force_variance, r.position_variance, r.coverage.coverage,
+                  r.coverage.points, 1e3 * r.coverage.width);
+    md << b;
+  }
+  std::filesystem::create_directories(a.output);
+  msk::StagedOutputs out;
+  const std::string c = csv.str(), m = md.str();
+  out.Stage((std::filesystem::path(a.output) / "intent_coverage.csv").string(), [&](std::ostream& s) { s << c; });
+  out.Stage((std::filesystem::path(a.output) / "intent_coverage.md").string(), [&](std::ostream& s) { s << m; });
+  out.Commit();
+  std::string summary;
+  for (const phri::CoverageRow& r : rows) {
+    char b[80];
+    std::snprintf(b, sizeof b, "%s%s %.3f", summary.empty() ? "" : ", ", phri::to_string(r.method), r.coverage.coverage);
+    summary += b;
+  }
+  tool.Info("coverage of the 95 % band: " + summary + "; wrote " + a.output + "/intent_coverage.md");
+  return cli::kExitOk;
+}

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "cli/tool.hpp"
+#include "phri/mp/intent_evaluation.hpp"
 
 struct EvaluateArgs {
   std::vector<std::string> tasks{"two-targets", "obstacle"};
@@ -22,3 +23,11 @@ struct EvaluateArgs {
 
 void AddEvaluateOptions(CLI::App& sub, EvaluateArgs& a);
 int RunEvaluate(const cli::Tool& tool, const EvaluateArgs& a);
+
+// phri-mp coverage: the posterior band's coverage table per method (phri::EvaluateBandCoverage).
+struct CoverageArgs {
+  phri::CoverageOptions options;
+  std::string task = "two-targets", output;
+};
+void AddCoverageOptions(CLI::App& sub, CoverageArgs& a);
+int RunCoverage(const cli::Tool& tool, const CoverageArgs& a);

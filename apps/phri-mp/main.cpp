@@ -46,11 +46,15 @@ int main(int argc, char** argv) {
   InferArgs infer_args;
   CLI::App* infer = app.add_subcommand("infer", "Infer the rest of a trial's movement from its first part with a pHRIP model");
   AddInferOptions(*infer, infer_args);
+  CoverageArgs coverage_args;
+  CLI::App* coverage = app.add_subcommand("coverage", "The 95 % posterior band's coverage per method on generated trials, its σ² calibrated");
+  AddCoverageOptions(*coverage, coverage_args);
   EvalArgs score_args;
   CLI::App* eval = app.add_subcommand("eval", "Score a pHRIP model on test trials: RMSE and DTW per method and observed fraction");
   AddEvalOptions(*eval, score_args);
   return tool.Run(argc, argv, [&]() -> int {
     if (eval->parsed()) return RunEval(tool, score_args);
+    if (coverage->parsed()) return RunCoverage(tool, coverage_args);
     if (evaluate->parsed()) return RunEvaluate(tool, eval_args);
     if (train->parsed()) return RunTrain(tool, train_args);
     if (infer->parsed()) return RunInfer(tool, infer_args);

@@ -350,4 +350,37 @@ double CalibrateBandVariance(const Phrip& model, const Eigen::Ref<const Eigen::M
   return best;
 }
 
+std::vector<CoverageRow> EvaluateBandCoverage(const CoverageOptions& o) {
+  std::mt19937_64 rng(o.seed);
+  auto trials = [&](int per_label) {
+    std::vector<IntentTrial> out;
+    for (int label = 0; label < 2; ++label)
+      for (IntentTrial& t : GenerateIntentTrials(o.task, label, per_label, o.physics, rng)) out.push_back(std::move(t));
+    return out;
+  };
+  const std::vector<IntentTrial> train = trials(o.train_per_label);
+  const std::vector<IntentTrial> calibration = trials(o.calibration_per_label), tests = trials(o.test_per_label);
+  PhripOptions po = o.phrip;
+  po.dmp.rate = o.physics.rate;
+  const Phrip model(Demos(train), po);
+  const Eigen::MatrixXd reference = Reference(train);
+  std::vector<CoverageRow> rows;
+  double force_variance = 1.0;
+  for (const auto& [method, what] : {std::pair{IntentMethod::kPhripForce, PhripObservation::kForceOnly},
+                                     {IntentMethod::kPhripForceTrajectory, PhripObservation::kForceAndTrajectory},
+                                     {IntentMethod::kIp, PhripObservation::kTrajectoryOnly}}) {
+    const bool forces_only = what == PhripObservation::kForceOnly, both = what == PhripObservation::kForceAndTrajectory;
+    const double v = CalibrateBandVariance(model, reference, calibration, what, forces_only ? o.force_grid : o.position_grid, force_variance, o.fraction,
+                                           o.samples, 1);
+    if (forces_only) force_variance = v;
+    CoverageRow r;
+    r.method = method;
+    r.force_variance = forces_only || both ? force_variance : 0;
+    r.position_variance = forces_only ? 0 : v;
+    r.coverage = MeasureBandCoverage(model, reference, tests, what, both ? force_variance : v, both ? v : -1, o.fraction, o.samples, 1000);
+    rows.push_back(r);
+  }
+  return rows;
+}
+
 }  // namespace phri

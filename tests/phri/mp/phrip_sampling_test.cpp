@@ -54,37 +54,15 @@ TEST_CASE("phrip sampling: the band of samples from the posterior is its mean ±
 }
 
 TEST_CASE("phrip sampling: with calibrated variances the 95 % band holds the true continuation at >= 90 % of 200 new trials' samples") {
-  std::mt19937_64 rng(7);
-  phri::HandlePhysics physics;
-  auto trials = [&](int per_label) {
-    std::vector<phri::IntentTrial> out;
-    for (int label = 0; label < 2; ++label)
-      for (phri::IntentTrial& t : phri::GenerateIntentTrials(phri::IntentTask::kTwoTargets, label, per_label, physics, rng)) out.push_back(std::move(t));
-    return out;
-  };
-  std::vector<phri::PhripDemonstration> demos;
-  for (const phri::IntentTrial& t : trials(45)) demos.push_back({t.positions, t.forces});
-  const std::vector<phri::IntentTrial> calibration = trials(20), tests = trials(100);
-  phri::PhripOptions o;
-  o.dmp.num_basis = 20;
-  const phri::Phrip model(demos, o);
-  const Eigen::MatrixXd reference = phri::PhaseReference(demos);
-  // The coverage table per method: calibrated on 40 trials, measured on 200 others.
-  struct Row {
-    const char* method;
-    phri::PhripObservation what;
-    std::vector<double> grid;
-  };
-  double force_variance = 1.0;  // force + trajectory keeps the forces' calibrated σ² and calibrates the positions'
-  for (const Row& r : {Row{"pHRIP (force)", phri::PhripObservation::kForceOnly, {0.3, 1, 3, 10, 30}},
-                       Row{"pHRIP (force + trajectory)", phri::PhripObservation::kForceAndTrajectory, {1e-6, 1e-5, 1e-4, 1e-3, 1e-2}},
-                       Row{"IP (trajectory)", phri::PhripObservation::kTrajectoryOnly, {1e-6, 1e-5, 1e-4, 1e-3, 1e-2}}}) {
-    const double v = phri::CalibrateBandVariance(model, reference, calibration, r.what, r.grid, force_variance, 0.3, 60, 1);
-    const bool both = r.what == phri::PhripObservation::kForceAndTrajectory;
-    if (r.what == phri::PhripObservation::kForceOnly) force_variance = v;
-    const phri::BandCoverage c = phri::MeasureBandCoverage(model, reference, tests, r.what, both ? force_variance : v, both ? v : -1, 0.3, 60, 1000);
-    INFO(r.method << ": calibrated variance " << v << ", coverage " << c.coverage << " of " << c.points << " points, band width " << c.width << " m");
-    WARN(r.method << ": calibrated variance " << v << ", coverage " << c.coverage << ", mean band width " << c.width << " m");
+  // The coverage table per method (phri::EvaluateBandCoverage, phri-mp coverage): 90
+  // demonstrations, σ² calibrated on 40 trials, coverage measured on 200 others, 30 % observed.
+  const std::vector<phri::CoverageRow> rows = phri::EvaluateBandCoverage(phri::CoverageOptions{});
+  REQUIRE(rows.size() == 3);
+  for (const phri::CoverageRow& r : rows) {
+    const phri::BandCoverage& c = r.coverage;
+    WARN(phri::to_string(r.method) << ": calibrated σ² forces " << r.force_variance << ", positions " << r.position_variance << ", coverage " << c.coverage
+                                   << " of " << c.points << " points, mean band width " << c.width << " m");
+    CHECK(c.points == 200 * 50 * 2);
     CHECK(c.coverage >= 0.90);
     CHECK(c.width < 0.15);  // and not by a band as wide as the workspace (the targets are 0.2 m apart)
   }

@@ -126,6 +126,33 @@ double CalibrateBandVariance(const Phrip& model, const Eigen::Ref<const Eigen::M
                              PhripObservation what, const std::vector<double>& grid, double variance, double fraction, int samples, std::uint64_t seed,
                              double level = 0.95);
 
+/// The coverage table of the posterior's band (docs/intent_evaluation.md, "Posterior samples"):
+/// generated trials of `task` — `train_per_label` demonstrations per label for the model,
+/// `calibration_per_label` to calibrate each method's σ² (CalibrateBandVariance over the grids
+/// below; force + trajectory keeps the forces' calibrated σ² and calibrates the positions'),
+/// `test_per_label` on which the coverage is measured — at one observed fraction.
+struct CoverageOptions {
+  IntentTask task = IntentTask::kTwoTargets;
+  HandlePhysics physics;
+  std::uint64_t seed = 7;
+  int train_per_label = 45, calibration_per_label = 20, test_per_label = 100;
+  double fraction = 0.3;
+  int samples = 60;  ///< posterior samples per trial
+  std::vector<double> force_grid{0.3, 1, 3, 10, 30};             ///< N²
+  std::vector<double> position_grid{1e-6, 1e-5, 1e-4, 1e-3, 1e-2};  ///< m²
+  PhripOptions phrip = [] {  ///< the defaults but 20 basis functions
+    PhripOptions p;
+    p.dmp.num_basis = 20;
+    return p;
+  }();
+};
+struct CoverageRow {
+  IntentMethod method = IntentMethod::kPhripForce;  ///< kPhripForce, kPhripForceTrajectory or kIp
+  double force_variance = 0, position_variance = 0;  ///< calibrated (the one a method does not use: 0)
+  BandCoverage coverage;                             ///< on the test trials
+};
+std::vector<CoverageRow> EvaluateBandCoverage(const CoverageOptions& options);
+
 /// Scores one inferred trajectory against a trial (exposed for tests): `generated` is the full
 /// rollout, `from` the first generated sample of the continuation, `observed` the number of
 /// observed samples of the trial.
