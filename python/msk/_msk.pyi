@@ -512,9 +512,9 @@ def simulate_grip_session(output: str, participant: str = 'P01', seed: int = 1, 
     """
     phri-sim grip-session: a grip calibration session with known truth (12 isometric, 6 exercise trials) written to `output` (session.json, the trials' sEMG and grip force, truth.json); returns the number of trials.
     """
-def simulate_trial(model: str, robot: str, handle: str, output: str, distance: float = 0.18, width: float = 0.0375, direction: float = 90.0, marker_noise: float = 0.001, grip: float = 0.33, admittance_gain: float = 0.04, fitts_a: float = 0.894, fitts_b: float = 0.155, home: list[float] = [0.0, -0.9, 0.0, 1.8, 0.0, 0.6, 0.0], seed: int = 1, firm_grip: bool = False, arm_model: str = 'thesis', participant: str = '') -> str:
+def simulate_trial(model: str, robot: str, handle: str, output: str, distance: float = 0.18, width: float = 0.0375, direction: float = 90.0, marker_noise: float = 0.001, grip: float = 0.33, admittance_gain: float = 0.04, fitts_a: float = 0.894, fitts_b: float = 0.155, home: list[float] = [0.0, -0.9, 0.0, 1.8, 0.0, 0.6, 0.0], seed: int = 1, firm_grip: bool = False, arm_model: str = 'thesis', participant: str = '', elevation: float = 0.0) -> str:
     """
-    phri-sim: simulates a coupled arm/robot Fitts reach with known truth and writes it (trial.json and its data files) into `output`; participant: a truth.json from simulate_grip_session (the FDP/EDC sEMG and grip force on that participant). Returns the one-line summary.
+    phri-sim: simulates a coupled arm/robot Fitts reach with known truth and writes it (trial.json and its data files) into `output`; participant: a truth.json from simulate_grip_session (the FDP/EDC sEMG and grip force on that participant); elevation: the reach's angle above the horizontal plane, deg. Returns the one-line summary.
     """
 def sliding_rms(x: numpy.ndarray, window: int, hop: int) -> tuple:
     """

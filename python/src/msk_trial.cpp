@@ -78,7 +78,7 @@ void BindTrial(py::module_& m) {
       "simulate_trial",
       [](const std::string& model, const std::string& robot, const std::string& handle, const std::string& output, double distance, double width,
          double direction, double marker_noise, double grip, double admittance_gain, double fitts_a, double fitts_b, const std::vector<double>& home,
-         unsigned seed, bool firm_grip, const std::string& arm_model, const std::string& participant) {
+         unsigned seed, bool firm_grip, const std::string& arm_model, const std::string& participant, double elevation) {
         if (arm_model != "thesis" && arm_model != "as-given") throw std::invalid_argument("arm_model must be 'thesis' or 'as-given', not '" + arm_model + "'");
         trial::TrialSpec s;
         s.arm_model = model;
@@ -88,6 +88,7 @@ void BindTrial(py::module_& m) {
         s.distance = distance;
         s.width = width;
         s.direction = direction;
+        s.elevation = elevation;
         s.marker_noise = marker_noise;
         s.grip_level = grip;
         s.admittance_gain = admittance_gain;
@@ -105,8 +106,10 @@ void BindTrial(py::module_& m) {
       py::arg("direction") = kSpec.direction, py::arg("marker_noise") = kSpec.marker_noise, py::arg("grip") = kSpec.grip_level,
       py::arg("admittance_gain") = kSpec.admittance_gain, py::arg("fitts_a") = kSpec.fitts_a, py::arg("fitts_b") = kSpec.fitts_b, py::arg("home") = kSpec.home,
       py::arg("seed") = kSpec.seed, py::arg("firm_grip") = kSpec.firm_grip, py::arg("arm_model") = "thesis", py::arg("participant") = "",
+      py::arg("elevation") = kSpec.elevation,
       "phri-sim: simulates a coupled arm/robot Fitts reach with known truth and writes it (trial.json and its data files) into `output`; "
-      "participant: a truth.json from simulate_grip_session (the FDP/EDC sEMG and grip force on that participant). Returns the one-line summary.");
+      "participant: a truth.json from simulate_grip_session (the FDP/EDC sEMG and grip force on that participant); elevation: the reach's angle "
+      "above the horizontal plane, deg. Returns the one-line summary.");
   py::class_<trial::TrialAnalysis>(m, "TrialAnalysis", "What msk-trial computes for one trial: its tables, the report and its checks.")
       .def_readonly("hand_body", &trial::TrialAnalysis::hand_body)
       .def_readonly("hand_load", &trial::TrialAnalysis::hand_load)
