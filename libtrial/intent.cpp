@@ -11,8 +11,20 @@
 
 namespace trial {
 
+Eigen::MatrixXd IntentPhaseReference(const phri::PhripModelFile& file, const TrialInteraction& trial) {
+  const IntentSpace space = SpaceOf(file.position_labels, file.force_labels);
+  if (!space.joints) return file.reference;
+  // pHRIP-q's phase: the observed grip point aligned to the demonstrations' mean grip path.
+  // Aligning the joint angles themselves weighs the joints that separate the targets as much
+  // as those that carry the reach along (phase 0.18 for 0.29 on a 135° reach at 30 %).
+  std::vector<phri::PhripDemonstration> grip_demos;
+  for (const phri::PhripDemonstration& d : file.demonstrations)
+    grip_demos.push_back({trial.GripPath(d.positions).leftCols(static_cast<Eigen::Index>(file.force_labels.size())), d.forces});
+  return phri::PhaseReference(grip_demos);
+}
+
 TrialIntent InferTrialIntent(const phri::Phrip& model, const phri::PhripModelFile& file, const TrialInteraction& trial, double fraction,
-                             phri::PhripObservation what, int samples, std::uint64_t seed) {
+                             phri::PhripObservation what, int samples, std::uint64_t seed, const Eigen::MatrixXd* phase_reference) {
   if (!(fraction > 0 && fraction <= 1)) throw std::invalid_argument("the observed fraction must lie in (0, 1]");
   const IntentSpace space = SpaceOf(file.position_labels, file.force_labels);
   if (space.joints) {
@@ -39,23 +51,12 @@ TrialIntent InferTrialIntent(const phri::Phrip& model, const phri::PhripModelFil
   const double variance = what == phri::PhripObservation::kTrajectoryOnly ? file.trajectory_variance : file.force_variance;
   Eigen::MatrixXd covariance;
   Eigen::MatrixXd* cov = samples > 0 ? &covariance : nullptr;
-  phri::PhripInference inf;
-  std::vector<int> phase_index;
-  int reference_rows = 0;
-  if (space.joints) {
-    // pHRIP-q's phase: the observed grip point aligned to the demonstrations' mean grip path.
-    // Aligning the joint angles themselves weighs the joints that separate the targets as much
-    // as those that carry the reach along (phase 0.18 for 0.29 on a 135° reach at 30 %).
-    std::vector<phri::PhripDemonstration> grip_demos;
-    for (const phri::PhripDemonstration& d : file.demonstrations) grip_demos.push_back({grip(d.positions), d.forces});
-    const Eigen::MatrixXd grip_reference = phri::PhaseReference(grip_demos);
-    phase_index = phri::OpenEndAlignment(grip(pos), grip_reference);
-    reference_rows = static_cast<int>(grip_reference.rows());
-  } else {
-    phase_index = phri::OpenEndAlignment(pos, file.reference);  // eq 4.7
-    reference_rows = static_cast<int>(file.reference.rows());
-  }
-  inf = model.InferAtPhase(pos, frc, phase_index, reference_rows, what, variance, file.trajectory_variance, nullptr, cov);
+  // eq 4.7 in the model's phase space (IntentPhaseReference).
+  const Eigen::MatrixXd own_reference = phase_reference ? Eigen::MatrixXd() : IntentPhaseReference(file, trial);
+  const Eigen::MatrixXd& reference = phase_reference ? *phase_reference : own_reference;
+  const std::vector<int> phase_index = phri::OpenEndAlignment(space.joints ? grip(pos) : pos, reference);
+  const int reference_rows = static_cast<int>(reference.rows());
+  const phri::PhripInference inf = model.InferAtPhase(pos, frc, phase_index, reference_rows, what, variance, file.trajectory_variance, nullptr, cov);
   out.from = inf.ContinuationStart();  // as in the intent evaluation
   out.phase = inf.phase;
   out.trajectory = inf.trajectory;

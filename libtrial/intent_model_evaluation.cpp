@@ -28,7 +28,11 @@ IntentModelEvaluation EvaluateIntentModel(const std::string& model_path, const s
   const phri::PhripModelFile model = phri::ReadPhripModel(model_path);
   const phri::Phrip built(model.demonstrations, model.options);  // once, for every trial and method
   std::vector<TrialInteraction> trials;
-  for (const auto& path : trial_paths) trials.push_back(ReadTrialInteraction(ReadTrialManifest(path)));
+  std::vector<Eigen::MatrixXd> references;  // each trial's phase reference, once for every fraction and method
+  for (const auto& path : trial_paths) {
+    trials.push_back(ReadTrialInteraction(ReadTrialManifest(path)));
+    references.push_back(IntentPhaseReference(model, trials.back()));
+  }
   struct Method {
     const char* name;
     phri::PhripObservation what;
@@ -51,7 +55,7 @@ IntentModelEvaluation EvaluateIntentModel(const std::string& model_path, const s
   for (const double f : fractions) {
     std::vector<double> prior_rmse, prior_dtw;
     for (size_t k = 0; k < trials.size(); ++k) {
-      const TrialIntent r = InferTrialIntent(built, model, trials[k], f, phri::PhripObservation::kForceOnly);
+      const TrialIntent r = InferTrialIntent(built, model, trials[k], f, phri::PhripObservation::kForceOnly, 0, 1, &references[k]);
       prior_rmse.push_back(r.prior_rmse);
       prior_dtw.push_back(r.prior_dtw);
       csv << trial_paths[k] << "," << f << ",prior mean," << Exact(r.prior_rmse) << "," << Exact(r.prior_dtw) << ",\n";
@@ -60,7 +64,7 @@ IntentModelEvaluation EvaluateIntentModel(const std::string& model_path, const s
     for (const Method& m : methods) {
       std::vector<double> rmse, dtw;
       for (size_t k = 0; k < trials.size(); ++k) {
-        const TrialIntent r = InferTrialIntent(built, model, trials[k], f, m.what);
+        const TrialIntent r = InferTrialIntent(built, model, trials[k], f, m.what, 0, 1, &references[k]);
         rmse.push_back(r.rmse);
         dtw.push_back(r.dtw);
         csv << trial_paths[k] << "," << f << "," << m.name << "," << Exact(r.rmse) << "," << Exact(r.dtw) << "," << Exact(r.endpoint_error) << "\n";

@@ -1,6 +1,7 @@
 #include "trial/intent_training.hpp"
 
 #include <limits>
+#include <memory>
 #include <stdexcept>
 
 #include "phri/mp/phase_reference.hpp"
@@ -11,25 +12,41 @@
 namespace trial {
 namespace {
 
-// The candidate σ² with the lowest mean continuation RMSE when each fold's demonstrations are
-// inferred, at `fraction` observed, by a model of the others (fold f: every k-th from f).
-double CrossValidatedVariance(const phri::PhripModelFile& all, const std::vector<TrialInteraction>& trials, int folds, double fraction,
-                              phri::PhripObservation what, const std::vector<double>& candidates) {
+// Fold f of k-fold cross-validation: a model of every demonstration but each k-th from f, and
+// the held-out trials with their phase references (built once, for every candidate σ²).
+struct Fold {
+  phri::PhripModelFile train;
+  std::unique_ptr<phri::Phrip> model;
+  std::vector<const TrialInteraction*> held;
+  std::vector<Eigen::MatrixXd> references;
+};
+
+std::vector<Fold> MakeFolds(const phri::PhripModelFile& all, const std::vector<TrialInteraction>& trials, int folds) {
+  std::vector<Fold> out(static_cast<size_t>(folds));
+  for (int f = 0; f < folds; ++f) {
+    Fold& fold = out[static_cast<size_t>(f)];
+    fold.train = all;
+    fold.train.demonstrations.clear();
+    for (size_t k = 0; k < all.demonstrations.size(); ++k)
+      (static_cast<int>(k % static_cast<size_t>(folds)) == f ? fold.held.push_back(&trials[k]) : fold.train.demonstrations.push_back(all.demonstrations[k]));
+    fold.train.reference = phri::PhaseReference(fold.train.demonstrations);
+    fold.model = std::make_unique<phri::Phrip>(fold.train.demonstrations, fold.train.options);
+    for (const TrialInteraction* t : fold.held) fold.references.push_back(IntentPhaseReference(fold.train, *t));
+  }
+  return out;
+}
+
+// The candidate σ² with the lowest mean continuation RMSE when each fold's held-out trials are
+// inferred, at `fraction` observed, by the fold's model.
+double CrossValidatedVariance(std::vector<Fold>& folds, double fraction, phri::PhripObservation what, const std::vector<double>& candidates) {
   double best = candidates.front(), best_rmse = std::numeric_limits<double>::infinity();
   for (const double v : candidates) {
     double sum = 0;
     int count = 0;
-    for (int f = 0; f < folds; ++f) {
-      phri::PhripModelFile train = all;
-      train.demonstrations.clear();
-      std::vector<const TrialInteraction*> held;
-      for (size_t k = 0; k < all.demonstrations.size(); ++k)
-        (static_cast<int>(k % static_cast<size_t>(folds)) == f ? held.push_back(&trials[k]) : train.demonstrations.push_back(all.demonstrations[k]));
-      train.reference = phri::PhaseReference(train.demonstrations);
-      const phri::Phrip model(train.demonstrations, train.options);
-      (what == phri::PhripObservation::kForceOnly ? train.force_variance : train.trajectory_variance) = v;
-      for (const TrialInteraction* t : held) {
-        sum += InferTrialIntent(model, train, *t, fraction, what).rmse;
+    for (Fold& fold : folds) {
+      (what == phri::PhripObservation::kForceOnly ? fold.train.force_variance : fold.train.trajectory_variance) = v;
+      for (size_t k = 0; k < fold.held.size(); ++k) {
+        sum += InferTrialIntent(*fold.model, fold.train, *fold.held[k], fraction, what, 0, 1, &fold.references[k]).rmse;
         ++count;
       }
     }
@@ -73,9 +90,11 @@ phri::PhripModelFile TrainIntentModel(const std::vector<std::string>& manifests,
     if (m.demonstrations.size() < 2 * static_cast<size_t>(o.cv_folds))
       throw std::invalid_argument(std::to_string(o.cv_folds) + "-fold cross-validation needs at least " + std::to_string(2 * o.cv_folds) +
                                   " demonstrations, got " + std::to_string(m.demonstrations.size()) + " (0 folds uses the variances given)");
-    m.force_variance = CrossValidatedVariance(m, trials, o.cv_folds, o.cv_fraction, phri::PhripObservation::kForceOnly, {0.01, 0.03, 0.1, 0.3, 1, 3, 10});
+    std::vector<Fold> folds = MakeFolds(m, trials, o.cv_folds);
+    m.force_variance = CrossValidatedVariance(folds, o.cv_fraction, phri::PhripObservation::kForceOnly, {0.01, 0.03, 0.1, 0.3, 1, 3, 10});
+    for (Fold& fold : folds) fold.train.force_variance = m.force_variance;  // as the model will have it (the search left the last candidate)
     m.trajectory_variance =
-        CrossValidatedVariance(m, trials, o.cv_folds, o.cv_fraction, phri::PhripObservation::kTrajectoryOnly, {1e-9, 1e-8, 1e-7, 1e-6, 1e-5, 1e-4});
+        CrossValidatedVariance(folds, o.cv_fraction, phri::PhripObservation::kTrajectoryOnly, {1e-9, 1e-8, 1e-7, 1e-6, 1e-5, 1e-4});
   }
   return m;
 }

@@ -70,8 +70,8 @@ IntentTrial GenerateBlockTrial(const std::vector<BlockConfiguration>& configurat
   return t;
 }
 
-bool TouchesBlock(const BlockConfiguration& c, const Eigen::Ref<const Eigen::MatrixXd>& path, int from) {
-  for (Eigen::Index k = std::max(0, from); k < path.rows(); ++k)
+bool TouchesBlock(const BlockConfiguration& c, const Eigen::Ref<const Eigen::MatrixXd>& path) {
+  for (Eigen::Index k = 0; k < path.rows(); ++k)
     for (const Block& b : c.blocks)
       if (b.Contains(path.row(k).head<2>().transpose())) return true;
   return false;

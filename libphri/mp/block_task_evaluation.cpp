@@ -4,56 +4,12 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "phri/align/dtw.hpp"
 #include "phri/mp/intent_evaluation.hpp"
-#include "phri/mp/phase_reference.hpp"
 #include "phri/robot/kinematics.hpp"
 
 namespace phri {
 
 const char* to_string(TauRule r) { return r == TauRule::kReferenceLength ? "eq4.13_reference_length" : "observed_phase"; }
-
-TrackedPath TrackPlanarPath(const RobotModel& robot, const Eigen::VectorXd& q0, const Eigen::Vector3d& origin, const Eigen::Matrix3d& R0,
-                            const Eigen::Ref<const Eigen::MatrixXd>& path, double rate) {
-  RobotWorkspace ws(robot);
-  const int n = robot.num_joints();
-  Eigen::VectorXd q = q0, dq(n);
-  Eigen::Matrix<double, 6, Eigen::Dynamic> J(6, n);
-  TrackedPath out;
-  out.path.resize(path.rows(), 2);
-  const double dt = 1 / rate;
-  for (Eigen::Index k = 0; k < path.rows(); ++k) {
-    const Eigen::Vector3d target = origin + Eigen::Vector3d(path(k, 0), path(k, 1), 0);
-    CalcRobotKinematics(robot, ws, q);
-    Vector6d twist;
-    twist.head<3>() = target - ws.X_WE.translation();
-    const Eigen::AngleAxisd err(R0 * ws.X_WE.linear().transpose());
-    twist.tail<3>() = err.angle() * err.axis();
-    // One damped-least-squares step per tick (thesis eq 3.2), the joint speeds and positions
-    // clamped to the URDF's limits.
-    CalcEndpointJacobian(robot, ws, J);
-    CalcDampedLeastSquares(J, twist, 0.05, dq);
-    for (int j = 0; j < n; ++j) {
-      const RobotJoint& jt = robot.joints[static_cast<size_t>(j)];
-      if (jt.velocity_limit > 0 && std::abs(dq[j]) > jt.velocity_limit * dt) {
-        dq[j] = std::copysign(jt.velocity_limit * dt, dq[j]);
-        out.at_limit = true;
-      }
-      double next = q[j] + dq[j];
-      if (jt.upper > jt.lower && (next < jt.lower || next > jt.upper)) {
-        next = std::clamp(next, jt.lower, jt.upper);
-        out.at_limit = true;
-      }
-      q[j] = next;
-    }
-    CalcRobotKinematics(robot, ws, q);
-    const Eigen::Vector3d p = ws.X_WE.translation() - origin;
-    out.path.row(k) = p.head<2>().transpose();
-    out.worst_error = std::max(out.worst_error, (p.head<2>() - path.row(k).transpose()).norm());
-  }
-  out.q = q;
-  return out;
-}
 
 BlockTaskEvaluation EvaluateBlockTask(const BlockTaskOptions& o) {
   BlockTaskEvaluation out;
@@ -103,11 +59,12 @@ BlockTaskEvaluation EvaluateBlockTask(const BlockTaskOptions& o) {
     const Eigen::MatrixXd pos = t.positions.topRows(v), frc = t.forces.topRows(v);
     Eigen::VectorXd q_release;
     if (o.robot) q_release = RobotJointPath(*o.robot, o.robot_home, t.truth.topRows(v)).bottomRows(1).transpose();
+    const Eigen::MatrixXd& reference = train[static_cast<size_t>(reference_of[static_cast<size_t>(t.label)])].positions;
+    // The thesis' protocol for known setups: the reference trial supplies the goal too. The
+    // inference is the rules' common part; they differ only in the τ of the rollout.
+    const Eigen::VectorXd goal = reference.bottomRows(1).transpose();
+    const PhripInference inf = model.Infer(pos, frc, reference, PhripObservation::kForceOnly, o.force_variance, -1, o.reference_goal ? &goal : nullptr);
     for (const TauRule rule : {TauRule::kReferenceLength, TauRule::kObservedPhase}) {
-      const Eigen::MatrixXd& reference = train[static_cast<size_t>(reference_of[static_cast<size_t>(t.label)])].positions;
-      // The thesis' protocol for known setups: the reference trial supplies the goal too.
-      const Eigen::VectorXd goal = reference.bottomRows(1).transpose();
-      const PhripInference inf = model.Infer(pos, frc, reference, PhripObservation::kForceOnly, o.force_variance, -1, o.reference_goal ? &goal : nullptr);
       BlockTrialResult r;
       r.trial = static_cast<int>(i);
       r.configuration = t.label;
@@ -124,9 +81,8 @@ BlockTaskEvaluation EvaluateBlockTask(const BlockTaskOptions& o) {
       // g − x(g − y0), short of the goal; short of it when N̂ < γ, so the shape is not finished.
       r.samples = std::max(v + 2, static_cast<int>(std::lround(v / std::max(inf.phase, 1e-3))));
       r.tau = rule == TauRule::kReferenceLength ? LaiTau(static_cast<int>(reference.rows())) : LaiTau(r.samples);
-      const int settle = static_cast<int>(std::lround(o.settle * o.physics.rate));
       const int from = v;
-      r.path = model.ContinueOver(inf.theta, pos, from, r.samples + settle, r.tau);
+      r.path = model.ContinueOver(inf.theta, pos, from, r.samples, r.tau);
       const Eigen::MatrixXd continuation = r.path.bottomRows(r.path.rows() - from);
       if (o.robot) {
         const TrackedPath tracked = TrackPlanarPath(*o.robot, q_release, origin, R0, continuation, o.physics.rate);

@@ -67,44 +67,6 @@ IntentScore Infer(const Phrip& model, const Eigen::MatrixXd& reference, IntentTa
 
 }  // namespace
 
-Eigen::MatrixXd RobotJointPath(const RobotModel& robot, const Eigen::VectorXd& home, const Eigen::MatrixXd& path) {
-  RobotWorkspace ws(robot);
-  CalcRobotKinematics(robot, ws, home);
-  const Eigen::Vector3d origin = ws.X_WE.translation();
-  const Eigen::Matrix3d R0 = ws.X_WE.linear();
-  Eigen::VectorXd q = home, dq(robot.num_joints());
-  Eigen::Matrix<double, 6, Eigen::Dynamic> J(6, robot.num_joints());
-  Eigen::MatrixXd out(path.rows(), robot.num_joints());
-  for (Eigen::Index k = 0; k < path.rows(); ++k) {
-    const Eigen::Vector3d target = origin + Eigen::Vector3d(path(k, 0), path(k, 1), path.cols() > 2 ? path(k, 2) : 0.0);
-    for (int it = 0; it < 50; ++it) {  // to 1e-9 m and 1e-9 rad
-      CalcRobotKinematics(robot, ws, q);
-      Vector6d twist;
-      twist.head<3>() = target - ws.X_WE.translation();
-      const Eigen::AngleAxisd err(R0 * ws.X_WE.linear().transpose());
-      twist.tail<3>() = err.angle() * err.axis();
-      if (twist.norm() < 1e-9) break;
-      CalcEndpointJacobian(robot, ws, J);
-      CalcDampedLeastSquares(J, twist, 0.01, dq);
-      q += dq;
-    }
-    out.row(k) = q.transpose();
-  }
-  return out;
-}
-
-Eigen::MatrixXd RobotEndpointPath(const RobotModel& robot, const Eigen::VectorXd& home, const Eigen::MatrixXd& joints) {
-  RobotWorkspace ws(robot);
-  CalcRobotKinematics(robot, ws, home);
-  const Eigen::Vector3d origin = ws.X_WE.translation();
-  Eigen::MatrixXd out(joints.rows(), 2);
-  for (Eigen::Index k = 0; k < joints.rows(); ++k) {
-    CalcRobotKinematics(robot, ws, joints.row(k).transpose());
-    out.row(k) = (ws.X_WE.translation() - origin).head<2>().transpose();
-  }
-  return out;
-}
-
 IntentScore ScoreContinuation(IntentTask task, const IntentTrial& t, const Eigen::Ref<const Eigen::MatrixXd>& generated, int from, int observed) {
   IntentScore s;
   s.label = t.label;

@@ -328,7 +328,8 @@ def test_intent_model_training_and_inference_equal_phri_mp(tool, tmp_path):
     # pHRIP-q: the joint angles, and their grip point through the robot's forward kinematics.
     msk.train_intent_model(trials, str(tmp_path / "q_model.json"), cv_folds=0, space="joints")
     q = msk.infer_trial_intent(str(tmp_path / "q_model.json"), trials[0], fraction=0.3)
-    assert q["trajectory"].shape[1] == 7 and q["path"].shape[1] == 3 and q["rmse"] < 0.05
+    # A demonstration of its own model: 0.25 mm, against 81 mm for the prior mean.
+    assert q["trajectory"].shape[1] == 7 and q["path"].shape[1] == 3 and q["rmse"] < 0.005 and q["rmse"] < q["prior_rmse"] / 10
     with pytest.raises(ValueError, match="intent space"):
         msk.train_intent_model(trials, str(tmp_path / "x.json"), cv_folds=0, space="polar")
     # phri-mp eval: the same two files, to the byte.

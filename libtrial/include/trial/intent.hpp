@@ -39,13 +39,20 @@ struct TrialIntent {
   Eigen::MatrixXd sample_mean, lower, upper;
 };
 
+/// The phase reference a model aligns an observation to (eq 4.7): the file's, or for a
+/// joint-space model (pHRIP-q) the demonstrations' mean grip path through `trial`'s robot and
+/// handle — the observed grip point is aligned, not the joint angles, which would weigh the
+/// joints that separate the targets as much as those that carry the reach.
+Eigen::MatrixXd IntentPhaseReference(const phri::PhripModelFile& file, const TrialInteraction& trial);
+
 /// `what`: force only (pHRIP), trajectory only (IP) or both; fraction of the movement observed,
 /// in (0, 1]. 1: the trial is itself a partial observation, all of it observed and nothing scored.
 /// `model` is built once from `file` (phri::Phrip(file.demonstrations, file.options)) and reused.
-/// Throws std::invalid_argument when the model's space does not fit the trial (a joint-space
-/// model of another robot).
+/// `phase_reference`: IntentPhaseReference(file, trial), when the caller infers the same trial
+/// more than once (else it is made here). Throws std::invalid_argument when the model's space
+/// does not fit the trial (a joint-space model of another robot).
 TrialIntent InferTrialIntent(const phri::Phrip& model, const phri::PhripModelFile& file, const TrialInteraction& trial, double fraction,
-                             phri::PhripObservation what, int samples = 0, std::uint64_t seed = 1);
+                             phri::PhripObservation what, int samples = 0, std::uint64_t seed = 1, const Eigen::MatrixXd* phase_reference = nullptr);
 
 /// The intent as a table on the robot's clock from `start_time` (intent.sto): a joint-space
 /// model's joint angles, then the grip point x, y[, z] of the inferred (posterior mean)

@@ -43,7 +43,7 @@ std::vector<BlockConfiguration> BlockConfigurations();
 IntentTrial GenerateBlockTrial(const std::vector<BlockConfiguration>& configurations, int label, const HandlePhysics& physics, std::mt19937_64& rng,
                                std::normal_distribution<double>& normal, double pace_spread = 0.1);
 
-/// Whether any of `path`'s rows from `from` on lies inside one of the configuration's blocks.
-bool TouchesBlock(const BlockConfiguration& configuration, const Eigen::Ref<const Eigen::MatrixXd>& path, int from = 0);
+/// Whether any of `path`'s rows lies inside one of the configuration's blocks.
+bool TouchesBlock(const BlockConfiguration& configuration, const Eigen::Ref<const Eigen::MatrixXd>& path);
 
 }  // namespace phri

@@ -37,7 +37,6 @@ struct BlockTaskOptions {
   /// keep 0.1). A person rarely keeps the pace of the one reference trial.
   double test_pace_spread = 0.1;
   double force_variance = 1;                    ///< σ² of the forces, N²
-  double settle = 0;                            ///< s the DMP runs past N̂ (0: it stops there; past it the last basis functions' forcing drifts)
   bool reference_goal = true;                   ///< the reference trial supplies the goal (the thesis' protocol); false: inferred
   PhripOptions phrip;                           ///< defaults: the thesis' §4.8 DMP (30 basis functions, K 80, α 0.8)
   /// The hand-over: with a robot, the executed path is the robot's endpoint tracking the
