@@ -58,6 +58,7 @@ endif()
 # -UNDEBUG (docs/build_notes.md, pitfall 1), so keep Eigen's asserts off explicitly.
 add_compile_definitions($<$<NOT:$<CONFIG:Debug>>:EIGEN_NO_DEBUG>)
 
+add_subdirectory(libbase)
 add_subdirectory(libmsk)
 add_subdirectory(libphri)
 add_subdirectory(libtrial)

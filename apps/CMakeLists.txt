@@ -21,7 +21,7 @@ foreach(tool ${MSK_TOOL_DIRS})
   msk_add_tool(${tool} ${tool_sources})
 endforeach()
 
-# What each tool uses beyond libmsk and the CLI layer (cli/phri_tool.hpp for the phri ones).
+# What each tool uses beyond libmsk and the CLI layer.
 target_link_libraries(msk-emg PRIVATE nlohmann_json::nlohmann_json)
 target_link_libraries(msk-trial PRIVATE trial::trial phri::phri)
 target_link_libraries(phri-assess PRIVATE phri::phri trial::trial)

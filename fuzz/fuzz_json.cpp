@@ -2,7 +2,6 @@
 // byte picks the reader.
 #include "trial/manifest.hpp"
 #include "fuzz_input.hpp"
-#include "msk/core/error.hpp"
 #include "msk/io/grip_model_file.hpp"
 #include "phri/core/error.hpp"
 #include "phri/io/handle_file.hpp"
@@ -18,8 +17,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       case 2: (void)msk::ReadGripModel(path); break;
       default: (void)trial::ReadTrialManifest(path); break;
     }
-  } catch (const phri::ParseError&) {
-  } catch (const msk::ParseError&) {
+  } catch (const phri::ParseError&) {  // msk::ParseError too: one type (base/core/error.hpp)
   } catch (const std::invalid_argument&) {
   }
   return 0;

@@ -26,7 +26,7 @@ target_include_directories(msk PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(msk PUBLIC Eigen3::Eigen PRIVATE tinyxml2::tinyxml2 PkgConfig::IPOPT ZLIB::ZLIB $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>
+target_link_libraries(msk PUBLIC base Eigen3::Eigen PRIVATE tinyxml2::tinyxml2 PkgConfig::IPOPT ZLIB::ZLIB $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>
   $<BUILD_INTERFACE:msk_warnings>)
 target_compile_definitions(msk PUBLIC MSK_VERSION_STRING="${PROJECT_VERSION}")
 set_target_properties(msk PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})

@@ -20,7 +20,7 @@ target_include_directories(phri PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(phri PUBLIC Eigen3::Eigen PRIVATE urdfdom::urdfdom_model tinyxml2::tinyxml2 console_bridge nlohmann_json::nlohmann_json $<BUILD_INTERFACE:msk_warnings>)
+target_link_libraries(phri PUBLIC base Eigen3::Eigen PRIVATE urdfdom::urdfdom_model tinyxml2::tinyxml2 console_bridge nlohmann_json::nlohmann_json $<BUILD_INTERFACE:msk_warnings>)
 target_compile_definitions(phri PUBLIC PHRI_VERSION_STRING="${PROJECT_VERSION}")
 set_target_properties(phri PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 

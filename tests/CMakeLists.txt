@@ -37,8 +37,8 @@ if(MSK_SANITIZE)
   set(MSK_TEST_TIMEOUT 1200)
 endif()
 
-# One test executable per library module folder: tests/<lib>/<module>/*_test.cpp (lib: msk, phri, trial, view).
-file(GLOB MSK_TEST_MODULES LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/msk/* ${CMAKE_CURRENT_SOURCE_DIR}/phri/*
+# One test executable per library module folder: tests/<lib>/<module>/*_test.cpp (lib: base, msk, phri, trial, view).
+file(GLOB MSK_TEST_MODULES LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/base/* ${CMAKE_CURRENT_SOURCE_DIR}/msk/* ${CMAKE_CURRENT_SOURCE_DIR}/phri/*
   ${CMAKE_CURRENT_SOURCE_DIR}/trial/* ${CMAKE_CURRENT_SOURCE_DIR}/view/*)
 foreach(dir ${MSK_TEST_MODULES})
   if(NOT IS_DIRECTORY ${dir})

@@ -149,18 +149,13 @@ int Tool::Run(int argc, char** argv, const std::function<int()>& body) {
   }
   try {
     return body();
-  } catch (const msk::ParseError& e) {
+  } catch (const msk::ParseError& e) {  // phri::ParseError too: the same type (base/core/error.hpp)
     std::cerr << name_ << ": error: " << OneLine(e.what()) << "\n";
     return kExitBadInput;
   } catch (const std::invalid_argument& e) {
     std::cerr << name_ << ": error: " << OneLine(e.what()) << "\n";
     return kExitBadInput;
   } catch (const std::exception& e) {
-    for (const auto& is_input_error : input_errors_)
-      if (is_input_error(e)) {
-        std::cerr << name_ << ": error: " << OneLine(e.what()) << "\n";
-        return kExitBadInput;
-      }
     std::cerr << name_ << ": internal error: " << OneLine(e.what()) << "\n";
     return kExitFailure;
   }

@@ -60,20 +60,12 @@ class Tool {
   /// failed), logs the summary, and returns the exit code (1 when a frame failed).
   int Finish(const msk::ToolRun& run, bool strict = false);
 
-  /// Exceptions of type E are bad input too (exit 2, one error line), like msk::ParseError and
-  /// std::invalid_argument: for tools whose other libraries throw their own (cli/phri_tool.hpp).
-  template <class E>
-  void AcceptInputErrors() {
-    input_errors_.push_back([](const std::exception& e) { return dynamic_cast<const E*>(&e) != nullptr; });
-  }
-
  private:
   std::string name_;
   CLI::App app_;
   bool quiet_ = false;
   bool progress_ = false;
   std::unique_ptr<Progress> progress_line_;
-  std::vector<std::function<bool(const std::exception&)>> input_errors_;
 };
 
 }  // namespace cli

@@ -6,11 +6,11 @@
 
 #include <cstdio>
 
-#include "cli/phri_tool.hpp"
+#include "cli/tool.hpp"
 #include "trial/analysis.hpp"
 
 int main(int argc, char** argv) {
-  cli::PhriTool tool("msk-trial", "Analyse a coupled arm/robot trial end to end (hand load, IK, ID, EMG, grip, SO) into a report");
+  cli::Tool tool("msk-trial", "Analyse a coupled arm/robot trial end to end (hand load, IK, ID, EMG, grip, SO) into a report");
   std::string manifest_path, output;
   trial::TrialAnalysisOptions o;  // its defaults are the flags' (the 2 Hz cutoff: docs/coupled_trial.md)
   auto& app = tool.app();

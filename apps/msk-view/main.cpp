@@ -5,13 +5,13 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "cli/phri_tool.hpp"
+#include "cli/tool.hpp"
 #include "msk/core/error.hpp"
 #include "view/trial_export.hpp"
 #include "view/viewer_page.hpp"
 
 int main(int argc, char** argv) {
-  cli::PhriTool tool("msk-view", "An animated glTF 2.0 (.glb) of a motion: bones, muscles coloured by activation, markers, loads and the robot");
+  cli::Tool tool("msk-view", "An animated glTF 2.0 (.glb) of a motion: bones, muscles coloured by activation, markers, loads and the robot");
   view::ExportInputs in;
   std::string output, html, trial, analysis, three_dir;
   std::vector<double> placement;

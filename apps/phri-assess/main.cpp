@@ -1,11 +1,11 @@
 // phri-assess: task-centric assessment (docs/requirements.md §10): Fitts' law over a table of trials, Gaussian
 // process regression / Bayesian committee machine predictions, and LWSS scores of paths.
 
-#include "cli/phri_tool.hpp"
+#include "cli/tool.hpp"
 #include "commands.hpp"
 
 int main(int argc, char** argv) {
-  cli::PhriTool tool("phri-assess", "Task-centric assessment: Fitts' law, GP / committee-machine regression, GP classification, LWSS path scores");
+  cli::Tool tool("phri-assess", "Task-centric assessment: Fitts' law, GP / committee-machine regression, GP classification, LWSS path scores");
   auto& app = tool.app();
   app.require_subcommand(1);
   phri_assess::Inputs in;

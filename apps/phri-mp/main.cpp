@@ -4,14 +4,14 @@
 
 #include <filesystem>
 
-#include "cli/phri_tool.hpp"
+#include "cli/tool.hpp"
 #include "evaluate_command.hpp"
 #include "intent_commands.hpp"
 #include "phri/io/matrix_csv.hpp"
 #include "phri/mp/dmp.hpp"
 
 int main(int argc, char** argv) {
-  cli::PhriTool tool("phri-mp", "Movement primitives: DMP learning and rollout, pHRIP training and inference on trials, IP vs pHRIP");
+  cli::Tool tool("phri-mp", "Movement primitives: DMP learning and rollout, pHRIP training and inference on trials, IP vs pHRIP");
   auto& app = tool.app();
   app.require_subcommand(1);
   std::string learn, observation, reference, output, learner = "lai";

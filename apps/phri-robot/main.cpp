@@ -3,11 +3,11 @@
 // Joint tables are CSV with an `id` column (as in reference/pinocchio-sawyer: q: id,<joint>...;
 // v: id,v_<joint>...; a: id,a_<joint>...; xdot: id,vx,vy,vz,wx,wy,wz) or .sto/.mot with time.
 
-#include "cli/phri_tool.hpp"
+#include "cli/tool.hpp"
 #include "commands.hpp"
 
 int main(int argc, char** argv) {
-  cli::PhriTool tool("phri-robot", "Robot arm kinematics, dynamics, admittance control and hand load from URDF");
+  cli::Tool tool("phri-robot", "Robot arm kinematics, dynamics, admittance control and hand load from URDF");
   phri_robot::Inputs in;
   auto& app = tool.app();
   app.require_subcommand(1);

@@ -6,11 +6,11 @@
 
 #include "blocks_command.hpp"
 #include "sim_commands.hpp"
-#include "cli/phri_tool.hpp"
+#include "cli/tool.hpp"
 #include "trial/simulation.hpp"
 
 int main(int argc, char** argv) {
-  cli::PhriTool tool("phri-sim", "Simulate a coupled arm/robot reaching trial with known truth");
+  cli::Tool tool("phri-sim", "Simulate a coupled arm/robot reaching trial with known truth");
   trial::TrialSpec s;
   // The trial's flags are required unless a subcommand runs instead (checked below: CLI11 would
   // demand a parent's required options for its subcommands too).

@@ -6,7 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "msk/emg/distributions.hpp"
+#include "base/stats/distributions.hpp"
 
 namespace msk {
 namespace {
@@ -23,7 +23,7 @@ bool Contains(const std::vector<Term>& terms, const Term& t) { return std::find(
 // larger one (sse_large, dfe_large residual degrees of freedom).
 double NestedP(double sse_small, double sse_large, int dfe_large) {
   const double F = (sse_small - sse_large) / (sse_large / dfe_large);
-  return FSurvival(std::max(F, 0.0), 1, dfe_large);
+  return base::FSurvival(std::max(F, 0.0), 1, dfe_large);
 }
 
 }  // namespace
@@ -64,7 +64,7 @@ LinearModel FitLinearModel(const Eigen::Ref<const Eigen::MatrixXd>& X, const Eig
   m.standard_errors = (s2 * cov.diagonal()).cwiseSqrt();
   m.t = m.coefficients.cwiseQuotient(m.standard_errors);
   m.p.resize(k);
-  for (Eigen::Index j = 0; j < k; ++j) m.p[j] = 2 * StudentTSurvival(std::abs(m.t[j]), m.dfe);
+  for (Eigen::Index j = 0; j < k; ++j) m.p[j] = 2 * base::StudentTSurvival(std::abs(m.t[j]), m.dfe);
   return m;
 }
 

@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "msk/emg/distributions.hpp"
+#include "base/stats/distributions.hpp"
 
 namespace msk {
 
@@ -25,7 +25,7 @@ Correlation Pearson(const Eigen::Ref<const Eigen::VectorXd>& x, const Eigen::Ref
     c.p = 0;
   } else {
     const double t = std::abs(c.r) * std::sqrt(dof / (1 - c.r * c.r));
-    c.p = 2 * StudentTSurvival(t, dof);
+    c.p = 2 * base::StudentTSurvival(t, dof);
   }
   return c;
 }
@@ -89,7 +89,7 @@ Anova OneWayAnova(const std::vector<Eigen::VectorXd>& groups) {
     return a;
   }
   a.F = (ss_between / a.df_between) / (ss_within / a.df_within);
-  a.p = FSurvival(a.F, a.df_between, a.df_within);
+  a.p = base::FSurvival(a.F, a.df_between, a.df_within);
   return a;
 }
 

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "phri/assess/student_t.hpp"
+#include "base/stats/distributions.hpp"
 
 namespace phri {
 
@@ -31,7 +31,7 @@ FittsFit FitFittsLaw(const Eigen::Ref<const Eigen::VectorXd>& x, const Eigen::Re
     f.p_slope = 0;
     f.stderr_b = 0;
   } else {
-    f.p_slope = StudentTTwoSided(r * std::sqrt(dof / (1 - f.r2)), dof);
+    f.p_slope = base::StudentTTwoSided(r * std::sqrt(dof / (1 - f.r2)), dof);
     f.stderr_b = std::sqrt((1 - f.r2) * syy / sxx / dof);
   }
   return f;
@@ -43,7 +43,7 @@ OneSampleTTest TTestOneSample(const Eigen::Ref<const Eigen::VectorXd>& x, double
   if (r.n < 2) throw std::invalid_argument("t-test: needs at least 2 observations");
   const double m = x.mean(), s = std::sqrt((x.array() - m).square().sum() / (r.n - 1));
   r.t = (m - mu) / (s / std::sqrt(static_cast<double>(r.n)));
-  r.p = StudentTTwoSided(r.t, r.n - 1);
+  r.p = base::StudentTTwoSided(r.t, r.n - 1);
   return r;
 }
 

@@ -8,7 +8,7 @@
 
 PYBIND11_MODULE(_msk, m) {
   m.doc() = "libmsk: OpenSim models, kinematics, muscle paths, IK, ID, static optimisation, EMG";
-  pybind11::register_exception<msk::ParseError>(m, "ParseError", PyExc_ValueError);
+  pybind11::register_local_exception<msk::ParseError>(m, "ParseError", PyExc_ValueError);
   m.attr("__version__") = MSK_VERSION_STRING;
   bindings::BindTables(m);
   bindings::BindModel(m);

@@ -6,7 +6,7 @@
 
 PYBIND11_MODULE(_phri, m) {
   m.doc() = "libphri: the robot, movement primitives and intent inference (pHRIP), assessment";
-  pybind11::register_exception<phri::ParseError>(m, "ParseError", PyExc_ValueError);
+  pybind11::register_local_exception<phri::ParseError>(m, "ParseError", PyExc_ValueError);
   bindings::BindRobot(m);
   bindings::BindMotionPrimitives(m);
   bindings::BindAssess(m);

@@ -1,8 +1,8 @@
-#include "phri/core/error.hpp"
+#include "base/core/error.hpp"
 
-namespace phri {
-namespace {
-std::string Format(const std::string& file, int line, int column, const std::string& message) {
+namespace base {
+
+std::string FormatLocation(const std::string& file, int line, int column, const std::string& message) {
   std::string out;
   if (!file.empty()) out += file + ":";
   if (line > 0) {
@@ -12,13 +12,12 @@ std::string Format(const std::string& file, int line, int column, const std::str
   if (!out.empty()) out += " ";
   return out + message;
 }
-}  // namespace
 
 ParseError::ParseError(std::string file, int line, int column, const std::string& message)
-    : std::runtime_error(Format(file, line, column, message)),
+    : std::runtime_error(FormatLocation(file, line, column, message)),
       file_(std::move(file)),
       line_(line),
       column_(column),
       message_(message) {}
 
-}  // namespace phri
+}  // namespace base

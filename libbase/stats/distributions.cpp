@@ -1,10 +1,10 @@
-#include "msk/emg/distributions.hpp"
+#include "base/stats/distributions.hpp"
 
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 
-namespace msk {
+namespace base {
 namespace {
 
 // The continued fraction for I_x(a, b) / prefactor [A&S 26.5.8], modified Lentz.
@@ -57,6 +57,13 @@ double StudentTSurvival(double t, double dof) {
   return t >= 0 ? tail : 1 - tail;
 }
 
+double StudentTTwoSided(double t, double dof) {
+  if (!(dof > 0)) throw std::invalid_argument("t distribution: degrees of freedom must be positive");
+  if (std::isinf(t)) return 0;
+  if (std::isnan(t)) return t;
+  return RegularizedIncompleteBeta(dof / 2, 0.5, dof / (dof + t * t));
+}
+
 double FSurvival(double f, double d1, double d2) {
   if (!(d1 > 0) || !(d2 > 0)) throw std::invalid_argument("F distribution: degrees of freedom must be positive");
   if (f <= 0) return 1;
@@ -64,4 +71,4 @@ double FSurvival(double f, double d1, double d2) {
   return RegularizedIncompleteBeta(d2 / 2, d1 / 2, d2 / (d2 + d1 * f));
 }
 
-}  // namespace msk
+}  // namespace base
