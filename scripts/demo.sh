@@ -8,8 +8,10 @@
 # vs pHRIP comparison is `build/apps/phri-mp evaluate -o DIR` (about 1 min; docs/intent_evaluation.md).
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-# The tools only (scripts/test.sh builds the tests), and matplotlib for the trial report's plots.
-MSK_EXTRA_PACKAGES="python3-matplotlib" "$here/scripts/setup.sh" msk_tools
+# The tools it runs only (scripts/test.sh builds the tests; `setup.sh msk_tools` builds every
+# tool), and matplotlib for the trial report's plots.
+MSK_EXTRA_PACKAGES="python3-matplotlib" "$here/scripts/setup.sh" msk-ik msk-id msk-fk msk-ma msk-so phri-robot msk-model \
+  phri-sim phri-mp msk-emg msk-trial msk-view
 cd "$here"
 mkdir -p out
 bin=build/apps
