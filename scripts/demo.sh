@@ -9,8 +9,8 @@
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 # The tools it runs only (scripts/test.sh builds the tests; `setup.sh msk_tools` builds every
-# tool), and matplotlib for the trial report's plots.
-MSK_EXTRA_PACKAGES="python3-matplotlib" "$here/scripts/setup.sh" msk-ik msk-id msk-fk msk-ma msk-so phri-robot msk-model \
+# tool), and matplotlib for the trial report's plots; not the study workflow's Snakemake (MSK_WORKFLOW=0).
+MSK_WORKFLOW=0 MSK_EXTRA_PACKAGES="python3-matplotlib" "$here/scripts/setup.sh" msk-ik msk-id msk-fk msk-ma msk-so phri-robot msk-model \
   phri-sim phri-mp msk-emg msk-trial msk-view
 cd "$here"
 mkdir -p out

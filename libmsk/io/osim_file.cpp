@@ -7,6 +7,7 @@
 #include <map>
 #include <sstream>
 
+#include "io/internal/muscle_property_tags.hpp"
 #include "io/internal/osim_xml.hpp"
 #include "io/internal/setup_xml.hpp"
 #include "msk/model/joint_axes.hpp"
@@ -723,6 +724,17 @@ class OsimReader {
     take("pennation_angle_at_optimal", mu.pennation_angle_at_optimal);
     take("pennation_angle", mu.pennation_angle_at_optimal);  // the deprecated muscles' name for it
     take("max_contraction_velocity", mu.max_contraction_velocity);
+    internal::TakeProperties(mu.properties, mu.settings);
+    internal::TakeCurve(mu, internal::kActiveForceLengthCurve, mu.millard_curves.active_force_length);
+    internal::TakeCurve(mu, internal::kForceVelocityCurve, mu.millard_curves.force_velocity);
+    internal::TakeCurve(mu, internal::kFiberForceLengthCurve, mu.millard_curves.fiber_force_length);
+    internal::TakeCurve(mu, internal::kTendonForceLengthCurve, mu.millard_curves.tendon_force_length);
+    for (const char* curve : {internal::kActiveForceLengthCurve, internal::kForceVelocityCurve, internal::kFiberForceLengthCurve,
+                              internal::kTendonForceLengthCurve})
+      if (const auto left = mu.curves.find(curve); left != mu.curves.end())
+        for (const auto& [property, value] : left->second)
+          model_.warnings.push_back(x_.file() + ":" + std::to_string(mu.source_line) + ": muscle '" + mu.name + "': " + curve + " property '" +
+                                    property + "' is not one OpenSim's curve has; kept in the model, not used");
     mu.ignore_tendon_compliance = TakeFlag(mu.text, "ignore_tendon_compliance", mu.ignore_tendon_compliance);
     mu.applies_force = AppliesForce(mu.text);
     // The numbers every force law divides by or scales with: physical, or the file is corrupt
@@ -894,6 +906,13 @@ class OsimReader {
                : tag == "PathSpring"   ? PassiveForceType::kPathSpring
                : tag == "BushingForce" ? PassiveForceType::kBushingForce
                                        : PassiveForceType::kPointToPointSpring;
+      if (f.type == PassiveForceType::kLigament || f.type == PassiveForceType::kPathSpring) {
+        const auto rest = f.properties.find("resting_length");
+        if (rest != f.properties.end()) {
+          f.resting_length = rest->second;
+          f.properties.erase(rest);
+        }
+      }
       model_.other_forces.push_back(std::move(f));
     }
   }

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "io/internal/muscle_property_tags.hpp"
 #include "io/internal/osim_xml.hpp"
 #include "msk/core/error.hpp"
 #include "msk/io/atomic_file.hpp"
@@ -414,12 +415,37 @@ class OsimWriter {
     Leaf(deprecated ? "pennation_angle" : "pennation_angle_at_optimal", Num(mu.pennation_angle_at_optimal));
     Leaf("max_contraction_velocity", Num(mu.max_contraction_velocity));
     Leaf("ignore_tendon_compliance", Flag(mu.ignore_tendon_compliance));
+    internal::ForEachSetProperty(mu.settings, [&](const char* p, double v) { Leaf(p, Num(v)); });
     Bag(mu.properties, mu.text, mu.functions);
-    for (const auto& [curve, props] : mu.curves) {
-      Open(curve + " name=\"" + Escape(mu.name + "_" + curve) + "\"", curve);
-      for (const auto& [p, v] : props) Leaf(p, Num(v));
-      Close();
-    }
+    WriteCurve(mu, internal::kActiveForceLengthCurve, mu.millard_curves.active_force_length);
+    WriteCurve(mu, internal::kForceVelocityCurve, mu.millard_curves.force_velocity);
+    WriteCurve(mu, internal::kFiberForceLengthCurve, mu.millard_curves.fiber_force_length);
+    WriteCurve(mu, internal::kTendonForceLengthCurve, mu.millard_curves.tendon_force_length);
+    for (const auto& [curve, props] : mu.curves)
+      if (!IsMillardCurve(curve)) {
+        Open(curve + " name=\"" + Escape(mu.name + "_" + curve) + "\"", curve);
+        for (const auto& [p, v] : props) Leaf(p, Num(v));
+        Close();
+      }
+    Close();
+  }
+
+  static bool IsMillardCurve(const std::string& tag) {
+    return tag == internal::kActiveForceLengthCurve || tag == internal::kForceVelocityCurve || tag == internal::kFiberForceLengthCurve ||
+           tag == internal::kTendonForceLengthCurve;
+  }
+
+  // A Millard curve element: its typed properties, then any others the file gave it.
+  template <class K>
+  void WriteCurve(const Muscle& mu, const char* curve, const PropertySet<K>& set) {
+    const auto extra = mu.curves.find(curve);
+    bool any = set.present || extra != mu.curves.end();
+    for (const auto& v : set.values) any = any || v.has_value();
+    if (!any) return;
+    Open(std::string(curve) + " name=\"" + Escape(mu.name + "_" + curve) + "\"", curve);
+    internal::ForEachSetProperty(set, [&](const char* p, double v) { Leaf(p, Num(v)); });
+    if (extra != mu.curves.end())
+      for (const auto& [p, v] : extra->second) Leaf(p, Num(v));
     Close();
   }
 
@@ -473,6 +499,7 @@ class OsimWriter {
     Open(tag + " name=\"" + Escape(f.name) + "\"", tag);
     Leaf("appliesForce", Flag(f.applies_force));
     if (!f.path.points.empty()) WritePath(f.path);
+    if (f.resting_length) Leaf("resting_length", Num(*f.resting_length));
     Bag(f.properties, f.text, f.functions);
     Close();
   }

@@ -51,14 +51,6 @@ std::vector<BezierSegment> ForceVelocitySegments(const ForceVelocityParameters& 
           CornerSegment(xNE, yNE, p.eccentric_slope_near_vmax, xE, yE, p.eccentric_slope_at_vmax, cE)};
 }
 
-void Set(const std::map<std::string, double>& values, const std::map<std::string, double*>& fields, const char* curve) {
-  for (const auto& [k, v] : values) {
-    const auto it = fields.find(k);
-    if (it == fields.end()) throw std::invalid_argument(std::string(curve) + ": unknown parameter '" + k + "'");
-    *it->second = v;
-  }
-}
-
 }  // namespace
 
 SmoothCurve ForceVelocityCurve(const ForceVelocityParameters& p) { return SmoothCurve(ForceVelocitySegments(p)); }
@@ -94,72 +86,80 @@ SmoothCurve TendonForceLengthCurve(const TendonForceLengthParameters& p) {
   return SmoothCurve({CornerSegment(1, 0, 0, xToeCtrl, yToeCtrl, dydxToeMid, c), CornerSegment(xToeCtrl, yToeCtrl, dydxToeMid, xToe, fToe, kIso, c)});
 }
 
-ActiveForceLengthParameters ActiveForceLengthFrom(const std::map<std::string, double>& v) {
+ActiveForceLengthParameters ActiveForceLengthFrom(const PropertySet<ActiveForceLengthProperty>& v) {
+  using K = ActiveForceLengthProperty;
   ActiveForceLengthParameters p;
-  Set(v, {{"min_norm_active_fiber_length", &p.min_norm_active_fiber_length}, {"transition_norm_fiber_length", &p.transition_norm_fiber_length},
-          {"max_norm_active_fiber_length", &p.max_norm_active_fiber_length}, {"shallow_ascending_slope", &p.shallow_ascending_slope},
-          {"minimum_value", &p.minimum_value}},
-      "ActiveForceLengthCurve");
+  p.min_norm_active_fiber_length = v.get(K::kMinNormActiveFiberLength, p.min_norm_active_fiber_length);
+  p.transition_norm_fiber_length = v.get(K::kTransitionNormFiberLength, p.transition_norm_fiber_length);
+  p.max_norm_active_fiber_length = v.get(K::kMaxNormActiveFiberLength, p.max_norm_active_fiber_length);
+  p.shallow_ascending_slope = v.get(K::kShallowAscendingSlope, p.shallow_ascending_slope);
+  p.minimum_value = v.get(K::kMinimumValue, p.minimum_value);
   return p;
 }
 
-ForceVelocityParameters ForceVelocityFrom(const std::map<std::string, double>& v) {
+ForceVelocityParameters ForceVelocityFrom(const PropertySet<ForceVelocityProperty>& v) {
+  using K = ForceVelocityProperty;
   ForceVelocityParameters p;
-  Set(v, {{"concentric_slope_at_vmax", &p.concentric_slope_at_vmax}, {"concentric_slope_near_vmax", &p.concentric_slope_near_vmax},
-          {"isometric_slope", &p.isometric_slope}, {"eccentric_slope_at_vmax", &p.eccentric_slope_at_vmax},
-          {"eccentric_slope_near_vmax", &p.eccentric_slope_near_vmax},
-          {"max_eccentric_velocity_force_multiplier", &p.max_eccentric_velocity_force_multiplier},
-          {"concentric_curviness", &p.concentric_curviness}, {"eccentric_curviness", &p.eccentric_curviness}},
-      "ForceVelocityCurve");
+  p.concentric_slope_at_vmax = v.get(K::kConcentricSlopeAtVmax, p.concentric_slope_at_vmax);
+  p.concentric_slope_near_vmax = v.get(K::kConcentricSlopeNearVmax, p.concentric_slope_near_vmax);
+  p.isometric_slope = v.get(K::kIsometricSlope, p.isometric_slope);
+  p.eccentric_slope_at_vmax = v.get(K::kEccentricSlopeAtVmax, p.eccentric_slope_at_vmax);
+  p.eccentric_slope_near_vmax = v.get(K::kEccentricSlopeNearVmax, p.eccentric_slope_near_vmax);
+  p.max_eccentric_velocity_force_multiplier = v.get(K::kMaxEccentricVelocityForceMultiplier, p.max_eccentric_velocity_force_multiplier);
+  p.concentric_curviness = v.get(K::kConcentricCurviness, p.concentric_curviness);
+  p.eccentric_curviness = v.get(K::kEccentricCurviness, p.eccentric_curviness);
   return p;
 }
 
 namespace {
 // How many of `keys` the file set: OpenSim's optional curve properties are set all together
 // or not at all (its ensureCurveUpToDate rejects a mixture).
-int CountSet(const std::map<std::string, double>& v, std::initializer_list<const char*> keys, const char* curve) {
+template <class K>
+int CountSet(const PropertySet<K>& v, std::initializer_list<K> keys, const char* curve, const char* names) {
   int n = 0;
-  for (const char* k : keys) n += v.count(k) ? 1 : 0;
-  if (n != 0 && n != static_cast<int>(keys.size())) {
-    std::string names;
-    for (const char* k : keys) names += std::string(names.empty() ? "" : ", ") + k;
+  for (K k : keys) n += v.has(k) ? 1 : 0;
+  if (n != 0 && n != static_cast<int>(keys.size()))
     throw std::invalid_argument(std::string(curve) + ": the optional properties " + names + " must all be set or all be left empty");
-  }
   return n;
 }
 }  // namespace
 
-FiberForceLengthParameters FiberForceLengthFrom(const std::map<std::string, double>& v) {
+FiberForceLengthParameters FiberForceLengthFrom(const PropertySet<FiberForceLengthProperty>& v) {
+  using K = FiberForceLengthProperty;
   FiberForceLengthParameters p;
+  p.strain_at_zero_force = v.get(K::kStrainAtZeroForce, p.strain_at_zero_force);
+  p.strain_at_one_norm_force = v.get(K::kStrainAtOneNormForce, p.strain_at_one_norm_force);
   // Left empty, OpenSim derives the stiffnesses and curviness from the strains: the slope
   // 2/(ε₁ − ε₀) at one normalised force, 0.2 at low force, curviness 0.75.
-  if (CountSet(v, {"stiffness_at_low_force", "stiffness_at_one_norm_force", "curviness"}, "FiberForceLengthCurve") == 0) {
-    const double e0 = v.count("strain_at_zero_force") ? v.at("strain_at_zero_force") : p.strain_at_zero_force;
-    const double e1 = v.count("strain_at_one_norm_force") ? v.at("strain_at_one_norm_force") : p.strain_at_one_norm_force;
-    p.stiffness_at_one_norm_force = 2.0 / (e1 - e0);
+  if (CountSet(v, {K::kStiffnessAtLowForce, K::kStiffnessAtOneNormForce, K::kCurviness}, "FiberForceLengthCurve",
+               "stiffness_at_low_force, stiffness_at_one_norm_force, curviness") == 0) {
+    p.stiffness_at_one_norm_force = 2.0 / (p.strain_at_one_norm_force - p.strain_at_zero_force);
     p.stiffness_at_low_force = 0.2;
     p.curviness = 0.75;
+    return p;
   }
-  Set(v, {{"strain_at_zero_force", &p.strain_at_zero_force}, {"strain_at_one_norm_force", &p.strain_at_one_norm_force},
-          {"stiffness_at_low_force", &p.stiffness_at_low_force}, {"stiffness_at_one_norm_force", &p.stiffness_at_one_norm_force},
-          {"curviness", &p.curviness}},
-      "FiberForceLengthCurve");
+  p.stiffness_at_low_force = *v[K::kStiffnessAtLowForce];
+  p.stiffness_at_one_norm_force = *v[K::kStiffnessAtOneNormForce];
+  p.curviness = *v[K::kCurviness];
   return p;
 }
 
-TendonForceLengthParameters TendonForceLengthFrom(const std::map<std::string, double>& v) {
+TendonForceLengthParameters TendonForceLengthFrom(const PropertySet<TendonForceLengthProperty>& v) {
+  using K = TendonForceLengthProperty;
   TendonForceLengthParameters p;
+  p.strain_at_one_norm_force = v.get(K::kStrainAtOneNormForce, p.strain_at_one_norm_force);
   // Left empty, OpenSim derives them from the strain: slope 1.375/ε₀ at one normalised force,
   // the toe ending at 2/3 of it, curviness 0.5.
-  if (CountSet(v, {"stiffness_at_one_norm_force", "norm_force_at_toe_end", "curviness"}, "TendonForceLengthCurve") == 0) {
-    const double e0 = v.count("strain_at_one_norm_force") ? v.at("strain_at_one_norm_force") : p.strain_at_one_norm_force;
-    p.stiffness_at_one_norm_force = 1.375 / e0;
+  if (CountSet(v, {K::kStiffnessAtOneNormForce, K::kNormForceAtToeEnd, K::kCurviness}, "TendonForceLengthCurve",
+               "stiffness_at_one_norm_force, norm_force_at_toe_end, curviness") == 0) {
+    p.stiffness_at_one_norm_force = 1.375 / p.strain_at_one_norm_force;
     p.norm_force_at_toe_end = 2.0 / 3.0;
     p.curviness = 0.5;
+    return p;
   }
-  Set(v, {{"strain_at_one_norm_force", &p.strain_at_one_norm_force}, {"stiffness_at_one_norm_force", &p.stiffness_at_one_norm_force},
-          {"norm_force_at_toe_end", &p.norm_force_at_toe_end}, {"curviness", &p.curviness}},
-      "TendonForceLengthCurve");
+  p.stiffness_at_one_norm_force = *v[K::kStiffnessAtOneNormForce];
+  p.norm_force_at_toe_end = *v[K::kNormForceAtToeEnd];
+  p.curviness = *v[K::kCurviness];
   return p;
 }
 

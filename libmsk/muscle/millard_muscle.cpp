@@ -24,17 +24,13 @@ MillardMuscle MillardMuscleFrom(const Muscle& d) {
   m.tendon_slack_length = d.tendon_slack_length;
   m.pennation_angle_at_optimal = d.pennation_angle_at_optimal;
   m.max_contraction_velocity = d.max_contraction_velocity;
-  m.fiber_damping = d.property("fiber_damping", 0.1);
-  m.max_pennation_angle = d.property("maximum_pennation_angle", std::acos(0.1));
+  m.fiber_damping = d.settings.get(MuscleProperty::kFiberDamping, 0.1);  // OpenSim's defaults
+  m.max_pennation_angle = d.settings.get(MuscleProperty::kMaxPennationAngle, std::acos(0.1));
   m.rigid_tendon = d.ignore_tendon_compliance;
-  auto curve = [&](const char* name) {
-    const auto it = d.curves.find(name);
-    return it == d.curves.end() ? std::map<std::string, double>{} : it->second;
-  };
-  m.active_force_length = ActiveForceLengthCurve(ActiveForceLengthFrom(curve("ActiveForceLengthCurve")));
-  m.force_velocity = ForceVelocityCurve(ForceVelocityFrom(curve("ForceVelocityCurve")));
-  m.fiber_force_length = FiberForceLengthCurve(FiberForceLengthFrom(curve("FiberForceLengthCurve")));
-  m.tendon_force_length = TendonForceLengthCurve(TendonForceLengthFrom(curve("TendonForceLengthCurve")));
+  m.active_force_length = ActiveForceLengthCurve(ActiveForceLengthFrom(d.millard_curves.active_force_length));
+  m.force_velocity = ForceVelocityCurve(ForceVelocityFrom(d.millard_curves.force_velocity));
+  m.fiber_force_length = FiberForceLengthCurve(FiberForceLengthFrom(d.millard_curves.fiber_force_length));
+  m.tendon_force_length = TendonForceLengthCurve(TendonForceLengthFrom(d.millard_curves.tendon_force_length));
   return m;
 }
 

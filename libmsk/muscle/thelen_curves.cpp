@@ -11,12 +11,12 @@ ThelenParameters ThelenParametersFrom(const Muscle& m) {
   p.tendon_slack_length = m.tendon_slack_length;
   p.pennation_angle_at_optimal = m.pennation_angle_at_optimal;
   p.max_contraction_velocity = m.max_contraction_velocity;
-  p.tendon_strain = m.property("FmaxTendonStrain", p.tendon_strain);
-  p.muscle_strain = m.property("FmaxMuscleStrain", p.muscle_strain);
-  p.shape_active = m.property("KshapeActive", p.shape_active);
-  p.shape_passive = m.property("KshapePassive", p.shape_passive);
-  p.af = m.property("Af", p.af);
-  p.flen = m.property("Flen", p.flen);
+  p.tendon_strain = m.settings.get(MuscleProperty::kTendonStrainAtMaxForce, p.tendon_strain);
+  p.muscle_strain = m.settings.get(MuscleProperty::kMuscleStrainAtMaxForce, p.muscle_strain);
+  p.shape_active = m.settings.get(MuscleProperty::kActiveShape, p.shape_active);
+  p.shape_passive = m.settings.get(MuscleProperty::kPassiveShape, p.shape_passive);
+  p.af = m.settings.get(MuscleProperty::kForceVelocityShape, p.af);
+  p.flen = m.settings.get(MuscleProperty::kLengtheningForce, p.flen);
   return p;
 }
 

@@ -164,8 +164,7 @@ Model ScaleModel(const Model& source, const std::vector<BodyScale>& scales, cons
   for (Muscle& m : model.muscles) rescale({&m.optimal_fiber_length, &m.tendon_slack_length});
   for (OtherForce& f : model.other_forces) {
     if (f.type != PassiveForceType::kLigament || f.path.points.empty()) continue;
-    const auto it = f.properties.find("resting_length");
-    if (it != f.properties.end()) rescale({&it->second});
+    if (f.resting_length) rescale({&*f.resting_length});
     else ++k;
   }
   return model;

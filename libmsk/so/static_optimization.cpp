@@ -47,8 +47,8 @@ StaticOptimizer::StaticOptimizer(const Model& model, StaticOptimizationOptions o
   const double default_lower = options_.objective == SoObjective::kOpenSim ? 0.01 : 0.0;
   for (int i = 0; i < nm; ++i) {
     const Muscle& d = model.muscles[static_cast<size_t>(muscles_[static_cast<size_t>(i)])];
-    lower_[i] = d.property("min_control", default_lower);
-    upper_[i] = d.property("max_control", 1.0);
+    lower_[i] = d.settings.get(MuscleProperty::kMinControl, default_lower);
+    upper_[i] = d.settings.get(MuscleProperty::kMaxControl, 1.0);
   }
   for (int r = 0; r < nr; ++r) {
     const ReserveActuator& a = options_.reserves[static_cast<size_t>(r)];

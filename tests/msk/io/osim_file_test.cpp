@@ -60,6 +60,8 @@ TEST_CASE("osim: MoBL-ARMS 4.1 reads with the inventory of models_info.md") {
   CHECK(m.wrap_objects.size() == 87);
   CHECK(m.other_forces.size() == 4);  // ligaments
   for (const msk::OtherForce& f : m.other_forces) CHECK(f.type == msk::PassiveForceType::kLigament);
+  CHECK(m.other_forces[0].resting_length.value_or(0) == Approx(0.0448));  // s_glenohum
+  CHECK(m.other_forces[0].properties.count("resting_length") == 0);
   REQUIRE(m.coordinate_limit_forces.size() == 14);
   // In SI: the file's limits are per degree on rotational coordinates.
   for (const msk::CoordinateLimitForce& c : m.coordinate_limit_forces) {
@@ -78,7 +80,10 @@ TEST_CASE("osim: MoBL-ARMS 4.1 reads with the inventory of models_info.md") {
   CHECK(m.coordinates[m.GetCoordinate("r_y")].default_value == Approx(-1.57079633));
   const auto& delt1 = m.muscles[m.GetMuscle("DELT1")];
   CHECK(delt1.max_isometric_force == Approx(1218.9));
-  CHECK(delt1.curves.at("ActiveForceLengthCurve").at("transition_norm_fiber_length") == Approx(0.728));
+  CHECK(delt1.millard_curves.active_force_length.present);
+  CHECK(delt1.millard_curves.active_force_length.get(msk::ActiveForceLengthProperty::kTransitionNormFiberLength, 0) == Approx(0.728));
+  CHECK(!delt1.settings.has(msk::MuscleProperty::kFiberDamping));  // MoBL-ARMS leaves it out (OpenSim's 0.1 applies)
+  CHECK(delt1.curves.empty());  // the four curve elements fully typed: nothing left by tag
   int moving = 0, conditional = 0;
   for (const auto& mu : m.muscles)
     for (const auto& p : mu.path.points) {

@@ -95,6 +95,8 @@ void RequireSameDescription(const msk::Model& a, const msk::Model& b) {
     CHECK(x.properties == y.properties);
     CHECK(x.text == y.text);
     CHECK(x.curves == y.curves);
+    CHECK(x.settings == y.settings);
+    CHECK(x.millard_curves == y.millard_curves);
     CHECK(x.path.points.size() == y.path.points.size());
     CHECK(x.path.wraps.size() == y.path.wraps.size());
   }
@@ -121,6 +123,7 @@ void RequireSameDescription(const msk::Model& a, const msk::Model& b) {
   REQUIRE(a.other_forces.size() == b.other_forces.size());
   for (size_t k = 0; k < a.other_forces.size(); ++k) {
     CHECK(a.other_forces[k].name == b.other_forces[k].name);
+    CHECK(a.other_forces[k].resting_length == b.other_forces[k].resting_length);
     CHECK(a.other_forces[k].properties == b.other_forces[k].properties);
     CHECK(a.other_forces[k].text == b.other_forces[k].text);
   }
@@ -164,4 +167,41 @@ TEST_CASE("WriteOsim: the header names what the reader skipped, and a file that 
   CHECK(msk::ReadOsim(out).muscles.size() == m.muscles.size());
   CHECK_THROWS_AS(msk::WriteOsim(m, dir + "/no/such/folder/x.osim"), msk::ParseError);
   CHECK_FALSE(test::FileExists(dir + "/no/such/folder/x.osim"));
+}
+
+TEST_CASE("WriteOsim: typed muscle properties and curve parameters come back, an unknown curve property with a warning") {
+  // A Millard muscle setting control bounds, damping and some of each curve's parameters, one
+  // Thelen muscle setting its shape factors, and a curve property OpenSim's curve does not have.
+  msk::Model m = msk::ReadOsim(test::ReferencePath("models/arm26/arm26.osim"));
+  REQUIRE(m.muscles.size() >= 2);
+  msk::Muscle& a = m.muscles[0];
+  a.model = msk::MuscleModel::kMillard2012Equilibrium;
+  a.settings[msk::MuscleProperty::kMinControl] = 0.02;
+  a.settings[msk::MuscleProperty::kMaxControl] = 0.9;
+  a.settings[msk::MuscleProperty::kFiberDamping] = 0.05;
+  a.millard_curves.active_force_length[msk::ActiveForceLengthProperty::kTransitionNormFiberLength] = 0.71;
+  a.millard_curves.force_velocity[msk::ForceVelocityProperty::kIsometricSlope] = 4.5;
+  a.millard_curves.fiber_force_length.present = true;  // an empty element: OpenSim's defaults
+  a.millard_curves.tendon_force_length[msk::TendonForceLengthProperty::kStrainAtOneNormForce] = 0.04;
+  a.curves["ActiveForceLengthCurve"]["not_a_property"] = 3;
+  msk::Muscle& t = m.muscles[1];
+  REQUIRE(t.model == msk::MuscleModel::kThelen2003);
+  t.settings[msk::MuscleProperty::kActiveShape] = 0.4;
+  t.settings[msk::MuscleProperty::kLengtheningForce] = 1.6;
+  const msk::Model back = msk::ParseOsim("typed.osim", msk::FormatOsim(m));
+  const msk::Muscle &a2 = back.muscles[0], &t2 = back.muscles[1];
+  CHECK(a2.settings == a.settings);
+  msk::MillardCurveProperties expected = a.millard_curves;
+  expected.active_force_length.present = expected.force_velocity.present = expected.tendon_force_length.present = true;
+  CHECK(a2.millard_curves == expected);
+  CHECK(a2.settings.get(msk::MuscleProperty::kMinControl, 0) == 0.02);
+  CHECK(a2.millard_curves.active_force_length.get(msk::ActiveForceLengthProperty::kTransitionNormFiberLength, 0) == 0.71);
+  CHECK(!a2.millard_curves.active_force_length.has(msk::ActiveForceLengthProperty::kMinimumValue));
+  CHECK(a2.curves.at("ActiveForceLengthCurve").at("not_a_property") == 3);  // kept, written back
+  bool warned = false;
+  for (const std::string& w : back.warnings) warned = warned || w.find("'not_a_property' is not one OpenSim's curve has") != std::string::npos;
+  CHECK(warned);
+  CHECK(t2.settings == t.settings);
+  CHECK(t2.settings.get(msk::MuscleProperty::kActiveShape, 0) == 0.4);
+  CHECK(a2.properties == a.properties);
 }

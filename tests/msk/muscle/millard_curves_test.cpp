@@ -48,11 +48,20 @@ std::vector<CurveRow> Reference() {
 }
 
 msk::SmoothCurve Curve(const std::string& name) {
-  const auto& c = Biclong().curves;
-  if (name == "ActiveForceLengthCurve") return msk::ActiveForceLengthCurve(msk::ActiveForceLengthFrom(c.at(name)));
-  if (name == "ForceVelocityCurve") return msk::ForceVelocityCurve(msk::ForceVelocityFrom(c.at(name)));
-  if (name == "FiberForceLengthCurve") return msk::FiberForceLengthCurve(msk::FiberForceLengthFrom(c.at(name)));
-  return msk::TendonForceLengthCurve(msk::TendonForceLengthFrom(c.at(name)));
+  const msk::MillardCurveProperties& c = Biclong().millard_curves;
+  if (name == "ActiveForceLengthCurve") return msk::ActiveForceLengthCurve(msk::ActiveForceLengthFrom(c.active_force_length));
+  if (name == "ForceVelocityCurve") return msk::ForceVelocityCurve(msk::ForceVelocityFrom(c.force_velocity));
+  if (name == "FiberForceLengthCurve") return msk::FiberForceLengthCurve(msk::FiberForceLengthFrom(c.fiber_force_length));
+  return msk::TendonForceLengthCurve(msk::TendonForceLengthFrom(c.tendon_force_length));
+}
+
+// A curve element's properties as a file would set them.
+template <class K>
+msk::PropertySet<K> Set(std::initializer_list<std::pair<K, double>> values) {
+  msk::PropertySet<K> s;
+  s.present = true;
+  for (const auto& [k, v] : values) s[k] = v;
+  return s;
 }
 
 }  // namespace
@@ -76,7 +85,7 @@ TEST_CASE("millard curves: values and slopes equal OpenSim 4.6 within 1e-6 on al
 }
 
 TEST_CASE("millard curves: C2 across segment joins, monotone where they should be, and the inverse undoes force-velocity") {
-  const auto& c = Biclong().curves;
+  const msk::MillardCurveProperties& c = Biclong().millard_curves;
   for (const std::string name : {"ActiveForceLengthCurve", "ForceVelocityCurve", "FiberForceLengthCurve", "TendonForceLengthCurve"}) {
     INFO(name);
     const msk::SmoothCurve curve = Curve(name);
@@ -107,7 +116,7 @@ TEST_CASE("millard curves: C2 across segment joins, monotone where they should b
   CHECK(afl.Value(1.0) == Approx(1.0).margin(1e-12));
   CHECK(afl.Derivative(1.0) == Approx(0.0).margin(1e-9));
   // The inverse force-velocity curve needs non-zero end slopes (BIClong's are 0: OpenSim refuses too).
-  msk::ForceVelocityParameters fv = msk::ForceVelocityFrom(c.at("ForceVelocityCurve"));
+  msk::ForceVelocityParameters fv = msk::ForceVelocityFrom(c.force_velocity);
   CHECK_THROWS_WITH(msk::ForceVelocityInverseCurve(fv), Catch::Contains("no inverse"));
   fv.concentric_slope_at_vmax = 0.1;
   fv.eccentric_slope_at_vmax = 0.1;
@@ -116,20 +125,22 @@ TEST_CASE("millard curves: C2 across segment joins, monotone where they should b
 }
 
 TEST_CASE("millard curves: optional properties left empty are derived from the strains as OpenSim does") {
+  using F = msk::FiberForceLengthProperty;
+  using T = msk::TendonForceLengthProperty;
   // FiberForceLengthCurve: k_iso = 2/(ε₁ − ε₀), k_low = 0.2, curviness 0.75.
-  const msk::FiberForceLengthParameters f = msk::FiberForceLengthFrom({{"strain_at_zero_force", 0.1}, {"strain_at_one_norm_force", 0.5}});
+  const msk::FiberForceLengthParameters f = msk::FiberForceLengthFrom(Set<F>({{F::kStrainAtZeroForce, 0.1}, {F::kStrainAtOneNormForce, 0.5}}));
   CHECK(f.stiffness_at_one_norm_force == Approx(2.0 / 0.4).epsilon(1e-15));
   CHECK(f.stiffness_at_low_force == 0.2);
   CHECK(f.curviness == 0.75);
   // The derived curve passes through one normalised force at 1 + ε₁.
   CHECK(msk::FiberForceLengthCurve(f).Value(1.5) == Approx(1.0).margin(1e-12));
   // TendonForceLengthCurve: k_iso = 1.375/ε₀, toe end 2/3, curviness 0.5.
-  const msk::TendonForceLengthParameters t = msk::TendonForceLengthFrom({{"strain_at_one_norm_force", 0.033}});
+  const msk::TendonForceLengthParameters t = msk::TendonForceLengthFrom(Set<T>({{T::kStrainAtOneNormForce, 0.033}}));
   CHECK(t.stiffness_at_one_norm_force == Approx(1.375 / 0.033).epsilon(1e-15));
   CHECK(t.norm_force_at_toe_end == Approx(2.0 / 3.0));
   CHECK(t.curviness == 0.5);
   CHECK(msk::TendonForceLengthCurve(t).Value(1.033) == Approx(1.0).margin(1e-12));
   // Some set and some not is an error in OpenSim too.
-  CHECK_THROWS_WITH(msk::TendonForceLengthFrom({{"curviness", 0.4}}), Catch::Contains("must all be set or all be left empty"));
-  CHECK_THROWS_WITH(msk::FiberForceLengthFrom({{"stiffness_at_low_force", 0.3}}), Catch::Contains("must all be set or all be left empty"));
+  CHECK_THROWS_WITH(msk::TendonForceLengthFrom(Set<T>({{T::kCurviness, 0.4}})), Catch::Contains("must all be set or all be left empty"));
+  CHECK_THROWS_WITH(msk::FiberForceLengthFrom(Set<F>({{F::kStiffnessAtLowForce, 0.3}})), Catch::Contains("must all be set or all be left empty"));
 }

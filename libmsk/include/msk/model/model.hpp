@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -102,7 +103,8 @@ struct OtherForce {
   std::string name;
   PassiveForceType type = PassiveForceType::kLigament;
   bool applies_force = true;                      ///< OpenSim's appliesForce (and not isDisabled)
-  std::map<std::string, double> properties;       ///< scalar numeric properties by tag
+  std::optional<double> resting_length;           ///< m, a Ligament's or PathSpring's length at rest (scaled with its path)
+  std::map<std::string, double> properties;       ///< other scalar numeric properties by tag (written back by io/)
   std::map<std::string, std::string> text;        ///< other scalar properties (e.g. coordinate)
   std::map<std::string, Function> functions;      ///< function-valued properties by tag
   PathDescription path;                           ///< empty unless the force has a GeometryPath

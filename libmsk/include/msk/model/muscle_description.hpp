@@ -11,6 +11,7 @@
 
 #include "msk/core/frames.hpp"
 #include "msk/model/function.hpp"
+#include "msk/model/muscle_properties.hpp"
 
 namespace msk {
 
@@ -111,23 +112,20 @@ struct Muscle {
   double max_contraction_velocity = 10;   ///< optimal fibre lengths per second
   bool ignore_tendon_compliance = false;
   bool applies_force = true;
-  /// Every other scalar property of the muscle element, by tag (e.g. fiber_damping,
-  /// default_activation, activation_time_constant, FmaxTendonStrain).
+  /// The properties the force laws and optimisation use (model/muscle_properties.hpp), and the
+  /// Millard curve elements' (whatever the muscle's class: the file may carry them).
+  PropertySet<MuscleProperty> settings;
+  MillardCurveProperties millard_curves;
+  /// Every other scalar property of the muscle element, kept for writing the model back: numbers
+  /// and text (flags "true"/"false", enumerations) by tag, other curve elements' scalar
+  /// properties by element and tag, and function-valued properties (the deprecated muscles' and
+  /// RigidTendonMuscle's curves) by tag. Nothing reads these but io/.
   std::map<std::string, double> properties;
-  /// Scalar properties that are not numbers (flags "true"/"false", enumerations), by tag.
   std::map<std::string, std::string> text;
-  /// Curve elements (ActiveForceLengthCurve, …): their scalar properties by tag.
   std::map<std::string, std::map<std::string, double>> curves;
-  /// Function-valued properties (the deprecated muscles' and RigidTendonMuscle's curves) by tag.
   std::map<std::string, Function> functions;
   PathDescription path;
   int source_line = 0;
-
-  /// properties[key] or `fallback` when the file does not set it.
-  double property(const std::string& key, double fallback) const {
-    const auto it = properties.find(key);
-    return it == properties.end() ? fallback : it->second;
-  }
 };
 
 }  // namespace msk

@@ -6,9 +6,7 @@
 /// defaults. Normalised units: fibre length by optimal fibre length, velocity by the maximum
 /// contraction velocity, tendon length by slack length, force by maximum isometric force.
 
-#include <map>
-#include <string>
-
+#include "msk/model/muscle_properties.hpp"
 #include "msk/muscle/smooth_curve.hpp"
 
 namespace msk {
@@ -60,12 +58,13 @@ SmoothCurve FiberForceLengthCurve(const FiberForceLengthParameters& p);
 /// Two corners: the toe, then the linear region from norm_force_at_toe_end on.
 SmoothCurve TendonForceLengthCurve(const TendonForceLengthParameters& p);
 
-/// The parameters a model file gives for a curve element (e.g. the map
-/// Muscle::curves["ActiveForceLengthCurve"]), over the defaults. Throws std::invalid_argument
-/// naming an unknown parameter.
-ActiveForceLengthParameters ActiveForceLengthFrom(const std::map<std::string, double>& values);
-ForceVelocityParameters ForceVelocityFrom(const std::map<std::string, double>& values);
-FiberForceLengthParameters FiberForceLengthFrom(const std::map<std::string, double>& values);
-TendonForceLengthParameters TendonForceLengthFrom(const std::map<std::string, double>& values);
+/// A curve's parameters from what the model file sets of its element (Muscle::millard_curves),
+/// over OpenSim's defaults; the fibre and tendon curves' optional stiffnesses and curviness,
+/// left empty, derived from the strains as OpenSim derives them. Throws std::invalid_argument
+/// where only some of those optional properties are set (OpenSim refuses the mixture).
+ActiveForceLengthParameters ActiveForceLengthFrom(const PropertySet<ActiveForceLengthProperty>& values);
+ForceVelocityParameters ForceVelocityFrom(const PropertySet<ForceVelocityProperty>& values);
+FiberForceLengthParameters FiberForceLengthFrom(const PropertySet<FiberForceLengthProperty>& values);
+TendonForceLengthParameters TendonForceLengthFrom(const PropertySet<TendonForceLengthProperty>& values);
 
 }  // namespace msk
