@@ -18,18 +18,7 @@ layering_check(msk ${CMAKE_CURRENT_SOURCE_DIR} FORBID phri)
 # libmsk does not use Simbody: inverse dynamics is its own Newton-Euler (docs/inverse_dynamics.md).
 # Simbody is the independent reference the tests check it against (tests/simbody_reference).
 
-file(GLOB_RECURSE MSK_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/*.cpp)
-list(FILTER MSK_SOURCES EXCLUDE REGEX "/include/")
-add_library(msk ${MSK_SOURCES})
-add_library(msk::msk ALIAS msk)
-target_include_directories(msk PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
-  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(msk PUBLIC base Eigen3::Eigen PRIVATE tinyxml2::tinyxml2 PkgConfig::IPOPT ZLIB::ZLIB $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>
-  $<BUILD_INTERFACE:msk_warnings>)
+include(ToolkitLibrary)
+toolkit_library(msk SOURCES */*.cpp)
+target_link_libraries(msk PUBLIC base Eigen3::Eigen PRIVATE tinyxml2::tinyxml2 PkgConfig::IPOPT ZLIB::ZLIB $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
 target_compile_definitions(msk PUBLIC MSK_VERSION_STRING="${PROJECT_VERSION}")
-set_target_properties(msk PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
-
-include(InstallPackage)
-install_package(msk TARGETS msk)

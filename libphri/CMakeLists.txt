@@ -12,17 +12,7 @@ layering_module(phri handle DEPENDS robot assess)
 layering_module(phri mp DEPENDS robot gauss assess)
 layering_module(phri io DEPENDS handle mp control)
 layering_check(phri ${CMAKE_CURRENT_SOURCE_DIR} FORBID msk)
-file(GLOB_RECURSE PHRI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/*.cpp)
-list(FILTER PHRI_SOURCES EXCLUDE REGEX "/include/")
-add_library(phri ${PHRI_SOURCES})
-add_library(phri::phri ALIAS phri)
-target_include_directories(phri PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
-  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(phri PUBLIC base Eigen3::Eigen PRIVATE urdfdom::urdfdom_model tinyxml2::tinyxml2 console_bridge nlohmann_json::nlohmann_json $<BUILD_INTERFACE:msk_warnings>)
+include(ToolkitLibrary)
+toolkit_library(phri SOURCES */*.cpp)
+target_link_libraries(phri PUBLIC base Eigen3::Eigen PRIVATE urdfdom::urdfdom_model tinyxml2::tinyxml2 console_bridge nlohmann_json::nlohmann_json)
 target_compile_definitions(phri PUBLIC PHRI_VERSION_STRING="${PROJECT_VERSION}")
-set_target_properties(phri PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
-
-include(InstallPackage)
-install_package(phri TARGETS phri)

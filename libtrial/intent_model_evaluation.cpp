@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "base/core/number_text.hpp"
 #include "trial/intent.hpp"
 #include "trial/interaction.hpp"
 #include "trial/manifest.hpp"
@@ -15,11 +16,7 @@ namespace trial {
 namespace {
 
 // A score as computed (17 significant digits).
-std::string Exact(double x) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.17g", x);
-  return b;
-}
+std::string Exact(double x) { return base::FormatSignificant(x, 17); }
 
 }  // namespace
 

@@ -12,6 +12,7 @@
 #include <random>
 #include <sstream>
 
+#include "base/core/number_text.hpp"
 #include "msk/io/atomic_file.hpp"
 #include "msk/io/osim_file.hpp"
 #include "msk/scale/thesis_arm.hpp"
@@ -45,11 +46,7 @@ std::string IntentName(double direction, int r) {
   return s.str();
 }
 
-std::string Num(double v) {
-  std::ostringstream s;
-  s << std::setprecision(10) << v;
-  return s.str();
-}
+std::string Num(double v) { return base::FormatSignificant(v, 10); }
 
 }  // namespace
 

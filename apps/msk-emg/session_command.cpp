@@ -5,17 +5,14 @@
 #include <filesystem>
 
 #include "commands.hpp"
+#include "base/core/number_text.hpp"
 #include "msk/emg/grip_cohort.hpp"
 #include "msk/io/grip_session_file.hpp"
 
 namespace msk_emg {
 namespace {
 
-std::string Num(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.4g", v);
-  return b;
-}
+std::string Num(double v) { return base::FormatSignificant(v, 4); }
 
 }  // namespace
 

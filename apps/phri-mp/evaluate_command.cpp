@@ -10,6 +10,7 @@
 #include <sstream>
 #include <thread>
 
+#include "base/core/number_text.hpp"
 #include "msk/io/atomic_file.hpp"
 #include "phri/assess/wilcoxon.hpp"
 #include "phri/io/urdf_file.hpp"
@@ -37,11 +38,7 @@ struct Run {
 };
 
 // A score as it was computed (17 significant digits), for comparisons with the file pipeline.
-std::string Exact(double x) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.17g", x);
-  return b;
-}
+std::string Exact(double x) { return base::FormatSignificant(x, 17); }
 
 double Mean(const std::vector<double>& x) {
   double s = 0;

@@ -6,6 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "base/core/number_text.hpp"
 #include "msk/emg/fft.hpp"
 
 namespace msk {
@@ -13,12 +14,7 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-std::string Fmt(double v, int digits = 3) {
-  std::ostringstream s;
-  s.precision(digits);
-  s << v;
-  return s.str();
-}
+std::string Fmt(double v, int digits = 3) { return base::FormatSignificant(v, digits); }
 
 // Samples per second of a uniformly sampled table (checked by the readers).
 double Rate(const Table& t) { return (t.num_frames() - 1) / (t.time[t.num_frames() - 1] - t.time[0]); }

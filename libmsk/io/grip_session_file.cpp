@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "base/core/number_text.hpp"
 #include "msk/core/error.hpp"
 #include "msk/emg/grip_cohort.hpp"
 #include "msk/io/csv_file.hpp"
@@ -75,13 +76,7 @@ Table ReadSeries(const std::string& path, bool uniform) {
   return t;
 }
 
-std::string Fmt(double v, int digits = 4) {
-  if (std::isnan(v)) return "–";
-  std::ostringstream s;
-  s.precision(digits);
-  s << v;
-  return s.str();
-}
+std::string Fmt(double v, int digits = 4) { return std::isnan(v) ? "–" : base::FormatSignificant(v, digits); }
 
 json RangeJson(const IntensityRange& r) { return {{"min", r.min}, {"max", r.max}}; }
 
