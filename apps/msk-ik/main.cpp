@@ -10,6 +10,7 @@ int main(int argc, char** argv) {
   tool.AddModel(s.model_file, false);
   tool.AddMarkers(s.marker_file, false);
   tool.AddOutput(s.output_file, "Coordinates (.mot, degrees, OpenSim layout)", false);
+  tool.AddCoordinates(s.coordinate_file, false)->description("Coordinates the setup's from_file coordinate tasks follow (.mot/.sto; default: its <coordinate_file>)");
   auto& app = tool.app();
   app.add_option("--setup", s.setup_file, "OpenSim IK setup (.xml): model, markers, tasks, time range; flags override it");
   app.add_option("--weights", s.weights, "Marker weights name=w (0 leaves a marker out)")->delimiter(',');

@@ -131,11 +131,8 @@ Eigen::VectorXd OddPad(const Eigen::Ref<const Eigen::VectorXd>& x, int pad) {
   return s;
 }
 
-namespace {
-
-// The natural quintic spline through (t, y) evaluated at x (each column): the quintic Hermite
-// piece of the interval holding x, from the knot values, slopes and curvatures (the
-// coefficients of QuinticSplineDerivatives' comment). x outside [t_0, t_n] takes the end piece.
+// The quintic Hermite piece of the interval holding x, from the knot values, slopes and
+// curvatures (the coefficients of QuinticSplineDerivatives' comment).
 Eigen::MatrixXd QuinticSplineValues(const Eigen::VectorXd& t, const Eigen::MatrixXd& y, const std::vector<double>& x) {
   Eigen::MatrixXd v, a;
   QuinticSplineDerivatives(t, y, v, a);
@@ -155,8 +152,6 @@ Eigen::MatrixXd QuinticSplineValues(const Eigen::VectorXd& t, const Eigen::Matri
   }
   return out;
 }
-
-}  // namespace
 
 SmoothedCoordinates SmoothCoordinates(const Eigen::Ref<const Eigen::VectorXd>& t, const Eigen::Ref<const Eigen::MatrixXd>& q, double cutoff,
                                       AccelerationSource source) {

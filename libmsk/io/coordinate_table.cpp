@@ -22,6 +22,13 @@ std::string CoordinateNameOfColumn(const std::string& label) {
 
 bool IsStoredInDegrees(const Model& model, int i) { return model.coordinates[i].motion_type == MotionType::kRotational; }
 
+int FindCoordinateColumn(const Model& model, const Table& table, int i) {
+  int found = -1;
+  for (int c = 0; c < table.num_columns(); ++c)
+    if (model.FindCoordinate(CoordinateNameOfColumn(table.labels[static_cast<size_t>(c)])) == i) found = c;
+  return found;
+}
+
 Eigen::MatrixXd CoordinatesFromTable(const Model& model, const Table& table) {
   const int nq = model.num_coordinates();
   Eigen::MatrixXd q(nq, table.num_frames());

@@ -15,6 +15,7 @@
 #include "msk/io/ik_setup_file.hpp"
 #include "msk/io/osim_file.hpp"
 #include "msk/io/trc_file.hpp"
+#include "msk/tool/coordinate_references.hpp"
 
 namespace msk {
 namespace {
@@ -33,6 +34,7 @@ ToolRun RunInverseKinematicsTool(InverseKinematicsToolSettings in, const ToolCal
     if (in.model_file.empty()) in.model_file = setup.model_file;
     if (in.marker_file.empty()) in.marker_file = setup.marker_file;
     if (in.output_file.empty()) in.output_file = setup.output_motion_file;
+    if (in.coordinate_file.empty()) in.coordinate_file = setup.coordinate_file;
     if (!in.time_range && setup.has_time_range) in.time_range = std::vector<double>{setup.time_start, setup.time_end};
   }
   if (in.model_file.empty()) throw std::invalid_argument("no model: give --model or a setup file with <model_file>");
@@ -52,6 +54,8 @@ ToolRun RunInverseKinematicsTool(InverseKinematicsToolSettings in, const ToolCal
   // the 39 applied markers, not the 2 whose tasks do not apply.
   std::map<std::string, double> weight;
   std::vector<IkCoordinateTask> coordinate_tasks;
+  std::vector<int> from_file;         // coordinates whose tasks follow the coordinate file,
+  std::vector<size_t> from_file_task;  // and where those tasks are in coordinate_tasks
   for (const auto& t : setup.tasks) {
     if (!t.is_coordinate) {
       if (model.FindMarker(t.name) < 0) {  // OpenSim tracks only the markers the model has
@@ -64,7 +68,12 @@ ToolRun RunInverseKinematicsTool(InverseKinematicsToolSettings in, const ToolCal
     const int c = model.FindCoordinate(t.name);
     if (c < 0) throw ParseError(in.setup_file, "IK task names coordinate '" + t.name + "', which the model does not have");
     if (!t.apply || t.weight <= 0) continue;
-    if (t.value_type == "from_file") throw ParseError(in.setup_file, "coordinate task '" + t.name + "': value_type from_file is not supported; use manual_value");
+    if (t.value_type == "from_file") {
+      if (in.coordinate_file.empty())
+        throw ParseError(in.setup_file, "coordinate task '" + t.name + "': value_type from_file, but the setup names no <coordinate_file>");
+      from_file.push_back(c);
+      from_file_task.push_back(coordinate_tasks.size());
+    }
     double value = model.coordinates[c].default_value;
     if (t.value_type == "manual_value") value = IsStoredInDegrees(model, c) ? t.value * M_PI / 180 : t.value;
     coordinate_tasks.push_back({c, t.weight, value});
@@ -109,6 +118,9 @@ ToolRun RunInverseKinematicsTool(InverseKinematicsToolSettings in, const ToolCal
 
   MarkerIk ik(model, tasks, coordinate_tasks, options);
   Eigen::VectorXd time = trc.time.segment(first, frames);
+  // from_file tasks: the coordinate file's spline at each frame's time (tool/coordinate_references.hpp).
+  Eigen::MatrixXd file_values;
+  if (!from_file.empty()) file_values = CoordinateFileValues(model, in.coordinate_file, from_file, std::vector<double>(time.data(), time.data() + time.size()));
   ToolRun s;
   const auto start = std::chrono::steady_clock::now();
   IkRunOptions run;
@@ -117,6 +129,7 @@ ToolRun RunInverseKinematicsTool(InverseKinematicsToolSettings in, const ToolCal
   const IkTrajectory sol = RunMarkerIk(
       ik, frames, q, static_cast<int>(model.markers.size()),
       [&](int f, Eigen::Matrix3Xd& targets) {
+        for (size_t k = 0; k < from_file.size(); ++k) ik.SetCoordinateValue(from_file_task[k], file_values(static_cast<Eigen::Index>(k), f));
         targets.setConstant(std::numeric_limits<double>::quiet_NaN());
         for (size_t m = 0; m < model.markers.size(); ++m)
           if (trc_column[m] >= 0) targets.col(static_cast<Eigen::Index>(m)) = trc.position(first + f, trc_column[m]);

@@ -1,5 +1,7 @@
 #include "msk/tool/scale_tool.hpp"
 
+#include <algorithm>
+
 #include <cmath>
 #include <filesystem>
 #include <sstream>
@@ -11,6 +13,7 @@
 #include "msk/io/trc_file.hpp"
 #include "msk/scale/marker_placement.hpp"
 #include "msk/scale/measurement.hpp"
+#include "msk/tool/coordinate_references.hpp"
 
 namespace msk {
 namespace {
@@ -79,9 +82,10 @@ Table StaticPoseTable(const Model& model, double time, const Eigen::VectorXd& q)
 MarkerPlacement Place(const Model& model, const ScaleSetup& setup, const std::string& setup_file, const ToolCallbacks& cb) {
   if (setup.place_marker_file.empty()) throw ParseError(setup_file, "the MarkerPlacer applies but names no <marker_file>");
   if (!setup.has_place_time_range) throw ParseError(setup_file, "the MarkerPlacer applies but gives no <time_range>");
-  if (!setup.coordinate_file.empty()) throw ParseError(setup_file, "the MarkerPlacer's <coordinate_file> is not supported; use manual_value coordinate tasks");
   std::vector<PlacementMarkerTask> markers;
   std::vector<PlacementCoordinateTask> coordinates;
+  std::vector<int> from_file;          // coordinates whose tasks take the coordinate file's value,
+  std::vector<size_t> from_file_task;  // and where those tasks are in `coordinates`
   for (const IkSetupTask& t : setup.tasks) {
     if (!t.is_coordinate) {
       if (model.FindMarker(t.name) < 0) {
@@ -94,7 +98,14 @@ MarkerPlacement Place(const Model& model, const ScaleSetup& setup, const std::st
     if (!t.apply) continue;
     const int c = model.FindCoordinate(t.name);
     if (c < 0) throw ParseError(setup_file, "coordinate task '" + t.name + "': the model has no such coordinate");
-    if (t.value_type == "from_file") throw ParseError(setup_file, "coordinate task '" + t.name + "': value_type from_file is not supported; use manual_value");
+    if (t.value_type == "from_file") {
+      if (setup.coordinate_file.empty())
+        throw ParseError(setup_file, "coordinate task '" + t.name + "': value_type from_file, but the MarkerPlacer names no <coordinate_file>");
+      from_file.push_back(c);
+      from_file_task.push_back(coordinates.size());
+      coordinates.push_back({t.name, t.weight, true, 0.0});  // its value from the file, below
+      continue;
+    }
     const bool manual = t.value_type == "manual_value";
     coordinates.push_back({t.name, t.weight, manual, manual && IsStoredInDegrees(model, c) ? t.value * M_PI / 180 : t.value});
   }
@@ -104,6 +115,13 @@ MarkerPlacement Place(const Model& model, const ScaleSetup& setup, const std::st
   double metres = 1;
   const MarkerSamples trial = SamplesOf(setup.place_marker_file, &metres);
   options.max_marker_movement = setup.max_marker_movement * metres;  // the setup gives it in the trial's unit
+  // from_file tasks: the coordinate file's spline at the placement's time, the start of its
+  // range within the trial (OpenSim's state time for the assembly).
+  if (!from_file.empty()) {
+    const double at = trial.time.size() > 0 ? std::max(setup.place_start, trial.time[0]) : setup.place_start;
+    const Eigen::MatrixXd v = CoordinateFileValues(model, setup.coordinate_file, from_file, {at});
+    for (size_t k = 0; k < from_file.size(); ++k) coordinates[from_file_task[k]].value = v(static_cast<Eigen::Index>(k), 0);
+  }
   MarkerPlacement p = PlaceMarkers(model, trial, markers, coordinates, options);
   for (const std::string& n : p.notes) cb.Warn(n);
   return p;

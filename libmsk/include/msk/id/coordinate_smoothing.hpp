@@ -25,6 +25,11 @@ namespace msk {
 void QuinticSplineDerivatives(const Eigen::Ref<const Eigen::VectorXd>& t, const Eigen::Ref<const Eigen::MatrixXd>& y,
                               Eigen::MatrixXd& dy, Eigen::MatrixXd& d2y);
 
+/// The natural quintic spline through (t_k, y_k) — OpenSim's GCVSplineSet of degree 5 with no
+/// smoothing, exact at the knots — at the increasing times x: x.size() x channels. An x outside
+/// [t_0, t_n] takes the end piece.
+Eigen::MatrixXd QuinticSplineValues(const Eigen::VectorXd& t, const Eigen::MatrixXd& y, const std::vector<double>& x);
+
 /// OpenSim's Signal::LowpassIIR: a 3rd-order Butterworth low-pass by the bilinear transform
 /// (pre-warped, ω_a = tan(π f_c T)), applied forward and then backward, the first four samples
 /// of each pass copied unfiltered. dt: sample interval (s). A cutoff at or above half the

@@ -64,6 +64,9 @@ class MarkerIk {
   IkFrameResult SolveFromStarts(const Eigen::Ref<const Eigen::Matrix3Xd>& targets, Eigen::Ref<Eigen::VectorXd> q);
 
   const std::vector<int>& free_coordinates() const { return free_; }
+  /// The value coordinate task k (in the constructor's order) pulls towards from the next
+  /// Solve on (rad or m): a reference that changes frame by frame (from_file tasks).
+  void SetCoordinateValue(size_t k, double value) { coords_.at(k).value = value; }
 
  private:
   double Residual(const Eigen::VectorXd& q, const Eigen::Ref<const Eigen::Matrix3Xd>& targets, Eigen::VectorXd& r);

@@ -18,6 +18,10 @@ namespace msk {
 /// from its coupler. Columns that are no coordinate of the model are ignored.
 Eigen::MatrixXd CoordinatesFromTable(const Model& model, const Table& table);
 
+/// The column of `table` that CoordinatesFromTable takes coordinate `i` from (the last naming
+/// it), or −1 when none does.
+int FindCoordinateColumn(const Model& model, const Table& table, int i);
+
 /// The table of a motion (nq x num_frames in rad/m) with OpenSim's unit convention.
 Table TableFromCoordinates(const Model& model, const Eigen::VectorXd& time, const Eigen::MatrixXd& q, bool in_degrees);
 

@@ -17,6 +17,7 @@ struct InverseKinematicsToolSettings {
   std::string setup_file;  ///< OpenSim IK setup (.xml), optional
   std::string model_file, marker_file, output_file;
   std::string errors_file;                        ///< default: <output stem>_ik_marker_errors.sto
+  std::string coordinate_file;                    ///< the coordinates from_file tasks follow (default: the setup's <coordinate_file>)
   std::vector<std::string> weights;               ///< "marker=w" over the setup's tasks (0 leaves a marker out)
   std::vector<std::string> lock;                  ///< "coordinate=value" held (degrees for rotations)
   std::optional<std::vector<double>> time_range;  ///< first and last time, s
