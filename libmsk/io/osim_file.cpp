@@ -260,6 +260,16 @@ class OsimReader {
     }
   }
 
+  // A PhysicalOffsetFrame a joint or a force owns, on a body.
+  FrameRef OwnFrame(const XMLElement* f) const {
+    if (!Is(f, "PhysicalOffsetFrame")) x_.Fail(f, "unsupported frame type <" + std::string(f->Name()) + ">");
+    FrameRef r;
+    r.body = BodyByPath(f, x_.TextOf(f, "socket_parent"));
+    r.xyz = x_.Vec3Of(f, "orientation", Eigen::Vector3d::Zero());
+    r.X_BF = internal::FromXyzBodyRotation(r.xyz, x_.Vec3Of(f, "translation", Eigen::Vector3d::Zero()));
+    return r;
+  }
+
   // A body or an offset frame of one, by socket path.
   FrameRef FrameByPath(const XMLElement* where, const std::string& path) const {
     const std::string name = internal::LastPathComponent(path);
@@ -415,16 +425,8 @@ class OsimReader {
       j.X_BM = internal::FromXyzBodyRotation(j.orientation_in_child, x_.Vec3Of(e, "location", Eigen::Vector3d::Zero()));
     } else {
       std::map<std::string, FrameRef> frames;
-      if (const XMLElement* fs = e->FirstChildElement("frames")) {
-        for (const XMLElement* f = fs->FirstChildElement(); f; f = f->NextSiblingElement()) {
-          if (!Is(f, "PhysicalOffsetFrame")) x_.Fail(f, "unsupported frame type <" + std::string(f->Name()) + ">");
-          FrameRef r;
-          r.body = BodyByPath(f, x_.TextOf(f, "socket_parent"));
-          r.xyz = x_.Vec3Of(f, "orientation", Eigen::Vector3d::Zero());
-          r.X_BF = internal::FromXyzBodyRotation(r.xyz, x_.Vec3Of(f, "translation", Eigen::Vector3d::Zero()));
-          frames[f->Attribute("name") ? f->Attribute("name") : ""] = r;
-        }
-      }
+      if (const XMLElement* fs = e->FirstChildElement("frames"))
+        for (const XMLElement* f = fs->FirstChildElement(); f; f = f->NextSiblingElement()) frames[f->Attribute("name") ? f->Attribute("name") : ""] = OwnFrame(f);
       const XMLElement* parent = x_.RequireChild(e, "socket_parent_frame");
       const XMLElement* child = x_.RequireChild(e, "socket_child_frame");
       const FrameRef pf = ResolveFrame(parent, x_.Text(parent), frames);
@@ -653,8 +655,7 @@ class OsimReader {
         (*functions)[tag] = x_.ParseFunction(only);
         continue;
       }
-      // A force's own offset frames (BushingForce) and sub-components: not used by the analyses
-      // that read these forces' properties.
+      // A force's own offset frames (BushingForce: read by the caller) and sub-components.
       if (!curves && (tag == "frames" || tag == "components")) continue;
       // An object property (a curve): its own properties, possibly none at all ("All
       // properties of this object have their default values"), which an object element with a
@@ -896,6 +897,11 @@ class OsimReader {
       f.name = name;
       f.source_line = e->GetLineNum();
       if (const XMLElement* gp = e->FirstChildElement("GeometryPath")) f.path = ReadPath(gp);
+      if (const XMLElement* fs = e->FirstChildElement("frames"))
+        for (const XMLElement* fe = fs->FirstChildElement(); fe; fe = fe->NextSiblingElement()) {
+          const FrameRef r = OwnFrame(fe);
+          f.frames.push_back({fe->Attribute("name") ? fe->Attribute("name") : "", r.body, r.X_BF, r.xyz});
+        }
       ReadProperties(e, f.properties, &f.text, &f.functions, nullptr);
       f.applies_force = AppliesForce(f.text);
       if (tag == "CoordinateLimitForce") {

@@ -84,8 +84,7 @@ class OsimWriter {
       for (const Muscle& mu : m_.muscles) WriteMuscle(mu);
       for (const Actuator& a : m_.actuators) WriteActuator(a);
       for (const CoordinateLimitForce& f : m_.coordinate_limit_forces) WriteLimitForce(f);
-      for (const OtherForce& f : m_.other_forces)
-        if (f.type != PassiveForceType::kBushingForce) WriteOtherForce(f);
+      for (const OtherForce& f : m_.other_forces) WriteOtherForce(f);
     });
     Markers();
     Close();
@@ -118,9 +117,6 @@ class OsimWriter {
   void Header() {
     std::vector<std::string> lines;
     for (const std::string& w : m_.warnings) lines.push_back(w);
-    for (const OtherForce& f : m_.other_forces)
-      if (f.type == PassiveForceType::kBushingForce)
-        lines.push_back("BushingForce '" + f.name + "' not written: the reader does not keep the frames it connects");
     o_ << "<!-- Written by libmsk (msk::WriteOsim)" << (m_.source_file.empty() ? "" : " from " + CommentSafe(m_.source_file)) << ".\n"
        << "     Visual geometry (meshes, colours, display preferences) is not kept by the reader and not written.\n";
     if (lines.empty()) o_ << "     Nothing else that was read was left out.\n";
@@ -499,6 +495,11 @@ class OsimWriter {
     Open(tag + " name=\"" + Escape(f.name) + "\"", tag);
     Leaf("appliesForce", Flag(f.applies_force));
     if (!f.path.points.empty()) WritePath(f.path);
+    if (!f.frames.empty()) {
+      Open("frames", "frames");
+      for (const ForceFrame& fr : f.frames) OffsetFrame(fr.name, fr.body, fr.X_BF, fr.xyz);
+      Close();
+    }
     if (f.resting_length) Leaf("resting_length", Num(*f.resting_length));
     Bag(f.properties, f.text, f.functions);
     Close();

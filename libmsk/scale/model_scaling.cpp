@@ -98,6 +98,9 @@ Model ScaleModel(const Model& source, const std::vector<BodyScale>& scales, cons
       a.function = Multiply(a.function, a.axis.cwiseAbs().dot(sp));
     }
   }
+  // A force's own offset frames (a BushingForce's) move with their bodies, as joint frames do.
+  for (OtherForce& f : model.other_forces)
+    for (ForceFrame& fr : f.frames) fr.X_BF.translation() = fr.X_BF.translation().cwiseProduct(s[static_cast<size_t>(fr.body)]);
   for (Marker& m : model.markers) m.location = m.location.cwiseProduct(s[static_cast<size_t>(m.body)]);
   auto scale_path = [&](PathDescription& path) {
     for (PathPoint& p : path.points) {

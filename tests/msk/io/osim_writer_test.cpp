@@ -3,12 +3,14 @@
 // same text again.
 
 #include <catch2/catch.hpp>
+#include <Eigen/Geometry>
 #include <cmath>
 
 #include "msk/core/error.hpp"
 #include "msk/io/osim_file.hpp"
 #include "msk/model/kinematics.hpp"
 #include "msk/path/moment_arm.hpp"
+#include "msk/scale/model_scaling.hpp"
 #include "support/model_comparison.hpp"
 #include "support/paths.hpp"
 
@@ -204,4 +206,51 @@ TEST_CASE("WriteOsim: typed muscle properties and curve parameters come back, an
   CHECK(t2.settings == t.settings);
   CHECK(t2.settings.get(msk::MuscleProperty::kActiveShape, 0) == 0.4);
   CHECK(a2.properties == a.properties);
+}
+
+TEST_CASE("WriteOsim: a BushingForce keeps its two offset frames, which scaling moves with their bodies") {
+  // One body on a pin, a bushing between a frame on ground and one on the body; OpenSim's
+  // layout (frames as components of the force, its sockets naming them).
+  const std::string text = R"(<?xml version="1.0"?>
+<OpenSimDocument Version="40000"><Model name="bushed">
+<BodySet><objects><Body name="link"><mass>1</mass><mass_center>0 -0.1 0</mass_center><inertia>0.01 0.01 0.01 0 0 0</inertia></Body></objects></BodySet>
+<JointSet><objects><PinJoint name="pin"><socket_parent_frame>/ground</socket_parent_frame><socket_child_frame>/bodyset/link</socket_child_frame>
+<coordinates><Coordinate name="q"/></coordinates></PinJoint></objects></JointSet>
+<ForceSet><objects><BushingForce name="bush">
+<socket_frame1>ground_offset</socket_frame1><socket_frame2>link_offset</socket_frame2>
+<rotational_stiffness>1 2 3</rotational_stiffness><translational_stiffness>10 20 30</translational_stiffness>
+<rotational_damping>0 0 0</rotational_damping><translational_damping>0 0 0</translational_damping>
+<frames>
+<PhysicalOffsetFrame name="ground_offset"><socket_parent>/ground</socket_parent><translation>0.1 0.2 0.3</translation><orientation>0 0 0.5</orientation></PhysicalOffsetFrame>
+<PhysicalOffsetFrame name="link_offset"><socket_parent>/bodyset/link</socket_parent><translation>0 -0.2 0.05</translation><orientation>0.1 0 0</orientation></PhysicalOffsetFrame>
+</frames>
+</BushingForce></objects></ForceSet>
+</Model></OpenSimDocument>
+)";
+  const msk::Model m = msk::ParseOsim("bushed.osim", text);
+  REQUIRE(m.other_forces.size() == 1);
+  const msk::OtherForce& f = m.other_forces[0];
+  CHECK(f.type == msk::PassiveForceType::kBushingForce);
+  REQUIRE(f.frames.size() == 2);
+  CHECK(f.frames[1].name == "link_offset");
+  CHECK(f.frames[1].body == m.GetBody("link"));
+  CHECK(f.frames[1].X_BF.translation().isApprox(Eigen::Vector3d(0, -0.2, 0.05)));
+  CHECK(f.frames[0].X_BF.linear().isApprox(Eigen::AngleAxisd(0.5, Eigen::Vector3d::UnitZ()).toRotationMatrix()));
+  const std::string written = msk::FormatOsim(m);
+  CHECK(written.find("BushingForce") != std::string::npos);
+  CHECK(written.find("'bush' not written") == std::string::npos);
+  const msk::Model back = msk::ParseOsim("written.osim", written);
+  REQUIRE(back.other_forces.size() == 1);
+  const msk::OtherForce& g = back.other_forces[0];
+  REQUIRE(g.frames.size() == 2);
+  for (size_t k = 0; k < 2; ++k) {
+    CHECK(g.frames[k].name == f.frames[k].name);
+    CHECK(g.frames[k].body == f.frames[k].body);
+    CHECK((g.frames[k].X_BF.matrix() - f.frames[k].X_BF.matrix()).cwiseAbs().maxCoeff() < 1e-15);
+  }
+  CHECK(g.text == f.text);  // the sockets and stiffness vectors
+  // Scaled 2, 3, 4 on the link: its frame's translation follows; ground's does not move.
+  const msk::Model scaled = msk::ScaleModel(m, {{"link", Eigen::Vector3d(2, 3, 4)}});
+  CHECK(scaled.other_forces[0].frames[1].X_BF.translation().isApprox(Eigen::Vector3d(0, -0.6, 0.2)));
+  CHECK(scaled.other_forces[0].frames[0].X_BF.translation().isApprox(Eigen::Vector3d(0.1, 0.2, 0.3)));
 }

@@ -97,6 +97,14 @@ struct Marker {
 enum class PassiveForceType { kLigament, kPathSpring, kPointToPointSpring, kBushingForce };
 const char* to_string(PassiveForceType type);  ///< OpenSim's element name
 
+/// A PhysicalOffsetFrame a force owns (a BushingForce's two frames): fixed in `body` at X_BF.
+struct ForceFrame {
+  std::string name;
+  int body = 0;
+  Transform X_BF = Transform::Identity();
+  Eigen::Vector3d xyz{0, 0, 0};  ///< the file's body-fixed x-y-z angles of X_BF's rotation (written back while they still give it)
+};
+
 /// Forces in the model that are neither muscles, actuators nor coordinate limit forces:
 /// ligaments, path and point springs, bushings, kept with their numeric properties.
 struct OtherForce {
@@ -108,6 +116,7 @@ struct OtherForce {
   std::map<std::string, std::string> text;        ///< other scalar properties (e.g. coordinate)
   std::map<std::string, Function> functions;      ///< function-valued properties by tag
   PathDescription path;                           ///< empty unless the force has a GeometryPath
+  std::vector<ForceFrame> frames;                 ///< its own offset frames, which its sockets (in `text`) may name
   int source_line = 0;
 };
 

@@ -33,7 +33,7 @@ struct ScaleModelOptions {
 /// - every location in a scaled body's frame is multiplied by its factors element by element: the
 ///   mass centre, the joint frames on it (a joint's parent frame by the parent's factors, its
 ///   child frame by the child's), markers, path points (a moving point's functions through a
-///   MultiplierFunction), wrap surfaces' origins;
+///   MultiplierFunction), wrap surfaces' origins, a force's own offset frames (a BushingForce's);
 /// - a CustomJoint's translation functions (other than the identity) by |axis|·s of the parent;
 /// - wrap surfaces' sizes by the factors along their own axes (|R_k ⊙ s|): ellipsoid semi-axes
 ///   one each, cylinder radius by the mean of x and y and length by z, torus radii by the mean of
