@@ -488,9 +488,9 @@ def run_id(model: str = '', coordinates: str = '', output: str = '', setup: str 
     """
     msk-id: OpenSim's InverseDynamicsTool. lowpass: Hz (negative: none). Output: generalized forces (.sto).
     """
-def run_ik(model: str = '', markers: str = '', output: str = '', setup: str = '', weights: dict[str, float] = {}, lock: dict[str, float] = {}, time_range: list[float] | None = None, max_iterations: int = 100, errors: str = '', progress: typing.Any = None) -> ToolResult:
+def run_ik(model: str = '', markers: str = '', output: str = '', setup: str = '', weights: dict[str, float] = {}, lock: dict[str, float] = {}, time_range: list[float] | None = None, max_iterations: int = 100, errors: str = '', coordinates: str = '', progress: typing.Any = None) -> ToolResult:
     """
-    msk-ik: OpenSim's InverseKinematicsTool. weights {marker: w} (0 leaves one out), lock {coordinate: value} (degrees for rotations). Outputs: the motion (.mot, degrees) and the per-frame marker errors with a status column.
+    msk-ik: OpenSim's InverseKinematicsTool. weights {marker: w} (0 leaves one out), lock {coordinate: value} (degrees for rotations), coordinates: the file from_file coordinate tasks follow (default: the setup's coordinate_file). Outputs: the motion (.mot, degrees) and the per-frame marker errors with a status column.
     """
 def run_muscle_analysis(model: str = '', coordinates: str = '', output: str = '', muscles: list[str] = [], activation: float | None = None, opensim_moment_arms: bool = False, paths: str = 'opensim', progress: typing.Any = None) -> ToolResult:
     """

@@ -83,13 +83,14 @@ void BindTools(py::module_& m) {
       "run_ik",
       [](std::string model, std::string markers, std::string output, std::string setup, std::map<std::string, double> weights,
          std::map<std::string, double> lock, std::optional<std::vector<double>> time_range, int max_iterations, std::string errors,
-         py::object progress) {
+         std::string coordinates, py::object progress) {
         msk::InverseKinematicsToolSettings s;
         s.model_file = std::move(model);
         s.marker_file = std::move(markers);
         s.output_file = std::move(output);
         s.setup_file = std::move(setup);
         s.errors_file = std::move(errors);
+        s.coordinate_file = std::move(coordinates);
         s.weights = Items(weights);
         s.lock = Items(lock);
         s.time_range = std::move(time_range);
@@ -98,9 +99,9 @@ void BindTools(py::module_& m) {
       },
       py::arg("model") = "", py::arg("markers") = "", py::arg("output") = "", py::arg("setup") = "", py::arg("weights") = std::map<std::string, double>{},
       py::arg("lock") = std::map<std::string, double>{}, py::arg("time_range") = py::none(), py::arg("max_iterations") = 100, py::arg("errors") = "",
-      py::arg("progress") = py::none(),
-      "msk-ik: OpenSim's InverseKinematicsTool. weights {marker: w} (0 leaves one out), lock {coordinate: value} (degrees for rotations). "
-      "Outputs: the motion (.mot, degrees) and the per-frame marker errors with a status column.");
+      py::arg("coordinates") = "", py::arg("progress") = py::none(),
+      "msk-ik: OpenSim's InverseKinematicsTool. weights {marker: w} (0 leaves one out), lock {coordinate: value} (degrees for rotations), "
+      "coordinates: the file from_file coordinate tasks follow (default: the setup's coordinate_file). Outputs: the motion (.mot, degrees) and the per-frame marker errors with a status column.");
 
   m.def(
       "run_id",

@@ -60,6 +60,24 @@ def test_ik_equals_opensim_and_the_cli_bit_for_bit(tool, tmp_path):
     assert (tmp_path / "py" / "ik.mot").read_bytes() == (tmp_path / "cli" / "ik.mot").read_bytes()
 
 
+def test_ik_from_file_coordinate_task_follows_the_coordinates_file(tmp_path):
+    # The setup's elbow task takes its value from_file; coordinates= gives the file: a straight
+    # line of the elbow angle in time (degrees), which the task (weight 1e6) holds at every frame.
+    text = open(f"{TUTORIAL}/InverseKinematics/arm26_Setup_InverseKinematics.xml").read()
+    end = text.index("</objects>", text.index("<IKTaskSet"))
+    task = '<IKCoordinateTask name="r_elbow_flex"><apply>true</apply><weight>1e6</weight><value_type>from_file</value_type></IKCoordinateTask>'
+    setup = tmp_path / "setup.xml"
+    setup.write_text(text[:end] + task + text[end:])
+    rows = "".join(f"{0.05 * k:.2f}\t{30 + 40 * 0.05 * k:.6f}\n" for k in range(21))
+    line = tmp_path / "elbow.mot"
+    line.write_text("elbow\nversion=1\nnRows=21\nnColumns=2\ninDegrees=yes\nendheader\ntime\tr_elbow_flex\n" + rows)
+    r = msk.run_ik(setup=str(setup), model=ARM26, markers=f"{TUTORIAL}/arm26_elbow_flex.trc", output=str(tmp_path / "ik.mot"), coordinates=str(line))
+    motion = r.outputs[str(tmp_path / "ik.mot")]
+    assert np.max(np.abs(motion.column("r_elbow_flex") - (30 + 40 * motion.time))) < 1e-3
+    with pytest.raises(msk.ParseError, match="from_file"):
+        msk.run_ik(setup=str(setup), model=ARM26, markers=f"{TUTORIAL}/arm26_elbow_flex.trc", output=str(tmp_path / "x.mot"))
+
+
 def test_id_and_so_write_what_the_cli_writes(tool, tmp_path):
     motion = f"{TUTORIAL}/InverseKinematics/arm26_InverseKinematics.mot"
     r = msk.run_id(model=ARM26, coordinates=motion, lowpass=6, output=str(tmp_path / "py" / "id.sto"))
