@@ -298,14 +298,7 @@ int RunEvaluate(const cli::Tool& tool, const EvaluateArgs& a) {
   md << "## Pass criteria (issue 10)\n\n";
   for (const std::string& c : criteria) md << "- " << c << "\n";
   md << "\nOverall: " << (all_pass ? "all pass" : "not all pass") << ". The generator and protocol were not tuned toward an answer.\n";
-  std::filesystem::create_directories(a.output);
-  auto path = [&](const char* n) { return (std::filesystem::path(a.output) / n).string(); };
-  msk::StagedOutputs out;
-  const std::string t = trials.str(), c = cvs.str(), m = md.str();
-  out.Stage(path("intent_trials.csv"), [&](std::ostream& o) { o << t; });
-  out.Stage(path("intent_cv.csv"), [&](std::ostream& o) { o << c; });
-  out.Stage(path("intent_summary.md"), [&](std::ostream& o) { o << m; });
-  out.Commit();
+  msk::WriteTextFilesTogether(a.output, {{"intent_trials.csv", trials.str()}, {"intent_cv.csv", cvs.str()}, {"intent_summary.md", md.str()}});
   int passed = 0;
   for (const auto& s : criteria) passed += s.rfind("PASS", 0) == 0;
   tool.Info(std::to_string(passed) + "/" + std::to_string(criteria.size()) + " pass criteria hold; wrote " + a.output + "/intent_summary.md");
@@ -341,12 +334,7 @@ int RunCoverage(const cli::Tool& tool, const CoverageArgs& a) {
                   r.coverage.points, 1e3 * r.coverage.width);
     md << b;
   }
-  std::filesystem::create_directories(a.output);
-  msk::StagedOutputs out;
-  const std::string c = csv.str(), m = md.str();
-  out.Stage((std::filesystem::path(a.output) / "intent_coverage.csv").string(), [&](std::ostream& s) { s << c; });
-  out.Stage((std::filesystem::path(a.output) / "intent_coverage.md").string(), [&](std::ostream& s) { s << m; });
-  out.Commit();
+  msk::WriteTextFilesTogether(a.output, {{"intent_coverage.csv", csv.str()}, {"intent_coverage.md", md.str()}});
   std::string summary;
   for (const phri::CoverageRow& r : rows) {
     char b[80];

@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <sstream>
 
 #include "msk/io/atomic_file.hpp"
@@ -105,12 +104,7 @@ int RunBlocks(const cli::Tool& tool, const BlocksArgs& a) {
   }
   md << "\nRMSE and DTW: the continuation against the true one (50 resampled points; DTW distance), over the trials that stayed in the "
         "workspace. The thesis (Table 4.5): 7 of 12 successful with eq 4.13, every failure at the end of its trajectory.\n";
-  std::filesystem::create_directories(a.output);
-  msk::StagedOutputs out;
-  const std::string c = csv.str(), m = md.str();
-  out.Stage((std::filesystem::path(a.output) / "block_trials.csv").string(), [&](std::ostream& s) { s << c; });
-  out.Stage((std::filesystem::path(a.output) / "block_summary.md").string(), [&](std::ostream& s) { s << m; });
-  out.Commit();
+  msk::WriteTextFilesTogether(a.output, {{"block_trials.csv", csv.str()}, {"block_summary.md", md.str()}});
   tool.Info("success: eq 4.13 " + std::to_string(tally[0].success) + "/" + std::to_string(tally[0].n) + ", observed phase " +
             std::to_string(tally[1].success) + "/" + std::to_string(tally[1].n) + "; wrote " + a.output + "/block_summary.md");
   return cli::kExitOk;

@@ -99,4 +99,11 @@ void StagedOutputs::Commit() {
   committed_ = true;
 }
 
+void WriteTextFilesTogether(const std::string& folder, const std::vector<std::pair<std::string, std::string>>& files) {
+  std::filesystem::create_directories(folder);
+  StagedOutputs out;
+  for (const auto& [name, text] : files) out.Stage((std::filesystem::path(folder) / name).string(), [&](std::ostream& o) { o << text; });
+  out.Commit();
+}
+
 }  // namespace msk

@@ -726,16 +726,13 @@ class OsimReader {
     take("pennation_angle", mu.pennation_angle_at_optimal);  // the deprecated muscles' name for it
     take("max_contraction_velocity", mu.max_contraction_velocity);
     internal::TakeProperties(mu.properties, mu.settings);
-    internal::TakeCurve(mu, internal::kActiveForceLengthCurve, mu.millard_curves.active_force_length);
-    internal::TakeCurve(mu, internal::kForceVelocityCurve, mu.millard_curves.force_velocity);
-    internal::TakeCurve(mu, internal::kFiberForceLengthCurve, mu.millard_curves.fiber_force_length);
-    internal::TakeCurve(mu, internal::kTendonForceLengthCurve, mu.millard_curves.tendon_force_length);
-    for (const char* curve : {internal::kActiveForceLengthCurve, internal::kForceVelocityCurve, internal::kFiberForceLengthCurve,
-                              internal::kTendonForceLengthCurve})
+    internal::ForEachMillardCurve(mu.millard_curves, [&](const char* curve, auto& set) {
+      internal::TakeCurve(mu, curve, set);
       if (const auto left = mu.curves.find(curve); left != mu.curves.end())
         for (const auto& [property, value] : left->second)
           model_.warnings.push_back(x_.file() + ":" + std::to_string(mu.source_line) + ": muscle '" + mu.name + "': " + curve + " property '" +
                                     property + "' is not one OpenSim's curve has; kept in the model, not used");
+    });
     mu.ignore_tendon_compliance = TakeFlag(mu.text, "ignore_tendon_compliance", mu.ignore_tendon_compliance);
     mu.applies_force = AppliesForce(mu.text);
     // The numbers every force law divides by or scales with: physical, or the file is corrupt

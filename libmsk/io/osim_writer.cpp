@@ -413,22 +413,14 @@ class OsimWriter {
     Leaf("ignore_tendon_compliance", Flag(mu.ignore_tendon_compliance));
     internal::ForEachSetProperty(mu.settings, [&](const char* p, double v) { Leaf(p, Num(v)); });
     Bag(mu.properties, mu.text, mu.functions);
-    WriteCurve(mu, internal::kActiveForceLengthCurve, mu.millard_curves.active_force_length);
-    WriteCurve(mu, internal::kForceVelocityCurve, mu.millard_curves.force_velocity);
-    WriteCurve(mu, internal::kFiberForceLengthCurve, mu.millard_curves.fiber_force_length);
-    WriteCurve(mu, internal::kTendonForceLengthCurve, mu.millard_curves.tendon_force_length);
+    internal::ForEachMillardCurve(mu.millard_curves, [&](const char* curve, const auto& set) { WriteCurve(mu, curve, set); });
     for (const auto& [curve, props] : mu.curves)
-      if (!IsMillardCurve(curve)) {
+      if (!internal::IsMillardCurve(curve)) {
         Open(curve + " name=\"" + Escape(mu.name + "_" + curve) + "\"", curve);
         for (const auto& [p, v] : props) Leaf(p, Num(v));
         Close();
       }
     Close();
-  }
-
-  static bool IsMillardCurve(const std::string& tag) {
-    return tag == internal::kActiveForceLengthCurve || tag == internal::kForceVelocityCurve || tag == internal::kFiberForceLengthCurve ||
-           tag == internal::kTendonForceLengthCurve;
   }
 
   // A Millard curve element: its typed properties, then any others the file gave it.

@@ -44,11 +44,23 @@ static_assert(std::size(kForceVelocityTags) == PropertySet<ForceVelocityProperty
 static_assert(std::size(kFiberForceLengthTags) == PropertySet<FiberForceLengthProperty>::kSize);
 static_assert(std::size(kTendonForceLengthTags) == PropertySet<TendonForceLengthProperty>::kSize);
 
-/// The Millard curve elements' tags, and each one's set in MillardCurveProperties.
-inline constexpr const char* kActiveForceLengthCurve = "ActiveForceLengthCurve";
-inline constexpr const char* kForceVelocityCurve = "ForceVelocityCurve";
-inline constexpr const char* kFiberForceLengthCurve = "FiberForceLengthCurve";
-inline constexpr const char* kTendonForceLengthCurve = "TendonForceLengthCurve";
+/// Calls visit(tag, set) for each Millard curve element: its tag and its set in `curves`
+/// (MillardCurveProperties, const or not).
+template <class Curves, class Visit>
+void ForEachMillardCurve(Curves& curves, Visit&& visit) {
+  visit("ActiveForceLengthCurve", curves.active_force_length);
+  visit("ForceVelocityCurve", curves.force_velocity);
+  visit("FiberForceLengthCurve", curves.fiber_force_length);
+  visit("TendonForceLengthCurve", curves.tendon_force_length);
+}
+
+/// Whether `tag` is one of the Millard curve elements.
+inline bool IsMillardCurve(const std::string& tag) {
+  bool found = false;
+  const MillardCurveProperties none;
+  ForEachMillardCurve(none, [&](const char* t, const auto&) { found = found || tag == t; });
+  return found;
+}
 
 /// Moves K's properties out of a bag read by tag into `set` (the bag keeps the rest).
 template <class K>

@@ -7,6 +7,7 @@
 #include <functional>
 #include <ostream>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace msk {
@@ -34,5 +35,9 @@ class StagedOutputs {
   std::vector<std::string> finals_;
   bool committed_ = false;
 };
+
+/// Text files that appear together in `folder` (made if missing): each (file name, text) staged,
+/// then all committed (StagedOutputs). Returns nothing; throws as StagedOutputs does.
+void WriteTextFilesTogether(const std::string& folder, const std::vector<std::pair<std::string, std::string>>& files);
 
 }  // namespace msk
