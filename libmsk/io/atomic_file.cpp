@@ -102,7 +102,7 @@ void StagedOutputs::Commit() {
 void WriteTextFilesTogether(const std::string& folder, const std::vector<std::pair<std::string, std::string>>& files) {
   std::filesystem::create_directories(folder);
   StagedOutputs out;
-  for (const auto& [name, text] : files) out.Stage((std::filesystem::path(folder) / name).string(), [&](std::ostream& o) { o << text; });
+  for (const auto& file : files) out.Stage((std::filesystem::path(folder) / file.first).string(), [&](std::ostream& o) { o << file.second; });
   out.Commit();
 }
 
