@@ -132,10 +132,12 @@ MarkerPlacement Place(const Model& model, const ScaleSetup& setup, const std::st
 ScaleToolRun RunScaleTool(const ScaleToolSettings& in, const ToolCallbacks& cb) {
   if (in.setup_file.empty()) throw std::invalid_argument("no setup: give --setup with an OpenSim ScaleTool setup file");
   ScaleSetup setup = ReadScaleSetup(in.setup_file);
-  if (!in.scaled_model.empty()) setup.scaled_model_file = in.scaled_model;
+  // The results folder takes the outputs the setup names; a path given on its own (the scaled
+  // model here, the final model below) is written where it says.
   if (!in.results_dir.empty())
     for (std::string* out : {&setup.scaled_model_file, &setup.scale_file, &setup.motion_file, &setup.placed_model_file, &setup.marker_set_output_file})
       if (!out->empty()) *out = (std::filesystem::path(in.results_dir) / std::filesystem::path(*out).filename()).string();
+  if (!in.scaled_model.empty()) setup.scaled_model_file = in.scaled_model;
   if (setup.model_file.empty()) throw ParseError(in.setup_file, "the GenericModelMaker names no <model_file>");
   Model model = ReadOsim(setup.model_file);
   for (const std::string& w : model.warnings) cb.Warn(w);

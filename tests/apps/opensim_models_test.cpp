@@ -3,8 +3,10 @@
 // tools with OpenSim's own setup files, and Rajagopal 2016's kinematics and muscle paths.
 
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <cmath>
 #include <map>
+#include <vector>
 
 #include "msk/io/csv_file.hpp"
 #include "msk/io/osim_file.hpp"
@@ -225,4 +227,85 @@ TEST_CASE("opensim-models: inverse dynamics on our msk-scale model of the Rajago
   }
   INFO("worst difference " << worst << " of the range");
   CHECK(worst < 1e-6);
+}
+
+TEST_CASE("opensim-models: Rajagopal scale, marker placement, IK and ID in sequence agree with OpenSim 4.6 run to convergence") {
+  // OpenSim's own outputs of these steps (osim46/) are where its assembler stops at accuracy
+  // 1e-4 (placement) and 1e-5 (IK), and that stopping point moves by millimetres when the trial
+  // moves by a tenth of its printed digit (opensim-converged/rajagopal_walk/placement_sensitivity.csv).
+  // Run with the assembler converged (accuracy 1e-10, make_rajagopal_converged.py), OpenSim has
+  // one answer, and ours is it: the pipeline as a user runs it, each step on the last one's output.
+  const std::string dir = test::ScratchDir("osm_rajagopal_chain");
+  const std::string p = test::ReferencePath(kRaj + "/pipeline_walk");
+  const std::string c = test::ReferencePath("reference/opensim-converged/rajagopal_walk");
+  auto r = test::RunTool("msk-scale", "--setup " + p + "/Scale/scale_setup_walk_scaleOnly.xml --results-dir " + dir + "/scale --scaled-model " + dir +
+                                          "/scaled.osim -o " + dir + "/scale/placed.osim");
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  std::string setup = test::ReadText(p + "/Scale/scale_setup_walk.xml");
+  auto swap = [&](const std::string& from, const std::string& to) {
+    const size_t at = setup.find(from);
+    REQUIRE(at != std::string::npos);
+    setup.replace(at, from.size(), to);
+  };
+  swap("<model_file>subject_scaled_walk.osim</model_file>", "<model_file>" + dir + "/scaled.osim</model_file>");
+  swap("<marker_file>../ExpData/static_walk_2.trc</marker_file>", "<marker_file>" + p + "/ExpData/static_walk_2.trc</marker_file>");
+  test::WriteText(dir + "/place.xml", setup);
+  r = test::RunTool("msk-scale", "--setup " + dir + "/place.xml --results-dir " + dir + "/place -o " + dir + "/placed.osim");
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+
+  // Placed markers: OpenSim's converged marker set read onto our model replaces each by name.
+  const msk::Model ours = msk::ReadOsim(dir + "/placed.osim");
+  msk::Model theirs = ours;
+  msk::UpdateMarkerSet(theirs, c + "/placement_markerset.xml");
+  std::vector<double> moved;
+  for (const msk::Marker& m : ours.markers) {
+    if (m.fixed) continue;
+    const int k = theirs.FindMarker(m.name);
+    REQUIRE(k >= 0);
+    moved.push_back((m.location - theirs.markers[static_cast<size_t>(k)].location).norm());
+  }
+  REQUIRE(moved.size() == 28);
+  std::sort(moved.begin(), moved.end());
+  WARN("placed markers against OpenSim converged: median " << moved[moved.size() / 2] * 1e3 << " mm, worst " << moved.back() * 1e3 << " mm");
+  CHECK(moved.back() < 1e-3);   // the issue's bound; measured 0.063 mm (L.Forearm)
+  CHECK(moved.back() < 3e-4);
+  CHECK(moved[moved.size() / 2] < 1e-6);  // measured 4.7e-8 m
+
+  // IK with the pipeline's setup on our placed model, against OpenSim's on its placed model.
+  r = test::RunTool("msk-ik", "--setup " + p + "/IK/ik_setup_walk.xml --model " + dir + "/placed.osim -o " + dir + "/ik.mot");
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  const msk::Table q = msk::ReadStorage(dir + "/ik.mot"), qo = msk::ReadStorage(c + "/ik_walk.mot");
+  REQUIRE(q.num_frames() == qo.num_frames());
+  double worst_angle = 0, worst_translation = 0;
+  for (const msk::Coordinate& k : ours.coordinates) {
+    const int a = q.FindColumn(k.name), b = qo.FindColumn(k.name);
+    if (b < 0) continue;
+    REQUIRE(a >= 0);
+    const double d = (q.values.col(a) - qo.values.col(b)).cwiseAbs().maxCoeff();  // degrees or m, as both files print
+    if (k.motion_type == msk::MotionType::kTranslational) worst_translation = test::Worst(worst_translation, d);
+    else worst_angle = test::Worst(worst_angle, d);
+  }
+  WARN("IK against OpenSim converged over 238 frames: worst angle " << worst_angle << " deg, worst translation " << worst_translation << " m");
+  CHECK(worst_angle < 0.05);         // measured 0.0051 deg (elbow_flex_l); OpenSim's own 1e-5 stop is 61 deg off it (pro_sup)
+  CHECK(worst_translation < 1e-5);   // measured under 1e-6 m
+
+  // ID with the pipeline's setup on our IK, against OpenSim's on its converged IK.
+  r = test::RunTool("msk-id", "--setup " + p + "/ID/id_setup_walk.xml --model " + dir + "/placed.osim --coordinates " + dir + "/ik.mot --lowpass 6 -o " +
+                                  dir + "/id.sto");
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  const msk::Table f = msk::ReadStorage(dir + "/id.sto"), fo = msk::ReadStorage(c + "/id_walk.sto");
+  REQUIRE(f.num_frames() == fo.num_frames());
+  double worst = 0;
+  for (int k = 0; k < fo.num_columns(); ++k) {
+    const Eigen::VectorXd o = fo.values.col(k);
+    const double range = o.maxCoeff() - o.minCoeff();
+    worst = test::Worst(worst, (f.values.col(f.GetColumn(fo.labels[static_cast<size_t>(k)])) - o).cwiseAbs().maxCoeff() / std::max(range, 1.0));
+  }
+  WARN("ID against OpenSim converged: worst " << worst << " of the range");
+  CHECK(worst < 1e-3);  // the issue's 0.1 %
+  CHECK(worst < 5e-4);  // measured 1.8e-4
 }

@@ -18,7 +18,7 @@ struct ScaleToolSettings {
   std::string output_model;           ///< the final model: placed when marker placement applies, else scaled (overrides the setup's)
   bool marker_placement_only = false;  ///< skip the ModelScaler: place markers on the generic model as it is
   std::string results_dir;             ///< when set, every output the setup names goes here (its file name kept)
-  std::string scaled_model;            ///< the ModelScaler's output model (overrides the setup's output_model_file)
+  std::string scaled_model;            ///< the ModelScaler's output model (overrides the setup's output_model_file; written at this path even with results_dir)
 };
 
 struct ScaleToolRun : ToolRun {
