@@ -154,8 +154,9 @@ BENCHMARK(BM_StaticOptimizationFrame)->Arg(0)->Arg(1)->Unit(benchmark::kMillisec
 // The streaming pipeline, one marker frame in: IK (warm) + derivatives + ID with a hand load +
 // lengths, moment arms and SO, over the synthetic reach at 100 Hz. Arg 0: every muscle free;
 // 1: the eight FDP/EDC grip muscles held at 0.05 (the grip override), which leaves some frames
-// without a solution inside the bounds (their wrist torques need more of those muscles): they
-// fall back to Ipopt and are reported failed (ipopt_fraction). docs/architecture.md.
+// without a solution inside the bounds (their wrist torques need more of those muscles): the
+// dense path proves them infeasible and reports them failed with the least-squares compromise;
+// ipopt_fraction counts the frames it could not prove and left to Ipopt. docs/architecture.md.
 void BM_FramePipeline(benchmark::State& state) {
   const msk::Model model = msk::ReadOsim(kMobl);
   std::vector<msk::IkMarkerTask> tasks;

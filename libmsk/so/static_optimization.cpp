@@ -181,7 +181,9 @@ void StaticOptimizer::Solve(const Eigen::Ref<const Eigen::VectorXd>& q, const Ei
   out.constrained = 0;
   out.solver = "";
   out.message.clear();
-  bool solved = false;
+  bool solved = false, proven_infeasible = false;
+  // The largest residual a general solver's answer is accepted with.
+  const double accepted_residual = std::max(options_.constraint_tolerance, 10 * options_.ipopt.constraint_tolerance);
   if (n == 0) {  // every actuator held: nothing to optimise, only to check
     out.solver = "none";
     solved = m == 0 || b.cwiseAbs().maxCoeff() <= options_.constraint_tolerance;
@@ -192,15 +194,29 @@ void StaticOptimizer::Solve(const Eigen::Ref<const Eigen::VectorXd>& q, const Ei
     out.iterations = rep.iterations;
     out.solver = "dense";
     solved = rep.converged;
-    if (!solved) lambda_.resize(0);
+    if (!solved) {
+      lambda_.resize(0);
+      // When no activations within their bounds meet the torques to the residual a general
+      // solver's answer would have to meet (proven), Ipopt is not asked: the frame is reported
+      // failed, with the bounded activations nearest to meeting them in the least-squares sense.
+      fit_ = x;
+      const LeastNormReport fit = SolveBoundedLeastViolation(A, b, lo, hi, fit_, dense_ws_, accepted_residual);
+      if (fit.infeasible) {
+        proven_infeasible = true;
+        x = fit_;
+        out.iterations += fit.iterations;
+        out.message = "infeasible: no activations within their bounds meet the torques (least-squares compromise, residual " +
+                      std::to_string(fit.residual) + ")";
+      }
+    }
   }
-  if (!solved && n > 0) {
+  if (!solved && n > 0 && !proven_infeasible) {
     if (!ipopt_) ipopt_ = std::make_unique<InteriorPointSolver>(options_.ipopt);
     for (Eigen::Index k = 0; k < n; ++k) x[k] = last_[cols[static_cast<size_t>(k)]];
     const InteriorPointReport rep = ipopt_->Solve(A, b, lo, hi, options_.exponent, x);
     out.iterations = rep.iterations;
     out.solver = "ipopt";
-    solved = rep.converged && rep.residual <= std::max(options_.constraint_tolerance, 10 * options_.ipopt.constraint_tolerance);
+    solved = rep.converged && rep.residual <= accepted_residual;
     out.message = rep.message;
     if (rep.converged && !solved) out.message = "constraint residual " + std::to_string(rep.residual) + " above tolerance";
   }

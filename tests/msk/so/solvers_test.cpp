@@ -3,6 +3,9 @@
 // on an infeasible problem.
 
 #include <catch2/catch.hpp>
+#include <algorithm>
+#include <cmath>
+#include <limits>
 #include <random>
 
 #include "msk/so/bounded_least_norm.hpp"
@@ -96,6 +99,82 @@ TEST_CASE("so solvers: exponent 3 by Ipopt meets the constraints and beats the e
     CHECK(x3.array().pow(3).sum() <= x2.array().pow(3).sum() + 1e-12);
     CHECK(x3.array().pow(2).sum() >= x2.array().pow(2).sum() - 1e-12);  // and loses on the other's
   }
+}
+
+namespace {
+
+// The first-order conditions of min ½‖A x − b‖² over the box, r = b − A x, y = Aᵀr: yᵢ = 0
+// where l < xᵢ < u, yᵢ ≥ 0 at u, yᵢ ≤ 0 at l. Returns the largest violation, relative to ‖A‖‖r‖.
+double LeastSquaresKktError(const Problem& p, const Eigen::VectorXd& x) {
+  const Eigen::VectorXd r = p.b - p.A * x, y = p.A.transpose() * r;
+  const double unit = p.A.norm() * r.norm();
+  double worst = 0;
+  for (Eigen::Index i = 0; i < x.size(); ++i) {
+    const bool at_lower = x[i] <= p.lo[i], at_upper = x[i] >= p.hi[i];
+    const double e = at_lower ? std::max(0.0, y[i]) : at_upper ? std::max(0.0, -y[i]) : std::abs(y[i]);
+    worst = std::max(worst, e / unit);
+  }
+  return worst;
+}
+
+}  // namespace
+
+TEST_CASE("so solvers: an infeasible problem is proven so, and its compromise is the bounded least-squares optimum") {
+  for (unsigned seed = 1; seed <= 6; ++seed) {
+    Problem p = Random(7, 50, 0.3, 40 + seed);
+    p.b *= 10.0 + seed;  // activations of 1.5 and more needed: beyond the bounds
+    msk::LeastNormWorkspace ws;
+    Eigen::VectorXd lambda, x;
+    REQUIRE_FALSE(msk::SolveBoundedLeastNorm(p.A, p.b, p.lo, p.hi, lambda, x, ws).converged);
+    const msk::LeastNormReport fit = msk::SolveBoundedLeastViolation(p.A, p.b, p.lo, p.hi, x, ws, 1e-8);
+    INFO("seed " << seed << ": " << fit.iterations << " iterations, residual " << fit.residual);
+    CHECK(fit.infeasible);
+    CHECK(fit.residual > 1.0);
+    CHECK(x.minCoeff() >= 0.0);
+    CHECK(x.maxCoeff() <= 1.0);
+    CHECK(LeastSquaresKktError(p, x) < 1e-6);  // measured up to 1.4e-8
+    CHECK(LeastSquaresKktError(p, Eigen::VectorXd::Constant(50, 0.5)) > 1e-3);  // and the measure does tell: mid-range scores far worse
+  }
+}
+
+TEST_CASE("so solvers: a feasible problem is never proven infeasible, and its compromise meets the torques") {
+  for (unsigned seed = 1; seed <= 6; ++seed) {
+    const Problem p = Random(7, 50, 0.2, 60 + seed);
+    msk::LeastNormWorkspace ws;
+    Eigen::VectorXd x;
+    const msk::LeastNormReport fit = msk::SolveBoundedLeastViolation(p.A, p.b, p.lo, p.hi, x, ws, 1e-8);
+    INFO("seed " << seed << ": residual " << fit.residual);
+    CHECK_FALSE(fit.infeasible);
+    CHECK(fit.residual < 1e-6);
+  }
+}
+
+TEST_CASE("so solvers: unbounded reserve columns take the rows they span out of the proof, not the others") {
+  // Two rows carried by unbounded reserves: whatever those rows ask is met, so only the muscles'
+  // rows can make the problem infeasible — and asked far beyond reach there, they do.
+  Problem p = Random(6, 30, 0.2, 77);
+  const Eigen::Index n = p.A.cols();
+  p.A.conservativeResize(Eigen::NoChange, n + 2);
+  p.A.col(n).setZero();
+  p.A.col(n + 1).setZero();
+  p.A(0, n) = 100;
+  p.A(1, n + 1) = 100;
+  p.lo.conservativeResize(n + 2);
+  p.hi.conservativeResize(n + 2);
+  p.lo.tail(2).setConstant(-std::numeric_limits<double>::infinity());
+  p.hi.tail(2).setConstant(std::numeric_limits<double>::infinity());
+  msk::LeastNormWorkspace ws;
+  Eigen::VectorXd x;
+  Problem reach = p;
+  reach.b.head(2) *= 1e4;  // only the reserves' rows beyond the muscles: feasible with them
+  msk::LeastNormReport fit = msk::SolveBoundedLeastViolation(reach.A, reach.b, reach.lo, reach.hi, x, ws, 1e-8);
+  CHECK_FALSE(fit.infeasible);
+  CHECK(fit.residual < 1e-8 * reach.b.cwiseAbs().maxCoeff());  // ε's trade against reserves of 1e3
+  Problem beyond = p;
+  beyond.b.tail(4) *= 40;  // the muscles' own rows beyond them
+  fit = msk::SolveBoundedLeastViolation(beyond.A, beyond.b, beyond.lo, beyond.hi, x, ws, 1e-8);
+  CHECK(fit.infeasible);
+  CHECK(fit.residual > 1.0);
 }
 
 TEST_CASE("so solvers: torques beyond the actuators' reach are reported as not solved by both") {

@@ -290,6 +290,15 @@ TEST_CASE("so: a frame beyond the muscles' strength is reported, and reserve act
   CHECK_FALSE(f.converged);
   CHECK_FALSE(f.message.empty());
   CHECK(f.residual > 100);
+  // Proven infeasible by the dense path, so Ipopt is not run: the frame gets the bounded
+  // least-squares compromise, here every elbow flexor at full activation.
+  CHECK(std::string(f.solver) == "dense");
+  CHECK_THAT(f.message, Catch::StartsWith("infeasible"));
+  for (const char* m : {"BIClong", "BICshort", "BRA"}) {
+    int i = 0;
+    while (so.actuator_names()[static_cast<size_t>(i)] != m) ++i;
+    CHECK(f.activation[i] == 1.0);
+  }
   o.reserves.push_back({t.model.GetCoordinate("r_elbow_flex"), 100.0});
   msk::StaticOptimizer with_reserve(t.model, o);
   with_reserve.Solve(q, u, tau, {}, f);

@@ -10,24 +10,40 @@
 /// primal solution is x(λ*). With m (the number of constraints) tiny and n a few dozen, one
 /// iteration is an m x m Cholesky factorisation, so a frame costs microseconds where an
 /// interior-point solver's setup costs milliseconds. Infeasible problems make D unbounded: the
-/// iteration stops without convergence and the caller falls back to the general solver.
+/// iteration stops without convergence.
+///
+/// Then SolveBoundedLeastViolation gives the compromise
+///   min ½‖x‖² + ‖A x − b‖² / (2ε)  subject to  l ≤ x ≤ u,
+/// the bounded activations nearest to meeting the torques in the least-squares sense (ε small:
+/// the norm only breaks ties), whose dual D(λ) − ε‖λ‖²/2 is strongly concave and bounded, so the
+/// same iteration converges; and its residual r proves the problem infeasible when it is (Farkas:
+/// no l ≤ x ≤ u meets |A x − b| ≤ tol row by row when bᵀd > Σ_i max(y_i l_i, y_i u_i) + tol‖d‖₁,
+/// y = Aᵀd, for some d; d = r is one whenever the violation exceeds the tolerance). An unproven
+/// failure is left to the general solver.
 
-#include <Eigen/Core>
 #include <Eigen/Cholesky>
+#include <Eigen/Core>
+#include <Eigen/QR>
+#include <vector>
 
 namespace msk {
 
 struct LeastNormReport {
   bool converged = false;
+  bool infeasible = false;  ///< proven (module comment): no x within the bounds meets A x = b within tol in every row
   int iterations = 0;
   double residual = 0;  ///< max |A x − b|
 };
 
 /// Per-thread scratch, sized on first use.
 struct LeastNormWorkspace {
-  Eigen::VectorXd g, r, d, lambda_trial, x_trial;
+  Eigen::VectorXd g, r, d, lambda_trial, x_trial, lambda_relaxed;
   Eigen::MatrixXd H;
   Eigen::LDLT<Eigen::MatrixXd> ldlt;
+  // SolveBoundedLeastViolation's proof: the free columns and a rank-revealing QR of them.
+  std::vector<Eigen::Index> free_columns;
+  Eigen::MatrixXd A_free;
+  Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr;
 };
 
 /// Solves the problem above. `lambda` (size m) is the starting multiplier (warm start) and
@@ -38,5 +54,21 @@ LeastNormReport SolveBoundedLeastNorm(const Eigen::Ref<const Eigen::MatrixXd>& A
                                       const Eigen::Ref<const Eigen::VectorXd>& lower, const Eigen::Ref<const Eigen::VectorXd>& upper,
                                       Eigen::VectorXd& lambda, Eigen::VectorXd& x, LeastNormWorkspace& ws, double tol = 1e-9,
                                       int max_iterations = 100);
+
+/// Whether d proves that no l ≤ x ≤ u has |A x − b| ≤ tol in every row (the Farkas test of the
+/// module comment, with a round-off margin).
+bool ProvesNoSolutionWithin(const Eigen::Ref<const Eigen::MatrixXd>& A, const Eigen::Ref<const Eigen::VectorXd>& b,
+                            const Eigen::Ref<const Eigen::VectorXd>& lower, const Eigen::Ref<const Eigen::VectorXd>& upper,
+                            const Eigen::Ref<const Eigen::VectorXd>& d, double tol);
+
+/// The least-squares compromise of the module comment, ε = `relative_eps`·‖A‖²/m (so that it
+/// scales with the problem), from the unconstrained minimum-norm multiplier. `x` returns it; the
+/// report's residual is its max |A x − b|, `converged` whether the iteration reached stationarity,
+/// `infeasible` whether its residual proves that no x within the bounds meets |A x − b| ≤
+/// certify_tol in every row.
+LeastNormReport SolveBoundedLeastViolation(const Eigen::Ref<const Eigen::MatrixXd>& A, const Eigen::Ref<const Eigen::VectorXd>& b,
+                                           const Eigen::Ref<const Eigen::VectorXd>& lower, const Eigen::Ref<const Eigen::VectorXd>& upper,
+                                           Eigen::VectorXd& x, LeastNormWorkspace& ws, double certify_tol, double relative_eps = 1e-10,
+                                           int max_iterations = 100);
 
 }  // namespace msk

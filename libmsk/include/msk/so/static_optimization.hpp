@@ -59,7 +59,10 @@ struct StaticOptimizationOptions {
   double skip_below = 0.1;  ///< N·m (or N), torque objective only
   std::vector<ReserveActuator> reserves;
   double constraint_tolerance = 1e-8;  ///< N·m, largest accepted |Σ r F − τ|
-  bool dense_fast_path = true;         ///< exponent 2: the dual Newton solver, Ipopt only if it fails
+  /// Exponent 2: the dual Newton solver (so/bounded_least_norm.hpp); Ipopt only where it fails
+  /// without a proof that no bounded activations balance the torques. A proven frame is
+  /// reported failed with the bounded least-squares compromise, without Ipopt.
+  bool dense_fast_path = true;
   /// OpenSim objective: balance with the moment arms OpenSim applies (true) or with −dL/dq (false).
   bool opensim_moment_arms = true;
   InteriorPointOptions ipopt;
@@ -127,7 +130,7 @@ class StaticOptimizer {
   // Per-frame scratch, sized once (a warm frame of the same shape allocates nothing): the
   // independent speeds, the rows matched and columns free this frame, their subsystem A x = b
   // with bounds and start, every actuator's activation, and G a.
-  Eigen::VectorXd u_ind_, b_, lo_, hi_, x_, a_all_, rhs_, Ga_, err_;
+  Eigen::VectorXd u_ind_, b_, lo_, hi_, x_, fit_, a_all_, rhs_, Ga_, err_;
   Eigen::MatrixXd A_;
   std::vector<int> rows_, cols_;
   LeastNormWorkspace dense_ws_;
