@@ -6,26 +6,26 @@
 #include <map>
 #include <sstream>
 
+#include "base/core/error.hpp"
+#include "base/io/atomic_file.hpp"
+#include "base/io/csv_file.hpp"
 #include "commands.hpp"
-#include "msk/core/error.hpp"
-#include "msk/io/atomic_file.hpp"
-#include "msk/io/csv_file.hpp"
 #include "phri/assess/fitts_law.hpp"
 #include "trial/fitts_trials.hpp"
 
 namespace phri_assess {
 namespace {
 
-int Column(const msk::CsvTable& t, const std::string& name, const std::string& file) {
+int Column(const base::CsvTable& t, const std::string& name, const std::string& file) {
   const int c = t.FindColumn(name);
-  if (c < 0) throw msk::ParseError(file, 1, 0, "no column '" + name + "'");
+  if (c < 0) throw base::ParseError(file, 1, 0, "no column '" + name + "'");
   return c;
 }
 
 // --manifests: the same table as --trials, made from the trials themselves; participants are
 // numbered in the order they first appear, and <prefix>_participants.md says who is who.
 struct Movements {
-  msk::CsvTable table;
+  base::CsvTable table;
   std::string participants;  ///< Markdown: number → name
 };
 
@@ -39,7 +39,7 @@ Movements TableFromManifests(const Inputs& in) {
     if (at == names.end()) names.push_back(t.participant);
     rows.push_back({id, t.distance, t.width, t.start, t.end, t.movement_time()});
   }
-  const msk::CsvTable table = msk::CsvTableFromRows({"participant", "D", "W", "start_time", "end_time", "movement_time"}, rows);
+  const base::CsvTable table = base::CsvTableFromRows({"participant", "D", "W", "start_time", "end_time", "movement_time"}, rows);
   std::ostringstream md;
   md << "| participant | name | trials |\n|---|---|---|\n";
   for (size_t k = 0; k < names.size(); ++k) {
@@ -57,10 +57,10 @@ std::string RunFitts(const Inputs& in) {
   const std::string trials_file = in.manifests.empty() ? in.trials : in.output + "_movements.csv";
   // A row's error names the CSV line it came from, or the manifest it was made from.
   auto row_error = [&](Eigen::Index r, const std::string& what) {
-    return in.manifests.empty() ? msk::ParseError(in.trials, static_cast<int>(r) + 2, 0, what)
-                                : msk::ParseError(in.manifests[static_cast<size_t>(r)], what);
+    return in.manifests.empty() ? base::ParseError(in.trials, static_cast<int>(r) + 2, 0, what)
+                                : base::ParseError(in.manifests[static_cast<size_t>(r)], what);
   };
-  const msk::CsvTable t = in.manifests.empty() ? msk::ReadCsv(in.trials) : from_manifests.table;
+  const base::CsvTable t = in.manifests.empty() ? base::ReadCsv(in.trials) : from_manifests.table;
   const int cp = Column(t, "participant", trials_file), cd = Column(t, "D", trials_file), cw = Column(t, "W", trials_file);
   const int cmt = t.FindColumn("movement_time");
   int cs = -1, ce = -1;
@@ -93,13 +93,13 @@ std::string RunFitts(const Inputs& in) {
       test_rows.push_back({double(p), c.index_of_difficulty, c.predicted, c.observed_mean, c.test.t, c.test.p, double(c.test.n)});
   }
   // All the files or none.
-  msk::StagedOutputs out;
-  const msk::CsvTable fit = msk::CsvTableFromRows({"participant", "a", "b", "r2", "p_slope", "stderr_b", "n"}, fit_rows);
-  const msk::CsvTable test = msk::CsvTableFromRows({"participant", "index_of_difficulty", "predicted", "observed_mean", "t", "p", "n"}, test_rows);
-  out.Stage(in.output + "_fit.csv", [&](std::ostream& o) { msk::WriteCsv(o, fit); });
-  out.Stage(in.output + "_ttest.csv", [&](std::ostream& o) { msk::WriteCsv(o, test); });
+  base::StagedOutputs out;
+  const base::CsvTable fit = base::CsvTableFromRows({"participant", "a", "b", "r2", "p_slope", "stderr_b", "n"}, fit_rows);
+  const base::CsvTable test = base::CsvTableFromRows({"participant", "index_of_difficulty", "predicted", "observed_mean", "t", "p", "n"}, test_rows);
+  out.Stage(in.output + "_fit.csv", [&](std::ostream& o) { base::WriteCsv(o, fit); });
+  out.Stage(in.output + "_ttest.csv", [&](std::ostream& o) { base::WriteCsv(o, test); });
   if (!in.manifests.empty()) {
-    out.Stage(in.output + "_movements.csv", [&](std::ostream& o) { msk::WriteCsv(o, from_manifests.table); });
+    out.Stage(in.output + "_movements.csv", [&](std::ostream& o) { base::WriteCsv(o, from_manifests.table); });
     out.Stage(in.output + "_participants.md", [&](std::ostream& o) { o << from_manifests.participants; });
   }
   out.Commit();

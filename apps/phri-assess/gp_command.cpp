@@ -1,22 +1,22 @@
 // phri-assess gp: Gaussian process regression (SE + white noise) or a Bayesian committee machine.
 
+#include "base/core/error.hpp"
+#include "base/io/csv_file.hpp"
 #include "commands.hpp"
-#include "msk/core/error.hpp"
-#include "msk/io/csv_file.hpp"
 #include "phri/gauss/committee_machine.hpp"
 #include "phri/gauss/gp_regression.hpp"
 
 namespace phri_assess {
 
 std::string RunGp(const Inputs& in) {
-  const msk::CsvTable t = msk::ReadCsv(in.train), q = msk::ReadCsv(in.predict);
+  const base::CsvTable t = base::ReadCsv(in.train), q = base::ReadCsv(in.predict);
   const Eigen::Index d = t.values.cols() - 1;
-  if (d < 1) throw msk::ParseError(in.train, "needs at least one input column and the output");
-  if (q.values.cols() != d) throw msk::ParseError(in.predict, "needs " + std::to_string(d) + " input columns like the training data");
+  if (d < 1) throw base::ParseError(in.train, "needs at least one input column and the output");
+  if (q.values.cols() != d) throw base::ParseError(in.predict, "needs " + std::to_string(d) + " input columns like the training data");
   const Eigen::MatrixXd X = t.values.leftCols(d), Xs = q.values;
   const Eigen::VectorXd y = t.values.col(d);
   const Eigen::Index n = X.rows();
-  if (in.members > n) throw msk::ParseError(in.train, std::to_string(n) + " rows cannot make " + std::to_string(in.members) + " committee members");
+  if (in.members > n) throw base::ParseError(in.train, std::to_string(n) + " rows cannot make " + std::to_string(in.members) + " committee members");
   // With a committee the hyper-parameters come from the first member's rows only (thesis
   // App. B: the committee exists so that nothing costs O(N³)); a plain GP fits all of them.
   const Eigen::Index first = in.members > 1 ? n / in.members : n;
@@ -38,14 +38,14 @@ std::string RunGp(const Inputs& in) {
   }
   std::vector<std::string> labels = q.labels;
   labels.insert(labels.end(), {"mean", "std", "latent_std"});
-  msk::CsvTable out;
+  base::CsvTable out;
   out.labels = labels;
   out.values.resize(Xs.rows(), d + 3);
   out.values.leftCols(d) = Xs;
   out.values.col(d) = p.mean;
   out.values.col(d + 1) = (p.variance.array() + k.noise_variance).sqrt();
   out.values.col(d + 2) = p.variance.cwiseSqrt();
-  msk::WriteCsv(in.output, out);
+  base::WriteCsv(in.output, out);
   return "signal variance " + std::to_string(k.signal_variance) + ", length scale " + std::to_string(k.length_scale) + ", noise variance " +
          std::to_string(k.noise_variance) + " (maximum likelihood on " + std::to_string(first) + " of " + std::to_string(n) + " rows)" +
          (in.members > 1 ? "; committee of " + std::to_string(in.members) + (in.online ? ", added online" : "") : "");

@@ -3,9 +3,9 @@
 #include <cmath>
 #include <vector>
 
+#include "base/core/error.hpp"
+#include "base/io/csv_file.hpp"
 #include "commands.hpp"
-#include "msk/core/error.hpp"
-#include "msk/io/csv_file.hpp"
 #include "phri/gauss/gp_classification.hpp"
 
 namespace phri_assess {
@@ -44,28 +44,28 @@ phri::ClassifierKernel ChooseKernel(const Eigen::MatrixXd& X, const Eigen::Vecto
 }  // namespace
 
 std::string RunGpc(const Inputs& in) {
-  const msk::CsvTable t = msk::ReadCsv(in.train), q = msk::ReadCsv(in.predict);
+  const base::CsvTable t = base::ReadCsv(in.train), q = base::ReadCsv(in.predict);
   const Eigen::Index d = t.values.cols() - 1;
-  if (d < 1) throw msk::ParseError(in.train, "needs at least one input column and the class label (last column)");
-  if (q.values.cols() != d) throw msk::ParseError(in.predict, "needs " + std::to_string(d) + " input columns like the training data");
+  if (d < 1) throw base::ParseError(in.train, "needs at least one input column and the class label (last column)");
+  if (q.values.cols() != d) throw base::ParseError(in.predict, "needs " + std::to_string(d) + " input columns like the training data");
   const Eigen::MatrixXd X = t.values.leftCols(d);
   Eigen::VectorXi labels(X.rows());
   int classes = 0;
   for (Eigen::Index i = 0; i < X.rows(); ++i) {
     const double v = t.values(i, d);
     if (!(v >= 0) || v != std::floor(v) || v > 1000)
-      throw msk::ParseError(in.train, static_cast<int>(i) + 2, 0, "class label " + std::to_string(v) + " is not an integer 0, 1, …");
+      throw base::ParseError(in.train, static_cast<int>(i) + 2, 0, "class label " + std::to_string(v) + " is not an integer 0, 1, …");
     labels[i] = static_cast<int>(v);
     classes = std::max(classes, labels[i] + 1);
   }
   for (int c = 0; c < classes; ++c)
-    if (!(labels.array() == c).any()) throw msk::ParseError(in.train, "class " + std::to_string(c) + " has no training rows (labels are 0 … C−1)");
-  if (classes < 2) throw msk::ParseError(in.train, "needs at least two classes");
+    if (!(labels.array() == c).any()) throw base::ParseError(in.train, "class " + std::to_string(c) + " has no training rows (labels are 0 … C−1)");
+  if (classes < 2) throw base::ParseError(in.train, "needs at least two classes");
   double lml = 0;
   const phri::ClassifierKernel k = ChooseKernel(X, labels, classes, in, lml);
   const phri::GpClassifier gpc(X, labels, k);
   const Eigen::MatrixXd P = in.method == "softmax" ? gpc.ProbabilitySoftmax(q.values) : gpc.ProbabilityOneVsRest(q.values);
-  msk::CsvTable out;
+  base::CsvTable out;
   out.labels = q.labels;
   for (int c = 0; c < classes; ++c) out.labels.push_back("p" + std::to_string(c));
   out.labels.push_back("class");
@@ -77,7 +77,7 @@ std::string RunGpc(const Inputs& in) {
     P.row(i).maxCoeff(&c);
     out.values(i, d + classes) = static_cast<double>(c);
   }
-  msk::WriteCsv(in.output, out);
+  base::WriteCsv(in.output, out);
   return std::to_string(classes) + " classes, " + std::to_string(X.rows()) + " training rows; signal variance " + std::to_string(k.signal_variance) +
          ", length scale " + std::to_string(k.length_scale) + (std::isnan(lml) ? " (given)" : " (largest Laplace evidence " + std::to_string(lml) + ")") +
          "; " + in.method + " probabilities";

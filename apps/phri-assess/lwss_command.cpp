@@ -1,8 +1,8 @@
 // phri-assess lwss: LWSS and RMSE of test paths against a model path, and the buffer score g.
 
+#include "base/core/error.hpp"
+#include "base/io/csv_file.hpp"
 #include "commands.hpp"
-#include "msk/core/error.hpp"
-#include "msk/io/csv_file.hpp"
 #include "phri/assess/lwss.hpp"
 #include "phri/io/matrix_csv.hpp"
 
@@ -16,11 +16,11 @@ std::string RunLwss(const Inputs& in) {
   options.z_normalise = !in.raw;
   for (size_t i = 0; i < in.paths.size(); ++i) {
     buffer.push_back(phri::ReadMatrixCsv(in.paths[i]));
-    if (buffer.back().cols() != z.cols()) throw msk::ParseError(in.paths[i], "has another number of columns than the model " + in.model);
+    if (buffer.back().cols() != z.cols()) throw base::ParseError(in.paths[i], "has another number of columns than the model " + in.model);
     const phri::LwssScore s = phri::Lwss(buffer.back(), z, options);
     rows.push_back({double(i), s.lwss, s.rmse, s.dtw_distance, double(s.longest_run)});
   }
-  msk::WriteCsv(in.output, msk::CsvTableFromRows({"path", "lwss", "rmse", "dtw_distance", "longest_run"}, rows));
+  base::WriteCsv(in.output, base::CsvTableFromRows({"path", "lwss", "rmse", "dtw_distance", "longest_run"}, rows));
   const double g = phri::RmseLwssBuffer(buffer, z, options);
   std::string verdict;
   if (in.threshold >= 0) verdict = phri::ClassifyBuffer(g, in.threshold) == phri::PathVerdict::kOutlier ? ": outlier" : ": novel";

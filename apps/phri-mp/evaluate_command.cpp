@@ -11,7 +11,7 @@
 #include <thread>
 
 #include "base/core/number_text.hpp"
-#include "msk/io/atomic_file.hpp"
+#include "base/io/atomic_file.hpp"
 #include "phri/assess/wilcoxon.hpp"
 #include "phri/io/urdf_file.hpp"
 #include "phri/mp/intent_evaluation.hpp"
@@ -298,7 +298,7 @@ int RunEvaluate(const cli::Tool& tool, const EvaluateArgs& a) {
   md << "## Pass criteria (issue 10)\n\n";
   for (const std::string& c : criteria) md << "- " << c << "\n";
   md << "\nOverall: " << (all_pass ? "all pass" : "not all pass") << ". The generator and protocol were not tuned toward an answer.\n";
-  msk::WriteTextFilesTogether(a.output, {{"intent_trials.csv", trials.str()}, {"intent_cv.csv", cvs.str()}, {"intent_summary.md", md.str()}});
+  base::WriteTextFilesTogether(a.output, {{"intent_trials.csv", trials.str()}, {"intent_cv.csv", cvs.str()}, {"intent_summary.md", md.str()}});
   int passed = 0;
   for (const auto& s : criteria) passed += s.rfind("PASS", 0) == 0;
   tool.Info(std::to_string(passed) + "/" + std::to_string(criteria.size()) + " pass criteria hold; wrote " + a.output + "/intent_summary.md");
@@ -334,7 +334,7 @@ int RunCoverage(const cli::Tool& tool, const CoverageArgs& a) {
                   r.coverage.points, 1e3 * r.coverage.width);
     md << b;
   }
-  msk::WriteTextFilesTogether(a.output, {{"intent_coverage.csv", csv.str()}, {"intent_coverage.md", md.str()}});
+  base::WriteTextFilesTogether(a.output, {{"intent_coverage.csv", csv.str()}, {"intent_coverage.md", md.str()}});
   std::string summary;
   for (const phri::CoverageRow& r : rows) {
     char b[80];

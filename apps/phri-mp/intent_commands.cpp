@@ -6,13 +6,13 @@
 #include <limits>
 #include <sstream>
 
+#include "base/io/atomic_file.hpp"
+#include "base/io/storage_file.hpp"
 #include "trial/intent.hpp"
 #include "trial/intent_model_evaluation.hpp"
 #include "trial/intent_training.hpp"
 #include "trial/interaction.hpp"
 #include "trial/manifest.hpp"
-#include "msk/io/atomic_file.hpp"
-#include "msk/io/storage_file.hpp"
 
 void AddTrainOptions(CLI::App& sub, TrainArgs& a) {
   sub.add_option("--trials", a.trials, "Demonstrations: trial manifests (robot_joints.sto 100 Hz + wrench.sto 125 Hz each), at least 2")
@@ -48,7 +48,7 @@ int RunTrain(const cli::Tool& tool, const TrainArgs& a) {
     c << "; σ² by " << a.options.cv_folds << "-fold cross-validation: forces " << m.force_variance << " N², positions " << m.trajectory_variance << " m²";
     chosen = c.str();
   }
-  msk::WriteFileAtomically(a.output, [&](std::ostream& o) { phri::WritePhripModel(o, m); });
+  base::WriteFileAtomically(a.output, [&](std::ostream& o) { phri::WritePhripModel(o, m); });
   const int parameters = static_cast<int>(phri::Phrip(m.demonstrations, m.options).prior().mean.size());
   tool.Info("trained pHRIP (" + a.space + ") on " + std::to_string(m.demonstrations.size()) + " demonstrations (θ of " + std::to_string(parameters) + " parameters)" + chosen +
             "; wrote " + a.output);
@@ -80,8 +80,8 @@ int RunInfer(const cli::Tool& tool, const InferArgs& a) {
   const phri::Phrip built(model.demonstrations, model.options);
   const trial::TrialInteraction trial = trial::ReadTrialInteraction(trial::ReadTrialManifest(a.trial));
   const trial::TrialIntent r = trial::InferTrialIntent(built, model, trial, a.fraction, trial::ParseIntentMethod(a.method), a.samples, a.seed);
-  const msk::Table t = trial::TrialIntentTable(r, trial.time[0], model.options.dmp.rate, static_cast<int>(trial.time.size()));
-  msk::WriteFileAtomically(a.output, [&](std::ostream& o) { msk::WriteStorage(o, t); });
+  const base::Table t = trial::TrialIntentTable(r, trial.time[0], model.options.dmp.rate, static_cast<int>(trial.time.size()));
+  base::WriteFileAtomically(a.output, [&](std::ostream& o) { base::WriteStorage(o, t); });
   std::ostringstream msg;
   if (r.scored)
     msg << a.method << ": continuation RMSE " << 1e3 * r.rmse << " mm against the trial's own (prior mean " << 1e3 * r.prior_rmse

@@ -3,9 +3,9 @@
 
 #include <cmath>
 
+#include "base/core/error.hpp"
 #include "commands.hpp"
 #include "joint_table.hpp"
-#include "msk/core/error.hpp"
 #include "phri/align/cubic_spline.hpp"
 #include "phri/control/admittance.hpp"
 #include "phri/io/urdf_file.hpp"
@@ -30,18 +30,18 @@ std::string RunAdmittance(const Inputs& in) {
 
   // The force profile, on its own clock, resampled onto the controller's (natural cubic spline).
   Samples f = ReadColumns(in.forces, {"fx", "fy", "fz"});
-  if (!f.timed) throw msk::ParseError(in.forces, "the force profile needs a time column (.sto/.mot)");
+  if (!f.timed) throw base::ParseError(in.forces, "the force profile needs a time column (.sto/.mot)");
   RequireIncreasingTime(f);
   Eigen::MatrixXd wrench_samples = Eigen::MatrixXd::Zero(f.values.rows(), 6);
   wrench_samples.leftCols(3) = f.values;
   try {
     wrench_samples.rightCols(3) = ReadColumns(in.forces, {"tx", "ty", "tz"}).values;
-  } catch (const msk::ParseError&) {
+  } catch (const base::ParseError&) {
     // torques are optional
   }
   const phri::NaturalCubicSpline profile(f.keys, wrench_samples);
   const int steps = static_cast<int>(std::floor((profile.end() - profile.start()) / in.dt + 1e-9));
-  if (steps < 1) throw msk::ParseError(in.forces, "the force profile is shorter than one control period");
+  if (steps < 1) throw base::ParseError(in.forces, "the force profile is shorter than one control period");
   Eigen::VectorXd t(steps);
   for (int k = 0; k < steps; ++k) t[k] = profile.start() + k * in.dt;
   const Eigen::MatrixXd wrenches = profile.Sample(t);

@@ -3,17 +3,17 @@
 
 #include <filesystem>
 
-#include "trial/hand_load_files.hpp"
+#include "base/core/error.hpp"
+#include "base/io/atomic_file.hpp"
+#include "base/io/storage_file.hpp"
 #include "commands.hpp"
 #include "joint_table.hpp"
-#include "msk/core/error.hpp"
-#include "msk/io/atomic_file.hpp"
 #include "msk/io/external_loads_file.hpp"
-#include "msk/io/storage_file.hpp"
 #include "phri/handle/hand_load_trajectory.hpp"
 #include "phri/io/handle_file.hpp"
-#include "trial/placement.hpp"
 #include "phri/io/urdf_file.hpp"
+#include "trial/hand_load_files.hpp"
+#include "trial/placement.hpp"
 
 namespace phri_robot {
 namespace {
@@ -30,10 +30,10 @@ std::string RunHandLoad(const Inputs& in) {
   const phri::RobotModel robot = phri::ReadUrdf(in.robot, in.base, in.tip);
   const phri::HandleDescription handle = phri::ReadHandle(in.handle);
   const Samples q = ReadJointColumns(in.joints, robot, "");
-  if (!q.timed) throw msk::ParseError(in.joints, "robot joint states need a time column (.sto/.mot)");
+  if (!q.timed) throw base::ParseError(in.joints, "robot joint states need a time column (.sto/.mot)");
   RequireIncreasingTime(q);
   const Samples w = ReadColumns(in.wrench, {"fx", "fy", "fz", "tx", "ty", "tz"});
-  if (!w.timed) throw msk::ParseError(in.wrench, "the wrench needs a time column (.sto/.mot)");
+  if (!w.timed) throw base::ParseError(in.wrench, "the wrench needs a time column (.sto/.mot)");
   RequireIncreasingTime(w);
 
   phri::HandLoadOptions options;
@@ -45,7 +45,7 @@ std::string RunHandLoad(const Inputs& in) {
 
   const std::string setup = in.output, data = trial::HandLoadDataFileFor(setup);
   // Both files appear together or not at all.
-  msk::StagedOutputs out;
+  base::StagedOutputs out;
   trial::StageHandLoad(out, setup, in.body, trial::HandLoadTable(load.time, load.force, load.point, load.torque));
   out.Commit();
   std::string summary = std::to_string(load.time.size()) + " samples (" + std::to_string(load.time[0]) + " to " +

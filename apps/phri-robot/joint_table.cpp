@@ -1,8 +1,8 @@
 #include "joint_table.hpp"
 
-#include "msk/core/error.hpp"
-#include "msk/io/csv_file.hpp"
-#include "msk/io/storage_file.hpp"
+#include "base/core/error.hpp"
+#include "base/io/csv_file.hpp"
+#include "base/io/storage_file.hpp"
 
 namespace phri_robot {
 
@@ -20,20 +20,20 @@ Samples ReadColumns(const std::string& path, const std::vector<std::string>& nam
   s.timed = IsStorage(path);
   std::vector<int> cols;
   if (s.timed) {
-    const msk::Table t = msk::ReadStorage(path);
+    const base::Table t = base::ReadStorage(path);
     for (const auto& n : names) {
       const int c = t.FindColumn(n);
-      if (c < 0) throw msk::ParseError(path, 0, 0, "no column '" + n + "'");
+      if (c < 0) throw base::ParseError(path, 0, 0, "no column '" + n + "'");
       cols.push_back(c);
     }
     s.keys = t.time;
     s.values.resize(t.num_frames(), static_cast<Eigen::Index>(cols.size()));
     for (size_t k = 0; k < cols.size(); ++k) s.values.col(static_cast<Eigen::Index>(k)) = t.values.col(cols[k]);
   } else {
-    const msk::CsvTable t = msk::ReadCsv(path);
+    const base::CsvTable t = base::ReadCsv(path);
     for (const auto& n : names) {
       const int c = t.FindColumn(n);
-      if (c < 0) throw msk::ParseError(path, 1, 0, "no column '" + n + "'");
+      if (c < 0) throw base::ParseError(path, 1, 0, "no column '" + n + "'");
       cols.push_back(c);
     }
     const int id = t.FindColumn("id");
@@ -53,30 +53,30 @@ Samples ReadJointColumns(const std::string& path, const phri::RobotModel& model,
 void WriteSamples(const std::string& path, const Samples& like, const std::vector<std::string>& labels, const Eigen::MatrixXd& values,
                   const std::string& table_name) {
   if (IsStorage(path)) {
-    msk::Table t;
+    base::Table t;
     t.name = table_name;
     t.labels = labels;
     t.time = like.timed ? like.keys : Eigen::VectorXd::LinSpaced(values.rows(), 0, values.rows() - 1);
     t.values = values;
-    msk::WriteStorage(path, t);
+    base::WriteStorage(path, t);
     return;
   }
-  msk::CsvTable t;
+  base::CsvTable t;
   t.labels.push_back(like.timed ? "time" : "id");
   for (const auto& l : labels) t.labels.push_back(l);
   t.values.resize(values.rows(), values.cols() + 1);
   t.values.col(0) = like.keys;
   t.values.rightCols(values.cols()) = values;
-  msk::WriteCsv(path, t);
+  base::WriteCsv(path, t);
 }
 
 void RequireIncreasingTime(const Samples& s) {
   for (Eigen::Index k = 1; k < s.keys.size(); ++k)
     if (!(s.keys[k] > s.keys[k - 1]))
-      throw msk::ParseError(s.file, 0, 0,
+      throw base::ParseError(s.file, 0, 0,
                             "time must increase strictly: row " + std::to_string(k + 1) + " has time " + std::to_string(s.keys[k]) +
                                 " after " + std::to_string(s.keys[k - 1]));
-  if (s.keys.size() < 2) throw msk::ParseError(s.file, "needs at least 2 samples");
+  if (s.keys.size() < 2) throw base::ParseError(s.file, "needs at least 2 samples");
 }
 
 }  // namespace phri_robot

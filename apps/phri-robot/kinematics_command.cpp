@@ -1,8 +1,8 @@
 // phri-robot fk | jacobian | rnea | gravity | dls over joint tables.
 
+#include "base/core/error.hpp"
 #include "commands.hpp"
 #include "joint_table.hpp"
-#include "msk/core/error.hpp"
 #include "phri/io/urdf_file.hpp"
 #include "phri/robot/kinematics.hpp"
 
@@ -19,7 +19,7 @@ void RunKinematics(const Inputs& in, Kinematics what) {
   Eigen::MatrixXd out;
   auto same_rows = [&](const Samples& s) {
     if (s.values.rows() != rows)
-      throw msk::ParseError(s.file, "has " + std::to_string(s.values.rows()) + " rows; the joint positions have " + std::to_string(rows));
+      throw base::ParseError(s.file, "has " + std::to_string(s.values.rows()) + " rows; the joint positions have " + std::to_string(rows));
   };
   switch (what) {
     case Kinematics::kPose:

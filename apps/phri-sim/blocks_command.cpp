@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <sstream>
 
-#include "msk/io/atomic_file.hpp"
+#include "base/io/atomic_file.hpp"
 #include "phri/io/urdf_file.hpp"
 #include "phri/mp/block_task_evaluation.hpp"
 
@@ -104,7 +104,7 @@ int RunBlocks(const cli::Tool& tool, const BlocksArgs& a) {
   }
   md << "\nRMSE and DTW: the continuation against the true one (50 resampled points; DTW distance), over the trials that stayed in the "
         "workspace. The thesis (Table 4.5): 7 of 12 successful with eq 4.13, every failure at the end of its trajectory.\n";
-  msk::WriteTextFilesTogether(a.output, {{"block_trials.csv", csv.str()}, {"block_summary.md", md.str()}});
+  base::WriteTextFilesTogether(a.output, {{"block_trials.csv", csv.str()}, {"block_summary.md", md.str()}});
   tool.Info("success: eq 4.13 " + std::to_string(tally[0].success) + "/" + std::to_string(tally[0].n) + ", observed phase " +
             std::to_string(tally[1].success) + "/" + std::to_string(tally[1].n) + "; wrote " + a.output + "/block_summary.md");
   return cli::kExitOk;

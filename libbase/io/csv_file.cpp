@@ -1,4 +1,4 @@
-#include "msk/io/csv_file.hpp"
+#include "base/io/csv_file.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -6,12 +6,12 @@
 #include <ostream>
 #include <stdexcept>
 
-#include "core/internal/column_lookup.hpp"
+#include "io/internal/column_lookup.hpp"
 
 #include "io/internal/text_lines.hpp"
-#include "msk/io/atomic_file.hpp"
+#include "base/io/atomic_file.hpp"
 
-namespace msk {
+namespace base {
 namespace {
 
 CsvTable ParseLines(const internal::TextLines& lines, CsvMissing missing) {
@@ -96,4 +96,4 @@ CsvTable CsvTableFromRows(const std::vector<std::string>& labels, const std::vec
   return t;
 }
 
-}  // namespace msk
+}  // namespace base

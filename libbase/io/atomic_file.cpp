@@ -1,4 +1,4 @@
-#include "msk/io/atomic_file.hpp"
+#include "base/io/atomic_file.hpp"
 
 #include <fcntl.h>
 #include <sys/file.h>
@@ -11,9 +11,9 @@
 #include <fstream>
 #include <vector>
 
-#include "msk/core/error.hpp"
+#include "base/core/error.hpp"
 
-namespace msk {
+namespace base {
 namespace {
 
 // A name beside the destination, unique within this process and across processes.
@@ -106,4 +106,4 @@ void WriteTextFilesTogether(const std::string& folder, const std::vector<std::pa
   out.Commit();
 }
 
-}  // namespace msk
+}  // namespace base

@@ -1,11 +1,11 @@
-#include "msk/core/table.hpp"
+#include "base/io/table.hpp"
 
 #include <algorithm>
 #include <stdexcept>
 
-#include "core/internal/column_lookup.hpp"
+#include "io/internal/column_lookup.hpp"
 
-namespace msk {
+namespace base {
 
 int Table::FindColumn(const std::string& label) const { return internal::FindLabel(labels, label); }
 
@@ -36,4 +36,4 @@ double Table::ValueAt(int column, double t) const {
   return values(k, column) + w * (values(k + 1, column) - values(k, column));
 }
 
-}  // namespace msk
+}  // namespace base

@@ -6,9 +6,9 @@
 #include <string_view>
 #include <vector>
 
-#include "msk/core/error.hpp"
+#include "base/core/error.hpp"
 
-namespace msk::internal {
+namespace base::internal {
 
 struct Token {
   std::string_view text;
@@ -53,4 +53,4 @@ double ParseNumber(const TextLines& lines, int i_line, const Token& token, const
 /// Parses a token as an integer; throws ParseError otherwise.
 long ParseInteger(const TextLines& lines, int i_line, const Token& token, const char* what = "value");
 
-}  // namespace msk::internal
+}  // namespace base::internal

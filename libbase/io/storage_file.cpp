@@ -1,4 +1,4 @@
-#include "msk/io/storage_file.hpp"
+#include "base/io/storage_file.hpp"
 
 #include <cmath>
 #include <cctype>
@@ -7,9 +7,9 @@
 #include <ostream>
 
 #include "io/internal/text_lines.hpp"
-#include "msk/io/atomic_file.hpp"
+#include "base/io/atomic_file.hpp"
 
-namespace msk {
+namespace base {
 namespace {
 
 using internal::TextLines;
@@ -201,4 +201,4 @@ void WriteStorage(std::ostream& out, const Table& table, int significant_digits)
   }
 }
 
-}  // namespace msk
+}  // namespace base

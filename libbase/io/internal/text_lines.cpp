@@ -6,7 +6,7 @@
 #include <fstream>
 #include <sstream>
 
-namespace msk::internal {
+namespace base::internal {
 
 TextLines::TextLines(const std::string& path) : file_(path) {
   std::ifstream in(path, std::ios::binary);
@@ -116,4 +116,4 @@ long ParseInteger(const TextLines& lines, int i_line, const Token& token, const 
   return v;
 }
 
-}  // namespace msk::internal
+}  // namespace base::internal

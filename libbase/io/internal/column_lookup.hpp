@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-namespace msk::internal {
+namespace base::internal {
 
 inline int FindLabel(const std::vector<std::string>& labels, const std::string& label) {
   for (size_t i = 0; i < labels.size(); ++i)
@@ -22,4 +22,4 @@ inline int GetLabel(const std::vector<std::string>& labels, const std::string& l
   throw std::invalid_argument("no column '" + label + "'; columns are: " + all);
 }
 
-}  // namespace msk::internal
+}  // namespace base::internal

@@ -1,4 +1,4 @@
-#include "msk/io/trc_file.hpp"
+#include "base/io/trc_file.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -10,9 +10,9 @@
 #include <stdexcept>
 
 #include "io/internal/text_lines.hpp"
-#include "msk/io/atomic_file.hpp"
+#include "base/io/atomic_file.hpp"
 
-namespace msk {
+namespace base {
 namespace {
 
 using internal::TextLines;
@@ -216,4 +216,4 @@ void WriteTrc(const std::string& path, const MarkerTable& m, int digits) {
   WriteFileAtomically(path, [&](std::ostream& out) { WriteTrc(out, named, digits); });
 }
 
-}  // namespace msk
+}  // namespace base
