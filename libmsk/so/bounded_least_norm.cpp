@@ -69,6 +69,17 @@ bool Ascend(const Eigen::Ref<const Eigen::MatrixXd>& A, const Eigen::Ref<const E
   return false;
 }
 
+// Sizes x and the scratch for A (m x n) and returns the problem's scale max(1, ‖A‖²/m), which
+// the regularisations are relative to.
+double Size(const Eigen::Ref<const Eigen::MatrixXd>& A, Eigen::VectorXd& x, LeastNormWorkspace& ws) {
+  const Eigen::Index m = A.rows(), n = A.cols();
+  x.resize(n);
+  ws.g.resize(n);
+  ws.x_trial.resize(n);
+  ws.H.resize(m, m);
+  return std::max(1.0, A.squaredNorm() / static_cast<double>(std::max<Eigen::Index>(m, 1)));
+}
+
 // The minimum-norm solution's multiplier (A Aᵀ)⁻¹ b, zero where that is not finite.
 void MinimumNormMultiplier(const Eigen::Ref<const Eigen::MatrixXd>& A, const Eigen::Ref<const Eigen::VectorXd>& b, Eigen::VectorXd& lambda,
                            LeastNormWorkspace& ws) {
@@ -101,16 +112,13 @@ bool ProvesNoSolutionWithin(const Eigen::Ref<const Eigen::MatrixXd>& A, const Ei
 LeastNormReport SolveBoundedLeastNorm(const Eigen::Ref<const Eigen::MatrixXd>& A, const Eigen::Ref<const Eigen::VectorXd>& b,
                                       const Eigen::Ref<const Eigen::VectorXd>& l, const Eigen::Ref<const Eigen::VectorXd>& u,
                                       Eigen::VectorXd& lambda, Eigen::VectorXd& x, LeastNormWorkspace& ws, double tol, int max_iterations) {
-  const Eigen::Index m = A.rows(), n = A.cols();
+  const Eigen::Index m = A.rows();
   LeastNormReport rep;
-  x.resize(n);
-  ws.g.resize(n);
-  ws.x_trial.resize(n);
-  ws.H.resize(m, m);
+  const double scale = Size(A, x, ws);
   if (lambda.size() != m) MinimumNormMultiplier(A, b, lambda, ws);
   // Regularisation of the generalized Hessian when fewer free variables than constraints
   // remain: scaled to A so that it only matters where A_F A_Fᵀ is singular.
-  const double mu = 1e-12 * std::max(1.0, A.squaredNorm() / static_cast<double>(std::max<Eigen::Index>(m, 1)));
+  const double mu = 1e-12 * scale;
   if (Ascend(A, b, l, u, 0.0, mu, lambda, x, ws, tol, max_iterations, rep)) {
     rep.converged = true;
     return rep;
@@ -148,11 +156,7 @@ LeastNormReport SolveBoundedLeastViolation(const Eigen::Ref<const Eigen::MatrixX
                                            Eigen::VectorXd& x, LeastNormWorkspace& ws, double certify_tol, double relative_eps, int max_iterations) {
   const Eigen::Index m = A.rows(), n = A.cols();
   LeastNormReport rep;
-  x.resize(n);
-  ws.g.resize(n);
-  ws.x_trial.resize(n);
-  ws.H.resize(m, m);
-  const double scale = std::max(1.0, A.squaredNorm() / static_cast<double>(std::max<Eigen::Index>(m, 1)));
+  const double scale = Size(A, x, ws);
   const double eps_min = relative_eps * scale;
   Eigen::VectorXd& lambda = ws.lambda_relaxed;
   MinimumNormMultiplier(A, b, lambda, ws);

@@ -21,6 +21,18 @@ namespace {
 const std::string kGait = "reference/opensim-models/gait10dof18musc";
 const std::string kRaj = "reference/opensim-models/rajagopal2016";
 
+// The largest difference of a column of `theirs` from ours (by label), relative to its range
+// (or to 1 where the range is smaller), over every column of theirs.
+double WorstOfRange(const msk::Table& ours, const msk::Table& theirs) {
+  double worst = 0;
+  for (int c = 0; c < theirs.num_columns(); ++c) {
+    const Eigen::VectorXd o = theirs.values.col(c);
+    const double range = o.maxCoeff() - o.minCoeff();
+    worst = test::Worst(worst, (ours.values.col(ours.GetColumn(theirs.labels[static_cast<size_t>(c)])) - o).cwiseAbs().maxCoeff() / std::max(range, 1.0));
+  }
+  return worst;
+}
+
 }  // namespace
 
 TEST_CASE("opensim-models: gait10dof18musc IK with OpenSim's setup agrees with OpenSim 4.6 within 0.1 deg, in degrees") {
@@ -219,12 +231,7 @@ TEST_CASE("opensim-models: inverse dynamics on our msk-scale model of the Rajago
   REQUIRE(r.exit_code == 0);
   const msk::Table ours = msk::ReadStorage(dir + "/id.sto"), theirs = msk::ReadStorage(p + "/osim46/id_output_walk.sto");
   REQUIRE(ours.num_frames() == theirs.num_frames());
-  double worst = 0;
-  for (int c = 0; c < theirs.num_columns(); ++c) {
-    const Eigen::VectorXd o = theirs.values.col(c);
-    const double range = o.maxCoeff() - o.minCoeff();
-    worst = test::Worst(worst, (ours.values.col(ours.GetColumn(theirs.labels[static_cast<size_t>(c)])) - o).cwiseAbs().maxCoeff() / std::max(range, 1.0));
-  }
+  const double worst = WorstOfRange(ours, theirs);
   INFO("worst difference " << worst << " of the range");
   CHECK(worst < 1e-6);
 }
@@ -299,12 +306,7 @@ TEST_CASE("opensim-models: Rajagopal scale, marker placement, IK and ID in seque
   REQUIRE(r.exit_code == 0);
   const msk::Table f = msk::ReadStorage(dir + "/id.sto"), fo = msk::ReadStorage(c + "/id_walk.sto");
   REQUIRE(f.num_frames() == fo.num_frames());
-  double worst = 0;
-  for (int k = 0; k < fo.num_columns(); ++k) {
-    const Eigen::VectorXd o = fo.values.col(k);
-    const double range = o.maxCoeff() - o.minCoeff();
-    worst = test::Worst(worst, (f.values.col(f.GetColumn(fo.labels[static_cast<size_t>(k)])) - o).cwiseAbs().maxCoeff() / std::max(range, 1.0));
-  }
+  const double worst = WorstOfRange(f, fo);
   WARN("ID against OpenSim converged: worst " << worst << " of the range");
   CHECK(worst < 1e-3);  // the issue's 0.1 %
   CHECK(worst < 5e-4);  // measured 1.8e-4
