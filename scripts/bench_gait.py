@@ -11,35 +11,25 @@ time over its frame count (IK 151, ID 157, SO 64 frames); ours is the per-frame 
 prints (its frame loop, without start-up and file I/O) and, beside it, the whole process's wall
 time over the same frames. OpenSim comes from PyPI (`pip install opensim`), never a dependency
 of the project; without it the script prints our figures only."""
-import argparse
 import os
-import re
 import shutil
 import statistics
-import subprocess
 import sys
 import tempfile
 import time
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-ROOT = os.path.dirname(HERE)
+from bench_common import ROOT, parse_arguments, run_tool
 
 
 def run_ours(cmd, cwd):
     t0 = time.perf_counter()
-    out = subprocess.run(cmd, capture_output=True, text=True, check=True, cwd=cwd)
+    per_frame, frames, _ = run_tool(cmd, cwd)
     wall = time.perf_counter() - t0
-    m = re.search(r"([0-9.]+) ms per frame", out.stderr)
-    n = re.search(r"(\d+) frames", out.stderr)
-    return (float(m.group(1)) if m else float("nan")), wall * 1e3 / (int(n.group(1)) if n else 1)
+    return per_frame, wall * 1e3 / (frames or 1)
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--build", default=os.path.join(ROOT, "build"))
-    ap.add_argument("--reference", default=os.path.join(ROOT, "tests", "reference"))
-    ap.add_argument("--reps", type=int, default=3)
-    a = ap.parse_args()
+    a = parse_arguments(__doc__)
     src = os.path.join(a.reference, "opensim-models", "gait10dof18musc")
     if not os.path.isdir(src):
         sys.exit(f"bench_gait: error: no gait10dof18musc folder at {src}")

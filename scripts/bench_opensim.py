@@ -7,31 +7,22 @@ and prints per-frame costs and their ratios.
 OpenSim comes from PyPI (`pip install opensim`); it is never a dependency of the project. Without
 it the script prints our figures only. The google-benchmark programs (build/benchmarks/bench_*)
 give the library-level per-call costs without file I/O."""
-import argparse
 import os
 import re
 import statistics
-import subprocess
 import sys
 import tempfile
 import time
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-ROOT = os.path.dirname(HERE)
+from bench_common import ROOT, parse_arguments, run_tool
 
 
 def run_ours(cmd):
-    out = subprocess.run(cmd, capture_output=True, text=True, check=True)
-    m = re.search(r"([0-9.]+) ms per frame", out.stderr)
-    return float(m.group(1)) if m else float("nan")
+    return run_tool(cmd)[0]
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--build", default=os.path.join(ROOT, "build"))
-    ap.add_argument("--reference", default=os.path.join(ROOT, "tests", "reference"))
-    ap.add_argument("--reps", type=int, default=3)
-    a = ap.parse_args()
+    a = parse_arguments(__doc__)
     ref = os.path.join(a.reference, "opensim-4.6", "mobl")
     model = os.path.join(ROOT, "models", "mobl_arms", "MOBL_ARMS_41.osim")
     trc = os.path.join(ref, "synthetic_markers.trc")

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "base/numeric/natural_cubic_spline.hpp"
+
 namespace msk {
 namespace {
 
@@ -69,35 +71,26 @@ void FmmCoefficients(const std::vector<double>& x, const std::vector<double>& y,
   d[last] = d[last - 1];
 }
 
-// Natural cubic spline: second derivative zero at both ends (standard tridiagonal form on the
-// second derivatives M_i), then converted to the same piece coefficients as above.
+// Natural cubic spline: second derivative zero at both ends. The knot second derivatives M_i
+// come from the toolkit's one natural spline (base/numeric/natural_cubic_spline.hpp, its
+// tridiagonal system); the pieces are then written in the same coefficients as above.
 void NaturalCoefficients(const std::vector<double>& x, const std::vector<double>& y, std::vector<double>& b,
                          std::vector<double>& c, std::vector<double>& d) {
   const size_t n = x.size();
+  const Eigen::Index rows = static_cast<Eigen::Index>(n);
+  const base::NaturalCubicSpline spline(Eigen::Map<const Eigen::VectorXd>(x.data(), rows), Eigen::Map<const Eigen::MatrixXd>(y.data(), rows, 1));
+  const Eigen::MatrixXd& m = spline.second_derivatives();
   b.assign(n, 0.0);
   c.assign(n, 0.0);
   d.assign(n, 0.0);
-  std::vector<double> m(n, 0.0), diag(n, 0.0), rhs(n, 0.0), h(n - 1);
-  for (size_t i = 0; i + 1 < n; ++i) h[i] = x[i + 1] - x[i];
-  for (size_t i = 1; i + 1 < n; ++i) {
-    diag[i] = 2.0 * (h[i - 1] + h[i]);
-    rhs[i] = 6.0 * ((y[i + 1] - y[i]) / h[i] - (y[i] - y[i - 1]) / h[i - 1]);
-  }
-  for (size_t i = 2; i + 1 < n; ++i) {  // Thomas algorithm on rows 1..n-2
-    const double w = h[i - 1] / diag[i - 1];
-    diag[i] -= w * h[i - 1];
-    rhs[i] -= w * rhs[i - 1];
-  }
-  for (size_t i = n - 2; i >= 1; --i) {
-    m[i] = (rhs[i] - (i + 2 < n ? h[i] * m[i + 1] : 0.0)) / diag[i];
-    if (i == 1) break;
-  }
   for (size_t i = 0; i + 1 < n; ++i) {
-    b[i] = (y[i + 1] - y[i]) / h[i] - h[i] * (2.0 * m[i] + m[i + 1]) / 6.0;
-    c[i] = m[i] / 2.0;
-    d[i] = (m[i + 1] - m[i]) / (6.0 * h[i]);
+    const Eigen::Index k = static_cast<Eigen::Index>(i);
+    const double h = x[i + 1] - x[i];
+    b[i] = (y[i + 1] - y[i]) / h - h * (2.0 * m(k, 0) + m(k + 1, 0)) / 6.0;
+    c[i] = m(k, 0) / 2.0;
+    d[i] = (m(k + 1, 0) - m(k, 0)) / (6.0 * h);
   }
-  b[n - 1] = b[n - 2] + 2.0 * c[n - 2] * h[n - 2] + 3.0 * d[n - 2] * h[n - 2] * h[n - 2];
+  b[n - 1] = b[n - 2] + 2.0 * c[n - 2] * (x[n - 1] - x[n - 2]) + 3.0 * d[n - 2] * (x[n - 1] - x[n - 2]) * (x[n - 1] - x[n - 2]);
 }
 
 // Index of the piece holding x (x within [x_0, x_n]).

@@ -2,6 +2,9 @@
 
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <random>
+
+#include "base/numeric/natural_cubic_spline.hpp"
 
 using msk::Function;
 
@@ -65,6 +68,38 @@ TEST_CASE("function: natural cubic spline has zero end curvature (analytic 3-kno
   CHECK(s.SecondDerivative(0.0) == Approx(0.0).margin(1e-14));
   CHECK(s.SecondDerivative(2.0) == Approx(0.0).margin(1e-14));
   CHECK(s.Value(1.5) == Approx(0.6875).epsilon(1e-14));  // symmetric
+}
+
+TEST_CASE("function: a model's NaturalCubicSpline is the toolkit's natural spline (libbase), value, slope and curvature") {
+  // The same interpolant in two evaluation forms: the model's piece polynomials built from the
+  // knot second derivatives libbase solves, and libbase's own A/B form. Uneven knots, 2 to 30.
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> step(0.05, 1.0), value(-5.0, 5.0);
+  double worst[3] = {0, 0, 0};
+  for (int n = 2; n <= 30; ++n) {
+    std::vector<double> x(static_cast<size_t>(n)), y(static_cast<size_t>(n));
+    double t = -1;
+    for (int i = 0; i < n; ++i) {
+      t += step(rng);
+      x[static_cast<size_t>(i)] = t;
+      y[static_cast<size_t>(i)] = value(rng);
+    }
+    const Function f = Function::NaturalCubicSpline(x, y);
+    const base::NaturalCubicSpline g(Eigen::Map<const Eigen::VectorXd>(x.data(), n), Eigen::Map<const Eigen::MatrixXd>(y.data(), n, 1));
+    Eigen::RowVectorXd out(1);
+    for (int k = 0; k <= 200; ++k) {
+      const double q = x.front() + (x.back() - x.front()) * k / 200.0;
+      g.Evaluate(q, 0, out);
+      worst[0] = std::max(worst[0], std::abs(f.Value(q) - out[0]));
+      g.Evaluate(q, 1, out);
+      worst[1] = std::max(worst[1], std::abs(f.Derivative(q) - out[0]));
+      g.Evaluate(q, 2, out);
+      worst[2] = std::max(worst[2], std::abs(f.SecondDerivative(q) - out[0]));
+    }
+  }
+  CHECK(worst[0] < 1e-12);
+  CHECK(worst[1] < 1e-11);
+  CHECK(worst[2] < 1e-10);
 }
 
 TEST_CASE("function: bad knots are rejected with the reason") {

@@ -1,12 +1,12 @@
-#include "msk/emg/spectrum.hpp"
+#include "base/signal/spectrum.hpp"
 
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
-#include "msk/emg/fft.hpp"
+#include "base/signal/fft.hpp"
 
-namespace msk {
+namespace base {
 
 PowerSpectrum WelchPsd(const Eigen::Ref<const Eigen::VectorXd>& x, double fs, const WelchSettings& s) {
   const int L = s.segment_length, step = s.segment_length - s.overlap;
@@ -99,4 +99,4 @@ Split SplitEvenly(int n, int parts) {
   return s;
 }
 
-}  // namespace msk
+}  // namespace base

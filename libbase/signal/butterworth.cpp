@@ -1,4 +1,4 @@
-#include "msk/emg/butterworth.hpp"
+#include "base/signal/butterworth.hpp"
 
 #include <cmath>
 #include <complex>
@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-namespace msk {
+namespace base {
 namespace {
 
 using Complex = std::complex<double>;
@@ -157,4 +157,4 @@ TransferFunction DesignButterworth(int order, FilterBand band, double fs, double
   return tf;
 }
 
-}  // namespace msk
+}  // namespace base

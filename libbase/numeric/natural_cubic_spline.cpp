@@ -1,10 +1,10 @@
-#include "phri/align/cubic_spline.hpp"
+#include "base/numeric/natural_cubic_spline.hpp"
 
 #include <algorithm>
 #include <stdexcept>
 #include <string>
 
-namespace phri {
+namespace base {
 
 NaturalCubicSpline::NaturalCubicSpline(const Eigen::Ref<const Eigen::VectorXd>& t, const Eigen::Ref<const Eigen::MatrixXd>& y)
     : t_(t), y_(y), M_(Eigen::MatrixXd::Zero(y.rows(), y.cols())) {
@@ -71,4 +71,4 @@ Eigen::MatrixXd NaturalCubicSpline::Sample(const Eigen::Ref<const Eigen::VectorX
   return out;
 }
 
-}  // namespace phri
+}  // namespace base

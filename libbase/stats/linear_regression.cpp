@@ -1,4 +1,4 @@
-#include "msk/emg/linear_regression.hpp"
+#include "base/stats/linear_regression.hpp"
 
 #include <Eigen/QR>
 #include <algorithm>
@@ -8,7 +8,7 @@
 
 #include "base/stats/distributions.hpp"
 
-namespace msk {
+namespace base {
 namespace {
 
 Eigen::VectorXd TermColumn(const Eigen::Ref<const Eigen::MatrixXd>& X, const Term& t) {
@@ -150,4 +150,4 @@ StepwiseResult StepwiseLinearModel(const Eigen::Ref<const Eigen::MatrixXd>& X, c
   return out;
 }
 
-}  // namespace msk
+}  // namespace base

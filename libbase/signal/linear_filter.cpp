@@ -1,10 +1,10 @@
-#include "msk/emg/linear_filter.hpp"
+#include "base/signal/linear_filter.hpp"
 
 #include <Eigen/LU>
 #include <stdexcept>
 #include <string>
 
-namespace msk {
+namespace base {
 namespace {
 
 // b and a padded to a common length n and normalised by a[0].
@@ -76,4 +76,4 @@ Eigen::VectorXd FiltFilt(const TransferFunction& tf, const Eigen::Ref<const Eige
   return backward.reverse().segment(p, n);
 }
 
-}  // namespace msk
+}  // namespace base

@@ -1,11 +1,11 @@
-#include "msk/emg/linear_regression.hpp"
+#include "base/stats/linear_regression.hpp"
 
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
 #include <catch2/catch.hpp>
 #include <random>
 
-#include "msk/emg/statistics.hpp"
+#include "base/stats/statistics.hpp"
 
 namespace {
 
@@ -30,8 +30,8 @@ Data Synthetic(int n, unsigned seed) {
 
 TEST_CASE("regression: OLS equals the normal equations, the slope's t-test equals Pearson's") {
   const Data d = Synthetic(60, 1);
-  const std::vector<msk::Term> terms{{}, {0}, {2}, {0, 2}};
-  const msk::LinearModel m = msk::FitLinearModel(d.X, d.y, terms);
+  const std::vector<base::Term> terms{{}, {0}, {2}, {0, 2}};
+  const base::LinearModel m = base::FitLinearModel(d.X, d.y, terms);
   Eigen::MatrixXd D(60, 4);
   D << Eigen::VectorXd::Ones(60), d.X.col(0), d.X.col(2), d.X.col(0).cwiseProduct(d.X.col(2));
   const Eigen::MatrixXd DtD = D.transpose() * D;
@@ -41,8 +41,8 @@ TEST_CASE("regression: OLS equals the normal equations, the slope's t-test equal
   CHECK((m.standard_errors - se).cwiseAbs().maxCoeff() < 1e-12);
   CHECK(m.dfe == 56);
   // Simple regression: t of the slope is r √((n−2)/(1−r²)), the same p as Pearson's test.
-  const msk::LinearModel s = msk::FitLinearModel(d.X.col(0), d.y, {{}, {0}});
-  const msk::Correlation c = msk::Pearson(d.X.col(0), d.y);
+  const base::LinearModel s = base::FitLinearModel(d.X.col(0), d.y, {{}, {0}});
+  const base::Correlation c = base::Pearson(d.X.col(0), d.y);
   CHECK(s.p[1] == Approx(c.p).epsilon(1e-9));
   CHECK(s.r2 == Approx(c.r * c.r).epsilon(1e-12));
 }
@@ -50,9 +50,9 @@ TEST_CASE("regression: OLS equals the normal equations, the slope's t-test equal
 TEST_CASE("stepwise: from the constant model it finds exactly the terms that generated the data") {
   // A null term enters by chance with probability p_enter per step; this fixed data set has none.
   const Data d = Synthetic(120, 6);
-  const msk::StepwiseResult r = msk::StepwiseLinearModel(d.X, d.y);
+  const base::StepwiseResult r = base::StepwiseLinearModel(d.X, d.y);
   std::vector<std::string> names;
-  for (const auto& t : r.model.terms) names.push_back(msk::TermName(t));
+  for (const auto& t : r.model.terms) names.push_back(base::TermName(t));
   std::sort(names.begin(), names.end());
   INFO("steps: " << [&] {
     std::string s;
@@ -61,17 +61,17 @@ TEST_CASE("stepwise: from the constant model it finds exactly the terms that gen
   }());
   CHECK(names == std::vector<std::string>{"(Intercept)", "x1", "x1:x3", "x3"});
   // The coefficients are those of the plain fit of that model.
-  const msk::LinearModel m = msk::FitLinearModel(d.X, d.y, r.model.terms);
+  const base::LinearModel m = base::FitLinearModel(d.X, d.y, r.model.terms);
   CHECK((r.model.coefficients - m.coefficients).cwiseAbs().maxCoeff() == 0);
   for (Eigen::Index k = 0; k < m.coefficients.size(); ++k) {
-    const msk::Term& t = r.model.terms[static_cast<size_t>(k)];
-    const double truth = t.empty() ? 1 : t == msk::Term{0} ? 2 : t == msk::Term{2} ? -3 : 1.5;
+    const base::Term& t = r.model.terms[static_cast<size_t>(k)];
+    const double truth = t.empty() ? 1 : t == base::Term{0} ? 2 : t == base::Term{2} ? -3 : 1.5;
     CHECK(m.coefficients[k] == Approx(truth).margin(0.05));
   }
   // Linear upper bound: the interaction cannot enter.
-  msk::StepwiseOptions linear;
+  base::StepwiseOptions linear;
   linear.interactions = false;
-  const msk::StepwiseResult l = msk::StepwiseLinearModel(d.X, d.y, linear);
+  const base::StepwiseResult l = base::StepwiseLinearModel(d.X, d.y, linear);
   for (const auto& t : l.model.terms) CHECK(t.size() <= 1);
 }
 
@@ -89,13 +89,13 @@ TEST_CASE("stepwise: a term that loses its significance once others enter is rem
     X(i, 1) = X(i, 0) + X(i, 2) + 0.3 * g(rng);
     y[i] = X(i, 0) + 1.2 * X(i, 2) + 0.2 * g(rng);
   }
-  msk::StepwiseOptions o;
+  base::StepwiseOptions o;
   o.interactions = false;
-  const msk::StepwiseResult r = msk::StepwiseLinearModel(X, y, o);
+  const base::StepwiseResult r = base::StepwiseLinearModel(X, y, o);
   std::string steps;
   for (const auto& s : r.steps) steps += s + "; ";
   INFO(steps);
   CHECK(r.steps.front().rfind("add x2", 0) == 0);
   CHECK(steps.find("remove x2") != std::string::npos);
-  for (const auto& t : r.model.terms) CHECK(t != msk::Term{1});
+  for (const auto& t : r.model.terms) CHECK(t != base::Term{1});
 }

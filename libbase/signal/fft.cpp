@@ -1,9 +1,9 @@
-#include "msk/emg/fft.hpp"
+#include "base/signal/fft.hpp"
 
 #include <cmath>
 #include <vector>
 
-namespace msk {
+namespace base {
 namespace {
 
 using Complex = std::complex<double>;
@@ -76,4 +76,4 @@ Eigen::VectorXd RealDftFrequencies(int n, double fs) {
   return f;
 }
 
-}  // namespace msk
+}  // namespace base

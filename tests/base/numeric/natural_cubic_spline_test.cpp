@@ -1,4 +1,4 @@
-#include "phri/align/cubic_spline.hpp"
+#include "base/numeric/natural_cubic_spline.hpp"
 
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -16,7 +16,7 @@ TEST_CASE("cubic spline: interpolates, is C2 at the knots, has natural ends") {
     y(k, 0) = std::sin(2 * t[k]) + 0.3 * std::cos(7 * t[k]);
     y(k, 1) = std::exp(-t[k]) * (k % 3);
   }
-  const phri::NaturalCubicSpline s(t, y);
+  const base::NaturalCubicSpline s(t, y);
   Eigen::RowVectorXd a(2), b(2);
   // One-sided limits at a knot by linear extrapolation from each side, f(t∓) ≈ 2 f(t ∓ ε) − f(t ∓ 2ε),
   // exact for the (linear) second derivative and O(ε²) for value and slope.
@@ -62,13 +62,13 @@ TEST_CASE("cubic spline: interpolates, is C2 at the knots, has natural ends") {
 TEST_CASE("cubic spline: reproduces a straight line exactly and resamples 125 Hz onto 100 Hz accurately") {
   Eigen::VectorXd t = Eigen::VectorXd::LinSpaced(126, 0, 1);  // 125 Hz for 1 s
   const Eigen::MatrixXd line = (3.0 * t.array() - 1).matrix();
-  const phri::NaturalCubicSpline s(t, line);
+  const base::NaturalCubicSpline s(t, line);
   const Eigen::VectorXd t100 = Eigen::VectorXd::LinSpaced(101, 0, 1);
   CHECK((s.Sample(t100) - (3.0 * t100.array() - 1).matrix()).cwiseAbs().maxCoeff() < 1e-13);
   CHECK((s.Sample(t100, 1).array() - 3).abs().maxCoeff() < 1e-11);
   // A 2 Hz wrench component: interior error O(h⁴).
   const Eigen::MatrixXd wave = (2 * M_PI * 2 * t.array()).sin().matrix();
-  const phri::NaturalCubicSpline w(t, wave);
+  const base::NaturalCubicSpline w(t, wave);
   const Eigen::VectorXd inner = t100.segment(10, 81);
   const double err = (w.Sample(inner) - (2 * M_PI * 2 * inner.array()).sin().matrix()).cwiseAbs().maxCoeff();
   INFO("interior resampling error " << err);
@@ -78,10 +78,10 @@ TEST_CASE("cubic spline: reproduces a straight line exactly and resamples 125 Hz
 TEST_CASE("cubic spline: bad samples and extrapolation are errors") {
   Eigen::VectorXd t(3);
   t << 0, 0.1, 0.1;
-  CHECK_THROWS_WITH(phri::NaturalCubicSpline(t, Eigen::MatrixXd::Zero(3, 1)), Catch::Contains("increase strictly"));
-  CHECK_THROWS_WITH(phri::NaturalCubicSpline(Eigen::VectorXd::Zero(1), Eigen::MatrixXd::Zero(1, 1)), Catch::Contains("at least 2"));
+  CHECK_THROWS_WITH(base::NaturalCubicSpline(t, Eigen::MatrixXd::Zero(3, 1)), Catch::Contains("increase strictly"));
+  CHECK_THROWS_WITH(base::NaturalCubicSpline(Eigen::VectorXd::Zero(1), Eigen::MatrixXd::Zero(1, 1)), Catch::Contains("at least 2"));
   t << 0, 0.1, 0.2;
-  const phri::NaturalCubicSpline s(t, Eigen::MatrixXd::Ones(3, 1));
+  const base::NaturalCubicSpline s(t, Eigen::MatrixXd::Ones(3, 1));
   Eigen::RowVectorXd out(1);
   CHECK_THROWS_AS(s.Evaluate(0.3, 0, out), std::out_of_range);
 }

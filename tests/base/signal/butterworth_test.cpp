@@ -6,15 +6,15 @@
 #include <catch2/catch.hpp>
 #include <complex>
 
-#include "msk/emg/butterworth.hpp"
-#include "msk/emg/linear_filter.hpp"
-#include "msk/io/csv_file.hpp"
+#include "base/signal/butterworth.hpp"
+#include "base/signal/linear_filter.hpp"
+#include "base/io/csv_file.hpp"
 #include "support/paths.hpp"
 #include "support/worst.hpp"
 
 namespace {
 
-double Magnitude2(const msk::TransferFunction& tf, double w) {
+double Magnitude2(const base::TransferFunction& tf, double w) {
   std::complex<double> num = 0, den = 0;
   for (Eigen::Index k = 0; k < tf.b.size(); ++k) num += tf.b[k] * std::polar(1.0, -w * k);
   for (Eigen::Index k = 0; k < tf.a.size(); ++k) den += tf.a[k] * std::polar(1.0, -w * k);
@@ -29,10 +29,10 @@ TEST_CASE("butterworth: low, high, band-pass and band-stop responses equal the a
   const double fs = 1000;
   double worst = 0;
   for (int N : {1, 2, 3, 4}) {  // beyond, a narrow band-stop's (b, a) form loses digits (use SciPy's, below)
-    const auto lp = msk::DesignButterworth(N, msk::FilterBand::kLowPass, fs, 40);
-    const auto hp = msk::DesignButterworth(N, msk::FilterBand::kHighPass, fs, 20);
-    const auto bp = msk::DesignButterworth(N, msk::FilterBand::kBandPass, fs, 20, 450);
-    const auto bs = msk::DesignButterworth(N, msk::FilterBand::kBandStop, fs, 60, 180);
+    const auto lp = base::DesignButterworth(N, base::FilterBand::kLowPass, fs, 40);
+    const auto hp = base::DesignButterworth(N, base::FilterBand::kHighPass, fs, 20);
+    const auto bp = base::DesignButterworth(N, base::FilterBand::kBandPass, fs, 20, 450);
+    const auto bs = base::DesignButterworth(N, base::FilterBand::kBandStop, fs, 60, 180);
     CHECK(lp.a.size() == N + 1);
     CHECK(bp.a.size() == 2 * N + 1);
     CHECK(lp.a[0] == 1);
@@ -56,16 +56,16 @@ TEST_CASE("butterworth: low, high, band-pass and band-stop responses equal the a
 }
 
 TEST_CASE("butterworth: every band and order up to 8 equals scipy.signal.butter (tests/fixtures/scipy)") {
-  const msk::CsvTable t = msk::ReadCsv(test::ProjectPath("tests/fixtures/scipy/butter_designs.csv"), msk::CsvMissing::kAllowed);
-  const msk::FilterBand bands[4] = {msk::FilterBand::kLowPass, msk::FilterBand::kHighPass, msk::FilterBand::kBandPass,
-                                    msk::FilterBand::kBandStop};
+  const base::CsvTable t = base::ReadCsv(test::ProjectPath("tests/fixtures/scipy/butter_designs.csv"), base::CsvMissing::kAllowed);
+  const base::FilterBand bands[4] = {base::FilterBand::kLowPass, base::FilterBand::kHighPass, base::FilterBand::kBandPass,
+                                    base::FilterBand::kBandStop};
   double worst = 0;
   int designs = 0;
   for (Eigen::Index r = 0; r < t.values.rows();) {
     const auto v = [&](const char* c) { return t.values(r, t.FindColumn(c)); };
     const int design = static_cast<int>(v("design"));
-    const msk::TransferFunction tf =
-        msk::DesignButterworth(static_cast<int>(v("order")), bands[static_cast<int>(v("band"))], v("fs"), v("low"), v("high"));
+    const base::TransferFunction tf =
+        base::DesignButterworth(static_cast<int>(v("order")), bands[static_cast<int>(v("band"))], v("fs"), v("low"), v("high"));
     Eigen::Index k = 0;
     for (; r + k < t.values.rows() && t.values(r + k, 0) == design; ++k) {
       REQUIRE(k < tf.a.size());
@@ -83,22 +83,22 @@ TEST_CASE("butterworth: every band and order up to 8 equals scipy.signal.butter 
 }
 
 TEST_CASE("butterworth: the sampling rate too low for the filter, or a bad band, is an error") {
-  CHECK_THROWS_WITH(msk::DesignButterworth(4, msk::FilterBand::kLowPass, 100, 60), Catch::Contains("sampling rate is too low"));
-  CHECK_THROWS_WITH(msk::DesignButterworth(4, msk::FilterBand::kBandPass, 1000, 20, 600), Catch::Contains("upper band edge"));
-  CHECK_THROWS_WITH(msk::DesignButterworth(4, msk::FilterBand::kBandPass, 1000, 200, 100), Catch::Contains("above the lower"));
-  CHECK_THROWS_WITH(msk::DesignButterworth(0, msk::FilterBand::kLowPass, 1000, 4), Catch::Contains("order"));
+  CHECK_THROWS_WITH(base::DesignButterworth(4, base::FilterBand::kLowPass, 100, 60), Catch::Contains("sampling rate is too low"));
+  CHECK_THROWS_WITH(base::DesignButterworth(4, base::FilterBand::kBandPass, 1000, 20, 600), Catch::Contains("upper band edge"));
+  CHECK_THROWS_WITH(base::DesignButterworth(4, base::FilterBand::kBandPass, 1000, 200, 100), Catch::Contains("above the lower"));
+  CHECK_THROWS_WITH(base::DesignButterworth(0, base::FilterBand::kLowPass, 1000, 4), Catch::Contains("order"));
 }
 
 TEST_CASE("filtfilt: zero phase, unit DC gain, and too-short signals are errors") {
-  const auto lp = msk::DesignButterworth(4, msk::FilterBand::kLowPass, 1000, 10);
+  const auto lp = base::DesignButterworth(4, base::FilterBand::kLowPass, 1000, 10);
   // A slow sine passes with no phase shift and |H|⁴ amplitude (forward and back).
   Eigen::VectorXd x(4000);
   for (int n = 0; n < 4000; ++n) x[n] = 2.0 + std::sin(2 * M_PI * 2.0 * n / 1000.0);
-  const Eigen::VectorXd y = msk::FiltFilt(lp, x);
+  const Eigen::VectorXd y = base::FiltFilt(lp, x);
   const double H2 = 1 / (1 + std::pow(std::tan(M_PI * 2 / 1000) / std::tan(M_PI * 10 / 1000), 8));
   double worst = 0;
   for (int n = 1000; n < 3000; ++n) worst = test::Worst(worst, std::abs(y[n] - (2.0 + H2 * std::sin(2 * M_PI * 2.0 * n / 1000.0))));
   INFO("interior error " << worst);
   CHECK(worst < 1e-6);
-  CHECK_THROWS_WITH(msk::FiltFilt(lp, Eigen::VectorXd::Zero(15)), Catch::Contains("needs more than 15"));
+  CHECK_THROWS_WITH(base::FiltFilt(lp, Eigen::VectorXd::Zero(15)), Catch::Contains("needs more than 15"));
 }

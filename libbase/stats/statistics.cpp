@@ -1,4 +1,4 @@
-#include "msk/emg/statistics.hpp"
+#include "base/stats/statistics.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -9,7 +9,7 @@
 
 #include "base/stats/distributions.hpp"
 
-namespace msk {
+namespace base {
 
 Correlation Pearson(const Eigen::Ref<const Eigen::VectorXd>& x, const Eigen::Ref<const Eigen::VectorXd>& y) {
   const Eigen::Index n = x.size();
@@ -93,4 +93,4 @@ Anova OneWayAnova(const std::vector<Eigen::VectorXd>& groups) {
   return a;
 }
 
-}  // namespace msk
+}  // namespace base
