@@ -18,9 +18,9 @@ def parse_arguments(doc):
 
 
 def run_tool(cmd, cwd=None):
-    """Runs one of our tools; returns its printed per-frame time (ms, NaN if it printed none),
-    its frame count (None if it printed none) and its stderr."""
+    """Runs one of our tools; returns its printed per-frame time (ms, NaN if it printed none)
+    and its frame count (None if it printed none)."""
     out = subprocess.run(cmd, capture_output=True, text=True, check=True, cwd=cwd)
     m = re.search(r"([0-9.]+) ms per frame", out.stderr)
     n = re.search(r"(\d+) frames", out.stderr)
-    return (float(m.group(1)) if m else float("nan")), (int(n.group(1)) if n else None), out.stderr
+    return (float(m.group(1)) if m else float("nan")), (int(n.group(1)) if n else None)

@@ -23,7 +23,7 @@ from bench_common import ROOT, parse_arguments, run_tool
 
 def run_ours(cmd, cwd):
     t0 = time.perf_counter()
-    per_frame, frames, _ = run_tool(cmd, cwd)
+    per_frame, frames = run_tool(cmd, cwd)
     wall = time.perf_counter() - t0
     return per_frame, wall * 1e3 / (frames or 1)
 

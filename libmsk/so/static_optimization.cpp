@@ -199,7 +199,6 @@ void StaticOptimizer::Solve(const Eigen::Ref<const Eigen::VectorXd>& q, const Ei
       // When no activations within their bounds meet the torques to the residual a general
       // solver's answer would have to meet (proven), Ipopt is not asked: the frame is reported
       // failed, with the bounded activations nearest to meeting them in the least-squares sense.
-      fit_ = x;
       const LeastNormReport fit = SolveBoundedLeastViolation(A, b, lo, hi, fit_, dense_ws_, accepted_residual);
       if (fit.infeasible) {
         proven_infeasible = true;

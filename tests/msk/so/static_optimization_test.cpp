@@ -4,6 +4,7 @@
 
 #include "msk/so/static_optimization.hpp"
 
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <map>
 #include <sstream>
@@ -294,10 +295,11 @@ TEST_CASE("so: a frame beyond the muscles' strength is reported, and reserve act
   // least-squares compromise, here every elbow flexor at full activation.
   CHECK(std::string(f.solver) == "dense");
   CHECK_THAT(f.message, Catch::StartsWith("infeasible"));
+  const std::vector<std::string>& names = so.actuator_names();
   for (const char* m : {"BIClong", "BICshort", "BRA"}) {
-    int i = 0;
-    while (so.actuator_names()[static_cast<size_t>(i)] != m) ++i;
-    CHECK(f.activation[i] == 1.0);
+    const auto it = std::find(names.begin(), names.end(), m);
+    REQUIRE(it != names.end());
+    CHECK(f.activation[it - names.begin()] == 1.0);
   }
   o.reserves.push_back({t.model.GetCoordinate("r_elbow_flex"), 100.0});
   msk::StaticOptimizer with_reserve(t.model, o);
