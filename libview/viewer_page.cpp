@@ -57,6 +57,7 @@ constexpr const char* kPlayer = R"JS(
   var controls = new THREE.OrbitControls(camera, renderer.domElement);
   var slider = document.getElementById('t'), clock = document.getElementById('clock'), play = document.getElementById('play');
   var mixer = null, duration = 0, times = [], muscles = [], playing = !params.has('t'), last = performance.now(), now = 0;
+  play.textContent = playing ? 'pause' : 'play';  // a still (?t=) starts paused
 
   function frameAt(t) {  // the last key at or before t
     var lo = 0, hi = times.length - 1;
@@ -83,17 +84,32 @@ constexpr const char* kPlayer = R"JS(
     }
     return n;
   }
+  // Frames are drawn on demand: every frame while playing, else once after a change (slider,
+  // camera, resize). A paused page is idle, so a headless browser's virtual time runs ahead
+  // instead of waiting out its budget while a software renderer redraws an unchanged scene.
+  var scheduled = false, frames = 0;
+  function wake() {
+    if (!scheduled) { scheduled = true; requestAnimationFrame(loop); }
+  }
   function loop(stamp) {
-    if (playing && duration > 0) setTime((now + (stamp - last) / 1000) % duration);
+    scheduled = false;
+    if (playing && duration > 0) setTime((now + Math.max(0, stamp - last) / 1000) % duration);
     last = stamp;
     controls.update();
     renderer.render(scene, camera);
-    requestAnimationFrame(loop);
+    document.body.setAttribute('data-frames', ++frames);  // frames the loop drew (a still: one)
+    if (playing) wake();
   }
-  slider.addEventListener('input', function () { playing = false; play.textContent = 'play'; setTime(duration * slider.value / 1000); });
-  play.addEventListener('click', function () { playing = !playing; play.textContent = playing ? 'pause' : 'play'; });
+  controls.addEventListener('change', wake);
+  slider.addEventListener('input', function () { playing = false; play.textContent = 'play'; setTime(duration * slider.value / 1000); wake(); });
+  play.addEventListener('click', function () {
+    playing = !playing; play.textContent = playing ? 'pause' : 'play';
+    last = performance.now();  // resume from here, not from the last frame drawn
+    wake();
+  });
   window.addEventListener('resize', function () {
     camera.aspect = window.innerWidth / window.innerHeight; camera.updateProjectionMatrix(); renderer.setSize(window.innerWidth, window.innerHeight);
+    wake();
   });
   var text = document.getElementById('glb').textContent.replace(/\s+/g, '');
   var bytes = atob(text), data = new Uint8Array(bytes.length);
@@ -130,7 +146,7 @@ constexpr const char* kPlayer = R"JS(
     renderer.render(scene, camera);
     status.textContent = 'rendered nonblank=' + nonBlank() + ' muscles=' + muscles.length + ' duration=' + duration.toFixed(3) + ' errors=' + errors.length + (errors.length ? ' first=' + errors[0] : '');
     status.setAttribute('data-state', 'done');
-    requestAnimationFrame(loop);
+    wake();
   }, function (e) {
     errors.push('GLTFLoader: ' + (e && e.message ? e.message : e));
     status.textContent = 'failed errors=' + errors.length + ' first=' + errors[0];

@@ -15,6 +15,7 @@ trap 'rm -rf "$profile"' EXIT
 flags=(--headless --no-sandbox --disable-gpu --use-angle=swiftshader --enable-unsafe-swiftshader --disable-quic --no-first-run
   --disable-background-networking --disable-component-update --disable-sync "--user-data-dir=$profile"
   "--window-size=${size/x/,}" --virtual-time-budget=20000)
-timeout 180 chromium "${flags[@]}" --screenshot="$out" "file://$page?t=$at" >/dev/null 2>&1
-status=$(timeout 180 chromium "${flags[@]}" --dump-dom "file://$page?t=$at" 2>/dev/null | grep -o 'data-state="[a-z]*">[^<]*' || true)
+# One run both saves the still and dumps the page (its status line). The page draws a still once
+# and then idles, so the virtual-time budget passes in moments, not in real time.
+status=$(timeout 180 chromium "${flags[@]}" --screenshot="$out" --dump-dom "file://$page?t=$at" 2>/dev/null | grep -o 'data-state="[a-z]*">[^<]*' || true)
 echo "screenshot_viewer: $out (${status#*>})" >&2

@@ -134,4 +134,10 @@ TEST_CASE("msk-view: headless Chromium draws the page: a non-blank canvas, the m
   CHECK(std::stod(m[3]) == Approx(motion.time[motion.num_frames() - 1] - motion.time[0]).margin(1e-3));
   CHECK(std::stoi(m[4]) == 0);
   CHECK(test::FileExists(dir + "/shot.png"));
+  // A still (?t=) is drawn once and then left idle, so that the browser's virtual time runs
+  // ahead instead of the software renderer redrawing it for the whole budget (88 s → 7 s for
+  // the demo's page).
+  std::smatch f;
+  REQUIRE(std::regex_search(dom, f, std::regex("data-frames=\"(\\d+)\"")));
+  CHECK(std::stoi(f[1]) == 1);
 }
