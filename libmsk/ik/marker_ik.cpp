@@ -17,143 +17,157 @@ std::vector<int> FreeCoordinates(const Model& model, const IkOptions& options) {
 }
 }  // namespace
 
-MarkerIk::MarkerIk(const Model& model, std::vector<IkMarkerTask> markers, std::vector<IkCoordinateTask> coordinates, IkOptions options)
-    : model_(model),
-      markers_(std::move(markers)),
-      coords_(std::move(coordinates)),
-      options_(std::move(options)),
-      free_(FreeCoordinates(model, options_)),
-      ws_(model),
-      jac_(model, free_),
-      point_jacobian_(3, static_cast<Eigen::Index>(free_.size())),
-      p_(3, model.markers.size()),
-      ldlt_(static_cast<Eigen::Index>(free_.size())) {
+IkProblem::IkProblem(const Model& model, std::vector<IkMarkerTask> markers, std::vector<IkCoordinateTask> coordinates, IkOptions options)
+    : model_(&model), markers_(std::move(markers)), coords_(std::move(coordinates)), options_(std::move(options)), free_(FreeCoordinates(model, options_)) {
   for (const auto& t : markers_)
     if (t.marker < 0 || t.marker >= static_cast<int>(model.markers.size())) throw std::invalid_argument("IK: marker task index out of range");
   for (const auto& t : coords_)
     if (t.coordinate < 0 || t.coordinate >= model.num_coordinates()) throw std::invalid_argument("IK: coordinate task index out of range");
-  const Eigen::Index rows = 3 * static_cast<Eigen::Index>(markers_.size()) + static_cast<Eigen::Index>(coords_.size());
-  const Eigen::Index n = static_cast<Eigen::Index>(free_.size());
-  r_.resize(rows);
-  r_trial_.resize(rows);
-  J_.resize(rows, n);
-  A_.resize(n, n);
-  JtJ_.resize(n, n);
-  g_.resize(n);
-  delta_.resize(n);
-  q_trial_.resize(model.num_coordinates());
-  q_step_.resize(model.num_coordinates());
-  used_.reserve(markers_.size());
 }
 
+IkWorkspace::IkWorkspace(const IkProblem& problem)
+    : kinematics(problem.model()),
+      jacobians(problem.model(), problem.free_coordinates()),
+      point_jacobian(3, static_cast<Eigen::Index>(problem.free_coordinates().size())),
+      markers(3, static_cast<Eigen::Index>(problem.model().markers.size())),
+      ldlt(static_cast<Eigen::Index>(problem.free_coordinates().size())) {
+  for (const IkCoordinateTask& t : problem.coordinate_tasks()) coordinate_values.push_back(t.value);
+  const Eigen::Index rows = problem.num_residuals(), n = static_cast<Eigen::Index>(problem.free_coordinates().size());
+  const Eigen::Index nq = problem.model().num_coordinates();
+  r.resize(rows);
+  r_trial.resize(rows);
+  J.resize(rows, n);
+  A.resize(n, n);
+  JtJ.resize(n, n);
+  g.resize(n);
+  delta.resize(n);
+  q_trial.resize(nq);
+  q_step.resize(nq);
+  used.reserve(problem.marker_tasks().size());
+}
+
+namespace {
+
 // Weighted residuals of the tasks in use (unused rows stay zero); returns the cost r·r.
-double MarkerIk::Residual(const Eigen::VectorXd& q, const Eigen::Ref<const Eigen::Matrix3Xd>& targets, Eigen::VectorXd& r) {
-  CalcBodyPoses(model_, ws_, q);
-  CalcMarkerPositions(model_, ws_, p_);
+double Residual(const IkProblem& problem, IkWorkspace& ws, const Eigen::VectorXd& q, const Eigen::Ref<const Eigen::Matrix3Xd>& targets,
+                Eigen::VectorXd& r) {
+  const Model& model = problem.model();
+  CalcBodyPoses(model, ws.kinematics, q);
+  CalcMarkerPositions(model, ws.kinematics, ws.markers);
   r.setZero();
-  for (int k : used_) {
-    const IkMarkerTask& t = markers_[static_cast<size_t>(k)];
-    r.segment<3>(3 * k) = std::sqrt(t.weight) * (p_.col(t.marker) - targets.col(t.marker));
+  for (int k : ws.used) {
+    const IkMarkerTask& t = problem.marker_tasks()[static_cast<size_t>(k)];
+    r.segment<3>(3 * k) = std::sqrt(t.weight) * (ws.markers.col(t.marker) - targets.col(t.marker));
   }
-  const Eigen::Index base = 3 * static_cast<Eigen::Index>(markers_.size());
-  for (size_t c = 0; c < coords_.size(); ++c)
-    r[base + static_cast<Eigen::Index>(c)] = std::sqrt(coords_[c].weight) * (q[coords_[c].coordinate] - coords_[c].value);
+  const std::vector<IkCoordinateTask>& coords = problem.coordinate_tasks();
+  const Eigen::Index base = 3 * static_cast<Eigen::Index>(problem.marker_tasks().size());
+  for (size_t c = 0; c < coords.size(); ++c)
+    r[base + static_cast<Eigen::Index>(c)] = std::sqrt(coords[c].weight) * (q[coords[c].coordinate] - ws.coordinate_values[c]);
   return r.squaredNorm();
 }
 
-IkFrameResult MarkerIk::Solve(const Eigen::Ref<const Eigen::Matrix3Xd>& targets, Eigen::Ref<Eigen::VectorXd> q_io) {
-  if (targets.cols() != static_cast<Eigen::Index>(model_.markers.size())) throw std::invalid_argument("IK: targets need one column per model marker");
-  if (q_io.size() != model_.num_coordinates()) throw std::invalid_argument("IK: q has the wrong size");
+}  // namespace
+
+IkFrameResult SolveIk(const IkProblem& problem, IkWorkspace& ws, const Eigen::Ref<const Eigen::Matrix3Xd>& targets, Eigen::Ref<Eigen::VectorXd> q_io) {
+  const Model& model = problem.model();
+  const std::vector<IkMarkerTask>& tasks = problem.marker_tasks();
+  const std::vector<IkCoordinateTask>& coords = problem.coordinate_tasks();
+  const IkOptions& options = problem.options();
+  const std::vector<int>& free = problem.free_coordinates();
+  if (ws.r.size() != problem.num_residuals() || ws.jacobians.independent != free || ws.coordinate_values.size() != coords.size())
+    throw std::invalid_argument("IK: the workspace was made for another problem");
+  if (targets.cols() != static_cast<Eigen::Index>(model.markers.size())) throw std::invalid_argument("IK: targets need one column per model marker");
+  if (q_io.size() != model.num_coordinates()) throw std::invalid_argument("IK: q has the wrong size");
   IkFrameResult res;
-  used_.clear();
-  for (size_t k = 0; k < markers_.size(); ++k)
-    if (markers_[k].weight > 0 && targets.col(markers_[k].marker).allFinite()) used_.push_back(static_cast<int>(k));
-  res.markers_used = static_cast<int>(used_.size());
-  Eigen::VectorXd& q = q_step_;
+  ws.used.clear();
+  for (size_t k = 0; k < tasks.size(); ++k)
+    if (tasks[k].weight > 0 && targets.col(tasks[k].marker).allFinite()) ws.used.push_back(static_cast<int>(k));
+  res.markers_used = static_cast<int>(ws.used.size());
+  Eigen::VectorXd& q = ws.q_step;
   q = q_io;
   auto clamp = [&](Eigen::VectorXd& v) {
-    for (int c : free_) {
-      const Coordinate& co = model_.coordinates[static_cast<size_t>(c)];
-      if (co.clamped) v[c] = std::clamp(v[c], co.range_min, co.range_max);
+    for (int c : free) {
+      const Coordinate& co = model.coordinates[static_cast<size_t>(c)];
+      if (options.clamp && co.clamped) v[c] = std::clamp(v[c], co.range_min, co.range_max);
     }
-    ApplyCouplers(model_, v);
+    ApplyCouplers(model, v);
   };
   clamp(q);
-  const Eigen::Index n = static_cast<Eigen::Index>(free_.size());
-  double cost = Residual(q, targets, r_);
-  if (res.markers_used == 0 && coords_.empty()) {
+  const Eigen::Index n = static_cast<Eigen::Index>(free.size());
+  double cost = Residual(problem, ws, q, targets, ws.r);
+  if (res.markers_used == 0 && coords.empty()) {
     res.status = Status::kInvalidInput;
   } else if (n > 0) {
     double mu = 1e-3;
     res.status = Status::kIterationLimit;
-    for (int it = 0; it < options_.max_iterations; ++it) {
+    for (int it = 0; it < options.max_iterations; ++it) {
       res.iterations = it + 1;
-      if (cost <= options_.cost_tolerance) {
+      if (cost <= options.cost_tolerance) {
         res.status = Status::kOk;
         break;
       }
       // Jacobian of the weighted residuals in the free coordinates, analytic: each marker's
       // ∂x/∂q_free (motion_jacobian.hpp), each coordinate task's ∂q_c/∂q_free through the couplers.
-      // ws_ holds the poses at q: the last residual evaluated is that of the accepted step
+      // ws.kinematics holds the poses at q: the last residual evaluated is that of the accepted step
       // (or of the start point).
-      CalcMotionJacobians(model_, ws_, q, jac_);
-      J_.setZero();
-      for (int k : used_) {
-        const IkMarkerTask& t = markers_[static_cast<size_t>(k)];
-        const Marker& mk = model_.markers[static_cast<size_t>(t.marker)];
-        CalcPointJacobian(jac_, mk.body, ws_.X_GB[static_cast<size_t>(mk.body)] * mk.location, point_jacobian_);
-        J_.middleRows<3>(3 * k) = std::sqrt(t.weight) * point_jacobian_;
+      CalcMotionJacobians(model, ws.kinematics, q, ws.jacobians);
+      ws.J.setZero();
+      for (int k : ws.used) {
+        const IkMarkerTask& t = tasks[static_cast<size_t>(k)];
+        const Marker& mk = model.markers[static_cast<size_t>(t.marker)];
+        CalcPointJacobian(ws.jacobians, mk.body, ws.kinematics.X_GB[static_cast<size_t>(mk.body)] * mk.location, ws.point_jacobian);
+        ws.J.middleRows<3>(3 * k) = std::sqrt(t.weight) * ws.point_jacobian;
       }
-      const Eigen::Index base = 3 * static_cast<Eigen::Index>(markers_.size());
-      for (size_t c = 0; c < coords_.size(); ++c)
-        J_.row(base + static_cast<Eigen::Index>(c)) = std::sqrt(coords_[c].weight) * jac_.dq.row(coords_[c].coordinate);
-      g_.noalias() = J_.transpose() * r_;
+      const Eigen::Index base = 3 * static_cast<Eigen::Index>(tasks.size());
+      for (size_t c = 0; c < coords.size(); ++c)
+        ws.J.row(base + static_cast<Eigen::Index>(c)) = std::sqrt(coords[c].weight) * ws.jacobians.dq.row(coords[c].coordinate);
+      ws.g.noalias() = ws.J.transpose() * ws.r;
       // JᵀJ once per Jacobian (each damping below starts from it), as column dot products:
       // for these sizes (3·markers x ~10) faster than a blocked product.
       for (Eigen::Index i = 0; i < n; ++i)
-        for (Eigen::Index j = 0; j <= i; ++j) JtJ_(i, j) = JtJ_(j, i) = J_.col(i).dot(J_.col(j));
+        for (Eigen::Index j = 0; j <= i; ++j) ws.JtJ(i, j) = ws.JtJ(j, i) = ws.J.col(i).dot(ws.J.col(j));
       // Projected steps: a clamped coordinate at its limit whose descent direction leaves the
       // range takes no part in the step (it would only be clamped back, and its share of the
       // damped solve would shorten and turn everyone else's step).
       for (Eigen::Index j = 0; j < n; ++j) {
-        const int c = free_[static_cast<size_t>(j)];
-        const Coordinate& co = model_.coordinates[static_cast<size_t>(c)];
-        if (!co.clamped || !((q[c] <= co.range_min && g_[j] > 0) || (q[c] >= co.range_max && g_[j] < 0))) continue;
-        JtJ_.row(j).setZero();
-        JtJ_.col(j).setZero();
-        JtJ_(j, j) = 1;
-        g_[j] = 0;
+        const int c = free[static_cast<size_t>(j)];
+        const Coordinate& co = model.coordinates[static_cast<size_t>(c)];
+        if (!options.clamp || !co.clamped || !((q[c] <= co.range_min && ws.g[j] > 0) || (q[c] >= co.range_max && ws.g[j] < 0))) continue;
+        ws.JtJ.row(j).setZero();
+        ws.JtJ.col(j).setZero();
+        ws.JtJ(j, j) = 1;
+        ws.g[j] = 0;
       }
       bool accepted = false;
       for (int tries = 0; tries < 30 && !accepted; ++tries) {
-        A_ = JtJ_;
-        const double scale = A_.diagonal().maxCoeff();
-        A_.diagonal() += mu * A_.diagonal() + Eigen::VectorXd::Constant(n, 1e-12 * (scale > 0 ? scale : 1.0));
-        ldlt_.compute(A_);
-        delta_ = ldlt_.solve(g_);
-        delta_ = -delta_;
+        ws.A = ws.JtJ;
+        const double scale = ws.A.diagonal().maxCoeff();
+        ws.A.diagonal() += mu * ws.A.diagonal() + Eigen::VectorXd::Constant(n, 1e-12 * (scale > 0 ? scale : 1.0));
+        ws.ldlt.compute(ws.A);
+        ws.delta = ws.ldlt.solve(ws.g);
+        ws.delta = -ws.delta;
         // A step below the tolerance: converged. Testing its cost would only compare round-off
         // (and raising the damping on a "failed" test costs up to 30 more evaluations).
-        const double step = delta_.cwiseAbs().maxCoeff();
-        if (tries == 0 && step < options_.step_tolerance) {
+        const double step = ws.delta.cwiseAbs().maxCoeff();
+        if (tries == 0 && step < options.step_tolerance) {
           res.status = Status::kOk;
           accepted = true;
           break;
         }
-        q_trial_ = q;
-        for (Eigen::Index j = 0; j < n; ++j) q_trial_[free_[static_cast<size_t>(j)]] += delta_[j];
-        clamp(q_trial_);
-        const double trial = Residual(q_trial_, targets, r_trial_);
-        if (trial < cost || (trial == cost && delta_.cwiseAbs().maxCoeff() == 0)) {
+        ws.q_trial = q;
+        for (Eigen::Index j = 0; j < n; ++j) ws.q_trial[free[static_cast<size_t>(j)]] += ws.delta[j];
+        clamp(ws.q_trial);
+        const double trial = Residual(problem, ws, ws.q_trial, targets, ws.r_trial);
+        if (trial < cost || (trial == cost && ws.delta.cwiseAbs().maxCoeff() == 0)) {
           double moved = 0;
-          for (int c : free_) moved = std::max(moved, std::abs(q_trial_[c] - q[c]));
-          q = q_trial_;
-          r_ = r_trial_;
+          for (int c : free) moved = std::max(moved, std::abs(ws.q_trial[c] - q[c]));
+          q = ws.q_trial;
+          ws.r = ws.r_trial;
           cost = trial;
           mu = std::max(mu / 3, 1e-12);
           accepted = true;
-          if (moved < options_.step_tolerance) res.status = Status::kOk;
-        } else if (step < 1e4 * options_.step_tolerance) {
+          if (moved < options.step_tolerance) res.status = Status::kOk;
+        } else if (step < 1e4 * options.step_tolerance) {
           // An undamped-size step that does not lower the cost this close to the optimum: the
           // cost's round-off floor (its relative change is ~1e-16 here), a minimum.
           res.status = Status::kOk;
@@ -172,10 +186,10 @@ IkFrameResult MarkerIk::Solve(const Eigen::Ref<const Eigen::Matrix3Xd>& targets,
     res.status = Status::kOk;
   }
   // Marker errors of the solution (unweighted), and the objective there.
-  res.cost = Residual(q, targets, r_);
-  for (int k : used_) {
-    const int m = markers_[static_cast<size_t>(k)].marker;
-    const double e = (p_.col(m) - targets.col(m)).norm();
+  res.cost = Residual(problem, ws, q, targets, ws.r);
+  for (int k : ws.used) {
+    const int m = tasks[static_cast<size_t>(k)].marker;
+    const double e = (ws.markers.col(m) - targets.col(m)).norm();
     res.total_squared_error += e * e;
     if (e > res.max_error || res.worst_marker < 0) {
       res.max_error = e;

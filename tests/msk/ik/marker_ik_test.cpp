@@ -3,7 +3,9 @@
 #include "msk/ik/marker_ik.hpp"
 
 #include <catch2/catch.hpp>
+#include <functional>
 #include <random>
+#include <thread>
 
 #include "msk/io/coordinate_table.hpp"
 #include "msk/io/osim_file.hpp"
@@ -109,4 +111,78 @@ TEST_CASE("ik: missing markers are skipped for the frame, and a frame without ma
   CHECK((q - t.truth.col(50)).cwiseAbs().maxCoeff() < 1e-6);
   targets.setConstant(NAN);
   CHECK(ik.Solve(targets, q).status == msk::Status::kInvalidInput);
+}
+
+TEST_CASE("ik: one IkProblem shared by two threads, each with its own workspace, solves exactly as one MarkerIk alone") {
+  const Trial& t = Mobl();
+  std::vector<msk::IkMarkerTask> tasks;
+  for (int m = 0; m < static_cast<int>(t.model.markers.size()); ++m)
+    if (t.trc.FindMarker(t.model.markers[m].name) >= 0) tasks.push_back({m, 1.0});
+  const int frames = std::min(40, t.trc.num_frames());
+  std::vector<Eigen::Matrix3Xd> targets(static_cast<size_t>(frames), Eigen::Matrix3Xd(3, t.model.markers.size()));
+  for (int f = 0; f < frames; ++f)
+    for (int m = 0; m < static_cast<int>(t.model.markers.size()); ++m) targets[static_cast<size_t>(f)].col(m) = t.trc.position(f, t.trc.FindMarker(t.model.markers[m].name));
+  auto solve = [&](const std::function<msk::IkFrameResult(const Eigen::Matrix3Xd&, Eigen::VectorXd&)>& frame) {
+    Eigen::MatrixXd Q(t.model.num_coordinates(), frames);
+    Eigen::VectorXd q = t.model.DefaultCoordinates();
+    for (int f = 0; f < frames; ++f) {
+      REQUIRE(frame(targets[static_cast<size_t>(f)], q).status == msk::Status::kOk);
+      Q.col(f) = q;
+    }
+    return Q;
+  };
+  msk::MarkerIk alone(t.model, tasks);
+  const Eigen::MatrixXd expected = solve([&](const Eigen::Matrix3Xd& x, Eigen::VectorXd& q) { return alone.Solve(x, q); });
+
+  const msk::IkProblem problem(t.model, tasks);
+  Eigen::MatrixXd by_thread[2];
+  std::thread threads[2];
+  for (int k = 0; k < 2; ++k)
+    threads[k] = std::thread([&, k] {
+      msk::IkWorkspace ws(problem);
+      Eigen::MatrixXd Q(t.model.num_coordinates(), frames);
+      Eigen::VectorXd q = t.model.DefaultCoordinates();
+      for (int f = 0; f < frames; ++f) {
+        (void)msk::SolveIk(problem, ws, targets[static_cast<size_t>(f)], q);
+        Q.col(f) = q;
+      }
+      by_thread[k] = Q;
+    });
+  for (std::thread& th : threads) th.join();
+  CHECK((by_thread[0].array() == expected.array()).all());  // bit for bit
+  CHECK((by_thread[1].array() == expected.array()).all());
+
+  // A workspace is sized for its problem; another problem's is refused, not overrun.
+  const msk::IkProblem fewer(t.model, std::vector<msk::IkMarkerTask>(tasks.begin(), tasks.begin() + 3));
+  msk::IkWorkspace wrong(fewer);
+  Eigen::VectorXd q = t.model.DefaultCoordinates();
+  CHECK_THROWS_AS(msk::SolveIk(problem, wrong, targets[0], q), std::invalid_argument);
+}
+
+TEST_CASE("ik: IkOptions::clamp false lets a clamped coordinate leave its range to follow the markers (the model is not copied)") {
+  const Trial& t = Mobl();
+  const int elbow = t.model.FindCoordinate("elbow_flexion");
+  REQUIRE(elbow >= 0);
+  const msk::Coordinate& co = t.model.coordinates[static_cast<size_t>(elbow)];
+  REQUIRE(co.clamped);
+  // Markers placed with the elbow 0.3 rad past its upper limit.
+  Eigen::VectorXd truth = t.truth.col(0);
+  truth[elbow] = co.range_max + 0.3;
+  msk::ApplyCouplers(t.model, truth);
+  msk::KinematicsWorkspace kin(t.model);
+  msk::CalcBodyPoses(t.model, kin, truth);
+  Eigen::Matrix3Xd targets(3, t.model.markers.size());
+  msk::CalcMarkerPositions(t.model, kin, targets);
+  std::vector<msk::IkMarkerTask> tasks;
+  for (int m = 0; m < static_cast<int>(t.model.markers.size()); ++m) tasks.push_back({m, 1.0});
+  msk::IkOptions loose;
+  loose.clamp = false;
+  Eigen::VectorXd q_clamped = t.truth.col(0), q_loose = t.truth.col(0);
+  msk::MarkerIk clamped(t.model, tasks), free_of_range(t.model, tasks, {}, loose);
+  REQUIRE(clamped.Solve(targets, q_clamped).status == msk::Status::kOk);
+  const msk::IkFrameResult r = free_of_range.Solve(targets, q_loose);
+  REQUIRE(r.status == msk::Status::kOk);
+  CHECK(q_clamped[elbow] <= co.range_max);
+  CHECK(q_loose[elbow] == Approx(truth[elbow]).margin(1e-6));
+  CHECK(r.max_error < 1e-6);
 }
