@@ -7,6 +7,7 @@
 #include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
+#include <mutex>
 
 namespace msk {
 namespace {
@@ -143,6 +144,11 @@ InteriorPointReport InteriorPointSolver::Solve(const Eigen::Ref<const Eigen::Mat
     impl_->app->Options()->SetStringValue("hessian_constant", exponent == 2 ? "yes" : "no");
     impl_->configured_exponent = exponent;
   }
+  // Debian 12's Ipopt 3.11 solves its linear systems with MUMPS, which is not thread-safe, and
+  // (unlike Ipopt 3.14) does not keep two solves from calling it at once: SO workspaces on
+  // several threads take turns here. Only frames the dense path cannot settle come this way.
+  static std::mutex mumps;
+  const std::lock_guard<std::mutex> one_at_a_time(mumps);
   const Ipopt::ApplicationReturnStatus s = impl_->app->OptimizeTNLP(impl_->problem);
   InteriorPointReport rep;
   const Ipopt::SmartPtr<Ipopt::SolveStatistics> stats = impl_->app->Statistics();

@@ -8,13 +8,8 @@
 
 namespace msk {
 
-StaticOptimizer::StaticOptimizer(const Model& model, StaticOptimizationOptions options)
-    : model_(model),
-      options_(std::move(options)),
-      independent_(model.IndependentCoordinates()),
-      actuator_ws_(model, independent_),
-      paths_ws_(model, ForcePathConvention(model.path_convention)),
-      lengths_ws_(model) {
+SoProblem::SoProblem(const Model& model, StaticOptimizationOptions options)
+    : model_(&model), options_(std::move(options)), independent_(model.IndependentCoordinates()) {
   for (int m = 0; m < static_cast<int>(model.muscles.size()); ++m) {
     const Muscle& d = model.muscles[static_cast<size_t>(m)];
     if (!d.applies_force) continue;
@@ -64,92 +59,103 @@ StaticOptimizer::StaticOptimizer(const Model& model, StaticOptimizationOptions o
     lower_[nm + nx + r] = a.lower;
     upper_[nm + nx + r] = a.upper;
   }
-  const Eigen::Index ni = static_cast<Eigen::Index>(independent_.size());
-  J_.resize(model.num_coordinates(), ni);
-  R_.resize(nm, ni);
-  L_.resize(nm);
-  speed_.resize(nm);
-  G_.resize(ni, nm + nx + nr);
-  g0_.resize(ni);
-  tau_.resize(ni);
-  actuator_column_.resize(ni);
-  active_.resize(nm + nx + nr);
-  passive_.resize(nm + nx + nr);
-  u_ind_.resize(ni);
-  rows_.reserve(static_cast<size_t>(ni));
-  cols_.reserve(static_cast<size_t>(nm + nx + nr));
-  last_rows_.reserve(static_cast<size_t>(ni));
-  last_ = Eigen::VectorXd::Zero(nm + nx + nr);
 }
 
-StaticOptimizer::~StaticOptimizer() = default;
+SoWorkspace::SoWorkspace(const SoProblem& problem)
+    : actuators(problem.model(), problem.coordinates()),
+      paths(problem.model(), ForcePathConvention(problem.model().path_convention)),
+      lengths(problem.model()) {
+  const Eigen::Index ni = static_cast<Eigen::Index>(problem.coordinates().size());
+  const int nm = problem.num_muscles(), na = problem.num_actuators();
+  J.resize(problem.model().num_coordinates(), ni);
+  R.resize(nm, ni);
+  L.resize(nm);
+  speed.resize(nm);
+  G.resize(ni, na);
+  g0.resize(ni);
+  tau.resize(ni);
+  actuator_column.resize(ni);
+  active.resize(na);
+  passive.resize(na);
+  u_ind.resize(ni);
+  rows.reserve(static_cast<size_t>(ni));
+  cols.reserve(static_cast<size_t>(na));
+  last_rows.reserve(static_cast<size_t>(ni));
+  last = Eigen::VectorXd::Zero(na);
+}
 
-void StaticOptimizer::Solve(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& u,
-                            const Eigen::Ref<const Eigen::VectorXd>& tau_id, const Eigen::VectorXd& fixed, SoFrameResult& out) {
-  const int nm = num_muscles(), na = num_actuators(), nx = static_cast<int>(actuators_.size()), nr = na - nm - nx;
-  const Eigen::Index ni = static_cast<Eigen::Index>(independent_.size());
-  const bool opensim = options_.objective == SoObjective::kOpenSim;
-  const bool flv = options_.force_model == SoForceModel::kForceLengthVelocity;
-  if (opensim && options_.opensim_moment_arms) {
+void SolveSo(const SoProblem& problem, SoWorkspace& ws, const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& u,
+             const Eigen::Ref<const Eigen::VectorXd>& tau_id, const Eigen::VectorXd& fixed, SoFrameResult& out) {
+  const Model& model = problem.model();
+  const StaticOptimizationOptions& options = problem.options();
+  const std::vector<int>& independent = problem.coordinates();
+  const std::vector<int>& actuators = problem.model_actuators();
+  const int nm = problem.num_muscles(), na = problem.num_actuators(), nx = static_cast<int>(actuators.size()), nr = na - nm - nx;
+  if (ws.last.size() != na || ws.G.rows() != static_cast<Eigen::Index>(independent.size()) || ws.R.rows() != nm)
+    throw std::invalid_argument("static optimisation: the workspace was made for another problem");
+  const Eigen::Index ni = static_cast<Eigen::Index>(independent.size());
+  const bool opensim = options.objective == SoObjective::kOpenSim;
+  const bool flv = options.force_model == SoForceModel::kForceLengthVelocity;
+  if (opensim && options.opensim_moment_arms) {
     // OpenSim applies path tension with its contact points held in their bodies, which is not
     // −dL/dq (path/opensim_moment_arm.hpp); its objective balances the torques the way it does,
     // with the fibre velocities its own lengthening speed gives.
-    CalcPathLengths(model_, paths_, q, lengths_ws_, L_);
-    CalcOpenSimAppliedMomentArms(model_, paths_, q, independent_, lengths_ws_, R_, 1e-6, &speed_arms_);
-    for (Eigen::Index j = 0; j < ni; ++j) u_ind_[j] = u[independent_[static_cast<size_t>(j)]];
-    speed_.noalias() = -speed_arms_ * u_ind_;
+    CalcPathLengths(model, problem.paths(), q, ws.lengths, ws.L);
+    CalcOpenSimAppliedMomentArms(model, problem.paths(), q, independent, ws.lengths, ws.R, 1e-6, &ws.speed_arms);
+    for (Eigen::Index j = 0; j < ni; ++j) ws.u_ind[j] = u[independent[static_cast<size_t>(j)]];
+    ws.speed.noalias() = -ws.speed_arms * ws.u_ind;
   } else {
-    CalcLengthsAndMomentArms(model_, paths_, q, independent_, paths_ws_, L_, R_);
-    if (lengths_ws_.convention != paths_ws_.convention) CalcPathLengths(model_, paths_, q, lengths_ws_, L_);
-    for (Eigen::Index j = 0; j < ni; ++j) u_ind_[j] = u[independent_[static_cast<size_t>(j)]];
-    speed_.noalias() = -R_ * u_ind_;  // MTU lengthening speeds, dL/dt = −Σ_j r_j u_j
+    CalcLengthsAndMomentArms(model, problem.paths(), q, independent, ws.paths, ws.L, ws.R);
+    if (ws.lengths.convention != ws.paths.convention) CalcPathLengths(model, problem.paths(), q, ws.lengths, ws.L);
+    for (Eigen::Index j = 0; j < ni; ++j) ws.u_ind[j] = u[independent[static_cast<size_t>(j)]];
+    ws.speed.noalias() = -ws.R * ws.u_ind;  // MTU lengthening speeds, dL/dt = −Σ_j r_j u_j
   }
   for (int i = 0; i < nm; ++i) {
-    const double v = speed_[i];
-    const MuscleForceLaw& law = laws_[static_cast<size_t>(i)];
+    const double v = ws.speed[i];
+    const MuscleForceLaw& law = problem.force_laws()[static_cast<size_t>(i)];
     // OpenSim's optimal force is the rigid-tendon one; the torque objective keeps the tendon's
     // compliance for the passive force it adds (force_law.hpp).
-    const MuscleForceCoefficients c = !flv ? law.Ideal() : opensim ? law.OpenSimOptimalForce(L_[i], v) : law.ForceLengthVelocityElastic(L_[i], v);
-    active_[i] = c.active;
-    passive_[i] = opensim ? 0.0 : c.passive;  // OpenSim overrides the muscle force with a·F_opt
+    const MuscleForceCoefficients c = !flv ? law.Ideal() : opensim ? law.OpenSimOptimalForce(ws.L[i], v) : law.ForceLengthVelocityElastic(ws.L[i], v);
+    ws.active[i] = c.active;
+    ws.passive[i] = opensim ? 0.0 : c.passive;  // OpenSim overrides the muscle force with a·F_opt
   }
-  G_.setZero();
-  g0_.setZero();
+  ws.G.setZero();
+  ws.g0.setZero();
   for (int i = 0; i < nm; ++i) {
-    G_.col(i) = R_.row(i).transpose() * active_[i];
-    g0_ += R_.row(i).transpose() * passive_[i];
+    ws.G.col(i) = ws.R.row(i).transpose() * ws.active[i];
+    ws.g0 += ws.R.row(i).transpose() * ws.passive[i];
   }
-  if (nx > 0) UpdateActuatorKinematics(model_, q, actuator_ws_);
+  if (nx > 0) UpdateActuatorKinematics(model, q, ws.actuators);
   for (int k = 0; k < nx; ++k) {
-    const Actuator& a = model_.actuators[static_cast<size_t>(actuators_[static_cast<size_t>(k)])];
-    CalcActuatorGeneralizedForce(a, actuator_ws_, actuator_column_);
-    G_.col(nm + k) = actuator_column_ * a.optimal_force;
-    active_[nm + k] = a.optimal_force;
-    passive_[nm + k] = 0;
+    const Actuator& a = model.actuators[static_cast<size_t>(actuators[static_cast<size_t>(k)])];
+    CalcActuatorGeneralizedForce(a, ws.actuators, ws.actuator_column);
+    ws.G.col(nm + k) = ws.actuator_column * a.optimal_force;
+    ws.active[nm + k] = a.optimal_force;
+    ws.passive[nm + k] = 0;
   }
   for (int r = 0; r < nr; ++r) {
-    const ReserveActuator& a = options_.reserves[static_cast<size_t>(r)];
+    const ReserveActuator& a = options.reserves[static_cast<size_t>(r)];
     for (Eigen::Index j = 0; j < ni; ++j)
-      if (independent_[static_cast<size_t>(j)] == a.coordinate) G_(j, nm + nx + r) = a.optimal_force;
-    active_[nm + nx + r] = a.optimal_force;
-    passive_[nm + nx + r] = 0;
+      if (independent[static_cast<size_t>(j)] == a.coordinate) ws.G(j, nm + nx + r) = a.optimal_force;
+    ws.active[nm + nx + r] = a.optimal_force;
+    ws.passive[nm + nx + r] = 0;
   }
-  CalcCouplerJacobian(model_, q, independent_, J_);
-  tau_.noalias() = J_.transpose() * tau_id;
+  CalcCouplerJacobian(model, q, independent, ws.J);
+  ws.tau.noalias() = ws.J.transpose() * tau_id;
 
   // Rows to match, free columns, and the right-hand side without passive and fixed forces.
-  std::vector<int>& rows = rows_;
-  std::vector<int>& cols = cols_;
+  std::vector<int>& rows = ws.rows;
+  std::vector<int>& cols = ws.cols;
   rows.clear();
   cols.clear();
   for (Eigen::Index j = 0; j < ni; ++j)
-    if (opensim || std::fabs(tau_[j]) >= options_.skip_below) rows.push_back(static_cast<int>(j));
+    if (opensim || std::fabs(ws.tau[j]) >= options.skip_below) rows.push_back(static_cast<int>(j));
   const bool any_fixed = fixed.size() == na;
   for (int i = 0; i < na; ++i)
     if (!any_fixed || std::isnan(fixed[i])) cols.push_back(i);
   const Eigen::Index m = static_cast<Eigen::Index>(rows.size()), n = static_cast<Eigen::Index>(cols.size());
-  Eigen::MatrixXd& A = A_;
-  Eigen::VectorXd &b = b_, &lo = lo_, &hi = hi_, &x = x_, &a_all = a_all_;
+  Eigen::MatrixXd& A = ws.A;
+  Eigen::VectorXd &b = ws.b, &lo = ws.lo, &hi = ws.hi, &x = ws.x, &a_all = ws.a_all;
   A.resize(m, n);
   b.resize(m);
   lo.resize(n);
@@ -161,16 +167,16 @@ void StaticOptimizer::Solve(const Eigen::Ref<const Eigen::VectorXd>& q, const Ei
       if (!std::isnan(fixed[i])) a_all[i] = fixed[i];
   // noalias: Eigen then computes "rhs = τ − g0; rhs −= G a" in place, as it did for the
   // constructed vector, where an aliasing assignment would go through a temporary.
-  const Eigen::VectorXd& rhs = rhs_;
-  rhs_.noalias() = tau_ - g0_ - G_ * a_all;  // a_all holds only the fixed activations here
+  const Eigen::VectorXd& rhs = ws.rhs;
+  ws.rhs.noalias() = ws.tau - ws.g0 - ws.G * a_all;  // a_all holds only the fixed activations here
   for (Eigen::Index r = 0; r < m; ++r) {
     b[r] = rhs[rows[static_cast<size_t>(r)]];
-    for (Eigen::Index k = 0; k < n; ++k) A(r, k) = G_(rows[static_cast<size_t>(r)], cols[static_cast<size_t>(k)]);
+    for (Eigen::Index k = 0; k < n; ++k) A(r, k) = ws.G(rows[static_cast<size_t>(r)], cols[static_cast<size_t>(k)]);
   }
   for (Eigen::Index k = 0; k < n; ++k) {
-    lo[k] = lower_[cols[static_cast<size_t>(k)]];
-    hi[k] = upper_[cols[static_cast<size_t>(k)]];
-    x[k] = last_[cols[static_cast<size_t>(k)]];
+    lo[k] = problem.lower()[cols[static_cast<size_t>(k)]];
+    hi[k] = problem.upper()[cols[static_cast<size_t>(k)]];
+    x[k] = ws.last[cols[static_cast<size_t>(k)]];
   }
 
   // The result's vectors keep their storage from frame to frame.
@@ -183,26 +189,26 @@ void StaticOptimizer::Solve(const Eigen::Ref<const Eigen::VectorXd>& q, const Ei
   out.message.clear();
   bool solved = false, proven_infeasible = false;
   // The largest residual a general solver's answer is accepted with.
-  const double accepted_residual = std::max(options_.constraint_tolerance, 10 * options_.ipopt.constraint_tolerance);
+  const double accepted_residual = std::max(options.constraint_tolerance, 10 * options.ipopt.constraint_tolerance);
   if (n == 0) {  // every actuator held: nothing to optimise, only to check
     out.solver = "none";
-    solved = m == 0 || b.cwiseAbs().maxCoeff() <= options_.constraint_tolerance;
+    solved = m == 0 || b.cwiseAbs().maxCoeff() <= options.constraint_tolerance;
     if (!solved) out.message = "every actuator is held and the held forces do not balance the torques";
-  } else if (options_.exponent == 2 && options_.dense_fast_path) {
-    if (rows != last_rows_) lambda_.resize(0);  // a different system: start from its min-norm multiplier
-    const LeastNormReport rep = SolveBoundedLeastNorm(A, b, lo, hi, lambda_, x, dense_ws_, options_.constraint_tolerance);
+  } else if (options.exponent == 2 && options.dense_fast_path) {
+    if (rows != ws.last_rows) ws.lambda.resize(0);  // a different system: start from its min-norm multiplier
+    const LeastNormReport rep = SolveBoundedLeastNorm(A, b, lo, hi, ws.lambda, x, ws.dense, options.constraint_tolerance);
     out.iterations = rep.iterations;
     out.solver = "dense";
     solved = rep.converged;
     if (!solved) {
-      lambda_.resize(0);
+      ws.lambda.resize(0);
       // When no activations within their bounds meet the torques to the residual a general
       // solver's answer would have to meet (proven), Ipopt is not asked: the frame is reported
       // failed, with the bounded activations nearest to meeting them in the least-squares sense.
-      const LeastNormReport fit = SolveBoundedLeastViolation(A, b, lo, hi, fit_, dense_ws_, accepted_residual);
+      const LeastNormReport fit = SolveBoundedLeastViolation(A, b, lo, hi, ws.fit, ws.dense, accepted_residual);
       if (fit.infeasible) {
         proven_infeasible = true;
-        x = fit_;
+        x = ws.fit;
         out.iterations += fit.iterations;
         out.message = "infeasible: no activations within their bounds meet the torques (least-squares compromise, residual " +
                       std::to_string(fit.residual) + ")";
@@ -210,26 +216,26 @@ void StaticOptimizer::Solve(const Eigen::Ref<const Eigen::VectorXd>& q, const Ei
     }
   }
   if (!solved && n > 0 && !proven_infeasible) {
-    if (!ipopt_) ipopt_ = std::make_unique<InteriorPointSolver>(options_.ipopt);
-    for (Eigen::Index k = 0; k < n; ++k) x[k] = last_[cols[static_cast<size_t>(k)]];
-    const InteriorPointReport rep = ipopt_->Solve(A, b, lo, hi, options_.exponent, x);
+    if (!ws.ipopt) ws.ipopt = std::make_unique<InteriorPointSolver>(options.ipopt);
+    for (Eigen::Index k = 0; k < n; ++k) x[k] = ws.last[cols[static_cast<size_t>(k)]];
+    const InteriorPointReport rep = ws.ipopt->Solve(A, b, lo, hi, options.exponent, x);
     out.iterations = rep.iterations;
     out.solver = "ipopt";
     solved = rep.converged && rep.residual <= accepted_residual;
     out.message = rep.message;
     if (rep.converged && !solved) out.message = "constraint residual " + std::to_string(rep.residual) + " above tolerance";
   }
-  last_rows_ = rows;
+  ws.last_rows = rows;
   for (Eigen::Index k = 0; k < n; ++k) a_all[cols[static_cast<size_t>(k)]] = x[k];
   out.converged = solved;
   out.constrained = static_cast<int>(m);
   out.activation = a_all;
-  out.force = a_all.cwiseProduct(active_) + passive_;
-  Ga_.noalias() = G_ * a_all;
-  err_ = Ga_ + g0_ - tau_;
-  for (int r : rows) out.residual = std::max(out.residual, std::fabs(err_[r]));
+  out.force = a_all.cwiseProduct(ws.active) + ws.passive;
+  ws.Ga.noalias() = ws.G * a_all;
+  ws.err = ws.Ga + ws.g0 - ws.tau;
+  for (int r : rows) out.residual = std::max(out.residual, std::fabs(ws.err[r]));
   for (int r = nm; r < na; ++r) out.reserve_torque = std::max(out.reserve_torque, std::fabs(out.force[r]));
-  if (solved) last_ = a_all;
+  if (solved) ws.last = a_all;
 }
 
 }  // namespace msk

@@ -8,6 +8,7 @@
 #include <catch2/catch.hpp>
 #include <map>
 #include <sstream>
+#include <thread>
 
 #include "msk/id/coordinate_smoothing.hpp"
 #include "msk/id/inverse_dynamics.hpp"
@@ -47,12 +48,12 @@ struct Run {
   std::vector<std::string> names;
 };
 
-Run Solve(const Trial& t, const msk::StaticOptimizationOptions& o, const Eigen::VectorXd& fixed = {}) {
+Run Solve(const Trial& t, const msk::StaticOptimizationOptions& o, const Eigen::VectorXd& fixed = {}, int max_frames = -1) {
   msk::StaticOptimizer so(t.model, o);
   msk::InverseDynamics id(t.model);
   Run r;
   r.names = so.actuator_names();
-  const int n = t.motion.num_frames();
+  const int n = max_frames < 0 ? t.motion.num_frames() : std::min(max_frames, t.motion.num_frames());
   r.activation.resize(n, so.num_actuators());
   r.force.resize(n, so.num_actuators());
   std::vector<msk::AppliedLoad> applied;
@@ -308,4 +309,56 @@ TEST_CASE("so: a frame beyond the muscles' strength is reported, and reserve act
   CHECK(f.residual < 1e-6);
   CHECK(f.reserve_torque > 400);  // the reserve carries what the muscles cannot
   CHECK(with_reserve.actuator_names().back() == "r_elbow_flex_reserve");
+}
+
+TEST_CASE("so: one SoProblem shared by two threads, each with its own workspace, solves exactly as one StaticOptimizer alone") {
+  const std::string ref = "reference/opensim-4.6/mobl/";
+  const Trial t = Load(test::ReferencePath(ref + "inputs/mobl41_thoraxwelded.osim"), test::ReferencePath(ref + "synthetic_motion.mot"), -1,
+                       test::ReferencePath(ref + "inputs/hand_load_ExternalLoads.xml"), msk::AccelerationSource::kSpeedSpline);
+  msk::StaticOptimizationOptions o;
+  o.objective = msk::SoObjective::kOpenSim;
+  o.force_model = msk::SoForceModel::kForceLengthVelocity;
+  // Exponent 2 takes the dense path; exponent 3 sends every frame through Ipopt, whose MUMPS the
+  // two threads must take turns with (interior_point.cpp).
+  SECTION("dense") { o.exponent = 2; }
+  SECTION("ipopt") { o.exponent = 3; }
+  const int frames = std::min(o.exponent == 2 ? 30 : 8, t.motion.num_frames());
+  const Run alone = Solve(t, o, {}, frames);
+  for (const msk::SoFrameResult& f : alone.frames) REQUIRE(f.solver == std::string(o.exponent == 2 ? "dense" : "ipopt"));
+  // The inverse dynamics of each frame, once, for both threads.
+  msk::InverseDynamics id(t.model);
+  std::vector<Eigen::VectorXd> tau(static_cast<size_t>(frames), Eigen::VectorXd(t.model.num_coordinates()));
+  std::vector<msk::AppliedLoad> applied;
+  for (int k = 0; k < frames; ++k) {
+    const Eigen::VectorXd q = t.s.q.row(k).transpose();
+    id.UpdateKinematics(q);
+    t.loads.At(t.motion.time[k], id.kinematics(), applied);
+    id.Calc(q, t.s.u.row(k).transpose(), t.s.udot.row(k).transpose(), applied, tau[static_cast<size_t>(k)]);
+  }
+  const msk::SoProblem problem(t.model, o);
+  Eigen::MatrixXd by_thread[2];
+  std::thread threads[2];
+  for (int n = 0; n < 2; ++n)
+    threads[n] = std::thread([&, n] {
+      msk::SoWorkspace ws(problem);
+      Eigen::MatrixXd A(frames, problem.num_actuators());
+      msk::SoFrameResult f;
+      for (int k = 0; k < frames; ++k) {
+        msk::SolveSo(problem, ws, t.s.q.row(k).transpose(), t.s.u.row(k).transpose(), tau[static_cast<size_t>(k)], {}, f);
+        A.row(k) = f.activation.transpose();
+      }
+      by_thread[n] = A;
+    });
+  for (std::thread& th : threads) th.join();
+  const Eigen::MatrixXd& expected = alone.activation;
+  CHECK((by_thread[0].array() == expected.array()).all());  // bit for bit
+  CHECK((by_thread[1].array() == expected.array()).all());
+
+  // A workspace is sized for its problem; another problem's is refused, not overrun.
+  msk::StaticOptimizationOptions reserves = o;
+  reserves.reserves.push_back({t.model.FindCoordinate("elbow_flexion"), 10.0});
+  const msk::SoProblem other(t.model, reserves);
+  msk::SoWorkspace wrong(other);
+  msk::SoFrameResult f;
+  CHECK_THROWS_AS(msk::SolveSo(problem, wrong, t.s.q.row(0).transpose(), t.s.u.row(0).transpose(), tau[0], {}, f), std::invalid_argument);
 }

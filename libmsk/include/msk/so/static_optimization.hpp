@@ -80,61 +80,112 @@ struct SoFrameResult {
   std::string message;        ///< why a frame failed
 };
 
-class StaticOptimizer {
+/// A static-optimisation problem, fixed once built: the model, the options, the actuators taking
+/// part (muscles, the model's actuators, reserves), their force laws, paths and bounds. Nothing
+/// in it changes while solving, so threads share one, each with its own SoWorkspace. The model
+/// must outlive it.
+class SoProblem {
  public:
   /// Uses every muscle and actuator that applies force. Throws std::invalid_argument for
   /// reserves on coordinates that are not independent, and for actuators it cannot apply.
-  StaticOptimizer(const Model& model, StaticOptimizationOptions options);
-  ~StaticOptimizer();
+  SoProblem(const Model& model, StaticOptimizationOptions options);
 
+  const Model& model() const { return *model_; }
+  const StaticOptimizationOptions& options() const { return options_; }
   const std::vector<std::string>& actuator_names() const { return names_; }
   int num_muscles() const { return static_cast<int>(muscles_.size()); }
   int num_actuators() const { return static_cast<int>(names_.size()); }
   /// Model indices of the muscles, in actuator order.
   const std::vector<int>& muscles() const { return muscles_; }
+  /// Model indices of the model's actuators, in actuator order after the muscles.
+  const std::vector<int>& model_actuators() const { return actuators_; }
+  /// The independent coordinates whose torques are balanced.
   const std::vector<int>& coordinates() const { return independent_; }
-
-  /// One frame: q, u (size nq, dependent coordinates consistent) and inverse dynamics τ_ID
-  /// (size nq). `fixed` (size num_actuators, or empty): a value holds that actuator's
-  /// activation, NaN leaves it free. The previous frame's solution is the warm start.
-  void Solve(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& u,
-             const Eigen::Ref<const Eigen::VectorXd>& tau_id, const Eigen::VectorXd& fixed, SoFrameResult& out);
-
-  /// The linear system of the last Solve, in every independent coordinate: generalized force per
-  /// unit activation (coordinates x actuators), generalized force at zero activation (passive),
-  /// and the projected inverse dynamics τ (for checks and reports).
-  const Eigen::MatrixXd& generalized_force_per_activation() const { return G_; }
-  const Eigen::VectorXd& passive_generalized_force() const { return g0_; }
-  const Eigen::VectorXd& projected_torque() const { return tau_; }
-  /// Moment arms (muscles x independent coordinates) and MTU lengths of the last Solve.
-  const Eigen::MatrixXd& moment_arms() const { return R_; }
-  const Eigen::VectorXd& lengths() const { return L_; }
+  const std::vector<MuscleForceLaw>& force_laws() const { return laws_; }
+  const std::vector<const PathDescription*>& paths() const { return paths_; }
+  /// Activation bounds per actuator.
+  const Eigen::VectorXd& lower() const { return lower_; }
+  const Eigen::VectorXd& upper() const { return upper_; }
 
  private:
-  const Model& model_;
+  const Model* model_;
   StaticOptimizationOptions options_;
-  std::vector<int> muscles_, independent_;
-  std::vector<int> actuators_;  ///< model indices of the actuators, in actuator order after the muscles
-  ActuatorForceWorkspace actuator_ws_;
-  Eigen::VectorXd actuator_column_;
+  std::vector<int> muscles_, independent_, actuators_;
   std::vector<std::string> names_;
   std::vector<MuscleForceLaw> laws_;
   std::vector<const PathDescription*> paths_;
   Eigen::VectorXd lower_, upper_;
-  // Moment arms come from the path OpenSim applies tension on (ForcePathConvention), MTU lengths
-  // from the model's own convention (what it reports).
-  PathWorkspace paths_ws_, lengths_ws_;
-  Eigen::MatrixXd J_, R_, G_, speed_arms_;
-  Eigen::VectorXd L_, speed_, g0_, tau_, active_, passive_, last_, lambda_;
-  std::vector<int> last_rows_;
-  // Per-frame scratch, sized once (a warm frame of the same shape allocates nothing): the
-  // independent speeds, the rows matched and columns free this frame, their subsystem A x = b
-  // with bounds and start, every actuator's activation, and G a.
-  Eigen::VectorXd u_ind_, b_, lo_, hi_, x_, fit_, a_all_, rhs_, Ga_, err_;
-  Eigen::MatrixXd A_;
-  std::vector<int> rows_, cols_;
-  LeastNormWorkspace dense_ws_;
-  std::unique_ptr<InteriorPointSolver> ipopt_;
+};
+
+/// Everything a solve of one SoProblem writes, sized once for it (a warm frame of the same shape
+/// allocates nothing on the dense path), and the warm start: the last solution and multiplier.
+/// One per thread.
+struct SoWorkspace {
+  explicit SoWorkspace(const SoProblem& problem);
+  ActuatorForceWorkspace actuators;
+  /// Moment arms come from the path OpenSim applies tension on (ForcePathConvention), MTU
+  /// lengths from the model's own convention (what it reports).
+  PathWorkspace paths, lengths;
+  Eigen::VectorXd actuator_column;
+  /// The last frame's linear system in every independent coordinate: J the coupler Jacobian,
+  /// R the moment arms (muscles x coordinates), L the MTU lengths, G the generalized force per
+  /// unit activation, g0 the passive generalized force, tau the projected inverse dynamics.
+  Eigen::MatrixXd J, R, G, speed_arms;
+  Eigen::VectorXd L, speed, g0, tau, active, passive;
+  /// The warm start: the last converged activations, the multiplier and the rows it belongs to.
+  Eigen::VectorXd last, lambda;
+  std::vector<int> last_rows;
+  // Per-frame scratch: the independent speeds, the rows matched and columns free this frame,
+  // their subsystem A x = b with bounds and start, every actuator's activation, and G a.
+  Eigen::VectorXd u_ind, b, lo, hi, x, fit, a_all, rhs, Ga, err;
+  Eigen::MatrixXd A;
+  std::vector<int> rows, cols;
+  LeastNormWorkspace dense;
+  std::unique_ptr<InteriorPointSolver> ipopt;  ///< made at the first frame the dense path cannot settle
+};
+
+/// One frame: q, u (size nq, dependent coordinates consistent) and inverse dynamics τ_ID (size
+/// nq). `fixed` (size num_actuators, or empty): a value holds that actuator's activation, NaN
+/// leaves it free. The workspace's last solution is the warm start. Throws
+/// std::invalid_argument for a workspace made for another problem.
+void SolveSo(const SoProblem& problem, SoWorkspace& ws, const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& u,
+             const Eigen::Ref<const Eigen::VectorXd>& tau_id, const Eigen::VectorXd& fixed, SoFrameResult& out);
+
+/// A problem with its workspace, for code that solves on one thread (the tools, the pipeline).
+class StaticOptimizer {
+ public:
+  /// See SoProblem.
+  StaticOptimizer(const Model& model, StaticOptimizationOptions options) : problem_(model, std::move(options)), ws_(problem_) {}
+  StaticOptimizer(const StaticOptimizer&) = delete;  // the workspace is the problem's
+  StaticOptimizer& operator=(const StaticOptimizer&) = delete;
+
+  const std::vector<std::string>& actuator_names() const { return problem_.actuator_names(); }
+  int num_muscles() const { return problem_.num_muscles(); }
+  int num_actuators() const { return problem_.num_actuators(); }
+  /// Model indices of the muscles, in actuator order.
+  const std::vector<int>& muscles() const { return problem_.muscles(); }
+  const std::vector<int>& coordinates() const { return problem_.coordinates(); }
+
+  /// See SolveSo.
+  void Solve(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& u,
+             const Eigen::Ref<const Eigen::VectorXd>& tau_id, const Eigen::VectorXd& fixed, SoFrameResult& out) {
+    SolveSo(problem_, ws_, q, u, tau_id, fixed, out);
+  }
+
+  /// The linear system of the last Solve, in every independent coordinate: generalized force per
+  /// unit activation (coordinates x actuators), generalized force at zero activation (passive),
+  /// and the projected inverse dynamics τ (for checks and reports).
+  const Eigen::MatrixXd& generalized_force_per_activation() const { return ws_.G; }
+  const Eigen::VectorXd& passive_generalized_force() const { return ws_.g0; }
+  const Eigen::VectorXd& projected_torque() const { return ws_.tau; }
+  /// Moment arms (muscles x independent coordinates) and MTU lengths of the last Solve.
+  const Eigen::MatrixXd& moment_arms() const { return ws_.R; }
+  const Eigen::VectorXd& lengths() const { return ws_.L; }
+  const SoProblem& problem() const { return problem_; }
+
+ private:
+  SoProblem problem_;
+  SoWorkspace ws_;
 };
 
 }  // namespace msk
