@@ -21,6 +21,12 @@ option(MSK_FUZZ "Build the libFuzzer harnesses in fuzz/ (clang; implies ASan + U
 # The Python package (python/: msk and phri over pybind11), when pybind11 is there; `pip install .`
 # builds it alone through scikit-build-core (pyproject.toml).
 option(MSK_BUILD_PYTHON "Build the Python bindings (python/)" ON)
+# The standard library's and Eigen's headers precompiled once per library: every translation unit
+# parses them, 1-3 s of a 3-10 s compile (path/moment_arm.cpp 3.8 -> 2.8 s, model/kinematics.cpp
+# 4.4 -> 2.3 s, model/model_edits.cpp 8.1 -> 5.0 s), and the code generated is the same.
+option(MSK_PRECOMPILED_HEADERS "Precompile the standard and Eigen headers of each library" ON)
+set(MSK_PRECOMPILED <Eigen/Core> <Eigen/Geometry> <algorithm> <array> <cmath> <limits> <map> <memory> <optional> <sstream> <stdexcept>
+    <string> <vector>)
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)

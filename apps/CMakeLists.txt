@@ -13,12 +13,28 @@ target_link_libraries(msk_cli PUBLIC CLI11::CLI11 msk::msk PRIVATE msk_warnings)
 # libraries, where the work is, keep the build type's level. IEEE results do not depend on it.
 set(MSK_TOOL_OPTIMISATION $<$<CONFIG:Release,RelWithDebInfo,MinSizeRel>:-O1>)
 target_compile_options(msk_cli PRIVATE ${MSK_TOOL_OPTIMISATION})
+# CLI11 and the common headers, parsed once for every tool (about 3 s of each tool file's 8-10 s).
+# The header is precompiled in an executable of the tools' own flags (a static library's -fPIC
+# would not match their -fPIE) and the tools reuse it. With GCC a file whose flags still differ
+# falls back to the plain headers; Clang would refuse it instead, so there each tool compiles
+# without one.
+set(MSK_TOOL_PRECOMPILED OFF)
+if(MSK_PRECOMPILED_HEADERS AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set(MSK_TOOL_PRECOMPILED ON)
+  add_executable(msk_tool_precompiled cli/precompiled_headers.cpp)
+  target_link_libraries(msk_tool_precompiled PRIVATE msk_cli msk_warnings)
+  target_compile_options(msk_tool_precompiled PRIVATE ${MSK_TOOL_OPTIMISATION})
+  target_precompile_headers(msk_tool_precompiled PRIVATE ${MSK_PRECOMPILED} <CLI/CLI.hpp>)
+endif()
 
 # One folder per tool, each with main.cpp (and flags in their own file where they grow).
 function(msk_add_tool name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE msk_cli msk_warnings)
   target_compile_options(${name} PRIVATE ${MSK_TOOL_OPTIMISATION})
+  if(MSK_TOOL_PRECOMPILED)
+    target_precompile_headers(${name} REUSE_FROM msk_tool_precompiled)
+  endif()
   install(TARGETS ${name} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
   set_property(GLOBAL APPEND PROPERTY MSK_TOOLS ${name})
 endfunction()

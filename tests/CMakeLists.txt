@@ -19,6 +19,17 @@ target_link_libraries(msk_test_main PUBLIC Catch2::Catch2 msk::msk phri::phri nl
 target_compile_definitions(msk_test_main PUBLIC
   MSK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   MSK_BINARY_DIR="${PROJECT_BINARY_DIR}")
+# Catch2's header and the common ones parsed once for every test file, reused by the test
+# executables, which compile with the same flags (GCC only; see apps/CMakeLists.txt). Not where a
+# test links the Simbody reference: those files compile without NDEBUG (above), and a header
+# precompiled with it would carry it in.
+set(MSK_TEST_PRECOMPILED OFF)
+if(MSK_PRECOMPILED_HEADERS AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set(MSK_TEST_PRECOMPILED ON)
+  add_executable(msk_test_precompiled support/precompiled_headers.cpp)  # the tests' flags (-fPIE), as apps/ does
+  target_link_libraries(msk_test_precompiled PRIVATE msk_test_main msk_warnings)
+  target_precompile_headers(msk_test_precompiled PRIVATE ${MSK_PRECOMPILED} <catch2/catch.hpp>)
+endif()
 
 # catch_discover_tests splits test names at ';' (CMake lists): such a test would be registered
 # as two names that match nothing and "pass" without running. Refuse them.
@@ -61,6 +72,8 @@ foreach(dir ${MSK_TEST_MODULES})
   target_link_libraries(${target} PRIVATE msk_test_main msk_warnings)
   if(lib STREQUAL "msk" AND (module STREQUAL "model" OR module STREQUAL "id"))
     target_link_libraries(${target} PRIVATE msk_simbody_reference)  # kinematics and ID against Simbody
+  elseif(MSK_TEST_PRECOMPILED)
+    target_precompile_headers(${target} REUSE_FROM msk_test_precompiled)
   endif()
   if(lib STREQUAL "trial")
     target_link_libraries(${target} PRIVATE trial::trial)  # libtrial: the simulated sessions and trials
@@ -78,6 +91,9 @@ if(MSK_BUILD_APPS)
   file(GLOB app_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/apps/*_test.cpp)
   add_executable(test_apps ${app_tests})
   target_link_libraries(test_apps PRIVATE msk_test_main msk_warnings assimp::assimp)  # msk-view's .glb read back
+  if(MSK_TEST_PRECOMPILED)
+    target_precompile_headers(test_apps REUSE_FROM msk_test_precompiled)
+  endif()
   get_property(tools GLOBAL PROPERTY MSK_TOOLS)
   add_dependencies(test_apps ${tools})
   catch_discover_tests(test_apps TEST_PREFIX "apps: " PROPERTIES LABELS "apps" TIMEOUT ${MSK_TEST_TIMEOUT})
@@ -94,6 +110,10 @@ add_test(NAME "install: consumer project builds against the installed packages"
           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer_work -DGENERATOR=${CMAKE_GENERATOR}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
 set_tests_properties("install: consumer project builds against the installed packages" PROPERTIES LABELS "install" TIMEOUT 600)
+# The libraries build with precompiled headers, which would hide an installed header that does not
+# include what it uses; a consumer would meet it. Each header alone, as a consumer includes it.
+add_test(NAME "install: every installed header compiles on its own" COMMAND ${PROJECT_SOURCE_DIR}/scripts/check_headers.sh ${CMAKE_CXX_COMPILER})
+set_tests_properties("install: every installed header compiles on its own" PROPERTIES LABELS "install" TIMEOUT 900)
 endif()
 
 # The study workflow (workflow/Snakefile through scripts/study.sh) on a generated two-participant
