@@ -4,7 +4,7 @@
 
 namespace view {
 namespace {
-constexpr float kPi = 3.14159265358979f;
+constexpr float kPiF = 3.14159265358979f;
 
 std::uint32_t Add(Mesh& m, const Eigen::Vector3f& p, const Eigen::Vector3f& n) {
   m.positions.push_back(p);
@@ -25,7 +25,7 @@ void Revolve(Mesh& m, const std::vector<std::pair<float, float>>& profile, int s
     const float nr = dy / len, ny = -dr / len;  // outward normal of the edge in the (r, y) plane
     const std::uint32_t base = static_cast<std::uint32_t>(m.positions.size());
     for (int s = 0; s <= segments; ++s) {
-      const float a = 2 * kPi * static_cast<float>(s) / static_cast<float>(segments);
+      const float a = 2 * kPiF * static_cast<float>(s) / static_cast<float>(segments);
       const float c = std::cos(a), si = std::sin(a);
       Add(m, {r0 * c, y0, -r0 * si}, Eigen::Vector3f(nr * c, ny, -nr * si).normalized());
       Add(m, {r1 * c, y1, -r1 * si}, Eigen::Vector3f(nr * c, ny, -nr * si).normalized());
@@ -43,9 +43,9 @@ Mesh UnitSphere(int rings, int segments) {
   Mesh m;
   m.name = "sphere";
   for (int r = 0; r <= rings; ++r) {
-    const float t = kPi * static_cast<float>(r) / static_cast<float>(rings);
+    const float t = kPiF * static_cast<float>(r) / static_cast<float>(rings);
     for (int s = 0; s <= segments; ++s) {
-      const float a = 2 * kPi * static_cast<float>(s) / static_cast<float>(segments);
+      const float a = 2 * kPiF * static_cast<float>(s) / static_cast<float>(segments);
       const Eigen::Vector3f p(std::sin(t) * std::cos(a), std::cos(t), -std::sin(t) * std::sin(a));
       Add(m, p, p);
     }

@@ -14,7 +14,7 @@
 namespace base {
 namespace {
 
-CsvTable ParseLines(const internal::TextLines& lines, CsvMissing missing) {
+CsvTable ParseCsv(const internal::TextLines& lines, CsvMissing missing) {
   int i = 0;
   while (i < lines.size() && internal::Trim(lines.line(i)).empty()) ++i;
   if (i >= lines.size()) throw ParseError(lines.file(), "empty file; expected a CSV header row");
@@ -55,10 +55,10 @@ int CsvTable::FindColumn(const std::string& label) const { return internal::Find
 
 int CsvTable::GetColumn(const std::string& label) const { return internal::GetLabel(labels, label); }
 
-CsvTable ReadCsv(const std::string& path, CsvMissing missing) { return ParseLines(internal::TextLines(path), missing); }
+CsvTable ReadCsv(const std::string& path, CsvMissing missing) { return ParseCsv(internal::TextLines(path), missing); }
 
 CsvTable ParseCsv(const std::string& name, std::string content, CsvMissing missing) {
-  return ParseLines(internal::TextLines(name, std::move(content)), missing);
+  return ParseCsv(internal::TextLines(name, std::move(content)), missing);
 }
 
 void WriteCsv(const std::string& path, const CsvTable& t, int digits) {

@@ -28,7 +28,7 @@ struct HeaderCounts {
   int columns_line = -1;
 };
 
-Table ParseLines(const TextLines& lines) {
+Table ParseStorage(const TextLines& lines) {
   if (lines.size() == 0) throw ParseError(lines.file(), "empty file; expected an OpenSim Storage header ending in 'endheader'");
   Table table;
   HeaderCounts counts;
@@ -148,7 +148,7 @@ Table ParseLines(const TextLines& lines) {
   return table;
 }
 
-void PrintNumber(std::ostream& out, double v, int digits) {
+void PrintStorageNumber(std::ostream& out, double v, int digits) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.*g", digits, v);
   out << buf;
@@ -156,10 +156,10 @@ void PrintNumber(std::ostream& out, double v, int digits) {
 
 }  // namespace
 
-Table ReadStorage(const std::string& path) { return ParseLines(TextLines(path)); }
+Table ReadStorage(const std::string& path) { return ParseStorage(TextLines(path)); }
 
 Table ParseStorage(const std::string& name, std::string content) {
-  return ParseLines(TextLines(name, std::move(content)));
+  return ParseStorage(TextLines(name, std::move(content)));
 }
 
 void WriteStorage(const std::string& path, const Table& table, int significant_digits) {
@@ -191,10 +191,10 @@ void WriteStorage(std::ostream& out, const Table& table, int significant_digits)
     for (const auto& l : table.labels) out << "\t" << l;
     out << "\n";
     for (int r = 0; r < table.num_frames(); ++r) {
-      PrintNumber(out, table.time[r], significant_digits);
+      PrintStorageNumber(out, table.time[r], significant_digits);
       for (int c = 0; c < table.num_columns(); ++c) {
         out << "\t";
-        PrintNumber(out, table.values(r, c), significant_digits);
+        PrintStorageNumber(out, table.values(r, c), significant_digits);
       }
       out << "\n";
     }

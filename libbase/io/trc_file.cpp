@@ -20,7 +20,7 @@ using internal::Token;
 
 constexpr int kHeaderLines = 5;
 
-MarkerTable ParseLines(const TextLines& lines) {
+MarkerTable ParseTrc(const TextLines& lines) {
   if (lines.size() == 0) throw ParseError(lines.file(), "empty file; expected a TRC header starting with 'PathFileType'");
   MarkerTable m;
   const auto first = internal::SplitTabs(lines.line(0));
@@ -131,7 +131,7 @@ MarkerTable ParseLines(const TextLines& lines) {
   return m;
 }
 
-void PrintNumber(std::ostream& out, double v, int digits) {
+void PrintTrcNumber(std::ostream& out, double v, int digits) {
   if (std::isnan(v)) return;  // missing marker: empty cell
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.*g", digits, v);
@@ -176,9 +176,9 @@ void MarkerTable::ConvertUnits(LengthUnit to) {
   units = to;
 }
 
-MarkerTable ReadTrc(const std::string& path) { return ParseLines(TextLines(path)); }
+MarkerTable ReadTrc(const std::string& path) { return ParseTrc(TextLines(path)); }
 
-MarkerTable ParseTrc(const std::string& name, std::string content) { return ParseLines(TextLines(name, std::move(content))); }
+MarkerTable ParseTrc(const std::string& name, std::string content) { return ParseTrc(TextLines(name, std::move(content))); }
 
 void WriteTrc(std::ostream& out, const MarkerTable& m, int digits) {
   if (m.positions.rows() != m.time.size() || m.positions.cols() != 3 * m.num_markers() ||
@@ -201,10 +201,10 @@ void WriteTrc(std::ostream& out, const MarkerTable& m, int digits) {
   out << "\n\n";
   for (int r = 0; r < m.num_frames(); ++r) {
     out << m.frame_numbers[r] << "\t";
-    PrintNumber(out, m.time[r], digits);
+    PrintTrcNumber(out, m.time[r], digits);
     for (int c = 0; c < m.positions.cols(); ++c) {
       out << "\t";
-      PrintNumber(out, m.positions(r, c), digits);
+      PrintTrcNumber(out, m.positions(r, c), digits);
     }
     out << "\n";
   }

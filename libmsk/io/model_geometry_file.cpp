@@ -21,7 +21,7 @@ namespace {
 using tinyxml2::XMLElement;
 namespace fs = std::filesystem;
 
-struct FrameRef {
+struct BodyFrame {
   int body = 0;
   Transform X_BF = Transform::Identity();
 };
@@ -43,12 +43,12 @@ class GeometryReader {
               AddFrame(f, -1);
     }
     for (const XMLElement* c = m->FirstChildElement(); c; c = c->NextSiblingElement()) {
-      if (Is(c, "Ground")) ReadOwner(c, FrameRef{});
+      if (Is(c, "Ground")) ReadOwner(c, BodyFrame{});
       if (Is(c, "BodySet"))
         for (const XMLElement* b = Objects(c); b; b = b->NextSiblingElement()) {
           const int index = BodyIndex(b);
           if (index < 0) continue;  // 3.x ground or a body the model reader refused
-          FrameRef body;
+          BodyFrame body;
           body.body = index;
           ReadOwner(b, body);
           ReadVisibleObject(b, body);
@@ -87,15 +87,15 @@ class GeometryReader {
     pending_[Name(f)] = {f, owner_body};
   }
 
-  FrameRef Frame(const XMLElement* f) {
+  BodyFrame Frame(const XMLElement* f) {
     const std::string name = Name(f);
     if (auto it = resolved_.find(name); it != resolved_.end()) return it->second;
     const auto& [element, owner] = pending_.at(name);
     const std::string parent = x_.TextOf(element, "socket_parent", "..");
-    FrameRef base;
+    BodyFrame base;
     if (parent == ".." && owner >= 0) base.body = owner;
     else base = Resolve(element, parent);
-    FrameRef r;
+    BodyFrame r;
     r.body = base.body;
     r.X_BF = base.X_BF * internal::FromXyzBodyRotation(x_.Vec3Of(element, "orientation", Eigen::Vector3d::Zero()),
                                                        x_.Vec3Of(element, "translation", Eigen::Vector3d::Zero()));
@@ -104,24 +104,24 @@ class GeometryReader {
   }
 
   // A socket path to a body or an offset frame ("/bodyset/r_humerus", "r_humerus_offset").
-  FrameRef Resolve(const XMLElement* where, const std::string& path) {
+  BodyFrame Resolve(const XMLElement* where, const std::string& path) {
     const std::string name = internal::LastPathComponent(path);
-    if (name == "ground") return FrameRef{};
+    if (name == "ground") return BodyFrame{};
     if (const int b = model_.FindBody(name); b >= 0) {
-      FrameRef r;
+      BodyFrame r;
       r.body = b;
       return r;
     }
     if (pending_.count(name)) {
       if (++depth_ > 32) x_.Fail(where, "offset frames nest more than 32 deep (a cycle?) at '" + path + "'");
-      FrameRef r = Frame(pending_.at(name).first);
+      BodyFrame r = Frame(pending_.at(name).first);
       --depth_;
       return r;
     }
     x_.Fail(where, "socket '" + path + "' names no body or offset frame of the model");
   }
 
-  void ReadOwner(const XMLElement* owner, const FrameRef& frame) {
+  void ReadOwner(const XMLElement* owner, const BodyFrame& frame) {
     if (const XMLElement* set = owner->FirstChildElement("attached_geometry"))
       for (const XMLElement* g = set->FirstChildElement(); g; g = g->NextSiblingElement()) ReadGeometry(g, frame);
     if (!Is(owner, "PhysicalOffsetFrame"))  // a body's own offset frames carry theirs
@@ -130,7 +130,7 @@ class GeometryReader {
           ReadOwner(f, Frame(f));
   }
 
-  void ReadGeometry(const XMLElement* g, const FrameRef& owner) {
+  void ReadGeometry(const XMLElement* g, const BodyFrame& owner) {
     AttachedGeometry a;
     a.name = Name(g);
     a.source_line = g->GetLineNum();
@@ -162,14 +162,14 @@ class GeometryReader {
       a.rgba = {c.x(), c.y(), c.z(), x_.NumberOf(look, "opacity", 1.0)};
     }
     const std::string socket = x_.TextOf(g, "socket_frame", "..");
-    const FrameRef f = socket == ".." ? owner : Resolve(g, socket);
+    const BodyFrame f = socket == ".." ? owner : Resolve(g, socket);
     a.body = f.body;
     a.X_BG = f.X_BF;
     out_.push_back(std::move(a));
   }
 
   // 3.x display geometry.
-  void ReadVisibleObject(const XMLElement* b, const FrameRef& body) {
+  void ReadVisibleObject(const XMLElement* b, const BodyFrame& body) {
     const XMLElement* vo = b->FirstChildElement("VisibleObject");
     if (!vo) return;
     const Eigen::Vector3d scale = x_.Vec3Of(vo, "scale_factors", Eigen::Vector3d::Ones());
@@ -218,7 +218,7 @@ class GeometryReader {
   internal::OsimXml x_;
   const Model& model_;
   std::map<std::string, std::pair<const XMLElement*, int>> pending_;
-  std::map<std::string, FrameRef> resolved_;
+  std::map<std::string, BodyFrame> resolved_;
   int depth_ = 0;
   std::vector<AttachedGeometry> out_;
 };
