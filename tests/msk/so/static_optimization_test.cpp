@@ -40,6 +40,21 @@ Trial Load(const std::string& model, const std::string& motion, double cutoff, c
   return t;
 }
 
+// MoBL-ARMS with the thorax welded, the synthetic motion and its hand load (OpenSim 4.6's inputs).
+Trial MoblWithHandLoad(msk::AccelerationSource source) {
+  const std::string ref = "reference/opensim-4.6/mobl/";
+  return Load(test::ReferencePath(ref + "inputs/mobl41_thoraxwelded.osim"), test::ReferencePath(ref + "synthetic_motion.mot"), -1,
+              test::ReferencePath(ref + "inputs/hand_load_ExternalLoads.xml"), source);
+}
+
+// OpenSim's objective with the force-length-velocity optimal force (use_muscle_physiology).
+msk::StaticOptimizationOptions OpenSimPhysiological() {
+  msk::StaticOptimizationOptions o;
+  o.objective = msk::SoObjective::kOpenSim;
+  o.force_model = msk::SoForceModel::kForceLengthVelocity;
+  return o;
+}
+
 struct Run {
   Eigen::MatrixXd activation, force;  // frames x actuators
   std::vector<msk::SoFrameResult> frames;
@@ -138,11 +153,8 @@ TEST_CASE("so: arm26 with OpenSim's objective matches OpenSim 4.6 StaticOptimiza
 
 TEST_CASE("so: MoBL-ARMS with OpenSim's objective against OpenSim 4.6 (thorax welded, hand load)") {
   const std::string ref = "reference/opensim-4.6/mobl/";
-  const Trial t = Load(test::ReferencePath(ref + "inputs/mobl41_thoraxwelded.osim"), test::ReferencePath(ref + "synthetic_motion.mot"), -1,
-                       test::ReferencePath(ref + "inputs/hand_load_ExternalLoads.xml"), msk::AccelerationSource::kSpeedSpline);
-  msk::StaticOptimizationOptions o;
-  o.objective = msk::SoObjective::kOpenSim;
-  o.force_model = msk::SoForceModel::kForceLengthVelocity;
+  const Trial t = MoblWithHandLoad(msk::AccelerationSource::kSpeedSpline);
+  msk::StaticOptimizationOptions o = OpenSimPhysiological();
   const Run r = Solve(t, o);
   const msk::Table act = msk::ReadStorage(test::ReferencePath(ref + "SO_phys/mobl_StaticOptimization_activation.sto"));
   int frames = 0;
@@ -247,9 +259,7 @@ TEST_CASE("so: torque objective on MoBL-ARMS balances the torques and equals the
 }
 
 TEST_CASE("so: held activations stay as given and the other muscles still balance the torques") {
-  const std::string ref = "reference/opensim-4.6/mobl/";
-  const Trial t = Load(test::ReferencePath(ref + "inputs/mobl41_thoraxwelded.osim"), test::ReferencePath(ref + "synthetic_motion.mot"), -1,
-                       test::ReferencePath(ref + "inputs/hand_load_ExternalLoads.xml"), msk::AccelerationSource::kCoordinateSpline);
+  const Trial t = MoblWithHandLoad(msk::AccelerationSource::kCoordinateSpline);
   msk::StaticOptimizationOptions o;
   // Ideal muscles: with force-length-velocity, 32 frames of this motion are infeasible in the
   // torque objective because our ECRL and EDCM torus paths stretch to 0.85-0.91 m there and
@@ -312,12 +322,8 @@ TEST_CASE("so: a frame beyond the muscles' strength is reported, and reserve act
 }
 
 TEST_CASE("so: one SoProblem shared by two threads, each with its own workspace, solves exactly as one StaticOptimizer alone") {
-  const std::string ref = "reference/opensim-4.6/mobl/";
-  const Trial t = Load(test::ReferencePath(ref + "inputs/mobl41_thoraxwelded.osim"), test::ReferencePath(ref + "synthetic_motion.mot"), -1,
-                       test::ReferencePath(ref + "inputs/hand_load_ExternalLoads.xml"), msk::AccelerationSource::kSpeedSpline);
-  msk::StaticOptimizationOptions o;
-  o.objective = msk::SoObjective::kOpenSim;
-  o.force_model = msk::SoForceModel::kForceLengthVelocity;
+  const Trial t = MoblWithHandLoad(msk::AccelerationSource::kSpeedSpline);
+  msk::StaticOptimizationOptions o = OpenSimPhysiological();
   // Exponent 2 takes the dense path; exponent 3 sends every frame through Ipopt, whose MUMPS the
   // two threads must take turns with (interior_point.cpp).
   SECTION("dense") { o.exponent = 2; }
