@@ -22,3 +22,7 @@ include(ToolkitLibrary)
 toolkit_library(msk SOURCES */*.cpp)
 target_link_libraries(msk PUBLIC base Eigen3::Eigen PRIVATE tinyxml2::tinyxml2 PkgConfig::IPOPT ZLIB::ZLIB $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
 target_compile_definitions(msk PUBLIC MSK_VERSION_STRING="${PROJECT_VERSION}")
+# The one file that includes Ipopt's headers compiles alone, not in a unity batch: their
+# configuration macros stay out of the other files, and its file-local TNLP class stays file-local
+# (in a batch GCC warns that InteriorPointSolver::Impl holds a type of an anonymous namespace).
+set_source_files_properties(so/interior_point.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)

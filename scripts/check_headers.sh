@@ -4,7 +4,7 @@
 # build with the standard and Eigen headers precompiled (MSK_PRECOMPILED_HEADERS), which would
 # hide a header that uses std::vector or Eigen without including it; this check would not.
 #
-#   scripts/check_headers.sh [CXX]      (default c++; CTest runs it under the label "long")
+#   scripts/check_headers.sh [CXX]      (default c++; a CTest of the default suite, label "install")
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cxx="${1:-c++}"

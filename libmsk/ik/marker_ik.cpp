@@ -26,7 +26,8 @@ IkProblem::IkProblem(const Model& model, std::vector<IkMarkerTask> markers, std:
 }
 
 IkWorkspace::IkWorkspace(const IkProblem& problem)
-    : kinematics(problem.model()),
+    : problem(&problem),
+      kinematics(problem.model()),
       jacobians(problem.model(), problem.free_coordinates()),
       point_jacobian(3, static_cast<Eigen::Index>(problem.free_coordinates().size())),
       markers(3, static_cast<Eigen::Index>(problem.model().markers.size())),
@@ -74,7 +75,7 @@ IkFrameResult SolveIk(const IkProblem& problem, IkWorkspace& ws, const Eigen::Re
   const std::vector<IkCoordinateTask>& coords = problem.coordinate_tasks();
   const IkOptions& options = problem.options();
   const std::vector<int>& free = problem.free_coordinates();
-  if (ws.r.size() != problem.num_residuals() || ws.jacobians.independent != free || ws.coordinate_values.size() != coords.size())
+  if (ws.problem != &problem)
     throw std::invalid_argument("IK: the workspace was made for another problem");
   if (targets.cols() != static_cast<Eigen::Index>(model.markers.size())) throw std::invalid_argument("IK: targets need one column per model marker");
   if (q_io.size() != model.num_coordinates()) throw std::invalid_argument("IK: q has the wrong size");

@@ -62,7 +62,8 @@ SoProblem::SoProblem(const Model& model, StaticOptimizationOptions options)
 }
 
 SoWorkspace::SoWorkspace(const SoProblem& problem)
-    : actuators(problem.model(), problem.coordinates()),
+    : problem(&problem),
+      actuators(problem.model(), problem.coordinates()),
       paths(problem.model(), ForcePathConvention(problem.model().path_convention)),
       lengths(problem.model()) {
   const Eigen::Index ni = static_cast<Eigen::Index>(problem.coordinates().size());
@@ -91,7 +92,7 @@ void SolveSo(const SoProblem& problem, SoWorkspace& ws, const Eigen::Ref<const E
   const std::vector<int>& independent = problem.coordinates();
   const std::vector<int>& actuators = problem.model_actuators();
   const int nm = problem.num_muscles(), na = problem.num_actuators(), nx = static_cast<int>(actuators.size()), nr = na - nm - nx;
-  if (ws.last.size() != na || ws.G.rows() != static_cast<Eigen::Index>(independent.size()) || ws.R.rows() != nm)
+  if (ws.problem != &problem)
     throw std::invalid_argument("static optimisation: the workspace was made for another problem");
   const Eigen::Index ni = static_cast<Eigen::Index>(independent.size());
   const bool opensim = options.objective == SoObjective::kOpenSim;

@@ -83,6 +83,7 @@ class IkProblem {
 /// nothing. One per thread.
 struct IkWorkspace {
   explicit IkWorkspace(const IkProblem& problem);
+  const IkProblem* problem;  ///< the problem it was sized for (SolveIk refuses others, as CalcBodyPoses refuses another model's workspace)
   /// The values the coordinate tasks pull towards, in the problem's task order (rad or m): the
   /// problem's own until a caller sets a frame's (a reference that changes frame by frame).
   std::vector<double> coordinate_values;

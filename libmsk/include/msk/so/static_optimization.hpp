@@ -122,6 +122,7 @@ class SoProblem {
 /// One per thread.
 struct SoWorkspace {
   explicit SoWorkspace(const SoProblem& problem);
+  const SoProblem* problem;  ///< the problem it was sized for (SolveSo refuses others)
   ActuatorForceWorkspace actuators;
   /// Moment arms come from the path OpenSim applies tension on (ForcePathConvention), MTU
   /// lengths from the model's own convention (what it reports).
