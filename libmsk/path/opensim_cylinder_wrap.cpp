@@ -51,6 +51,23 @@ double Turn(const Eigen::Vector3d& r1, const Eigen::Vector3d& r2, bool long_way)
 }
 
 
+// OpenSim's test that two lines are more than 0.1° apart, cos(α − ω) = dot / √norms2 < cos 0.1°,
+// decided without its square root and division wherever their rounding cannot matter: the
+// squares' ratio dot² / (cos² · norms2) is within 1e-15 of its exact value, so that outside
+// 1 ± 1e-12 the rounded quotient falls on the same side of the threshold as the exact one. Only
+// nearer than that (and at zero or non-finite norms) is the quotient formed, exactly as OpenSim
+// forms it. The slide iterates this test up to 100 times per end, and the square root and
+// division were most of its latency.
+bool Apart(double dot, double norms2, double cos_threshold, double cos_threshold2) {
+  if (dot <= 0 && norms2 > 0) return true;  // cos ≤ 0 < cos 0.1°
+  if (norms2 > 1e-200 && norms2 < 1e200 && dot < 1e100) {
+    const double lhs = dot * dot, rhs = cos_threshold2 * norms2;
+    if (lhs < rhs * (1 - 1e-12)) return true;
+    if (lhs > rhs * (1 + 1e-12)) return false;
+  }
+  return dot / std::sqrt(norms2) < cos_threshold;
+}
+
 // OpenSim's tangency slide on multi-wrap paths: the helix from r1 to r2 is cut into 2 mm chords;
 // where the line from an end point meets the first chord at an angle to the axis more than 0.1°
 // off the chord's, the tangent point moves along the axis 1.5 times the way to where that line,
@@ -78,23 +95,34 @@ void SlideTowardsTangency(const Eigen::Vector3d& p1, const Eigen::Vector3d& p2, 
     }
     // |α − ω| > 0.1° for the two lines' angles α, ω to the axis, as cos(α − ω) < cos 0.1°; then
     // the tangent point moves 1.5 times the way to where the line from p through w passes.
-    bool Slide(double w_z, double cos_threshold) {
+    bool Slide(double w_z, double cos_threshold, double cos_threshold2) {
       const double dza = r.z() - p.z(), dzb = w_z - r.z();
-      const double cos_diff = (dza * dzb + rho_a * rho_b) / std::sqrt((rho_a * rho_a + dza * dza) * (rho_b * rho_b + dzb * dzb));
-      if (!(cos_diff < cos_threshold) || degenerate) return false;
+      const double dot = dza * dzb + rho_a * rho_b, norms2 = (rho_a * rho_a + dza * dza) * (rho_b * rho_b + dzb * dzb);
+      if (!Apart(dot, norms2, cos_threshold, cos_threshold2) || degenerate) return false;
       r.z() += 1.5 * (p.z() + lambda * (w_z - p.z()) - r.z());
       return true;
     }
   };
+  const double cos_threshold2 = cos_threshold * cos_threshold;
   End e1{p1, r1}, e2{p2, r2};
-  int chords_cached = -1;
+  int chords_cached = -1, chords = 0;
+  double t = 0;
+  // The chord count is floor(√(arc² + dz²) / 2 mm): while arc² + dz² stays inside the squares of
+  // (k + 1e-6)·2 mm and (k + 1 − 1e-6)·2 mm it is certainly k still (rounding moves the quotient
+  // by 1e-16 of itself), and the square root and the divisions are skipped.
+  double same_above = 1, same_below = 0;
   const double arc2 = R * turn * R * turn;
   for (int it = 0; it < 100; ++it) {
     const double z1_before = r1.z(), z2_before = r2.z();
     const double dz = r2.z() - r1.z();
-    const int chords = std::max(1, internal::StepCount(std::sqrt(arc2 + dz * dz) / 0.002, 1 << 20));
-    if (chords < 2) return;
-    const double t = 1.0 / chords;
+    const double length2 = arc2 + dz * dz;
+    if (!(length2 > same_above && length2 < same_below)) {
+      chords = std::max(1, internal::StepCount(std::sqrt(length2) / 0.002, 1 << 20));
+      if (chords < 2) return;
+      t = 1.0 / chords;
+      same_above = std::pow(0.002 * (chords + 1e-6), 2);
+      same_below = chords < (1 << 20) - 1 ? std::pow(0.002 * (chords + 1 - 1e-6), 2) : 0;
+    }
     if (chords != chords_cached) {
       // The helix's points at t and 1 − t: r1's radius turned by t·turn and (1 − t)·turn.
       auto rotated = [&](double angle) {
@@ -105,12 +133,12 @@ void SlideTowardsTangency(const Eigen::Vector3d& p1, const Eigen::Vector3d& p2, 
       e2.Prepare(rotated((1 - t) * turn));
       chords_cached = chords;
     }
-    const bool moved1 = e1.Slide(r1.z() + t * dz, cos_threshold);
+    const bool moved1 = e1.Slide(r1.z() + t * dz, cos_threshold, cos_threshold2);
     // The far end's helix point is taken from r1 as just slid (its height moved, the helix's
     // rise dz not yet): OpenSim 4.6 builds both chord points from the current r1, so the second
     // sees the first end's slide within the same iteration. Reading it from r1 before the slide
     // stopped 60 µm short of OpenSim's points (PEC12hum on PECM2, reference pose 67).
-    const bool moved2 = e2.Slide(r1.z() + (1 - t) * dz, cos_threshold);
+    const bool moved2 = e2.Slide(r1.z() + (1 - t) * dz, cos_threshold, cos_threshold2);
     if (!moved1 && !moved2) return;
     // Slides that round to no change leave the same state, and so will every later iteration:
     // OpenSim runs out its 100 iterations there (2 % of the slides on the benchmark's poses) and

@@ -18,6 +18,7 @@
 
 #include "msk/path/wrap_surface.hpp"
 #include "path/internal/cylinder_contact.hpp"
+#include "path/internal/ellipsoid_nearest_lanes.hpp"
 #include "path/internal/ellipsoid_nearest_point.hpp"
 #include "path/internal/step_count.hpp"
 
@@ -37,45 +38,38 @@ constexpr double kSegment = 0.001;         // OpenSim's surface polyline step (m
 // Newton iteration ends at another root for some chord points: the sum has those blades too).
 // Taken sample by sample: an integral of v over exact nearest points (our former rule) tilted the
 // wrapping plane by up to 0.7 mrad from OpenSim's and left 6 moment arms more than 5 mm off. The
-// samples run eight at a time, each stopping at its own step as alone, so that their Newton
-// chains overlap (a quarter less time than one by one).
+// samples' iterations run on SIMD lanes, each stopping at its own step as alone
+// (path/internal/ellipsoid_nearest_lanes.hpp).
 Eigen::Vector3d FanSum(const Eigen::Vector3d& semi, const Eigen::Vector3d& r1, const Eigen::Vector3d& chord) {
-  constexpr int kLanes = 8;
+  constexpr int kFirst = 1, kCount = kFanSamples - 2;  // samples 1 … 298
+  // The samples' nearest points together on SIMD lanes, except those within OpenSim's 2e-13 of
+  // a coordinate plane (its planar case, one by one); then the blades summed in order.
+  Eigen::Vector3d y[kCount], x[kCount];
+  double lanes_y[3][kCount], lanes_x[3][kCount], work[4 * kCount];
+  int lane_of[kCount];
+  int n = 0;
+  for (int i = 0; i < kCount; ++i) {
+    y[i] = r1 + (static_cast<double>(kFirst + i) / kFanSamples) * chord;
+    if (internal::GemsOnCoordinatePlane(y[i])) {
+      x[i] = GemsNearestOnEllipsoid(semi, y[i]);
+      lane_of[i] = -1;
+      continue;
+    }
+    for (int c = 0; c < 3; ++c) lanes_y[c][n] = y[i][c];
+    lane_of[i] = n++;
+  }
+  const double* const in[3] = {lanes_y[0], lanes_y[1], lanes_y[2]};
+  double* const out[3] = {lanes_x[0], lanes_x[1], lanes_x[2]};
+  internal::GemsNearestOnEllipsoidLanes(semi, n, in, out, work);
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-  auto add = [&](const Eigen::Vector3d& s, const Eigen::Vector3d& x) {
-    Eigen::Vector3d v = x - s;
+  for (int i = 0; i < kCount; ++i) {
+    const int k = lane_of[i];
+    if (k >= 0) x[i] = Eigen::Vector3d(lanes_x[0][k], lanes_x[1][k], lanes_x[2][k]);
+    Eigen::Vector3d v = x[i] - y[i];
     const double nv = v.norm();
     if (nv > 0) v /= nv;
     sum += v;
-  };
-  auto sample = [&](int i) { return Eigen::Vector3d(r1 + (static_cast<double>(i) / kFanSamples) * chord); };
-  constexpr int kFirst = 1, kLast = kFanSamples - 2;  // samples 1 … 298
-  int i = kFirst;
-  for (; i + kLanes - 1 <= kLast; i += kLanes) {
-    Eigen::Vector3d y[kLanes];
-    bool planar = false;
-    for (int l = 0; l < kLanes; ++l) {
-      y[l] = sample(i + l);
-      planar = planar || internal::GemsOnCoordinatePlane(y[l]);
-    }
-    if (planar) {  // OpenSim's planar case for one of them: the eight one by one
-      for (int l = 0; l < kLanes; ++l) add(y[l], GemsNearestOnEllipsoid(semi, y[l]));
-      continue;
-    }
-    // The lanes step together, each frozen at its own stop, as GemsNearestOnEllipsoid steps one.
-    internal::GemsSextic lane[kLanes] = {{semi, y[0]}, {semi, y[1]}, {semi, y[2]}, {semi, y[3]},
-                                         {semi, y[4]}, {semi, y[5]}, {semi, y[6]}, {semi, y[7]}};
-    bool running[kLanes];
-    std::fill(running, running + kLanes, true);
-    for (int it = 0, live = kLanes; it < 64 && live > 0; ++it)
-      for (int l = 0; l < kLanes; ++l)
-        if (running[l] && lane[l].Step()) {
-          running[l] = false;
-          --live;
-        }
-    for (int l = 0; l < kLanes; ++l) add(y[l], lane[l].Point(y[l]));
   }
-  for (; i <= kLast; ++i) add(sample(i), GemsNearestOnEllipsoid(semi, sample(i)));
   return sum;
 }
 

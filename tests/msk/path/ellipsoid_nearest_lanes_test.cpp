@@ -1,0 +1,110 @@
+// The ellipsoid fan's nearest points on SIMD lanes (path/internal/ellipsoid_nearest_lanes.hpp)
+// must be GemsNearestOnEllipsoid's to the last bit: the fan sums 298 of them into the wrapping
+// plane, OpenSim's lengths are matched to 1e-12 m through it, and a moment arm is a difference of
+// such lengths over 2e-6 rad. Checked on both compiled versions (AVX2 where the processor has it,
+// and the SSE2 baseline) against the scalar iteration, over chords like the fan's, points inside
+// and far outside, counts that do not fill the last lanes, and points whose iteration runs its 64
+// steps (NaN in, NaN out, as the scalar code gives).
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <cstring>
+#include <random>
+#include <vector>
+
+#include "path/internal/ellipsoid_nearest_lanes.hpp"
+#include "path/internal/ellipsoid_nearest_point.hpp"
+
+namespace {
+
+using msk::internal::LaneInstructions;
+
+bool SameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0 || (std::isnan(a) && std::isnan(b)); }
+
+struct Points {
+  std::vector<double> coordinate[3];
+  void Add(const Eigen::Vector3d& y) {
+    for (int c = 0; c < 3; ++c) coordinate[c].push_back(y[c]);
+  }
+  int size() const { return static_cast<int>(coordinate[0].size()); }
+};
+
+// How many of the points' lane results differ in any bit from GemsNearestOnEllipsoid's.
+int Mismatches(const Eigen::Vector3d& semi, const Points& points, LaneInstructions instructions, int* long_runs = nullptr) {
+  const int n = points.size();
+  std::vector<double> out[3], work(4 * static_cast<size_t>(n));
+  for (auto& o : out) o.assign(static_cast<size_t>(n), 0.0);
+  const double* const y[3] = {points.coordinate[0].data(), points.coordinate[1].data(), points.coordinate[2].data()};
+  double* const x[3] = {out[0].data(), out[1].data(), out[2].data()};
+  msk::internal::GemsNearestOnEllipsoidLanes(semi, n, y, x, work.data(), instructions);
+  int bad = 0;
+  for (int k = 0; k < n; ++k) {
+    const Eigen::Vector3d yk(y[0][k], y[1][k], y[2][k]);
+    REQUIRE_FALSE(msk::internal::GemsOnCoordinatePlane(yk));  // the lanes take the general case only
+    const Eigen::Vector3d ref = msk::internal::GemsNearestOnEllipsoid(semi, yk);
+    if (long_runs) {
+      msk::internal::GemsSextic s(semi, yk);
+      int it = 0;
+      while (it < 64 && !s.Step()) ++it;
+      *long_runs += it == 64;
+    }
+    bool same = true;
+    for (int c = 0; c < 3; ++c) same = same && SameBits(x[c][k], ref[c]);
+    bad += !same;
+  }
+  return bad;
+}
+
+// Fan-like chords through ellipsoids of OpenSim's normalised size (semi-axes summing to 3).
+Points Chords(std::mt19937& rng, const Eigen::Vector3d& semi, int chords, int per_chord) {
+  std::uniform_real_distribution<double> u(-1, 1);
+  Points p;
+  for (int c = 0; c < chords; ++c) {
+    const Eigen::Vector3d a(u(rng), u(rng), u(rng)), b(u(rng), u(rng), u(rng));
+    const Eigen::Vector3d p1 = 2.5 * a.cwiseProduct(semi), p2 = -2.5 * b.cwiseProduct(semi);
+    for (int i = 1; i <= per_chord; ++i) {
+      const Eigen::Vector3d y = p1 + (static_cast<double>(i) / (per_chord + 2)) * (p2 - p1);
+      if (!msk::internal::GemsOnCoordinatePlane(y)) p.Add(y);
+    }
+  }
+  return p;
+}
+
+}  // namespace
+
+TEST_CASE("ellipsoid fan lanes: every nearest point is the scalar iteration's, bit for bit, on both instruction sets") {
+  std::mt19937 rng(20261224);
+  const Eigen::Vector3d semis[] = {{1.4, 0.9, 0.7}, {1.5, 0.75, 0.75}, {1, 1, 1}, {2.2, 0.5, 0.3}, {0.35, 0.2, 0.2}};
+  for (const LaneInstructions isa : {LaneInstructions::kBest, LaneInstructions::kBaseline}) {
+    for (const Eigen::Vector3d& semi : semis) {
+      const Points p = Chords(rng, semi, 40, 298);
+      INFO("semi-axes " << semi.transpose() << ", " << p.size() << " points, " << (isa == LaneInstructions::kBest ? "best" : "baseline"));
+      CHECK(p.size() > 11000);
+      CHECK(Mismatches(semi, p, isa) == 0);
+    }
+  }
+}
+
+TEST_CASE("ellipsoid fan lanes: partial last lanes, points inside, far away and NaN (64 steps)") {
+  std::mt19937 rng(7);
+  const Eigen::Vector3d semi(1.4, 0.9, 0.7);
+  for (const LaneInstructions isa : {LaneInstructions::kBest, LaneInstructions::kBaseline}) {
+    // Counts from one point to more than the 16 lanes in flight, none a multiple of them.
+    for (int n : {1, 2, 3, 5, 15, 17, 33, 299}) {
+      Points p = Chords(rng, semi, 1, n + 4);
+      while (p.size() > n) {
+        for (auto& c : p.coordinate) c.pop_back();
+      }
+      INFO(n << " points");
+      CHECK(Mismatches(semi, p, isa) == 0);
+    }
+    Points odd;
+    std::uniform_real_distribution<double> u(-1, 1);
+    for (int k = 0; k < 200; ++k) odd.Add(0.5 * Eigen::Vector3d(u(rng), u(rng), u(rng)).cwiseProduct(semi));  // inside: t starts at 0
+    for (int k = 0; k < 200; ++k) odd.Add(1e4 * Eigen::Vector3d(u(rng), u(rng), u(rng)));                    // far outside
+    for (int k = 0; k < 5; ++k) odd.Add(Eigen::Vector3d(std::nan(""), 0.3, 0.2));                            // never stops
+    int long_runs = 0;
+    CHECK(Mismatches(semi, odd, isa, &long_runs) == 0);
+    CHECK(long_runs >= 5);  // the NaN points ran their 64 steps (and were checked)
+  }
+}
