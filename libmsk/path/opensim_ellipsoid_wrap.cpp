@@ -253,7 +253,7 @@ WrapSolution WrapOverEllipsoidAsOpenSim(const Eigen::Vector3d& p1_m, const Eigen
   TangentPointAsOpenSim(p2e, r2, p2, semi, n, n4);
   // The surface path, the short way seen from a0 unless a constrained wrap's first or last
   // step turns back towards its end point.
-  const double unit = 0.001 * factor;
+  const double unit = kSegment * factor;
   Eigen::Vector3d w1, w2;
   int points;
   double length = SurfacePathAsOpenSim(r1, r2, semi, n, n4, unit, false, w1, w2, points);
