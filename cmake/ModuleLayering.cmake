@@ -66,3 +66,35 @@ function(layering_check ns dir)
     endforeach()
   endforeach()
 endfunction()
+
+# layering_link_check(<ns> <target>): the same graph checked on the linker's symbols, after every
+# link of the library (cmake/CheckModuleSymbols.cmake): a module that calls into one it may not
+# depend on stops the build, even through a declaration it wrote itself. Unity batches are
+# grouped by module (at most 8 files each), so that each object file belongs to one module.
+function(layering_link_check ns target)
+  get_property(modules GLOBAL PROPERTY LAYERING_${ns}_MODULES)
+  get_target_property(sources ${target} SOURCES)
+  get_target_property(dir ${target} SOURCE_DIR)
+  set(rules "")
+  foreach(module ${modules})
+    get_property(allowed GLOBAL PROPERTY LAYERING_${ns}_${module})
+    string(REPLACE ";" "," allowed "${allowed}")
+    list(APPEND rules "${module}=${allowed}")
+    set(k 0)
+    foreach(src ${sources})
+      get_source_file_property(alone ${src} SKIP_UNITY_BUILD_INCLUSION)
+      if(src MATCHES "^${dir}/${module}/.+\\.cpp$" AND NOT alone)
+        math(EXPR batch "${k} / 8")
+        set_source_files_properties(${src} PROPERTIES UNITY_GROUP ${module}_${batch})
+        math(EXPR k "${k} + 1")
+      endif()
+    endforeach()
+  endforeach()
+  set_target_properties(${target} PROPERTIES UNITY_BUILD_MODE GROUP)
+  string(REPLACE ";" "|" rules "${rules}")
+  add_custom_command(TARGET ${target} POST_BUILD
+    COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DLIBRARY=${target} "-DRULES=${rules}"
+            "-DOBJECTS=$<JOIN:$<TARGET_OBJECTS:${target}>,|>" -P ${PROJECT_SOURCE_DIR}/cmake/CheckModuleSymbols.cmake
+    COMMENT "layering: ${target}'s modules call only the modules they may depend on"
+    VERBATIM)
+endfunction()

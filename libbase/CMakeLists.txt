@@ -15,4 +15,5 @@ layering_check(base ${CMAKE_CURRENT_SOURCE_DIR} FORBID msk phri trial view)
 # libmskbase.so beside libmsk, libphri, libmsktrial and libmskview.
 include(ToolkitLibrary)
 toolkit_library(base SOURCES */*.cpp OUTPUT_NAME mskbase)
+layering_link_check(base base)
 target_link_libraries(base PUBLIC Eigen3::Eigen)

@@ -26,3 +26,4 @@ target_compile_definitions(msk PUBLIC MSK_VERSION_STRING="${PROJECT_VERSION}")
 # configuration macros stay out of the other files, and its file-local TNLP class stays file-local
 # (in a batch GCC warns that InteriorPointSolver::Impl holds a type of an anonymous namespace).
 set_source_files_properties(so/interior_point.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+layering_link_check(msk msk)

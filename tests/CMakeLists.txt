@@ -116,6 +116,13 @@ add_test(NAME "install: every installed header compiles on its own" COMMAND ${PR
 set_tests_properties("install: every installed header compiles on its own" PROPERTIES LABELS "install" TIMEOUT 900)
 endif()
 
+# The link-level layering check that runs after each library links (cmake/ModuleLayering.cmake):
+# shown to stop a call into a module that may not be used, and to pass an allowed one.
+add_test(NAME "build: the layering link check stops a call into a module it may not use"
+         COMMAND ${CMAKE_COMMAND} -DCXX=${CMAKE_CXX_COMPILER} -DNM=${CMAKE_NM} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/layering_link_check
+                 -DCHECK=${PROJECT_SOURCE_DIR}/cmake/CheckModuleSymbols.cmake -P ${CMAKE_CURRENT_SOURCE_DIR}/build/layering_link_check_test.cmake)
+set_tests_properties("build: the layering link check stops a call into a module it may not use" PROPERTIES LABELS "build" TIMEOUT 120)
+
 # The study workflow (workflow/Snakefile through scripts/study.sh) on a generated two-participant
 # study: Snakemake from .venv-workflow (scripts/setup.sh), the Release tools of this build. Not
 # under the sanitizers (the workflow runs the tools, not their instrumented copies' checks).
