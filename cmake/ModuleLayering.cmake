@@ -91,6 +91,10 @@ function(layering_link_check ns target)
     endforeach()
   endforeach()
   set_target_properties(${target} PROPERTIES UNITY_BUILD_MODE GROUP)
+  if(NOT CMAKE_NM)
+    message(WARNING "layering: no nm found; ${target}'s module graph is checked on includes only")
+    return()
+  endif()
   string(REPLACE ";" "|" rules "${rules}")
   add_custom_command(TARGET ${target} POST_BUILD
     COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DLIBRARY=${target} "-DRULES=${rules}"
