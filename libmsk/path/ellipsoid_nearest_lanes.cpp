@@ -158,7 +158,9 @@ void GemsNearestOnEllipsoidLanes(const Eigen::Vector3d& semi, int n, const doubl
                                  LaneInstructions instructions) {
 #if defined(MSK_NEWTON_LANES)
 #if defined(__x86_64__)
-  static const bool avx2 = __builtin_cpu_supports("avx2");
+  // __builtin_cpu_init: the CPU model is read before use even where this runs from another
+  // library's constructor (GCC documents the call as needed there).
+  static const bool avx2 = (__builtin_cpu_init(), __builtin_cpu_supports("avx2"));
   if (avx2 && instructions == LaneInstructions::kBest) return SolveAvx2(semi, n, y, x, work);
 #endif
   SolveBaseline(semi, n, y, x, work);
