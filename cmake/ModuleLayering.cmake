@@ -70,11 +70,16 @@ endfunction()
 # layering_link_check(<ns> <target>): the same graph checked on the linker's symbols, after every
 # link of the library (cmake/CheckModuleSymbols.cmake): a module that calls into one it may not
 # depend on stops the build, even through a declaration it wrote itself. Unity batches are
-# grouped by module (at most 8 files each), so that each object file belongs to one module.
+# grouped by module (at most the target's UNITY_BUILD_BATCH_SIZE files each), so that each object
+# file belongs to one module. Call it after marking files SKIP_UNITY_BUILD_INCLUSION.
 function(layering_link_check ns target)
   get_property(modules GLOBAL PROPERTY LAYERING_${ns}_MODULES)
   get_target_property(sources ${target} SOURCES)
   get_target_property(dir ${target} SOURCE_DIR)
+  get_target_property(batch_size ${target} UNITY_BUILD_BATCH_SIZE)
+  if(NOT batch_size)
+    set(batch_size 8)  # CMake's own default
+  endif()
   set(rules "")
   foreach(module ${modules})
     get_property(allowed GLOBAL PROPERTY LAYERING_${ns}_${module})
@@ -84,7 +89,7 @@ function(layering_link_check ns target)
     foreach(src ${sources})
       get_source_file_property(alone ${src} SKIP_UNITY_BUILD_INCLUSION)
       if(src MATCHES "^${dir}/${module}/.+\\.cpp$" AND NOT alone)
-        math(EXPR batch "${k} / 8")
+        math(EXPR batch "${k} / ${batch_size}")
         set_source_files_properties(${src} PROPERTIES UNITY_GROUP ${module}_${batch})
         math(EXPR k "${k} + 1")
       endif()

@@ -42,29 +42,22 @@ constexpr double kSegment = 0.001;         // OpenSim's surface polyline step (m
 // (path/internal/ellipsoid_nearest_lanes.hpp).
 Eigen::Vector3d FanSum(const Eigen::Vector3d& semi, const Eigen::Vector3d& r1, const Eigen::Vector3d& chord) {
   constexpr int kFirst = 1, kCount = kFanSamples - 2;  // samples 1 … 298
-  // The samples' nearest points together on SIMD lanes, except those within OpenSim's 2e-13 of
-  // a coordinate plane (its planar case, one by one); then the blades summed in order.
+  // The samples' Newton iterations together on SIMD lanes, except those within OpenSim's 2e-13
+  // of a coordinate plane (its planar case, one by one); then the blades summed in order.
   Eigen::Vector3d y[kCount], x[kCount];
-  double lanes_y[3][kCount], lanes_x[3][kCount], work[4 * kCount];
-  int lane_of[kCount];
+  internal::GemsSextic states[kCount];
+  int state_of[kCount];
   int n = 0;
   for (int i = 0; i < kCount; ++i) {
     y[i] = r1 + (static_cast<double>(kFirst + i) / kFanSamples) * chord;
-    if (internal::GemsOnCoordinatePlane(y[i])) {
-      x[i] = GemsNearestOnEllipsoid(semi, y[i]);
-      lane_of[i] = -1;
-      continue;
-    }
-    for (int c = 0; c < 3; ++c) lanes_y[c][n] = y[i][c];
-    lane_of[i] = n++;
+    state_of[i] = -1;
+    if (internal::GemsOnCoordinatePlane(y[i])) x[i] = GemsNearestOnEllipsoid(semi, y[i]);
+    else states[n] = internal::GemsSextic(semi, y[i]), state_of[i] = n++;
   }
-  const double* const in[3] = {lanes_y[0], lanes_y[1], lanes_y[2]};
-  double* const out[3] = {lanes_x[0], lanes_x[1], lanes_x[2]};
-  internal::GemsNearestOnEllipsoidLanes(semi, n, in, out, work);
+  internal::SolveGemsSextics(states, n);
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   for (int i = 0; i < kCount; ++i) {
-    const int k = lane_of[i];
-    if (k >= 0) x[i] = Eigen::Vector3d(lanes_x[0][k], lanes_x[1][k], lanes_x[2][k]);
+    if (state_of[i] >= 0) x[i] = states[state_of[i]].Point(y[i]);
     Eigen::Vector3d v = x[i] - y[i];
     const double nv = v.norm();
     if (nv > 0) v /= nv;

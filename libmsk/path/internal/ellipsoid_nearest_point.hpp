@@ -48,12 +48,13 @@ inline Eigen::Vector2d GemsNearestOnEllipse(double a, double b, double u, double
 }
 
 // The general (off-plane) case of GemsNearestOnEllipsoid as a state one Newton step at a time,
-// so that several points can be stepped in lock step (the fan, path/opensim_ellipsoid_wrap.cpp)
-// with each one's arithmetic and stop exactly as alone.
+// so that many points can be stepped together on SIMD lanes (the fan,
+// path/internal/ellipsoid_nearest_lanes.hpp) with each one's arithmetic and stop exactly as alone.
 struct GemsSextic {
   Eigen::Vector3d a2;  // squared semi-axes
   double A = 0, B = 0, C = 0, t = 0;
   double P = 0, Q = 0, R = 0;  // t + a_i² at the last step taken
+  GemsSextic() = default;  // a slot to assign a state to (the fan's array)
   GemsSextic(const Eigen::Vector3d& a, const Eigen::Vector3d& y) : a2(a.cwiseProduct(a)) {
     A = a2[0] * y[0] * y[0];
     B = a2[1] * y[1] * y[1];
@@ -73,6 +74,11 @@ struct GemsSextic {
     if (std::abs(f) < 1e-09) return true;
     t -= f / (2.0 * (PQR * (QR + PR + PQ) - A * QR * (Q + R) - B * PR * (P + R) - C * PQ * (P + Q)));
     return false;
+  }
+  // Steps until the stop, 64 steps at most (OpenSim's limit).
+  void Solve() {
+    for (int it = 0; it < 64 && !Step(); ++it) {
+    }
   }
   // The point at the last step (after 64 steps without the stop OpenSim leaves its output unset;
   // the last step's point is kept here).
@@ -109,8 +115,7 @@ inline Eigen::Vector3d GemsNearestOnEllipsoid(const Eigen::Vector3d& a, const Ei
     return out;
   }
   GemsSextic sextic(a, y);
-  for (int it = 0; it < 64 && !sextic.Step(); ++it) {
-  }
+  sextic.Solve();
   return sextic.Point(y);
 }
 

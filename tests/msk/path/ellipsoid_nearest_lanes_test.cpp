@@ -13,7 +13,6 @@
 #include <vector>
 
 #include "path/internal/ellipsoid_nearest_lanes.hpp"
-#include "path/internal/ellipsoid_nearest_point.hpp"
 
 namespace {
 
@@ -27,29 +26,30 @@ struct Points {
     for (int c = 0; c < 3; ++c) coordinate[c].push_back(y[c]);
   }
   int size() const { return static_cast<int>(coordinate[0].size()); }
+  Eigen::Vector3d at(int k) const {
+    const size_t u = static_cast<size_t>(k);
+    return Eigen::Vector3d(coordinate[0][u], coordinate[1][u], coordinate[2][u]);
+  }
 };
 
-// How many of the points' lane results differ in any bit from GemsNearestOnEllipsoid's.
+// How many of the points' lane results (point or final t) differ in any bit from the scalar code's.
 int Mismatches(const Eigen::Vector3d& semi, const Points& points, LaneInstructions instructions, int* long_runs = nullptr) {
   const int n = points.size();
-  std::vector<double> out[3], work(4 * static_cast<size_t>(n));
-  for (auto& o : out) o.assign(static_cast<size_t>(n), 0.0);
-  const double* const y[3] = {points.coordinate[0].data(), points.coordinate[1].data(), points.coordinate[2].data()};
-  double* const x[3] = {out[0].data(), out[1].data(), out[2].data()};
-  msk::internal::GemsNearestOnEllipsoidLanes(semi, n, y, x, work.data(), instructions);
+  std::vector<msk::internal::GemsSextic> states;
+  for (int k = 0; k < n; ++k) states.emplace_back(semi, points.at(k));
+  msk::internal::SolveGemsSextics(states.data(), n, instructions);
   int bad = 0;
   for (int k = 0; k < n; ++k) {
-    const Eigen::Vector3d yk(y[0][k], y[1][k], y[2][k]);
+    const Eigen::Vector3d yk = points.at(k);
     REQUIRE_FALSE(msk::internal::GemsOnCoordinatePlane(yk));  // the lanes take the general case only
-    const Eigen::Vector3d ref = msk::internal::GemsNearestOnEllipsoid(semi, yk);
-    if (long_runs) {
-      msk::internal::GemsSextic s(semi, yk);
-      int it = 0;
-      while (it < 64 && !s.Step()) ++it;
-      *long_runs += it == 64;
-    }
-    bool same = true;
-    for (int c = 0; c < 3; ++c) same = same && SameBits(x[c][k], ref[c]);
+    const Eigen::Vector3d ref = msk::internal::GemsNearestOnEllipsoid(semi, yk), x = states[static_cast<size_t>(k)].Point(yk);
+    // The state is left as GemsSextic::Solve leaves it (its t as well as its point).
+    msk::internal::GemsSextic alone(semi, yk);
+    int it = 0;
+    while (it < 64 && !alone.Step()) ++it;
+    if (long_runs) *long_runs += it == 64;
+    bool same = SameBits(states[static_cast<size_t>(k)].t, alone.t);
+    for (int c = 0; c < 3; ++c) same = same && SameBits(x[c], ref[c]);
     bad += !same;
   }
   return bad;
