@@ -41,6 +41,25 @@ double Length(const std::vector<PathNode>& nodes, GroundReads* reads = nullptr) 
   return L;
 }
 
+// A segment end that a moment arm's step (1e-6 rad) leaves within this of where it was in the
+// surface's frame has moved with the surface: a rigid step leaves it within rounding of the
+// ground transforms (~1e-15 m), and a point that moves at all moves by h·(its distance from the
+// axis), over 1e-12 m unless it lies within a micrometre of it (m).
+constexpr double kUnmoved = 1e-12;
+
+// Every component within `tolerance` (false for NaN).
+bool Near(const Eigen::Vector3d& x, const Eigen::Vector3d& y, double tolerance) {
+  return std::abs(x[0] - y[0]) <= tolerance && std::abs(x[1] - y[1]) <= tolerance && std::abs(x[2] - y[2]) <= tolerance;
+}
+
+// The solution for wrap `wi` over a segment with ends within `tolerance` of a and b (surface frame).
+const PathScratch::Solved* Find(const PathScratch::Solved* solved, size_t count, int wi, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                                double tolerance) {
+  for (const PathScratch::Solved* e = solved; e != solved + count; ++e)
+    if (e->wrap == wi && Near(e->a, a, tolerance) && Near(e->b, b, tolerance)) return e;
+  return nullptr;
+}
+
 void RemoveWrap(std::vector<PathNode>& nodes, int wrap) {
   nodes.erase(std::remove_if(nodes.begin(), nodes.end(), [&](const PathNode& n) { return n.wrap == wrap; }), nodes.end());
 }
@@ -75,11 +94,14 @@ double WrapPath(const Model& model, const PathDescription& path, const Kinematic
   GroundReads reads{scratch.read_at, scratch.read_valid, convention == PathConvention::kOpenSim};
   const int passes = W < 2 ? 1 : 8;
   // Under OpenSim's conventions a wrap is a function of its segment's two end points alone; a
-  // later pass that meets a segment whose ends have not moved (bit for bit) reuses the solution
-  // (most multi-wrap paths: their second pass repeats the first for every surface but one).
+  // later pass that meets a segment whose ends have not moved (bit for bit, in the surface's
+  // frame) reuses the solution (most multi-wrap paths: their second pass repeats the first for
+  // every surface but one); so does a moment arm's step, within kUnmoved, from the pose's.
   std::vector<PathScratch::Solved>& solved = scratch.solved;
   solved.clear();
   const bool reuse = convention != PathConvention::kShortest && W > 1;
+  // The pose's solutions are those of OpenSim's rules proper (not the stand-ins for its NaN).
+  const bool primary = convention != PathConvention::kShortest && !undefined_as_shortest;
   double last = std::numeric_limits<double>::infinity();
   const int npoints = static_cast<int>(path.points.size());
   for (int pass = 0; pass < passes; ++pass) {
@@ -120,15 +142,13 @@ double WrapPath(const Model& model, const PathDescription& path, const Kinematic
         if (a.wrap >= 0 && b.wrap >= 0 && path.wraps[static_cast<size_t>(a.wrap)].wrap_object == path.wraps[static_cast<size_t>(b.wrap)].wrap_object)
           continue;  // the two tangent points of one surface
         WrapHint* hint = hints ? &(*hints)[static_cast<size_t>(wi) * (path.points.size() + 2 * static_cast<size_t>(W)) + static_cast<size_t>(k)] : nullptr;
+        const Eigen::Vector3d a_W = X_WG * a.p_G, b_W = X_WG * b.p_G;
         const PathScratch::Solved* seen = nullptr;
-        if (reuse)
-          for (const PathScratch::Solved& e : solved)
-            if (e.wrap == wi && e.a == a.p_G && e.b == b.p_G) {
-              seen = &e;
-              break;
-            }
-        const WrapSolution s = seen ? seen->solution : WrapOver(obj, X_WG * a.p_G, X_WG * b.p_G, hint, local, W == 1, convention, undefined_as_shortest);
-        if (reuse && !seen) solved.push_back({wi, a.p_G, b.p_G, s});
+        if (reuse) seen = Find(solved.data(), solved.size(), wi, a_W, b_W, 0.0);
+        if (!seen && primary) seen = Find(scratch.pose, scratch.pose_count, wi, a_W, b_W, kUnmoved);
+        const WrapSolution s = seen ? seen->solution : WrapOver(obj, a_W, b_W, hint, local, W == 1, convention, undefined_as_shortest);
+        if (!seen && reuse) solved.push_back({wi, a_W, b_W, s});
+        if (!seen && primary && scratch.record) scratch.record->push_back({wi, a_W, b_W, s});
         result[static_cast<size_t>(oi)] = s.status;
         if (s.status == WrapStatus::kMandatory) {
           best = s;

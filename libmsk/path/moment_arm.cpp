@@ -24,15 +24,43 @@ std::uint64_t Topology(const std::vector<PathNode>& nodes) {
   return h;
 }
 
-// Lengths (and topologies) of the paths flagged in `which` at q, which already has its couplers applied.
+// The lengths of all paths at the pose in ws.kinematics (a pose steps are then taken about),
+// their topologies, and the wraps they solved (ws.pose_wraps); each(m, length) right after
+// path m's evaluation, while ws.path holds its nodes.
+template <class Each>
+void PoseLengths(const Model& model, const std::vector<const PathDescription*>& paths, PathWorkspace& ws, bool local, Each&& each) {
+  const size_t np = paths.size();
+  if (ws.hints.size() < np) ws.hints.resize(np);
+  ws.topology.resize(np);
+  ws.pose_wraps.clear();
+  ws.pose_wraps_begin.resize(np + 1);
+  ws.path.record = &ws.pose_wraps;
+  for (size_t m = 0; m < np; ++m) {
+    ws.pose_wraps_begin[m] = ws.pose_wraps.size();
+    const double L = CalcPathLength(model, *paths[m], ws.kinematics, ws.q, ws.path, ws.convention, nullptr, &ws.hints[m], local);
+    ws.topology[m] = Topology(ws.path.nodes);
+    each(m, L);
+  }
+  ws.path.record = nullptr;
+  ws.pose_wraps_begin[np] = ws.pose_wraps.size();
+  // Headroom: a later pose solving up to a quarter more wraps than this one allocates nothing.
+  if (4 * ws.pose_wraps.capacity() < 5 * ws.pose_wraps.size()) ws.pose_wraps.reserve(2 * ws.pose_wraps.size());
+}
+
+// Lengths (and topologies) of the paths flagged in `which` at q, which already has its couplers
+// applied: a step about the pose, reusing the pose's wraps over segments that moved rigidly.
 void LengthsAt(const Model& model, const std::vector<const PathDescription*>& paths, const char* which,
                const Eigen::VectorXd& q, PathWorkspace& ws, Eigen::VectorXd& out, std::vector<std::uint64_t>& topology) {
   CalcBodyPoses(model, ws.kinematics, q);
   for (size_t m = 0; m < paths.size(); ++m) {
     if (!which[m]) continue;
+    ws.path.pose = ws.pose_wraps.data() + ws.pose_wraps_begin[m];
+    ws.path.pose_count = ws.pose_wraps_begin[m + 1] - ws.pose_wraps_begin[m];
     out[static_cast<Eigen::Index>(m)] = CalcPathLength(model, *paths[m], ws.kinematics, q, ws.path, ws.convention, nullptr, &ws.hints[m], true);
     topology[m] = Topology(ws.path.nodes);
   }
+  ws.path.pose = nullptr;
+  ws.path.pose_count = 0;
 }
 
 
@@ -141,12 +169,7 @@ void CalcPathLengths(const Model& model, const std::vector<const PathDescription
   ws.q = q;
   ApplyCouplers(model, ws.q);
   CalcBodyPoses(model, ws.kinematics, ws.q);
-  if (ws.hints.size() < paths.size()) ws.hints.resize(paths.size());
-  ws.topology.resize(paths.size());
-  for (size_t m = 0; m < paths.size(); ++m) {
-    out[static_cast<Eigen::Index>(m)] = CalcPathLength(model, *paths[m], ws.kinematics, ws.q, ws.path, ws.convention, nullptr, &ws.hints[m], local);
-    ws.topology[m] = Topology(ws.path.nodes);
-  }
+  PoseLengths(model, paths, ws, local, [&](size_t m, double L) { out[static_cast<Eigen::Index>(m)] = L; });
 }
 
 void CalcMomentArms(const Model& model, const std::vector<const PathDescription*>& paths, const Eigen::Ref<const Eigen::VectorXd>& q,
@@ -165,24 +188,21 @@ void CalcLengthsAndMomentArms(const Model& model, const std::vector<const PathDe
   ApplyCouplers(model, ws.q);
   CalcBodyPoses(model, ws.kinematics, ws.q);
   CalcMotionJacobians(model, ws.kinematics, ws.q, *ws.jacobians);
-  if (ws.hints.size() < np) ws.hints.resize(np);
-  ws.topology.resize(np);
   ws.by_differences.assign(np, 0);
   bool any_differenced = false;
-  for (size_t m = 0; m < np; ++m) {
+  PoseLengths(model, paths, ws, false, [&](size_t m, double L) {
     const Eigen::Index k = static_cast<Eigen::Index>(m);
-    base[k] = CalcPathLength(model, *paths[m], ws.kinematics, ws.q, ws.path, ws.convention, nullptr, &ws.hints[m], false);
-    ws.topology[m] = Topology(ws.path.nodes);
+    base[k] = L;
     bool wraps = false;
     for (const PathNode& node : ws.path.nodes) wraps = wraps || node.point < 0;
     if (wraps || !AnalyticLengthRate(model, *paths[m], ws)) {
       ws.by_differences[m] = 1;
       any_differenced = true;
-      continue;
+      return;
     }
     for (size_t c = 0; c < coordinates.size(); ++c)
       out(k, static_cast<Eigen::Index>(c)) = ws.depends[c * np + m] ? -ws.dl[static_cast<Eigen::Index>(c)] : 0.0;  // r = −dL/dq
-  }
+  });
   if (any_differenced) Differences(model, paths, q, coordinates, ws, base, out, h);
 }
 

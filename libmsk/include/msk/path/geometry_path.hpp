@@ -39,7 +39,7 @@ struct PathScratch {
   // solved for unmoved segment ends.
   struct Solved {
     int wrap;
-    Eigen::Vector3d a, b;
+    Eigen::Vector3d a, b;  ///< the segment's ends in the surface's frame
     WrapSolution solution;
   };
   std::vector<int> order;
@@ -47,6 +47,13 @@ struct PathScratch {
   std::vector<Eigen::Vector3d> read_at;
   std::vector<char> read_valid;
   std::vector<Solved> solved;
+  /// For moment-arm steps (path/moment_arm.cpp), unset otherwise. `record`: where an
+  /// evaluation under OpenSim's rules adds every wrap it solves. `pose` (`pose_count` of them):
+  /// the wraps solved at the pose the steps are taken about, reused for a segment whose ends
+  /// have not moved in the surface's frame (a step that moves both rigidly with the surface).
+  std::vector<Solved>* record = nullptr;
+  const Solved* pose = nullptr;
+  size_t pose_count = 0;
 };
 
 /// Nodes of the path (scratch.nodes) at pose q after CalcBodyPoses(q) into ws, wrapped by
