@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "msk/path/wrap_surface.hpp"
+#include "path/internal/within.hpp"
 
 namespace msk {
 
@@ -47,17 +48,25 @@ double Length(const std::vector<PathNode>& nodes, GroundReads* reads = nullptr) 
 // axis), over 1e-12 m unless it lies within a micrometre of it (m).
 constexpr double kUnmoved = 1e-12;
 
-// Every component within `tolerance` (false for NaN).
-bool Near(const Eigen::Vector3d& x, const Eigen::Vector3d& y, double tolerance) {
-  return std::abs(x[0] - y[0]) <= tolerance && std::abs(x[1] - y[1]) <= tolerance && std::abs(x[2] - y[2]) <= tolerance;
-}
-
 // The solution for wrap `wi` over a segment with ends within `tolerance` of a and b (surface frame).
 const PathScratch::Solved* Find(const PathScratch::Solved* solved, size_t count, int wi, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                                 double tolerance) {
   for (const PathScratch::Solved* e = solved; e != solved + count; ++e)
-    if (e->wrap == wi && Near(e->a, a, tolerance) && Near(e->b, b, tolerance)) return e;
+    if (e->wrap == wi && internal::Within(e->a, a, tolerance) && internal::Within(e->b, b, tolerance)) return e;
   return nullptr;
+}
+
+// Of the solutions for wrap `wi` with a recorded fan, the one whose segment ends lie nearest a
+// and b (surface frame), if any.
+const PathScratch::Solved* Nearest(const PathScratch::Solved* solved, size_t count, int wi, const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  const PathScratch::Solved* best = nullptr;
+  double best_distance = std::numeric_limits<double>::infinity();
+  for (const PathScratch::Solved* e = solved; e != solved + count; ++e) {
+    if (e->wrap != wi || e->fan < 0) continue;
+    const double d = std::max((e->a - a).cwiseAbs().maxCoeff(), (e->b - b).cwiseAbs().maxCoeff());
+    if (d < best_distance) best = e, best_distance = d;
+  }
+  return best;
 }
 
 void RemoveWrap(std::vector<PathNode>& nodes, int wrap) {
@@ -146,9 +155,28 @@ double WrapPath(const Model& model, const PathDescription& path, const Kinematic
         const PathScratch::Solved* seen = nullptr;
         if (reuse) seen = Find(solved.data(), solved.size(), wi, a_W, b_W, 0.0);
         if (!seen && primary) seen = Find(scratch.pose, scratch.pose_count, wi, a_W, b_W, kUnmoved);
-        const WrapSolution s = seen ? seen->solution : WrapOver(obj, a_W, b_W, hint, local, W == 1, convention, undefined_as_shortest);
-        if (!seen && reuse) solved.push_back({wi, a_W, b_W, s});
-        if (!seen && primary && scratch.record) scratch.record->push_back({wi, a_W, b_W, s});
+        WrapSolution s;
+        if (seen) {
+          s = seen->solution;
+        } else {
+          // An OpenSim ellipsoid's fan: recorded at the pose, stood in for by the pose's at a step.
+          const bool ellipsoid = primary && obj.shape == WrapShape::kEllipsoid;
+          const PathScratch::Solved* near = ellipsoid && scratch.pose_fans ? Nearest(scratch.pose, scratch.pose_count, wi, a_W, b_W) : nullptr;
+          const EllipsoidFan* about = near ? &scratch.pose_fans[near->fan] : nullptr;
+          int fan = -1;
+          if (ellipsoid && scratch.record) {
+            EllipsoidFan recorded;
+            s = WrapOver(obj, a_W, b_W, hint, local, W == 1, convention, undefined_as_shortest, about, &recorded);
+            if (recorded.valid) {
+              fan = static_cast<int>(scratch.record_fans->size());
+              scratch.record_fans->push_back(recorded);
+            }
+          } else {
+            s = WrapOver(obj, a_W, b_W, hint, local, W == 1, convention, undefined_as_shortest, about, nullptr);
+          }
+          if (reuse) solved.push_back({wi, a_W, b_W, s});
+          if (primary && scratch.record) scratch.record->push_back({wi, a_W, b_W, s, fan});
+        }
         result[static_cast<size_t>(oi)] = s.status;
         if (s.status == WrapStatus::kMandatory) {
           best = s;

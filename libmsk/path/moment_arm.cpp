@@ -33,8 +33,10 @@ void PoseLengths(const Model& model, const std::vector<const PathDescription*>& 
   if (ws.hints.size() < np) ws.hints.resize(np);
   ws.topology.resize(np);
   ws.pose_wraps.clear();
+  ws.pose_fans.clear();
   ws.pose_wraps_begin.resize(np + 1);
   ws.path.record = &ws.pose_wraps;
+  ws.path.record_fans = &ws.pose_fans;
   for (size_t m = 0; m < np; ++m) {
     ws.pose_wraps_begin[m] = ws.pose_wraps.size();
     const double L = CalcPathLength(model, *paths[m], ws.kinematics, ws.q, ws.path, ws.convention, nullptr, &ws.hints[m], local);
@@ -42,9 +44,11 @@ void PoseLengths(const Model& model, const std::vector<const PathDescription*>& 
     each(m, L);
   }
   ws.path.record = nullptr;
+  ws.path.record_fans = nullptr;
   ws.pose_wraps_begin[np] = ws.pose_wraps.size();
   // Headroom: a later pose solving up to a quarter more wraps than this one allocates nothing.
   if (4 * ws.pose_wraps.capacity() < 5 * ws.pose_wraps.size()) ws.pose_wraps.reserve(2 * ws.pose_wraps.size());
+  if (4 * ws.pose_fans.capacity() < 5 * ws.pose_fans.size()) ws.pose_fans.reserve(2 * ws.pose_fans.size());
 }
 
 // Lengths (and topologies) of the paths flagged in `which` at q, which already has its couplers
@@ -56,11 +60,13 @@ void LengthsAt(const Model& model, const std::vector<const PathDescription*>& pa
     if (!which[m]) continue;
     ws.path.pose = ws.pose_wraps.data() + ws.pose_wraps_begin[m];
     ws.path.pose_count = ws.pose_wraps_begin[m + 1] - ws.pose_wraps_begin[m];
+    ws.path.pose_fans = ws.pose_fans.data();
     out[static_cast<Eigen::Index>(m)] = CalcPathLength(model, *paths[m], ws.kinematics, q, ws.path, ws.convention, nullptr, &ws.hints[m], true);
     topology[m] = Topology(ws.path.nodes);
   }
   ws.path.pose = nullptr;
   ws.path.pose_count = 0;
+  ws.path.pose_fans = nullptr;
 }
 
 

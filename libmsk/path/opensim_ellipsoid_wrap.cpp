@@ -18,9 +18,10 @@
 
 #include "msk/path/wrap_surface.hpp"
 #include "path/internal/cylinder_contact.hpp"
-#include "path/internal/ellipsoid_nearest_lanes.hpp"
+#include "path/internal/ellipsoid_fan.hpp"
 #include "path/internal/ellipsoid_nearest_point.hpp"
 #include "path/internal/step_count.hpp"
+#include "path/internal/within.hpp"
 
 namespace msk {
 namespace {
@@ -30,42 +31,12 @@ using internal::GemsNearestOnEllipsoid;
 constexpr double kBlendMin = 0.7073;       // |cos| of the segment with its nearest axis: below, fan only
 constexpr double kBlendMax = 0.9;          // above, Frans only
 constexpr double kBoundaryBlend = 0.3;     // Frans faded out where its chord point nears a chord end
-constexpr int kFanSamples = 300;           // the chord split in 300; its interior points 1 … 298 are used
 constexpr double kSegment = 0.001;         // OpenSim's surface polyline step (m)
-
-// OpenSim's fan sum Σ v(i/300), i = 1 … 298, of the unit vectors v(τ) from the chord point
-// r1 + τ·chord to its "nearest" surface point as OpenSim finds it (GemsNearestOnEllipsoid, whose
-// Newton iteration ends at another root for some chord points: the sum has those blades too).
-// Taken sample by sample: an integral of v over exact nearest points (our former rule) tilted the
-// wrapping plane by up to 0.7 mrad from OpenSim's and left 6 moment arms more than 5 mm off. The
-// samples' iterations run on SIMD lanes, each stopping at its own step as alone
-// (path/internal/ellipsoid_nearest_lanes.hpp).
-Eigen::Vector3d FanSum(const Eigen::Vector3d& semi, const Eigen::Vector3d& r1, const Eigen::Vector3d& chord) {
-  constexpr int kFirst = 1, kCount = kFanSamples - 2;  // samples 1 … 298
-  // The samples' Newton iterations together on SIMD lanes, except those within OpenSim's 2e-13
-  // of a coordinate plane (its planar case, one by one); then the blades summed in order.
-  Eigen::Vector3d y[kCount], x[kCount];
-  internal::GemsSextic states[kCount];
-  int state_of[kCount];
-  int n = 0;
-  for (int i = 0; i < kCount; ++i) {
-    y[i] = r1 + (static_cast<double>(kFirst + i) / kFanSamples) * chord;
-    state_of[i] = -1;
-    if (internal::GemsOnCoordinatePlane(y[i])) x[i] = GemsNearestOnEllipsoid(semi, y[i]);
-    else states[n] = internal::GemsSextic(semi, y[i]), state_of[i] = n++;
-  }
-  internal::SolveGemsSextics(states, n);
-  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-  for (int i = 0; i < kCount; ++i) {
-    if (state_of[i] >= 0) x[i] = states[state_of[i]].Point(y[i]);
-    Eigen::Vector3d v = x[i] - y[i];
-    const double nv = v.norm();
-    if (nv > 0) v /= nv;
-    sum += v;
-  }
-  return sum;
-}
-
+// How far (normalized units, the mean semi-axis 1) a chord may lie from the one a recorded fan
+// was taken over for the fan's first-order form to stand in: a step of 1e-6 rad moves it by
+// about 1e-5, and the form's second-order error, ~1e-8 of the sum here, tilts the plane by
+// under 1e-10 rad.
+constexpr double kFanNear = 1e-4;
 
 // The tangent point from p on the section of the ellipsoid (semi-axes a, centre 0) by the plane
 // n·x + n4 = 0, sought from `r` as OpenSim seeks it: four residuals (in the plane, on the
@@ -173,7 +144,7 @@ double SurfacePathAsOpenSim(const Eigen::Vector3d& r1, const Eigen::Vector3d& r2
 }  // namespace
 
 WrapSolution WrapOverEllipsoidAsOpenSim(const Eigen::Vector3d& p1_m, const Eigen::Vector3d& p2_m, const Eigen::Vector3d& semi_m, int axis, int sign,
-                                        bool undefined_as_shortest) {
+                                        bool undefined_as_shortest, const EllipsoidFan* about, EllipsoidFan* record) {
   WrapSolution w;
   // OpenSim works in coordinates scaled so that the mean semi-axis is 1; its tolerances are in them.
   const double factor = 3.0 / semi_m.sum();
@@ -215,7 +186,17 @@ WrapSolution WrapOverEllipsoidAsOpenSim(const Eigen::Vector3d& p1_m, const Eigen
   double fan_weight = -1;  // unset
   if (m < kBlendMax) {
     // Fan: the mean direction from chord points to their nearest surface points, one unit from the chord's midpoint.
-    const Eigen::Vector3d fan = GemsNearestOnEllipsoid(semi, x1 + 0.5 * chord + FanSum(semi, x1, chord).normalized());
+    // At a moment arm's step the chord has moved by micrometres from the pose's: the fan to first
+    // order about the pose's (its error, second order, cancels in a central difference).
+    Eigen::Vector3d sum;
+    if (about && about->valid && internal::Within(about->x1, x1, kFanNear) && internal::Within(about->chord, chord, kFanNear)) {
+      sum = internal::FanNear(*about, x1, chord);
+    } else {
+      const EllipsoidFan f = internal::OpenSimFan(semi, x1, chord, record != nullptr);
+      sum = f.sum;
+      if (record) *record = f;
+    }
+    const Eigen::Vector3d fan = GemsNearestOnEllipsoid(semi, x1 + 0.5 * chord + sum.normalized());
     if (m <= kBlendMin) {
       c1 = fan;
       fan_weight = 1;

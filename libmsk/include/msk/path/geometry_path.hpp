@@ -41,6 +41,7 @@ struct PathScratch {
     int wrap;
     Eigen::Vector3d a, b;  ///< the segment's ends in the surface's frame
     WrapSolution solution;
+    int fan = -1;  ///< an OpenSim ellipsoid's fan, recorded: its index in the fans recorded with it
   };
   std::vector<int> order;
   std::vector<WrapStatus> status;
@@ -48,12 +49,16 @@ struct PathScratch {
   std::vector<char> read_valid;
   std::vector<Solved> solved;
   /// For moment-arm steps (path/moment_arm.cpp), unset otherwise. `record`: where an
-  /// evaluation under OpenSim's rules adds every wrap it solves. `pose` (`pose_count` of them):
-  /// the wraps solved at the pose the steps are taken about, reused for a segment whose ends
-  /// have not moved in the surface's frame (a step that moves both rigidly with the surface).
+  /// evaluation under OpenSim's rules adds every wrap it solves, and `record_fans` its
+  /// ellipsoids' fans (EllipsoidFan). `pose` (`pose_count` of them) and `pose_fans`: those of the
+  /// pose the steps are taken about — a wrap reused for a segment whose ends have not moved in
+  /// the surface's frame (a step that moves both rigidly with the surface), a fan standing in
+  /// for the one over a nearby chord.
   std::vector<Solved>* record = nullptr;
+  std::vector<EllipsoidFan>* record_fans = nullptr;
   const Solved* pose = nullptr;
   size_t pose_count = 0;
+  const EllipsoidFan* pose_fans = nullptr;
 };
 
 /// Nodes of the path (scratch.nodes) at pose q after CalcBodyPoses(q) into ws, wrapped by

@@ -60,6 +60,7 @@ struct PathWorkspace {
   /// a later pose that solves a few more wraps allocates nothing.
   std::vector<PathScratch::Solved> pose_wraps;
   std::vector<size_t> pose_wraps_begin;
+  std::vector<EllipsoidFan> pose_fans;  ///< the fans of the pose's OpenSim ellipsoid wraps (Solved::fan)
 };
 
 /// How a coordinate moves the bodies, directly or through the couplers that derive other
