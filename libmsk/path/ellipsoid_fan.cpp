@@ -75,8 +75,9 @@ EllipsoidFan OpenSimFan(const Eigen::Vector3d& semi, const Eigen::Vector3d& r1, 
     // A blade from the planar special case, or of zero length, has no derivative here.
     valid = state_of[i] >= 0 && nv > 0 && BladeRate(states[state_of[i]], inv_a2, x[i], v, nv, K);
     if (!valid) continue;
-    by_r1 += K;  // ∂y_i/∂r1 = I
-    by_chord += (static_cast<double>(kFirst + i) / kFanSamples) * K;  // ∂y_i/∂chord = τ_i I
+    // y_i = r1 + τ_i chord: ∂y_i/∂r1 = I, ∂y_i/∂chord = τ_i I.
+    by_r1 += K;
+    by_chord += (static_cast<double>(kFirst + i) / kFanSamples) * K;
   }
   EllipsoidFan fan;
   fan.x1 = r1;

@@ -284,7 +284,8 @@ WrapSolution WrapOver(const WrapObject& o, const Eigen::Vector3d& p1, const Eige
       if (convention != PathConvention::kShortest) return WrapOverCylinderAsOpenSim(p1, p2, o.radius, o.length, axis, sign, !single_wrap);
       return WrapOverCylinder(p1, p2, o.radius, o.length, axis, sign);
     case WrapShape::kEllipsoid:
-      if (convention != PathConvention::kShortest) return WrapOverEllipsoidAsOpenSim(p1, p2, o.dimensions, axis, sign, undefined_as_shortest, about, record);
+      if (convention != PathConvention::kShortest)
+        return WrapOverEllipsoidAsOpenSim(p1, p2, o.dimensions, axis, sign, undefined_as_shortest, about, record);
       return WrapOverEllipsoid(p1, p2, o.dimensions, axis, sign, hint, local);
     case WrapShape::kTorus:
       return WrapOverTorus(p1, p2, o.inner_radius, o.outer_radius, axis, sign, single_wrap, convention);

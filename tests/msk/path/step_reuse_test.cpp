@@ -12,7 +12,8 @@
 
 namespace {
 
-const char* kModels[] = {"models/arm26/arm26.osim", "models/mobl_arms/MOBL_ARMS_41.osim", "tests/reference/opensim-models/gait10dof18musc/subject01.osim",
+const char* kModels[] = {"models/arm26/arm26.osim", "models/mobl_arms/MOBL_ARMS_41.osim",
+                         "tests/reference/opensim-models/gait10dof18musc/subject01.osim",
                          "tests/reference/opensim-models/rajagopal2016/Rajagopal2016.osim"};
 
 Eigen::VectorXd RandomPose(const msk::Model& model, std::mt19937& rng) {
