@@ -24,27 +24,37 @@ std::uint64_t Topology(const std::vector<PathNode>& nodes) {
   return h;
 }
 
-// The lengths of all paths at the pose in ws.kinematics (a pose steps are then taken about),
-// their topologies, and the wraps they solved (ws.pose_wraps); each(m, length) right after
-// path m's evaluation, while ws.path holds its nodes.
+// ws.q = q with its couplers applied, and the bodies there.
+void AtPose(const Model& model, const Eigen::Ref<const Eigen::VectorXd>& q, PathWorkspace& ws) {
+  ws.q = q;
+  ApplyCouplers(model, ws.q);
+  CalcBodyPoses(model, ws.kinematics, ws.q);
+}
+
+// The lengths of all paths at the pose in ws.kinematics and their topologies; each(m, length)
+// right after path m's evaluation, while ws.path holds its nodes. With `steps` (moment-arm
+// steps follow), the wraps and ellipsoid fans they solved too (ws.pose_wraps, ws.pose_fans).
 template <class Each>
-void PoseLengths(const Model& model, const std::vector<const PathDescription*>& paths, PathWorkspace& ws, bool local, Each&& each) {
+void PoseLengths(const Model& model, const std::vector<const PathDescription*>& paths, PathWorkspace& ws, bool local, bool steps, Each&& each) {
   const size_t np = paths.size();
   if (ws.hints.size() < np) ws.hints.resize(np);
   ws.topology.resize(np);
-  ws.pose_wraps.clear();
-  ws.pose_fans.clear();
-  ws.pose_wraps_begin.resize(np + 1);
-  ws.path.record = &ws.pose_wraps;
-  ws.path.record_fans = &ws.pose_fans;
+  if (steps) {
+    ws.pose_wraps.clear();
+    ws.pose_fans.clear();
+    ws.pose_wraps_begin.resize(np + 1);
+    ws.path.record = &ws.pose_wraps;
+    ws.path.record_fans = &ws.pose_fans;
+  }
   for (size_t m = 0; m < np; ++m) {
-    ws.pose_wraps_begin[m] = ws.pose_wraps.size();
+    if (steps) ws.pose_wraps_begin[m] = ws.pose_wraps.size();
     const double L = CalcPathLength(model, *paths[m], ws.kinematics, ws.q, ws.path, ws.convention, nullptr, &ws.hints[m], local);
     ws.topology[m] = Topology(ws.path.nodes);
     each(m, L);
   }
   ws.path.record = nullptr;
   ws.path.record_fans = nullptr;
+  if (!steps) return;
   ws.pose_wraps_begin[np] = ws.pose_wraps.size();
   // Headroom: a later pose solving up to a quarter more wraps than this one allocates nothing.
   if (4 * ws.pose_wraps.capacity() < 5 * ws.pose_wraps.size()) ws.pose_wraps.reserve(2 * ws.pose_wraps.size());
@@ -172,10 +182,8 @@ bool PathDependsOn(const Model& model, const PathDescription& path, const std::v
 
 void CalcPathLengths(const Model& model, const std::vector<const PathDescription*>& paths, const Eigen::Ref<const Eigen::VectorXd>& q,
                      PathWorkspace& ws, Eigen::Ref<Eigen::VectorXd> out, bool local) {
-  ws.q = q;
-  ApplyCouplers(model, ws.q);
-  CalcBodyPoses(model, ws.kinematics, ws.q);
-  PoseLengths(model, paths, ws, local, [&](size_t m, double L) { out[static_cast<Eigen::Index>(m)] = L; });
+  AtPose(model, q, ws);
+  PoseLengths(model, paths, ws, local, false, [&](size_t m, double L) { out[static_cast<Eigen::Index>(m)] = L; });
 }
 
 void CalcMomentArms(const Model& model, const std::vector<const PathDescription*>& paths, const Eigen::Ref<const Eigen::VectorXd>& q,
@@ -190,13 +198,11 @@ void CalcLengthsAndMomentArms(const Model& model, const std::vector<const PathDe
   const size_t np = paths.size();
   UpdateDepends(model, paths, coordinates, ws);
   if (!ws.jacobians || ws.jacobians->independent != coordinates) ws.jacobians.emplace(model, coordinates);
-  ws.q = q;
-  ApplyCouplers(model, ws.q);
-  CalcBodyPoses(model, ws.kinematics, ws.q);
+  AtPose(model, q, ws);
   CalcMotionJacobians(model, ws.kinematics, ws.q, *ws.jacobians);
   ws.by_differences.assign(np, 0);
   bool any_differenced = false;
-  PoseLengths(model, paths, ws, false, [&](size_t m, double L) {
+  PoseLengths(model, paths, ws, false, true, [&](size_t m, double L) {
     const Eigen::Index k = static_cast<Eigen::Index>(m);
     base[k] = L;
     bool wraps = false;
@@ -216,7 +222,8 @@ void CalcLengthsAndMomentArmsByDifferences(const Model& model, const std::vector
                                            const Eigen::Ref<const Eigen::VectorXd>& q, const std::vector<int>& coordinates, PathWorkspace& ws,
                                            Eigen::Ref<Eigen::VectorXd> base, Eigen::Ref<Eigen::MatrixXd> out, double h) {
   UpdateDepends(model, paths, coordinates, ws);
-  CalcPathLengths(model, paths, q, ws, base);  // a full search at the pose; the steps then search near it
+  AtPose(model, q, ws);  // a full search at the pose; the steps then search near it
+  PoseLengths(model, paths, ws, false, true, [&](size_t m, double L) { base[static_cast<Eigen::Index>(m)] = L; });
   ws.by_differences.assign(paths.size(), 1);
   Differences(model, paths, q, coordinates, ws, base, out, h);
 }

@@ -1,7 +1,8 @@
 // A moment arm's steps reuse the pose's wrap solutions where a segment moved rigidly with its
-// surface (path/geometry_path.cpp, kUnmoved). Checked against central differences taken the
-// plain way — every length at q ± h a fresh evaluation at that pose, nothing reused — on four
-// models at random poses under OpenSim's rules.
+// surface (path/geometry_path.cpp, kUnmoved) and take OpenSim's ellipsoid fan to first order
+// about the pose's (path/ellipsoid_fan.cpp). Checked against central differences taken the plain
+// way — every length at q ± h a fresh evaluation at that pose, nothing reused — on four models at
+// random poses under OpenSim's rules.
 
 #include <catch2/catch.hpp>
 #include <random>
@@ -30,7 +31,7 @@ Eigen::VectorXd RandomPose(const msk::Model& model, std::mt19937& rng) {
 
 }  // namespace
 
-TEST_CASE("paths: moment-arm steps that reuse the pose's wraps equal plain central differences, on four models") {
+TEST_CASE("paths: moment-arm steps that take wraps and fans from the pose equal plain central differences, on four models") {
   const double h = 1e-6;
   for (const char* file : kModels) {
     const msk::Model model = msk::ReadOsim(test::ProjectPath(file));

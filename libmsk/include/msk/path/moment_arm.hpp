@@ -54,7 +54,7 @@ struct PathWorkspace {
   Eigen::RowVectorXd dl;           ///< one path's dL/dq
   std::vector<char> by_differences;
   std::vector<char> step_paths;  ///< the differenced paths a coordinate's steps evaluate
-  /// The wraps the last pose's evaluations solved (OpenSim's rules), path m's from
+  /// The wraps the evaluations at the last moment arms' pose solved (OpenSim's rules), path m's from
   /// pose_wraps_begin[m] to pose_wraps_begin[m + 1], which the steps about that pose reuse
   /// where a segment moved rigidly with its surface. One buffer, kept at twice its use, so that
   /// a later pose that solves a few more wraps allocates nothing.
