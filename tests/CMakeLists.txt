@@ -11,7 +11,7 @@ target_include_directories(msk_simbody_reference PUBLIC ${CMAKE_CURRENT_SOURCE_D
 target_link_libraries(msk_simbody_reference PUBLIC msk::msk SimTKsimbody SimTKmath SimTKcommon PRIVATE msk_warnings)
 target_compile_options(msk_simbody_reference PUBLIC -UNDEBUG)
 
-add_library(msk_test_main STATIC support/main.cpp support/paths.cpp support/run_tool.cpp support/model_comparison.cpp)
+add_library(msk_test_main STATIC support/main.cpp support/paths.cpp support/run_tool.cpp support/model_comparison.cpp support/random_pose.cpp)
 target_include_directories(msk_test_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # White-box tests of a library's internal pieces (libmsk/path/internal/...) include them from the source tree.
 target_include_directories(msk_test_main PUBLIC ${PROJECT_SOURCE_DIR}/libmsk)

@@ -8,23 +8,9 @@
 #include "msk/io/osim_file.hpp"
 #include "msk/path/moment_arm.hpp"
 #include "support/paths.hpp"
+#include "support/random_pose.hpp"
 
 namespace {
-
-const char* kModels[] = {"models/arm26/arm26.osim", "models/mobl_arms/MOBL_ARMS_41.osim", "tests/reference/opensim-models/gait10dof18musc/subject01.osim",
-                         "tests/reference/opensim-models/rajagopal2016/Rajagopal2016.osim"};
-
-Eigen::VectorXd RandomPose(const msk::Model& model, std::mt19937& rng) {
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
-  Eigen::VectorXd q = model.DefaultCoordinates();
-  for (int i = 0; i < model.num_coordinates(); ++i) {
-    const msk::Coordinate& c = model.coordinates[static_cast<size_t>(i)];
-    const double lo = std::max(c.range_min, -3.0), hi = std::min(c.range_max, 3.0);
-    q[i] = lo + (hi - lo) * unit(rng);
-  }
-  msk::ApplyCouplers(model, q);
-  return q;
-}
 
 struct Agreement {
   int analytic_paths = 0, differenced_paths = 0;
@@ -43,7 +29,7 @@ Agreement Compare(const msk::Model& model, msk::PathConvention convention, int p
   std::mt19937 rng(seed);
   Agreement a;
   for (int p = 0; p < poses; ++p) {
-    const Eigen::VectorXd q = RandomPose(model, rng);
+    const Eigen::VectorXd q = test::RandomPose(model, rng);
     msk::CalcLengthsAndMomentArms(model, paths, q, coords, analytic, L, R);
     msk::CalcLengthsAndMomentArmsByDifferences(model, paths, q, coords, differenced, Ld, Rd, 1e-6);
     msk::CalcLengthsAndMomentArmsByDifferences(model, paths, q, coords, coarse, Lc, Rc, 1e-5);
@@ -72,7 +58,7 @@ Agreement Compare(const msk::Model& model, msk::PathConvention convention, int p
 }  // namespace
 
 TEST_CASE("paths: analytic moment arms equal -dL/dq by central differences where the length is explicit, on four models") {
-  for (const char* file : kModels) {
+  for (const char* file : test::kPathModels) {
     const msk::Model model = msk::ReadOsim(test::ProjectPath(file));
     for (const msk::PathConvention convention : {msk::PathConvention::kOpenSim, msk::PathConvention::kShortest}) {
       const Agreement a = Compare(model, convention, 20, 5);

@@ -10,30 +10,11 @@
 #include "msk/io/osim_file.hpp"
 #include "msk/path/moment_arm.hpp"
 #include "support/paths.hpp"
-
-namespace {
-
-const char* kModels[] = {"models/arm26/arm26.osim", "models/mobl_arms/MOBL_ARMS_41.osim",
-                         "tests/reference/opensim-models/gait10dof18musc/subject01.osim",
-                         "tests/reference/opensim-models/rajagopal2016/Rajagopal2016.osim"};
-
-Eigen::VectorXd RandomPose(const msk::Model& model, std::mt19937& rng) {
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
-  Eigen::VectorXd q = model.DefaultCoordinates();
-  for (int i = 0; i < model.num_coordinates(); ++i) {
-    const msk::Coordinate& c = model.coordinates[static_cast<size_t>(i)];
-    const double lo = std::max(c.range_min, -3.0), hi = std::min(c.range_max, 3.0);
-    q[i] = lo + (hi - lo) * unit(rng);
-  }
-  msk::ApplyCouplers(model, q);
-  return q;
-}
-
-}  // namespace
+#include "support/random_pose.hpp"
 
 TEST_CASE("paths: moment-arm steps that take wraps and fans from the pose equal plain central differences, on four models") {
   const double h = 1e-6;
-  for (const char* file : kModels) {
+  for (const char* file : test::kPathModels) {
     const msk::Model model = msk::ReadOsim(test::ProjectPath(file));
     std::vector<const msk::PathDescription*> paths;
     for (const msk::Muscle& mu : model.muscles) paths.push_back(&mu.path);
@@ -46,7 +27,7 @@ TEST_CASE("paths: moment-arm steps that take wraps and fans from the pose equal 
     double worst = 0;
     int compared = 0, wrapped = 0;
     for (int pose = 0; pose < 12; ++pose) {
-      const Eigen::VectorXd q = RandomPose(model, rng);
+      const Eigen::VectorXd q = test::RandomPose(model, rng);
       msk::CalcLengthsAndMomentArms(model, paths, q, coords, ws, L, R);
       msk::CalcPathLengths(model, paths, q, plain, L0);
       REQUIRE((L - L0).cwiseAbs().maxCoeff() == 0.0);  // the pose's lengths are untouched
