@@ -86,7 +86,9 @@ void CalcMomentArms(const Model& model, const std::vector<const PathDescription*
 
 /// Both at once (the lengths at q come with the moment arms): what a frame of static
 /// optimisation or a muscle analysis needs. Analytic where the file comment says, central
-/// differences of step h elsewhere; ws.by_differences tells which paths were differenced.
+/// differences of step h elsewhere; ws.by_differences tells which paths were differenced. The
+/// steps take from the pose the wraps over segments that moved rigidly with their surface, and
+/// OpenSim's ellipsoid fans to first order (docs/moment_arms.md, "Central differences").
 void CalcLengthsAndMomentArms(const Model& model, const std::vector<const PathDescription*>& paths, const Eigen::Ref<const Eigen::VectorXd>& q,
                               const std::vector<int>& coordinates, PathWorkspace& ws, Eigen::Ref<Eigen::VectorXd> lengths,
                               Eigen::Ref<Eigen::MatrixXd> out, double h = 1e-6);
