@@ -85,6 +85,15 @@ SoWorkspace::SoWorkspace(const SoProblem& problem)
   last = Eigen::VectorXd::Zero(na);
 }
 
+const Eigen::VectorXd& CalcReportedLengths(const SoProblem& problem, SoWorkspace& ws) {
+  if (ws.lengths_pending) {
+    // ws.paths.q: the last pose, its couplers applied (applying them again changes nothing).
+    CalcPathLengths(problem.model(), problem.paths(), ws.paths.q, ws.lengths, ws.L);
+    ws.lengths_pending = false;
+  }
+  return ws.L;
+}
+
 void SolveSo(const SoProblem& problem, SoWorkspace& ws, const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& u,
              const Eigen::Ref<const Eigen::VectorXd>& tau_id, const Eigen::VectorXd& fixed, SoFrameResult& out) {
   const Model& model = problem.model();
@@ -102,12 +111,17 @@ void SolveSo(const SoProblem& problem, SoWorkspace& ws, const Eigen::Ref<const E
     // −dL/dq (path/opensim_moment_arm.hpp); its objective balances the torques the way it does,
     // with the fibre velocities its own lengthening speed gives.
     CalcPathLengths(model, problem.paths(), q, ws.lengths, ws.L);
+    ws.lengths_pending = false;
     CalcOpenSimAppliedMomentArms(model, problem.paths(), q, independent, ws.lengths, ws.R, 1e-6, &ws.speed_arms);
     for (Eigen::Index j = 0; j < ni; ++j) ws.u_ind[j] = u[independent[static_cast<size_t>(j)]];
     ws.speed.noalias() = -ws.speed_arms * ws.u_ind;
   } else {
     CalcLengthsAndMomentArms(model, problem.paths(), q, independent, ws.paths, ws.L, ws.R);
-    if (ws.lengths.convention != ws.paths.convention) CalcPathLengths(model, problem.paths(), q, ws.lengths, ws.L);
+    // The force law reads the reported lengths only with force–length–velocity; otherwise they
+    // wait for CalcReportedLengths (a second evaluation of every path at the pose, 17 % of a
+    // MoBL-ARMS frame).
+    ws.lengths_pending = ws.lengths.convention != ws.paths.convention;
+    if (flv) CalcReportedLengths(problem, ws);
     for (Eigen::Index j = 0; j < ni; ++j) ws.u_ind[j] = u[independent[static_cast<size_t>(j)]];
     ws.speed.noalias() = -ws.R * ws.u_ind;  // MTU lengthening speeds, dL/dt = −Σ_j r_j u_j
   }

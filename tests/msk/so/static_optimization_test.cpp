@@ -368,3 +368,32 @@ TEST_CASE("so: one SoProblem shared by two threads, each with its own workspace,
   msk::SoFrameResult f;
   CHECK_THROWS_AS(msk::SolveSo(problem, wrong, t.s.q.row(0).transpose(), t.s.u.row(0).transpose(), tau[0], {}, f), std::invalid_argument);
 }
+
+TEST_CASE("so: the last frame's lengths are the model's reported ones, with either force model") {
+  // With the ideal force model SolveSo does not evaluate the reported lengths (only the force
+  // path's, with the moment arms); lengths() evaluates them on asking. Both must be what
+  // CalcPathLengths reports, which differs from the force path's on MoBL-ARMS's multi-wrap paths.
+  const Trial t = MoblWithHandLoad(msk::AccelerationSource::kCoordinateSpline);
+  const Eigen::MatrixXd Q = msk::CoordinatesFromTable(t.model, t.motion);
+  const int nq = t.model.num_coordinates();
+  double force_path_apart = 0;
+  for (const msk::SoForceModel model : {msk::SoForceModel::kIdeal, msk::SoForceModel::kForceLengthVelocity}) {
+    msk::StaticOptimizationOptions o;
+    o.force_model = model;
+    msk::StaticOptimizer so(t.model, o);
+    std::vector<const msk::PathDescription*> paths;
+    for (int m : so.muscles()) paths.push_back(&t.model.muscles[static_cast<size_t>(m)].path);
+    msk::PathWorkspace reported(t.model), force(t.model, msk::ForcePathConvention(t.model.path_convention));
+    Eigen::VectorXd L(static_cast<Eigen::Index>(paths.size())), Lf(L.size());
+    msk::SoFrameResult out;
+    for (Eigen::Index f = 0; f < Q.cols(); f += 20) {
+      so.Solve(Q.col(f), Eigen::VectorXd::Zero(nq), Eigen::VectorXd::Zero(nq), {}, out);
+      msk::CalcPathLengths(t.model, paths, Q.col(f), reported, L);
+      msk::CalcPathLengths(t.model, paths, Q.col(f), force, Lf);
+      CHECK((so.lengths() - L).cwiseAbs().maxCoeff() == 0.0);
+      force_path_apart = std::max(force_path_apart, (Lf - L).cwiseAbs().maxCoeff());
+    }
+  }
+  WARN("the force path's lengths differ from the reported ones by up to " << force_path_apart << " m");
+  CHECK(force_path_apart > 1e-6);  // otherwise this test could not tell them apart
+}

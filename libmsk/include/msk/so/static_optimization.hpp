@@ -133,6 +133,9 @@ struct SoWorkspace {
   /// unit activation, g0 the passive generalized force, tau the projected inverse dynamics.
   Eigen::MatrixXd J, R, G, speed_arms;
   Eigen::VectorXd L, speed, g0, tau, active, passive;
+  /// L holds the force path's lengths, not yet the reported ones: the ideal force model needs
+  /// no lengths, so SolveSo leaves that second evaluation of every path to CalcReportedLengths.
+  bool lengths_pending = false;
   /// The warm start: the last converged activations, the multiplier and the rows it belongs to.
   Eigen::VectorXd last, lambda;
   std::vector<int> last_rows;
@@ -151,6 +154,10 @@ struct SoWorkspace {
 /// std::invalid_argument for a workspace made for another problem.
 void SolveSo(const SoProblem& problem, SoWorkspace& ws, const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& u,
              const Eigen::Ref<const Eigen::VectorXd>& tau_id, const Eigen::VectorXd& fixed, SoFrameResult& out);
+
+/// The MTU lengths (the model's reported convention) at the last SolveSo's pose, in ws.L:
+/// computed there with force–length–velocity, here on first asking with the ideal force model.
+const Eigen::VectorXd& CalcReportedLengths(const SoProblem& problem, SoWorkspace& ws);
 
 /// A problem with its workspace, for code that solves on one thread (the tools, the pipeline).
 class StaticOptimizer {
@@ -179,9 +186,10 @@ class StaticOptimizer {
   const Eigen::MatrixXd& generalized_force_per_activation() const { return ws_.G; }
   const Eigen::VectorXd& passive_generalized_force() const { return ws_.g0; }
   const Eigen::VectorXd& projected_torque() const { return ws_.tau; }
-  /// Moment arms (muscles x independent coordinates) and MTU lengths of the last Solve.
+  /// Moment arms (muscles x independent coordinates) and MTU lengths of the last Solve (the
+  /// lengths evaluated on first asking with the ideal force model, CalcReportedLengths).
   const Eigen::MatrixXd& moment_arms() const { return ws_.R; }
-  const Eigen::VectorXd& lengths() const { return ws_.L; }
+  const Eigen::VectorXd& lengths() { return CalcReportedLengths(problem_, ws_); }
   const SoProblem& problem() const { return problem_; }
 
  private:
