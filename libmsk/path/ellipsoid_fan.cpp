@@ -16,10 +16,11 @@ constexpr int kFanSamples = 300;  // the chord split in 300; its interior points
 // theorem ∂t/∂y_j = w_j / S with w_k = x_k / P_k and S = Σ x_k² / (a_k² P_k), and
 //   ∂x/∂y − I = diag(d) − w wᵀ / S,   d_k = a_k² / P_k − 1,
 //   K = (I − v vᵀ)/|x − y| · (∂x/∂y − I) = (diag(d) − v (d∘v)ᵀ − z wᵀ) / |x − y|,   z = (w − (v·w) v) / S.
-// False where the iteration stopped off the surface or S vanishes. OpenSim stops it once the
-// sextic is under 1e-9, which where the P_k are small (chord points deep inside) leaves x up to
-// ~1e-4 off the surface; the derivative of that stopped iterate is then not the root's (first-order
-// errors of ~1 % were measured at |g| ~ 1e-5), so such a fan keeps its full evaluation at the steps.
+// False where the iteration stopped off the surface (|g| ≥ 1e-6) or S vanishes. OpenSim stops it
+// once the sextic is under 1e-9, which where the P_k are small (chord points deep inside, P_k
+// ~ 0.07) leaves |g| at 1e-6 and more; the derivative of that stopped iterate is then not the
+// root's (letting |g| up to 1e-4 through gave first-order errors of up to 0.7 % of the change),
+// so such a fan keeps its full evaluation at the steps.
 bool BladeRate(const GemsSextic& s, const Eigen::Vector3d& inv_a2, const Eigen::Vector3d& x, const Eigen::Vector3d& v, double nv,
                Eigen::Matrix3d& K) {
   const Eigen::Vector3d inv_P(1 / s.P, 1 / s.Q, 1 / s.R);

@@ -33,9 +33,10 @@ constexpr double kBlendMax = 0.9;          // above, Frans only
 constexpr double kBoundaryBlend = 0.3;     // Frans faded out where its chord point nears a chord end
 constexpr double kSegment = 0.001;         // OpenSim's surface polyline step (m)
 // How far (normalized units, the mean semi-axis 1) a chord may lie from the one a recorded fan
-// was taken over for the fan's first-order form to stand in: a step of 1e-6 rad moves it by
-// about 1e-5, and the form's second-order error, ~1e-8 of the sum here, tilts the plane by
-// under 1e-10 rad.
+// was taken over for the fan's first-order form to stand in. A step of 1e-6 rad moves it by
+// about 1e-5, where the form's error is about 5e-10 of the sum; at this bound it is up to 5e-8
+// (measured on tests/msk/path/ellipsoid_fan_test.cpp's chords), and being second order it
+// cancels in a central difference.
 constexpr double kFanNear = 1e-4;
 
 // The tangent point from p on the section of the ellipsoid (semi-axes a, centre 0) by the plane

@@ -56,8 +56,8 @@ struct PathWorkspace {
   std::vector<char> step_paths;  ///< the differenced paths a coordinate's steps evaluate
   /// The wraps the evaluations at the last moment arms' pose solved (OpenSim's rules), path m's from
   /// pose_wraps_begin[m] to pose_wraps_begin[m + 1], which the steps about that pose reuse
-  /// where a segment moved rigidly with its surface. One buffer, kept at twice its use, so that
-  /// a later pose that solves a few more wraps allocates nothing.
+  /// where a segment moved rigidly with its surface. One buffer with headroom (a quarter more than
+  /// its use), so that a later pose that solves a few more wraps allocates nothing.
   std::vector<PathScratch::Solved> pose_wraps;
   std::vector<size_t> pose_wraps_begin;
   std::vector<EllipsoidFan> pose_fans;  ///< the fans of the pose's OpenSim ellipsoid wraps (Solved::fan)
