@@ -169,8 +169,27 @@ LeastNormReport SolveBoundedLeastViolation(const Eigen::Ref<const Eigen::MatrixX
   int total = 0;
   double eps = std::max(1e-2 * scale, eps_min), last = eps;
   for (;;) {
+    ws.lambda_stage = lambda;
     lambda *= last / eps;
     rep.converged = Ascend(A, b, l, u, eps, 0.0, lambda, x, ws, stationary, max_iterations, rep);
+    if (!rep.converged && last != eps) {
+      // λ·ε_last/ε is the stage's optimum r/ε only if the residual r stays; where it moves, the
+      // scaled multiplier can also throw the rows the free activations meet far off, and the
+      // ascent creeps in Armijo-shortened steps from a wrong free set (a grip frame on MoBL-ARMS:
+      // residual 3 055 after 100 steps, against 0.40 from the last stage's own multiplier in 3).
+      // The attempt from that multiplier is made too, and the one nearer stationarity kept.
+      total += rep.iterations;
+      ws.lambda_first = lambda;
+      ws.x_first = x;
+      const double first = rep.residual;
+      lambda = ws.lambda_stage;
+      rep.converged = Ascend(A, b, l, u, eps, 0.0, lambda, x, ws, stationary, max_iterations, rep);
+      if (!rep.converged && !(rep.residual < first)) {
+        lambda = ws.lambda_first;
+        x = ws.x_first;
+        rep.residual = first;
+      }
+    }
     total += rep.iterations;
     if (eps <= eps_min) break;
     last = eps;

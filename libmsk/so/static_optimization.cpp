@@ -211,22 +211,31 @@ void SolveSo(const SoProblem& problem, SoWorkspace& ws, const Eigen::Ref<const E
     if (!solved) out.message = "every actuator is held and the held forces do not balance the torques";
   } else if (options.exponent == 2 && options.dense_fast_path) {
     if (rows != ws.last_rows) ws.lambda.resize(0);  // a different system: start from its min-norm multiplier
-    const LeastNormReport rep = SolveBoundedLeastNorm(A, b, lo, hi, ws.lambda, x, ws.dense, options.constraint_tolerance);
-    out.iterations = rep.iterations;
     out.solver = "dense";
-    solved = rep.converged;
-    if (!solved) {
-      ws.lambda.resize(0);
-      // When no activations within their bounds meet the torques to the residual a general
-      // solver's answer would have to meet (proven), Ipopt is not asked: the frame is reported
-      // failed, with the bounded activations nearest to meeting them in the least-squares sense.
+    // When no activations within their bounds meet the torques to the residual a general
+    // solver's answer would have to meet (proven), Ipopt is not asked: the frame is reported
+    // failed, with the bounded activations nearest to meeting them in the least-squares sense.
+    auto prove = [&] {
       const LeastNormReport fit = SolveBoundedLeastViolation(A, b, lo, hi, ws.fit, ws.dense, accepted_residual);
-      if (fit.infeasible) {
-        proven_infeasible = true;
-        x = ws.fit;
-        out.iterations += fit.iterations;
-        out.message = "infeasible: no activations within their bounds meet the torques (least-squares compromise, residual " +
-                      std::to_string(fit.residual) + ")";
+      if (!fit.infeasible) return;
+      proven_infeasible = true;
+      x = ws.fit;
+      out.iterations += fit.iterations;
+      out.message =
+          "infeasible: no activations within their bounds meet the torques (least-squares compromise, residual " + std::to_string(fit.residual) + ")";
+    };
+    // A frame after one proven infeasible (a held grip the arm cannot balance lasts for frames)
+    // tries the proof first, sparing the ascent that fails on it (about 100 Newton steps). The
+    // proof depends on the problem alone, so a frame's result is the same either way.
+    const bool proof_first = ws.last_infeasible && rows == ws.last_rows;
+    if (proof_first) prove();
+    if (!proven_infeasible) {
+      const LeastNormReport rep = SolveBoundedLeastNorm(A, b, lo, hi, ws.lambda, x, ws.dense, options.constraint_tolerance);
+      out.iterations = rep.iterations;
+      solved = rep.converged;
+      if (!solved) {
+        ws.lambda.resize(0);
+        if (!proof_first) prove();
       }
     }
   }
@@ -241,6 +250,7 @@ void SolveSo(const SoProblem& problem, SoWorkspace& ws, const Eigen::Ref<const E
     if (rep.converged && !solved) out.message = "constraint residual " + std::to_string(rep.residual) + " above tolerance";
   }
   ws.last_rows = rows;
+  ws.last_infeasible = proven_infeasible;
   for (Eigen::Index k = 0; k < n; ++k) a_all[cols[static_cast<size_t>(k)]] = x[k];
   out.converged = solved;
   out.constrained = static_cast<int>(m);

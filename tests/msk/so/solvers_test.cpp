@@ -177,6 +177,64 @@ TEST_CASE("so solvers: unbounded reserve columns take the rows they span out of 
   CHECK(fit.residual > 1.0);
 }
 
+namespace {
+
+// A MoBL-ARMS-like frame: 13 rows, 42 muscles of either sign reaching 30 % of the rows each, six
+// unbounded reserves of 100 carrying the first six rows, and the others' torques up to 2.5 times
+// what activations near 0.5 produce (feasible or not, by seed).
+Problem WithReserves(unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> U(-1, 1);
+  const int m = 13, nm = 42, nr = 6, n = nm + nr;
+  Problem p;
+  p.A.setZero(m, n);
+  for (int i = 0; i < m; ++i)
+    for (int j = 0; j < nm; ++j) p.A(i, j) = U(rng) > 0.3 ? 0.0 : 50 * U(rng);
+  for (int r = 0; r < nr; ++r) p.A(r, nm + r) = 100;
+  Eigen::VectorXd a(nm);
+  for (int j = 0; j < nm; ++j) a[j] = 0.5 * (1 + U(rng));
+  p.b = p.A.leftCols(nm) * a * (1.0 + 0.3 * std::abs(U(rng)));
+  for (int r = 0; r < nr; ++r) p.b[r] = 100 * U(rng);
+  p.b.tail(m - nr) *= 1.5 + U(rng);
+  p.lo = Eigen::VectorXd::Zero(n);
+  p.hi = Eigen::VectorXd::Ones(n);
+  p.lo.tail(nr).setConstant(-std::numeric_limits<double>::infinity());
+  p.hi.tail(nr).setConstant(std::numeric_limits<double>::infinity());
+  return p;
+}
+
+}  // namespace
+
+TEST_CASE("so solvers: with unbounded reserves the compromise is still proven or met when the residual moves between stages") {
+  // The continuation's scaled start λ·ε_last/ε assumes the residual stays; on these problems it
+  // often moves, and from the scaled start alone the ascent ran away on 44 of these 400 seeds
+  // (residuals of 40 to 9e6, nothing proven; 56 of these assertions then fail). The bounded
+  // least-squares compromise is either proven infeasible with first-order conditions met, or
+  // nearly meets the torques (the nearly infeasible seeds leave ε‖λ‖ of up to 1e-5).
+  int proven = 0, met = 0;
+  double worst_kkt = 0, worst_met = 0;
+  for (unsigned seed = 1; seed <= 400; ++seed) {
+    const Problem p = WithReserves(seed);
+    msk::LeastNormWorkspace ws;
+    Eigen::VectorXd x;
+    const msk::LeastNormReport fit = msk::SolveBoundedLeastViolation(p.A, p.b, p.lo, p.hi, x, ws, 1e-6);
+    INFO("seed " << seed << ": " << fit.iterations << " iterations, residual " << fit.residual);
+    if (fit.infeasible) {
+      ++proven;
+      const double kkt = LeastSquaresKktError(p, x);
+      worst_kkt = std::max(worst_kkt, kkt);
+      CHECK(kkt < 1e-6);
+    } else {
+      ++met;
+      worst_met = std::max(worst_met, fit.residual);
+      CHECK(fit.residual < 1e-4);
+    }
+  }
+  INFO(proven << " proven infeasible, " << met << " met, worst first-order error " << worst_kkt << ", worst residual met " << worst_met);
+  CHECK(proven > 50);  // the seeds do reach both cases
+  CHECK(met > 50);
+}
+
 TEST_CASE("so solvers: torques beyond the actuators' reach are reported as not solved by both") {
   Problem p = Random(7, 50, 0.3, 7);
   p.b *= 40;  // needs activations far above 1

@@ -38,6 +38,8 @@ struct LeastNormReport {
 /// Per-thread scratch, sized on first use.
 struct LeastNormWorkspace {
   Eigen::VectorXd g, r, d, lambda_trial, x_trial, lambda_relaxed;
+  // SolveBoundedLeastViolation's stages: the last stage's multiplier, and a failed first attempt.
+  Eigen::VectorXd lambda_stage, lambda_first, x_first;
   Eigen::MatrixXd H;
   Eigen::LDLT<Eigen::MatrixXd> ldlt;
   // SolveBoundedLeastViolation's proof: the free columns and a rank-revealing QR of them.
