@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace msk {
 namespace {
@@ -37,12 +38,23 @@ bool Ascend(const Eigen::Ref<const Eigen::MatrixXd>& A, const Eigen::Ref<const E
             const Eigen::Ref<const Eigen::VectorXd>& u, double eps, double mu, Eigen::VectorXd& lambda, Eigen::VectorXd& x, LeastNormWorkspace& ws,
             double tol, int max_iterations, LeastNormReport& rep) {
   double D = Dual(A, b, l, u, lambda, ws.g, x, eps);
+  double best = std::numeric_limits<double>::infinity();
+  int stalled = 0;
   for (rep.iterations = 0; rep.iterations <= max_iterations; ++rep.iterations) {
     ws.r = b;
     ws.r.noalias() -= A * x;  // ∇D
     if (eps > 0) ws.r -= eps * lambda;
     rep.residual = ws.r.size() ? ws.r.cwiseAbs().maxCoeff() : 0.0;
     if (rep.residual <= tol) return true;
+    // With ε > 0 (a bounded, strongly concave dual) a gradient within 1e4 of the tolerance that
+    // sets no new low for 10 steps has met round-off: λ = r/ε grows to 1e7 and more as ε falls,
+    // x = clamp(Aᵀλ) keeps only so many digits, and further steps wander at that level
+    // (MoBL-ARMS frames far beyond its strength ran every stage to its limit there). Larger
+    // gradients that stall are an ascent creeping from a wrong free set, which goes on.
+    if (eps > 0 && rep.residual <= 1e4 * tol) {
+      if (rep.residual < best) best = rep.residual, stalled = 0;
+      else if (++stalled == 10) break;
+    }
     if (rep.iterations == max_iterations) break;
     FreeSetHessian(A, l, u, ws, mu + eps);
     ws.ldlt.compute(ws.H);
@@ -152,23 +164,33 @@ LeastNormReport SolveBoundedLeastNorm(const Eigen::Ref<const Eigen::MatrixXd>& A
 }
 
 LeastNormReport SolveBoundedLeastViolation(const Eigen::Ref<const Eigen::MatrixXd>& A, const Eigen::Ref<const Eigen::VectorXd>& b,
-                                           const Eigen::Ref<const Eigen::VectorXd>& l, const Eigen::Ref<const Eigen::VectorXd>& u,
-                                           Eigen::VectorXd& x, LeastNormWorkspace& ws, double certify_tol, double relative_eps, int max_iterations) {
+                                           const Eigen::Ref<const Eigen::VectorXd>& l, const Eigen::Ref<const Eigen::VectorXd>& u, Eigen::VectorXd& x,
+                                           LeastNormWorkspace& ws, double certify_tol, double relative_eps, int max_iterations, bool warm) {
   const Eigen::Index m = A.rows(), n = A.cols();
   LeastNormReport rep;
   const double scale = Size(A, x, ws);
   const double eps_min = relative_eps * scale;
   Eigen::VectorXd& lambda = ws.lambda_relaxed;
-  MinimumNormMultiplier(A, b, lambda, ws);
   // Stationary when the dual gradient b − A x − ελ is round-off of b.
   const double stationary = 1e-10 * std::max(1.0, b.size() ? b.cwiseAbs().maxCoeff() : 0.0);
+  int total = 0;
+  // The last frame's compromise (λ = r/ε, rescaled to this ε) is near this one's: from it the
+  // final stage alone converges in 5–13 steps, against 100–300 for the whole continuation (grip
+  // frames of the synthetic reach on MoBL-ARMS; 2 of 21 did not, and fall back after 30).
+  bool settled = false;
+  if (warm && lambda.size() == m && ws.eps_relaxed > 0 && lambda.allFinite()) {
+    lambda *= ws.eps_relaxed / eps_min;
+    settled = Ascend(A, b, l, u, eps_min, 0.0, lambda, x, ws, stationary, std::min(max_iterations, 30), rep);
+    total += rep.iterations;
+    rep.converged = settled;
+  }
+  if (!settled) MinimumNormMultiplier(A, b, lambda, ws);
   // By continuation: a small ε leaves the dual nearly flat along the directions no free
   // activation spans, where the iteration creeps; from ε = 1e-2·‖A‖²/m down by 100 each time,
   // each stage from the last one's solution (λ = r/ε: scaled up with 1/ε), every stage takes a
   // few dozen steps at most.
-  int total = 0;
   double eps = std::max(1e-2 * scale, eps_min), last = eps;
-  for (;;) {
+  for (; !settled;) {
     ws.lambda_stage = lambda;
     lambda *= last / eps;
     rep.converged = Ascend(A, b, l, u, eps, 0.0, lambda, x, ws, stationary, max_iterations, rep);
@@ -196,6 +218,7 @@ LeastNormReport SolveBoundedLeastViolation(const Eigen::Ref<const Eigen::MatrixX
     eps = std::max(1e-2 * eps, eps_min);
   }
   rep.iterations = total;
+  ws.eps_relaxed = rep.converged ? eps_min : 0;  // a warm start's multiplier, if it is one
   ws.r = b;
   ws.r.noalias() -= A * x;
   rep.residual = ws.r.size() ? ws.r.cwiseAbs().maxCoeff() : 0.0;

@@ -215,8 +215,12 @@ void SolveSo(const SoProblem& problem, SoWorkspace& ws, const Eigen::Ref<const E
     // When no activations within their bounds meet the torques to the residual a general
     // solver's answer would have to meet (proven), Ipopt is not asked: the frame is reported
     // failed, with the bounded activations nearest to meeting them in the least-squares sense.
+    // A frame after one proven infeasible (a held grip the arm cannot balance lasts for frames)
+    // tries the proof first, from the last frame's compromise, sparing the ascent that fails on
+    // it (about 100 Newton steps) and most of the continuation.
+    const bool proof_first = ws.last_infeasible && rows == ws.last_rows;
     auto prove = [&] {
-      const LeastNormReport fit = SolveBoundedLeastViolation(A, b, lo, hi, ws.fit, ws.dense, accepted_residual);
+      const LeastNormReport fit = SolveBoundedLeastViolation(A, b, lo, hi, ws.fit, ws.dense, accepted_residual, 1e-10, 100, proof_first);
       if (!fit.infeasible) return;
       proven_infeasible = true;
       x = ws.fit;
@@ -224,10 +228,6 @@ void SolveSo(const SoProblem& problem, SoWorkspace& ws, const Eigen::Ref<const E
       out.message =
           "infeasible: no activations within their bounds meet the torques (least-squares compromise, residual " + std::to_string(fit.residual) + ")";
     };
-    // A frame after one proven infeasible (a held grip the arm cannot balance lasts for frames)
-    // tries the proof first, sparing the ascent that fails on it (about 100 Newton steps). The
-    // proof depends on the problem alone, so a frame's result is the same either way.
-    const bool proof_first = ws.last_infeasible && rows == ws.last_rows;
     if (proof_first) prove();
     if (!proven_infeasible) {
       const LeastNormReport rep = SolveBoundedLeastNorm(A, b, lo, hi, ws.lambda, x, ws.dense, options.constraint_tolerance);

@@ -397,3 +397,54 @@ TEST_CASE("so: the last frame's lengths are the model's reported ones, with eith
   WARN("the force path's lengths differ from the reported ones by up to " << force_path_apart << " m");
   CHECK(force_path_apart > 1e-6);  // otherwise this test could not tell them apart
 }
+
+TEST_CASE("so: frames far beyond the muscles' strength are proven infeasible in a few hundred steps, in a run as alone") {
+  // MoBL-ARMS with the torque objective under five times the hand load: runs of frames no
+  // activations can balance, by far. A run tries each frame after a proven one by its proof
+  // first; a fresh optimizer per frame tries the ascent (which fails) first. Their compromises
+  // stall at round-off (λ = r/ε beyond 1e7), where every stage used to run to its 100 steps:
+  // 487 steps a frame alone before, 233 now; 140 in the run.
+  const double kLoad = 5;
+  const Trial t = MoblWithHandLoad(msk::AccelerationSource::kCoordinateSpline);
+  msk::StaticOptimizationOptions o;
+  o.objective = msk::SoObjective::kTorque;
+  msk::StaticOptimizer run(t.model, o);
+  msk::InverseDynamics id(t.model);
+  std::vector<msk::AppliedLoad> applied;
+  Eigen::VectorXd tau(t.model.num_coordinates());
+  auto proven = [](const msk::SoFrameResult& f) { return f.message.rfind("infeasible: no activations", 0) == 0; };
+  int infeasible = 0, after_infeasible = 0, run_steps = 0, alone_steps = 0;
+  double worst = 0;
+  bool last_proven = false;
+  for (int k = 0; k < t.motion.num_frames(); ++k) {
+    const Eigen::VectorXd q = t.s.q.row(k).transpose(), u = t.s.u.row(k).transpose(), a = t.s.udot.row(k).transpose();
+    id.UpdateKinematics(q);
+    t.loads.At(t.motion.time[static_cast<size_t>(k)], id.kinematics(), applied);
+    for (msk::AppliedLoad& l : applied) l.force *= kLoad, l.torque *= kLoad;
+    id.Calc(q, u, a, applied, tau);
+    msk::SoFrameResult f;
+    run.Solve(q, u, tau, {}, f);
+    const bool now = proven(f);
+    if (now) {
+      ++infeasible;
+      msk::StaticOptimizer alone(t.model, o);
+      msk::SoFrameResult g;
+      alone.Solve(q, u, tau, {}, g);
+      INFO("frame " << k << ": " << f.iterations << " steps in the run, " << g.iterations << " alone");
+      CHECK(proven(g));
+      worst = std::max(worst, (f.activation - g.activation).cwiseAbs().maxCoeff());
+      if (last_proven) {
+        ++after_infeasible;
+        run_steps += f.iterations;
+        alone_steps += g.iterations;
+      }
+    }
+    last_proven = now;
+  }
+  INFO(infeasible << " frames proven infeasible, " << after_infeasible << " after another: " << run_steps << " Newton steps in the run, "
+                  << alone_steps << " alone; activations differ by up to " << worst);
+  CHECK(infeasible >= 50);
+  CHECK(worst < 1e-7);
+  CHECK(run_steps + 50 * after_infeasible < alone_steps);  // the failing ascent spared (91 steps a frame)
+  CHECK(alone_steps < 300 * after_infeasible);
+}

@@ -38,8 +38,10 @@ struct LeastNormReport {
 /// Per-thread scratch, sized on first use.
 struct LeastNormWorkspace {
   Eigen::VectorXd g, r, d, lambda_trial, x_trial, lambda_relaxed;
-  // SolveBoundedLeastViolation's stages: the last stage's multiplier, and a failed first attempt.
+  // SolveBoundedLeastViolation's stages: the last stage's multiplier, and a failed first attempt;
+  // the ε its last compromise (lambda_relaxed) was for, if it converged.
   Eigen::VectorXd lambda_stage, lambda_first, x_first;
+  double eps_relaxed = 0;
   Eigen::MatrixXd H;
   Eigen::LDLT<Eigen::MatrixXd> ldlt;
   // SolveBoundedLeastViolation's proof: the free columns and a rank-revealing QR of them.
@@ -67,10 +69,11 @@ bool ProvesNoSolutionWithin(const Eigen::Ref<const Eigen::MatrixXd>& A, const Ei
 /// scales with the problem), from the unconstrained minimum-norm multiplier. `x` returns it; the
 /// report's residual is its max |A x − b|, `converged` whether the iteration reached stationarity,
 /// `infeasible` whether its residual proves that no x within the bounds meets |A x − b| ≤
-/// certify_tol in every row.
+/// certify_tol in every row. With `warm`, the compromise this workspace last computed is for a
+/// neighbouring problem of the same rows (the last frame's): its multiplier is tried first.
 LeastNormReport SolveBoundedLeastViolation(const Eigen::Ref<const Eigen::MatrixXd>& A, const Eigen::Ref<const Eigen::VectorXd>& b,
                                            const Eigen::Ref<const Eigen::VectorXd>& lower, const Eigen::Ref<const Eigen::VectorXd>& upper,
                                            Eigen::VectorXd& x, LeastNormWorkspace& ws, double certify_tol, double relative_eps = 1e-10,
-                                           int max_iterations = 100);
+                                           int max_iterations = 100, bool warm = false);
 
 }  // namespace msk
