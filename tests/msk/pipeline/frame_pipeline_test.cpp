@@ -46,12 +46,18 @@ msk::FramePipelineOptions Options(const msk::Model& model) {
   return o;
 }
 
+// Every marker of the model, weight 1.
+std::vector<msk::IkMarkerTask> AllMarkers(const msk::Model& model) {
+  std::vector<msk::IkMarkerTask> tasks;
+  for (int k = 0; k < static_cast<int>(model.markers.size()); ++k) tasks.push_back({k, 1.0});
+  return tasks;
+}
+
 }  // namespace
 
 TEST_CASE("frame pipeline: markers of a known MoBL-ARMS motion give its q, q-dot, q-ddot and torques, and the grip muscles held") {
   const msk::Model model = msk::ReadOsim(test::ProjectPath("models/mobl_arms/MOBL_ARMS_41.osim"));
-  std::vector<msk::IkMarkerTask> tasks;
-  for (int k = 0; k < static_cast<int>(model.markers.size()); ++k) tasks.push_back({k, 1.0});
+  const std::vector<msk::IkMarkerTask> tasks = AllMarkers(model);
   const msk::FramePipelineOptions options = Options(model);
   msk::FramePipeline pipeline(model, tasks, options);
   // The separate stages, run on the same sequence, for the exact comparison.
@@ -155,8 +161,7 @@ TEST_CASE("frame pipeline: a grip the arm cannot hold is proven infeasible frame
   // optimizer; the pipeline's starts from the last frame's compromise (5–13 Newton steps where
   // that settles, against 100–300).
   const msk::Model model = msk::ReadOsim(test::ProjectPath("models/mobl_arms/MOBL_ARMS_41.osim"));
-  std::vector<msk::IkMarkerTask> tasks;
-  for (int k = 0; k < static_cast<int>(model.markers.size()); ++k) tasks.push_back({k, 1.0});
+  const std::vector<msk::IkMarkerTask> tasks = AllMarkers(model);
   const msk::FramePipelineOptions options = Options(model);
   msk::FramePipeline pipeline(model, tasks, options);
   const auto& names = pipeline.actuator_names();
