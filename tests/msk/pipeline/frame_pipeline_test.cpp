@@ -8,7 +8,9 @@
 #include <cmath>
 #include <string>
 
+#include "msk/io/coordinate_table.hpp"
 #include "msk/io/osim_file.hpp"
+#include "msk/io/storage_file.hpp"
 #include "msk/model/kinematics.hpp"
 #include "support/paths.hpp"
 
@@ -135,32 +137,14 @@ TEST_CASE("frame pipeline: refuses a non-positive frame period and a zero lag") 
   CHECK_THROWS_WITH(msk::FramePipeline(model, {{0, 1.0}}, o), Catch::Contains("lag"));
 }
 
-namespace {
-
-// The synthetic reach of tests/reference/opensim-4.6/mobl/README.md (and bench_motion): centre
-// + amplitude sin(2πft + φ), degrees.
-Eigen::VectorXd Reach(const msk::Model& m, double t) {
-  struct S {
-    const char* name;
-    double centre, amplitude, f, phase;
-  };
-  const S s[] = {{"elv_angle", 40, 30, 0.5, 0},       {"shoulder_elv", 60, 25, 0.7, 0.3}, {"shoulder_rot", 10, 30, 0.9, 0.6},
-                 {"elbow_flexion", 60, 35, 1.1, 0.9}, {"pro_sup", 0, 40, 0.6, 1.2},       {"deviation", 5, 8, 1.3, 1.5},
-                 {"flexion", 0, 30, 0.8, 1.8}};
-  Eigen::VectorXd q = m.DefaultCoordinates();
-  for (const S& x : s) q[m.GetCoordinate(x.name)] = (x.centre + x.amplitude * std::sin(2 * M_PI * x.f * t + x.phase)) * M_PI / 180;
-  msk::ApplyCouplers(m, q);
-  return q;
-}
-
-}  // namespace
-
 TEST_CASE("frame pipeline: a grip the arm cannot hold is proven infeasible frame after frame, from the last frame's compromise, as alone") {
-  // The synthetic reach with 20 N down on the hand and the finger flexors and extensors held at
-  // 0.05: a run of frames (72–101) no activations balance. Each is solved again by a fresh
-  // optimizer; the pipeline's starts from the last frame's compromise (5–13 Newton steps where
-  // that settles, against 100–300).
+  // The synthetic reach (OpenSim 4.6's reference motion) with 20 N down on the hand and the
+  // finger flexors and extensors held at 0.05: a run of frames (72–101) no activations balance.
+  // Each is solved again by a fresh optimizer; the pipeline's starts from the last frame's
+  // compromise (5–13 Newton steps where that settles, against 100–300).
   const msk::Model model = msk::ReadOsim(test::ProjectPath("models/mobl_arms/MOBL_ARMS_41.osim"));
+  const Eigen::MatrixXd reach =
+      msk::CoordinatesFromTable(model, msk::ReadStorage(test::ReferencePath("reference/opensim-4.6/mobl/synthetic_motion.mot")));
   const std::vector<msk::IkMarkerTask> tasks = AllMarkers(model);
   const msk::FramePipelineOptions options = Options(model);
   msk::FramePipeline pipeline(model, tasks, options);
@@ -174,14 +158,14 @@ TEST_CASE("frame pipeline: a grip the arm cannot hold is proven infeasible frame
   msk::KinematicsWorkspace kin(model);
   Eigen::Matrix3Xd markers(3, model.markers.size());
   auto proven = [](const msk::SoFrameResult& f) { return f.message.rfind("infeasible: no activations", 0) == 0; };
-  pipeline.Reset(Reach(model, 0));
+  pipeline.Reset(reach.col(0));
   int infeasible = 0, after = 0, settled = 0, run_steps = 0, alone_steps = 0, ipopt = 0;
   double worst = 0;
   bool last_proven = false;
-  for (int f = 0; f < 200; ++f) {
-    msk::CalcBodyPoses(model, kin, Reach(model, 0.01 * f));
+  for (Eigen::Index f = 0; f < reach.cols(); ++f) {
+    msk::CalcBodyPoses(model, kin, reach.col(f));
     msk::CalcMarkerPositions(model, kin, markers);
-    const msk::FrameOutput& out = pipeline.Step(0.01 * f, markers, loads, held);
+    const msk::FrameOutput& out = pipeline.Step(0.01 * static_cast<double>(f), markers, loads, held);
     if (!out.ready) continue;
     ipopt += std::string(out.so.solver) == "ipopt";
     const bool now = proven(out.so);
