@@ -57,25 +57,30 @@ std::uint64_t HeaderWord(const Layout& L, const std::vector<std::uint8_t>& b, st
 // Header + data bytes (decoded from base64 when needed) → the array's uncompressed bytes.
 std::vector<std::uint8_t> Unpack(const Layout& L, const XMLElement* e, const std::vector<std::uint8_t>& b) {
   const std::size_t hb = static_cast<std::size_t>(L.header_bytes);
-  auto need = [&](std::size_t n) {
-    if (b.size() < n) Fail(L, e, "binary data truncated: " + std::to_string(b.size()) + " bytes where the header needs " + std::to_string(n));
+  // `count` bytes from `at` must lie inside b. The counts come from the file, so the test is
+  // written without `at + count`, which a header word near 2^64 wraps round to a small number.
+  auto need = [&](std::uint64_t at, std::uint64_t count) {
+    if (count > b.size() || at > b.size() - count)
+      Fail(L, e,
+           "binary data truncated: " + std::to_string(b.size()) + " bytes where the header needs " + std::to_string(count) + " from byte " +
+               std::to_string(at));
   };
-  need(hb);
+  need(0, hb);
   if (!L.compressed) {
     const std::uint64_t n = HeaderWord(L, b, 0);
-    need(hb + n);
+    need(hb, n);
     return {b.begin() + static_cast<std::ptrdiff_t>(hb), b.begin() + static_cast<std::ptrdiff_t>(hb + n)};
   }
-  need(3 * hb);
+  need(0, 3 * hb);
   const std::uint64_t blocks = HeaderWord(L, b, 0), block_size = HeaderWord(L, b, hb), last = HeaderWord(L, b, 2 * hb);
   if (blocks > (1u << 24) || block_size > (1u << 30)) Fail(L, e, "implausible compression header (" + std::to_string(blocks) + " blocks)");
-  need((3 + blocks) * hb);
+  need(0, (3 + blocks) * hb);
   std::vector<std::uint8_t> out;
   std::size_t at = (3 + blocks) * hb;
   for (std::uint64_t k = 0; k < blocks; ++k) {
     const std::uint64_t csize = HeaderWord(L, b, (3 + k) * hb);
     const std::uint64_t usize = (k + 1 == blocks && last != 0) ? last : block_size;
-    need(at + csize);
+    need(at, csize);  // from here on csize < b.size(), so 1032 * csize cannot wrap
     // zlib expands at most ~1032:1: a block that claims more is corrupt (and not allocated).
     if (usize > 1032 * csize + 64) Fail(L, e, "zlib block " + std::to_string(k + 1) + " claims " + std::to_string(usize) + " bytes from " + std::to_string(csize));
     const std::size_t start = out.size();
@@ -259,7 +264,8 @@ TriangleMesh ParseVtp(const std::string& path, std::string text) {
     const std::uint32_t base = static_cast<std::uint32_t>(mesh.positions.size());
     if (pa) {
       const std::vector<double> p = ReadArray(L, pa);
-      if (p.size() != static_cast<std::size_t>(np) * 3)
+      // Compared by division: np * 3 wraps for a NumberOfPoints near 2^63 and could match.
+      if (p.size() % 3 != 0 || p.size() / 3 != static_cast<std::uint64_t>(np))
         Fail(L, pa, "Points hold " + std::to_string(p.size()) + " values for " + std::to_string(np) + " points (3 each)");
       for (double x : p)
         if (!(std::abs(x) <= 1e30)) Fail(L, pa, "point coordinate " + std::to_string(x) + " is beyond any mesh's size (|x| <= 1e30)");
@@ -274,7 +280,8 @@ TriangleMesh ParseVtp(const std::string& path, std::string text) {
     }
     if (na) {
       const std::vector<double> n = ReadArray(L, na);
-      if (n.size() != static_cast<std::size_t>(np) * 3) Fail(L, na, "Normals hold " + std::to_string(n.size()) + " values for " + std::to_string(np) + " points");
+      if (n.size() % 3 != 0 || n.size() / 3 != static_cast<std::uint64_t>(np))
+        Fail(L, na, "Normals hold " + std::to_string(n.size()) + " values for " + std::to_string(np) + " points");
       for (double x : n)
         if (!(std::abs(x) <= 1e30)) Fail(L, na, "normal component " + std::to_string(x) + " is not a direction's (|x| <= 1e30)");
       for (std::int64_t i = 0; i < np; ++i) {

@@ -109,6 +109,36 @@ TEST_CASE("vtp: bad files are errors naming the file and line") {
     t.replace(first, t.find_first_of(" \n\t\r", first) - first, "9999");
     CHECK_THROWS_WITH(msk::ReadVtpFile(variant("index.vtp", t)), Catch::Contains("index.vtp:") && Catch::Contains("point index 9999"));
   }
+  // Sizes in the file near 2^64 must not wrap round the reader's bounds checks (the fuzzer's
+  // finding: a raw header word of 2^64 - 1 passed `8 + n <= size` and threw std::length_error).
+  auto appended = [](const std::string& root_attributes, const std::string& header_words) {
+    return "<VTKFile type=\"PolyData\" header_type=\"UInt64\"" + root_attributes +
+           "><PolyData><Piece NumberOfPoints=\"1\"><Points><DataArray type=\"Float32\" format=\"appended\" offset=\"0\"/>"
+           "</Points></Piece></PolyData><AppendedData encoding=\"raw\">_" +
+           header_words + std::string(16, '\0') + "</AppendedData></VTKFile>";
+  };
+  const std::string all_ones(8, '\xff');
+  auto word = [](std::uint64_t v) {  // little-endian UInt64
+    std::string w(8, '\0');
+    for (int i = 0; i < 8; ++i) w[static_cast<std::size_t>(i)] = static_cast<char>((v >> (8 * i)) & 0xff);
+    return w;
+  };
+  SECTION("a raw array whose byte count is 2^64 - 1") {
+    CHECK_THROWS_WITH(msk::ReadVtpFile(variant("huge_raw.vtp", appended("", all_ones))),
+                      Catch::Contains("huge_raw.vtp:1:") && Catch::Contains("truncated"));
+  }
+  SECTION("a zlib block whose compressed size is 2^64 - 1") {
+    const std::string header = word(1) + word(12) + word(12) + all_ones;  // 1 block of 12 bytes
+    CHECK_THROWS_WITH(msk::ReadVtpFile(variant("huge_zlib.vtp", appended(" compressor=\"vtkZLibDataCompressor\"", header))),
+                      Catch::Contains("huge_zlib.vtp:1:") && Catch::Contains("truncated"));
+  }
+  SECTION("a NumberOfPoints whose triple wraps round to the values held") {
+    // 3 * 6148914691236517206 = 2^64 + 2: two values would pass a multiplied size check.
+    const std::string t =
+        "<VTKFile type=\"PolyData\"><PolyData>\n<Piece NumberOfPoints=\"6148914691236517206\"><Points>"
+        "<DataArray type=\"Float32\" format=\"ascii\">0 0</DataArray></Points></Piece></PolyData></VTKFile>";
+    CHECK_THROWS_WITH(msk::ReadVtpFile(variant("huge_np.vtp", t)), Catch::Contains("huge_np.vtp:2:") && Catch::Contains("Points hold 2 values"));
+  }
   SECTION("not PolyData, not a file") {
     CHECK_THROWS_WITH(msk::ReadVtpFile(variant("grid.vtp", "<VTKFile type=\"UnstructuredGrid\"></VTKFile>")), Catch::Contains("is not PolyData"));
     CHECK_THROWS_WITH(msk::ReadVtpFile(dir + "/none.vtp"), Catch::Contains("none.vtp: cannot open"));
