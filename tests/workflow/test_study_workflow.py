@@ -46,8 +46,15 @@ def test_interrupted_then_resumed_makes_only_what_was_missing(study):
     results = os.path.join(study, "results")
     run = subprocess.Popen([STUDY_SH, study, "--cores", "1"], env=study_env(), stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True,
                            start_new_session=True)
+    # Interrupt once half of the 26 trials are written and 8 of them well before now. Counting
+    # only the written ones failed on an idle machine: 6 of the first 13 trials were written in the
+    # 2 s before the interrupt, which left 7 that counted as complete.
     deadline = time.time() + 300
-    while len(statuses(results)) < 13 and time.time() < deadline and run.poll() is None:  # half of the 26 trials
+    while time.time() < deadline and run.poll() is None:
+        made = statuses(results)
+        settled = [m for m in made.values() if m < time.time_ns() - 2_500_000_000]
+        if len(made) >= 13 and len(settled) >= 8:
+            break
         time.sleep(0.2)
     assert run.poll() is None, "the workflow ended before it could be interrupted: " + run.stderr.read()[-2000:]
     interrupted = time.time_ns()
