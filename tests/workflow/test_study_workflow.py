@@ -52,7 +52,8 @@ def test_interrupted_then_resumed_makes_only_what_was_missing(study):
     deadline = time.time() + 300
     while time.time() < deadline and run.poll() is None:
         made = statuses(results)
-        settled = [m for m in made.values() if m < time.time_ns() - 2_500_000_000]
+        now = time.time_ns()
+        settled = [m for m in made.values() if m < now - 2_500_000_000]
         if len(made) >= 13 and len(settled) >= 8:
             break
         time.sleep(0.2)

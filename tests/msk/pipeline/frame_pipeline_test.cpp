@@ -143,8 +143,8 @@ TEST_CASE("frame pipeline: a grip the arm cannot hold is proven infeasible frame
   // Each is solved again by a fresh optimizer; the pipeline's starts from the last frame's
   // compromise (5–13 Newton steps where that settles, against 100–300).
   const msk::Model model = msk::ReadOsim(test::ProjectPath("models/mobl_arms/MOBL_ARMS_41.osim"));
-  const Eigen::MatrixXd reach =
-      msk::CoordinatesFromTable(model, msk::ReadStorage(test::ReferencePath("reference/opensim-4.6/mobl/synthetic_motion.mot")));
+  const msk::Table motion = msk::ReadStorage(test::ReferencePath("reference/opensim-4.6/mobl/synthetic_motion.mot"));
+  const Eigen::MatrixXd reach = msk::CoordinatesFromTable(model, motion);
   const std::vector<msk::IkMarkerTask> tasks = AllMarkers(model);
   const msk::FramePipelineOptions options = Options(model);
   msk::FramePipeline pipeline(model, tasks, options);
@@ -165,7 +165,7 @@ TEST_CASE("frame pipeline: a grip the arm cannot hold is proven infeasible frame
   for (Eigen::Index f = 0; f < reach.cols(); ++f) {
     msk::CalcBodyPoses(model, kin, reach.col(f));
     msk::CalcMarkerPositions(model, kin, markers);
-    const msk::FrameOutput& out = pipeline.Step(0.01 * static_cast<double>(f), markers, loads, held);
+    const msk::FrameOutput& out = pipeline.Step(motion.time[f], markers, loads, held);
     if (!out.ready) continue;
     ipopt += std::string(out.so.solver) == "ipopt";
     const bool now = proven(out.so);
