@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "msk/path/wrap_surface.hpp"
+#include "path/internal/pending_slide.hpp"
 #include "path/internal/within.hpp"
 
 namespace msk {
@@ -111,6 +112,19 @@ double WrapPath(const Model& model, const PathDescription& path, const Kinematic
   const bool reuse = convention != PathConvention::kShortest && W > 1;
   // The pose's solutions are those of OpenSim's rules proper (not the stand-ins for its NaN).
   const bool primary = convention != PathConvention::kShortest && !undefined_as_shortest;
+  // OpenSim's cylinder and torus slides (pending_slide.hpp) wait until their segment is known
+  // to be able to get the wrap; the pose's evaluation, which records its wraps for the steps,
+  // solves them all.
+  const bool defer = reuse && !scratch.record;
+  internal::PendingSlide placed;
+  struct Pending {
+    int k;
+    Eigen::Vector3d a_W, b_W;
+    internal::PendingSlide placed;
+    double bound;  ///< at most the length the finished wrap adds
+  };
+  constexpr int kMaxPending = 8;
+  Pending pending[kMaxPending];
   double last = std::numeric_limits<double>::infinity();
   const int npoints = static_cast<int>(path.points.size());
   for (int pass = 0; pass < passes; ++pass) {
@@ -146,6 +160,19 @@ double WrapPath(const Model& model, const PathDescription& path, const Kinematic
       WrapSolution best;
       int best_after = -1;
       double best_change = std::numeric_limits<double>::infinity();
+      int npending = 0;
+      bool mandatory = false;
+      // The length a wrap s on the segment after node k adds: the least wins (in path order on a tie).
+      auto Compete = [&](const WrapSolution& s, int k, const PathNode& a, const PathNode& b) {
+        const Eigen::Vector3d r1 = X_GW * s.r1, r2 = X_GW * s.r2;
+        const Eigen::Vector3d &ga = reads.Read(a), &gb = reads.Read(b);
+        const double change = (r1 - ga).norm() + s.surface_length + (gb - r2).norm() - (gb - ga).norm();
+        if (change < best_change || (change == best_change && k < best_after)) {
+          best_change = change;
+          best = s;
+          best_after = k;
+        }
+      };
       for (int k = start; k < end; ++k) {
         const PathNode &a = nodes[static_cast<size_t>(k)], &b = nodes[static_cast<size_t>(k + 1)];
         if (a.wrap >= 0 && b.wrap >= 0 && path.wraps[static_cast<size_t>(a.wrap)].wrap_object == path.wraps[static_cast<size_t>(b.wrap)].wrap_object)
@@ -158,6 +185,22 @@ double WrapPath(const Model& model, const PathDescription& path, const Kinematic
         WrapSolution s;
         if (seen) {
           s = seen->solution;
+        } else if (defer && internal::PlaceWithPendingSlide(obj, a_W, b_W, false, convention, placed)) {
+          // Whether a wrapped segment can get the wrap is decided after the others (below), on a
+          // bound of the length it adds: |r1 − ga| ≥ |r1 − a| − |a − ga|, and so for b. Its ends
+          // are read in ground here, where the loop reads a wrapped segment's (reads).
+          double bound = std::numeric_limits<double>::quiet_NaN();
+          if (placed.status == WrapStatus::kWrapped && npending < kMaxPending) {
+            const Eigen::Vector3d &ga = reads.Read(a), &gb = reads.Read(b);
+            bound = internal::AddedPathAtLeast(placed) - (a.p_G - ga).norm() - (b.p_G - gb).norm() - (gb - ga).norm();
+          }
+          if (!std::isnan(bound)) {
+            pending[npending++] = {k, a_W, b_W, placed, bound};
+            result[static_cast<size_t>(oi)] = WrapStatus::kWrapped;
+            continue;
+          }
+          s = internal::FinishSlide(placed);
+          solved.push_back({wi, a_W, b_W, s});
         } else {
           // An OpenSim ellipsoid's fan: recorded at the pose, stood in for by the pose's at a step.
           const bool ellipsoid = primary && obj.shape == WrapShape::kEllipsoid;
@@ -181,18 +224,25 @@ double WrapPath(const Model& model, const PathDescription& path, const Kinematic
         if (s.status == WrapStatus::kMandatory) {
           best = s;
           best_after = k;
+          mandatory = true;
           break;
         }
-        if (s.status == WrapStatus::kWrapped) {
-          const Eigen::Vector3d r1 = X_GW * s.r1, r2 = X_GW * s.r2;
-          const Eigen::Vector3d &ga = reads.Read(a), &gb = reads.Read(b);
-          const double change = (r1 - ga).norm() + s.surface_length + (gb - r2).norm() - (gb - ga).norm();
-          if (change < best_change) {
-            best_change = change;
-            best = s;
-            best_after = k;
-          }
-        }
+        if (s.status == WrapStatus::kWrapped) Compete(s, k, a, b);
+      }
+      // The deferred slides, in order of the least length their wrap can add: finished while
+      // that could still be the least of all (the first segment in path order winning a tie,
+      // as in the loop above), the rest left unslid — they cannot get the wrap. The bound is
+      // exact arithmetic; 1e-9 m is far over the rounding of coordinates under a metre.
+      while (!mandatory && npending > 0) {
+        int next = 0;
+        for (int j = 1; j < npending; ++j)
+          if (pending[j].bound < pending[next].bound) next = j;
+        Pending& e = pending[next];
+        if (e.bound - 1e-9 > best_change) break;
+        const WrapSolution s = internal::FinishSlide(e.placed);
+        solved.push_back({wi, e.a_W, e.b_W, s});
+        Compete(s, e.k, nodes[static_cast<size_t>(e.k)], nodes[static_cast<size_t>(e.k + 1)]);
+        pending[next] = pending[--npending];
       }
       if (best_after >= 0) {
         PathNode t1, t2;

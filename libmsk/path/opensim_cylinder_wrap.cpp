@@ -14,6 +14,7 @@
 
 #include "msk/path/wrap_surface.hpp"
 #include "path/internal/cylinder_contact.hpp"
+#include "path/internal/pending_slide.hpp"
 #include "path/internal/step_count.hpp"
 
 namespace msk {
@@ -149,13 +150,15 @@ void SlideTowardsTangency(const Eigen::Vector3d& p1, const Eigen::Vector3d& p2, 
 
 }  // namespace
 
-WrapSolution WrapOverCylinderAsOpenSim(const Eigen::Vector3d& p1, const Eigen::Vector3d& p2, double R, double length, int axis, int sign,
-                                       bool adjust_tangency) {
-  WrapSolution w;
+namespace internal {
+
+PendingSlide PlaceCylinderAsOpenSim(const Eigen::Vector3d& p1, const Eigen::Vector3d& p2, double R, double length, int axis, int sign,
+                                    bool adjust_tangency) {
+  PendingSlide w;
   const bool constrained = sign != 0;
   w.status = internal::CylinderContact(p1, p2, R, constrained, axis, sign);
   if (w.status == WrapStatus::kInside) return w;
-  if (w.status == WrapStatus::kNoWrap) return WrapSolution{};
+  if (w.status == WrapStatus::kNoWrap) return w;
   const Eigen::Vector3d d = p2 - p1;
   Eigen::Vector3d r1a, r1b, r2a, r2b;
   double d1, d2;
@@ -222,13 +225,44 @@ WrapSolution WrapOverCylinderAsOpenSim(const Eigen::Vector3d& p1, const Eigen::V
     if (std::abs(z2 - r2.z()) <= 10 + 1e-4 && std::abs(z2 - p1.z()) < std::abs(p2.z() - p1.z())) r2.z() = z2;
   }
   const double half = length / 2;
-  if ((r1.z() < -half || r1.z() > half) && (r2.z() < -half || r2.z() > half)) return WrapSolution{};
-  const double turn = Turn(r1, r2, long_way);
-  if (adjust_tangency) SlideTowardsTangency(p1, p2, R, turn, r1, r2);
+  if ((r1.z() < -half || r1.z() > half) && (r2.z() < -half || r2.z() > half)) {
+    w.status = WrapStatus::kNoWrap;
+    return w;
+  }
+  w.p1 = p1;
+  w.p2 = p2;
   w.r1 = r1;
   w.r2 = r2;
-  w.surface_length = std::hypot(R * turn, r2.z() - r1.z());
+  w.radius = R;
+  w.turn = Turn(r1, r2, long_way);
+  w.adjust_tangency = adjust_tangency;
   return w;
+}
+
+WrapSolution FinishSlide(const PendingSlide& pending) {
+  WrapSolution w;
+  w.status = pending.status;
+  if (w.status != WrapStatus::kWrapped && w.status != WrapStatus::kMandatory) return w;
+  w.r1 = pending.r1;
+  w.r2 = pending.r2;
+  const double R = pending.radius, turn = pending.turn;
+  if (pending.adjust_tangency) SlideTowardsTangency(pending.p1, pending.p2, R, turn, w.r1, w.r2);
+  w.surface_length = std::hypot(R * turn, w.r2.z() - w.r1.z());
+  if (!pending.tube) return w;
+  w.r1 = pending.R.transpose() * w.r1 + pending.c;
+  w.r2 = pending.R.transpose() * w.r2 + pending.c;
+  return w;
+}
+
+double AddedPathAtLeast(const PendingSlide& pending) {
+  return (pending.r1 - pending.p1).head<2>().norm() + std::abs(pending.radius * pending.turn) + (pending.p2 - pending.r2).head<2>().norm();
+}
+
+}  // namespace internal
+
+WrapSolution WrapOverCylinderAsOpenSim(const Eigen::Vector3d& p1, const Eigen::Vector3d& p2, double R, double length, int axis, int sign,
+                                       bool adjust_tangency) {
+  return internal::FinishSlide(internal::PlaceCylinderAsOpenSim(p1, p2, R, length, axis, sign, adjust_tangency));
 }
 
 }  // namespace msk

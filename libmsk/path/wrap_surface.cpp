@@ -3,6 +3,7 @@
 #include "path/internal/cylinder_contact.hpp"
 #include "path/internal/ellipse_section.hpp"
 #include "path/internal/opensim_torus_point.hpp"
+#include "path/internal/pending_slide.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
@@ -197,8 +198,12 @@ WrapSolution WrapOverEllipsoid(const Eigen::Vector3d& p1, const Eigen::Vector3d&
   return w;
 }
 
-WrapSolution WrapOverTorus(const Eigen::Vector3d& p1, const Eigen::Vector3d& p2, double inner, double outer, int axis, int sign, bool single_wrap,
-                           PathConvention convention) {
+namespace {
+
+// The torus's tube at the segment p1p2 as a cylinder (WrapOverTorus): its frame from the
+// torus's, p_cyl = R (p − c). False where the segment wraps nowhere.
+bool TubeFrame(const Eigen::Vector3d& p1, const Eigen::Vector3d& p2, double outer, int axis, int sign, PathConvention convention, Eigen::Matrix3d& R,
+               Eigen::Vector3d& c) {
   // The point of the line p1p2 nearest the torus's centre circle (radius `outer`, z = 0),
   // searched from each end point (the distance has several minima), the constrained side
   // preferred; then the segment wraps, on the side facing the hole, over the tube (radius
@@ -207,7 +212,7 @@ WrapSolution WrapOverTorus(const Eigen::Vector3d& p1, const Eigen::Vector3d& p2,
   // (internal/opensim_torus_point.hpp): a different point, and the lengths users compare with.
   const Eigen::Vector3d dir = p2 - p1;
   const double L = dir.norm();
-  if (!(L > 0)) return WrapSolution{};
+  if (!(L > 0)) return false;
   const Eigen::Vector3d n = dir / L;
   auto dist2 = [&](const Eigen::Vector3d& x) { return x.squaredNorm() + outer * outer - 2 * outer * x.head<2>().norm(); };
   auto downhill = [&](const Eigen::Vector3d& from, const Eigen::Vector3d& dn) {
@@ -246,20 +251,49 @@ WrapSolution WrapOverTorus(const Eigen::Vector3d& p1, const Eigen::Vector3d& p2,
     if (ok1 && ok2) best = f1 < f2 ? &a1 : &a2;
     else if (ok1) best = &a1;
     else if (ok2) best = &a2;
-    else return WrapSolution{};
+    else return false;
   }
   const double rho = best->head<2>().norm();
-  if (!(rho > 0)) return WrapSolution{};
-  const Eigen::Vector3d c(best->x() * outer / rho, best->y() * outer / rho, 0);
+  if (!(rho > 0)) return false;
+  c = Eigen::Vector3d(best->x() * outer / rho, best->y() * outer / rho, 0);
   // Cylinder frame at c: x towards the hole (−c), z along the circle's tangent, y = z × x.
   const Eigen::Vector3d ex = -c.normalized(), ez = ex.cross(Eigen::Vector3d(0, 0, -1)).normalized(), ey = ez.cross(ex);
-  Eigen::Matrix3d R;
   R << ex.transpose(), ey.transpose(), ez.transpose();  // torus → cylinder
-  // The tube wraps like a cylinder constrained to its hole side; OpenSim's own cylinder rule
-  // (tangency solved when the path has other wraps) unless PathConvention::kShortest.
-  constexpr double kTubeLength = 1e4;  // OpenSim's CYL_LENGTH: the tube's cylinder never ends
-  WrapSolution s = as_opensim ? WrapOverCylinderAsOpenSim(R * (p1 - c), R * (p2 - c), inner, kTubeLength, 0, +1, !single_wrap)
-                              : WrapOverCylinder(R * (p1 - c), R * (p2 - c), inner, kTubeLength, 0, +1);
+  return true;
+}
+
+constexpr double kTubeLength = 1e4;  // OpenSim's CYL_LENGTH: the tube's cylinder never ends
+
+}  // namespace
+
+namespace internal {
+
+PendingSlide PlaceTorusAsOpenSim(const Eigen::Vector3d& p1, const Eigen::Vector3d& p2, double inner, double outer, int axis, int sign,
+                                 bool single_wrap) {
+  Eigen::Matrix3d R;
+  Eigen::Vector3d c;
+  if (!TubeFrame(p1, p2, outer, axis, sign, PathConvention::kOpenSim, R, c)) return PendingSlide{};
+  // The tube wraps like a cylinder constrained to its hole side, by OpenSim's own cylinder rule
+  // (tangency solved when the path has other wraps).
+  PendingSlide s = PlaceCylinderAsOpenSim(R * (p1 - c), R * (p2 - c), inner, kTubeLength, 0, +1, !single_wrap);
+  if (s.status != WrapStatus::kMandatory && s.status != WrapStatus::kWrapped) return PendingSlide{};
+  s.status = WrapStatus::kWrapped;  // a torus competes on the length it adds, like a constrained wrap
+  s.tube = true;
+  s.R = R;
+  s.c = c;
+  return s;
+}
+
+}  // namespace internal
+
+WrapSolution WrapOverTorus(const Eigen::Vector3d& p1, const Eigen::Vector3d& p2, double inner, double outer, int axis, int sign, bool single_wrap,
+                           PathConvention convention) {
+  if (convention != PathConvention::kShortest)
+    return internal::FinishSlide(internal::PlaceTorusAsOpenSim(p1, p2, inner, outer, axis, sign, single_wrap));
+  Eigen::Matrix3d R;
+  Eigen::Vector3d c;
+  if (!TubeFrame(p1, p2, outer, axis, sign, convention, R, c)) return WrapSolution{};
+  WrapSolution s = WrapOverCylinder(R * (p1 - c), R * (p2 - c), inner, kTubeLength, 0, +1);
   if (s.status != WrapStatus::kMandatory && s.status != WrapStatus::kWrapped) return WrapSolution{};
   s.r1 = R.transpose() * s.r1 + c;
   s.r2 = R.transpose() * s.r2 + c;
@@ -292,5 +326,19 @@ WrapSolution WrapOver(const WrapObject& o, const Eigen::Vector3d& p1, const Eige
   }
   return WrapSolution{};
 }
+
+namespace internal {
+
+bool PlaceWithPendingSlide(const WrapObject& o, const Eigen::Vector3d& p1, const Eigen::Vector3d& p2, bool single_wrap, PathConvention convention,
+                           PendingSlide& pending) {
+  if (convention == PathConvention::kShortest || single_wrap) return false;
+  if (o.shape == WrapShape::kCylinder) pending = PlaceCylinderAsOpenSim(p1, p2, o.radius, o.length, o.quadrant.axis, o.quadrant.sign, true);
+  else if (o.shape == WrapShape::kTorus)
+    pending = PlaceTorusAsOpenSim(p1, p2, o.inner_radius, o.outer_radius, o.quadrant.axis, o.quadrant.sign, false);
+  else return false;
+  return true;
+}
+
+}  // namespace internal
 
 }  // namespace msk

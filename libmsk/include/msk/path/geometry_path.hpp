@@ -53,7 +53,10 @@ struct PathScratch {
   /// ellipsoids' fans (EllipsoidFan). `pose` (`pose_count` of them) and `pose_fans`: those of the
   /// pose the steps are taken about — a wrap reused for a segment whose ends have not moved in
   /// the surface's frame (a step that moves both rigidly with the surface), a fan standing in
-  /// for the one over a nearby chord.
+  /// for the one over a nearby chord. An evaluation that records solves every wrap it tries;
+  /// one that does not leaves OpenSim's cylinder and torus slides unmade on segments that
+  /// cannot get the wrap (docs/moment_arms.md, "Which segment gets the wrap"), with the same
+  /// result.
   std::vector<Solved>* record = nullptr;
   std::vector<EllipsoidFan>* record_fans = nullptr;
   const Solved* pose = nullptr;
