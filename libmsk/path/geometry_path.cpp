@@ -21,6 +21,8 @@ struct GroundReads {
   std::vector<Eigen::Vector3d>& at;
   std::vector<char>& valid;
   bool emulate = false;
+  // Whether reading n now would fill its cache (a tangent point not read yet).
+  bool WouldCache(const PathNode& n) const { return emulate && n.wrap >= 0 && !valid[2 * static_cast<size_t>(n.wrap) + (n.second ? 1 : 0)]; }
   const Eigen::Vector3d& Read(const PathNode& n) {
     if (!emulate || n.wrap < 0) return n.p_G;
     const size_t k = 2 * static_cast<size_t>(n.wrap) + (n.second ? 1 : 0);
@@ -99,6 +101,8 @@ double WrapPath(const Model& model, const PathDescription& path, const Kinematic
   for (int i = 0; i < W; ++i) order[static_cast<size_t>(i)] = i;
   std::vector<WrapStatus>& result = scratch.status;
   result.assign(static_cast<size_t>(W), WrapStatus::kNoWrap);
+  std::vector<Transform>& frames = scratch.wrap_frames;
+  frames.resize(2 * static_cast<size_t>(W));
   scratch.read_at.resize(2 * static_cast<size_t>(W));
   scratch.read_valid.assign(2 * static_cast<size_t>(W), 0);
   GroundReads reads{scratch.read_at, scratch.read_valid, convention == PathConvention::kOpenSim};
@@ -121,9 +125,11 @@ double WrapPath(const Model& model, const PathDescription& path, const Kinematic
     int k;
     Eigen::Vector3d a_W, b_W;
     internal::PendingSlide placed;
-    double bound;  ///< at most the length the finished wrap adds
+    bool placed_ok;                   ///< `placed` holds the placement (a torus's tube waits unplaced until it may win)
+    double bound;                     ///< at most the length the finished wrap adds
+    const PathScratch::Solved* seen;  ///< a solution found for it when placed (no default: see PendingSlide)
   };
-  constexpr int kMaxPending = 8;
+  constexpr int kMaxPending = 32;  // segments a wrap may wait on; beyond, they are solved at once
   Pending pending[kMaxPending];
   double last = std::numeric_limits<double>::infinity();
   const int npoints = static_cast<int>(path.points.size());
@@ -155,8 +161,12 @@ double WrapPath(const Model& model, const PathDescription& path, const Kinematic
         if (nodes[j].point == last_pt) end = static_cast<int>(j);
       }
       if (start < 0 || end < 0) return Length(nodes);
-      const Transform X_GW = ws.X_GB[static_cast<size_t>(obj.body)] * obj.X_BW;
-      const Transform X_WG = X_GW.inverse();
+      // The surface's frame, once per evaluation (the bodies do not move between passes).
+      if (pass == 0) {
+        frames[2 * static_cast<size_t>(wi)] = ws.X_GB[static_cast<size_t>(obj.body)] * obj.X_BW;
+        frames[2 * static_cast<size_t>(wi) + 1] = frames[2 * static_cast<size_t>(wi)].inverse();
+      }
+      const Transform &X_GW = frames[2 * static_cast<size_t>(wi)], &X_WG = frames[2 * static_cast<size_t>(wi) + 1];
       WrapSolution best;
       int best_after = -1;
       double best_change = std::numeric_limits<double>::infinity();
@@ -173,29 +183,52 @@ double WrapPath(const Model& model, const PathDescription& path, const Kinematic
           best_after = k;
         }
       };
+      // A bound on what a wrap over the segment a–b adds, from one on |r1 − a| + surface + |b − r2|:
+      // |r1 − ga| ≥ |r1 − a| − |a − ga| with ga where the loop reads a in ground (reads), so for b.
+      auto Bound = [&](double added_at_least, const PathNode& a, const PathNode& b) {
+        const Eigen::Vector3d &ga = reads.Read(a), &gb = reads.Read(b);
+        return added_at_least - (a.p_G - ga).norm() - (b.p_G - gb).norm() - (gb - ga).norm();
+      };
+      // The solution over a segment an earlier pass solved from the same ends, or the pose's
+      // over a segment that moved rigidly with the surface.
+      auto Seen = [&](const Eigen::Vector3d& a_W, const Eigen::Vector3d& b_W) {
+        const PathScratch::Solved* seen = nullptr;
+        if (reuse) seen = Find(solved.data(), solved.size(), wi, a_W, b_W, 0.0);
+        if (!seen && primary) seen = Find(scratch.pose, scratch.pose_count, wi, a_W, b_W, kUnmoved);
+        return seen;
+      };
+      int last_k = -1;            // the last candidate segment, whose status result[oi] keeps
+      bool last_k_status = true;  // and whether result[oi] has it yet
       for (int k = start; k < end; ++k) {
         const PathNode &a = nodes[static_cast<size_t>(k)], &b = nodes[static_cast<size_t>(k + 1)];
         if (a.wrap >= 0 && b.wrap >= 0 && path.wraps[static_cast<size_t>(a.wrap)].wrap_object == path.wraps[static_cast<size_t>(b.wrap)].wrap_object)
           continue;  // the two tangent points of one surface
         WrapHint* hint = hints ? &(*hints)[static_cast<size_t>(wi) * (path.points.size() + 2 * static_cast<size_t>(W)) + static_cast<size_t>(k)] : nullptr;
         const Eigen::Vector3d a_W = X_WG * a.p_G, b_W = X_WG * b.p_G;
-        const PathScratch::Solved* seen = nullptr;
-        if (reuse) seen = Find(solved.data(), solved.size(), wi, a_W, b_W, 0.0);
-        if (!seen && primary) seen = Find(scratch.pose, scratch.pose_count, wi, a_W, b_W, kUnmoved);
+        last_k = k;
+        last_k_status = true;
+        // A torus's segment waits before its tube is placed (two searches along the segment),
+        // on the bound TubeAddedPathAtLeast, wherever reading its ends in ground now fills no
+        // cache (reads): a wrapped segment's are read in the loop, an unwrapped one's not.
+        if (defer && obj.shape == WrapShape::kTorus && npending < kMaxPending && !reads.WouldCache(a) && !reads.WouldCache(b)) {
+          const double bound = Bound(internal::TubeAddedPathAtLeast(a_W, b_W, obj.inner_radius, obj.outer_radius), a, b);
+          if (!std::isnan(bound)) {
+            pending[npending++] = {k, a_W, b_W, internal::Unwrapped(), false, bound, nullptr};
+            last_k_status = false;
+            continue;
+          }
+        }
+        const PathScratch::Solved* seen = Seen(a_W, b_W);
         WrapSolution s;
         if (seen) {
           s = seen->solution;
         } else if (defer && internal::PlaceWithPendingSlide(obj, a_W, b_W, false, convention, placed)) {
-          // Whether a wrapped segment can get the wrap is decided after the others (below), on a
-          // bound of the length it adds: |r1 − ga| ≥ |r1 − a| − |a − ga|, and so for b. Its ends
-          // are read in ground here, where the loop reads a wrapped segment's (reads).
-          double bound = std::numeric_limits<double>::quiet_NaN();
-          if (placed.status == WrapStatus::kWrapped && npending < kMaxPending) {
-            const Eigen::Vector3d &ga = reads.Read(a), &gb = reads.Read(b);
-            bound = internal::AddedPathAtLeast(placed) - (a.p_G - ga).norm() - (b.p_G - gb).norm() - (gb - ga).norm();
-          }
+          // Whether a wrapped segment can get the wrap is decided after the others (below). Its
+          // ends are read in ground here, where the loop reads a wrapped segment's.
+          const double bound = placed.status == WrapStatus::kWrapped && npending < kMaxPending ? Bound(internal::AddedPathAtLeast(placed), a, b)
+                                                                                               : std::numeric_limits<double>::quiet_NaN();
           if (!std::isnan(bound)) {
-            pending[npending++] = {k, a_W, b_W, placed, bound};
+            pending[npending++] = {k, a_W, b_W, placed, true, bound, nullptr};
             result[static_cast<size_t>(oi)] = WrapStatus::kWrapped;
             continue;
           }
@@ -229,21 +262,54 @@ double WrapPath(const Model& model, const PathDescription& path, const Kinematic
         }
         if (s.status == WrapStatus::kWrapped) Compete(s, k, a, b);
       }
-      // The deferred slides, in order of the least length their wrap can add: finished while
-      // that could still be the least of all (the first segment in path order winning a tie,
-      // as in the loop above), the rest left unslid — they cannot get the wrap. The bound is
-      // exact arithmetic; 1e-9 m is far over the rounding of coordinates under a metre.
+      // The waiting segments, in order of the least length their wrap can add: taken a stage
+      // further (a tube placed, a slide made) while that could still be the least of all, the
+      // first segment in path order winning a tie as in the loop above; the rest are never
+      // solved — they cannot get the wrap. The bounds are exact arithmetic; 1e-9 m is far over
+      // the rounding of coordinates under a metre. (A mandatory wrap has won outright.)
+      // Placing a tube: the pose's or an earlier pass's solution if there is one, as above.
+      auto Place = [&](Pending& e) {
+        e.placed_ok = true;
+        if (const PathScratch::Solved* seen = Seen(e.a_W, e.b_W)) {
+          e.seen = seen;
+          return seen->solution.status;
+        }
+        internal::PlaceWithPendingSlide(obj, e.a_W, e.b_W, false, convention, e.placed);
+        return e.placed.status;
+      };
       while (!mandatory && npending > 0) {
         int next = 0;
         for (int j = 1; j < npending; ++j)
           if (pending[j].bound < pending[next].bound) next = j;
         Pending& e = pending[next];
         if (e.bound - 1e-9 > best_change) break;
-        const WrapSolution s = internal::FinishSlide(e.placed);
-        solved.push_back({wi, e.a_W, e.b_W, s});
-        Compete(s, e.k, nodes[static_cast<size_t>(e.k)], nodes[static_cast<size_t>(e.k + 1)]);
+        const PathNode &a = nodes[static_cast<size_t>(e.k)], &b = nodes[static_cast<size_t>(e.k + 1)];
+        if (!e.placed_ok) {
+          const WrapStatus status = Place(e);
+          if (e.k == last_k) result[static_cast<size_t>(oi)] = status, last_k_status = true;
+          if (e.seen) {
+            if (status == WrapStatus::kWrapped) Compete(e.seen->solution, e.k, a, b);
+          } else if (status == WrapStatus::kWrapped) {
+            e.bound = Bound(internal::AddedPathAtLeast(e.placed), a, b);
+            if (!std::isnan(e.bound)) continue;  // the slide waits in turn
+            const WrapSolution s = internal::FinishSlide(e.placed);
+            solved.push_back({wi, e.a_W, e.b_W, s});
+            Compete(s, e.k, a, b);
+          } else {
+            solved.push_back({wi, e.a_W, e.b_W, internal::FinishSlide(e.placed)});
+          }
+        } else {
+          const WrapSolution s = internal::FinishSlide(e.placed);
+          solved.push_back({wi, e.a_W, e.b_W, s});
+          Compete(s, e.k, a, b);
+        }
         pending[next] = pending[--npending];
       }
+      // OpenSim's first pass swaps the first two wraps on the first one's status (below): a last
+      // segment left unplaced is placed for it.
+      if (!last_k_status && pass == 0 && oi == 0 && W > 1)
+        for (int j = 0; j < npending; ++j)
+          if (pending[j].k == last_k && !pending[j].placed_ok) result[static_cast<size_t>(oi)] = Place(pending[j]);
       if (best_after >= 0) {
         PathNode t1, t2;
         t1.wrap = t2.wrap = wi;

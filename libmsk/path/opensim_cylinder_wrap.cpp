@@ -154,7 +154,7 @@ namespace internal {
 
 PendingSlide PlaceCylinderAsOpenSim(const Eigen::Vector3d& p1, const Eigen::Vector3d& p2, double R, double length, int axis, int sign,
                                     bool adjust_tangency) {
-  PendingSlide w;
+  PendingSlide w = Unwrapped();
   const bool constrained = sign != 0;
   w.status = internal::CylinderContact(p1, p2, R, constrained, axis, sign);
   if (w.status == WrapStatus::kInside) return w;

@@ -272,16 +272,25 @@ PendingSlide PlaceTorusAsOpenSim(const Eigen::Vector3d& p1, const Eigen::Vector3
                                  bool single_wrap) {
   Eigen::Matrix3d R;
   Eigen::Vector3d c;
-  if (!TubeFrame(p1, p2, outer, axis, sign, PathConvention::kOpenSim, R, c)) return PendingSlide{};
+  if (!TubeFrame(p1, p2, outer, axis, sign, PathConvention::kOpenSim, R, c)) return Unwrapped();
   // The tube wraps like a cylinder constrained to its hole side, by OpenSim's own cylinder rule
   // (tangency solved when the path has other wraps).
   PendingSlide s = PlaceCylinderAsOpenSim(R * (p1 - c), R * (p2 - c), inner, kTubeLength, 0, +1, !single_wrap);
-  if (s.status != WrapStatus::kMandatory && s.status != WrapStatus::kWrapped) return PendingSlide{};
+  if (s.status != WrapStatus::kMandatory && s.status != WrapStatus::kWrapped) return Unwrapped();
   s.status = WrapStatus::kWrapped;  // a torus competes on the length it adds, like a constrained wrap
   s.tube = true;
   s.R = R;
   s.c = c;
   return s;
+}
+
+double TubeAddedPathAtLeast(const Eigen::Vector3d& p1, const Eigen::Vector3d& p2, double inner, double outer) {
+  // The distance from p to the tangent at c = outer·(cos φ, sin φ, 0) is √(p_z² + (ρ_p cos(φ − φ_p) − outer)²).
+  auto tangent = [&](const Eigen::Vector3d& p) {
+    const double in_plane = std::max(0.0, outer - p.head<2>().norm());
+    return std::sqrt(std::max(0.0, p.z() * p.z() + in_plane * in_plane - inner * inner));
+  };
+  return tangent(p1) + tangent(p2);
 }
 
 }  // namespace internal

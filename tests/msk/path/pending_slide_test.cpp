@@ -1,5 +1,6 @@
 // OpenSim's cylinder and torus slides are left unfinished on segments that cannot get the wrap
-// (path/internal/pending_slide.hpp, path/geometry_path.cpp): decided on a lower bound of the
+// (path/internal/pending_slide.hpp, path/geometry_path.cpp), and a torus's segment is not even
+// placed where it cannot (two searches along the segment saved): decided on lower bounds of the
 // length the finished wrap adds. Checked two ways: the bound is one (random segments over a
 // cylinder and a torus, every slide finished), and deferring changes no length and no node of
 // any path on MoBL-ARMS 4.1, whose forearm paths wrap tori and cylinders with other wraps.
@@ -22,10 +23,10 @@ double Added(const msk::WrapSolution& s, const Eigen::Vector3d& p1, const Eigen:
 
 }  // namespace
 
-TEST_CASE("paths: a deferred slide's bound is at most the length its finished cylinder or torus wrap adds") {
+TEST_CASE("paths: a deferred slide's bound, and a torus's before its tube is placed, are at most the length the finished wrap adds") {
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> U(-1, 1);
-  int wrapped = 0, slid = 0;
+  int wrapped = 0, slid = 0, tube_positive = 0;
   double tightest = 1e300;  // the least margin, finished − bound
   for (int i = 0; i < 4000; ++i) {
     const bool torus = i % 2 == 1;
@@ -48,9 +49,16 @@ TEST_CASE("paths: a deferred slide's bound is at most the length its finished cy
     const double bound = msk::internal::AddedPathAtLeast(placed);
     CHECK(bound <= Added(s, p1, p2) + 1e-12);
     tightest = std::min(tightest, Added(s, p1, p2) - bound);
+    if (!torus) continue;
+    // Before the tube is placed: weaker, and a bound too.
+    const double before = msk::internal::TubeAddedPathAtLeast(p1, p2, 0.01, 0.03);
+    CHECK(before <= bound + 1e-12);
+    tube_positive += before > 0;
   }
-  WARN(wrapped << " wraps, " << slid << " slid; least margin finished - bound " << tightest << " m");
+  WARN(wrapped << " wraps, " << slid << " slid; least margin finished - bound " << tightest << " m; " << tube_positive
+               << " tori bounded above zero before placement");
   CHECK(wrapped > 1000);
+  CHECK(tube_positive > 100);
   CHECK(slid > 100);  // the bound is exercised where the slide moves the tangent points
 }
 

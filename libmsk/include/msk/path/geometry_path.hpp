@@ -48,6 +48,7 @@ struct PathScratch {
   std::vector<Eigen::Vector3d> read_at;
   std::vector<char> read_valid;
   std::vector<Solved> solved;
+  std::vector<Transform> wrap_frames;  ///< each wrap's surface frame in ground and its inverse
   /// For moment-arm steps (path/moment_arm.cpp), unset otherwise. `record`: where an
   /// evaluation under OpenSim's rules adds every wrap it solves, and `record_fans` its
   /// ellipsoids' fans (EllipsoidFan). `pose` (`pose_count` of them) and `pose_fans`: those of the
