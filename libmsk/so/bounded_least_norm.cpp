@@ -175,9 +175,9 @@ LeastNormReport SolveBoundedLeastViolation(const Eigen::Ref<const Eigen::MatrixX
   const double stationary = 1e-10 * std::max(1.0, b.size() ? b.cwiseAbs().maxCoeff() : 0.0);
   int total = 0;
   // The last frame's compromise (λ = r/ε, rescaled to this ε) is near this one's: from it the
-  // final stage alone converges in 5–13 steps, against 100–300 for the whole continuation (19 of
-  // the 27 frames after a proven one in the grip run of tests/msk/pipeline; the others were not
-  // warm-started or fall back after 30).
+  // final stage alone converges in 5–13 steps, against 100–300 for the whole continuation (27 of
+  // the 27 frames after a proven one in the grip run of tests/msk/pipeline; where one stalls at
+  // round-off above its tolerance it falls back after 30).
   bool settled = false;
   if (warm && lambda.size() == m && ws.eps_relaxed > 0 && lambda.allFinite()) {
     lambda *= ws.eps_relaxed / eps_min;

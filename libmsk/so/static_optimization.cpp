@@ -7,6 +7,22 @@
 #include "msk/path/opensim_moment_arm.hpp"
 
 namespace msk {
+namespace {
+
+// A multiplier for the rows `from` (ascending coordinate indices) carried to the rows `to`: kept
+// on the rows both have, 0 on the new ones. Left as it is if it is not `from`'s.
+void CarryMultiplier(const std::vector<int>& from, const std::vector<int>& to, Eigen::VectorXd& lambda, Eigen::VectorXd& carried) {
+  if (lambda.size() != static_cast<Eigen::Index>(from.size())) return;
+  carried.setZero(static_cast<Eigen::Index>(to.size()));
+  size_t i = 0;
+  for (size_t j = 0; j < to.size(); ++j) {
+    while (i < from.size() && from[i] < to[j]) ++i;
+    if (i < from.size() && from[i] == to[j]) carried[static_cast<Eigen::Index>(j)] = lambda[static_cast<Eigen::Index>(i)];
+  }
+  lambda.swap(carried);
+}
+
+}  // namespace
 
 SoProblem::SoProblem(const Model& model, StaticOptimizationOptions options)
     : model_(&model), options_(std::move(options)), independent_(model.IndependentCoordinates()) {
@@ -217,8 +233,11 @@ void SolveSo(const SoProblem& problem, SoWorkspace& ws, const Eigen::Ref<const E
     // failed, with the bounded activations nearest to meeting them in the least-squares sense.
     // A frame after one proven infeasible (a held grip the arm cannot balance lasts for frames)
     // tries the proof first, from the last frame's compromise, sparing the ascent that fails on
-    // it (about 100 Newton steps) and most of the continuation.
-    const bool proof_first = ws.last_infeasible && rows == ws.last_rows;
+    // it (about 100 Newton steps) and most of the continuation. Also where a row's torque crossed
+    // skip_below since (8 of the grip run's 13 frames that ran the whole continuation): the
+    // compromise's multiplier is carried over on the rows both frames match.
+    const bool proof_first = ws.last_infeasible;
+    if (proof_first && rows != ws.last_rows) CarryMultiplier(ws.last_rows, rows, ws.dense.lambda_relaxed, ws.carried);
     auto prove = [&] {
       const LeastNormReport fit = SolveBoundedLeastViolation(A, b, lo, hi, ws.fit, ws.dense, accepted_residual, 1e-10, 100, proof_first);
       if (!fit.infeasible) return;

@@ -141,7 +141,9 @@ TEST_CASE("frame pipeline: a grip the arm cannot hold is proven infeasible frame
   // The synthetic reach (OpenSim 4.6's reference motion) with 20 N down on the hand and the
   // finger flexors and extensors held at 0.05: a run of frames (72–101) no activations balance.
   // Each is solved again by a fresh optimizer; the pipeline's starts from the last frame's
-  // compromise (5–13 Newton steps where that settles, against 100–300).
+  // compromise (5–13 Newton steps where that settles, against 100–300), carried over the rows
+  // both frames match where a torque crossed skip_below between them (8 of the 27 frames: they
+  // ran the whole continuation before).
   const msk::Model model = msk::ReadOsim(test::ProjectPath("models/mobl_arms/MOBL_ARMS_41.osim"));
   const msk::Table motion = msk::ReadStorage(test::ReferencePath("reference/opensim-4.6/mobl/synthetic_motion.mot"));
   const Eigen::MatrixXd reach = msk::CoordinatesFromTable(model, motion);
@@ -190,7 +192,7 @@ TEST_CASE("frame pipeline: a grip the arm cannot hold is proven infeasible frame
                   << " Newton steps, alone " << alone_steps << "; activations within " << worst << "; " << ipopt << " frames to Ipopt");
   CHECK(infeasible >= 20);
   CHECK(ipopt == 0);  // every frame the dense path cannot solve is proven so
-  CHECK(settled >= 10);
-  CHECK(run_steps * 2 < alone_steps);
+  CHECK(settled == after);              // 27 of 27 (19 before the multiplier was carried over changed rows)
+  CHECK(run_steps * 10 < alone_steps);  // 273 against 6 313 (1 999 before)
   CHECK(worst < 1e-8);
 }

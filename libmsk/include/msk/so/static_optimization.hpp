@@ -140,6 +140,7 @@ struct SoWorkspace {
   Eigen::VectorXd last, lambda;
   std::vector<int> last_rows;
   bool last_infeasible = false;  ///< the last frame was proven infeasible: the next tries the proof first
+  Eigen::VectorXd carried;       ///< its compromise's multiplier carried to this frame's rows
   // Per-frame scratch: the independent speeds, the rows matched and columns free this frame,
   // their subsystem A x = b with bounds and start, every actuator's activation, and G a.
   Eigen::VectorXd u_ind, b, lo, hi, x, fit, a_all, rhs, Ga, err;
