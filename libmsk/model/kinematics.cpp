@@ -4,7 +4,7 @@
 
 namespace msk {
 
-KinematicsWorkspace::KinematicsWorkspace(const Model& m) : X_GB(m.bodies.size(), Transform::Identity()), model(&m) {
+KinematicsWorkspace::KinematicsWorkspace(const Model& m) : X_GB(m.bodies.size(), Transform::Identity()), moved(m.bodies.size(), 0), model(&m) {
   X_MB.reserve(m.joints.size());
   for (const Joint& j : m.joints) X_MB.push_back(j.X_BM.inverse());
 }
@@ -46,6 +46,30 @@ void CalcBodyPoses(const Model& model, KinematicsWorkspace& ws, const Eigen::Ref
   for (int j = 0; j < static_cast<int>(model.joints.size()); ++j) {
     const Joint& joint = model.joints[j];
     // X_GB(child) = X_GB(parent) · X_PF · X_FM(q) · X_BM⁻¹
+    ws.X_GB[joint.child_body] = ws.X_GB[joint.parent_body] * joint.X_PF * CalcJointTransform(model, j, q) * ws.X_MB[static_cast<size_t>(j)];
+  }
+}
+
+void CalcBodyPosesNear(const Model& model, KinematicsWorkspace& ws, const Eigen::Ref<const Eigen::VectorXd>& q,
+                       const std::vector<Transform>& X_GB_near, const Eigen::Ref<const Eigen::VectorXd>& q_near) {
+  if (ws.model != &model || X_GB_near.size() != ws.X_GB.size() || q.size() != model.num_coordinates() || q_near.size() != q.size()) {
+    CalcBodyPoses(model, ws, q);  // refuses what it must refuse; nothing to start from otherwise
+    return;
+  }
+  // Bodies are ordered parent before child (joints likewise), so a body's parent is settled
+  // when its joint is reached; moved[b]: body b's pose differs from X_GB_near[b].
+  std::vector<char>& moved = ws.moved;
+  moved.assign(ws.X_GB.size(), 0);
+  ws.X_GB[0].setIdentity();
+  for (int j = 0; j < static_cast<int>(model.joints.size()); ++j) {
+    const Joint& joint = model.joints[static_cast<size_t>(j)];
+    bool changed = moved[static_cast<size_t>(joint.parent_body)] != 0;
+    for (const TransformAxis& a : joint.axes) changed = changed || (a.coordinate >= 0 && q[a.coordinate] != q_near[a.coordinate]);
+    if (!changed) {
+      ws.X_GB[static_cast<size_t>(joint.child_body)] = X_GB_near[static_cast<size_t>(joint.child_body)];
+      continue;
+    }
+    moved[static_cast<size_t>(joint.child_body)] = 1;
     ws.X_GB[joint.child_body] = ws.X_GB[joint.parent_body] * joint.X_PF * CalcJointTransform(model, j, q) * ws.X_MB[static_cast<size_t>(j)];
   }
 }

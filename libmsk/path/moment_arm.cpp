@@ -29,6 +29,7 @@ void AtPose(const Model& model, const Eigen::Ref<const Eigen::VectorXd>& q, Path
   ws.q = q;
   ApplyCouplers(model, ws.q);
   CalcBodyPoses(model, ws.kinematics, ws.q);
+  ws.pose_X_GB = ws.kinematics.X_GB;  // what the steps about this pose start from
 }
 
 // The lengths of all paths at the pose in ws.kinematics and their topologies; each(m, length)
@@ -65,7 +66,7 @@ void PoseLengths(const Model& model, const std::vector<const PathDescription*>& 
 // applied: a step about the pose, reusing the pose's wraps over segments that moved rigidly.
 void LengthsAt(const Model& model, const std::vector<const PathDescription*>& paths, const char* which,
                const Eigen::VectorXd& q, PathWorkspace& ws, Eigen::VectorXd& out, std::vector<std::uint64_t>& topology) {
-  CalcBodyPoses(model, ws.kinematics, q);
+  CalcBodyPosesNear(model, ws.kinematics, q, ws.pose_X_GB, ws.q);  // only the bodies the step moved
   for (size_t m = 0; m < paths.size(); ++m) {
     if (!which[m]) continue;
     ws.path.pose = ws.pose_wraps.data() + ws.pose_wraps_begin[m];

@@ -3,6 +3,7 @@
 #include <Simbody.h>
 
 #include <catch2/catch.hpp>
+#include <random>
 
 #include "msk/io/coordinate_table.hpp"
 #include "msk/io/osim_file.hpp"
@@ -100,4 +101,34 @@ TEST_CASE("kinematics: the Simbody system's body poses equal the model's kinemat
   // The couplers hold: Simbody's position constraint errors vanish at q from ApplyCouplers.
   CHECK(state.getQErr().normInf() < 1e-12);
   CHECK(state.getNQErr() >= 13);
+}
+
+TEST_CASE("kinematics: body poses about a nearby pose equal CalcBodyPoses to the last bit, after a step in any one coordinate or many") {
+  const msk::Model model = msk::ReadOsim(test::ProjectPath("models/mobl_arms/MOBL_ARMS_41.osim"));
+  msk::KinematicsWorkspace near(model), full(model), stepped(model);
+  std::mt19937 rng(2);
+  std::uniform_real_distribution<double> U(-1, 1);
+  int bodies_kept = 0, bodies = 0;
+  for (int pose = 0; pose < 20; ++pose) {
+    Eigen::VectorXd q = model.DefaultCoordinates();
+    for (int c = 0; c < model.num_coordinates(); ++c) q[c] += 0.5 * U(rng);
+    msk::ApplyCouplers(model, q);
+    msk::CalcBodyPoses(model, near, q);
+    for (int c = -1; c < model.num_coordinates(); ++c) {
+      Eigen::VectorXd qs = q;
+      if (c >= 0) qs[c] += 1e-6;  // a moment arm's step
+      else
+        for (int k = 0; k < model.num_coordinates(); ++k) qs[k] += 1e-3 * U(rng);  // everything moved
+      msk::ApplyCouplers(model, qs);
+      msk::CalcBodyPoses(model, full, qs);
+      msk::CalcBodyPosesNear(model, stepped, qs, near.X_GB, q);
+      for (size_t b = 0; b < full.X_GB.size(); ++b) {
+        REQUIRE(stepped.X_GB[b].matrix() == full.X_GB[b].matrix());
+        bodies_kept += stepped.X_GB[b].matrix() == near.X_GB[b].matrix();
+        ++bodies;
+      }
+    }
+  }
+  // Most steps leave most bodies where they were (the wrist's coordinates move only the hand).
+  CHECK(bodies_kept > bodies / 3);
 }

@@ -38,6 +38,7 @@ struct PathWorkspace {
   PathConvention convention;
   PathScratch path;  ///< one path evaluation's buffers (its nodes: path.nodes)
   Eigen::VectorXd q;
+  std::vector<Transform> pose_X_GB;          ///< the bodies at q, which moment-arm steps start from
   std::vector<std::vector<WrapHint>> hints;  ///< per path (by position in the list)
   std::vector<std::uint64_t> topology;        ///< per path: which points and wraps the last evaluation used
   // Moment-arm scratch, sized once: lengths at q ± h, their topologies, and which paths can
