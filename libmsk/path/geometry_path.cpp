@@ -127,7 +127,6 @@ double WrapPath(const Model& model, const PathDescription& path, const Kinematic
     internal::PendingSlide placed;
     bool placed_ok;                   ///< `placed` holds the placement (a torus's tube waits unplaced until it may win)
     double bound;                     ///< at most the length the finished wrap adds
-    const PathScratch::Solved* seen;  ///< a solution found for it when placed (no default: see PendingSlide)
   };
   constexpr int kMaxPending = 32;  // segments a wrap may wait on; beyond, they are solved at once
   Pending pending[kMaxPending];
@@ -213,7 +212,7 @@ double WrapPath(const Model& model, const PathDescription& path, const Kinematic
         if (defer && obj.shape == WrapShape::kTorus && npending < kMaxPending && !reads.WouldCache(a) && !reads.WouldCache(b)) {
           const double bound = Bound(internal::TubeAddedPathAtLeast(a_W, b_W, obj.inner_radius, obj.outer_radius), a, b);
           if (!std::isnan(bound)) {
-            pending[npending++] = {k, a_W, b_W, internal::Unwrapped(), false, bound, nullptr};
+            pending[npending++] = {k, a_W, b_W, internal::Unwrapped(), false, bound};
             last_k_status = false;
             continue;
           }
@@ -222,13 +221,13 @@ double WrapPath(const Model& model, const PathDescription& path, const Kinematic
         WrapSolution s;
         if (seen) {
           s = seen->solution;
-        } else if (defer && internal::PlaceWithPendingSlide(obj, a_W, b_W, false, convention, placed)) {
+        } else if (defer && internal::PlaceWithPendingSlide(obj, a_W, b_W, convention, placed)) {
           // Whether a wrapped segment can get the wrap is decided after the others (below). Its
           // ends are read in ground here, where the loop reads a wrapped segment's.
           const double bound = placed.status == WrapStatus::kWrapped && npending < kMaxPending ? Bound(internal::AddedPathAtLeast(placed), a, b)
                                                                                                : std::numeric_limits<double>::quiet_NaN();
           if (!std::isnan(bound)) {
-            pending[npending++] = {k, a_W, b_W, placed, true, bound, nullptr};
+            pending[npending++] = {k, a_W, b_W, placed, true, bound};
             result[static_cast<size_t>(oi)] = WrapStatus::kWrapped;
             continue;
           }
@@ -268,13 +267,11 @@ double WrapPath(const Model& model, const PathDescription& path, const Kinematic
       // solved — they cannot get the wrap. The bounds are exact arithmetic; 1e-9 m is far over
       // the rounding of coordinates under a metre. (A mandatory wrap has won outright.)
       // Placing a tube: the pose's or an earlier pass's solution if there is one, as above.
-      auto Place = [&](Pending& e) {
+      auto Place = [&](Pending& e, const PathScratch::Solved*& seen) {
         e.placed_ok = true;
-        if (const PathScratch::Solved* seen = Seen(e.a_W, e.b_W)) {
-          e.seen = seen;
-          return seen->solution.status;
-        }
-        internal::PlaceWithPendingSlide(obj, e.a_W, e.b_W, false, convention, e.placed);
+        seen = Seen(e.a_W, e.b_W);
+        if (seen) return seen->solution.status;
+        internal::PlaceWithPendingSlide(obj, e.a_W, e.b_W, convention, e.placed);
         return e.placed.status;
       };
       while (!mandatory && npending > 0) {
@@ -285,10 +282,11 @@ double WrapPath(const Model& model, const PathDescription& path, const Kinematic
         if (e.bound - 1e-9 > best_change) break;
         const PathNode &a = nodes[static_cast<size_t>(e.k)], &b = nodes[static_cast<size_t>(e.k + 1)];
         if (!e.placed_ok) {
-          const WrapStatus status = Place(e);
+          const PathScratch::Solved* seen;
+          const WrapStatus status = Place(e, seen);
           if (e.k == last_k) result[static_cast<size_t>(oi)] = status, last_k_status = true;
-          if (e.seen) {
-            if (status == WrapStatus::kWrapped) Compete(e.seen->solution, e.k, a, b);
+          if (seen) {
+            if (status == WrapStatus::kWrapped) Compete(seen->solution, e.k, a, b);
           } else if (status == WrapStatus::kWrapped) {
             e.bound = Bound(internal::AddedPathAtLeast(e.placed), a, b);
             if (!std::isnan(e.bound)) continue;  // the slide waits in turn
@@ -309,7 +307,10 @@ double WrapPath(const Model& model, const PathDescription& path, const Kinematic
       // segment left unplaced is placed for it.
       if (!last_k_status && pass == 0 && oi == 0 && W > 1)
         for (int j = 0; j < npending; ++j)
-          if (pending[j].k == last_k && !pending[j].placed_ok) result[static_cast<size_t>(oi)] = Place(pending[j]);
+          if (pending[j].k == last_k && !pending[j].placed_ok) {
+            const PathScratch::Solved* seen;
+            result[static_cast<size_t>(oi)] = Place(pending[j], seen);
+          }
       if (best_after >= 0) {
         PathNode t1, t2;
         t1.wrap = t2.wrap = wi;

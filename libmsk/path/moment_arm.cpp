@@ -29,7 +29,6 @@ void AtPose(const Model& model, const Eigen::Ref<const Eigen::VectorXd>& q, Path
   ws.q = q;
   ApplyCouplers(model, ws.q);
   CalcBodyPoses(model, ws.kinematics, ws.q);
-  ws.pose_X_GB = ws.kinematics.X_GB;  // what the steps about this pose start from
 }
 
 // The lengths of all paths at the pose in ws.kinematics and their topologies; each(m, length)
@@ -256,6 +255,7 @@ void Differences(const Model& model, const std::vector<const PathDescription*>& 
   ws.topology_plus = ws.topology;
   ws.topology_minus = ws.topology;
   ws.step_paths.resize(np);
+  ws.pose_X_GB = ws.kinematics.X_GB;  // the bodies at q (PoseLengths left them): where the steps start
   const std::vector<std::uint64_t>& topo = ws.topology_at_q;
   for (size_t c = 0; c < coordinates.size(); ++c) {
     const int i = coordinates[c];

@@ -338,9 +338,9 @@ WrapSolution WrapOver(const WrapObject& o, const Eigen::Vector3d& p1, const Eige
 
 namespace internal {
 
-bool PlaceWithPendingSlide(const WrapObject& o, const Eigen::Vector3d& p1, const Eigen::Vector3d& p2, bool single_wrap, PathConvention convention,
+bool PlaceWithPendingSlide(const WrapObject& o, const Eigen::Vector3d& p1, const Eigen::Vector3d& p2, PathConvention convention,
                            PendingSlide& pending) {
-  if (convention == PathConvention::kShortest || single_wrap) return false;
+  if (convention == PathConvention::kShortest) return false;
   if (o.shape == WrapShape::kCylinder) pending = PlaceCylinderAsOpenSim(p1, p2, o.radius, o.length, o.quadrant.axis, o.quadrant.sign, true);
   else if (o.shape == WrapShape::kTorus)
     pending = PlaceTorusAsOpenSim(p1, p2, o.inner_radius, o.outer_radius, o.quadrant.axis, o.quadrant.sign, false);

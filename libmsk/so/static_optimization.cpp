@@ -234,8 +234,8 @@ void SolveSo(const SoProblem& problem, SoWorkspace& ws, const Eigen::Ref<const E
     // A frame after one proven infeasible (a held grip the arm cannot balance lasts for frames)
     // tries the proof first, from the last frame's compromise, sparing the ascent that fails on
     // it (about 100 Newton steps) and most of the continuation. Also where a row's torque crossed
-    // skip_below since (8 of the grip run's 13 frames that ran the whole continuation): the
-    // compromise's multiplier is carried over on the rows both frames match.
+    // skip_below since (8 of the 27 such frames of tests/msk/pipeline's grip run, which started
+    // cold before): the compromise's multiplier is carried over on the rows both frames match.
     const bool proof_first = ws.last_infeasible;
     if (proof_first && rows != ws.last_rows) CarryMultiplier(ws.last_rows, rows, ws.dense.lambda_relaxed, ws.carried);
     auto prove = [&] {

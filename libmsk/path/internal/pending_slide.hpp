@@ -70,8 +70,9 @@ double AddedPathAtLeast(const PendingSlide& pending);
 double TubeAddedPathAtLeast(const Eigen::Vector3d& p1, const Eigen::Vector3d& p2, double inner_radius, double outer_radius);
 
 /// Whether `object` under `convention` has a slide to defer, and if so its placement for the
-/// segment p1p2 (surface frame): OpenSim's cylinders and tori on a path with other wraps.
-bool PlaceWithPendingSlide(const WrapObject& object, const Eigen::Vector3d& p1, const Eigen::Vector3d& p2, bool single_wrap,
-                           PathConvention convention, PendingSlide& pending);
+/// segment p1p2 (surface frame), on a path with other wraps (OpenSim slides only there):
+/// OpenSim's cylinders and tori.
+bool PlaceWithPendingSlide(const WrapObject& object, const Eigen::Vector3d& p1, const Eigen::Vector3d& p2, PathConvention convention,
+                           PendingSlide& pending);
 
 }  // namespace msk::internal

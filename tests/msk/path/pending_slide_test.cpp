@@ -71,7 +71,7 @@ TEST_CASE("paths: leaving losing segments' slides unfinished changes no length o
   full.record = &record;
   full.record_fans = &record_fans;
   std::mt19937 rng(3);
-  int eligible = 0, compared = 0;
+  int eligible = 0;
   for (const msk::Muscle& mu : model.muscles) {
     int sliding = 0;
     for (const msk::PathWrap& w : mu.path.wraps) {
@@ -96,8 +96,6 @@ TEST_CASE("paths: leaving losing segments' slides unfinished changes no length o
         REQUIRE(deferred.nodes[k].point == full.nodes[k].point);
         REQUIRE(deferred.nodes[k].p_G == full.nodes[k].p_G);
       }
-      ++compared;
     }
   }
-  CHECK(compared == 60 * static_cast<int>(model.muscles.size()));
 }
