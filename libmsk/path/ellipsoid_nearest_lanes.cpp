@@ -1,22 +1,19 @@
 // The fan's Newton iterations (path/internal/ellipsoid_nearest_lanes.hpp) on GCC/Clang vector
-// lanes: each operation of GemsSextic::Step on four iterations at once, four such vectors in
-// flight, and a lane whose iteration stops is refilled with the next one, so that no lane idles
-// waiting for the slowest (lock-step groups of eight were slower than the scalar code: most of
-// their lanes waited; one refilled vector was only 13 % faster: each step waits on its division). The
-// lanes are compiled twice, for AVX2 (one instruction per operation) and for the x86-64 baseline
-// SSE2 (two), and the processor picks once. Neither has fused multiply-adds, so every product
-// and sum is rounded as the scalar code rounds it.
+// lanes (path/internal/simd_lanes.hpp): each operation of GemsSextic::Step on four iterations
+// at once, four such vectors in flight, and a lane whose iteration stops is refilled with the
+// next one, so that no lane idles waiting for the slowest (lock-step groups of eight were slower
+// than the scalar code: most of their lanes waited; one refilled vector was only 13 % faster:
+// each step waits on its division).
 
 #include "path/internal/ellipsoid_nearest_lanes.hpp"
+
+#include "path/internal/simd_lanes.hpp"
 
 namespace msk::internal {
 namespace {
 
-#if defined(__GNUC__) || defined(__clang__)
-#define MSK_NEWTON_LANES 1
-constexpr int kLanes = 4, kStreams = 4;  // 16 iterations in flight (the fastest of 2–16 × 1–8 measured)
-typedef double Lanes __attribute__((vector_size(kLanes * sizeof(double))));
-typedef long long Mask __attribute__((vector_size(kLanes * sizeof(double))));
+#if defined(MSK_SIMD_LANES)
+constexpr int kStreams = 4;  // 16 iterations in flight (the fastest of 2–16 × 1–8 measured)
 
 // Inlined into both compiled versions below, each with its own instruction set. kStreams
 // independent vectors of lanes, so that one stream's division overlaps another's arithmetic; a
@@ -87,12 +84,9 @@ void SolveBaseline(GemsSextic* states, int n) { SolveLanes(states, n); }
 }  // namespace
 
 void SolveGemsSextics(GemsSextic* states, int n, LaneInstructions instructions) {
-#if defined(MSK_NEWTON_LANES)
+#if defined(MSK_SIMD_LANES)
 #if defined(__x86_64__)
-  // __builtin_cpu_init: the CPU model is read before use even where this runs from another
-  // library's constructor (GCC documents the call as needed there).
-  static const bool avx2 = (__builtin_cpu_init(), __builtin_cpu_supports("avx2"));
-  if (avx2 && instructions == LaneInstructions::kBest) return SolveAvx2(states, n);
+  if (UseAvx2(instructions)) return SolveAvx2(states, n);
 #endif
   SolveBaseline(states, n);
 #else

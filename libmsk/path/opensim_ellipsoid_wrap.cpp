@@ -52,26 +52,31 @@ void TangentPointAsOpenSim(double pe, Eigen::Vector3d& r, const Eigen::Vector3d&
   }
   const Eigen::Vector3d a2 = a.cwiseProduct(a);
   double d = -2 * r.cwiseQuotient(a2).dot(r);
+  // nr is the surface normal 2 r / a² at the last residuals' r; the Jacobian takes it and 2·nr
+  // (= 4 r / a², exactly: a factor of two only moves the exponent), and 2 p / a² and p's
+  // direction do not change, so they are divided out once instead of in every step.
+  Eigen::Vector3d nr;
   auto residuals = [&]() {
-    const Eigen::Vector3d nr = 2 * r.cwiseQuotient(a2);
+    nr = 2 * r.cwiseQuotient(a2);
     return Eigen::Vector4d(n.dot(r) + n4, r.cwiseQuotient(a).squaredNorm() - 1, nr.dot(r) + d, nr.dot(p) + d);
   };
+  const Eigen::Vector3d np = 2 * p.cwiseQuotient(a2), p_direction = p.normalized();
   Eigen::Vector4d e = residuals();
   double ssq = e.squaredNorm(), ssqo = ssq, alpha = 0.01;
   for (int it = 0; ssq > 1e-8 && it < 50; ++it) {
     Eigen::Matrix4d Jt;  // row k: the residuals' derivatives by unknown k (x, y, z, d)
-    for (int k = 0; k < 3; ++k) Jt.row(k) << n[k], 2 * r[k] / a2[k], 4 * r[k] / a2[k], 2 * p[k] / a2[k];
+    for (int k = 0; k < 3; ++k) Jt.row(k) << n[k], nr[k], 2 * nr[k], np[k];
     Jt.row(3) << 0, 0, 1, 1;
-    const double pcos = (p - r).normalized().dot(p.normalized());
+    const double pcos = (p - r).normalized().dot(p_direction);
     const double damp = pcos > 0.1 ? 1 - std::pow(pcos, 100) : 1;
     const Eigen::Vector4d v = -Jt * e;
     Eigen::Matrix4d H = Jt * Jt.transpose();
     const Eigen::Vector4d diag = H.diagonal();
     Eigen::Vector4d step = Eigen::Vector4d::Zero();
-    // Damped steps, each added to the last, until the sum of squares falls.
+    // Damped steps, each added to the last, until the sum of squares falls (÷16 as ×1/16, exact).
     for (int k = 0; ssq >= ssqo && k < 1000; ++k) {
       for (int i = 0; i < 4; ++i) H(i, i) = diag[i] * (1 + alpha);
-      step = damp * H.inverse() * v / 16.0;
+      step = damp * H.inverse() * v * 0.0625;
       r += step.head<3>();
       d += step[3];
       e = residuals();
@@ -165,25 +170,22 @@ WrapSolution WrapOverEllipsoidAsOpenSim(const Eigen::Vector3d& p1_m, const Eigen
   if (!(l1 > 0 && l1 < 1 && l2 > 0 && l2 < 1)) return w;
   const Eigen::Vector3d x1 = p2 + l1 * d, x2 = p2 + l2 * d, chord = x2 - x1;
 
-  // Frans: along each axis k, the chord point with x_k = 0 and its nearest point in that plane.
-  Eigen::Vector3d mu = d.normalized().cwiseAbs(), t;
-  Eigen::Vector3d c1k[3];
-  for (int k = 0; k < 3; ++k) {
-    t[k] = -x1[k] / chord[k];
-    c1k[k] = chord[k] != 0 ? GemsNearestOnEllipsoid(semi, x1 + t[k] * chord, k) : Eigen::Vector3d(x1);
-  }
+  // Frans: along the axis the segment most nearly follows, the chord point with x_best = 0 and
+  // its nearest point in that plane (OpenSim finds it for every axis and keeps this one's).
+  const Eigen::Vector3d mu = d.normalized().cwiseAbs();
   int best = 0;
   for (int k = 1; k < 3; ++k)
     if (mu[k] > mu[best]) best = k;
+  const double t_best = -x1[best] / chord[best];
+  Eigen::Vector3d c1 = chord[best] != 0 ? GemsNearestOnEllipsoid(semi, x1 + t_best * chord, best) : Eigen::Vector3d(x1);
   double m = mu[best];
   if (m > kBlendMin) {
     double s = 1;
-    if (t[best] < 0 || t[best] > 1) s = 0;
-    else if (t[best] < kBoundaryBlend) s = t[best] / kBoundaryBlend;
-    else if (t[best] > 1 - kBoundaryBlend) s = (1 - t[best]) / kBoundaryBlend;
+    if (t_best < 0 || t_best > 1) s = 0;
+    else if (t_best < kBoundaryBlend) s = t_best / kBoundaryBlend;
+    else if (t_best > 1 - kBoundaryBlend) s = (1 - t_best) / kBoundaryBlend;
     if (s < 1) m = kBlendMin + s * (m - kBlendMin);
   }
-  Eigen::Vector3d c1 = c1k[best];
   double fan_weight = -1;  // unset
   if (m < kBlendMax) {
     // Fan: the mean direction from chord points to their nearest surface points, one unit from the chord's midpoint.

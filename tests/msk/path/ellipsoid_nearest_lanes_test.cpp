@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "path/internal/ellipsoid_nearest_lanes.hpp"
+#include "support/fan_chord_points.hpp"
 
 namespace {
 
@@ -55,18 +56,10 @@ int Mismatches(const Eigen::Vector3d& semi, const Points& points, LaneInstructio
   return bad;
 }
 
-// Fan-like chords through ellipsoids of OpenSim's normalised size (semi-axes summing to 3).
+// Fan-like chord points (support/fan_chord_points.hpp), as Points.
 Points Chords(std::mt19937& rng, const Eigen::Vector3d& semi, int chords, int per_chord) {
-  std::uniform_real_distribution<double> u(-1, 1);
   Points p;
-  for (int c = 0; c < chords; ++c) {
-    const Eigen::Vector3d a(u(rng), u(rng), u(rng)), b(u(rng), u(rng), u(rng));
-    const Eigen::Vector3d p1 = 2.5 * a.cwiseProduct(semi), p2 = -2.5 * b.cwiseProduct(semi);
-    for (int i = 1; i <= per_chord; ++i) {
-      const Eigen::Vector3d y = p1 + (static_cast<double>(i) / (per_chord + 2)) * (p2 - p1);
-      if (!msk::internal::GemsOnCoordinatePlane(y)) p.Add(y);
-    }
-  }
+  for (const Eigen::Vector3d& y : msk_test::FanLikeChordPoints(rng, semi, chords, per_chord)) p.Add(y);
   return p;
 }
 
