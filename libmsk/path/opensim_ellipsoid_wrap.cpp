@@ -53,8 +53,9 @@ void TangentPointAsOpenSim(double pe, Eigen::Vector3d& r, const Eigen::Vector3d&
   const Eigen::Vector3d a2 = a.cwiseProduct(a);
   double d = -2 * r.cwiseQuotient(a2).dot(r);
   // nr is the surface normal 2 r / a² at the last residuals' r; the Jacobian takes it and 2·nr
-  // (= 4 r / a², exactly: a factor of two only moves the exponent), and 2 p / a² and p's
-  // direction do not change, so they are divided out once instead of in every step.
+  // for 4 r / a² (the same bits: a factor of two only moves the exponent, short of underflow
+  // below 1e-307 in these unit-sized coordinates), and 2 p / a² and p's direction do not
+  // change, so they are divided out once instead of in every step.
   Eigen::Vector3d nr;
   auto residuals = [&]() {
     nr = 2 * r.cwiseQuotient(a2);
@@ -73,7 +74,7 @@ void TangentPointAsOpenSim(double pe, Eigen::Vector3d& r, const Eigen::Vector3d&
     Eigen::Matrix4d H = Jt * Jt.transpose();
     const Eigen::Vector4d diag = H.diagonal();
     Eigen::Vector4d step = Eigen::Vector4d::Zero();
-    // Damped steps, each added to the last, until the sum of squares falls (÷16 as ×1/16, exact).
+    // Damped steps, each added to the last, until the sum of squares falls (÷16 as ×1/16: the same bits).
     for (int k = 0; ssq >= ssqo && k < 1000; ++k) {
       for (int i = 0; i < 4; ++i) H(i, i) = diag[i] * (1 + alpha);
       step = damp * H.inverse() * v * 0.0625;

@@ -14,7 +14,7 @@ namespace msk::internal {
 struct FanBlade {
   Eigen::Vector3d v;  // unit vector from y to x (x − y as it is where that is zero)
   Eigen::Matrix3d K;  // ∂v/∂y, only where has_rate
-  bool has_rate;      // false where x − y is zero, the iteration stopped off the surface or S vanishes
+  bool has_rate;      // false without `rate`, and where x − y is zero, the iteration stopped off the surface or S vanishes
 };
 
 /// One blade from a solved state (the scalar reference); K only with `rate`.
