@@ -10,6 +10,9 @@
 
 namespace msk_test {
 
+// Semi-axes the lanes' tests take: normalised ones of three shapes, a sphere and a small one.
+inline const Eigen::Vector3d kFanTestSemiAxes[] = {{1.4, 0.9, 0.7}, {1.5, 0.75, 0.75}, {1, 1, 1}, {2.2, 0.5, 0.3}, {0.35, 0.2, 0.2}};
+
 // `per_chord` evenly spaced points on each of `chords` random chords through an ellipsoid of
 // OpenSim's normalised size (semi-axes summing to 3), their ends up to 2.5 semi-axes out; points
 // within 2e-13 of a coordinate plane (OpenSim's planar case, which the lanes leave out) dropped.

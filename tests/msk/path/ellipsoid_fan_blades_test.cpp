@@ -52,9 +52,8 @@ Counts Compare(const Eigen::Vector3d& semi, const std::vector<Eigen::Vector3d>& 
 
 TEST_CASE("ellipsoid fan blades: every blade and derivative on lanes is the scalar one, bit for bit, on both instruction sets") {
   std::mt19937 rng(20261225);
-  const Eigen::Vector3d semis[] = {{1.4, 0.9, 0.7}, {1.5, 0.75, 0.75}, {1, 1, 1}, {2.2, 0.5, 0.3}, {0.35, 0.2, 0.2}};
   for (const LaneInstructions isa : {LaneInstructions::kBest, LaneInstructions::kBaseline}) {
-    for (const Eigen::Vector3d& semi : semis) {
+    for (const Eigen::Vector3d& semi : msk_test::kFanTestSemiAxes) {
       const std::vector<Eigen::Vector3d> y = msk_test::FanLikeChordPoints(rng, semi, 30, 298);
       for (const bool rate : {true, false}) {
         INFO("semi-axes " << semi.transpose() << ", " << y.size() << " points, rate " << rate << ", "

@@ -67,9 +67,8 @@ Points Chords(std::mt19937& rng, const Eigen::Vector3d& semi, int chords, int pe
 
 TEST_CASE("ellipsoid fan lanes: every nearest point is the scalar iteration's, bit for bit, on both instruction sets") {
   std::mt19937 rng(20261224);
-  const Eigen::Vector3d semis[] = {{1.4, 0.9, 0.7}, {1.5, 0.75, 0.75}, {1, 1, 1}, {2.2, 0.5, 0.3}, {0.35, 0.2, 0.2}};
   for (const LaneInstructions isa : {LaneInstructions::kBest, LaneInstructions::kBaseline}) {
-    for (const Eigen::Vector3d& semi : semis) {
+    for (const Eigen::Vector3d& semi : msk_test::kFanTestSemiAxes) {
       const Points p = Chords(rng, semi, 40, 298);
       INFO("semi-axes " << semi.transpose() << ", " << p.size() << " points, " << (isa == LaneInstructions::kBest ? "best" : "baseline"));
       CHECK(p.size() > 11000);
